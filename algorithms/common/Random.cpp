@@ -1,0 +1,1 @@
+#include "algorithms/common/Random.h"

@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# hairdig_add_test(name DIR dir LIBS ...): one GoogleTest executable from every .cpp under dir
+# (non-recursive), registered with CTest test by test.
+function(hairdig_add_test name)
+  cmake_parse_arguments(A "" "DIR" "LIBS" ${ARGN})
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${A_DIR}/*.cpp)
+  if(NOT _srcs)
+    return()
+  endif()
+  add_executable(${name} ${_srcs})
+  target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main hairdig_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE HAIRDIG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             HAIRDIG_BINARY="$<TARGET_FILE:hairdig>")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "HAIRDIG_BINARY=$<TARGET_FILE:hairdig>")
+endfunction()
+
+hairdig_add_test(test_model DIR model LIBS hairdig_model)
+hairdig_add_test(test_io DIR io LIBS hairdig_io)
+hairdig_add_test(test_common DIR algorithms/common LIBS hairdig_common hairdig_synth)
+hairdig_add_test(test_synth DIR algorithms/synth LIBS hairdig_synth)
+hairdig_add_test(test_pipeline DIR algorithms/pipeline LIBS hairdig_pipeline)
+foreach(t test_model test_io test_common test_synth test_pipeline)
+  if(TARGET ${t})
+    add_dependencies(${t} hairdig)
+  endif()
+endforeach()
+
+if(HAIRDIG_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+  add_subdirectory(gui)
+endif()
