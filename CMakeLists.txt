@@ -35,6 +35,7 @@ find_package(flann REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
+find_package(CGAL REQUIRED)
 
 # Warnings for our own targets only.
 add_library(hairdig_warnings INTERFACE)
@@ -59,7 +60,9 @@ hairdig_add_library(hairdig_model DIR model LIBS Eigen3::Eigen Threads::Threads)
 hairdig_add_library(hairdig_io DIR io LIBS hairdig_model nlohmann_json::nlohmann_json OpenMeshCore ${OpenCV_LIBS})
 target_compile_definitions(hairdig_io PRIVATE _USE_MATH_DEFINES)
 # algorithms/common: KD-trees, metrics, RNG, shared numerics.
-hairdig_add_library(hairdig_common DIR algorithms/common LIBS hairdig_model flann::flann_cpp TBB::tbb)
+hairdig_add_library(hairdig_common DIR algorithms/common LIBS hairdig_model flann::flann_cpp TBB::tbb nlohmann_json::nlohmann_json)
+# CGAL stays behind .cpp boundaries (pimpl) so its headers never reach widely included headers.
+target_link_libraries(hairdig_common PRIVATE CGAL::CGAL)
 # algorithms/synth: the default head, synthetic hairstyles, virtual scans and photos.
 hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS})
 # algorithms/pipeline: the headless command table (CLI11).
