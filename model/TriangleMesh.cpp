@@ -39,6 +39,8 @@ void TriangleMesh::checkInvariants() const {
       if (f[k] < 0 || f[k] >= n) throw std::logic_error("TriangleMesh: face index out of range");
   if (!normals.empty() && normals.size() != vertices.size())
     throw std::logic_error("TriangleMesh: normals size mismatch");
+  if (!texcoords.empty() && texcoords.size() != vertices.size())
+    throw std::logic_error("TriangleMesh: texcoords size mismatch");
 }
 
 }  // namespace hairdig

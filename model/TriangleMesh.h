@@ -13,7 +13,8 @@ namespace hairdig {
 struct TriangleMesh {
   std::vector<Eigen::Vector3f> vertices;
   std::vector<Eigen::Vector3i> faces;
-  std::vector<Eigen::Vector3f> normals;   // empty or one per vertex
+  std::vector<Eigen::Vector3f> normals;     // empty or one per vertex
+  std::vector<Eigen::Vector2f> texcoords;   // empty or one per vertex (u, v in [0,1], v up)
 
   bool empty() const { return faces.empty(); }
   void computeVertexNormals();            // area-weighted
