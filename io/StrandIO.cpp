@@ -1,0 +1,92 @@
+#include "io/StrandIO.h"
+
+#include "io/DataFile.h"
+#include "io/HairFile.h"
+#include "io/ObjPolylines.h"
+#include "io/UsdaWriter.h"
+#include "model/Error.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+namespace hairdig {
+
+namespace {
+
+std::string extensionOf(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+std::string extensionList(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& e : v) s += (s.empty() ? "" : ", ") + e;
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> strandReadExtensions() { return {".hair", ".data", ".obj"}; }
+std::vector<std::string> strandWriteExtensions() { return {".hair", ".data", ".obj", ".usda"}; }
+
+bool isStrandFormat(const std::string& path) {
+  const auto w = strandWriteExtensions();
+  return std::find(w.begin(), w.end(), extensionOf(path)) != w.end();
+}
+
+StrandFile readStrandFile(const std::string& path) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".hair") return readHairFile(path);
+  if (ext == ".data") return readDataFile(path);
+  if (ext == ".obj") return readObjPolylines(path);
+  if (ext == ".usda") throwInputError(path, ".usda strands are write-only; read .hair, .data or .obj");
+  throwInputError(path, "unknown strand format \"" + ext + "\" (readable: " + extensionList(strandReadExtensions()) + ")");
+}
+
+Hairstyle convertUnits(const Hairstyle& raw, LengthUnit from, LengthUnit to, UpAxis up) {
+  if (from == to && up == UpAxis::Y) return raw;
+  const double s = millimetresPer(from) / millimetresPer(to);
+  Hairstyle out = raw;
+  for (auto& p : out.points()) {
+    const double x = s * double(p.x()), y = s * double(p.y()), z = s * double(p.z());
+    p = up == UpAxis::Z ? Vec3f(float(x), float(z), float(-y)) : Vec3f(float(x), float(y), float(z));
+  }
+  if (from != to)
+    for (auto& t : out.thickness()) t = float(s * double(t));
+  return out;
+}
+
+void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit units) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".hair") return writeHairFile(path, hs, units);
+  if (ext == ".data") return writeDataFile(path, convertUnits(hs, units, LengthUnit::Metre));
+  if (ext == ".obj") return writeObjPolylines(path, hs, units);
+  if (ext == ".usda")
+    return writeUsdaCurves(path, hs, units, static_cast<float>(0.07 / millimetresPer(units)));
+  throwInputError(path, "unknown strand format \"" + ext + "\" (writable: " + extensionList(strandWriteExtensions()) + ")");
+}
+
+Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options) {
+  StrandFile f = readStrandFile(path);
+  const LengthUnit units = options.units ? *options.units : f.units;
+  return convertUnits(f.hairstyle, units, LengthUnit::Millimetre, options.up);
+}
+
+void saveHairstyle(const std::string& path, const Hairstyle& mm) { writeStrandFile(path, mm, LengthUnit::Millimetre); }
+
+void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options) {
+  const std::string outExt = extensionOf(out);
+  if (!isStrandFormat(out))
+    throwInputError(out, "unknown strand format \"" + outExt + "\" (writable: " + extensionList(strandWriteExtensions()) + ")");
+  if (options.units || options.up != UpAxis::Y) {
+    saveHairstyle(out, loadHairstyle(in, options));
+    return;
+  }
+  StrandFile f = readStrandFile(in);
+  // Raw coordinates and units pass through; writeStrandFile scales only for fixed-unit .data.
+  writeStrandFile(out, f.hairstyle, f.units);
+}
+
+}  // namespace hairdig

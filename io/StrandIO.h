@@ -1,0 +1,46 @@
+// StrandIO: strand files by extension (.hair, .data, .obj polylines read/write; .usda write only),
+// and the import/export conventions: hairdig works in millimetres with y up; importers take the
+// units from the options, else from what the file records, else the format preset (.data =
+// metres, others mm), and `up = Z` rotates z-up data to y-up ((x, y, z) -> (x, z, -y), a right-
+// handed rotation of -90 degrees about x).
+// convertStrands keeps the input's raw float coordinates and units whenever the output format can
+// record units (.hair info field, .usda metersPerUnit, .obj comment); it scales (in double) only
+// when the output has fixed units (.data = metres) or units/up were given, so .data -> .hair ->
+// .data is bitwise exact.
+#pragma once
+
+#include "io/StrandFile.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hairdig {
+
+// Reads by extension (.hair .data .obj); raw coordinates as stored.
+StrandFile readStrandFile(const std::string& path);
+// Writes raw coordinates (in `units`) by extension (.hair .data .obj .usda), recording the units
+// where the format can; .data has fixed metres, so other units are scaled to metres (in double).
+void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit units);
+
+struct ImportOptions {
+  std::optional<LengthUnit> units;  // overrides what the file records and the format preset
+  UpAxis up = UpAxis::Y;            // Z: the file is z-up and gets rotated to y-up
+};
+
+// Reads and converts to hairdig millimetres, y up (thickness scales with the points).
+Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options = {});
+// Writes a millimetre y-up style in the format's native units (.data metres; others mm, recorded).
+void saveHairstyle(const std::string& path, const Hairstyle& mm);
+// Any strand format to any other (see the rule above).
+void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options);
+
+// Converts raw coordinates from `from` units / `up` axis to `to` units, y up, in double precision.
+// A no-op (bitwise) when from == to and up == Y.
+Hairstyle convertUnits(const Hairstyle& raw, LengthUnit from, LengthUnit to, UpAxis up = UpAxis::Y);
+
+bool isStrandFormat(const std::string& path);
+std::vector<std::string> strandReadExtensions();   // ".hair", ".data", ".obj"
+std::vector<std::string> strandWriteExtensions();  // ".hair", ".data", ".obj", ".usda"
+
+}  // namespace hairdig

@@ -1,0 +1,136 @@
+#include "io/StrandIO.h"
+
+#include "IoTestUtil.h"
+#include "io/DataFile.h"
+#include "io/HairFile.h"
+#include "model/Error.h"
+
+#include <Eigen/Geometry>
+
+using namespace hairdig;
+using namespace hairdig::test;
+
+TEST(StrandIO, DataToHairToDataIsBitwiseExact) {
+  const auto dir = tempDir();
+  // Metre-scale coordinates: the m -> mm -> m float round trip would change some of them.
+  const Hairstyle hs = makeStyle(200, false, false, 0.12f);
+  const std::string a = (dir / "a.data").string(), h = (dir / "b.hair").string(), c = (dir / "c.data").string();
+  writeDataFile(a, hs);
+  convertStrands(a, h, {});
+  const StrandFile mid = readHairFile(h);
+  EXPECT_TRUE(mid.unitsKnown);
+  EXPECT_EQ(mid.units, LengthUnit::Metre);
+  expectSameStyle(hs, mid.hairstyle);
+  convertStrands(h, c, {});
+  EXPECT_EQ(readBytes(a), readBytes(c));
+  // Through .obj polylines as well (units recorded in a comment, shortest exact decimals).
+  const std::string o = (dir / "d.obj").string(), e = (dir / "e.data").string();
+  convertStrands(a, o, {});
+  convertStrands(o, e, {});
+  EXPECT_EQ(readBytes(a), readBytes(e));
+  // Scaling m -> mm -> m in float is not exact for every value, which is why convert avoids it.
+  Hairstyle back = hs;
+  for (auto& p : back.points()) p = (p * 1000.f) / 1000.f;
+  EXPECT_FALSE(bitwiseEqual(back.points(), hs.points()));
+}
+
+TEST(StrandIO, LoadAppliesUnitsFromOptionsFileOrPreset) {
+  const auto dir = tempDir();
+  Hairstyle hs;
+  hs.addStrand(std::vector<Vec3f>{{0.1f, 0.2f, 0.3f}, {0.5f, -0.25f, 1.f}}, std::vector<float>{0.0001f, 0.0002f});
+  const std::string d = (dir / "a.data").string(), h = (dir / "a.hair").string(), o = (dir / "a.obj").string();
+  writeDataFile(d, hs);
+  const Hairstyle mm = loadHairstyle(d);  // .data preset: metres
+  EXPECT_FLOAT_EQ(mm.points()[1].x(), 500.f);
+  EXPECT_FLOAT_EQ(mm.points()[1].y(), -250.f);
+  EXPECT_EQ(mm.points()[0].x(), float(1000.0 * double(0.1f)));
+  ImportOptions cm;
+  cm.units = LengthUnit::Centimetre;
+  EXPECT_FLOAT_EQ(loadHairstyle(d, cm).points()[1].z(), 10.f);
+
+  writeHairFile(h, hs, LengthUnit::Centimetre);  // recorded units win over the mm preset
+  const Hairstyle fromHair = loadHairstyle(h);
+  EXPECT_FLOAT_EQ(fromHair.points()[1].x(), 5.f);
+  EXPECT_FLOAT_EQ(fromHair.thickness()[1], 0.002f);
+  writeStrandFile(o, hs, LengthUnit::Metre);
+  EXPECT_FLOAT_EQ(loadHairstyle(o).points()[1].z(), 1000.f);
+  ImportOptions mmOpt;
+  mmOpt.units = LengthUnit::Millimetre;
+  EXPECT_FLOAT_EQ(loadHairstyle(o, mmOpt).points()[1].z(), 1.f);
+}
+
+TEST(StrandIO, UpZRotatesToYUp) {
+  const auto dir = tempDir();
+  Hairstyle hs;
+  // A z-up strand growing upward from (1, 2, 3) mm, face toward -y as z-up tools have it.
+  hs.addStrand(std::vector<Vec3f>{{1, 2, 3}, {1, 2, 13}});
+  const std::string h = (dir / "z.hair").string();
+  writeHairFile(h, hs, LengthUnit::Millimetre);
+  ImportOptions z;
+  z.up = UpAxis::Z;
+  const Hairstyle y = loadHairstyle(h, z);
+  EXPECT_EQ(y.points()[0], Vec3f(1, 3, -2));
+  EXPECT_EQ(y.points()[1], Vec3f(1, 13, -2));
+  const Vec3f up = y.points()[1] - y.points()[0];
+  EXPECT_GT(up.y(), 0.f);  // grows along +y now
+  // Right-handed: the rotation keeps x cross y = z.
+  Hairstyle unit;
+  unit.addStrand(std::vector<Vec3f>{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+  const Hairstyle axes = convertUnits(unit, LengthUnit::Millimetre, LengthUnit::Millimetre, UpAxis::Z);
+  EXPECT_EQ(axes.points()[0], Vec3f(1, 0, 0));
+  EXPECT_EQ(axes.points()[0].cross(axes.points()[1]), axes.points()[2]);
+  EXPECT_EQ(axes.points()[1], Vec3f(0, 0, -1));  // z-up front (-y) faces +z
+  // convert with --up z: written in mm y-up.
+  const std::string out = (dir / "y.hair").string();
+  convertStrands(h, out, z);
+  expectSameStyle(readHairFile(out).hairstyle, y);
+}
+
+TEST(StrandIO, ConvertToFixedUnitDataScalesInDouble) {
+  const auto dir = tempDir();
+  const Hairstyle hs = makeStyle(10, false, false, 150.f);
+  const std::string h = (dir / "mm.hair").string(), d = (dir / "m.data").string();
+  writeHairFile(h, hs, LengthUnit::Millimetre);
+  convertStrands(h, d, {});
+  const Hairstyle m = readDataFile(d).hairstyle;
+  ASSERT_EQ(m.offsets(), hs.offsets());
+  for (std::size_t i = 0; i < hs.pointCount(); ++i)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(m.points()[i][k], float(double(hs.points()[i][k]) / 1000.0));
+}
+
+TEST(StrandIO, SaveWritesNativeUnits) {
+  const auto dir = tempDir();
+  const Hairstyle mm = makeStyle(5, true, false, 120.f);
+  for (const char* ext : {".hair", ".data", ".obj"}) {
+    const std::string p = (dir / (std::string("s") + ext)).string();
+    saveHairstyle(p, mm);
+    const Hairstyle back = loadHairstyle(p);
+    ASSERT_EQ(back.offsets(), mm.offsets()) << ext;
+    for (std::size_t i = 0; i < mm.pointCount(); ++i) EXPECT_TRUE(back.points()[i].isApprox(mm.points()[i], 1e-6f)) << ext;
+  }
+  const StrandFile d = readStrandFile((dir / "s.data").string());
+  EXPECT_NEAR(d.hairstyle.points()[0].x(), mm.points()[0].x() / 1000.f, 1e-6f);
+  saveHairstyle((dir / "s.usda").string(), mm);
+  EXPECT_NE(readBytes(dir / "s.usda").find("metersPerUnit = 0.001"), std::string::npos);
+  EXPECT_TRUE(noTemporaries(dir));
+}
+
+TEST(StrandIO, FormatsAndErrors) {
+  EXPECT_TRUE(isStrandFormat("a/b.HAIR"));
+  EXPECT_TRUE(isStrandFormat("x.usda"));
+  EXPECT_FALSE(isStrandFormat("x.ply"));
+  EXPECT_EQ(strandReadExtensions().size(), 3u);
+  EXPECT_EQ(strandWriteExtensions().size(), 4u);
+  EXPECT_THROW(readStrandFile("x.usda"), InputError);
+  EXPECT_THROW(readStrandFile("x.abc"), InputError);
+  EXPECT_THROW(writeStrandFile("x.abc", Hairstyle{}, LengthUnit::Millimetre), InputError);
+  LengthUnit u;
+  EXPECT_TRUE(parseLengthUnit("cm", u));
+  EXPECT_EQ(u, LengthUnit::Centimetre);
+  EXPECT_FALSE(parseLengthUnit("inch", u));
+  EXPECT_EQ(millimetresPer(LengthUnit::Metre), 1000.0);
+  UpAxis a;
+  EXPECT_TRUE(parseUpAxis("z", a));
+  EXPECT_EQ(a, UpAxis::Z);
+  EXPECT_FALSE(parseUpAxis("x", a));
+}
