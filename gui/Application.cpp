@@ -1,16 +1,21 @@
 #include "gui/Application.h"
 
+#include "gui/MainWindow.h"
+#include "gui/Viewport3D.h"
+
 #include <QApplication>
-#include <QMainWindow>
+#include <QSurfaceFormat>
 
 namespace hairdig {
 
 int runGui(int argc, char** argv) {
+  // VTK needs an OpenGL 3.2 core context; the format must be set before the QApplication exists.
+  QSurfaceFormat::setDefaultFormat(Viewport3D::defaultFormat());
   QApplication app(argc, argv);
-  QMainWindow w;
-  w.setWindowTitle("hairdig");
-  w.resize(1280, 800);
-  w.show();
+  QApplication::setApplicationName("hairdig");
+  QApplication::setOrganizationName("hairdig");
+  MainWindow window;
+  window.show();
   return app.exec();
 }
 

@@ -3,7 +3,7 @@
 # opens the main window.
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
              RenderingFreeType InteractionStyle InteractionWidgets RenderingAnnotation FiltersSources
@@ -15,7 +15,7 @@ list(REMOVE_ITEM _gui_srcs ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(hairdig_gui STATIC ${_gui_srcs} ${_gui_hdrs})
 target_include_directories(hairdig_gui PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(hairdig_gui PUBLIC hairdig_pipeline hairdig_synth hairdig_io Qt6::Widgets Qt6::OpenGL
-                      Qt6::OpenGLWidgets ${VTK_LIBRARIES} PRIVATE hairdig_warnings)
+                      Qt6::OpenGLWidgets ${VTK_LIBRARIES} PRIVATE Qt6::Concurrent hairdig_warnings)
 vtk_module_autoinit(TARGETS hairdig_gui MODULES ${VTK_LIBRARIES})
 
 add_executable(hairdig main.cpp)

@@ -1,0 +1,250 @@
+#include "gui/MainWindow.h"
+
+#include "gui/DocumentScene.h"
+#include "gui/Viewport3D.h"
+#include "model/UndoStack.h"
+#include "model/commands/SetLayerDisplayCommand.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QFutureWatcher>
+#include <QLabel>
+#include <QLocale>
+#include <QMenuBar>
+#include <QProgressBar>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <atomic>
+
+namespace hairdig {
+
+namespace {
+
+struct DemoResult {
+  std::shared_ptr<const Hairstyle> style;
+  QString error;   // empty on success
+};
+
+QString demoLayerName(const DemoSceneOptions& o) {
+  return QString("synthetic hairstyle (%1, seed %2)").arg(QString::fromStdString(o.preset)).arg(o.seed);
+}
+
+}  // namespace
+
+struct MainWindow::Job {
+  std::shared_ptr<CallbackProgress> progress;
+  QFutureWatcher<DemoResult> watcher;
+};
+
+MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
+    : QMainWindow(parent), options_(std::move(options)), doc_(std::make_unique<Document>()),
+      undo_(std::make_unique<UndoStack>(*doc_)) {
+  setWindowTitle("hairdig");
+  resize(1280, 800);
+
+  viewport_ = new Viewport3D(this);
+  setCentralWidget(viewport_);
+  scene_ = std::make_unique<DocumentScene>(*doc_, viewport_->renderer(), [this] { viewport_->requestRender(); });
+  docObserver_ = doc_->addObserver([this](const DocumentChange&) { updateCounts(); });
+
+  messageLabel_ = new QLabel(this);
+  progressBar_ = new QProgressBar(this);
+  progressBar_->setRange(0, 100);
+  progressBar_->setMaximumWidth(180);
+  progressBar_->setTextVisible(false);
+  progressBar_->hide();
+  countsLabel_ = new QLabel(this);
+  frameLabel_ = new QLabel(this);
+  frameLabel_->setMinimumWidth(90);
+  statusBar()->addWidget(messageLabel_, 1);
+  statusBar()->addWidget(progressBar_);
+  statusBar()->addPermanentWidget(countsLabel_);
+  statusBar()->addPermanentWidget(frameLabel_);
+  connect(viewport_, &Viewport3D::frameRendered, this,
+          [this](double ms) { frameLabel_->setText(QString("%1 ms/frame").arg(ms, 0, 'f', 1)); });
+
+  createActions();
+  updateCounts();
+  if (options_.loadDemoScene) loadDemoScene();
+  viewport_->setFocus();
+}
+
+MainWindow::~MainWindow() {
+  if (job_) {
+    job_->progress->requestCancel();
+    job_->watcher.waitForFinished();
+  }
+  doc_->removeObserver(docObserver_);
+  scene_.reset();
+}
+
+bool MainWindow::isBusy() const { return job_ && job_->watcher.isRunning(); }
+QString MainWindow::statusMessage() const { return messageLabel_->text(); }
+QString MainWindow::countsText() const { return countsLabel_->text(); }
+
+void MainWindow::createActions() {
+  QStyle* st = style();
+  QMenu* file = menuBar()->addMenu("&File");
+  QAction* quit = file->addAction(st->standardIcon(QStyle::SP_DialogCloseButton), "&Quit");
+  quit->setShortcut(QKeySequence::Quit);
+  quit->setMenuRole(QAction::QuitRole);
+  connect(quit, &QAction::triggered, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = edit->addAction(st->standardIcon(QStyle::SP_ArrowBack), "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = edit->addAction(st->standardIcon(QStyle::SP_ArrowForward), "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  auto refreshUndo = [this, undo, redo] {
+    undo->setEnabled(undo_->canUndo());
+    undo->setText(undo_->canUndo() ? QString("&Undo %1").arg(QString::fromStdString(undo_->undoText())) : "&Undo");
+    redo->setEnabled(undo_->canRedo());
+    redo->setText(undo_->canRedo() ? QString("&Redo %1").arg(QString::fromStdString(undo_->redoText())) : "&Redo");
+  };
+  undo_->setChangedCallback(refreshUndo);
+  refreshUndo();
+  connect(undo, &QAction::triggered, this, [this] { if (undo_->canUndo()) undo_->undo(); });
+  connect(redo, &QAction::triggered, this, [this] { if (undo_->canRedo()) undo_->redo(); });
+
+  QMenu* view = menuBar()->addMenu("&View");
+  QToolBar* bar = addToolBar("View");
+  bar->setObjectName("viewToolBar");
+  bar->setMovable(false);
+  bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  struct Preset {
+    ViewPreset preset;
+    const char* text;
+    QKeySequence key;
+    bool onToolbar;
+  };
+  const Preset presets[] = {
+      {ViewPreset::ThreeQuarter, "&Three-quarter", QKeySequence(Qt::Key_0), true},
+      {ViewPreset::Front, "&Front", QKeySequence(Qt::Key_1), true},
+      {ViewPreset::Back, "&Back", QKeySequence(Qt::CTRL | Qt::Key_1), true},
+      {ViewPreset::Right, "&Right side", QKeySequence(Qt::Key_3), true},
+      {ViewPreset::Left, "&Left side", QKeySequence(Qt::CTRL | Qt::Key_3), true},
+      {ViewPreset::Top, "T&op", QKeySequence(Qt::Key_7), true},
+      {ViewPreset::Bottom, "Bo&ttom", QKeySequence(Qt::CTRL | Qt::Key_7), false},
+  };
+  for (const Preset& p : presets) {
+    QAction* a = view->addAction(p.text);
+    a->setShortcut(p.key);
+    a->setToolTip(QString("%1 view (%2)").arg(viewPresetName(p.preset), p.key.toString(QKeySequence::NativeText)));
+    connect(a, &QAction::triggered, this, [this, preset = p.preset] { viewport_->setViewPreset(preset); });
+    if (p.onToolbar) bar->addAction(a);
+  }
+  view->addSeparator();
+  QAction* frame = view->addAction("Frame &all");
+  frame->setShortcut(QKeySequence(Qt::Key_F));
+  connect(frame, &QAction::triggered, viewport_, &Viewport3D::frameAll);
+  QAction* reset = view->addAction(st->standardIcon(QStyle::SP_BrowserReload), "&Reset camera");
+  reset->setShortcut(QKeySequence(Qt::Key_Home));
+  connect(reset, &QAction::triggered, viewport_, &Viewport3D::resetCamera);
+  bar->addSeparator();
+  bar->addAction(reset);
+
+  view->addSeparator();
+  QMenu* colour = view->addMenu("Hair &colour");
+  auto* group = new QActionGroup(this);
+  for (const char* mode : {"orientation", "solid", "cluster"}) {
+    QAction* a = colour->addAction(QString(mode).replace(0, 1, QString(mode).left(1).toUpper()));
+    a->setCheckable(true);
+    a->setChecked(std::string(mode) == LayerDisplay().colorMode);
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, m = std::string(mode)] {
+      for (const Layer& l : doc_->layers()) {
+        if (l.kind() != LayerKind::Hairstyle || l.display.colorMode == m) continue;
+        LayerDisplay d = l.display;
+        d.colorMode = m;
+        undo_->push(std::make_unique<SetLayerDisplayCommand>(l.id, d));
+      }
+    });
+  }
+}
+
+void MainWindow::setJobStatus(const QString& text, int percent) {
+  messageLabel_->setText(text);
+  progressBar_->setVisible(percent >= 0);
+  if (percent >= 0) progressBar_->setValue(percent);
+}
+
+void MainWindow::updateCounts() {
+  std::size_t strands = 0, hairPoints = 0, cloudPoints = 0;
+  for (const Layer& l : doc_->layers()) {
+    if (!l.display.visible) continue;
+    if (auto h = l.get<Hairstyle>()) {
+      strands += h->strandCount();
+      hairPoints += h->pointCount();
+    } else if (auto c = l.get<PointCloud>()) {
+      cloudPoints += c->size();
+    }
+  }
+  const QLocale loc;
+  QString text = QString("%1 strands, %2 strand points").arg(loc.toString(qulonglong(strands)), loc.toString(qulonglong(hairPoints)));
+  if (cloudPoints) text += QString(", %1 cloud points").arg(loc.toString(qulonglong(cloudPoints)));
+  countsLabel_->setText(text);
+}
+
+void MainWindow::loadDemoScene() {
+  auto head = std::make_shared<const HeadModel>(demoHead());
+  Layer headLayer;
+  headLayer.name = head->name;
+  headLayer.data = head;
+  doc_->insertLayer(std::move(headLayer));
+  viewport_->resetCamera();
+  if (!options_.generateInBackground) {
+    NullProgress progress;
+    addDemoHairstyle(std::make_shared<const Hairstyle>(demoHairstyle(*head, options_.demo, progress)));
+    emit demoSceneReady();
+    return;
+  }
+  startDemoHairstyle(head);
+}
+
+void MainWindow::startDemoHairstyle(std::shared_ptr<const HeadModel> head) {
+  job_ = std::make_unique<Job>();
+  auto lastPercent = std::make_shared<std::atomic<int>>(-1);
+  job_->progress = std::make_shared<CallbackProgress>([this, lastPercent](double f, const std::string& stage) {
+    const int percent = int(f * 100.0);
+    if (lastPercent->exchange(percent) == percent) return;   // post at most ~100 updates
+    const QString text = QString("generating hairstyle… %1").arg(QString::fromStdString(stage));
+    QMetaObject::invokeMethod(this, [this, text, percent] { if (isBusy()) setJobStatus(text, percent); },
+                              Qt::QueuedConnection);
+  });
+  setJobStatus("generating hairstyle…", 0);
+  connect(&job_->watcher, &QFutureWatcher<DemoResult>::finished, this, [this] {
+    const DemoResult r = job_->watcher.result();
+    if (r.style) {
+      addDemoHairstyle(r.style);
+      setJobStatus("ready", -1);
+    } else {
+      setJobStatus(QString("hairstyle generation failed: %1").arg(r.error), -1);
+    }
+    emit demoSceneReady();
+  });
+  std::shared_ptr<CallbackProgress> progress = job_->progress;
+  const DemoSceneOptions demo = options_.demo;
+  job_->watcher.setFuture(QtConcurrent::run([head, progress, demo]() -> DemoResult {
+    try {
+      return {std::make_shared<const Hairstyle>(demoHairstyle(*head, demo, *progress)), {}};
+    } catch (const CancelledError&) {
+      return {nullptr, "cancelled"};
+    } catch (const std::exception& e) {
+      return {nullptr, QString::fromUtf8(e.what())};
+    }
+  }));
+}
+
+void MainWindow::addDemoHairstyle(std::shared_ptr<const Hairstyle> style) {
+  Layer layer;
+  layer.name = demoLayerName(options_.demo).toStdString();
+  layer.data = std::move(style);
+  doc_->insertLayer(std::move(layer));
+  if (!viewport_->userMovedCamera()) viewport_->resetCamera();
+}
+
+}  // namespace hairdig

@@ -1,0 +1,366 @@
+#include "gui/Viewport3D.h"
+
+#include "gui/VtkGlBridge.h"
+
+#include <vtkAxesActor.h>
+#include <vtkCamera.h>
+#include <vtkCaptionActor2D.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkLightKit.h>
+#include <vtkMath.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <QElapsedTimer>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hairdig {
+
+const char* viewPresetName(ViewPreset p) {
+  switch (p) {
+    case ViewPreset::ThreeQuarter: return "Three-quarter";
+    case ViewPreset::Front: return "Front";
+    case ViewPreset::Back: return "Back";
+    case ViewPreset::Left: return "Left";
+    case ViewPreset::Right: return "Right";
+    case ViewPreset::Top: return "Top";
+    case ViewPreset::Bottom: return "Bottom";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr int kMarkerPixels = 96;   // side of the orientation marker viewport (device pixels)
+constexpr double kFrameZoom = 1.18; // VTK's ResetCamera fits the bounding sphere; zoom in a bit
+
+enum class DragMode { None, Orbit, Pan, Zoom };
+
+}  // namespace
+
+struct Viewport3D::Impl {
+  Viewport3D* self;
+  Viewport3DOptions options;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> markerRenderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkAxesActor> axes;
+  bool initialized = false;
+  bool frameRequested = true;
+  bool userMoved = false;
+  DragMode drag = DragMode::None;
+  QPoint last;
+  double lastFrameMs = 0;
+  int frames = 0;
+  QString rendererName;    // GL_RENDERER of the context
+  bool software = false;   // Mesa's software rasterisers
+
+  void onMakeCurrent(vtkObject*, unsigned long, void*) {
+    // VTK releases or allocates GL resources outside paintGL (e.g. when an actor is removed).
+    if (initialized && QOpenGLContext::currentContext() != self->context()) self->makeCurrent();
+  }
+
+  void setupScene() {
+    // Dark grey-blue gradient, lighter at the top.
+    renderer->GradientBackgroundOn();
+    renderer->SetBackground(0.10, 0.11, 0.13);
+    renderer->SetBackground2(0.29, 0.33, 0.39);
+    renderer->SetLayer(0);
+    auto kit = vtkSmartPointer<vtkLightKit>::New();
+    kit->SetKeyLightIntensity(0.85);
+    kit->SetKeyLightElevation(40.0);
+    kit->SetKeyLightAzimuth(15.0);
+    kit->SetKeyToFillRatio(2.6);
+    kit->SetKeyToHeadRatio(3.5);
+    kit->SetKeyToBackRatio(3.0);
+    kit->AddLightsToRenderer(renderer);
+    window->SetNumberOfLayers(options.orientationMarker ? 2 : 1);
+    window->AddRenderer(renderer);
+    if (options.orientationMarker) {
+      axes = vtkSmartPointer<vtkAxesActor>::New();
+      axes->SetShaftTypeToCylinder();
+      axes->SetCylinderRadius(0.04);
+      axes->SetConeRadius(0.35);
+      axes->SetTotalLength(1.0, 1.0, 1.0);
+      for (vtkCaptionActor2D* c : {axes->GetXAxisCaptionActor2D(), axes->GetYAxisCaptionActor2D(),
+                                   axes->GetZAxisCaptionActor2D()}) {
+        vtkTextProperty* t = c->GetCaptionTextProperty();
+        t->SetFontSize(12);
+        t->BoldOn();
+        t->ItalicOff();
+        t->ShadowOff();
+        t->SetColor(0.92, 0.93, 0.95);
+        c->GetTextActor()->SetTextScaleModeToNone();
+      }
+      markerRenderer->SetLayer(1);
+      markerRenderer->InteractiveOff();
+      markerRenderer->AddActor(axes);
+      window->AddRenderer(markerRenderer);
+    }
+  }
+
+  void applyFraming() {
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Dolly(kFrameZoom);
+    frameRequested = false;
+  }
+
+  void syncMarker() {
+    if (!options.orientationMarker) return;
+    vtkCamera* main = renderer->GetActiveCamera();
+    vtkCamera* cam = markerRenderer->GetActiveCamera();
+    double dop[3], up[3];
+    main->GetDirectionOfProjection(dop);
+    main->GetViewUp(up);
+    cam->SetFocalPoint(0, 0, 0);
+    cam->SetPosition(-4.0 * dop[0], -4.0 * dop[1], -4.0 * dop[2]);
+    cam->SetViewUp(up);
+    cam->SetViewAngle(30.0);
+    markerRenderer->ResetCameraClippingRange();
+  }
+
+  void updateMarkerViewport(int w, int h) {
+    if (!options.orientationMarker || w <= 0 || h <= 0) return;
+    markerRenderer->SetViewport(0.0, 0.0, std::min(1.0, double(kMarkerPixels) / w),
+                                std::min(1.0, double(kMarkerPixels) / h));
+  }
+
+  // Screen-space mm per pixel at the focal point (perspective camera).
+  double worldPerPixel() const {
+    vtkCamera* cam = renderer->GetActiveCamera();
+    const double h = std::max(1, self->height());
+    if (cam->GetParallelProjection()) return 2.0 * cam->GetParallelScale() / h;
+    return 2.0 * cam->GetDistance() * std::tan(vtkMath::RadiansFromDegrees(cam->GetViewAngle()) / 2.0) / h;
+  }
+
+  void orbit(QPoint delta) {
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->Azimuth(-delta.x() * options.orbitDegreesPerPixel);
+    cam->Elevation(delta.y() * options.orbitDegreesPerPixel);
+    cam->OrthogonalizeViewUp();
+  }
+
+  void pan(QPoint delta) {
+    vtkCamera* cam = renderer->GetActiveCamera();
+    double pos[3], fp[3], up[3], dop[3], right[3];
+    cam->GetPosition(pos);
+    cam->GetFocalPoint(fp);
+    cam->GetViewUp(up);
+    cam->GetDirectionOfProjection(dop);
+    vtkMath::Cross(dop, up, right);
+    vtkMath::Normalize(right);
+    const double s = worldPerPixel();
+    for (int k = 0; k < 3; ++k) {
+      const double t = (-delta.x() * right[k] + delta.y() * up[k]) * s;
+      pos[k] += t;
+      fp[k] += t;
+    }
+    cam->SetPosition(pos);
+    cam->SetFocalPoint(fp);
+  }
+
+  void dolly(double factor) {
+    vtkCamera* cam = renderer->GetActiveCamera();
+    if (cam->GetParallelProjection()) cam->SetParallelScale(cam->GetParallelScale() / factor);
+    else cam->Dolly(factor);
+  }
+};
+
+Viewport3D::Viewport3D(QWidget* parent, Viewport3DOptions options)
+    : QOpenGLWidget(parent), d_(std::make_unique<Impl>()) {
+  d_->self = this;
+  d_->options = options;
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(160, 120);
+  d_->window->SetOwnContext(false);
+  d_->window->SetFrameBlitModeToNoBlit();
+  d_->window->AddObserver(vtkCommand::WindowMakeCurrentEvent, d_.get(), &Impl::onMakeCurrent);
+  d_->setupScene();
+  setViewPreset(ViewPreset::ThreeQuarter);
+}
+
+Viewport3D::~Viewport3D() {
+  if (QOpenGLContext* ctx = context()) disconnect(ctx, nullptr, this, nullptr);
+  releaseGraphics();
+}
+
+void Viewport3D::releaseGraphics() {
+  if (!d_->initialized) return;
+  makeCurrent();
+  d_->window->Finalize();
+  d_->initialized = false;
+  doneCurrent();
+}
+
+QSurfaceFormat Viewport3D::defaultFormat() {
+  QSurfaceFormat fmt;
+  fmt.setRenderableType(QSurfaceFormat::OpenGL);
+  fmt.setVersion(3, 2);
+  fmt.setProfile(QSurfaceFormat::CoreProfile);
+  fmt.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
+  fmt.setRedBufferSize(8);
+  fmt.setGreenBufferSize(8);
+  fmt.setBlueBufferSize(8);
+  fmt.setAlphaBufferSize(8);
+  fmt.setDepthBufferSize(24);
+  fmt.setStencilBufferSize(8);
+  fmt.setSamples(0);   // VTK's own framebuffer does the multisampling
+  return fmt;
+}
+
+vtkRenderer* Viewport3D::renderer() const { return d_->renderer; }
+
+void Viewport3D::setViewPreset(ViewPreset p) {
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  double dir[3] = {0, 0, 1}, up[3] = {0, 1, 0};   // direction from the focal point to the camera
+  switch (p) {
+    case ViewPreset::ThreeQuarter: {
+      const double az = vtkMath::RadiansFromDegrees(35.0), el = vtkMath::RadiansFromDegrees(12.0);
+      dir[0] = std::sin(az) * std::cos(el);
+      dir[1] = std::sin(el);
+      dir[2] = std::cos(az) * std::cos(el);
+      break;
+    }
+    case ViewPreset::Front: break;
+    case ViewPreset::Back: dir[2] = -1; break;
+    case ViewPreset::Left: dir[0] = -1; dir[2] = 0; break;
+    case ViewPreset::Right: dir[0] = 1; dir[2] = 0; break;
+    case ViewPreset::Top: dir[1] = 1; dir[2] = 0; up[1] = 0; up[2] = -1; break;
+    case ViewPreset::Bottom: dir[1] = -1; dir[2] = 0; up[1] = 0; up[2] = 1; break;
+  }
+  double fp[3];
+  cam->GetFocalPoint(fp);
+  const double dist = std::max(1.0, cam->GetDistance());
+  cam->SetPosition(fp[0] + dist * dir[0], fp[1] + dist * dir[1], fp[2] + dist * dir[2]);
+  cam->SetViewUp(up);
+  cam->OrthogonalizeViewUp();
+  d_->userMoved = false;
+  frameAll();
+}
+
+void Viewport3D::frameAll() {
+  // Applied in paintGL, when the viewport size (aspect) and all new props are known.
+  d_->frameRequested = true;
+  requestRender();
+}
+
+bool Viewport3D::userMovedCamera() const { return d_->userMoved; }
+double Viewport3D::lastFrameMilliseconds() const { return d_->lastFrameMs; }
+int Viewport3D::framesRendered() const { return d_->frames; }
+QString Viewport3D::glRendererName() const { return d_->rendererName; }
+int Viewport3D::multiSamples() const { return d_->window->GetMultiSamples(); }
+
+void Viewport3D::requestRender() { update(); }
+
+void Viewport3D::initializeGL() {
+  const auto* glRenderer = reinterpret_cast<const char*>(context()->functions()->glGetString(GL_RENDERER));
+  d_->rendererName = QString::fromLatin1(glRenderer ? glRenderer : "unknown");
+  d_->software = d_->rendererName.contains("llvmpipe", Qt::CaseInsensitive) ||
+                 d_->rendererName.contains("softpipe", Qt::CaseInsensitive) ||
+                 d_->rendererName.contains("swrast", Qt::CaseInsensitive);
+  const bool msaa = !d_->software || d_->options.multiSampleInSoftware;
+  d_->window->SetMultiSamples(msaa ? std::max(0, d_->options.multiSamples) : 0);
+  d_->window->SetReadyForRendering(true);
+  d_->window->SetIsCurrent(true);
+  d_->window->OpenGLInitContext();
+  d_->window->SetMapped(true);
+  d_->initialized = true;
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport3D::releaseGraphics, Qt::DirectConnection);
+}
+
+void Viewport3D::resizeGL(int w, int h) {
+  const qreal dpr = devicePixelRatioF();
+  const int pw = std::max(1, int(std::lround(w * dpr))), ph = std::max(1, int(std::lround(h * dpr)));
+  d_->window->SetSize(pw, ph);
+  d_->updateMarkerViewport(pw, ph);
+}
+
+void Viewport3D::paintGL() {
+  if (!d_->initialized) return;
+  QElapsedTimer timer;
+  timer.start();
+  const qreal dpr = devicePixelRatioF();
+  const int pw = std::max(1, int(std::lround(width() * dpr))), ph = std::max(1, int(std::lround(height() * dpr)));
+  int* size = d_->window->GetSize();
+  if (size[0] != pw || size[1] != ph) {
+    d_->window->SetSize(pw, ph);
+    d_->updateMarkerViewport(pw, ph);
+  }
+  if (d_->frameRequested) d_->applyFraming();
+  d_->renderer->ResetCameraClippingRange();
+  d_->syncMarker();
+
+  renderVtkIntoFramebuffer(d_->window, defaultFramebufferObject(), pw, ph);
+
+  d_->lastFrameMs = double(timer.nsecsElapsed()) / 1e6;
+  ++d_->frames;
+  emit frameRendered(d_->lastFrameMs);
+}
+
+void Viewport3D::mousePressEvent(QMouseEvent* e) {
+  d_->last = e->position().toPoint();
+  const bool shift = e->modifiers() & Qt::ShiftModifier;
+  if (e->button() == Qt::LeftButton) d_->drag = shift ? DragMode::Pan : DragMode::Orbit;
+  else if (e->button() == Qt::MiddleButton) d_->drag = DragMode::Pan;
+  else if (e->button() == Qt::RightButton) d_->drag = DragMode::Zoom;
+  else d_->drag = DragMode::None;
+  e->accept();
+}
+
+void Viewport3D::mouseMoveEvent(QMouseEvent* e) {
+  if (d_->drag == DragMode::None) return;
+  const QPoint p = e->position().toPoint();
+  const QPoint delta = p - d_->last;
+  d_->last = p;
+  if (delta.isNull()) return;
+  switch (d_->drag) {
+    case DragMode::Orbit: d_->orbit(delta); break;
+    case DragMode::Pan: d_->pan(delta); break;
+    case DragMode::Zoom: d_->dolly(std::exp(-delta.y() * d_->options.dragDollyPerPixel)); break;
+    case DragMode::None: break;
+  }
+  d_->userMoved = true;
+  requestRender();
+  e->accept();
+}
+
+void Viewport3D::mouseReleaseEvent(QMouseEvent* e) {
+  d_->drag = DragMode::None;
+  e->accept();
+}
+
+void Viewport3D::wheelEvent(QWheelEvent* e) {
+  const double notches = e->angleDelta().y() / 120.0;
+  if (notches == 0.0) return;
+  d_->dolly(std::pow(d_->options.wheelDollyFactor, notches));
+  d_->userMoved = true;
+  requestRender();
+  e->accept();
+}
+
+void Viewport3D::keyPressEvent(QKeyEvent* e) {
+  const bool ctrl = e->modifiers() & Qt::ControlModifier;
+  switch (e->key()) {
+    case Qt::Key_1: setViewPreset(ctrl ? ViewPreset::Back : ViewPreset::Front); break;
+    case Qt::Key_3: setViewPreset(ctrl ? ViewPreset::Left : ViewPreset::Right); break;
+    case Qt::Key_7: setViewPreset(ctrl ? ViewPreset::Bottom : ViewPreset::Top); break;
+    case Qt::Key_0:
+    case Qt::Key_Home: resetCamera(); break;
+    case Qt::Key_F: frameAll(); break;
+    default: QOpenGLWidget::keyPressEvent(e); return;
+  }
+  e->accept();
+}
+
+}  // namespace hairdig
