@@ -55,6 +55,13 @@ StrandFile parseHairFile(std::string_view bytes, const std::string& name) {
   if (bytes.size() > expected)
     c.fail(std::to_string(bytes.size() - expected) + " unexpected bytes after the last array", expected);
 
+  // Without a segments array the strand count is bounded by the point count only through
+  // strands * (default segments + 1) == points; check that before reserving per-strand storage.
+  const std::uint64_t per = std::uint64_t(defaultSegments) + 1;
+  if (!(flags & kHasSegments) && per * strands != points)
+    c.fail(std::to_string(strands) + " strands of default-segments+1 = " + std::to_string(per) +
+               " points do not make the " + std::to_string(points) + " points declared",
+           defSegAt);
   std::vector<std::uint32_t> offsets;
   offsets.reserve(std::size_t(strands) + 1);
   offsets.push_back(0);
@@ -68,11 +75,6 @@ StrandFile parseHairFile(std::string_view bytes, const std::string& name) {
       offsets.push_back(static_cast<std::uint32_t>(total));
     }
   } else {
-    const std::uint64_t per = std::uint64_t(defaultSegments) + 1;
-    if (per * strands != points)
-      c.fail(std::to_string(strands) + " strands of default-segments+1 = " + std::to_string(per) +
-                 " points do not make the " + std::to_string(points) + " points declared",
-             defSegAt);
     for (std::uint32_t i = 0; i < strands; ++i) offsets.push_back(static_cast<std::uint32_t>(per * (i + 1)));
     total = points;
   }

@@ -33,7 +33,10 @@ Photo decode(const std::string& path, bool forceRgb) {
   }
   cv::Mat rgb;
   switch (img.channels()) {
-    case 1: rgb = forceRgb ? cv::Mat() : img; if (forceRgb) cv::cvtColor(img, rgb, cv::COLOR_GRAY2RGB); break;
+    case 1:
+      if (forceRgb) cv::cvtColor(img, rgb, cv::COLOR_GRAY2RGB);
+      else rgb = img;
+      break;
     case 3: cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB); break;
     case 4: cv::cvtColor(img, rgb, forceRgb ? cv::COLOR_BGRA2RGB : cv::COLOR_BGRA2RGBA); break;
     default: throwInputError(path, "unsupported channel count " + std::to_string(img.channels()));

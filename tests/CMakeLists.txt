@@ -32,3 +32,9 @@ endforeach()
 if(HAIRDIG_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
 endif()
+
+add_subdirectory(fuzz)
+
+if(HAIRDIG_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

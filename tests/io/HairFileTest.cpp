@@ -117,6 +117,16 @@ TEST(HairFile, HugeHeaderCountsAreRejectedWithoutAllocating) {
   EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
   EXPECT_NE(msg.find("2147483648 strands"), std::string::npos) << msg;
   EXPECT_LT(largest, 1u << 16);
+
+  // Without a segments array the strand count is bounded only through the point count.
+  std::string ns(128, '\0');
+  std::memcpy(ns.data(), "HAIR", 4);
+  putLE<std::uint32_t>(ns, 4, 0x20000103u);
+  putLE<std::uint32_t>(ns, 12, 2);
+  putLE<std::uint32_t>(ns, 16, 31);
+  resetLargestAllocation();
+  EXPECT_NE(messageOf(ns).find("default-segments"), std::string::npos);
+  EXPECT_LT(largestAllocation(), 1u << 16);
 }
 
 TEST(HairFile, NaNIsRejectedWithItsByteOffset) {
