@@ -152,7 +152,12 @@ class VertexSink {
     };
     auto toFloat = [&](int s) {
       if (!std::isfinite(v[s])) fail(s, "is not a finite number");
-      if (std::abs(v[s]) > double(std::numeric_limits<float>::max())) fail(s, "is out of float range");
+      // Values up to the midpoint between FLT_MAX and 2^128 round to FLT_MAX (the shortest
+      // decimal of FLT_MAX, "3.4028235e+38", lies above it); beyond that they would be infinite.
+      constexpr double kFltMax = std::numeric_limits<float>::max(), kRoundsToInf = 0x1.ffffffp127;
+      const double a = std::abs(v[s]);
+      if (a >= kRoundsToInf) fail(s, "is out of float range");
+      if (a > kFltMax) return std::copysign(std::numeric_limits<float>::max(), static_cast<float>(v[s] > 0 ? 1 : -1));
       return static_cast<float>(v[s]);
     };
     auto vec = [&](int base) { return Eigen::Vector3f(toFloat(base), toFloat(base + 1), toFloat(base + 2)); };

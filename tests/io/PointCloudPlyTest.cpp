@@ -138,6 +138,19 @@ TEST(PointCloudPly, AsciiFloatAndUshortColours) {
   EXPECT_EQ(parsePointCloudPly(u, "t.ply").colors[0], Eigen::Vector3f(1, 0, 0));
 }
 
+TEST(PointCloudPly, ExtremeFloatsRoundTripThroughAscii) {
+  // Found by fuzzing: the shortest decimal of FLT_MAX is above FLT_MAX as a double.
+  PointCloud c;
+  c.positions.emplace_back(std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
+                           std::numeric_limits<float>::denorm_min());
+  const PointCloud r = parsePointCloudPly(serializePointCloudPly(c, PlyEncoding::Ascii), "t.ply");
+  EXPECT_TRUE(bitwiseEqual(r.positions, c.positions));
+  EXPECT_NE(messageOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                      "property float z\nend_header\n0 0 3.5e38\n")
+                .find("z is out of float range"),
+            std::string::npos);
+}
+
 TEST(PointCloudPly, EveryTruncatedPrefixOfABinaryFileIsAnInputError) {
   const std::string b = serializePointCloudPly(makeCloud(3));
   for (std::size_t n = 0; n < b.size(); ++n)
