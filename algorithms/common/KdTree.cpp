@@ -105,7 +105,7 @@ struct KdTree3::Impl {
   std::unique_ptr<Index> index;
   flann::SearchParams params;
 
-  explicit Impl(std::vector<Eigen::Vector3f> pts) : points(std::move(pts)) {
+  Impl(std::vector<Eigen::Vector3f> pts, int leafSize) : points(std::move(pts)) {
     if (points.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
       throw std::length_error("KdTree3: too many points");
     for (const auto& p : points)
@@ -117,7 +117,7 @@ struct KdTree3::Impl {
     if (!points.empty()) {
       static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "Vector3f must be packed");
       flann::Matrix<float> data(const_cast<float*>(points.front().data()), points.size(), 3);
-      index = std::make_unique<Index>(data, flann::KDTreeSingleIndexParams(10, true));
+      index = std::make_unique<Index>(data, flann::KDTreeSingleIndexParams(std::max(leafSize, 1), true));
       index->buildIndex();
     }
   }
@@ -127,9 +127,10 @@ struct KdTree3::Impl {
   }
 };
 
-KdTree3::KdTree3(std::vector<Eigen::Vector3f> points) : impl_(std::make_unique<Impl>(std::move(points))) {}
-KdTree3::KdTree3(std::span<const Eigen::Vector3f> points)
-    : impl_(std::make_unique<Impl>(std::vector<Eigen::Vector3f>(points.begin(), points.end()))) {}
+KdTree3::KdTree3(std::vector<Eigen::Vector3f> points, int leafSize)
+    : impl_(std::make_unique<Impl>(std::move(points), leafSize)) {}
+KdTree3::KdTree3(std::span<const Eigen::Vector3f> points, int leafSize)
+    : impl_(std::make_unique<Impl>(std::vector<Eigen::Vector3f>(points.begin(), points.end()), leafSize)) {}
 KdTree3::~KdTree3() = default;
 KdTree3::KdTree3(KdTree3&&) noexcept = default;
 KdTree3& KdTree3::operator=(KdTree3&&) noexcept = default;

@@ -25,9 +25,11 @@ namespace hairdig {
 
 class KdTree3 {
  public:
-  // Copies the points; indices returned by queries are positions in this vector.
-  explicit KdTree3(std::vector<Eigen::Vector3f> points);
-  explicit KdTree3(std::span<const Eigen::Vector3f> points);
+  // Copies the points; indices returned by queries are positions in this vector. leafSize: points
+  // per leaf (small favours nearest queries, ~32 favours radius queries of tens of neighbours).
+  // Throws std::invalid_argument for non-finite points.
+  explicit KdTree3(std::vector<Eigen::Vector3f> points, int leafSize = 16);
+  explicit KdTree3(std::span<const Eigen::Vector3f> points, int leafSize = 16);
   ~KdTree3();
   KdTree3(KdTree3&&) noexcept;
   KdTree3& operator=(KdTree3&&) noexcept;

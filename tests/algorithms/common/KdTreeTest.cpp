@@ -224,3 +224,23 @@ TEST(KdTree3, ConcurrentConstQueriesAgree) {
   for (auto& th : threads) th.join();
   EXPECT_EQ(mismatches.load(), 0);
 }
+
+TEST(KdTree3, LeafSizeDoesNotChangeAnswers) {
+  const auto pts = randomPoints(3000, 12);
+  const auto queries = randomPoints(300, 13);
+  const KdTree3 ref(pts, 16);
+  std::vector<int> a, b;
+  std::vector<float> da, db;
+  for (int leaf : {1, 4, 32, 200}) {
+    const KdTree3 tree(pts, leaf);
+    for (const auto& q : queries) {
+      EXPECT_EQ(tree.nearest(q), ref.nearest(q));
+      tree.knn(q, 7, a, da);
+      ref.knn(q, 7, b, db);
+      EXPECT_EQ(a, b);
+      tree.radius(q, 12.f, a);
+      ref.radius(q, 12.f, b);
+      EXPECT_EQ(a, b);
+    }
+  }
+}

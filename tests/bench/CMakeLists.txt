@@ -1,0 +1,7 @@
+# Google Benchmark programs (HAIRDIG_BUILD_BENCHMARKS). Run e.g.
+#   build/tests/bench/bench_metrics --benchmark_min_time=1
+find_package(benchmark REQUIRED)
+
+add_executable(bench_metrics MetricsBenchmark.cpp)
+target_link_libraries(bench_metrics PRIVATE hairdig_common TBB::tbb benchmark::benchmark hairdig_warnings)
+target_include_directories(bench_metrics PRIVATE ${CMAKE_SOURCE_DIR})
