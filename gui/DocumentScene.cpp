@@ -21,7 +21,11 @@ struct DocumentScene::Impl {
   std::function<void()> onChanged;
   DocumentSceneOptions options;
   int observer = 0;
-  std::map<LayerId, vtkSmartPointer<vtkActor>> actors;
+  struct Entry {
+    LayerData data;                    // keeps borrowed point arrays alive; released after the actor
+    vtkSmartPointer<vtkActor> actor;
+  };
+  std::map<LayerId, Entry> actors;
   std::size_t builds = 0;
 
   Impl(Document& d, vtkRenderer* r, std::function<void()> cb, DocumentSceneOptions o)
@@ -34,7 +38,7 @@ struct DocumentScene::Impl {
   void drop(LayerId id) {
     auto it = actors.find(id);
     if (it == actors.end()) return;
-    renderer->RemoveActor(it->second);
+    renderer->RemoveActor(it->second.actor);
     actors.erase(it);
   }
 
@@ -85,7 +89,7 @@ struct DocumentScene::Impl {
       }
       case LayerKind::Hairstyle: {
         const auto& h = *layer.get<Hairstyle>();
-        poly = hairstyleToPolyData(h);
+        poly = hairstyleToPolyData(h, true);
         prop->SetLineWidth(options.hairLineWidth);
         prop->LightingOff();   // lines have no normals; the colour is the data
         break;
@@ -109,12 +113,12 @@ struct DocumentScene::Impl {
     actor->SetMapper(mapper);
     applyDisplay(layer, actor, false);
     renderer->AddActor(actor);
-    actors[layer.id] = actor;
+    actors[layer.id] = Entry{layer.data, actor};
     ++builds;
   }
 
   void rebuildAll() {
-    for (auto& [id, a] : actors) renderer->RemoveActor(a);
+    for (auto& [id, e] : actors) renderer->RemoveActor(e.actor);
     actors.clear();
     for (const auto& l : doc.layers()) build(l);
   }
@@ -131,7 +135,7 @@ struct DocumentScene::Impl {
       case ChangeKind::LayerDisplayChanged: {
         const Layer* l = doc.find(c.layer);
         auto it = actors.find(c.layer);
-        if (l && it != actors.end()) applyDisplay(*l, it->second, true);
+        if (l && it != actors.end()) applyDisplay(*l, it->second.actor, true);
         break;
       }
       case ChangeKind::Reset:
@@ -153,12 +157,12 @@ DocumentScene::DocumentScene(Document& doc, vtkRenderer* renderer, std::function
 
 DocumentScene::~DocumentScene() {
   d_->doc.removeObserver(d_->observer);
-  for (auto& [id, a] : d_->actors) d_->renderer->RemoveActor(a);
+  for (auto& [id, e] : d_->actors) d_->renderer->RemoveActor(e.actor);
 }
 
 vtkActor* DocumentScene::actor(LayerId id) const {
   auto it = d_->actors.find(id);
-  return it == d_->actors.end() ? nullptr : it->second.Get();
+  return it == d_->actors.end() ? nullptr : it->second.actor.Get();
 }
 
 std::size_t DocumentScene::actorCount() const { return d_->actors.size(); }

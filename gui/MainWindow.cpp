@@ -18,6 +18,9 @@
 #include <QToolBar>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <atomic>
 
 namespace hairdig {
@@ -25,9 +28,14 @@ namespace hairdig {
 namespace {
 
 struct DemoResult {
+  std::shared_ptr<const HeadModel> head;
   std::shared_ptr<const Hairstyle> style;
   QString error;   // empty on success
 };
+
+// Height (mm, from the crown down) of the part of a head that camera framing aims at: head and
+// neck, so a bust's torso does not shrink the hair in view.
+constexpr float kHeadFocusHeight = 280.f;
 
 QString demoLayerName(const DemoSceneOptions& o) {
   return QString("synthetic hairstyle (%1, seed %2)").arg(QString::fromStdString(o.preset)).arg(o.seed);
@@ -49,7 +57,10 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   viewport_ = new Viewport3D(this);
   setCentralWidget(viewport_);
   scene_ = std::make_unique<DocumentScene>(*doc_, viewport_->renderer(), [this] { viewport_->requestRender(); });
-  docObserver_ = doc_->addObserver([this](const DocumentChange&) { updateCounts(); });
+  docObserver_ = doc_->addObserver([this](const DocumentChange&) {
+    updateCounts();
+    updateFocus();
+  });
 
   messageLabel_ = new QLabel(this);
   progressBar_ = new QProgressBar(this);
@@ -189,23 +200,44 @@ void MainWindow::updateCounts() {
   countsLabel_->setText(text);
 }
 
+void MainWindow::updateFocus() {
+  Eigen::AlignedBox3f box;
+  for (const Layer& l : doc_->layers()) {
+    if (!l.display.visible) continue;
+    if (auto h = l.get<Hairstyle>()) {
+      Vec3f lo, hi;
+      if (h->bounds(lo, hi)) box.extend(lo).extend(hi);
+    } else if (auto c = l.get<PointCloud>()) {
+      for (const auto& p : c->positions) box.extend(p);
+    } else if (auto head = l.get<HeadModel>()) {
+      Eigen::AlignedBox3f hb;
+      for (const auto& v : head->mesh.vertices) hb.extend(head->transform.apply(v));
+      if (hb.isEmpty()) continue;
+      // Frame the head and neck, not the shoulders and torso below them.
+      hb.min().y() = std::max(hb.min().y(), hb.max().y() - kHeadFocusHeight * head->transform.scale);
+      box.extend(hb);
+    }
+  }
+  if (box.isEmpty()) {
+    viewport_->clearFocusBounds();
+    return;
+  }
+  viewport_->setFocusBounds({box.min().x(), box.max().x(), box.min().y(), box.max().y(), box.min().z(), box.max().z()});
+}
+
 void MainWindow::loadDemoScene() {
-  auto head = std::make_shared<const HeadModel>(demoHead());
-  Layer headLayer;
-  headLayer.name = head->name;
-  headLayer.data = head;
-  doc_->insertLayer(std::move(headLayer));
-  viewport_->resetCamera();
   if (!options_.generateInBackground) {
     NullProgress progress;
+    auto head = std::make_shared<const HeadModel>(demoHead());
+    addDemoHead(head);
     addDemoHairstyle(std::make_shared<const Hairstyle>(demoHairstyle(*head, options_.demo, progress)));
     emit demoSceneReady();
     return;
   }
-  startDemoHairstyle(head);
+  startDemoScene();
 }
 
-void MainWindow::startDemoHairstyle(std::shared_ptr<const HeadModel> head) {
+void MainWindow::startDemoScene() {
   job_ = std::make_unique<Job>();
   auto lastPercent = std::make_shared<std::atomic<int>>(-1);
   job_->progress = std::make_shared<CallbackProgress>([this, lastPercent](double f, const std::string& stage) {
@@ -218,6 +250,7 @@ void MainWindow::startDemoHairstyle(std::shared_ptr<const HeadModel> head) {
   setJobStatus("generating hairstyle…", 0);
   connect(&job_->watcher, &QFutureWatcher<DemoResult>::finished, this, [this] {
     const DemoResult r = job_->watcher.result();
+    if (r.head) addDemoHead(r.head);
     if (r.style) {
       addDemoHairstyle(r.style);
       setJobStatus("ready", -1);
@@ -228,15 +261,30 @@ void MainWindow::startDemoHairstyle(std::shared_ptr<const HeadModel> head) {
   });
   std::shared_ptr<CallbackProgress> progress = job_->progress;
   const DemoSceneOptions demo = options_.demo;
-  job_->watcher.setFuture(QtConcurrent::run([head, progress, demo]() -> DemoResult {
+  job_->watcher.setFuture(QtConcurrent::run([this, progress, demo]() -> DemoResult {
+    DemoResult r;
     try {
-      return {std::make_shared<const Hairstyle>(demoHairstyle(*head, demo, *progress)), {}};
+      r.head = std::make_shared<const HeadModel>(demoHead());
+      // Show the head while the hair grows.
+      QMetaObject::invokeMethod(this, [this, head = r.head] { addDemoHead(head); }, Qt::QueuedConnection);
+      r.style = std::make_shared<const Hairstyle>(demoHairstyle(*r.head, demo, *progress));
     } catch (const CancelledError&) {
-      return {nullptr, "cancelled"};
+      r.error = "cancelled";
     } catch (const std::exception& e) {
-      return {nullptr, QString::fromUtf8(e.what())};
+      r.error = QString::fromUtf8(e.what());
     }
+    return r;
   }));
+}
+
+void MainWindow::addDemoHead(std::shared_ptr<const HeadModel> head) {
+  for (const Layer& l : doc_->layers())
+    if (l.get<HeadModel>() == head) return;   // already added
+  Layer layer;
+  layer.name = head->name;
+  layer.data = std::move(head);
+  doc_->insertLayer(std::move(layer), 0);
+  if (!viewport_->userMovedCamera()) viewport_->resetCamera();
 }
 
 void MainWindow::addDemoHairstyle(std::shared_ptr<const Hairstyle> style) {

@@ -2,7 +2,7 @@
 // View menu with camera presets (also on a toolbar), and a status bar with the message of the
 // running job (with a progress bar) and the strand / point counts of the visible layers.
 // It owns the Document shown; at start-up it fills it with the demo scene (default head and a
-// synthetic hairstyle), the hairstyle generated off the GUI thread so the window shows at once.
+// synthetic hairstyle), generated off the GUI thread so the window shows at once.
 #pragma once
 
 #include "gui/DemoScene.h"
@@ -49,9 +49,11 @@ class MainWindow : public QMainWindow {
  private:
   void createActions();
   void loadDemoScene();
-  void startDemoHairstyle(std::shared_ptr<const HeadModel> head);
+  void startDemoScene();   // head, then hairstyle, on a worker thread
+  void addDemoHead(std::shared_ptr<const HeadModel> head);
   void addDemoHairstyle(std::shared_ptr<const Hairstyle> style);
   void updateCounts();
+  void updateFocus();   // camera framing aims at hair, clouds and the head above the shoulders
   void setJobStatus(const QString& text, int percent);   // percent < 0 hides the bar
 
   MainWindowOptions options_;

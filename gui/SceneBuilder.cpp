@@ -24,12 +24,17 @@ namespace hairdig {
 
 namespace {
 
-vtkSmartPointer<vtkPoints> makePoints(const std::vector<Eigen::Vector3f>& p) {
+vtkSmartPointer<vtkPoints> makePoints(const std::vector<Eigen::Vector3f>& p, bool borrow = false) {
   static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "Vector3f must be packed");
   auto data = vtkSmartPointer<vtkFloatArray>::New();
   data->SetNumberOfComponents(3);
-  data->SetNumberOfTuples(vtkIdType(p.size()));
-  if (!p.empty()) std::memcpy(data->GetPointer(0), p.data(), p.size() * sizeof(Eigen::Vector3f));
+  if (borrow && !p.empty()) {
+    // save = 1: VTK reads the caller's memory and never frees or writes it.
+    data->SetArray(const_cast<float*>(p.front().data()), vtkIdType(3 * p.size()), 1);
+  } else {
+    data->SetNumberOfTuples(vtkIdType(p.size()));
+    if (!p.empty()) std::memcpy(data->GetPointer(0), p.data(), p.size() * sizeof(Eigen::Vector3f));
+  }
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(data);
   return points;
@@ -122,21 +127,32 @@ std::size_t drawableStrandCount(const Hairstyle& style) {
   return n;
 }
 
-vtkSmartPointer<vtkPolyData> hairstyleToPolyData(const Hairstyle& style) {
+vtkSmartPointer<vtkPolyData> hairstyleToPolyData(const Hairstyle& style, bool borrowPoints) {
   checkIndexRange(style.pointCount(), "hairstyle");
-  std::vector<std::int32_t> offsets;
-  offsets.reserve(style.strandCount() + 1);
-  std::vector<std::int32_t> conn;
-  conn.reserve(style.pointCount());
-  offsets.push_back(0);
-  for (std::size_t s = 0; s < style.strandCount(); ++s) {
-    if (style.strandSize(s) < 2) continue;
-    for (std::size_t p = style.strandBegin(s); p < style.strandEnd(s); ++p) conn.push_back(std::int32_t(p));
-    offsets.push_back(std::int32_t(conn.size()));
-  }
+  // Offsets of the drawable strands in the output connectivity, then a parallel fill of it.
+  std::vector<std::size_t> drawable;
+  drawable.reserve(style.strandCount());
+  for (std::size_t s = 0; s < style.strandCount(); ++s)
+    if (style.strandSize(s) >= 2) drawable.push_back(s);
+  auto off = vtkSmartPointer<vtkTypeInt32Array>::New();
+  off->SetNumberOfTuples(vtkIdType(drawable.size() + 1));
+  std::int32_t* o = off->GetPointer(0);
+  o[0] = 0;
+  for (std::size_t c = 0; c < drawable.size(); ++c) o[c + 1] = o[c] + std::int32_t(style.strandSize(drawable[c]));
+  auto con = vtkSmartPointer<vtkTypeInt32Array>::New();
+  con->SetNumberOfTuples(vtkIdType(o[drawable.size()]));
+  std::int32_t* dst = con->GetPointer(0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, drawable.size(), 1024), [&](const auto& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c) {
+      const std::size_t b = style.strandBegin(drawable[c]);
+      std::iota(dst + o[c], dst + o[c + 1], std::int32_t(b));
+    }
+  });
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  lines->SetData(off, con);
   auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(makePoints(style.points()));
-  poly->SetLines(makeCells(std::move(offsets), std::move(conn)));
+  poly->SetPoints(makePoints(style.points(), borrowPoints));
+  poly->SetLines(lines);
   return poly;
 }
 

@@ -35,7 +35,9 @@ vtkSmartPointer<vtkPolyData> meshToPolyData(const TriangleMesh& mesh);
 vtkSmartPointer<vtkPolyData> headToPolyData(const HeadModel& head, const SceneColors& colors = {});
 
 // Points and one polyline per strand (single-point strands are skipped). No colours attached.
-vtkSmartPointer<vtkPolyData> hairstyleToPolyData(const Hairstyle& style);
+// borrowPoints: the poly data reads style.points() in place (no copy; the caller keeps `style`
+// alive and unchanged for the poly data's lifetime, as DocumentScene does with the layer data).
+vtkSmartPointer<vtkPolyData> hairstyleToPolyData(const Hairstyle& style, bool borrowPoints = false);
 // Per-point RGB for a hairstyle by display.colorMode:
 //  "orientation": |unit tangent| (central differences); "solid": display.solidColor, darker at the
 //  root and with a small per-strand brightness variation; "cluster": one hashed colour per strand;

@@ -65,6 +65,7 @@ struct Viewport3D::Impl {
   int frames = 0;
   QString rendererName;    // GL_RENDERER of the context
   bool software = false;   // Mesa's software rasterisers
+  std::array<double, 6> focus = {1, -1, 1, -1, 1, -1};   // empty: frame all visible props
 
   void onMakeCurrent(vtkObject*, unsigned long, void*) {
     // VTK releases or allocates GL resources outside paintGL (e.g. when an actor is removed).
@@ -111,7 +112,8 @@ struct Viewport3D::Impl {
   }
 
   void applyFraming() {
-    renderer->ResetCamera();
+    if (focus[0] <= focus[1] && focus[2] <= focus[3] && focus[4] <= focus[5]) renderer->ResetCamera(focus.data());
+    else renderer->ResetCamera();
     renderer->GetActiveCamera()->Dolly(kFrameZoom);
     frameRequested = false;
   }
@@ -255,6 +257,9 @@ void Viewport3D::frameAll() {
   requestRender();
 }
 
+void Viewport3D::setFocusBounds(const std::array<double, 6>& bounds) { d_->focus = bounds; }
+void Viewport3D::clearFocusBounds() { d_->focus = {1, -1, 1, -1, 1, -1}; }
+
 bool Viewport3D::userMovedCamera() const { return d_->userMoved; }
 double Viewport3D::lastFrameMilliseconds() const { return d_->lastFrameMs; }
 int Viewport3D::framesRendered() const { return d_->frames; }
@@ -271,6 +276,7 @@ void Viewport3D::initializeGL() {
                  d_->rendererName.contains("swrast", Qt::CaseInsensitive);
   const bool msaa = !d_->software || d_->options.multiSampleInSoftware;
   d_->window->SetMultiSamples(msaa ? std::max(0, d_->options.multiSamples) : 0);
+  d_->renderer->SetUseFXAA(d_->window->GetMultiSamples() == 0 && d_->options.fxaaWithoutMultiSampling);
   d_->window->SetReadyForRendering(true);
   d_->window->SetIsCurrent(true);
   d_->window->OpenGLInitContext();

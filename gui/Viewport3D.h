@@ -13,6 +13,7 @@
 #include <QOpenGLWidget>
 #include <QSurfaceFormat>
 
+#include <array>
 #include <memory>
 
 class vtkRenderer;
@@ -25,6 +26,7 @@ const char* viewPresetName(ViewPreset p);
 struct Viewport3DOptions {
   int multiSamples = 4;                 // MSAA samples of VTK's render framebuffer (0 = off)
   bool multiSampleInSoftware = false;   // MSAA costs ~8x frame time on Mesa llvmpipe: off there
+  bool fxaaWithoutMultiSampling = true; // smooth edges with FXAA when MSAA is off
   double orbitDegreesPerPixel = 0.4;    // left-drag orbit speed
   double wheelDollyFactor = 1.12;       // dolly factor per wheel notch (120 angle units)
   double dragDollyPerPixel = 0.01;      // right-drag zoom: factor = exp(pixels * this)
@@ -47,8 +49,12 @@ class Viewport3D : public QOpenGLWidget {
 
   // Points the camera along a preset direction and frames all visible props.
   void setViewPreset(ViewPreset p);
-  // Keeps the view direction, frames all visible props.
+  // Keeps the view direction, frames the focus box (when set) or else all visible props.
   void frameAll();
+  // The region framing aims at (xmin, xmax, ymin, ymax, zmin, zmax in mm), e.g. head and hair
+  // without the torso; an empty (inverted) box frames all visible props.
+  void setFocusBounds(const std::array<double, 6>& bounds);
+  void clearFocusBounds();
   // The default: front three-quarter view framing all visible props.
   void resetCamera() { setViewPreset(ViewPreset::ThreeQuarter); }
   // True once the user moved the camera by mouse (callers then stop auto-framing new content).

@@ -11,6 +11,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -25,6 +26,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <ctime>
 
 using namespace hairdig;
 
@@ -96,6 +98,7 @@ class MainWindowTest : public QObject {
  private slots:
   void hairstylePolyDataHasOneLinePerDrawableStrand();
   void orientationColoursAreAbsoluteTangents();
+  void largeHairstyleConvertsQuickly();
   void documentSceneRebuildsOnlyWhatChanged();
   void firstWindowShowsHeadAndHair();
   void mouseNavigationMovesTheCamera();
@@ -134,6 +137,41 @@ void MainWindowTest::orientationColoursAreAbsoluteTangents() {
   // Solid shading is darker at the root than at the tip, and keeps the hue.
   QVERIFY(solid->GetComponent(4, 0) < solid->GetComponent(6, 0));
   QVERIFY(solid->GetComponent(6, 0) > solid->GetComponent(6, 2));
+}
+
+void MainWindowTest::largeHairstyleConvertsQuickly() {
+  // 100k strands x 100 points: the size a full capture result has.
+  const std::size_t strands = 100000, n = 100;
+  std::vector<Vec3f> pts(strands * n);
+  std::vector<std::uint32_t> offsets(strands + 1);
+  for (std::size_t s = 0; s < strands; ++s) {
+    offsets[s] = std::uint32_t(s * n);
+    for (std::size_t k = 0; k < n; ++k)
+      pts[s * n + k] = Vec3f(float(s % 400), -2.f * float(k), float(s / 400) + std::sin(0.1f * float(k)));
+  }
+  offsets[strands] = std::uint32_t(strands * n);
+  Hairstyle h;
+  h.assign(std::move(pts), std::move(offsets));
+  QElapsedTimer timer;
+  timer.start();
+  const std::clock_t cpu0 = std::clock();
+  auto poly = hairstyleToPolyData(h, true);
+  const double geometryMs = double(timer.nsecsElapsed()) / 1e6;
+  const double geometryCpuMs = 1000.0 * double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  timer.restart();
+  const std::clock_t cpu1 = std::clock();
+  auto rgb = hairstyleColors(h, LayerDisplay());
+  const double colourMs = double(timer.nsecsElapsed()) / 1e6;
+  const double colourCpuMs = 1000.0 * double(std::clock() - cpu1) / CLOCKS_PER_SEC;
+  qInfo("100k x 100 strands: poly data %.0f ms (cpu %.0f ms), orientation colours %.0f ms (cpu %.0f ms)", geometryMs,
+        geometryCpuMs, colourMs, colourCpuMs);
+  QCOMPARE(poly->GetPoints()->GetData()->GetVoidPointer(0), static_cast<void*>(h.points().front().data()));
+  QCOMPARE(poly->GetNumberOfLines(), vtkIdType(strands));
+  QCOMPARE(poly->GetNumberOfPoints(), vtkIdType(strands * n));
+  QCOMPARE(rgb->GetNumberOfTuples(), vtkIdType(strands * n));
+  // A strand running along -y is green.
+  QVERIFY(rgb->GetComponent(0, 1) >= 250);
+  QCOMPARE(int(rgb->GetComponent(0, 0)), 0);
 }
 
 void MainWindowTest::documentSceneRebuildsOnlyWhatChanged() {
