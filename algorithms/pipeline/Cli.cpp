@@ -23,6 +23,8 @@ const std::vector<CommandDef>& commandTable() {
   static const std::vector<CommandDef> table = [] {
     std::vector<CommandDef> t;
     addPlannedCommands(t);
+    addConvertCommand(t);
+    addRunCommand(t);
     return t;
   }();
   return table;
