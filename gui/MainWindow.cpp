@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 
 namespace hairdig {
 
@@ -36,6 +37,8 @@ struct DemoResult {
 // Height (mm, from the crown down) of the part of a head that camera framing aims at: head and
 // neck, so a bust's torso does not shrink the hair in view.
 constexpr float kHeadFocusHeight = 280.f;
+// At most this many points of one layer enter the framing sample.
+constexpr std::size_t kFocusSamplesPerLayer = 20000;
 
 QString demoLayerName(const DemoSceneOptions& o) {
   return QString("synthetic hairstyle (%1, seed %2)").arg(QString::fromStdString(o.preset)).arg(o.seed);
@@ -201,28 +204,32 @@ void MainWindow::updateCounts() {
 }
 
 void MainWindow::updateFocus() {
-  Eigen::AlignedBox3f box;
+  std::vector<Eigen::Vector3f> focus;
+  auto sample = [&focus](const std::vector<Eigen::Vector3f>& pts, auto&& transform, auto&& keep) {
+    const std::size_t step = std::max<std::size_t>(1, pts.size() / kFocusSamplesPerLayer);
+    for (std::size_t i = 0; i < pts.size(); i += step) {
+      const Eigen::Vector3f p = transform(pts[i]);
+      if (keep(p)) focus.push_back(p);
+    }
+  };
+  const auto identity = [](const Eigen::Vector3f& p) { return p; };
+  const auto all = [](const Eigen::Vector3f&) { return true; };
   for (const Layer& l : doc_->layers()) {
     if (!l.display.visible) continue;
     if (auto h = l.get<Hairstyle>()) {
-      Vec3f lo, hi;
-      if (h->bounds(lo, hi)) box.extend(lo).extend(hi);
+      sample(h->points(), identity, all);
     } else if (auto c = l.get<PointCloud>()) {
-      for (const auto& p : c->positions) box.extend(p);
+      sample(c->positions, identity, all);
     } else if (auto head = l.get<HeadModel>()) {
-      Eigen::AlignedBox3f hb;
-      for (const auto& v : head->mesh.vertices) hb.extend(head->transform.apply(v));
-      if (hb.isEmpty()) continue;
       // Frame the head and neck, not the shoulders and torso below them.
-      hb.min().y() = std::max(hb.min().y(), hb.max().y() - kHeadFocusHeight * head->transform.scale);
-      box.extend(hb);
+      float top = -std::numeric_limits<float>::max();
+      for (const auto& v : head->mesh.vertices) top = std::max(top, head->transform.apply(v).y());
+      const float floor = top - kHeadFocusHeight * head->transform.scale;
+      sample(head->mesh.vertices, [&](const Eigen::Vector3f& v) { return head->transform.apply(v); },
+             [floor](const Eigen::Vector3f& p) { return p.y() >= floor; });
     }
   }
-  if (box.isEmpty()) {
-    viewport_->clearFocusBounds();
-    return;
-  }
-  viewport_->setFocusBounds({box.min().x(), box.max().x(), box.min().y(), box.max().y(), box.min().z(), box.max().z()});
+  viewport_->setFocusPoints(std::move(focus));
 }
 
 void MainWindow::loadDemoScene() {

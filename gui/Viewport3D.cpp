@@ -22,6 +22,8 @@
 #include <QOpenGLFunctions>
 #include <QWheelEvent>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -43,7 +45,6 @@ const char* viewPresetName(ViewPreset p) {
 namespace {
 
 constexpr int kMarkerPixels = 96;   // side of the orientation marker viewport (device pixels)
-constexpr double kFrameZoom = 1.18; // VTK's ResetCamera fits the bounding sphere; zoom in a bit
 
 enum class DragMode { None, Orbit, Pan, Zoom };
 
@@ -65,7 +66,7 @@ struct Viewport3D::Impl {
   int frames = 0;
   QString rendererName;    // GL_RENDERER of the context
   bool software = false;   // Mesa's software rasterisers
-  std::array<double, 6> focus = {1, -1, 1, -1, 1, -1};   // empty: frame all visible props
+  std::vector<Eigen::Vector3f> focus;   // empty: frame all visible props
 
   void onMakeCurrent(vtkObject*, unsigned long, void*) {
     // VTK releases or allocates GL resources outside paintGL (e.g. when an actor is removed).
@@ -111,11 +112,53 @@ struct Viewport3D::Impl {
     }
   }
 
+  // Places the camera on its current view direction so the focus points (or the corners of the
+  // visible props' bounds) fit the view frustum tightly: the focal point centres their projection
+  // and the distance puts every point inside both field-of-view angles.
   void applyFraming() {
-    if (focus[0] <= focus[1] && focus[2] <= focus[3] && focus[4] <= focus[5]) renderer->ResetCamera(focus.data());
-    else renderer->ResetCamera();
-    renderer->GetActiveCamera()->Dolly(kFrameZoom);
     frameRequested = false;
+    std::vector<Eigen::Vector3f> pts = focus;
+    if (pts.empty()) {
+      double b[6];
+      renderer->ComputeVisiblePropBounds(b);
+      if (!(b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5])) return;   // nothing visible
+      for (int corner = 0; corner < 8; ++corner)
+        pts.emplace_back(b[corner & 1 ? 1 : 0], b[corner & 2 ? 3 : 2], b[corner & 4 ? 5 : 4]);
+    }
+    vtkCamera* cam = renderer->GetActiveCamera();
+    double pos[3], fp[3], up[3];
+    cam->GetPosition(pos);
+    cam->GetFocalPoint(fp);
+    cam->GetViewUp(up);
+    Eigen::Vector3d dir(pos[0] - fp[0], pos[1] - fp[1], pos[2] - fp[2]), u(up[0], up[1], up[2]);
+    dir = dir.norm() > 0 ? dir.normalized() : Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d right = u.cross(dir).normalized();
+    u = dir.cross(right);
+    // Extents in the camera basis.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (const auto& p : pts) {
+      const Eigen::Vector3d q = p.cast<double>();
+      const Eigen::Vector3d c(q.dot(right), q.dot(u), q.dot(dir));
+      lo = lo.cwiseMin(c);
+      hi = hi.cwiseMax(c);
+    }
+    const Eigen::Vector3d mid = (lo + hi) / 2;
+    const Eigen::Vector3d centre = mid.x() * right + mid.y() * u + mid.z() * dir;
+    const int* size = window->GetSize();
+    const double aspect = size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+    const double tanV = std::tan(vtkMath::RadiansFromDegrees(cam->GetViewAngle()) / 2.0) / options.frameMargin;
+    const double tanH = tanV * aspect;
+    double distance = 1.0;
+    for (const auto& p : pts) {
+      const Eigen::Vector3d c = p.cast<double>() - centre;
+      distance = std::max({distance, c.dot(dir) + std::abs(c.dot(right)) / tanH, c.dot(dir) + std::abs(c.dot(u)) / tanV});
+    }
+    const Eigen::Vector3d eye = centre + distance * dir;
+    cam->SetFocalPoint(centre.data());
+    cam->SetPosition(eye.data());
+    cam->SetViewUp(u.data());
+    if (cam->GetParallelProjection())
+      cam->SetParallelScale(options.frameMargin * std::max((hi.y() - lo.y()) / 2, (hi.x() - lo.x()) / (2 * aspect)));
   }
 
   void syncMarker() {
@@ -257,8 +300,7 @@ void Viewport3D::frameAll() {
   requestRender();
 }
 
-void Viewport3D::setFocusBounds(const std::array<double, 6>& bounds) { d_->focus = bounds; }
-void Viewport3D::clearFocusBounds() { d_->focus = {1, -1, 1, -1, 1, -1}; }
+void Viewport3D::setFocusPoints(std::vector<Eigen::Vector3f> points) { d_->focus = std::move(points); }
 
 bool Viewport3D::userMovedCamera() const { return d_->userMoved; }
 double Viewport3D::lastFrameMilliseconds() const { return d_->lastFrameMs; }

@@ -13,8 +13,10 @@
 #include <QOpenGLWidget>
 #include <QSurfaceFormat>
 
-#include <array>
+#include <Eigen/Core>
+
 #include <memory>
+#include <vector>
 
 class vtkRenderer;
 
@@ -30,7 +32,7 @@ struct Viewport3DOptions {
   double orbitDegreesPerPixel = 0.4;    // left-drag orbit speed
   double wheelDollyFactor = 1.12;       // dolly factor per wheel notch (120 angle units)
   double dragDollyPerPixel = 0.01;      // right-drag zoom: factor = exp(pixels * this)
-  double frameMargin = 1.08;            // >1 leaves space around the framed scene
+  double frameMargin = 1.08;            // >1 leaves space around the framed points (field-of-view factor)
   bool orientationMarker = true;        // axes in the lower-left corner
 };
 
@@ -49,12 +51,11 @@ class Viewport3D : public QOpenGLWidget {
 
   // Points the camera along a preset direction and frames all visible props.
   void setViewPreset(ViewPreset p);
-  // Keeps the view direction, frames the focus box (when set) or else all visible props.
+  // Keeps the view direction, frames the focus points (when set) or else all visible props.
   void frameAll();
-  // The region framing aims at (xmin, xmax, ymin, ymax, zmin, zmax in mm), e.g. head and hair
-  // without the torso; an empty (inverted) box frames all visible props.
-  void setFocusBounds(const std::array<double, 6>& bounds);
-  void clearFocusBounds();
+  // Points (mm, world) that framing fits into the view, e.g. a sample of the hair and of the head
+  // above the shoulders; empty = fit the bounding box of all visible props.
+  void setFocusPoints(std::vector<Eigen::Vector3f> points);
   // The default: front three-quarter view framing all visible props.
   void resetCamera() { setViewPreset(ViewPreset::ThreeQuarter); }
   // True once the user moved the camera by mouse (callers then stop auto-framing new content).
