@@ -328,7 +328,7 @@ EvalResult evaluateStrands(const Hairstyle& pred, const Hairstyle& truth, const 
   TriangleMesh headWorld;
   if (options.head && !options.head->mesh.empty()) headWorld = options.head->worldMesh();
   TriangleMesh scalp;
-  if (!headWorld.empty()) scalp = scalpSubmesh(*options.head, headWorld);
+  if (!headWorld.empty() && options.rootedAgainstHeadScalp) scalp = scalpSubmesh(*options.head, headWorld);
   if (!scalp.empty()) {
     const MeshDistance scalpDistance(scalp);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, predRoots.size(), 256), [&](const auto& r) {

@@ -12,7 +12,8 @@
 // - recall_visible: recall over EvalOptions::visible (the truth points the capture could see);
 //   its orientations are used when present, else the tangent of the nearest truth strand point.
 // - rooted_fraction: fraction of predicted strands whose root lies within rootDistanceMm of the
-//   truth's scalp: the scalp faces of `head` (world coordinates) when given, else the surface
+//   truth's scalp: the scalp faces of `head` (world coordinates) when given (and
+//   rootedAgainstHeadScalp), else the surface
 //   sampled by the truth roots (distance to the nearest truth root, or, when the root projects
 //   inside the footprint of its rootPlaneNeighbours nearest truth roots, the smaller distance to
 //   their least-squares plane, so sparse roots do not count as far).
@@ -53,6 +54,10 @@ struct EvalOptions {
   // Head in the truth's frame (its transform applied); nullptr = rooted against truth roots and
   // no inside-head test.
   const HeadModel* head = nullptr;
+  // Rooted against the head's scalp (true) or against the truth roots (false). The CLI passes
+  // the default head for inside_head_fraction when there is no --head and sets this false then,
+  // so that any head works for rooted_fraction (DESIGN: "else the surface sampled by the roots").
+  bool rootedAgainstHeadScalp = true;
   float rootDistanceMm = 5.f;     // mm, a root within this of the scalp counts as rooted
   float lengthBinMm = 10.f;       // mm, width of the strand-length histogram bins
   int rootPlaneNeighbours = 8;    // truth roots used for the local scalp plane (no head)

@@ -14,6 +14,15 @@ using hairdig::test::writeBytes;
 
 namespace {
 
+// Removes a test's temporary folder when the test ends.
+struct RemoveAll {
+  std::filesystem::path dir;
+  ~RemoveAll() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+};
+
 template <typename F>
 std::string inputErrorOf(F&& f) {
   try {
@@ -43,6 +52,7 @@ std::string cameraDoc(const std::string& R, const std::string& extra = "") {
 
 TEST(JsonCamera, RoundTripIsBitExact) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string p = (dir / "cams.json").string();
   const Camera a = oddCamera();
   Camera b;
@@ -74,6 +84,7 @@ TEST(JsonCamera, RoundTripIsBitExact) {
 
 TEST(JsonCamera, RejectsNonRotationsAndBadIntrinsics) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string p = (dir / "cams.json").string();
   auto err = [&](const std::string& text) {
     writeBytes(p, text);
@@ -107,6 +118,7 @@ TEST(JsonCamera, RejectsNonRotationsAndBadIntrinsics) {
 
 TEST(JsonPipeline, RoundTripAndValidation) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string p = (dir / "pipeline.json").string();
   const std::vector<PipelineStep> steps = {
       {"synth", {"hairstyle", "--preset", "wavy", "--out", "a b.hair"}},

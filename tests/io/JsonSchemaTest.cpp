@@ -12,6 +12,15 @@ using hairdig::test::writeBytes;
 
 namespace {
 
+// Removes a test's temporary folder when the test ends.
+struct RemoveAll {
+  std::filesystem::path dir;
+  ~RemoveAll() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+};
+
 template <typename F>
 std::string inputErrorOf(F&& f) {
   try {
@@ -41,6 +50,7 @@ std::string withThirdStroke(const std::string& body) {
 
 TEST(JsonSchema, SyntaxErrorNamesFileAndByte) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string p = (dir / "bad.json").string();
   writeBytes(p, "{\"a\": tru}");
   const std::string msg = inputErrorOf([&] { readJsonFile(p); });
@@ -57,6 +67,7 @@ TEST(JsonSchema, SyntaxErrorNamesFileAndByte) {
 
 TEST(JsonSchema, DuplicateKeysRejectedWithPath) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string p = (dir / "dup.json").string();
   writeBytes(p, R"({"a": [{"x": 1}, {"y": 2, "z": {"k": 1, "k": 2}}]})");
   EXPECT_EQ(inputErrorOf([&] { readJsonFile(p); }), p + ": duplicate key /a/1/z/k");
@@ -93,6 +104,7 @@ TEST(JsonSchema, CursorChecksTypesRangesAndKeys) {
 
 TEST(JsonStrokes, ReadsAllFieldsAndRoundTripsExactly) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string p = (dir / "strokes.json").string();
   writeBytes(p, kStrokes);
   const StrokesDocument doc = readStrokesDocument(p);
@@ -132,6 +144,7 @@ TEST(JsonStrokes, ReadsAllFieldsAndRoundTripsExactly) {
 
 TEST(JsonStrokes, RejectsBadDocumentsWithPath) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string p = (dir / "strokes.json").string();
   auto err = [&](const std::string& text) {
     writeBytes(p, text);
@@ -172,6 +185,7 @@ TEST(JsonStrokes, RejectsBadDocumentsWithPath) {
 
 TEST(JsonStrokes, WriterRefusesUnreadableStrokesAndLeavesNoFile) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string p = (dir / "w.json").string();
   Stroke2D s;
   s.points = {Eigen::Vector2f(1, 2), Eigen::Vector2f(NAN, 2)};

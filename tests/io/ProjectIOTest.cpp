@@ -16,6 +16,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Removes a test's temporary folder when the test ends.
+struct RemoveAll {
+  std::filesystem::path dir;
+  ~RemoveAll() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+};
+
 // A closed octahedron with normals and texcoords (manifold, so OpenMesh keeps it as is).
 TriangleMesh octahedron(float r) {
   TriangleMesh m;
@@ -225,6 +234,7 @@ void editFile(const std::string& path, const std::string& from, const std::strin
 
 TEST(ProjectIO, RoundTripsEveryLayerKindExactly) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string path = (dir / "scene.hairdig").string();
   Document doc = fullDocument();
   Layer withSource = doc.takeLayer(doc.layers()[1].id);
@@ -265,6 +275,7 @@ TEST(ProjectIO, RoundTripsEveryLayerKindExactly) {
 
 TEST(ProjectIO, ResaveReplacesFolderAndLeavesNoTemporaries) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string path = (dir / "p.hairdig").string();
   Document doc = fullDocument();
   saveProject(path, doc);
@@ -283,6 +294,7 @@ TEST(ProjectIO, ResaveReplacesFolderAndLeavesNoTemporaries) {
 
 TEST(ProjectIO, FailedSaveKeepsThePreviousProject) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string path = (dir / "p.hairdig").string();
   const Document doc = fullDocument();
   saveProject(path, doc);
@@ -307,6 +319,7 @@ TEST(ProjectIO, FailedSaveKeepsThePreviousProject) {
 
 TEST(ProjectIO, BadProjectsFailWithoutTouchingTheDocument) {
   const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
   const std::string path = (dir / "p.hairdig").string();
   const std::string folder = (dir / "p.hairdig.d").string();
   saveProject(path, fullDocument());

@@ -222,6 +222,16 @@ TEST(StrandMetrics, HeadScalpAndInsideFraction) {
   EXPECT_DOUBLE_EQ(r.rootedFraction, 0.25);
   // Points of strand 2 with radius < 100: 60 + 70 i / 9 < 100 for i = 0..5 -> 6 of 40 points.
   EXPECT_DOUBLE_EQ(r.insideHeadFraction, 6.0 / 40.0);
+  // Rooted against the truth roots instead (the head only serves the inside test): the single
+  // truth root at the crown is > 5 mm from every predicted root, so nothing is rooted.
+  o.rootedAgainstHeadScalp = false;
+  const EvalResult byRoots = eval(pred, truth, o);
+  EXPECT_DOUBLE_EQ(byRoots.insideHeadFraction, 6.0 / 40.0);
+  EXPECT_DOUBLE_EQ(byRoots.rootedFraction, 0.0);
+  Hairstyle crown;   // a predicted strand 2 mm from the truth root is rooted
+  crown.addStrand(std::vector<Vector3f>{Vector3f(0, 103, 0), Vector3f(0, 120, 0)});
+  EXPECT_DOUBLE_EQ(eval(crown, truth, o).rootedFraction, 1.0);
+  o.rootedAgainstHeadScalp = true;
   // The head transform is applied: moving the head 500 mm away leaves nothing inside or rooted.
   HeadModel moved = head;
   moved.transform.translation = Vector3f(500, 0, 0);
