@@ -114,8 +114,18 @@ float opticalPath(const ScalarGrid& density, const Eigen::Vector3f& p, const Eig
     tEnter = std::max(tEnter, t0);
     tExit = std::min(tExit, t1);
   }
+  // Nearest-cell lookups along the ray (the density is already smooth at the voxel scale).
   float sum = 0;
-  for (float t = tEnter; t < tExit; t += voxel) sum += density.sample(p + t * dir);
+  const Eigen::Vector3f g0 = density.toGrid(p + tEnter * dir);
+  const int nx = density.nx(), ny = density.ny(), nz = density.nz();
+  const float* v = density.data().data();
+  const int steps = tExit > tEnter ? static_cast<int>(std::ceil((tExit - tEnter) / voxel)) : 0;
+  for (int i = 0; i < steps; ++i) {
+    const Eigen::Vector3f g = g0 + static_cast<float>(i) * dir;
+    const int x = static_cast<int>(g.x() + 0.5f), y = static_cast<int>(g.y() + 0.5f), z = static_cast<int>(g.z() + 0.5f);
+    if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
+    sum += v[(static_cast<std::size_t>(z) * ny + y) * nx + x];
+  }
   return sum * voxel;
 }
 

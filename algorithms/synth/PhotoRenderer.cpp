@@ -236,7 +236,7 @@ RenderedPhoto renderPhoto(const Hairstyle& hair, const HeadModel& head, const Ph
   progress.report(0.55, "shading");
   const int W = gb.width, H = gb.height;
   std::vector<Eigen::Vector3f> rgb(static_cast<std::size_t>(W) * H);
-  const Eigen::Vector3f white(1.f, 0.97f, 0.93f);
+  const Eigen::Vector3f white(1.f, 0.94f, 0.86f);   // the primary highlight, slightly warm
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
       const std::size_t i = gb.index(x, y);

@@ -43,7 +43,7 @@ struct PhotoRenderOptions {
   float primaryShift = -0.08f;     // tangent shift of the primary highlight (toward the root)
   float secondaryShift = 0.12f;    // tangent shift of the secondary highlight (toward the tip)
   float primaryExponent = 90.f, secondaryExponent = 22.f;
-  float primaryStrength = 0.30f, secondaryStrength = 0.45f;
+  float primaryStrength = 0.24f, secondaryStrength = 0.45f;
   float shadowDepthMm = 5.f;       // path through typical-density hair at which key light falls to 1/e
   float aoStrength = 0.9f;         // ambient occlusion strength of dense hair (0 = off)
   float shadowVoxelMm = 3.f;       // voxel size of the density grid used for shadows and occlusion
