@@ -1,7 +1,9 @@
 // StrandMetrics: point-wise precision / recall / F1 of a reconstructed hairstyle against a ground
-// truth, as used to evaluate strand reconstructions (thesis ch. 3.7 / 5.7: a reconstructed point
-// is correct when a ground-truth point lies within a distance threshold and their strand
-// directions differ by less than an angle threshold), plus plausibility measures.
+// truth, plus plausibility measures. The thesis evaluates its results visually (e.g. ch. 3.7,
+// 5.5.3); for scripted regression on synthetic ground truth we use the quantitative strand metric
+// of later strand-reconstruction work (e.g. Neural Haircut, ICCV 2023): a point is correct when a
+// point of the other style lies within a distance threshold and their strand directions differ by
+// less than an angle threshold, at (2 mm, 20 deg), (3 mm, 30 deg), (4 mm, 40 deg).
 //
 // Definitions (all distances in mm, angles in degrees; strands with < 2 points are ignored):
 // - tangent of a strand point: central difference along its strand (one-sided at the ends),

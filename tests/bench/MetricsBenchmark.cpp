@@ -109,6 +109,18 @@ void BM_EvaluateSelf(benchmark::State& state) {
 }
 BENCHMARK(BM_EvaluateSelf)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
+// An unrelated hairstyle of the same kind (other random strands on the same head): most queries
+// find no match early and walk their whole 4 mm neighbourhood, the slow case.
+void BM_EvaluateUnrelated(benchmark::State& state) {
+  static const Hairstyle other = syntheticStyle(10000, 100, 2, 0.f);
+  const Hairstyle& truth = truthStyle();
+  NullProgress progress;
+  EvalResult r;
+  for (auto _ : state) r = evaluateStrands(other, truth, EvalOptions{}, progress);
+  reportScores(state, r);
+}
+BENCHMARK(BM_EvaluateUnrelated)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
 // With a head (scalp distance + 1M inside tests against a 20k-triangle sphere) and a visible cloud
 // of a third of the truth points.
 void BM_EvaluateNoisyWithHeadAndVisible(benchmark::State& state) {
