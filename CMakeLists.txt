@@ -64,7 +64,7 @@ hairdig_add_library(hairdig_common DIR algorithms/common LIBS hairdig_model flan
 # CGAL stays behind .cpp boundaries (pimpl) so its headers never reach widely included headers.
 target_link_libraries(hairdig_common PRIVATE CGAL::CGAL)
 # algorithms/synth: the default head, synthetic hairstyles, virtual scans and photos.
-hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS})
+hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_common hairdig_io TBB::tbb OpenMeshTools ${OpenCV_LIBS})
 # algorithms/pipeline: the headless command table (CLI11).
 hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_synth hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(hairdig_pipeline PRIVATE HAIRDIG_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,74 @@
+// HairstyleSynthesizer: procedural ground-truth hairstyles on a head (the yardstick that every
+// capture stage is measured against). Method (in the head's local frame, mm, y up, face +z):
+// roots are stratified area-uniform scalp samples (ScalpSampler); every strand grows from its
+// root along the scalp normal, bends toward a per-preset combed direction (parting, swept back,
+// bangs forward, gathered to a ponytail band) and toward gravity with a bending length, and is
+// pushed out of a signed-distance grid of the head mesh (MeshDistance) at every step, so it slides
+// over the scalp, ears and shoulders. Strands form wisps: each follows the nearest of `clumps`
+// guide strands with a clumping pull that grows toward the tip, and inherits the wisp's length
+// factor, wave phase and curl phase (wave = planar sine in the hair sheet, curl = helix around the
+// wisp centre line); per-strand low-frequency jitter, then alternating smoothing and collision
+// projection, then arc-length resampling. Parallel (oneTBB) and deterministic: every random draw
+// comes from itemRng(seed, strand or wisp index), so the bytes do not depend on the thread count.
+#pragma once
+
+#include "model/Hairstyle.h"
+#include "model/HeadModel.h"
+#include "model/Progress.h"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hairdig {
+
+struct HairstyleSynthOptions {
+  // One of hairstylePresetNames(): straight-short, straight-long, wavy, curly, bob-bangs, ponytail.
+  std::string preset = "straight-long";
+  std::size_t strands = 10000;         // number of strands
+  std::size_t samplesPerStrand = 100;  // points per strand (root -> tip), >= 2
+  std::uint64_t seed = 1;
+
+  // Per-preset knobs; an unset value takes the preset's default (given per preset).
+  // Strand length (mm, arc length of the wisp centre line): straight-short 70, straight-long 420,
+  // wavy 380, curly 280, bob-bangs 400 (upper bound; bob and bangs are cut by height),
+  // ponytail 280 (the tail below the band).
+  std::optional<float> length;
+  std::optional<float> lengthVariation;  // relative std-dev of the per-wisp length factor (0.08; short 0.12)
+  std::optional<float> waveAmplitude;    // mm, planar wave in the hair sheet (wavy 9, others 0)
+  std::optional<float> wavePeriod;       // mm of strand per wave (wavy 75)
+  std::optional<float> curlRadius;       // mm, helix radius (curly 7, others 0)
+  std::optional<float> curlPeriod;       // mm of strand per turn (curly 26)
+  std::optional<std::size_t> clumps;     // wisps (guide strands): strands / 25 by default, >= 1
+  std::optional<float> clumpStrength;    // [0,1] pull of a strand toward its wisp at the tip (0.55; curly 0.8)
+  std::optional<float> volume;           // mm, random lift of the hair layer above the scalp (4; curly 10; ponytail 1.5)
+  std::optional<float> bendLength;       // mm, how fast a strand turns toward its combed direction (10)
+  std::optional<float> gravity;          // weight of gravity against the comb (long 1, short 0.25, curly 0.6)
+  float margin = 1.5f;                   // mm, minimum distance kept from the head and body surface
+  float jitter = 0.8f;                   // mm, per-strand low-frequency deviation from its wisp
+  // bob-bangs: height (local y, mm) of the bob's cut at the sides (it tilts 0.2 mm lower per mm
+  // toward the face) and of the bangs' cut over the forehead.
+  float bobCutHeight = -95.f;
+  float bangsCutHeight = 20.f;
+  // ponytail: the band position in the head's local frame; unset = 12 mm behind the back of the
+  // head at local y = 30 (found by a ray along +z). bandRadius: mm radius of the gathered bundle.
+  std::optional<Eigen::Vector3f> ponytailBand;
+  float bandRadius = 8.f;
+};
+
+std::vector<std::string> hairstylePresetNames();
+
+// Synthesises options.strands strands of options.samplesPerStrand points in WORLD coordinates
+// (head.transform applied; lengths are world mm). Throws InputError for an unknown preset (the
+// message lists the valid ones), samplesPerStrand < 2, or a head without scalp faces.
+// Reports progress and polls cancellation (CancelledError).
+Hairstyle synthesizeHairstyle(const HeadModel& head, const HairstyleSynthOptions& options, Progress& progress);
+
+// The band point used for the ponytail preset on this head (local frame), see ponytailBand.
+Eigen::Vector3f defaultPonytailBand(const HeadModel& head);
+
+}  // namespace hairdig
