@@ -266,7 +266,7 @@ const std::array<std::pair<const char*, Preset>, 6>& presetTable() {
       {"straight-short", {Kind::StraightShort, 70.f, 0.12f, 0.f, 75.f, 0.f, 26.f, 0.45f, 4.f, 10.f, 0.25f, 400.f, 1.3f}},
       {"straight-long", {Kind::StraightLong, 420.f, 0.08f, 0.f, 75.f, 0.f, 26.f, 0.55f, 4.f, 10.f, 1.f, 70.f, 0.8f}},
       {"wavy", {Kind::Wavy, 380.f, 0.08f, 9.f, 75.f, 0.f, 26.f, 0.6f, 5.f, 10.f, 1.f, 70.f, 0.9f}},
-      {"curly", {Kind::Curly, 280.f, 0.10f, 0.f, 75.f, 7.f, 26.f, 0.8f, 10.f, 10.f, 0.6f, 90.f, 1.2f}},
+      {"curly", {Kind::Curly, 280.f, 0.10f, 0.f, 75.f, 7.f, 26.f, 0.8f, 6.f, 10.f, 0.6f, 90.f, 1.2f}},
       {"bob-bangs", {Kind::BobBangs, 400.f, 0.05f, 0.f, 75.f, 0.f, 26.f, 0.45f, 3.f, 10.f, 1.f, 90.f, 0.8f}},
       {"ponytail", {Kind::Ponytail, 280.f, 0.10f, 0.f, 75.f, 0.f, 26.f, 0.35f, 1.5f, 6.f, 1.f, 1e9f, 0.5f}},
   }};
@@ -589,7 +589,7 @@ Hairstyle synthesizeHairstyle(const HeadModel& head, const HairstyleSynthOptions
   // The band must cover the largest offset a strand keeps from the surface.
   const float maxOffset = (options.margin + preset.volume) * ctx.unit;
   const std::shared_ptr<const CollisionGrid> gridPtr =
-      cachedCollisionGrid(head.mesh, 3.5f, std::max(6.f, maxOffset + 2.5f));
+      cachedCollisionGrid(head.mesh, 3.5f, std::max(10.f, maxOffset + 2.5f));
   const CollisionGrid& grid = *gridPtr;
   ctx.grid = &grid;
   progress.checkCancelled();

@@ -45,7 +45,7 @@ struct HairstyleSynthOptions {
   std::optional<float> curlPeriod;       // mm of strand per turn (curly 26)
   std::optional<std::size_t> clumps;     // wisps (guide strands): strands / 25 by default, >= 1
   std::optional<float> clumpStrength;    // [0,1] pull of a strand toward its wisp at the tip (0.55; curly 0.8)
-  std::optional<float> volume;           // mm, random lift of the hair layer above the scalp (4; curly 10; ponytail 1.5)
+  std::optional<float> volume;           // mm, random lift of the hair layer above the scalp (4; wavy 5; curly 6; bob 3; ponytail 1.5)
   std::optional<float> bendLength;       // mm, how fast a strand turns toward its combed direction (10)
   std::optional<float> gravity;          // weight of gravity against the comb (long 1, short 0.25, curly 0.6)
   float margin = 1.5f;                   // mm, minimum distance kept from the head and body surface
