@@ -1,5 +1,6 @@
 #include "io/json/StrokesJson.h"
 
+#include "io/AtomicFile.h"
 #include "io/json/JsonSchema.h"
 #include "model/Error.h"
 
@@ -62,8 +63,10 @@ std::vector<Stroke2D> strokesFromJson(const JsonCursor& array) {
   return out;
 }
 
-StrokesDocument readStrokesDocument(const std::string& path) {
-  const nlohmann::json doc = readJsonFile(path);
+StrokesDocument readStrokesDocument(const std::string& path) { return parseStrokesDocument(readWholeFile(path), path); }
+
+StrokesDocument parseStrokesDocument(const std::string& text, const std::string& path) {
+  const nlohmann::json doc = parseJsonText(text, path);
   const JsonCursor root(doc, path);
   root.allowOnly({"format", "version", "image_width", "image_height", "strokes"});
   root.requireFormat(kFormat, kVersion);

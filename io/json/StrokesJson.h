@@ -25,6 +25,8 @@ struct StrokesDocument {
 };
 
 StrokesDocument readStrokesDocument(const std::string& path);
+// Parses a strokes document held in memory; nameForErrors prefixes every InputError.
+StrokesDocument parseStrokesDocument(const std::string& text, const std::string& nameForErrors);
 std::vector<Stroke2D> readStrokesJson(const std::string& path);
 // Throws std::invalid_argument for strokes that could not be read back (empty, non-finite).
 void writeStrokesJson(const std::string& path, const std::vector<Stroke2D>& strokes,

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 using namespace hairdig;
 using hairdig::test::tempDir;
 using hairdig::test::writeBytes;
@@ -195,4 +197,38 @@ TEST(JsonStrokes, WriterRefusesUnreadableStrokesAndLeavesNoFile) {
   EXPECT_FALSE(std::filesystem::exists(p));
   EXPECT_TRUE(hairdig::test::noTemporaries(dir));
   EXPECT_ANY_THROW(writeStrokesJson((dir / "no" / "such" / "dir.json").string(), {}));
+}
+
+TEST(JsonStrokes, RandomCorruptionsOnlyEverRaiseInputError) {
+  const std::string p = "fuzz.json";
+  const std::string good = kStrokes;
+  std::mt19937 rng(11);
+  const std::string alphabet = "{}[]\",:0123456789.-eE tnfrualsx\\/";
+  int accepted = 0;
+  for (int iter = 0; iter < 3000; ++iter) {
+    std::string s = good;
+    const int edits = 1 + int(rng() % 3);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = rng() % s.size();
+      switch (rng() % 3) {
+        case 0: s[at] = alphabet[rng() % alphabet.size()]; break;
+        case 1: s.erase(at, 1 + rng() % 8); break;
+        default: s.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+      }
+    }
+    try {
+      const auto strokes = parseStrokesDocument(s, p).strokes;
+      for (const auto& st : strokes) {
+        EXPECT_FALSE(st.points.empty());
+        for (const auto& q : st.points) EXPECT_TRUE(q.allFinite());
+      }
+      ++accepted;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(p + ": ", 0), 0u) << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not an InputError: " << e.what() << "\n" << s;
+    }
+  }
+  EXPECT_GT(accepted, 0);   // some edits (inside numbers) keep the document valid
+  EXPECT_LT(accepted, 3000);
 }

@@ -381,3 +381,54 @@ TEST(ProjectIO, BadProjectsFailWithoutTouchingTheDocument) {
   EXPECT_NE(loadError((dir / "none.hairdig").string(), doc).find("none.hairdig: cannot open"), std::string::npos);
   unchanged();
 }
+
+TEST(ProjectIO, RandomCorruptionsOnlyEverRaiseInputError) {
+  const auto dir = tempDir();
+  const RemoveAll cleanup{dir};
+  const std::string path = (dir / "p.hairdig").string();
+  const std::string folder = projectDataFolder(path);
+  saveProject(path, fullDocument());
+  const std::string json = test::readBytes(path);
+  const std::string grid = test::readBytes(folder + "/layer-7.grid");
+  const std::string scalp = test::readBytes(folder + "/layer-3.scalp");
+  std::mt19937 rng(5);
+  Document doc;
+  doc.title = "keep";
+  int failures = 0;
+  auto attempt = [&](const std::string& what) {
+    try {
+      loadProject(path, doc);
+      doc.clear();
+      doc.title = "keep";
+    } catch (const InputError&) {
+      ++failures;
+      EXPECT_EQ(doc.title, "keep");
+      EXPECT_TRUE(doc.layers().empty());
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << what << ": not an InputError: " << e.what();
+    }
+  };
+  for (int iter = 0; iter < 200; ++iter) {
+    std::string s = json;
+    const std::size_t at = rng() % s.size();
+    if (rng() % 2) s[at] = "{}[]\",:0123456789-x"[rng() % 19];
+    else s.erase(at, 1 + rng() % 4);
+    test::writeBytes(path, s);
+    attempt("project json");
+  }
+  test::writeBytes(path, json);
+  for (const auto& [file, bytes] : {std::pair{folder + "/layer-7.grid", grid}, std::pair{folder + "/layer-3.scalp", scalp}}) {
+    for (int iter = 0; iter < 90; ++iter) {
+      std::string b = bytes;
+      if (iter % 3 == 0) b.resize(rng() % b.size());
+      else
+        for (int k = 0; k < 4; ++k) b[rng() % std::min<std::size_t>(b.size(), 64)] = char(rng());
+      test::writeBytes(file, b);
+      attempt(file);
+    }
+    test::writeBytes(file, bytes);
+  }
+  EXPECT_GT(failures, 200);
+  loadProject(path, doc);   // the restored project still loads
+  EXPECT_EQ(doc.layers().size(), 9u);
+}
