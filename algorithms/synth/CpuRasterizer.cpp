@@ -76,20 +76,25 @@ void drawTriangle(const PreparedTriangle& t, const Pixels& px, int rowBegin, int
   }
 }
 
+template <bool kAttributes>
 void drawSegment(const PreparedSegment& s, const Pixels& px, int rowBegin, int rowEnd) {
   const Eigen::Vector2f d = s.p1 - s.p0;
   const float len2 = d.squaredNorm();
-  const float hMax = std::max(s.h0, s.h1);
+  const float invLen2 = len2 > 1e-12f ? 1.f / len2 : 0.f;
+  const float invLen = std::sqrt(invLen2);
+  const float hMax = std::max(s.h0, s.h1), dh = s.h1 - s.h0;
+  const float iz0 = 1.f / s.z0, diz = 1.f / s.z1 - iz0;
+  const bool slanted = std::abs(d.y()) > 1e-6f;
+  const float invDy = slanted ? 1.f / d.y() : 0.f;
   const int y0 = std::max(rowBegin, static_cast<int>(std::ceil(s.yMin)));
   const int y1 = std::min(rowEnd - 1, static_cast<int>(std::floor(s.yMax)));
-  const float invLen = len2 > 1e-12f ? 1.f / std::sqrt(len2) : 0.f;
   for (int y = y0; y <= y1; ++y) {
     const float fy = static_cast<float>(y);
     // Parameter range of the segment whose y lies within hMax of this row, then its x extent.
     float sa = 0.f, sb = 1.f;
-    if (std::abs(d.y()) > 1e-6f) {
-      float r0 = (fy - hMax - s.p0.y()) / d.y();
-      float r1 = (fy + hMax - s.p0.y()) / d.y();
+    if (slanted) {
+      float r0 = (fy - hMax - s.p0.y()) * invDy;
+      float r1 = (fy + hMax - s.p0.y()) * invDy;
       if (r0 > r1) std::swap(r0, r1);
       sa = std::max(0.f, r0);
       sb = std::min(1.f, r1);
@@ -98,18 +103,23 @@ void drawSegment(const PreparedSegment& s, const Pixels& px, int rowBegin, int r
     const float xa = s.p0.x() + sa * d.x(), xb = s.p0.x() + sb * d.x();
     const int x0 = std::max(0, static_cast<int>(std::ceil(std::min(xa, xb) - hMax)));
     const int x1 = std::min(px.width - 1, static_cast<int>(std::floor(std::max(xa, xb) + hMax)));
+    const float qy = fy - s.p0.y();
     for (int x = x0; x <= x1; ++x) {
-      const Eigen::Vector2f q(static_cast<float>(x) - s.p0.x(), fy - s.p0.y());
-      const float u = len2 > 1e-12f ? std::clamp(q.dot(d) / len2, 0.f, 1.f) : 0.f;
-      const Eigen::Vector2f r = q - u * d;
-      const float dist2 = r.squaredNorm();
-      const float h = s.h0 + u * (s.h1 - s.h0);
-      if (dist2 > h * h) continue;
-      // Perspective-correct depth and 3-D parameter at screen parameter u.
-      const float z = 1.f / ((1.f - u) / s.z0 + u / s.z1);
-      const float t3 = u * s.z0 / ((1.f - u) * s.z1 + u * s.z0);
-      const float across = (d.x() * q.y() - d.y() * q.x()) * invLen / std::max(h, 1e-6f);
-      px.write(x, y, z, s.id, s.ta + t3 * (s.tb - s.ta), std::clamp(across, -1.f, 1.f));
+      const float qx = static_cast<float>(x) - s.p0.x();
+      const float u = std::clamp((qx * d.x() + qy * d.y()) * invLen2, 0.f, 1.f);
+      const float rx = qx - u * d.x(), ry = qy - u * d.y();
+      const float h = s.h0 + u * dh;
+      if (rx * rx + ry * ry > h * h) continue;
+      // Perspective-correct depth (1/z is linear in screen space) and 3-D parameter.
+      const float iz = iz0 + u * diz;
+      const float z = 1.f / iz;
+      if constexpr (kAttributes) {
+        const float t3 = u * (iz0 + diz) * z;
+        const float across = (d.x() * qy - d.y() * qx) * invLen / std::max(h, 1e-6f);
+        px.write(x, y, z, s.id, s.ta + t3 * (s.tb - s.ta), std::clamp(across, -1.f, 1.f));
+      } else {
+        px.write(x, y, z, s.id, 0.f, 0.f);
+      }
     }
   }
 }
@@ -342,7 +352,10 @@ RasterBuffer CpuRasterizer::render(const Camera& cameraIn, std::span<const Trian
   tbb::parallel_for(0, bands, [&](int b) {
     const int r0 = b * bandRows, r1 = std::min(cam.height, r0 + bandRows);
     for (std::uint32_t k = sc.triBegin[b]; k < sc.triBegin[b + 1]; ++k) drawTriangle(sc.tris[sc.triItems[k]], px, r0, r1);
-    for (std::uint32_t k = sc.segBegin[b]; k < sc.segBegin[b + 1]; ++k) drawSegment(sc.segs[sc.segItems[k]], px, r0, r1);
+    if (px.uv)
+      for (std::uint32_t k = sc.segBegin[b]; k < sc.segBegin[b + 1]; ++k) drawSegment<true>(sc.segs[sc.segItems[k]], px, r0, r1);
+    else
+      for (std::uint32_t k = sc.segBegin[b]; k < sc.segBegin[b + 1]; ++k) drawSegment<false>(sc.segs[sc.segItems[k]], px, r0, r1);
   });
   return out;
 }

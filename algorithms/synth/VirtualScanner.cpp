@@ -239,9 +239,10 @@ VirtualScan synthesizeScan(const Hairstyle& truth, const HeadModel& head, const 
           const CamF& cam = cams[c];
           const Eigen::Vector3f q = cam.R * p + cam.t;
           if (q.z() <= 1.f) continue;
-          const int x = static_cast<int>(std::lround(cam.fx * q.x() / q.z() + cam.cx));
-          const int y = static_cast<int>(std::lround(cam.fy * q.y() / q.z() + cam.cy));
-          if (x < 0 || y < 0 || x >= cam.w || y >= cam.h) continue;
+          const float iz = 1.f / q.z();
+          const float u = cam.fx * q.x() * iz + cam.cx + 0.5f, v = cam.fy * q.y() * iz + cam.cy + 0.5f;
+          if (!(u >= 0.f && v >= 0.f && u < float(cam.w) && v < float(cam.h))) continue;
+          const int x = static_cast<int>(u), y = static_cast<int>(v);
           if (q.z() > zbuf[c][static_cast<std::size_t>(y) * cam.w + x] + eps) continue;
           // Skin facing away from the camera is not reconstructed (it is seen edge-on at best).
           if (!samples[i].hair && samples[i].direction.dot(cam.centre - p) <= 0) continue;
