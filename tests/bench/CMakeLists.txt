@@ -3,5 +3,5 @@
 find_package(benchmark REQUIRED)
 
 add_executable(bench_metrics MetricsBenchmark.cpp)
-target_link_libraries(bench_metrics PRIVATE hairdig_common TBB::tbb benchmark::benchmark hairdig_warnings)
+target_link_libraries(bench_metrics PRIVATE hairdig_common hairdig_synth TBB::tbb benchmark::benchmark hairdig_warnings)
 target_include_directories(bench_metrics PRIVATE ${CMAKE_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include "algorithms/common/KdTree.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/StrandMetrics.h"
+#include "algorithms/synth/DefaultHead.h"
 
 #include <benchmark/benchmark.h>
 #include <tbb/blocked_range.h>
@@ -139,6 +140,21 @@ void BM_EvaluateNoisyWithHeadAndVisible(benchmark::State& state) {
   state.counters["inside"] = r.insideHeadFraction;
 }
 BENCHMARK(BM_EvaluateNoisyWithHeadAndVisible)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+// With the embedded default head (50k triangles, neck and shoulders): the inside test runs on
+// every predicted point within the head's bounding box.
+void BM_EvaluateNoisyWithDefaultHead(benchmark::State& state) {
+  const Hairstyle& truth = truthStyle();
+  const Hairstyle& pred = noisyStyle();
+  EvalOptions o;
+  o.head = &defaultHead();
+  NullProgress progress;
+  EvalResult r;
+  for (auto _ : state) r = evaluateStrands(pred, truth, o, progress);
+  reportScores(state, r);
+  state.counters["inside"] = r.insideHeadFraction;
+}
+BENCHMARK(BM_EvaluateNoisyWithDefaultHead)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_KdTreeBuild1M(benchmark::State& state) {
   const auto& pts = truthStyle().points();
