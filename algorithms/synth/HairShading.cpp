@@ -130,17 +130,34 @@ float opticalPath(const ScalarGrid& density, const Eigen::Vector3f& p, const Eig
 }
 
 ScalarGrid lightTransmittance(const ScalarGrid& density, const Eigen::Vector3f& dir, float sigma, float maxMm,
-                              int coarsen) {
+                              int coarsen, std::span<const std::span<const Eigen::Vector3f>> needed) {
   if (density.size() == 0) return {};
   coarsen = std::max(1, coarsen);
   const float voxel = density.voxelSize() * coarsen;
   const int nx = (density.nx() - 1) / coarsen + 1, ny = (density.ny() - 1) / coarsen + 1,
             nz = (density.nz() - 1) / coarsen + 1;
   ScalarGrid t(nx, ny, nz, density.origin(), voxel, 1.f);
+  std::vector<char> want;
+  if (!needed.empty()) {
+    // The 2x2x2 cells a trilinear lookup at each point reads.
+    want.assign(t.size(), 0);
+    for (const auto& pts : needed)
+      for (const auto& p : pts) {
+        const Eigen::Vector3f g = t.toGrid(p);
+        const int x = static_cast<int>(std::floor(g.x())), y = static_cast<int>(std::floor(g.y())),
+                  z = static_cast<int>(std::floor(g.z()));
+        for (int c = 0; c < 8; ++c) {
+          const int xx = std::clamp(x + (c & 1), 0, nx - 1), yy = std::clamp(y + ((c >> 1) & 1), 0, ny - 1),
+                    zz = std::clamp(z + ((c >> 2) & 1), 0, nz - 1);
+          want[t.index(xx, yy, zz)] = 1;
+        }
+      }
+  }
   tbb::parallel_for(0, nz, [&](int z) {
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x)
-        t.at(x, y, z) = std::exp(-sigma * opticalPath(density, t.cellCenter(x, y, z), dir, 0.5f * voxel, maxMm));
+        if (want.empty() || want[t.index(x, y, z)])
+          t.at(x, y, z) = std::exp(-sigma * opticalPath(density, t.cellCenter(x, y, z), dir, 0.5f * voxel, maxMm));
   });
   return t;
 }

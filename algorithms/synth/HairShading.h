@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include <span>
+
 namespace hairdig {
 
 // Splats every segment's length into voxels of voxelMm (enlarged so no axis exceeds maxCells),
@@ -27,8 +29,9 @@ float opticalPath(const ScalarGrid& density, const Eigen::Vector3f& p, const Eig
                   float maxMm);
 // Transmittance exp(-sigma * opticalPath) toward the light `dir`, precomputed on a grid coarser by
 // `coarsen`; sampled trilinearly it is the key-light visibility through the hair at any point.
+// When `needed` is not empty, only the cells around those points are computed (the rest stay 1).
 ScalarGrid lightTransmittance(const ScalarGrid& density, const Eigen::Vector3f& dir, float sigma, float maxMm,
-                              int coarsen = 2);
+                              int coarsen = 2, std::span<const std::span<const Eigen::Vector3f>> needed = {});
 
 // One light on a strand point. T: unit tangent (root -> tip); N: unit normal of the hair surface
 // (perpendicular to T, outward); V: unit direction to the eye; L: unit direction to the light.

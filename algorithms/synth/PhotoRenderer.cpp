@@ -123,7 +123,8 @@ RenderedPhoto renderPhoto(const Hairstyle& hair, const HeadModel& head, const Ph
   const ScalarGrid aoDensity = boxBlurred(density, 1, 1);
   const float sigma = 1.f / (o.shadowDepthMm * referenceDensity(density));
   const float aoScale = o.aoStrength / referenceDensity(aoDensity);
-  const ScalarGrid keyThroughHair = lightTransmittance(density, Lkey, sigma, o.shadowMarchMm, 1);
+  const std::span<const Eigen::Vector3f> lookups[2] = {pts, mesh.vertices};
+  const ScalarGrid keyThroughHair = lightTransmittance(density, Lkey, sigma, o.shadowMarchMm, 1, lookups);
   auto keyTransmittance = [&](const Eigen::Vector3f& p) {
     return keyThroughHair.size() ? std::clamp(keyThroughHair.sample(p), 0.f, 1.f) : 1.f;
   };
@@ -202,9 +203,9 @@ RenderedPhoto renderPhoto(const Hairstyle& hair, const HeadModel& head, const Ph
     hairNormal[k] = n.norm() > 1e-6f ? n.normalized() : anyNormalTo(T);
   });
   tbb::parallel_for(std::size_t(0), mesh.vertices.size(), [&](std::size_t v) {
-    const Eigen::Vector3f p = mesh.vertices[v] + 0.5f * mesh.normals[v];
+    const Eigen::Vector3f& p = mesh.vertices[v];
     skinKey[v] = keyTransmittance(p);
-    skinAo[v] = occlusion(p + 2.f * mesh.normals[v], 1.3f * aoScale);
+    skinAo[v] = occlusion(p + 2.5f * mesh.normals[v], 1.3f * aoScale);
   });
 
   // ---- G-buffer

@@ -1,5 +1,7 @@
 // Tests of the photo renderer: mask, orientation ground truth, determinism.
 #include "algorithms/synth/CaptureRig.h"
+#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/PhotoRenderer.h"
 #include "model/Error.h"
 #include "SynthTestScene.h"
@@ -225,4 +227,47 @@ TEST(PhotoRender, OrientationColoursAndBadOptions) {
   const PhotoRenderOptions d;
   EXPECT_EQ(d.camera.width, 1024);
   EXPECT_GT(d.camera.center().z(), 500);
+}
+
+TEST(PhotoRender, DefaultHeadAndPresets) {
+  const HeadModel& head = defaultHead();
+  NullProgress np;
+  for (const char* preset : {"bob-bangs"}) {
+    HairstyleSynthOptions ho;
+    ho.preset = preset;
+    ho.strands = 2000;
+    ho.samplesPerStrand = 60;
+    const Hairstyle hair = synthesizeHairstyle(head, ho, np);
+    for (const char* view : {"front", "back"}) {
+      PhotoRenderOptions o;
+      o.camera = viewCamera(view, 256, 256);
+      const RenderedPhoto r = renderPhoto(hair, head, o, np);
+      // Every mask pixel is within 2 px of some projected strand point, and the hair covers a good
+      // part of its own projection (the rest is hidden by the head or is sub-pixel strand spacing).
+      std::vector<std::uint8_t> near(256 * 256, 0), proj(256 * 256, 0);
+      for (const auto& p : hair.points()) {
+        Eigen::Vector2d px;
+        if (!o.camera.project(p.cast<double>(), px)) continue;
+        const int x = int(std::lround(px.x())), y = int(std::lround(px.y()));
+        if (x >= 0 && y >= 0 && x < 256 && y < 256) proj[y * 256 + x] = 1;
+        for (int dy = -2; dy <= 2; ++dy)
+          for (int dx = -2; dx <= 2; ++dx)
+            if (x + dx >= 0 && y + dy >= 0 && x + dx < 256 && y + dy < 256) near[(y + dy) * 256 + x + dx] = 1;
+      }
+      std::size_t mask = 0, maskNear = 0, projected = 0;
+      for (int i = 0; i < 256 * 256; ++i) {
+        mask += r.hairMask.pixels[i] != 0;
+        maskNear += r.hairMask.pixels[i] != 0 && near[i];
+        projected += proj[i];
+      }
+      EXPECT_GT(mask, 0.3 * projected) << preset << " " << view;
+      EXPECT_GT(double(maskNear), 0.995 * mask) << preset << " " << view;
+      // The face is skin from the front: the nose tip is not hair.
+      if (std::string(view) == "front") {
+        Eigen::Vector2d nose;
+        ASSERT_TRUE(o.camera.project(Eigen::Vector3d(0, -40, 115), nose));
+        EXPECT_EQ(r.hairMask.row(int(nose.y()))[int(nose.x())], 0) << preset;
+      }
+    }
+  }
 }

@@ -1,6 +1,8 @@
 // Tests of the capture rig, the CPU rasteriser and the virtual MVS scanner.
 #include "algorithms/synth/CaptureRig.h"
 #include "algorithms/synth/CpuRasterizer.h"
+#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "model/Error.h"
 #include "SynthTestScene.h"
@@ -459,4 +461,40 @@ TEST(VirtualScan, RejectsBadOptionsAndCancels) {
   const VirtualScan skinOnly = synthesizeScan(Hairstyle(), head, quickOptions(), np);
   EXPECT_TRUE(skinOnly.visibleTruth.empty());
   EXPECT_GT(std::count(skinOnly.cloud.labels.begin(), skinOnly.cloud.labels.end(), 1), 100);
+}
+
+// ---------------------------------------------------------------- the real default head + presets
+
+TEST(VirtualScan, DefaultHeadAndPresets) {
+  const HeadModel& head = defaultHead();
+  ASSERT_TRUE(head.transform.isIdentity());
+  NullProgress np;
+  for (const char* preset : {"curly", "ponytail"}) {
+    HairstyleSynthOptions ho;
+    ho.preset = preset;
+    ho.strands = 1500;
+    ho.samplesPerStrand = 60;
+    const Hairstyle hair = synthesizeHairstyle(head, ho, np);
+    VirtualScanOptions o;
+    o.imageSize = 480;
+    const VirtualScan scan = synthesizeScan(hair, head, o, np);
+    ASSERT_GT(scan.visibleTruth.size(), 5000u) << preset;
+    // Nothing the cameras saw lies inside the head (the head hides what is behind or under it).
+    std::size_t inside = 0;
+    for (const auto& p : scan.visibleTruth.positions) inside += defaultHeadSdf(p) < -1.f;
+    EXPECT_EQ(inside, 0u) << preset;
+    std::size_t count[3] = {0, 0, 0}, face = 0;
+    for (std::size_t i = 0; i < scan.cloud.size(); ++i) {
+      const auto& p = scan.cloud.positions[i];
+      ++count[scan.cloud.labels[i]];
+      if (scan.cloud.labels[i] == 1) {
+        // Skin points lie on the head surface (noise 0.5 mm per axis).
+        EXPECT_LT(std::abs(defaultHeadSdf(p)), 4.f);
+        face += p.z() > 60 && p.y() > -110 && p.y() < 40;
+      }
+    }
+    EXPECT_GT(count[0], 3000u) << preset;
+    EXPECT_GT(face, 300u) << preset;   // the face is bare in every preset
+    EXPECT_NEAR(double(count[2]) / scan.cloud.size(), o.outlierFraction, 0.02) << preset;
+  }
 }
