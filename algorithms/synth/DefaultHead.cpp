@@ -1,7 +1,8 @@
 #include "algorithms/synth/DefaultHead.h"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/McDecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 
 #include <tbb/parallel_for.h>
@@ -363,11 +364,15 @@ TriangleMesh decimate(const TriangleMesh& in, std::size_t targetFaces) {
   for (const auto& f : in.faces) om.add_face(vh[f[0]], vh[f[1]], vh[f[2]]);
   om.request_face_normals();
   om.update_face_normals();
-  OpenMesh::Decimater::DecimaterT<OMesh> dec(om);
+  OpenMesh::Decimater::McDecimaterT<OMesh> dec(om);
   OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
   dec.add(quadric);
+  OpenMesh::Decimater::ModNormalFlippingT<OMesh>::Handle flipping;
+  dec.add(flipping);
   dec.module(quadric).unset_max_err();
+  dec.module(flipping).set_max_normal_deviation(60.0);
   dec.initialize();
+  dec.set_samples(8);
   dec.decimate_to_faces(0, targetFaces);
   om.garbage_collection();
   // Collapses in flat regions (the torso cap) can leave needle triangles with collinear corners;

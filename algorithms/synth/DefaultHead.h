@@ -5,7 +5,7 @@
 // y up, face toward +z, cranium centre at the origin (crown y ~ +110, chin y ~ -120, shoulders
 // y ~ -240..-300, torso cut at y = -340). It is polygonised by marching tetrahedra (Kuhn
 // subdivision of a narrow-band grid, watertight and manifold by construction) and simplified with
-// OpenMesh's quadric decimater, giving a closed, outward-oriented genus-0 mesh.
+// OpenMesh's multiple-choice quadric decimater, giving a closed, outward-oriented genus-0 mesh.
 // scalpWeight is a smooth step across an anatomical hairline: forehead hairline ~70 mm above the
 // brow, receding temples, sideburns, around the top of the ears and down to the nape.
 #pragma once
