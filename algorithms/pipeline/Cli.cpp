@@ -22,7 +22,10 @@ namespace hairdig {
 const std::vector<CommandDef>& commandTable() {
   static const std::vector<CommandDef> table = [] {
     std::vector<CommandDef> t;
+    addDemoCommand(t);
+    addSynthCommand(t);
     addPlannedCommands(t);
+    addEvalCommand(t);
     addConvertCommand(t);
     addRunCommand(t);
     return t;

@@ -1,0 +1,188 @@
+// `hairdig synth hairstyle|scan|photo|braid`: the embedded ground truth and its virtual
+// captures (algorithms/synth/). Every output is deterministic for a seed.
+#include "algorithms/pipeline/CommandTable.h"
+#include "algorithms/pipeline/HeadArgs.h"
+#include "algorithms/pipeline/ImportArgs.h"
+
+#include "algorithms/synth/CaptureRig.h"
+#include "algorithms/synth/HairstyleSynthesizer.h"
+#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/synth/VirtualScanner.h"
+#include "io/ImageIO.h"
+#include "io/PointCloudPly.h"
+#include "io/StrandIO.h"
+#include "io/json/CameraJson.h"
+#include "model/Error.h"
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+namespace hairdig {
+namespace {
+
+struct HairstyleArgs {
+  HairstyleSynthOptions options;
+  std::string out;
+  HeadArgs head;
+};
+
+struct ScanArgs {
+  std::string hairstyle, out, visibleOut, camerasOut;
+  VirtualScanOptions options;
+  bool noBody = false, ascii = false;
+  HeadArgs head;
+  ImportArgs import;
+};
+
+struct PhotoArgs {
+  std::string hairstyle, out, maskOut, orientationOut, cameraOut, cameraIn;
+  std::string view = "front";
+  int size = 1024;
+  PhotoRenderOptions options;
+  HeadArgs head;
+  ImportArgs import;
+};
+
+void runHairstyle(const HairstyleArgs& a, CommandContext& ctx) {
+  auto head = resolveHead(a.head);
+  Hairstyle h;
+  {
+    RunReport::Stage s(ctx.report, "synthesize hairstyle");
+    h = synthesizeHairstyle(*head, a.options, ctx.progress);
+    s.set("preset", a.options.preset).set("strands", h.strandCount()).set("points", h.pointCount());
+  }
+  RunReport::Stage s(ctx.report, "write");
+  saveHairstyle(a.out, h);
+}
+
+void runScan(const ScanArgs& a, CommandContext& ctx) {
+  auto head = resolveHead(a.head);
+  Hairstyle truth;
+  {
+    RunReport::Stage s(ctx.report, "load");
+    truth = loadStrandsChecked(a.hairstyle, resolveImport(a.import));
+    s.set("strands", truth.strandCount());
+  }
+  VirtualScanOptions opt = a.options;
+  opt.bodyPoints = !a.noBody;
+  VirtualScan scan;
+  {
+    RunReport::Stage s(ctx.report, "virtual scan");
+    scan = synthesizeScan(truth, *head, opt, ctx.progress);
+    s.set("points", scan.cloud.size()).set("visible_truth_points", scan.visibleTruth.size())
+        .set("cameras", scan.cameras.size());
+  }
+  RunReport::Stage s(ctx.report, "write");
+  writePointCloudPly(a.out, scan.cloud, a.ascii ? PlyEncoding::Ascii : PlyEncoding::BinaryLittleEndian);
+  if (!a.visibleOut.empty()) writePointCloudPly(a.visibleOut, scan.visibleTruth, PlyEncoding::BinaryLittleEndian);
+  if (!a.camerasOut.empty()) writeCamerasJson(a.camerasOut, scan.cameras);
+}
+
+void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
+  auto head = resolveHead(a.head);
+  Hairstyle truth;
+  {
+    RunReport::Stage s(ctx.report, "load");
+    truth = loadStrandsChecked(a.hairstyle, resolveImport(a.import));
+    s.set("strands", truth.strandCount());
+  }
+  PhotoRenderOptions opt = a.options;
+  if (!a.cameraIn.empty()) {
+    auto cams = readCamerasJson(a.cameraIn);
+    if (cams.size() != 1) throw InputError(a.cameraIn + ": expected exactly one camera, found " + std::to_string(cams.size()));
+    opt.camera = cams.front();
+  } else {
+    opt.camera = viewCamera(a.view, a.size, a.size);
+  }
+  RenderedPhoto photo;
+  {
+    RunReport::Stage s(ctx.report, "render photo");
+    photo = renderPhoto(truth, *head, opt, ctx.progress);
+    s.set("width", photo.image.width).set("height", photo.image.height);
+  }
+  RunReport::Stage s(ctx.report, "write");
+  writePhoto(a.out, photo.image);
+  if (!a.maskOut.empty()) writePhoto(a.maskOut, photo.hairMask);
+  if (!a.orientationOut.empty()) writePhoto(a.orientationOut, orientationMapToColor(photo.orientation));
+  if (!a.cameraOut.empty()) writeCamerasJson(a.cameraOut, {photo.camera});
+}
+
+}  // namespace
+
+void addSynthCommand(std::vector<CommandDef>& table) {
+  table.push_back({"synth", "generate ground truth and virtual captures: hairstyle | scan | photo | braid",
+                   [](CLI::App& sub) -> CommandRunner {
+                     sub.require_subcommand(1);
+                     auto chosen = std::make_shared<CommandRunner>();
+
+                     auto h = std::make_shared<HairstyleArgs>();
+                     CLI::App* hs = sub.add_subcommand("hairstyle", "a synthetic hairstyle rooted on the head's scalp");
+                     std::string presets;
+                     for (const auto& p : hairstylePresetNames()) presets += (presets.empty() ? "" : ", ") + p;
+                     hs->add_option("--preset", h->options.preset, "one of: " + presets)->capture_default_str();
+                     hs->add_option("--strands", h->options.strands, "number of strands")
+                         ->check(CLI::Range(1, 2000000))->capture_default_str();
+                     hs->add_option("--samples", h->options.samplesPerStrand, "points per strand")
+                         ->check(CLI::Range(2, 65535))->capture_default_str();
+                     hs->add_option("--seed", h->options.seed, "random seed")->capture_default_str();
+                     hs->add_option("--out", h->out, "output strands (.hair .data .obj .usda)")->required();
+                     addHeadOptions(*hs, h->head);
+                     hs->callback([chosen, h] { *chosen = [h](CommandContext& c) { runHairstyle(*h, c); }; });
+
+                     auto s = std::make_shared<ScanArgs>();
+                     CLI::App* sc = sub.add_subcommand("scan", "a multi-view-stereo-like point cloud of a hairstyle");
+                     sc->add_option("--hairstyle", s->hairstyle, "ground-truth strands")->required()->check(CLI::ExistingFile);
+                     sc->add_option("--out", s->out, "output point cloud (.ply)")->required();
+                     sc->add_option("--visible-out", s->visibleOut, "the truth points the cameras saw (.ply: x y z ox oy oz)");
+                     sc->add_option("--cameras-out", s->camerasOut, "the virtual cameras (.json)");
+                     sc->add_option("--cameras", s->options.cameras, "number of virtual cameras")
+                         ->check(CLI::Range(2, 200))->capture_default_str();
+                     sc->add_option("--noise", s->options.positionNoiseMm, "position noise sigma (mm)")
+                         ->check(CLI::Range(0.0, 50.0))->capture_default_str();
+                     sc->add_option("--orientation-noise", s->options.orientationNoiseDeg, "orientation noise sigma (degrees)")
+                         ->check(CLI::Range(0.0, 90.0))->capture_default_str();
+                     sc->add_option("--outliers", s->options.outlierFraction, "fraction of the cloud that is outliers")
+                         ->check(CLI::Range(0.0, 0.95))->capture_default_str();
+                     sc->add_option("--holes", s->options.holeFraction, "fraction of the surface dropped in blobs")
+                         ->check(CLI::Range(0.0, 0.9))->capture_default_str();
+                     sc->add_option("--spacing", s->options.pointSpacingMm, "approximate point spacing (mm)")
+                         ->check(CLI::Range(0.2, 20.0))->capture_default_str();
+                     sc->add_flag("--no-body", s->noBody, "no points on face, neck and shoulders");
+                     sc->add_flag("--ascii", s->ascii, "write ASCII PLY");
+                     sc->add_option("--seed", s->options.seed, "random seed")->capture_default_str();
+                     addHeadOptions(*sc, s->head);
+                     addImportOptions(*sc, s->import);
+                     sc->callback([chosen, s] { *chosen = [s](CommandContext& c) { runScan(*s, c); }; });
+
+                     auto p = std::make_shared<PhotoArgs>();
+                     CLI::App* ph = sub.add_subcommand("photo", "a rendered reference photo with camera, hair mask and true orientation map");
+                     ph->add_option("--hairstyle", p->hairstyle, "strands to render")->required()->check(CLI::ExistingFile);
+                     ph->add_option("--out", p->out, "output image (.png)")->required();
+                     ph->add_option("--view", p->view, "front, side, back, left, right or three-quarter")->capture_default_str();
+                     ph->add_option("--size", p->size, "image width and height (pixels)")->check(CLI::Range(64, 8192))
+                         ->capture_default_str();
+                     ph->add_option("--camera", p->cameraIn, "camera (.json) instead of --view/--size")->check(CLI::ExistingFile);
+                     ph->add_option("--camera-out", p->cameraOut, "write the camera (.json)");
+                     ph->add_option("--mask-out", p->maskOut, "write the hair mask (.png, 255 = hair)");
+                     ph->add_option("--orientation-out", p->orientationOut, "write the true 2-D orientation map (.png, hue = 2*angle)");
+                     ph->add_option("--seed", p->options.seed, "random seed")->capture_default_str();
+                     addHeadOptions(*ph, p->head);
+                     addImportOptions(*ph, p->import);
+                     ph->callback([chosen, p] { *chosen = [p](CommandContext& c) { runPhoto(*p, c); }; });
+
+                     CLI::App* br = sub.add_subcommand("braid", "a braided hairstyle and its depth scan (not yet available)");
+                     br->allow_extras();
+                     br->callback([chosen] {
+                       *chosen = [](CommandContext&) {
+                         throw InputError("'synth braid' is not yet available in this build of hairdig");
+                       };
+                     });
+
+                     return [chosen](CommandContext& ctx) {
+                       if (*chosen) (*chosen)(ctx);
+                     };
+                   }});
+}
+
+}  // namespace hairdig
