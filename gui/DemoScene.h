@@ -1,6 +1,7 @@
 // DemoScene: the content the main window opens with: the default head and a synthetic
 // hairstyle grown on its scalp. Both are produced off the GUI thread by the caller; these are
-// plain functions with no Qt or VTK dependency.
+// plain functions with no Qt or VTK dependency: DefaultHead and HairstyleSynthesizer of
+// algorithms/synth.
 #pragma once
 
 #include "model/Hairstyle.h"
@@ -14,7 +15,7 @@ namespace hairdig {
 
 struct DemoSceneOptions {
   int strands = 3000;             // strands of the synthetic hairstyle
-  std::string preset = "wavy";    // hairstyle preset name (straight | wavy | curly | ...)
+  std::string preset = "wavy";    // a hairstylePresetNames() preset (algorithms/synth)
   std::uint64_t seed = 1;         // random seed; the same seed gives the same hairstyle
 };
 

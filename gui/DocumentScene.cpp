@@ -3,17 +3,56 @@
 #include "gui/SceneBuilder.h"
 
 #include <vtkActor.h>
+#include <vtkCellArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <map>
 
 namespace hairdig {
+
+namespace {
+
+vtkSmartPointer<vtkPolyDataMapper> makeMapper(vtkPolyData* poly) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  mapper->SetScalarModeToUsePointData();
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarVisibility(poly->GetPointData()->GetScalars() != nullptr);
+  return mapper;
+}
+
+vtkPolyData* polyOf(vtkActor* a) { return vtkPolyData::SafeDownCast(a->GetMapper()->GetInput()); }
+
+// Every k-th line of `full`, sharing its points and point data (no copy of either).
+vtkSmartPointer<vtkPolyData> everyKthLine(vtkPolyData* full, vtkIdType k) {
+  vtkCellArray* lines = full->GetLines();
+  auto off = vtkSmartPointer<vtkTypeInt32Array>::New();
+  auto con = vtkSmartPointer<vtkTypeInt32Array>::New();
+  off->InsertNextValue(0);
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); c += k) {
+    lines->GetCellAtId(c, n, ids);
+    for (vtkIdType i = 0; i < n; ++i) con->InsertNextValue(std::int32_t(ids[i]));
+    off->InsertNextValue(std::int32_t(con->GetNumberOfValues()));
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(off, con);
+  auto lod = vtkSmartPointer<vtkPolyData>::New();
+  lod->SetPoints(full->GetPoints());
+  lod->GetPointData()->SetScalars(full->GetPointData()->GetScalars());
+  lod->SetLines(cells);
+  return lod;
+}
+
+}  // namespace
 
 struct DocumentScene::Impl {
   Document& doc;
@@ -22,11 +61,13 @@ struct DocumentScene::Impl {
   DocumentSceneOptions options;
   int observer = 0;
   struct Entry {
-    LayerData data;                    // keeps borrowed point arrays alive; released after the actor
+    LayerData data;                    // keeps borrowed point arrays alive; released after the actors
     vtkSmartPointer<vtkActor> actor;
+    vtkSmartPointer<vtkActor> lod;     // hairstyles over the segment budget: a strand subset
   };
   std::map<LayerId, Entry> actors;
   std::size_t builds = 0;
+  bool interactive = false;
 
   Impl(Document& d, vtkRenderer* r, std::function<void()> cb, DocumentSceneOptions o)
       : doc(d), renderer(r), onChanged(std::move(cb)), options(o) {}
@@ -35,10 +76,15 @@ struct DocumentScene::Impl {
     if (onChanged) onChanged();
   }
 
+  void removeActors(Entry& e) {
+    renderer->RemoveActor(e.actor);
+    if (e.lod) renderer->RemoveActor(e.lod);
+  }
+
   void drop(LayerId id) {
     auto it = actors.find(id);
     if (it == actors.end()) return;
-    renderer->RemoveActor(it->second.actor);
+    removeActors(it->second);
     actors.erase(it);
   }
 
@@ -49,20 +95,44 @@ struct DocumentScene::Impl {
     return nullptr;
   }
 
-  void applyDisplay(const Layer& layer, vtkActor* a, bool recolor) {
-    a->SetVisibility(layer.display.visible);
-    a->GetProperty()->SetOpacity(layer.display.opacity);
+  void updateVisibility(const Layer& layer, Entry& e) {
+    const bool useLod = interactive && e.lod;
+    e.actor->SetVisibility(layer.display.visible && !useLod);
+    if (e.lod) e.lod->SetVisibility(layer.display.visible && useLod);
+  }
+
+  void applyDisplay(const Layer& layer, Entry& e, bool recolor) {
+    updateVisibility(layer, e);
+    e.actor->GetProperty()->SetOpacity(layer.display.opacity);   // shared with the LOD actor
     if (recolor) {
       if (auto rgb = colorsFor(layer)) {
-        auto* poly = vtkPolyData::SafeDownCast(a->GetMapper()->GetInput());
-        poly->GetPointData()->SetScalars(rgb);
-        poly->Modified();
+        for (vtkActor* a : {e.actor.Get(), e.lod.Get()}) {
+          if (!a) continue;
+          polyOf(a)->GetPointData()->SetScalars(rgb);
+          polyOf(a)->Modified();
+        }
       }
     }
     if (layer.kind() == LayerKind::Mesh) {
       const auto& c = layer.display.solidColor;
-      a->GetProperty()->SetColor(c.x(), c.y(), c.z());
+      e.actor->GetProperty()->SetColor(c.x(), c.y(), c.z());
     }
+  }
+
+  void buildLod(Entry& e) {
+    if (e.lod) renderer->RemoveActor(e.lod);
+    e.lod = nullptr;
+    vtkPolyData* full = polyOf(e.actor);
+    const vtkIdType lines = full->GetNumberOfLines();
+    const vtkIdType segments = full->GetLines()->GetNumberOfConnectivityIds() - lines;
+    const auto budget = vtkIdType(options.interactiveSegmentBudget);
+    if (lines == 0 || budget <= 0 || segments <= budget) return;
+    const vtkIdType k = (segments + budget - 1) / budget;
+    e.lod = vtkSmartPointer<vtkActor>::New();
+    e.lod->SetMapper(makeMapper(everyKthLine(full, k)));
+    e.lod->SetProperty(e.actor->GetProperty());
+    e.lod->SetVisibility(false);
+    renderer->AddActor(e.lod);
   }
 
   void build(const Layer& layer) {
@@ -88,8 +158,7 @@ struct DocumentScene::Impl {
         break;
       }
       case LayerKind::Hairstyle: {
-        const auto& h = *layer.get<Hairstyle>();
-        poly = hairstyleToPolyData(h, true);
+        poly = hairstyleToPolyData(*layer.get<Hairstyle>(), true);
         prop->SetLineWidth(options.hairLineWidth);
         prop->LightingOff();   // lines have no normals; the colour is the data
         break;
@@ -105,20 +174,17 @@ struct DocumentScene::Impl {
         return;   // photos and fields: no 3D actor yet
     }
     if (auto rgb = colorsFor(layer)) poly->GetPointData()->SetScalars(rgb);
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(poly);
-    mapper->SetScalarModeToUsePointData();
-    mapper->SetColorModeToDirectScalars();
-    mapper->SetScalarVisibility(poly->GetPointData()->GetScalars() != nullptr);
-    actor->SetMapper(mapper);
-    applyDisplay(layer, actor, false);
+    actor->SetMapper(makeMapper(poly));
     renderer->AddActor(actor);
-    actors[layer.id] = Entry{layer.data, actor};
+    Entry& e = actors[layer.id];
+    e = Entry{layer.data, actor, nullptr};
+    if (layer.kind() == LayerKind::Hairstyle) buildLod(e);
+    applyDisplay(layer, e, false);
     ++builds;
   }
 
   void rebuildAll() {
-    for (auto& [id, e] : actors) renderer->RemoveActor(e.actor);
+    for (auto& [id, e] : actors) removeActors(e);
     actors.clear();
     for (const auto& l : doc.layers()) build(l);
   }
@@ -135,7 +201,7 @@ struct DocumentScene::Impl {
       case ChangeKind::LayerDisplayChanged: {
         const Layer* l = doc.find(c.layer);
         auto it = actors.find(c.layer);
-        if (l && it != actors.end()) applyDisplay(*l, it->second.actor, true);
+        if (l && it != actors.end()) applyDisplay(*l, it->second, true);
         break;
       }
       case ChangeKind::Reset:
@@ -157,7 +223,7 @@ DocumentScene::DocumentScene(Document& doc, vtkRenderer* renderer, std::function
 
 DocumentScene::~DocumentScene() {
   d_->doc.removeObserver(d_->observer);
-  for (auto& [id, e] : d_->actors) d_->renderer->RemoveActor(e.actor);
+  for (auto& [id, e] : d_->actors) d_->removeActors(e);
 }
 
 vtkActor* DocumentScene::actor(LayerId id) const {
@@ -165,7 +231,37 @@ vtkActor* DocumentScene::actor(LayerId id) const {
   return it == d_->actors.end() ? nullptr : it->second.actor.Get();
 }
 
+vtkActor* DocumentScene::interactiveActor(LayerId id) const {
+  auto it = d_->actors.find(id);
+  return it == d_->actors.end() ? nullptr : it->second.lod.Get();
+}
+
 std::size_t DocumentScene::actorCount() const { return d_->actors.size(); }
 std::size_t DocumentScene::buildCount() const { return d_->builds; }
+
+void DocumentScene::setInteractive(bool on) {
+  if (d_->interactive == on) return;
+  d_->interactive = on;
+  bool any = false;
+  for (auto& [id, e] : d_->actors) {
+    if (!e.lod) continue;
+    if (const Layer* l = d_->doc.find(id)) d_->updateVisibility(*l, e);
+    any = true;
+  }
+  if (any) d_->changed();
+}
+
+bool DocumentScene::isInteractive() const { return d_->interactive; }
+
+void DocumentScene::setInteractiveSegmentBudget(std::size_t segments) {
+  if (d_->options.interactiveSegmentBudget == segments) return;
+  d_->options.interactiveSegmentBudget = segments;
+  for (auto& [id, e] : d_->actors) {
+    const Layer* l = d_->doc.find(id);
+    if (!l || l->kind() != LayerKind::Hairstyle) continue;
+    d_->buildLod(e);
+    d_->updateVisibility(*l, e);
+  }
+}
 
 }  // namespace hairdig

@@ -3,7 +3,10 @@
 // LayerRemoved drops, LayerChanged rebuilds geometry, LayerDisplayChanged updates visibility,
 // opacity and colours without rebuilding geometry, Reset rebuilds everything.
 // Heads and meshes are lit surfaces, hairstyles polylines, point clouds points; photos and
-// fields have no actor yet. Must be used on the GUI thread (the thread that edits the document).
+// fields have no actor yet. While the camera moves (setInteractive(true)), a hairstyle with more
+// segments than the interactive budget is drawn as an evenly spread strand subset (sharing the
+// full actor's points, colours and property), so orbiting stays fluid on slow renderers.
+// Must be used on the GUI thread (the thread that edits the document).
 #pragma once
 
 #include "model/Document.h"
@@ -19,6 +22,9 @@ namespace hairdig {
 struct DocumentSceneOptions {
   float hairLineWidth = 1.f;     // polyline width in pixels
   float pointSize = 2.f;         // point-cloud point size in pixels
+  // Line segments a hairstyle may draw while the camera moves; above it every k-th strand is drawn
+  // (0 = always the full style). A desktop GPU draws 2 M segments at well over 30 frames/s.
+  std::size_t interactiveSegmentBudget = 2000000;
 };
 
 class DocumentScene {
@@ -32,6 +38,12 @@ class DocumentScene {
 
   // The actor of a layer, or nullptr when it has none.
   vtkActor* actor(LayerId id) const;
+  // The strand-subset actor drawn instead while interactive, or nullptr (style within budget).
+  vtkActor* interactiveActor(LayerId id) const;
+  // Camera moving: draw the subsets instead of over-budget hairstyles.
+  void setInteractive(bool on);
+  bool isInteractive() const;
+  void setInteractiveSegmentBudget(std::size_t segments);
   std::size_t actorCount() const;
   // Number of full geometry builds so far (tests check that display changes do not rebuild).
   std::size_t buildCount() const;

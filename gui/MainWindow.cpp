@@ -37,6 +37,9 @@ struct DemoResult {
 // Height (mm, from the crown down) of the part of a head that camera framing aims at: head and
 // neck, so a bust's torso does not shrink the hair in view.
 constexpr float kHeadFocusHeight = 280.f;
+// Hair segments drawn while the camera moves on a software renderer (Mesa llvmpipe draws about
+// 1.5 M line segments per second on one core).
+constexpr std::size_t kSoftwareSegmentBudget = 60000;
 // At most this many points of one layer enter the framing sample.
 constexpr std::size_t kFocusSamplesPerLayer = 20000;
 
@@ -78,8 +81,12 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   statusBar()->addWidget(progressBar_);
   statusBar()->addPermanentWidget(countsLabel_);
   statusBar()->addPermanentWidget(frameLabel_);
-  connect(viewport_, &Viewport3D::frameRendered, this,
-          [this](double ms) { frameLabel_->setText(QString("%1 ms/frame").arg(ms, 0, 'f', 1)); });
+  connect(viewport_, &Viewport3D::frameRendered, this, [this](double ms) {
+    frameLabel_->setText(QString("%1 ms/frame").arg(ms, 0, 'f', 1));
+    if (viewport_->isSoftwareRenderer()) scene_->setInteractiveSegmentBudget(kSoftwareSegmentBudget);
+  });
+  connect(viewport_, &Viewport3D::interactionStarted, this, [this] { scene_->setInteractive(true); });
+  connect(viewport_, &Viewport3D::interactionFinished, this, [this] { scene_->setInteractive(false); });
 
   createActions();
   updateCounts();

@@ -194,7 +194,7 @@ vtkSmartPointer<vtkUnsignedCharArray> hairstyleColors(const Hairstyle& style, co
         const float variation = 0.88f + 0.24f * float(splitmix64(s + 7) % 1000) / 1000.f;
         for (std::size_t p = b; p < e; ++p) {
           const float t = n < 2 ? 1.f : float(p - b) / float(n - 1);
-          const float shade = variation * (0.55f + 0.45f * std::sqrt(t));
+          const float shade = variation * (0.45f + 0.4f * std::sqrt(t));
           putColor(dst + 3 * p, display.solidColor * shade);
         }
       }

@@ -20,6 +20,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QTimer>
 #include <QWheelEvent>
 
 #include <Eigen/Geometry>
@@ -67,6 +68,8 @@ struct Viewport3D::Impl {
   QString rendererName;    // GL_RENDERER of the context
   bool software = false;   // Mesa's software rasterisers
   std::vector<Eigen::Vector3f> focus;   // empty: frame all visible props
+  bool interacting = false;
+  QTimer wheelTimer;   // a wheel burst ends when no step came for this long
 
   void onMakeCurrent(vtkObject*, unsigned long, void*) {
     // VTK releases or allocates GL resources outside paintGL (e.g. when an actor is removed).
@@ -228,6 +231,9 @@ Viewport3D::Viewport3D(QWidget* parent, Viewport3DOptions options)
   d_->options = options;
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(160, 120);
+  d_->wheelTimer.setSingleShot(true);
+  d_->wheelTimer.setInterval(250);
+  connect(&d_->wheelTimer, &QTimer::timeout, this, &Viewport3D::endInteraction);
   d_->window->SetOwnContext(false);
   d_->window->SetFrameBlitModeToNoBlit();
   d_->window->AddObserver(vtkCommand::WindowMakeCurrentEvent, d_.get(), &Impl::onMakeCurrent);
@@ -307,6 +313,21 @@ double Viewport3D::lastFrameMilliseconds() const { return d_->lastFrameMs; }
 int Viewport3D::framesRendered() const { return d_->frames; }
 QString Viewport3D::glRendererName() const { return d_->rendererName; }
 int Viewport3D::multiSamples() const { return d_->window->GetMultiSamples(); }
+bool Viewport3D::isSoftwareRenderer() const { return d_->software; }
+
+void Viewport3D::beginInteraction() {
+  if (d_->interacting) return;
+  d_->interacting = true;
+  emit interactionStarted();
+}
+
+void Viewport3D::endInteraction() {
+  d_->wheelTimer.stop();
+  if (!d_->interacting) return;
+  d_->interacting = false;
+  emit interactionFinished();
+  requestRender();
+}
 
 void Viewport3D::requestRender() { update(); }
 
@@ -363,6 +384,7 @@ void Viewport3D::mousePressEvent(QMouseEvent* e) {
   else if (e->button() == Qt::MiddleButton) d_->drag = DragMode::Pan;
   else if (e->button() == Qt::RightButton) d_->drag = DragMode::Zoom;
   else d_->drag = DragMode::None;
+  if (d_->drag != DragMode::None) beginInteraction();
   e->accept();
 }
 
@@ -385,12 +407,17 @@ void Viewport3D::mouseMoveEvent(QMouseEvent* e) {
 
 void Viewport3D::mouseReleaseEvent(QMouseEvent* e) {
   d_->drag = DragMode::None;
+  endInteraction();
   e->accept();
 }
 
 void Viewport3D::wheelEvent(QWheelEvent* e) {
   const double notches = e->angleDelta().y() / 120.0;
   if (notches == 0.0) return;
+  if (d_->drag == DragMode::None) {
+    beginInteraction();
+    d_->wheelTimer.start();
+  }
   d_->dolly(std::pow(d_->options.wheelDollyFactor, notches));
   d_->userMoved = true;
   requestRender();

@@ -67,6 +67,8 @@ class Viewport3D : public QOpenGLWidget {
   // GL_RENDERER of the context (empty before the first show) and the MSAA samples in use.
   QString glRendererName() const;
   int multiSamples() const;
+  // True on Mesa's software rasterisers (llvmpipe, softpipe, swrast); known after the first show.
+  bool isSoftwareRenderer() const;
 
  public slots:
   // Schedules a repaint (coalesced by Qt).
@@ -74,6 +76,10 @@ class Viewport3D : public QOpenGLWidget {
 
  signals:
   void frameRendered(double milliseconds);
+  // The camera starts / stops moving under the mouse (drag, or a burst of wheel steps); scenes
+  // may draw a lighter level of detail in between.
+  void interactionStarted();
+  void interactionFinished();
 
  protected:
   void initializeGL() override;
@@ -88,6 +94,8 @@ class Viewport3D : public QOpenGLWidget {
  private:
   // Frees VTK's GL resources while the context still exists (context teardown or destruction).
   void releaseGraphics();
+  void beginInteraction();
+  void endInteraction();
 
   struct Impl;
   std::unique_ptr<Impl> d_;

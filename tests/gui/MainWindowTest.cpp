@@ -100,6 +100,7 @@ class MainWindowTest : public QObject {
   void orientationColoursAreAbsoluteTangents();
   void largeHairstyleConvertsQuickly();
   void documentSceneRebuildsOnlyWhatChanged();
+  void documentSceneDrawsASubsetWhileInteractive();
   void firstWindowShowsHeadAndHair();
   void mouseNavigationMovesTheCamera();
 };
@@ -212,6 +213,47 @@ void MainWindowTest::documentSceneRebuildsOnlyWhatChanged() {
   QVERIFY(changes >= 4);
 }
 
+void MainWindowTest::documentSceneDrawsASubsetWhileInteractive() {
+  Hairstyle h;
+  std::vector<Vec3f> pts(11);
+  for (int s = 0; s < 10; ++s) {
+    for (int k = 0; k < 11; ++k) pts[k] = Vec3f(float(s), -float(k), 0.f);
+    h.addStrand(pts);
+  }
+  Document doc;
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  DocumentSceneOptions o;
+  o.interactiveSegmentBudget = 30;   // 100 segments -> every 4th strand
+  DocumentScene scene(doc, renderer, {}, o);
+  Layer layer;
+  layer.data = std::make_shared<const Hairstyle>(h);
+  const LayerId id = doc.insertLayer(layer);
+  vtkActor* full = scene.actor(id);
+  vtkActor* lod = scene.interactiveActor(id);
+  QVERIFY(full && lod);
+  auto* lodPoly = vtkPolyData::SafeDownCast(lod->GetMapper()->GetInput());
+  auto* fullPoly = vtkPolyData::SafeDownCast(full->GetMapper()->GetInput());
+  QCOMPARE(lodPoly->GetNumberOfLines(), vtkIdType(3));
+  QVERIFY(lodPoly->GetPoints() == fullPoly->GetPoints());   // shared, not copied
+  QVERIFY(full->GetVisibility() && !lod->GetVisibility());
+  scene.setInteractive(true);
+  QVERIFY(!full->GetVisibility() && lod->GetVisibility());
+  LayerDisplay d = doc.find(id)->display;
+  d.colorMode = "cluster";
+  doc.setLayerDisplay(id, d);
+  QVERIFY(lodPoly->GetPointData()->GetScalars() == fullPoly->GetPointData()->GetScalars());
+  d.visible = false;
+  doc.setLayerDisplay(id, d);
+  QVERIFY(!full->GetVisibility() && !lod->GetVisibility());   // hidden stays hidden
+  d.visible = true;
+  doc.setLayerDisplay(id, d);
+  scene.setInteractive(false);
+  QVERIFY(full->GetVisibility() && !lod->GetVisibility());
+  scene.setInteractiveSegmentBudget(0);
+  QVERIFY(scene.interactiveActor(id) == nullptr);
+  QCOMPARE(renderer->GetActors()->GetNumberOfItems(), 1);
+}
+
 void MainWindowTest::firstWindowShowsHeadAndHair() {
   MainWindow w;   // the real start-up path: hairstyle generated in the background
   QSignalSpy ready(&w, &MainWindow::demoSceneReady);
@@ -248,6 +290,24 @@ void MainWindowTest::firstWindowShowsHeadAndHair() {
   qInfo("GL renderer: %s, MSAA samples %d", qPrintable(vp->glRendererName()), vp->multiSamples());
   qInfo("default scene: %.1f ms per VTK frame, %.1f ms per frame including Qt (%dx%d)", sum / frames,
         double(wall.elapsed()) / frames, vp->width(), vp->height());
+
+  // While orbiting, an over-budget hairstyle draws a strand subset (software renderers).
+  {
+    const QPoint c = vp->rect().center();
+    QTest::mousePress(vp, Qt::LeftButton, Qt::NoModifier, c);
+    double orbitSum = 0;
+    for (int i = 1; i <= frames; ++i) {
+      const int n = vp->framesRendered();
+      QTest::mouseMove(vp, c + QPoint(4 * i, 0));
+      QTRY_VERIFY_WITH_TIMEOUT(vp->framesRendered() > n, 20000);
+      orbitSum += vp->lastFrameMilliseconds();
+    }
+    QTest::mouseRelease(vp, Qt::LeftButton, Qt::NoModifier, c + QPoint(4 * frames, 0));
+    qInfo("orbiting: %.1f ms per VTK frame", orbitSum / frames);
+    vp->resetCamera();
+    const int n = vp->framesRendered();
+    QTRY_VERIFY_WITH_TIMEOUT(vp->framesRendered() > n, 20000);
+  }
 
   const QImage img = vp->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
   QVERIFY(!img.isNull());
@@ -291,9 +351,12 @@ void MainWindowTest::mouseNavigationMovesTheCamera() {
   const double distance = cam->GetDistance();
 
   const QPoint c = vp->rect().center();
+  QSignalSpy started(vp, &Viewport3D::interactionStarted), finished(vp, &Viewport3D::interactionFinished);
   QTest::mousePress(vp, Qt::LeftButton, Qt::NoModifier, c);
+  QCOMPARE(started.count(), 1);
   QTest::mouseMove(vp, c + QPoint(100, 0));
   QTest::mouseRelease(vp, Qt::LeftButton, Qt::NoModifier, c + QPoint(100, 0));
+  QCOMPARE(finished.count(), 1);
   cam->GetDirectionOfProjection(dop);
   QVERIFY(std::abs(dop[0]) > 0.3);   // orbited about the vertical axis by ~40 degrees
   QVERIFY(std::abs(dop[1]) < 1e-6);
@@ -304,6 +367,8 @@ void MainWindowTest::mouseNavigationMovesTheCamera() {
                     Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(vp, &wheel);
   QVERIFY(cam->GetDistance() < distance * 0.95);   // wheel forward zooms in
+  QCOMPARE(started.count(), 2);
+  QVERIFY(finished.wait(2000));   // a wheel burst ends after a short pause
 
   double fp[3];
   cam->GetFocalPoint(fp);
