@@ -99,7 +99,7 @@ TEST_P(EveryPreset, RootedOnTheScalpOutsideTheHeadAndOrdered) {
   // A root on a hairline face may snap to a neighbouring non-scalp face.
   EXPECT_LE(rootOnSkin, kStrands / 100);
   EXPECT_LE(inward, kStrands / 200);
-  EXPECT_LE(inside, h.pointCount() / 1000) << inside << " of " << h.pointCount() << " points inside the head";
+  EXPECT_LE(inside, h.pointCount() / 10000) << inside << " of " << h.pointCount() << " points inside the head";
   // Nothing flies away: every point within the bust's neighbourhood.
   Eigen::Vector3f lo, hi;
   ASSERT_TRUE(h.bounds(lo, hi));
