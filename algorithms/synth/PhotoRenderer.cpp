@@ -202,10 +202,35 @@ RenderedPhoto renderPhoto(const Hairstyle& hair, const HeadModel& head, const Ph
     n -= n.dot(T) * T;
     hairNormal[k] = n.norm() > 1e-6f ? n.normalized() : anyNormalTo(T);
   });
-  tbb::parallel_for(std::size_t(0), mesh.vertices.size(), [&](std::size_t v) {
+  // Cavity occlusion of the skin (eye sockets, nostrils, lips, ears): how far the one-ring
+  // centroid lies above the vertex along its normal relative to the ring size, smoothed twice over
+  // the ring so the tessellation does not show.
+  const std::size_t nv = mesh.vertices.size();
+  std::vector<Eigen::Vector3f> ringSum(nv, Eigen::Vector3f::Zero());
+  std::vector<float> ringCount(nv, 0.f), cavity(nv, 0.f), smoothed(nv, 0.f);
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      ringSum[f[k]] += mesh.vertices[f[(k + 1) % 3]] + mesh.vertices[f[(k + 2) % 3]];
+      ringCount[f[k]] += 2.f;
+    }
+  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
+    if (ringCount[v] == 0) return;
+    const Eigen::Vector3f d = ringSum[v] / ringCount[v] - mesh.vertices[v];
+    const float along = d.dot(mesh.normals[v]);
+    cavity[v] = std::max(0.f, along / ((d - along * mesh.normals[v]).norm() + 0.5f));
+  });
+  for (int pass = 0; pass < 2; ++pass) {
+    std::fill(smoothed.begin(), smoothed.end(), 0.f);
+    for (const auto& f : mesh.faces)
+      for (int k = 0; k < 3; ++k) smoothed[f[k]] += cavity[f[(k + 1) % 3]] + cavity[f[(k + 2) % 3]];
+    for (std::size_t v = 0; v < nv; ++v)
+      if (ringCount[v] > 0) cavity[v] = 0.5f * cavity[v] + 0.5f * smoothed[v] / ringCount[v];
+  }
+  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
     const Eigen::Vector3f& p = mesh.vertices[v];
     skinKey[v] = keyTransmittance(p);
-    skinAo[v] = occlusion(p + 2.5f * mesh.normals[v], 1.3f * aoScale);
+    skinAo[v] = std::clamp(1.f - o.cavityStrength * cavity[v], 0.35f, 1.f) *
+                occlusion(p + 2.5f * mesh.normals[v], 1.3f * aoScale);
   });
 
   // ---- G-buffer

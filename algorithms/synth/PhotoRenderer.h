@@ -46,6 +46,7 @@ struct PhotoRenderOptions {
   float primaryStrength = 0.24f, secondaryStrength = 0.45f;
   float shadowDepthMm = 5.f;       // path through typical-density hair at which key light falls to 1/e
   float aoStrength = 0.9f;         // ambient occlusion strength of dense hair (0 = off)
+  float cavityStrength = 2.f;      // darkening of concave skin (eye sockets, lips, ears; 0 = off)
   float shadowVoxelMm = 3.f;       // voxel size of the density grid used for shadows and occlusion
   float shadowMarchMm = 80.f;      // how far toward the key light hair can shadow a point (mm)
   int maskClosingPx = 1;           // radius of the morphological closing that fills the hair mask
