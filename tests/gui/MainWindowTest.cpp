@@ -103,7 +103,23 @@ class MainWindowTest : public QObject {
   void documentSceneDrawsASubsetWhileInteractive();
   void firstWindowShowsHeadAndHair();
   void mouseNavigationMovesTheCamera();
+  void closingWhileGeneratingIsSafe();
 };
+
+void MainWindowTest::closingWhileGeneratingIsSafe() {
+  QElapsedTimer timer;
+  timer.start();
+  {
+    MainWindowOptions o;
+    o.demo.strands = 200000;   // long enough to still be running when the window goes
+    MainWindow w(o);
+    w.show();
+    QVERIFY(w.isBusy());
+    QTest::qWait(200);
+  }   // the destructor cancels the job and waits for it
+  qInfo("window closed %lld ms after opening, mid-generation", qint64(timer.elapsed()));
+  QVERIFY(timer.elapsed() < 20000);
+}
 
 void MainWindowTest::hairstylePolyDataHasOneLinePerDrawableStrand() {
   const Hairstyle h = twoStrands();
