@@ -3,9 +3,11 @@
 // cap). The shape is a smooth signed-distance function (polynomial smooth-min unions of ellipsoids,
 // capsules and round cones, smooth subtraction for the eye sockets and ear bowls) in millimetres,
 // y up, face toward +z, cranium centre at the origin (crown y ~ +110, chin y ~ -120, shoulders
-// y ~ -240..-300, torso cut at y = -340). It is polygonised by marching tetrahedra (Kuhn
-// subdivision of a narrow-band grid, watertight and manifold by construction) and simplified with
-// OpenMesh's multiple-choice quadric decimater, giving a closed, outward-oriented genus-0 mesh.
+// y ~ -240..-300, torso cut at y = -340). It is polygonised on a narrow-band grid by surface nets
+// (one quad per sign-changing grid edge, vertices projected onto the zero level); if that meets an
+// ambiguous cell (non-manifold), marching tetrahedra on the Kuhn subdivision (watertight and
+// manifold by construction) is used instead. OpenMesh's multiple-choice quadric decimater with a
+// normal-flip guard then reduces it to targetFaces, giving a closed, outward-oriented genus-0 mesh.
 // scalpWeight is a smooth step across an anatomical hairline: forehead hairline ~70 mm above the
 // brow, receding temples, sideburns, around the top of the ears and down to the nape.
 #pragma once

@@ -27,26 +27,32 @@ float extent(const TriangleMesh& m, int c, bool maxSide, Pred pred) {
 
 }  // namespace
 
+// Every edge shared by exactly two faces using it in opposite directions, Euler characteristic 2,
+// no zero-area face, positive volume.
+static void expectClosedGenusZero(const TriangleMesh& m) {
+  std::map<std::pair<int, int>, int> directed;
+  int degenerate = 0;
+  for (const auto& f : m.faces) {
+    degenerate += !((m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]).norm() > 0.f);
+    for (int e = 0; e < 3; ++e) directed[{f[e], f[(e + 1) % 3]}]++;
+  }
+  EXPECT_EQ(degenerate, 0);
+  int bad = 0;
+  for (const auto& [edge, count] : directed) bad += count != 1 || directed.count({edge.second, edge.first}) != 1;
+  EXPECT_EQ(bad, 0);
+  const long euler = long(m.vertices.size()) - long(directed.size() / 2) + long(m.faces.size());
+  EXPECT_EQ(euler, 2);
+  EXPECT_GT(m.volume(), 5e6f);  // positive (outward) and roughly a bust: ~10 litres
+  EXPECT_LT(m.volume(), 2e7f);
+}
+
 TEST(DefaultHead, ClosedOrientedGenusZeroMesh) {
   const HeadModel& head = defaultHead();
   const TriangleMesh& m = head.mesh;
   ASSERT_NO_THROW(head.checkInvariants());
   EXPECT_GE(m.faces.size(), 20000u);
   EXPECT_LE(m.faces.size(), 60000u);
-  std::map<std::pair<int, int>, int> directed;
-  for (const auto& f : m.faces) {
-    EXPECT_GT((m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]).norm(), 0.f);
-    for (int e = 0; e < 3; ++e) directed[{f[e], f[(e + 1) % 3]}]++;
-  }
-  // Every edge is shared by exactly two faces that use it in opposite directions.
-  for (const auto& [edge, count] : directed) {
-    EXPECT_EQ(count, 1);
-    EXPECT_EQ(directed.count({edge.second, edge.first}), 1u);
-  }
-  const long euler = long(m.vertices.size()) - long(directed.size() / 2) + long(m.faces.size());
-  EXPECT_EQ(euler, 2);
-  EXPECT_GT(m.volume(), 5e6f);  // positive (outward) and roughly a bust: ~10 litres
-  EXPECT_LT(m.volume(), 2e7f);
+  expectClosedGenusZero(m);
   EXPECT_EQ(m.normals.size(), m.vertices.size());
 }
 
@@ -156,6 +162,7 @@ TEST(DefaultHead, CachedOnceThreadSafelyAndBuildsQuickly) {
   const HeadModel coarse = buildDefaultHead({.gridSpacing = 6.f, .targetFaces = 0});
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("default head at 6 mm without decimation: %zu faces in %.3f s\n", coarse.mesh.faces.size(), s);
-  EXPECT_GT(coarse.mesh.volume(), 5e6f);
+  // At 6 mm surface nets meet ambiguous cells; the marching-tetrahedra fallback must be closed too.
+  expectClosedGenusZero(coarse.mesh);
   EXPECT_LT(s, 5.0);
 }
