@@ -171,8 +171,10 @@ void MainWindow::createActions() {
   view->addSeparator();
   QMenu* colour = view->addMenu("Hair &colour");
   auto* group = new QActionGroup(this);
-  for (const char* mode : {"orientation", "solid", "cluster"}) {
-    QAction* a = colour->addAction(QString(mode).replace(0, 1, QString(mode).left(1).toUpper()));
+  const std::pair<const char*, const char*> modes[] = {
+      {"orientation", "&Orientation (|tangent| as RGB)"}, {"solid", "&Solid"}, {"cluster", "&Per strand"}};
+  for (const auto& [mode, label] : modes) {
+    QAction* a = colour->addAction(label);
     a->setCheckable(true);
     a->setChecked(std::string(mode) == LayerDisplay().colorMode);
     group->addAction(a);
