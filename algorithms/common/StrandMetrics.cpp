@@ -161,6 +161,7 @@ void validate(const EvalOptions& o) {
   if (!(o.rootDistanceMm >= 0) || !std::isfinite(o.rootDistanceMm)) bad("root distance must be >= 0 mm");
   if (!(o.lengthBinMm > 0) || !std::isfinite(o.lengthBinMm)) bad("length bin must be a positive number of mm");
   if (o.rootPlaneNeighbours < 1) bad("root plane neighbours must be >= 1");
+  if (!(o.insideToleranceMm >= 0) || !std::isfinite(o.insideToleranceMm)) bad("inside tolerance must be >= 0 mm");
   if (o.visible) {
     if (o.visible->hasOrientations() && o.visible->orientations.size() != o.visible->size())
       bad("visible cloud has a wrong number of orientations");
@@ -365,7 +366,7 @@ EvalResult evaluateStrands(const Hairstyle& pred, const Hairstyle& truth, const 
         const Vec3& p = P.positions[i];
         // Outside the bounding box means outside the mesh; skip the exact test.
         if ((p.array() <= lo.array()).any() || (p.array() >= hi.array()).any()) continue;
-        inside[i] = head.inside(p);
+        inside[i] = head.inside(p) && head.unsignedDistance(p) > options.insideToleranceMm;
       }
     });
     std::size_t n = 0;

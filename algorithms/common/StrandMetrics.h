@@ -19,7 +19,8 @@
 //   sampled by the truth roots (distance to the nearest truth root, or, when the root projects
 //   inside the footprint of its rootPlaneNeighbours nearest truth roots, the smaller distance to
 //   their least-squares plane, so sparse roots do not count as far).
-// - inside_head_fraction: fraction of predicted points strictly inside the head mesh; 0 with
+// - inside_head_fraction: fraction of predicted points inside the head mesh deeper than
+//   insideToleranceMm (a root lying on the scalp is not a penetration); 0 with
 //   insideHeadKnown = false without a head.
 // - length_histogram_distance: total variation distance 0.5 * sum |p_i - q_i| between the
 //   normalised histograms of strand lengths (bins of lengthBinMm starting at 0); 0 = same
@@ -63,6 +64,7 @@ struct EvalOptions {
   float rootDistanceMm = 5.f;     // mm, a root within this of the scalp counts as rooted
   float lengthBinMm = 10.f;       // mm, width of the strand-length histogram bins
   int rootPlaneNeighbours = 8;    // truth roots used for the local scalp plane (no head)
+  float insideToleranceMm = 0.5f; // mm, points less deep than this inside the head count as on it
 };
 
 struct ThresholdScores {

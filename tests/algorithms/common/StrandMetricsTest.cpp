@@ -341,3 +341,22 @@ TEST(StrandMetrics, EmptyInputs) {
   EXPECT_DOUBLE_EQ(b.thresholds[0].precision, 0.0);
   EXPECT_DOUBLE_EQ(b.rootedFraction, 0.0);
 }
+
+TEST(StrandMetrics, PointsOnTheHeadSurfaceAreNotInside) {
+  const HeadModel head = sphereHead(100.f);
+  const TriangleMesh world = head.worldMesh();
+  // A root exactly on a face centre, 0.2 mm below it and 2 mm below it, along the outward direction.
+  const auto& f = world.faces.front();
+  const Vector3f c = (world.vertices[f[0]] + world.vertices[f[1]] + world.vertices[f[2]]) / 3.f;
+  const Vector3f n = c.normalized();   // outward: the sphere is centred at the origin
+  Hairstyle pred, truth;
+  pred.addStrand(std::vector<Vector3f>{c, c + 10.f * n});
+  pred.addStrand(std::vector<Vector3f>{c - 0.2f * n, c + 10.f * n});
+  pred.addStrand(std::vector<Vector3f>{c - 2.f * n, c + 10.f * n});
+  truth.addStrand(std::vector<Vector3f>{c, c + 10.f * n});
+  EvalOptions o;
+  o.head = &head;
+  EXPECT_DOUBLE_EQ(eval(pred, truth, o).insideHeadFraction, 1.0 / 6.0);   // only the 2 mm deep root
+  o.insideToleranceMm = 0.1f;   // now the 0.2 mm deep root counts too
+  EXPECT_DOUBLE_EQ(eval(pred, truth, o).insideHeadFraction, 2.0 / 6.0);
+}

@@ -1,0 +1,185 @@
+// End-to-end checks of the `hairdig` executable: the commands a TD or a regression script runs,
+// their exit codes, messages and JSON outputs.
+#include "io/StrandIO.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace hairdig;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string binary() {
+  if (const char* b = std::getenv("HAIRDIG_BINARY")) return b;
+  return HAIRDIG_BINARY;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("hairdig-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + binary() + "' --quiet " + args + " >'" +
+                            out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+  // Writes a small ground truth once per test.
+  void synthTruth(const std::string& name, const std::string& preset = "wavy", int strands = 400) {
+    Result r = run("synth hairstyle --preset " + preset + " --strands " + std::to_string(strands) +
+                   " --seed 3 --out " + name);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+
+  fs::path dir_;
+};
+
+double f1At(const nlohmann::json& j, int i) { return j["thresholds"][i]["f1"].get<double>(); }
+
+}  // namespace
+
+TEST_F(Cli, SynthHairstyleGivesRootedStrandsOfHundredSamples) {
+  synthTruth("t.hair", "wavy", 500);
+  Hairstyle h = loadHairstyle(path("t.hair").string());
+  ASSERT_EQ(h.strandCount(), 500u);
+  for (std::size_t i = 0; i < h.strandCount(); ++i) ASSERT_EQ(h.strandSize(i), 100u);
+  Result r = run("eval --pred t.hair --truth t.hair");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j["rooted_fraction"].get<double>(), 1.0);
+  EXPECT_LT(j["inside_head_fraction"].get<double>(), 0.001);
+  EXPECT_EQ(j["strands"].get<int>(), 500);
+  EXPECT_EQ(j["points"].get<int>(), 50000);
+}
+
+TEST_F(Cli, EvalOfItselfIsPerfectAndOfAShiftedCopyIsNot) {
+  synthTruth("t.hair");
+  Hairstyle h = loadHairstyle(path("t.hair").string());
+  h.transform(1.f, Vec3f(3.f, 0.f, 0.f));
+  saveHairstyle(path("shifted.hair").string(), h);
+
+  Result self = run("eval --pred t.hair --truth t.hair");
+  ASSERT_EQ(self.code, 0) << self.err;
+  auto js = nlohmann::json::parse(self.out);
+  ASSERT_EQ(js["thresholds"].size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(f1At(js, i), 1.0);
+  EXPECT_TRUE(js["thresholds"][0]["recall_visible"].is_null());
+  EXPECT_EQ(js["thresholds"][0]["distance_mm"].get<double>(), 2.0);
+  EXPECT_EQ(js["thresholds"][2]["angle_deg"].get<double>(), 40.0);
+
+  Result sh = run("eval --pred shifted.hair --truth t.hair");
+  ASSERT_EQ(sh.code, 0) << sh.err;
+  auto jh = nlohmann::json::parse(sh.out);
+  EXPECT_LT(f1At(jh, 0), 0.5);
+  EXPECT_GT(f1At(jh, 2), 0.9);
+}
+
+TEST_F(Cli, DataHairDataRoundTripIsExact) {
+  synthTruth("t.hair", "straight-long", 200);
+  ASSERT_EQ(run("convert t.hair a.data").code, 0);
+  Result r1 = run("convert a.data b.hair");
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  Result r2 = run("convert b.hair c.data");
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  const std::string a = slurp(path("a.data")), c = slurp(path("c.data"));
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == c) << "the .data -> .hair -> .data round trip changed bytes";
+  // And the metres were read as metres: the hairstyle is head-sized in mm.
+  Hairstyle h = loadHairstyle(path("a.data").string());
+  Vec3f lo, hi;
+  ASSERT_TRUE(h.bounds(lo, hi));
+  EXPECT_GT((hi - lo).maxCoeff(), 100.f);
+  EXPECT_LT((hi - lo).maxCoeff(), 1000.f);
+}
+
+TEST_F(Cli, TruncatedAndGarbageFilesExitTwoNamingTheFile) {
+  synthTruth("t.hair");
+  const std::string bytes = slurp(path("t.hair"));
+  {
+    std::ofstream(path("cut.hair"), std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() / 2));
+    std::ofstream(path("garbage.data"), std::ios::binary) << "this is not a hairstyle at all, just text\n";
+  }
+  Result r = run("eval --pred cut.hair --truth t.hair");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cut.hair"), std::string::npos) << r.err;
+  Result g = run("convert garbage.data out.hair");
+  EXPECT_EQ(g.code, 2);
+  EXPECT_NE(g.err.find("garbage.data"), std::string::npos) << g.err;
+  EXPECT_FALSE(fs::exists(path("out.hair"))) << "no half-written output";
+}
+
+TEST_F(Cli, BadArgumentsAndUnknownCommandsExitTwo) {
+  EXPECT_EQ(run("no-such-command").code, 2);
+  EXPECT_EQ(run("synth hairstyle --preset no-such-preset --out x.hair").code, 2);
+  EXPECT_EQ(run("synth hairstyle --strands -5 --out x.hair").code, 2);
+  EXPECT_EQ(run("eval --pred missing.hair --truth missing.hair").code, 2);
+  EXPECT_EQ(run("capture").code, 2);
+  for (const char* c : {"demo", "synth", "synth hairstyle", "synth scan", "synth photo", "eval", "convert", "run"})
+    EXPECT_EQ(run(std::string(c) + " --help").code, 0) << c;
+}
+
+TEST_F(Cli, ReportListsStagesWithTimings) {
+  Result r = run("--report r.json synth hairstyle --preset curly --strands 100 --out t.hair");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(slurp(path("r.json")));
+  EXPECT_EQ(j["command"], "synth");
+  ASSERT_FALSE(j["stages"].empty());
+  EXPECT_EQ(j["stages"][0]["name"], "synthesize hairstyle");
+  EXPECT_EQ(j["stages"][0]["strands"], 100);
+  EXPECT_GE(j["total_seconds"].get<double>(), j["stages"][0]["seconds"].get<double>());
+}
+
+TEST_F(Cli, RunReplaysAPipelineAndStopsAtTheFirstFailure) {
+  fs::create_directories(path("job"));
+  {
+    std::ofstream(path("job/p.json")) << R"({"format": "hairdig-pipeline", "version": 1, "steps": [
+      {"command": "synth", "args": ["hairstyle", "--preset", "bob-bangs", "--strands", "150", "--out", "t.hair"]},
+      {"command": "convert", "args": ["t.hair", "t.usda"]}]})";
+    std::ofstream(path("job/bad.json")) << R"({"format": "hairdig-pipeline", "version": 1, "steps": [
+      {"command": "convert", "args": ["nothing.hair", "x.usda"]},
+      {"command": "synth", "args": ["hairstyle", "--out", "never.hair"]}]})";
+  }
+  Result r = run("--report rep.json run job/p.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(path("job/t.hair")));
+  EXPECT_TRUE(fs::exists(path("job/t.usda")));
+  auto j = nlohmann::json::parse(slurp(path("rep.json")));
+  EXPECT_EQ(j["stages"].size(), 3u);   // synthesize, write, convert
+  Result b = run("run job/bad.json");
+  EXPECT_EQ(b.code, 2);
+  EXPECT_NE(b.err.find("step 1"), std::string::npos) << b.err;
+  EXPECT_FALSE(fs::exists(path("job/never.hair")));
+}
