@@ -95,11 +95,13 @@ float bodyOnly(const V3& p) {
   float torso = capsule(m, V3(30.f, -205.f, -24.f), V3(158.f, -266.f, -18.f), 36.f);
   torso = smin(torso, capsule(p, V3(-150.f, -284.f, -16.f), V3(150.f, -284.f, -16.f), 42.f), 25.f);
   torso = smin(torso, ellipsoid(p, V3(0.f, -352.f, -6.f), V3(172.f, 100.f, 104.f)), 30.f);
-  torso = smin(torso, capsule(m, V3(176.f, -292.f, -16.f), V3(190.f, -380.f, -16.f), 44.f), 15.f);
+  // Chest and back continue below the shoulders so long hair lies on the body, not below it.
+  torso = smin(torso, ellipsoid(p, V3(0.f, -450.f, -6.f), V3(160.f, 150.f, 100.f)), 30.f);
+  torso = smin(torso, capsule(m, V3(176.f, -292.f, -16.f), V3(186.f, -480.f, -16.f), 44.f), 15.f);
   return smin(neck, torso, 40.f);
 }
 
-constexpr float kCutY = -340.f;
+constexpr float kCutY = -470.f;
 
 // Piecewise-smooth hairline height over the azimuth |atan2(x, z)| in degrees.
 float hairlineHeight(float azimuthDeg) {

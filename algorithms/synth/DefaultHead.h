@@ -22,7 +22,7 @@ namespace hairdig {
 
 struct DefaultHeadOptions {
   float gridSpacing = 3.5f;           // polygonisation grid spacing (mm); smaller = finer
-  std::size_t targetFaces = 50000;    // triangle count after decimation (0 = no decimation)
+  std::size_t targetFaces = 60000;    // triangle count after decimation (0 = no decimation)
   float hairlineWidth = 8.f;          // width (mm) of the smooth 0..1 scalp-weight transition
   float hairlineRaise = 0.f;          // moves the whole hairline up (+) or down (-) (mm)
 };

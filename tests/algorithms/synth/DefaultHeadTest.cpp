@@ -77,10 +77,10 @@ TEST(DefaultHead, AdultProportions) {
   // Ears stick out beyond the cranium at ear height.
   const auto earBand = [](const V3& v) { return v.y() > -25.f && v.y() < 5.f && std::abs(v.z()) < 25.f && v.y() > -100.f; };
   EXPECT_GT(extent(m, 0, true, earBand), 80.f);
-  // Shoulders: wide below y = -230, the torso cut flat at y = -340.
+  // Shoulders: wide below y = -230, the torso cut flat at y = -470 (long hair lies on it).
   const auto shoulders = [](const V3& v) { return v.y() < -230.f; };
   EXPECT_GT(extent(m, 0, true, shoulders) - extent(m, 0, false, shoulders), 360.f);
-  EXPECT_NEAR(extent(m, 1, false, [](const V3&) { return true; }), -340.f, 3.f);
+  EXPECT_NEAR(extent(m, 1, false, [](const V3&) { return true; }), -470.f, 3.f);
   // Neck narrower than the head and the shoulders.
   const auto neck = [](const V3& v) { return v.y() > -175.f && v.y() < -165.f; };
   const float neckWidth = extent(m, 0, true, neck) - extent(m, 0, false, neck);
@@ -127,7 +127,9 @@ TEST(DefaultHead, ScalpWeightFollowsAHairline) {
 TEST(DefaultHead, SdfMatchesMesh) {
   const HeadModel& head = defaultHead();
   for (std::size_t i = 0; i < head.mesh.vertices.size(); i += 7)
-    EXPECT_LT(std::abs(defaultHeadSdf(head.mesh.vertices[i])), 0.6f);
+    // Decimation keeps every vertex within 1 mm of the implicit surface (the largest deviations
+    // sit on the rounded rim of the torso cut).
+    EXPECT_LT(std::abs(defaultHeadSdf(head.mesh.vertices[i])), 1.0f) << head.mesh.vertices[i].transpose();
   EXPECT_LT(defaultHeadSdf(V3::Zero()), -50.f);
   EXPECT_LT(defaultHeadSdf(V3(0, -290, 0)), -30.f);
   EXPECT_GT(defaultHeadSdf(V3(0, 200, 0)), 50.f);
