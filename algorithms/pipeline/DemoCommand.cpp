@@ -13,6 +13,7 @@
 #include "io/AtomicFile.h"
 #include "io/ImageIO.h"
 #include "io/MeshIO.h"
+#include "io/OrientationMapIO.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
 #include "io/UsdaWriter.h"
@@ -109,7 +110,8 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     RenderedPhoto photo = renderPhoto(truth, head, popt, sp);
     writePhoto(path("photo.png"), photo.image);
     writePhoto(path("photo_mask.png"), photo.hairMask);
-    writePhoto(path("photo_orientation.png"), orientationMapToColor(photo.orientation));
+    writeOrientationMap(path("photo_orientation.png"), photo.orientation);
+    writePhoto(path("photo_orientation_preview.png"), orientationMapToColor(photo.orientation));
     writeCamerasJson(path("photo_camera.json"), {photo.camera});
   }
 

@@ -9,6 +9,7 @@
 #include "algorithms/synth/PhotoRenderer.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "io/ImageIO.h"
+#include "io/OrientationMapIO.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
 #include "io/json/CameraJson.h"
@@ -36,7 +37,7 @@ struct ScanArgs {
 };
 
 struct PhotoArgs {
-  std::string hairstyle, out, maskOut, orientationOut, cameraOut, cameraIn;
+  std::string hairstyle, out, maskOut, orientationOut, orientationPreview, cameraOut, cameraIn;
   std::string view = "front";
   int size = 1024;
   PhotoRenderOptions options;
@@ -104,7 +105,8 @@ void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
   RunReport::Stage s(ctx.report, "write");
   writePhoto(a.out, photo.image);
   if (!a.maskOut.empty()) writePhoto(a.maskOut, photo.hairMask);
-  if (!a.orientationOut.empty()) writePhoto(a.orientationOut, orientationMapToColor(photo.orientation));
+  if (!a.orientationOut.empty()) writeOrientationMap(a.orientationOut, photo.orientation);
+  if (!a.orientationPreview.empty()) writePhoto(a.orientationPreview, orientationMapToColor(photo.orientation));
   if (!a.cameraOut.empty()) writeCamerasJson(a.cameraOut, {photo.camera});
 }
 
@@ -165,7 +167,10 @@ void addSynthCommand(std::vector<CommandDef>& table) {
                      ph->add_option("--camera", p->cameraIn, "camera (.json) instead of --view/--size")->check(CLI::ExistingFile);
                      ph->add_option("--camera-out", p->cameraOut, "write the camera (.json)");
                      ph->add_option("--mask-out", p->maskOut, "write the hair mask (.png, 255 = hair)");
-                     ph->add_option("--orientation-out", p->orientationOut, "write the true 2-D orientation map (.png, hue = 2*angle)");
+                     ph->add_option("--orientation-out", p->orientationOut,
+                                    "write the true 2-D orientation map (16-bit .png: red = angle/pi, green = confidence)");
+                     ph->add_option("--orientation-preview", p->orientationPreview,
+                                    "write the orientation map for viewing (.png, hue = 2*angle)");
                      ph->add_option("--seed", p->options.seed, "random seed")->capture_default_str();
                      addHeadOptions(*ph, p->head);
                      addImportOptions(*ph, p->import);

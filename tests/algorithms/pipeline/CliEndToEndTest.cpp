@@ -1,6 +1,10 @@
 // End-to-end checks of the `hairdig` executable: the commands a TD or a regression script runs,
 // their exit codes, messages and JSON outputs.
+#include "io/ImageIO.h"
+#include "io/OrientationMapIO.h"
+#include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
+#include "io/json/CameraJson.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -182,4 +186,47 @@ TEST_F(Cli, RunReplaysAPipelineAndStopsAtTheFirstFailure) {
   EXPECT_EQ(b.code, 2);
   EXPECT_NE(b.err.find("step 1"), std::string::npos) << b.err;
   EXPECT_FALSE(fs::exists(path("job/never.hair")));
+}
+
+TEST_F(Cli, SynthScanAndPhotoWriteConsistentCaptures) {
+  synthTruth("t.hair", "straight-long", 1500);
+  Result s = run("synth scan --hairstyle t.hair --out scan.ply --visible-out vis.ply --cameras-out cams.json "
+                 "--outliers 0.2 --seed 5");
+  ASSERT_EQ(s.code, 0) << s.err;
+  const PointCloud scan = readPointCloudPly(path("scan.ply").string());
+  ASSERT_TRUE(scan.hasOrientations());
+  ASSERT_TRUE(scan.hasLabels());
+  std::size_t outliers = 0, body = 0;
+  for (int l : scan.labels) outliers += l == 2, body += l == 1;
+  EXPECT_NEAR(double(outliers) / scan.size(), 0.2, 0.02);
+  EXPECT_GT(body, 0u);
+  EXPECT_GT(readPointCloudPly(path("vis.ply").string()).size(), 1000u);
+  EXPECT_EQ(readCamerasJson(path("cams.json").string()).size(), 12u);
+  // The visible truth is sampled every 1 mm along the truth strands (whose points are ~4 mm
+  // apart), so the truth recalls all of it at 4 mm and nearly all at 2 mm.
+  Result e = run("eval --pred t.hair --truth t.hair --visible vis.ply");
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto ej = nlohmann::json::parse(e.out);
+  EXPECT_GT(ej["thresholds"][0]["recall_visible"].get<double>(), 0.95);
+  EXPECT_DOUBLE_EQ(ej["thresholds"][2]["recall_visible"].get<double>(), 1.0);
+
+  Result p = run("synth photo --hairstyle t.hair --size 256 --out p.png --mask-out m.png "
+                 "--orientation-out o.png --orientation-preview op.png --camera-out c.json");
+  ASSERT_EQ(p.code, 0) << p.err;
+  const Photo img = readPhoto(path("p.png").string());
+  const Photo mask = readImageAnyChannels(path("m.png").string());
+  const OrientationMap orient = readOrientationMap(path("o.png").string());
+  EXPECT_EQ(img.width, 256);
+  ASSERT_EQ(mask.channels, 1);
+  ASSERT_EQ(orient.width, 256);
+  std::size_t hair = 0, agree = 0;
+  for (int y = 0; y < 256; ++y)
+    for (int x = 0; x < 256; ++x) {
+      const bool m = mask.row(y)[x] > 127;
+      hair += m;
+      agree += m == (orient.confidence[orient.index(x, y)] > 0.5f);
+    }
+  EXPECT_GT(hair, 256u * 256u / 20u);
+  EXPECT_EQ(agree, 256u * 256u);
+  EXPECT_EQ(readCamerasJson(path("c.json").string()).size(), 1u);
 }
