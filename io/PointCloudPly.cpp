@@ -408,7 +408,7 @@ PointCloud parsePointCloudPly(std::string_view bytes, const std::string& name) {
 
 PointCloud readPointCloudPly(const std::string& path) { return parsePointCloudPly(readWholeFile(path), path); }
 
-std::string serializePointCloudPly(const PointCloud& cloud, PlyEncoding encoding) {
+std::string serializePointCloudPly(const PointCloud& cloud, PlyEncoding encoding, PlyColors colors) {
   cloud.checkInvariants();
   const bool ascii = encoding == PlyEncoding::Ascii;
   std::string out = "ply\n";
@@ -421,7 +421,8 @@ std::string serializePointCloudPly(const PointCloud& cloud, PlyEncoding encoding
   props("float", {"x", "y", "z"});
   if (cloud.hasNormals()) props("float", {"nx", "ny", "nz"});
   if (cloud.hasOrientations()) props("float", {"ox", "oy", "oz"});
-  if (cloud.hasColors()) props("uchar", {"red", "green", "blue"});
+  const bool floatColors = colors == PlyColors::Float;
+  if (cloud.hasColors()) props(floatColors ? "float" : "uchar", {"red", "green", "blue"});
   if (cloud.hasConfidence()) props("float", {"confidence"});
   if (cloud.hasLabels()) props("int", {"label"});
   out += "end_header\n";
@@ -434,8 +435,10 @@ std::string serializePointCloudPly(const PointCloud& cloud, PlyEncoding encoding
       for (int k = 0; k < 3; ++k) floats.push_back(cloud.normals[i][k]);
     if (cloud.hasOrientations())
       for (int k = 0; k < 3; ++k) floats.push_back(cloud.orientations[i][k]);
+    if (cloud.hasColors() && floatColors)
+      for (int k = 0; k < 3; ++k) floats.push_back(cloud.colors[i][k]);
     std::uint8_t rgb[3] = {};
-    if (cloud.hasColors())
+    if (cloud.hasColors() && !floatColors)
       for (int k = 0; k < 3; ++k) {
         const float c = cloud.colors[i][k];
         rgb[k] = static_cast<std::uint8_t>(std::lround(std::isfinite(c) ? std::clamp(c, 0.f, 1.f) * 255.f : 0.f));
@@ -450,7 +453,7 @@ std::string serializePointCloudPly(const PointCloud& cloud, PlyEncoding encoding
         sep();
         appendFloatText(out, f);
       }
-      if (cloud.hasColors())
+      if (cloud.hasColors() && !floatColors)
         for (int k = 0; k < 3; ++k) {
           sep();
           out += std::to_string(rgb[k]);
@@ -466,7 +469,7 @@ std::string serializePointCloudPly(const PointCloud& cloud, PlyEncoding encoding
       out += '\n';
     } else {
       for (float f : floats) appendLE<float>(out, f);
-      if (cloud.hasColors())
+      if (cloud.hasColors() && !floatColors)
         for (int k = 0; k < 3; ++k) appendLE<std::uint8_t>(out, rgb[k]);
       if (cloud.hasConfidence()) appendLE<float>(out, cloud.confidence[i]);
       if (cloud.hasLabels()) appendLE<std::int32_t>(out, cloud.labels[i]);
@@ -475,8 +478,8 @@ std::string serializePointCloudPly(const PointCloud& cloud, PlyEncoding encoding
   return out;
 }
 
-void writePointCloudPly(const std::string& path, const PointCloud& cloud, PlyEncoding encoding) {
-  writeFileAtomically(path, serializePointCloudPly(cloud, encoding));
+void writePointCloudPly(const std::string& path, const PointCloud& cloud, PlyEncoding encoding, PlyColors colors) {
+  writeFileAtomically(path, serializePointCloudPly(cloud, encoding, colors));
 }
 
 }  // namespace hairdig

@@ -17,6 +17,8 @@
 namespace hairdig {
 
 enum class PlyEncoding { Ascii, BinaryLittleEndian };
+// How colours are stored: uchar 0-255 (what most tools expect) or float 0-1 (exact round trip).
+enum class PlyColors { UChar, Float };
 
 // Parses a whole PLY file held in memory; nameForErrors prefixes every InputError, which names
 // the header line, the body line (ascii) or the byte offset (binary) of the problem.
@@ -24,10 +26,11 @@ PointCloud parsePointCloudPly(std::string_view bytes, const std::string& nameFor
 PointCloud readPointCloudPly(const std::string& path);
 
 // The bytes of a PLY file for the cloud. Floats are written as float32 (ascii: shortest exact
-// decimal), colours as uchar (clamped to [0,1], rounded), labels as int32.
-std::string serializePointCloudPly(const PointCloud& cloud, PlyEncoding encoding = PlyEncoding::BinaryLittleEndian);
+// decimal), colours as uchar (clamped to [0,1], rounded) or as float, labels as int32.
+std::string serializePointCloudPly(const PointCloud& cloud, PlyEncoding encoding = PlyEncoding::BinaryLittleEndian,
+                                   PlyColors colors = PlyColors::UChar);
 // Writes atomically (temporary file + rename).
 void writePointCloudPly(const std::string& path, const PointCloud& cloud,
-                        PlyEncoding encoding = PlyEncoding::BinaryLittleEndian);
+                        PlyEncoding encoding = PlyEncoding::BinaryLittleEndian, PlyColors colors = PlyColors::UChar);
 
 }  // namespace hairdig

@@ -100,37 +100,6 @@ Eigen::Vector3f vec3From(const JsonCursor& c) {
   return v;
 }
 
-// ---- point clouds: binary PLY with float colours so every attribute round-trips exactly ------
-
-std::string cloudPly(const PointCloud& c) {
-  c.checkInvariants();
-  std::string h = "ply\nformat binary_little_endian 1.0\ncomment hairdig project point cloud (mm, y up)\n";
-  h += "element vertex " + std::to_string(c.size()) + "\n";
-  auto props = [&](const char* type, std::initializer_list<const char*> names) {
-    for (const char* n : names) h += std::string("property ") + type + " " + n + "\n";
-  };
-  props("float", {"x", "y", "z"});
-  if (c.hasNormals()) props("float", {"nx", "ny", "nz"});
-  if (c.hasOrientations()) props("float", {"ox", "oy", "oz"});
-  if (c.hasColors()) props("float", {"red", "green", "blue"});
-  if (c.hasConfidence()) props("float", {"confidence"});
-  if (c.hasLabels()) props("int", {"label"});
-  h += "end_header\n";
-  std::string out = std::move(h);
-  auto v3 = [&](const Eigen::Vector3f& v) {
-    for (int k = 0; k < 3; ++k) put<float>(out, v[k]);
-  };
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    v3(c.positions[i]);
-    if (c.hasNormals()) v3(c.normals[i]);
-    if (c.hasOrientations()) v3(c.orientations[i]);
-    if (c.hasColors()) v3(c.colors[i]);
-    if (c.hasConfidence()) put<float>(out, c.confidence[i]);
-    if (c.hasLabels()) put<std::int32_t>(out, c.labels[i]);
-  }
-  return out;
-}
-
 // ---- grids ----------------------------------------------------------------------------------
 
 template <typename T>
@@ -312,7 +281,7 @@ nlohmann::ordered_json layerJson(const Layer& l, std::vector<SideFile>& files) {
         } else if constexpr (std::is_same_v<T, PointCloud>) {
           file = base + ".ply";
           data["points"] = x.size();
-          files.push_back({file, cloudPly(x), nullptr, {}});
+          files.push_back({file, serializePointCloudPly(x, PlyEncoding::BinaryLittleEndian, PlyColors::Float), nullptr, {}});
         } else if constexpr (std::is_same_v<T, TriangleMesh>) {
           file = base + ".ply";
           data["vertices"] = x.vertices.size();
