@@ -5,6 +5,7 @@
 #include "io/ObjPolylines.h"
 #include "io/UsdaWriter.h"
 #include "model/Error.h"
+#include "model/Log.h"
 
 #include <algorithm>
 #include <cctype>
@@ -71,7 +72,19 @@ void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit un
 Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options) {
   StrandFile f = readStrandFile(path);
   const LengthUnit units = options.units ? *options.units : f.units;
-  return convertUnits(f.hairstyle, units, LengthUnit::Millimetre, options.up);
+  Hairstyle mm = convertUnits(f.hairstyle, units, LengthUnit::Millimetre, options.up);
+  const char* why = options.units ? "as asked" : (f.unitsKnown ? "recorded in the file" : "the format's preset");
+  logDebug(path, ": ", mm.strandCount(), " strands, ", mm.pointCount(), " points, read as ", lengthUnitName(units),
+           " (", why, ")");
+  // A hairstyle is some 50-1500 mm across; far outside that the units are most likely wrong.
+  Vec3f lo, hi;
+  if (mm.bounds(lo, hi)) {
+    const float extent = (hi - lo).maxCoeff();
+    if (mm.pointCount() > 1 && (extent < 20.f || extent > 5000.f))
+      logWarning(path, ": the hairstyle is ", extent, " mm across when read as ", lengthUnitName(units), " (", why,
+                 "); if that is wrong, pass --units mm|cm|m");
+  }
+  return mm;
 }
 
 void saveHairstyle(const std::string& path, const Hairstyle& mm) { writeStrandFile(path, mm, LengthUnit::Millimetre); }
