@@ -49,6 +49,9 @@ function(hairdig_add_library name)
   cmake_parse_arguments(A "" "DIR" "LIBS" ${ARGN})
   file(GLOB_RECURSE _srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${A_DIR}/*.cpp)
   file(GLOB_RECURSE _hdrs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${A_DIR}/*.h)
+  if(NOT _srcs)
+    return()   # a chapter folder without code yet
+  endif()
   add_library(${name} STATIC ${_srcs} ${_hdrs})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${A_LIBS} PRIVATE hairdig_warnings)
@@ -65,6 +68,10 @@ hairdig_add_library(hairdig_common DIR algorithms/common LIBS hairdig_model flan
 target_link_libraries(hairdig_common PRIVATE CGAL::CGAL)
 # algorithms/synth: the default head, synthetic hairstyles, virtual scans and photos.
 hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_common hairdig_io TBB::tbb OpenMeshTools ${OpenCV_LIBS})
+# algorithms/capture (chapter 3) and algorithms/braid (chapter 4).
+find_package(Ceres REQUIRED)
+hairdig_add_library(hairdig_capture DIR algorithms/capture LIBS hairdig_common TBB::tbb Ceres::ceres)
+hairdig_add_library(hairdig_braid DIR algorithms/braid LIBS hairdig_common TBB::tbb PkgConfig::MAXFLOW)
 # algorithms/pipeline: the headless command table (CLI11).
 hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_synth hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(hairdig_pipeline PRIVATE HAIRDIG_VERSION="${PROJECT_VERSION}")
