@@ -11,6 +11,7 @@
 #include "algorithms/synth/PhotoRenderer.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "io/AtomicFile.h"
+#include "io/HeadIO.h"
 #include "io/ImageIO.h"
 #include "io/MeshIO.h"
 #include "io/OrientationMapIO.h"
@@ -71,6 +72,7 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
   {
     RunReport::Stage s(ctx.report, "write head");
     writeMesh(path("head.obj"), head.worldMesh());
+    writeScalpVertexList(path("head_scalp.txt"), head);
   }
 
   HairstyleSynthOptions hopt;
@@ -131,7 +133,7 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     printRow("scan as 2 mm segments", r);
   }
   writeFileAtomically(path("eval.json"), table.dump(2) + "\n");
-  std::printf("wrote %s (truth.hair, truth.usda, head.obj, scan.ply, visible.ply, photo.png, eval.json, ...)\n",
+  std::printf("wrote %s (truth.hair, truth.usda, head.obj, head_scalp.txt, scan.ply, visible.ply, photo.png, eval.json, ...)\n",
               a.out.c_str());
 }
 

@@ -1,6 +1,9 @@
 // End-to-end checks of the `hairdig` executable: the commands a TD or a regression script runs,
 // their exit codes, messages and JSON outputs.
+#include "algorithms/synth/DefaultHead.h"
+#include "io/HeadIO.h"
 #include "io/ImageIO.h"
+#include "io/MeshIO.h"
 #include "io/OrientationMapIO.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
@@ -229,4 +232,26 @@ TEST_F(Cli, SynthScanAndPhotoWriteConsistentCaptures) {
   EXPECT_GT(hair, 256u * 256u / 20u);
   EXPECT_EQ(agree, 256u * 256u);
   EXPECT_EQ(readCamerasJson(path("c.json").string()).size(), 1u);
+}
+
+TEST_F(Cli, AUserHeadWithScalpMaskReplacesTheDefault) {
+  // The default head moved 100 mm up and written out as a user's mesh plus scalp vertex list.
+  HeadModel head = defaultHead();
+  for (auto& v : head.mesh.vertices) v.y() += 100.f;
+  head.mesh.normals.clear();
+  writeMesh(path("user.obj").string(), head.mesh);
+  writeScalpVertexList(path("user_scalp.txt").string(), head);
+  Result r = run("synth hairstyle --preset straight-short --strands 300 --head user.obj --scalp user_scalp.txt --out u.hair");
+  ASSERT_EQ(r.code, 0) << r.err;
+  Hairstyle h = loadHairstyle(path("u.hair").string());
+  ASSERT_EQ(h.strandCount(), 300u);
+  Vec3f lo, hi;
+  ASSERT_TRUE(h.bounds(lo, hi));
+  EXPECT_GT(lo.y(), 0.f) << "short hair on the raised head stays above y = 0";
+  Result e = run("eval --pred u.hair --truth u.hair --head user.obj --scalp user_scalp.txt");
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto j = nlohmann::json::parse(e.out);
+  EXPECT_DOUBLE_EQ(j["rooted_fraction"].get<double>(), 1.0);   // against the user head's scalp
+  EXPECT_LT(j["inside_head_fraction"].get<double>(), 0.001);
+  EXPECT_EQ(run("synth hairstyle --head user.obj --out x.hair").code, 2);   // a head needs its scalp
 }
