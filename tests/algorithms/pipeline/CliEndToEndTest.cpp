@@ -255,3 +255,15 @@ TEST_F(Cli, AUserHeadWithScalpMaskReplacesTheDefault) {
   EXPECT_LT(j["inside_head_fraction"].get<double>(), 0.001);
   EXPECT_EQ(run("synth hairstyle --head user.obj --out x.hair").code, 2);   // a head needs its scalp
 }
+
+TEST_F(Cli, OutputsDoNotDependOnTheThreadCount) {
+  for (const char* t : {"1", "2"}) {
+    const std::string s(t);
+    ASSERT_EQ(run("--threads " + s + " synth hairstyle --preset curly --strands 300 --seed 9 --out h" + s + ".hair").code, 0);
+    ASSERT_EQ(run("--threads " + s + " synth scan --hairstyle h" + s + ".hair --out s" + s + ".ply --seed 9").code, 0);
+    ASSERT_EQ(run("--threads " + s + " synth photo --hairstyle h" + s + ".hair --size 128 --out p" + s + ".png").code, 0);
+  }
+  EXPECT_TRUE(slurp(path("h1.hair")) == slurp(path("h2.hair")));
+  EXPECT_TRUE(slurp(path("s1.ply")) == slurp(path("s2.ply")));
+  EXPECT_TRUE(slurp(path("p1.png")) == slurp(path("p2.png")));
+}
