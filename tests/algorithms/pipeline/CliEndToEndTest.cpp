@@ -260,7 +260,7 @@ TEST_F(Cli, OutputsDoNotDependOnTheThreadCount) {
   for (const char* t : {"1", "2"}) {
     const std::string s(t);
     ASSERT_EQ(run("--threads " + s + " synth hairstyle --preset curly --strands 300 --seed 9 --out h" + s + ".hair").code, 0);
-    ASSERT_EQ(run("--threads " + s + " synth scan --hairstyle h" + s + ".hair --out s" + s + ".ply --seed 9").code, 0);
+    ASSERT_EQ(run("--threads " + s + " synth scan --hairstyle h" + s + ".hair --out s" + s + ".ply --cameras 4 --seed 9").code, 0);
     ASSERT_EQ(run("--threads " + s + " synth photo --hairstyle h" + s + ".hair --size 128 --out p" + s + ".png").code, 0);
   }
   EXPECT_TRUE(slurp(path("h1.hair")) == slurp(path("h2.hair")));
