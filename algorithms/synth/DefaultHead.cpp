@@ -96,12 +96,15 @@ float bodyOnly(const V3& p) {
   torso = smin(torso, capsule(p, V3(-150.f, -284.f, -16.f), V3(150.f, -284.f, -16.f), 42.f), 25.f);
   torso = smin(torso, ellipsoid(p, V3(0.f, -352.f, -6.f), V3(172.f, 100.f, 104.f)), 30.f);
   // Chest and back continue below the shoulders so long hair lies on the body, not below it.
-  torso = smin(torso, ellipsoid(p, V3(0.f, -450.f, -6.f), V3(160.f, 150.f, 100.f)), 30.f);
+  // The chest is wide enough that the upper arms overlap it along their whole length: a gap
+  // between arm and chest would close into a loop (a handle) and break the genus-0 surface.
+  torso = smin(torso, ellipsoid(p, V3(0.f, -450.f, -6.f), V3(184.f, 150.f, 100.f)), 30.f);
   torso = smin(torso, capsule(m, V3(176.f, -292.f, -16.f), V3(186.f, -480.f, -16.f), 44.f), 15.f);
   return smin(neck, torso, 40.f);
 }
 
 constexpr float kCutY = -470.f;
+constexpr float kGridAnchorY = -346.f;
 
 // Piecewise-smooth hairline height over the azimuth |atan2(x, z)| in degrees.
 float hairlineHeight(float azimuthDeg) {
@@ -146,7 +149,12 @@ struct SampledGrid {
 // are evaluated exactly, the others get +-1e3 with the sign of their block centre.
 SampledGrid sampleSdf(float h) {
   SampledGrid g;
-  g.lo = V3(-236.f, kCutY - 6.f - 0.37f * h, -132.f);
+  // The grid's y origin is anchored at the head (kGridAnchorY), extended down by whole cells to
+  // below the torso cut, so the head is always sampled at the same positions whatever the
+  // torso length (surface nets are manifold there; a shifted lattice made the nose wings
+  // ambiguous).
+  const float below = std::ceil((kGridAnchorY - (kCutY - 6.f)) / h);
+  g.lo = V3(-236.f, kGridAnchorY - 0.37f * h - below * h, -132.f);
   const V3 hi(236.f, 122.f, 136.f);
   g.h = h;
   const int F = 4;
