@@ -53,11 +53,24 @@ Hairstyle scanAsSegments(const PointCloud& cloud) {
   return h;
 }
 
+// One row of the demo table: P, visible-truth recall and F1 per threshold, then rootedness.
 void printRow(const char* name, const EvalResult& r) {
-  std::printf("%-26s", name);
+  std::printf("%-24s", name);
   for (const auto& t : r.thresholds)
     std::printf(" | %5.3f %5.3f %5.3f", t.precision, t.recallVisible ? *t.recallVisible : t.recall, t.f1);
   std::printf(" | %6.3f %6.3f\n", r.rootedFraction, r.insideHeadFraction);
+}
+
+void printHeader(const EvalResult& r) {
+  std::printf("%-24s", "");
+  for (const auto& t : r.thresholds) {
+    char cell[64];
+    std::snprintf(cell, sizeof cell, "%g mm, %g deg", double(t.t.distanceMm), double(t.t.angleDeg));
+    std::printf(" | %-17s", cell);
+  }
+  std::printf(" |\n%-24s", "method");
+  for (std::size_t i = 0; i < r.thresholds.size(); ++i) std::printf(" |  prec  rvis    F1");
+  std::printf(" | rooted inside\n");
 }
 
 void runDemo(const DemoArgs& a, CommandContext& ctx) {
@@ -129,7 +142,7 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     table["scan_as_segments"] = evalResultToJson(r);
     std::printf("hairdig demo: %s, %zu strands, scan of %zu points (%.0f %% outliers), photo 1024x1024\n",
                 a.preset.c_str(), truth.strandCount(), scan.cloud.size(), 100.0 * a.outliers);
-    std::printf("%-26s |  (2 mm, 20 deg)  P  Rv  F1 |  (3 mm, 30 deg)  |  (4 mm, 40 deg)  | rooted inside\n", "method");
+    printHeader(r);
     printRow("scan as 2 mm segments", r);
   }
   writeFileAtomically(path("eval.json"), table.dump(2) + "\n");
