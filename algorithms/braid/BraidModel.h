@@ -32,6 +32,8 @@
 //   while the bundles sit slightly behind. n odd avoids the gap-pi collision. (Larger dwell/lift
 //   look more fishtail-like but pack the locks closer: dwell 2.5, lift 0.6 give r = 0.46 mm.)
 //
+// The thesis gives no numeric a, b; the defaults (mm) give a 3-strand braid ~31 mm wide, ~17 mm
+// thick with a 60 mm period (tube radius 3.5 mm), comparable to an adult braid.
 // The patch covers `periods` periods of y starting at y = 0; x and z are centred on the y axis.
 // Users add their own parametric form with sampleParametricCenterlines (any callable) or sketched
 // centerlines (BraidPatchJson.h).

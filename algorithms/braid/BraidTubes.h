@@ -12,8 +12,10 @@
 // Each tube is a closed, outward-oriented triangle mesh: one ring of `sides` vertices per
 // centerline vertex, placed with a parallel-transport (rotation-minimising) frame so the rings do
 // not twist, plus a centre vertex per end cap. Each vertex carries the orientation of its ring:
-// the unit tangent of the centerline there (central difference; the cap centres use the end
-// tangent). The radius may vary along the centerline (tail patches).
+// the unit tangent of the centerline there (central difference, second-order one-sided at the
+// ends; the cap centres use the end tangent), directed along the polyline (for the procedural
+// models: towards +y). Only the inter-tube distance limits r; the built-in models' smallest
+// radius of curvature is 1.4-4.7x their tube radius, so tubes do not fold on themselves. The radius may vary along the centerline (tail patches).
 #pragma once
 
 #include "algorithms/braid/BraidModel.h"
@@ -43,7 +45,7 @@ float minCenterlineDistance(const std::vector<Centerline>& centerlines, int* pai
 float segmentDistance(const Eigen::Vector3f& p0, const Eigen::Vector3f& p1, const Eigen::Vector3f& q0,
                       const Eigen::Vector3f& q1);
 
-// Unit tangents of a polyline (central differences, one-sided at the ends).
+// Unit tangents of a polyline (central differences, second-order one-sided at the ends).
 std::vector<Eigen::Vector3f> polylineTangents(const Centerline& c);
 
 // Builds one tube along c with the given per-vertex radius (radius.size() == c.size(), > 0).

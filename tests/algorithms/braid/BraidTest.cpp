@@ -4,6 +4,7 @@
 #include "algorithms/braid/BraidTubes.h"
 #include "model/Error.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -362,4 +363,33 @@ TEST(BraidPatchJson, RejectsBadInputWithPath) {
   expectError(R"({"format": "hairdig-braid-patch", "version": 2, "name": "x", "centerlines": []})", "version");
   expectError(R"({"format": "hairdig-braid-patch", "version": 1, "name": "x", "centerlines": [)", "b.json");
   EXPECT_THROW(readSketchedBraidJson(testing::TempDir() + "no_such_braid.json"), InputError);
+}
+
+TEST(BraidPatch, TubesDoNotSelfFoldAndTailTubesStayApart) {
+  for (BraidType ty : kTypes) {
+    const BraidModelOptions o = defaultBraidModel(ty);
+    const BraidPatch reg = buildBraidPatch(o, false);
+    // Smallest radius of curvature (circumradius of consecutive samples) exceeds the tube radius,
+    // so no ring overlaps its neighbours on the inside of a bend.
+    float minCurv = std::numeric_limits<float>::infinity();
+    for (const auto& c : reg.centerlines)
+      for (std::size_t k = 1; k + 1 < c.size(); ++k) {
+        const Vector3f a = c[k - 1] - c[k], b = c[k + 1] - c[k];
+        const float cr = a.norm() * b.norm() * (a - b).norm() / (2.f * a.cross(b).norm());
+        minCurv = std::min(minCurv, cr);
+      }
+    std::printf("[ info ] %-20s tube r %.3f mm, min curvature radius %.2f mm\n", braidTypeName(ty), reg.tubeRadius,
+                minCurv);
+    EXPECT_GT(minCurv, reg.tubeRadius) << braidTypeName(ty);
+    // Tail: tapered tubes (radius r * f(y)) of different strands do not interpenetrate.
+    const BraidPatch tail = buildBraidPatch(o, true);
+    const float y1 = o.period * o.periods;
+    const auto rad = [&](float y) { return tail.tubeRadius * (1.f - 0.5f * y / y1); };
+    float worst = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < tail.centerlines.size(); ++i)
+      for (std::size_t j = i + 1; j < tail.centerlines.size(); ++j)
+        for (const auto& p : tail.centerlines[i])
+          for (const auto& q : tail.centerlines[j]) worst = std::min(worst, (p - q).norm() - rad(p.y()) - rad(q.y()));
+    EXPECT_GT(worst, -0.02f * tail.tubeRadius) << braidTypeName(ty);
+  }
 }
