@@ -124,16 +124,18 @@ TEST(BraidTubes, MinDistanceIsExactAndStrandsNeverIntersect) {
     EXPECT_NEAR(d, bruteMin(lines), 1e-4f) << braidTypeName(ty);
     // Dense analytic check over one period: no pair of strands comes closer than d (minus the
     // polyline chord error).
+    constexpr int kDense = 720;
+    std::vector<std::vector<Vector3f>> pts(std::size_t(o.strands));
+    for (int i = 0; i < o.strands; ++i)
+      for (int u = 0; u < kDense; ++u) pts[i].push_back(braidModelPoint(o, i, 2 * std::numbers::pi * u / kDense));
     float dense = std::numeric_limits<float>::infinity();
     for (int i = 0; i < o.strands; ++i)
       for (int j = i + 1; j < o.strands; ++j)
-        for (int u = 0; u < 720; ++u)
-          for (int v = 0; v < 720; ++v) {
-            const double tu = 2 * std::numbers::pi * u / 720, tv = 2 * std::numbers::pi * v / 720;
-            Vector3f pa = braidModelPoint(o, i, tu), pb = braidModelPoint(o, j, tv);
+        for (const Vector3f& pa : pts[i])
+          for (Vector3f pb : pts[j]) {
             // Compare with the periodic image closest in y.
-            const float dy = pb.y() - pa.y();
-            pb.y() -= o.period * std::round(dy / o.period);
+            pb.y() -= o.period * std::round((pb.y() - pa.y()) / o.period);
+            if (std::abs(pb.y() - pa.y()) >= dense) continue;
             dense = std::min(dense, (pa - pb).norm());
           }
     EXPECT_GT(dense, 0.5f) << braidTypeName(ty);
