@@ -29,7 +29,7 @@ struct BraidPatch {
   std::string name;                                // "three-strand", "three-strand-tail", or the user's name
   bool tail = false;
   std::vector<Centerline> centerlines;             // mm, natural frame
-  float period = 0.f;                              // y repeat length (mm); 0 when not periodic (user patches)
+  float period = 0.f;                              // y repeat length of the (untapered) model (mm); 0 for user patches
   float tubeRadius = 0.f;                          // radius at the start of the patch (mm): half the min centerline distance
   TriangleMesh surface;                            // union (concatenation) of the closed tubes
   std::vector<int> tubeOfVertex;                   // per surface vertex: index of its centerline
