@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <numbers>
@@ -128,6 +129,7 @@ std::uint64_t exampleDatabaseHash(const ExampleDatabaseParams& p, const ExampleD
   f.add(p.stiffness);
   const SuperHelixOptions& s = o.simulation;
   f.add(s.elementCount);
+  f.add(s.elementGrowth);
   f.add(s.twistWeight);
   f.add(s.gravityWeight);
   f.add(s.collisionWeight);

@@ -1,12 +1,12 @@
 // Example strand databases of thesis Sec. 3.3 (strand simulation for robust hair capture).
 // Each database fixes the natural curvature kappa1^0 and the stiffness k (6 x 3 = 18, thesis
-// line 748-752) and holds static Super-Helix strands rooted on top of the boundary sphere, grown
+// lines 748-753) and holds static Super-Helix strands rooted on top of the boundary sphere, grown
 // at theta = 80 deg from the surface normal, for a grid of material-frame rotations phi in
-// [0, 2 pi) about t(0) and lengths L in [100, 400] mm (kappa2^0 = tau^0 = 0, lines 721-731).
+// [0, 2 pi) about t(0) and lengths L in [100, 400] mm (kappa2^0 = tau^0 = 0, lines 724-745).
 // Symmetry reductions: (1) the sphere/cylinder boundary and gravity are invariant under rotation
 // about the vertical axis, so one root (top, azimuth 0) stands for every root on a latitude and
 // strands are moved elsewhere by an exact rotation (exampleStrandsAtAzimuth); (2) r(0) on top also
-// covers strands starting anywhere along the rod (thesis line 700); (3) the vertical plane through
+// covers strands starting anywhere along the rod (thesis lines 705-708); (3) the vertical plane through
 // t(0) (x = 0) is a mirror plane of boundary and gravity. A reflection maps the Darboux vector
 // (kappa1, kappa2, tau) in the frame (-R m1, R m2, R t) to (kappa1, -kappa2, -tau), which with
 // kappa2^0 = tau^0 = 0 leaves E unchanged, and -R m1(phi) = m1(pi - phi): the strand for pi - phi

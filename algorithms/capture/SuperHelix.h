@@ -1,12 +1,17 @@
 // Super-Helix rod (Bertails et al. 2006; thesis Sec. 3.3, Eq. 3.1-3.2): a Kirchhoff/Cosserat rod
-// cut into N elements (lengths growing geometrically towards the tip), each with constant material curvatures kappa1, kappa2 and
-// twist tau. Integrating Eq. 3.1 (de_i/ds = Omega x e_i) with a constant Darboux vector gives a
-// closed-form helix per element; elements are chained from the clamped root (r(0), frame(0)).
+// cut into N elements (lengths growing geometrically towards the tip), each with constant
+// material curvatures kappa1, kappa2 and twist tau. Integrating Eq. 3.1 (de_i/ds = Omega x e_i)
+// with a constant Darboux vector gives a closed-form helix per element (frame = Q0 exp(s [w]x));
+// elements are chained from the clamped root (r(0), frame(0)).
 // Static equilibrium = minimum of the potential energy E = E_e + E_g + E_c (Eq. 3.2) over the 3N
-// generalized coordinates, solved with Ceres' (dense) BFGS line-search solver (a Levenberg-Marquardt
-// variant on a sum-of-squares rewrite of E_g was tried and converged worse on long rods); the gradient comes from
-// Ceres automatic differentiation (Jets) of the same templated energy, so energy and gradient can
-// never disagree (the closed forms make hand-derived adjoints long and error prone).
+// generalized coordinates, solved with Ceres' dense BFGS line-search solver. The gradient comes
+// from Ceres automatic differentiation (Jets) of the same templated energy, so energy and gradient
+// never disagree (hand-derived adjoints of the chained closed forms are long and error prone).
+// Tried and dropped: L-BFGS (slower), Levenberg-Marquardt on a sum-of-squares rewrite of E_g and
+// an elastic-diagonal rescaling (both converged worse on long rods).
+// Known limit: rods of 250-400 mm draped over the boundary converge slowly (the soft contact
+// penalty of weight D keeps changing its active samples); within the default 1000 iterations they
+// can stop a few mm (up to tens of mm) from the fully converged shape. Short rods converge.
 // Units: millimetres, curvatures in 1/mm, y up.
 #pragma once
 
@@ -24,9 +29,9 @@ struct SuperHelixOptions {
   // Length ratio of consecutive elements (root to tip). > 1 puts short elements at the root, where
   // gravity bends the rod within ~sqrt(k / (B L)) mm (8-16 mm for L = 400-100 mm, k = 1).
   double elementGrowth = 1.3;
-  double twistWeight = 0.6;           // A of E_e (thesis line 640: constant Poisson ratio)
-  double gravityWeight = 4.1e-5;      // B of E_g, per mm^2 of length x drop (thesis line 660)
-  double collisionWeight = 0.1;       // D of E_c, per mm^2 of penetration (thesis line 667)
+  double twistWeight = 0.6;           // A of E_e (thesis lines 617-651: constant Poisson ratio)
+  double gravityWeight = 4.1e-5;      // B of E_g (thesis lines 656-668), per mm of length x mm of drop
+  double collisionWeight = 0.1;       // D of E_c (thesis lines 674-678), per mm^2 of penetration per sample
   Eigen::Vector3d gravity{0.0, -1.0, 0.0};  // unit direction g
   int collisionSamplesPerElement = 6; // penetration is measured at these points per element
   int maxIterations = 1000;           // BFGS iterations
@@ -52,7 +57,7 @@ struct SuperHelixRod {
   double length = 200.0;      // L, mm
   double stiffness = 1.0;     // k of E_e
   double kappa1Rest = 0.0;    // kappa1^0, 1/mm
-  double kappa2Rest = 0.0;    // kappa2^0, 1/mm (the thesis sets 0, line 726)
+  double kappa2Rest = 0.0;    // kappa2^0, 1/mm (the thesis sets 0, lines 724-731)
   double twistRest = 0.0;     // tau^0, 1/mm
   Eigen::Vector3d root{0.0, 0.0, 0.0};                // r(0), mm
   Eigen::Matrix3d rootFrame = Eigen::Matrix3d::Identity();  // columns m1(0), m2(0), t(0)
