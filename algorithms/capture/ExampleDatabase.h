@@ -40,7 +40,7 @@ struct ExampleDatabaseOptions {
   int phiSamples = 16;                    // phi_i = 2 pi i / phiSamples (22.5 deg; even: mirror pairs)
   double lengthMin = 100.0;               // mm
   double lengthMax = 400.0;               // mm
-  int lengthSamples = 7;                  // uniform in [min, max] (50 mm steps by default)
+  int lengthSamples = 13;                 // uniform in [min, max] (25 mm steps by default)
   int pointsPerStrand = 100;              // evenly spaced in arc length (exact on the rod)
 };
 

@@ -76,6 +76,29 @@ Eigen::Matrix3d value(const M3<T>& m) {
   return out;
 }
 
+// Signed depth inside the solid (negative outside); kind None gives -infinity-like -1e30.
+template <typename T>
+T signedDepthT(const RodBoundary& b, const V3<T>& p) {
+  using std::sqrt;
+  if (b.kind == RodBoundary::Kind::None) return T(-1e30);
+  const V3<T> d = p - b.centre.cast<T>();
+  T d2 = d.squaredNorm();
+  if (b.kind == RodBoundary::Kind::SphereCylinder && d[1] < 0.0) d2 = d[0] * d[0] + d[2] * d[2];
+  return b.radius - sqrt(d2 + 1e-12);
+}
+
+// Penetration used by the energy: max(0, depth), or with smoothing delta > 0 the softplus
+// delta log(1 + exp(depth / delta)) (C-infinity, within 0.7 delta of max(0, depth)).
+template <typename T>
+T contactDepthT(const T& depth, double delta) {
+  using std::exp;
+  using std::log;
+  if (delta <= 0.0) return depth > 0.0 ? depth : T(0.0);
+  const T z = depth / delta;
+  if (z > 0.0) return depth + delta * log(1.0 + exp(-z));
+  return delta * log(1.0 + exp(z));
+}
+
 template <typename T>
 T penetrationT(const RodBoundary& b, const V3<T>& p) {
   using std::sqrt;
@@ -111,18 +134,20 @@ void energyT(const SuperHelixRod& rod, const SuperHelixOptions& o, const RodBoun
     // int over the element of (r(s) - r(0)) = l (r_e - r(0)) + Q_e P(l)
     gravity += -o.gravityWeight * g.dot(l * r + Q * P);
     if (b.kind != RodBoundary::Kind::None) {
-      // Samples are located in plain doubles first; only penetrating ones (few: the contact
-      // zone) are differentiated, the others contribute exactly zero energy and gradient.
+      // Samples are located in plain doubles first; only those in or near contact (few) are
+      // differentiated, the others contribute (numerically) zero energy and gradient.
       const Eigen::Vector3d wd = value(w), rd = value(r), rootd = rod.root;
+      // Farther out than 15 delta the softplus term is below 1e-13 delta^2: treated as zero.
+      const double skipDepth = 15.0 * std::max(0.0, o.contactSmoothing);
       const Eigen::Matrix3d Qd = value(Q);
       for (int j = 1; j <= samples; ++j) {
         const double u = l * j / samples;
         Eigen::Vector3d pd;
         helixLocal<double>(wd, u, nullptr, &pd, nullptr);
-        if (penetrationT<double>(b, rootd + rd + Qd * pd) <= 0.0) continue;
+        if (signedDepthT<double>(b, rootd + rd + Qd * pd) <= -skipDepth) continue;
         V3<T> pj;
         helixLocal<T>(w, u, nullptr, &pj, nullptr);
-        const T pen = penetrationT<T>(b, root + r + Q * pj);
+        const T pen = contactDepthT<T>(signedDepthT<T>(b, root + r + Q * pj), o.contactSmoothing);
         collision += o.collisionWeight * pen * pen;
       }
     }

@@ -9,9 +9,8 @@
 // never disagree (hand-derived adjoints of the chained closed forms are long and error prone).
 // Tried and dropped: L-BFGS (slower), Levenberg-Marquardt on a sum-of-squares rewrite of E_g and
 // an elastic-diagonal rescaling (both converged worse on long rods).
-// Known limit: rods of 250-400 mm draped over the boundary converge slowly (the soft contact
-// penalty of weight D keeps changing its active samples); within the default 1000 iterations they
-// can stop a few mm (up to tens of mm) from the fully converged shape. Short rods converge.
+// The contact penalty is smoothed (SuperHelixOptions::contactSmoothing); with the exact thesis
+// form, rods of 200-400 mm draped over the boundary do not converge within 1000 iterations.
 // Units: millimetres, curvatures in 1/mm, y up.
 #pragma once
 
@@ -34,6 +33,11 @@ struct SuperHelixOptions {
   double collisionWeight = 0.1;       // D of E_c (thesis lines 674-678), per mm^2 of penetration per sample
   Eigen::Vector3d gravity{0.0, -1.0, 0.0};  // unit direction g
   int collisionSamplesPerElement = 6; // penetration is measured at these points per element
+  // E_c uses softplus_delta(depth) = delta log(1 + exp(depth / delta)) instead of max(0, depth)
+  // when delta > 0 (mm). The thesis' D dl^2 is only C1 where contact starts, which stalls BFGS on
+  // draped rods (1000 iterations, not converged, for L >= 200 mm); delta = 0.5 mm converges them
+  // in ~250 and keeps rods ~0.3 mm off the surface (like a hair radius). 0: exact thesis form.
+  double contactSmoothing = 0.5;
   int maxIterations = 1000;           // BFGS iterations
   double gradientTolerance = 1e-9;    // Ceres gradient_tolerance (absolute, energy units per 1/mm)
   double functionTolerance = 1e-10;   // Ceres relative function tolerance
