@@ -137,6 +137,7 @@ std::uint64_t exampleDatabaseHash(const ExampleDatabaseParams& p, const ExampleD
   f.add(s.gravity.y());
   f.add(s.gravity.z());
   f.add(s.collisionSamplesPerElement);
+  f.add(s.contactSmoothing);
   f.add(s.maxIterations);
   f.add(s.gradientTolerance);
   f.add(s.functionTolerance);
