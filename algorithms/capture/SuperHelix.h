@@ -104,7 +104,7 @@ class SuperHelix {
   std::vector<double> bentCoordinates(const Eigen::Vector3d& direction, double curvature, double arcLength) const;
 
   // Eq. 3.2 terms at q. E_e = k sum_e l (dk1^2 + dk2^2 + A dtau^2); E_g = -B int g.(r(s)-r(0)) ds
-  // (closed form per element); E_c = D sum over collision samples of penetration^2.
+  // (closed form per element); E_c = D sum over collision samples of (smoothed) penetration^2.
   SuperHelixEnergy energy(const std::vector<double>& q) const;
   // Total energy and its gradient (size 3N) at q.
   double energyAndGradient(const std::vector<double>& q, std::vector<double>& gradient) const;
