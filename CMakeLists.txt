@@ -73,7 +73,7 @@ find_package(Ceres REQUIRED)
 hairdig_add_library(hairdig_capture DIR algorithms/capture LIBS hairdig_common hairdig_io TBB::tbb Ceres::ceres)
 hairdig_add_library(hairdig_braid DIR algorithms/braid LIBS hairdig_common hairdig_io TBB::tbb PkgConfig::MAXFLOW)
 # algorithms/pipeline: the headless command table (CLI11).
-hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_synth hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_capture hairdig_synth hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(hairdig_pipeline PRIVATE HAIRDIG_VERSION="${PROJECT_VERSION}")
 
 if(HAIRDIG_BUILD_GUI)

@@ -24,6 +24,7 @@ const std::vector<CommandDef>& commandTable() {
     std::vector<CommandDef> t;
     addDemoCommand(t);
     addSynthCommand(t);
+    addSimulateDbCommand(t);
     addPlannedCommands(t);
     addEvalCommand(t);
     addConvertCommand(t);

@@ -46,6 +46,7 @@ void addEvalCommand(std::vector<CommandDef>& table);
 void addConvertCommand(std::vector<CommandDef>& table);
 void addDemoCommand(std::vector<CommandDef>& table);
 void addRunCommand(std::vector<CommandDef>& table);
+void addSimulateDbCommand(std::vector<CommandDef>& table);
 void addPlannedCommands(std::vector<CommandDef>& table);
 
 }  // namespace hairdig

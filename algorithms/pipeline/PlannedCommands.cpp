@@ -15,7 +15,6 @@ void addPlannedCommands(std::vector<CommandDef>& table) {
   };
   static const Planned planned[] = {
       {"capture", "chapter 3: strands from a point cloud with simulated examples (not yet available)"},
-      {"simulate-db", "chapter 3: simulate the Super-Helices example databases (not yet available)"},
       {"braid", "chapter 4: braid capture with procedural patches (not yet available)"},
       {"single-view", "chapter 5: strands from one photo and strokes (not yet available)"},
       {"database", "chapter 5: build a hairstyle database (not yet available)"},

@@ -267,3 +267,26 @@ TEST_F(Cli, OutputsDoNotDependOnTheThreadCount) {
   EXPECT_TRUE(slurp(path("s1.ply")) == slurp(path("s2.ply")));
   EXPECT_TRUE(slurp(path("p1.png")) == slurp(path("p2.png")));
 }
+
+TEST_F(Cli, SimulateDbCachesTheEighteenDatabases) {
+  const std::string small = " --phi-samples 4 --length-samples 2 --cache cache";
+  Result first = run("simulate-db" + small + " --export exported");
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_NE(first.out.find("18 example databases"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("18 simulated"), std::string::npos) << first.out;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(path("exported"))) files += e.path().extension() == ".hair";
+  EXPECT_EQ(files, 18);
+  Hairstyle db = loadHairstyle(path("exported/examples_c0.03_k1.5.hair").string());
+  EXPECT_EQ(db.strandCount(), 8u);   // 4 root directions x 2 lengths
+
+  // Damage one cached file: it is rejected and rebuilt, the other 17 load.
+  fs::path victim;
+  for (const auto& e : fs::directory_iterator(path("cache"))) victim = e.path();
+  ASSERT_FALSE(victim.empty());
+  { std::ofstream(victim, std::ios::binary | std::ios::trunc) << "damaged"; }
+  Result second = run("simulate-db" + small);
+  ASSERT_EQ(second.code, 0) << second.err;
+  EXPECT_NE(second.out.find("17 loaded from the cache, 1 simulated"), std::string::npos) << second.out;
+  EXPECT_EQ(run("simulate-db --phi-samples 3 --cache cache").code, 2);
+}
