@@ -45,6 +45,14 @@ struct PhotoArgs {
   ImportArgs import;
 };
 
+// Reads the ground-truth strands a capture is simulated from, as a report stage.
+Hairstyle loadTruth(CommandContext& ctx, const std::string& path, const ImportArgs& import) {
+  RunReport::Stage s(ctx.report, "load");
+  Hairstyle h = loadStrandsChecked(path, resolveImport(import));
+  s.set("strands", h.strandCount());
+  return h;
+}
+
 void runHairstyle(const HairstyleArgs& a, CommandContext& ctx) {
   auto head = resolveHead(a.head);
   Hairstyle h;
@@ -59,12 +67,7 @@ void runHairstyle(const HairstyleArgs& a, CommandContext& ctx) {
 
 void runScan(const ScanArgs& a, CommandContext& ctx) {
   auto head = resolveHead(a.head);
-  Hairstyle truth;
-  {
-    RunReport::Stage s(ctx.report, "load");
-    truth = loadStrandsChecked(a.hairstyle, resolveImport(a.import));
-    s.set("strands", truth.strandCount());
-  }
+  const Hairstyle truth = loadTruth(ctx, a.hairstyle, a.import);
   VirtualScanOptions opt = a.options;
   opt.bodyPoints = !a.noBody;
   VirtualScan scan;
@@ -82,12 +85,7 @@ void runScan(const ScanArgs& a, CommandContext& ctx) {
 
 void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
   auto head = resolveHead(a.head);
-  Hairstyle truth;
-  {
-    RunReport::Stage s(ctx.report, "load");
-    truth = loadStrandsChecked(a.hairstyle, resolveImport(a.import));
-    s.set("strands", truth.strandCount());
-  }
+  const Hairstyle truth = loadTruth(ctx, a.hairstyle, a.import);
   PhotoRenderOptions opt = a.options;
   if (!a.cameraIn.empty()) {
     auto cams = readCamerasJson(a.cameraIn);
