@@ -72,6 +72,8 @@ hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_common haird
 find_package(Ceres REQUIRED)
 hairdig_add_library(hairdig_capture DIR algorithms/capture LIBS hairdig_common hairdig_io TBB::tbb Ceres::ceres)
 hairdig_add_library(hairdig_braid DIR algorithms/braid LIBS hairdig_common hairdig_io TBB::tbb PkgConfig::MAXFLOW)
+# algorithms/singleview (chapter 5).
+hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres PkgConfig::MAXFLOW)
 # algorithms/pipeline: the headless command table (CLI11).
 hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_capture hairdig_synth hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(hairdig_pipeline PRIVATE HAIRDIG_VERSION="${PROJECT_VERSION}")
