@@ -17,8 +17,8 @@
 // (5.6 deg) suffice where a dense bank needs 180 (1 deg) bins for the same quantisation (measured
 // on a 1024 px synthetic portrait: 13.2 deg mean error for both, at 1/9 of the time).
 // Refinement (in the spirit of Chai et al.'s iterations, which re-filter the confidence map; here
-// the confident field itself is diffused, which is cheaper; measured 13.2 -> 9.7 deg mean error): `refinementIterations`
-// times, the confidence-weighted doubled-angle field w (cos 2t, sin 2t) is Gaussian-filtered
+// the confident field itself is diffused, which is cheaper; measured 13.2 -> 9.7 deg mean error):
+// `refinementIterations` times, the confidence-weighted doubled-angle field w (cos 2t, sin 2t) is Gaussian-filtered
 // (refinementSigma px) inside the mask; the new angle is its argument / 2 and the new confidence
 // its magnitude (high where the filter bank was confident and neighbours agree).
 // Filtering is done in the Fourier domain on 256 px tiles (tiles without hair are skipped) in
