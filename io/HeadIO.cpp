@@ -1,5 +1,6 @@
 #include "io/HeadIO.h"
 
+#include "io/FileExtension.h"
 #include "io/AtomicFile.h"
 #include "io/ImageIO.h"
 #include "io/MeshIO.h"
@@ -17,12 +18,6 @@ namespace hairdig {
 
 namespace {
 
-std::string extensionOf(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
 std::vector<float> maskFromList(const std::string& path, std::size_t vertexCount) {
   std::vector<float> w(vertexCount, 0.f);
   const std::string text = readWholeFile(path);
@@ -32,7 +27,7 @@ std::vector<float> maskFromList(const std::string& path, std::size_t vertexCount
                                 std::to_string(vertexCount) + " vertices)", -1, line);
     w[static_cast<std::size_t>(idx)] = 1.f;
   };
-  if (extensionOf(path) == ".json") {
+  if (lowercaseExtension(path) == ".json") {
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(text);
@@ -97,7 +92,7 @@ HeadModel readHeadModel(const std::string& meshPath, const std::string& scalpMas
   head.name = std::filesystem::path(meshPath).stem().string();
   head.mesh = readMesh(meshPath);
   if (!scalpMaskPath.empty()) {
-    const std::string ext = extensionOf(scalpMaskPath);
+    const std::string ext = lowercaseExtension(scalpMaskPath);
     if (ext == ".txt" || ext == ".json")
       head.scalpWeight = maskFromList(scalpMaskPath, head.mesh.vertices.size());
     else if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff")
@@ -114,7 +109,7 @@ void writeScalpVertexList(const std::string& path, const HeadModel& head) {
   for (std::size_t v = 0; v < head.scalpWeight.size(); ++v)
     if (head.scalpWeight[v] >= 0.5f) idx.push_back(static_cast<int>(v));
   std::string out;
-  if (extensionOf(path) == ".json") {
+  if (lowercaseExtension(path) == ".json") {
     out = nlohmann::json{{"scalp_vertices", idx}}.dump() + "\n";
   } else {
     out = "# scalp vertices of " + head.name + ", one 0-based index per line\n";

@@ -1,5 +1,6 @@
 #include "io/MeshIO.h"
 
+#include "io/FileExtension.h"
 #include "model/Error.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -20,12 +21,6 @@ namespace hairdig {
 namespace {
 
 using OMesh = OpenMesh::TriMesh_ArrayKernelT<>;
-
-std::string extensionOf(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
 
 // OpenMesh reports problems on its own streams; we turn failures into exceptions instead, so the
 // streams are muted while it works (one OpenMesh call at a time, as its streams are global).
@@ -58,12 +53,12 @@ std::vector<std::string> meshExtensions() { return {".obj", ".ply", ".off", ".st
 
 bool isMeshFormat(const std::string& path) {
   const auto v = meshExtensions();
-  return std::find(v.begin(), v.end(), extensionOf(path)) != v.end();
+  return std::find(v.begin(), v.end(), lowercaseExtension(path)) != v.end();
 }
 
 TriangleMesh readMesh(const std::string& path) {
   if (!isMeshFormat(path))
-    throwInputError(path, "unknown mesh format \"" + extensionOf(path) + "\" (readable: .obj, .ply, .off, .stl)");
+    throwInputError(path, "unknown mesh format \"" + lowercaseExtension(path) + "\" (readable: .obj, .ply, .off, .stl)");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throwInputError(path, "cannot open file (no such file)");
   if (!std::ifstream(path, std::ios::binary)) throwInputError(path, "cannot open file");
@@ -123,7 +118,7 @@ TriangleMesh readMesh(const std::string& path) {
 }
 
 void writeMesh(const std::string& path, const TriangleMesh& mesh) {
-  const std::string ext = extensionOf(path);
+  const std::string ext = lowercaseExtension(path);
   if (!isMeshFormat(path))
     throwInputError(path, "unknown mesh format \"" + ext + "\" (writable: .obj, .ply, .off, .stl)");
   mesh.checkInvariants();

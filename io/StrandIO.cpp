@@ -1,5 +1,6 @@
 #include "io/StrandIO.h"
 
+#include "io/FileExtension.h"
 #include "io/DataFile.h"
 #include "io/HairFile.h"
 #include "io/ObjPolylines.h"
@@ -15,12 +16,6 @@ namespace hairdig {
 
 namespace {
 
-std::string extensionOf(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
 std::string extensionList(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& e : v) s += (s.empty() ? "" : ", ") + e;
@@ -34,11 +29,11 @@ std::vector<std::string> strandWriteExtensions() { return {".hair", ".data", ".o
 
 bool isStrandFormat(const std::string& path) {
   const auto w = strandWriteExtensions();
-  return std::find(w.begin(), w.end(), extensionOf(path)) != w.end();
+  return std::find(w.begin(), w.end(), lowercaseExtension(path)) != w.end();
 }
 
 StrandFile readStrandFile(const std::string& path) {
-  const std::string ext = extensionOf(path);
+  const std::string ext = lowercaseExtension(path);
   if (ext == ".hair") return readHairFile(path);
   if (ext == ".data") return readDataFile(path);
   if (ext == ".obj") return readObjPolylines(path);
@@ -60,7 +55,7 @@ Hairstyle convertUnits(const Hairstyle& raw, LengthUnit from, LengthUnit to, UpA
 }
 
 void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit units) {
-  const std::string ext = extensionOf(path);
+  const std::string ext = lowercaseExtension(path);
   if (ext == ".hair") return writeHairFile(path, hs, units);
   if (ext == ".data") return writeDataFile(path, convertUnits(hs, units, LengthUnit::Metre));
   if (ext == ".obj") return writeObjPolylines(path, hs, units);
@@ -90,7 +85,7 @@ Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options) {
 void saveHairstyle(const std::string& path, const Hairstyle& mm) { writeStrandFile(path, mm, LengthUnit::Millimetre); }
 
 void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options) {
-  const std::string outExt = extensionOf(out);
+  const std::string outExt = lowercaseExtension(out);
   if (!isStrandFormat(out))
     throwInputError(out, "unknown strand format \"" + outExt + "\" (writable: " + extensionList(strandWriteExtensions()) + ")");
   if (options.units || options.up != UpAxis::Y) {
