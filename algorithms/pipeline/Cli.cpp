@@ -25,7 +25,14 @@ const std::vector<CommandDef>& commandTable() {
     addDemoCommand(t);
     addSynthCommand(t);
     addSimulateDbCommand(t);
-    addPlannedCommands(t);
+    addCaptureCommand(t);
+    addBraidCommand(t);
+    addSingleViewCommand(t);
+    addDatabaseCommand(t);
+    addVolumeCommand(t);
+    addRegrowCommand(t);
+    addPolystripsCommand(t);
+    addInterpolateCommand(t);
     addEvalCommand(t);
     addConvertCommand(t);
     addRunCommand(t);

@@ -47,6 +47,15 @@ void addConvertCommand(std::vector<CommandDef>& table);
 void addDemoCommand(std::vector<CommandDef>& table);
 void addRunCommand(std::vector<CommandDef>& table);
 void addSimulateDbCommand(std::vector<CommandDef>& table);
-void addPlannedCommands(std::vector<CommandDef>& table);
+void addCaptureCommand(std::vector<CommandDef>& table);
+void addBraidCommand(std::vector<CommandDef>& table);
+void addSingleViewCommand(std::vector<CommandDef>& table);
+void addDatabaseCommand(std::vector<CommandDef>& table);
+void addVolumeCommand(std::vector<CommandDef>& table);
+void addRegrowCommand(std::vector<CommandDef>& table);
+void addPolystripsCommand(std::vector<CommandDef>& table);
+void addInterpolateCommand(std::vector<CommandDef>& table);
+// A command of a later issue: listed in --help, fails with "not yet available" (exit 2).
+void addPlannedCommand(std::vector<CommandDef>& table, const std::string& name, const std::string& summary);
 
 }  // namespace hairdig
