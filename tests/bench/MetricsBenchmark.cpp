@@ -7,6 +7,8 @@
 #include "algorithms/common/StrandMetrics.h"
 #include "algorithms/synth/DefaultHead.h"
 
+#include "tests/support/SphereHead.h"
+
 #include <benchmark/benchmark.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -15,6 +17,7 @@
 #include <numbers>
 
 using namespace hairdig;
+using hairdig::test::sphereHead;
 using Eigen::Vector3f;
 
 namespace {
@@ -54,32 +57,6 @@ const Hairstyle& truthStyle() {
 const Hairstyle& noisyStyle() {
   static const Hairstyle h = syntheticStyle(10000, 100, 1, 1.f);
   return h;
-}
-
-HeadModel sphereHead(float radius, int rings, int segments) {
-  HeadModel head;
-  auto& m = head.mesh;
-  m.vertices.emplace_back(0, radius, 0);
-  for (int r = 1; r < rings; ++r) {
-    const float th = std::numbers::pi_v<float> * r / rings;
-    for (int s = 0; s < segments; ++s) {
-      const float ph = 2 * std::numbers::pi_v<float> * s / segments;
-      m.vertices.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::cos(th),
-                              radius * std::sin(th) * std::sin(ph));
-    }
-  }
-  m.vertices.emplace_back(0, -radius, 0);
-  const int bottom = int(m.vertices.size()) - 1;
-  auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
-  for (int s = 0; s < segments; ++s) m.faces.emplace_back(0, ring(1, s + 1), ring(1, s));
-  for (int r = 1; r < rings - 1; ++r)
-    for (int s = 0; s < segments; ++s) {
-      m.faces.emplace_back(ring(r, s), ring(r, s + 1), ring(r + 1, s + 1));
-      m.faces.emplace_back(ring(r, s), ring(r + 1, s + 1), ring(r + 1, s));
-    }
-  for (int s = 0; s < segments; ++s) m.faces.emplace_back(bottom, ring(rings - 1, s), ring(rings - 1, s + 1));
-  for (const auto& v : m.vertices) head.scalpWeight.push_back(v.y() > 0 ? 1.f : 0.f);
-  return head;
 }
 
 void reportScores(benchmark::State& state, const EvalResult& r) {

@@ -3,6 +3,7 @@
 // since the last reset; see AllocationProbe.cpp).
 #pragma once
 
+#include "model/Error.h"
 #include "model/Hairstyle.h"
 #include "model/PointCloud.h"
 
@@ -17,6 +18,28 @@
 #include <unistd.h>
 
 namespace hairdig::test {
+
+// Removes a test's temporary folder when the test ends.
+struct RemoveAll {
+  std::filesystem::path dir;
+  ~RemoveAll() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+};
+
+// The message of the InputError f throws, or a marker saying it threw something else or nothing.
+template <typename F>
+std::string inputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("<not an InputError> ") + e.what();
+  }
+  return "<no error>";
+}
 
 void resetLargestAllocation();
 std::size_t largestAllocation();

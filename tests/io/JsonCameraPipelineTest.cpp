@@ -11,29 +11,10 @@
 using namespace hairdig;
 using hairdig::test::tempDir;
 using hairdig::test::writeBytes;
+using hairdig::test::RemoveAll;
+using hairdig::test::inputErrorOf;
 
 namespace {
-
-// Removes a test's temporary folder when the test ends.
-struct RemoveAll {
-  std::filesystem::path dir;
-  ~RemoveAll() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-  }
-};
-
-template <typename F>
-std::string inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("<not an InputError> ") + e.what();
-  }
-  return "<no error>";
-}
 
 Camera oddCamera() {
   Camera c = Camera::lookAt(Eigen::Vector3d(123.456, 78.9, 612.3), Eigen::Vector3d(0.1, 20, -3),

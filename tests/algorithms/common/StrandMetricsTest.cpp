@@ -2,6 +2,8 @@
 #include "algorithms/common/Random.h"
 #include "model/Error.h"
 
+#include "tests/support/SphereHead.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
@@ -10,6 +12,7 @@
 #include <numbers>
 
 using namespace hairdig;
+using hairdig::test::sphereHead;
 using Eigen::Vector3f;
 
 namespace {
@@ -43,33 +46,6 @@ const ThresholdScores& at(const EvalResult& r, float d) {
 EvalResult eval(const Hairstyle& pred, const Hairstyle& truth, EvalOptions o = {}) {
   NullProgress progress;
   return evaluateStrands(pred, truth, o, progress);
-}
-
-// A closed UV sphere (outward CCW faces), scalp = upper half (y > 0).
-HeadModel sphereHead(float radius, int rings = 24, int segments = 48) {
-  HeadModel head;
-  auto& m = head.mesh;
-  m.vertices.emplace_back(0, radius, 0);
-  for (int r = 1; r < rings; ++r) {
-    const float th = std::numbers::pi_v<float> * r / rings;
-    for (int s = 0; s < segments; ++s) {
-      const float ph = 2 * std::numbers::pi_v<float> * s / segments;
-      m.vertices.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::cos(th),
-                              radius * std::sin(th) * std::sin(ph));
-    }
-  }
-  m.vertices.emplace_back(0, -radius, 0);
-  const int bottom = int(m.vertices.size()) - 1;
-  auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
-  for (int s = 0; s < segments; ++s) m.faces.emplace_back(0, ring(1, s + 1), ring(1, s));
-  for (int r = 1; r < rings - 1; ++r)
-    for (int s = 0; s < segments; ++s) {
-      m.faces.emplace_back(ring(r, s), ring(r, s + 1), ring(r + 1, s + 1));
-      m.faces.emplace_back(ring(r, s), ring(r + 1, s + 1), ring(r + 1, s));
-    }
-  for (int s = 0; s < segments; ++s) m.faces.emplace_back(bottom, ring(rings - 1, s), ring(rings - 1, s + 1));
-  for (const auto& v : m.vertices) head.scalpWeight.push_back(v.y() > 0 ? 1.f : 0.f);
-  return head;
 }
 
 }  // namespace
