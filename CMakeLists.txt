@@ -71,13 +71,13 @@ hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_common haird
 # algorithms/capture (chapter 3) and algorithms/braid (chapter 4).
 find_package(Ceres REQUIRED)
 # algorithms/singleview (chapter 5); capture uses its 2-D orientation maps.
-hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres PkgConfig::MAXFLOW)
+hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres PkgConfig::MAXFLOW)
 hairdig_add_library(hairdig_capture DIR algorithms/capture LIBS hairdig_singleview hairdig_common hairdig_io TBB::tbb Ceres::ceres)
 # braid synthesis (synth braid) builds on the default head and the virtual scanner.
 hairdig_add_library(hairdig_braid DIR algorithms/braid LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb PkgConfig::MAXFLOW)
 # algorithms/volume (7.2: occupancy and flow volumes, OpenVDB) and algorithms/polystrip (6.3).
-hairdig_add_library(hairdig_volume DIR algorithms/volume LIBS hairdig_common hairdig_io TBB::tbb)
-hairdig_add_library(hairdig_polystrip DIR algorithms/polystrip LIBS hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS})
+hairdig_add_library(hairdig_volume DIR algorithms/volume LIBS hairdig_common hairdig_io TBB::tbb openvdb Imath)
+hairdig_add_library(hairdig_polystrip DIR algorithms/polystrip LIBS hairdig_volume hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS})
 # algorithms/pipeline: the headless command table (CLI11).
 hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_capture hairdig_synth hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(_chapter hairdig_braid hairdig_singleview hairdig_volume hairdig_polystrip)
