@@ -1,11 +1,209 @@
-// `hairdig single-view`: chapter 5: strands from one photo and strokes. Registered as a planned command (listed in --help, answers
-// "not yet available", exit 2) until its pipeline lands; replace addPlannedCommand with the real one.
+// `hairdig single-view --photo p.png --strokes s.json [--camera cam.json | --align auto]
+// [--mask m.png | --rough-mask r.png] [--db db.hdb] [--strands 10000] --out DIR [--truth T]`:
+// chapter 5 (algorithms/singleview/SingleViewPipeline). Writes into DIR: strands.hair (final),
+// combined.hair (H_c), retrieved.json + retrieved_<k>.hair (the best example and strand per
+// stroke), labels.json (the combination's label grid), orientation.png (16-bit map) and
+// orientation_preview.png, mask.png, camera.json. With --truth, also scores the result and the
+// single-best-example baseline (silhouette IoU, orientation error, F1 at 4 mm / 40 deg) and prints
+// them as JSON.
 #include "algorithms/pipeline/CommandTable.h"
+#include "algorithms/pipeline/ImportArgs.h"
+
+#include "algorithms/singleview/SingleViewEvaluation.h"
+#include "algorithms/singleview/SingleViewPipeline.h"
+#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/synth/PhotoRenderer.h"
+#include "io/AtomicFile.h"
+#include "io/ImageIO.h"
+#include "io/OrientationMapIO.h"
+#include "io/StrandIO.h"
+#include "io/json/CameraJson.h"
+#include "io/json/StrokesJson.h"
+#include "model/Error.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
 
 namespace hairdig {
+namespace {
+
+struct SingleViewArgs {
+  std::string photo, strokes, camera, align, mask, roughMask, db, out, truth;
+  std::string cache = defaultDatabaseCacheDir();
+  std::size_t strands = 10000;
+  std::uint64_t seed = 1;
+  int traceStrokes = 0;
+  bool noCut = false, noDeform = false, noShapes = false;
+  ImportArgs import;
+};
+
+nlohmann::ordered_json labelGridJson(const LabelGrid& g) {
+  nlohmann::ordered_json j;
+  j["format"] = "hairdig-label-grid";
+  j["version"] = 1;
+  j["size"] = {g.nx(), g.ny(), g.nz()};
+  j["origin_mm"] = {g.origin().x(), g.origin().y(), g.origin().z()};
+  j["voxel_mm"] = g.voxelSize();
+  j["labels"] = g.data();
+  return j;
+}
+
+void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
+  if (!a.camera.empty() && !a.align.empty()) throw InputError("single-view: give either --camera or --align auto, not both");
+  if (!a.align.empty() && a.align != "auto") throw InputError("--align: only 'auto' is supported (got '" + a.align + "')");
+  if (!a.mask.empty() && !a.roughMask.empty()) throw InputError("single-view: give either --mask or --rough-mask, not both");
+  SingleViewInputs in;
+  HairstyleDatabase db;
+  {
+    RunReport::Stage s(ctx.report, "load");
+    in.photo = readPhoto(a.photo);
+    in.photo.path = a.photo;
+    if (a.strokes.empty() == (a.traceStrokes == 0))
+      throw InputError("single-view: give --strokes, or --trace-strokes N with --truth and --camera");
+    StrokesDocument doc;
+    if (!a.strokes.empty()) {
+      doc = readStrokesDocument(a.strokes);
+      in.strokesName = a.strokes;
+    }
+    in.strokes = doc.strokes;
+    if (doc.imageWidth && (*doc.imageWidth != in.photo.width || *doc.imageHeight != in.photo.height))
+      throw InputError(a.strokes + ": the strokes were drawn on a " + std::to_string(*doc.imageWidth) + "x" +
+                       std::to_string(*doc.imageHeight) + " image but the photo is " + std::to_string(in.photo.width) +
+                       "x" + std::to_string(in.photo.height));
+    if (!a.camera.empty()) in.camera = readCameraJson(a.camera);
+    if (a.traceStrokes > 0) {
+      if (a.truth.empty() || !in.camera) throw InputError("--trace-strokes needs --truth and --camera");
+      const Hairstyle truth = loadStrandsChecked(a.truth, resolveImport(a.import));
+      in.strokes = traceStrokesFromTruth(truth, *in.camera, a.traceStrokes, a.seed, &defaultHead());
+      in.strokesName = "strokes traced from " + a.truth;
+      if (in.strokes.empty()) throw InputError(a.truth + ": no visible strand to trace a stroke from");
+      std::filesystem::create_directories(a.out);
+      writeStrokesJson((std::filesystem::path(a.out) / "strokes.json").string(), in.strokes, in.photo.width,
+                       in.photo.height);
+    }
+    if (!a.mask.empty()) {
+      in.mask = readImageAnyChannels(a.mask);
+      in.mask.path = a.mask;
+    }
+    if (!a.roughMask.empty()) {
+      in.roughMask = readImageAnyChannels(a.roughMask);
+      in.roughMask.path = a.roughMask;
+    }
+    s.set("width", in.photo.width).set("height", in.photo.height).set("strokes", in.strokes.size());
+  }
+  {
+    RunReport::Stage s(ctx.report, "database");
+    bool built = false;
+    if (!a.db.empty()) db = readHairstyleDatabase(a.db);
+    else db = loadOrBuildDefaultDatabase(a.cache, ctx.progress, &built);
+    checkDatabase(db, defaultHead(), a.db.empty() ? "default hairstyle database" : a.db);
+    s.set("examples", db.size()).set("built", built);
+  }
+  in.database = &db;
+  SingleViewOptions opt;
+  opt.strands = a.strands;
+  opt.seed = a.seed;
+  opt.cut = !a.noCut;
+  opt.deform = !a.noDeform;
+  opt.refineShapes = !a.noShapes;
+  const SingleViewResult r = runSingleView(in, opt, ctx.progress);
+  for (const auto& st : r.stages) {
+    RunReport::Stage s(ctx.report, st.name);
+    s.set("seconds_measured", st.seconds);
+    if (st.name == "retrieval") s.set("strokes", r.matches.size()).set("ms_per_stroke", 1000 * st.seconds / std::max<std::size_t>(1, r.matches.size()));
+    if (st.name == "combination") s.set("labels", r.matches.size()).set("energy_before", r.combination.initialEnergy).set("energy", r.combination.energy);
+    if (st.name == "growth") s.set("strands", r.combined.strandCount());
+    if (st.name == "cutting") s.set("cut", r.cutStats.strandsCut).set("removed", r.cutStats.strandsRemoved);
+    if (st.name == "deformation") s.set("deformed", r.deformedStrands);
+    if (st.name == "strand shapes") s.set("clusters", r.shapeStats.clusters).set("helix_rms_px", r.shapeStats.meanHelixRmsPx);
+    if (st.name == "hair mask") s.set("source", r.maskSource);
+  }
+  {
+    RunReport::Stage s(ctx.report, "write");
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(a.out, ec);
+    if (ec) throw InputError(a.out + ": cannot create the output folder (" + ec.message() + ")");
+    const fs::path out(a.out);
+    saveHairstyle((out / "strands.hair").string(), r.strands);
+    saveHairstyle((out / "combined.hair").string(), r.combined);
+    nlohmann::ordered_json retrieved = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < r.matches.size(); ++k) {
+      const auto& m = r.matches[k];
+      const auto& ex = db.examples[std::size_t(m.example)];
+      const std::string file = "retrieved_" + std::to_string(k) + ".hair";
+      saveHairstyle((out / file).string(), ex.strands);
+      retrieved.push_back({{"stroke", k}, {"example", m.example}, {"name", ex.name}, {"mirrored", ex.mirrored},
+                           {"strand", m.strand}, {"cost_px", m.cost},
+                           {"mean_distance_px", m.samples ? m.cost / m.samples : 0.0},
+                           {"cells", r.combination.cellsPerLabel[k]}, {"strands_file", file}});
+    }
+    nlohmann::ordered_json doc;
+    doc["format"] = "hairdig-retrieval";
+    doc["version"] = 1;
+    doc["matches"] = retrieved;
+    writeFileAtomically((out / "retrieved.json").string(), doc.dump(2) + "\n");
+    writeFileAtomically((out / "labels.json").string(), labelGridJson(r.combination.labels).dump() + "\n");
+    writeOrientationMap((out / "orientation.png").string(), r.orientation);
+    writePhoto((out / "orientation_preview.png").string(), orientationMapToColor(r.orientation));
+    writePhoto((out / "mask.png").string(), r.hairMask);
+    writeCameraJson((out / "camera.json").string(), r.camera);
+    s.set("strands", r.strands.strandCount()).set("points", r.strands.pointCount());
+  }
+  if (!a.truth.empty()) {
+    RunReport::Stage s(ctx.report, "score");
+    const Hairstyle truth = loadStrandsChecked(a.truth, resolveImport(a.import));
+    const SingleViewScores sc = scoreSingleView(r.strands, truth, r.camera, defaultHead(), ctx.progress);
+    const Hairstyle base = baselineHairstyle(r, defaultHead(), a.strands, ctx.progress);
+    const SingleViewScores sb = scoreSingleView(base, truth, r.camera, defaultHead(), ctx.progress);
+    nlohmann::ordered_json j;
+    j["silhouette_iou"] = sc.silhouetteIoU;
+    j["orientation_error_deg"] = sc.orientationErrorDeg;
+    j["f1_4mm_40deg"] = sc.f1;
+    j["baseline"] = {{"silhouette_iou", sb.silhouetteIoU}, {"orientation_error_deg", sb.orientationErrorDeg},
+                     {"f1_4mm_40deg", sb.f1}};
+    s.set("silhouette_iou", sc.silhouetteIoU).set("orientation_error_deg", sc.orientationErrorDeg)
+        .set("f1", sc.f1).set("baseline_f1", sb.f1).set("baseline_iou", sb.silhouetteIoU);
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("%zu strands written to %s (%zu strokes, %zu examples)\n", r.strands.strandCount(), a.out.c_str(),
+                r.matches.size(), db.size());
+  }
+}
+
+}  // namespace
 
 void addSingleViewCommand(std::vector<CommandDef>& table) {
-  addPlannedCommand(table, "single-view", "chapter 5: strands from one photo and strokes (not yet available)");
+  table.push_back({"single-view", "chapter 5: strands from one photo, a few strokes and a hairstyle database",
+                   [](CLI::App& sub) -> CommandRunner {
+                     auto a = std::make_shared<SingleViewArgs>();
+                     sub.add_option("--photo", a->photo, "reference photo (png/jpg)")->required()->check(CLI::ExistingFile);
+                     sub.add_option("--strokes", a->strokes, "guide strokes, root to tip (.json)")->check(CLI::ExistingFile);
+                     sub.add_option("--trace-strokes", a->traceStrokes,
+                                    "synthetic tests: trace N strokes from --truth (needs --camera) instead of --strokes")
+                         ->check(CLI::Range(1, 64));
+                     sub.add_option("--camera", a->camera, "manual camera (.json) for profiles and backs")->check(CLI::ExistingFile);
+                     sub.add_option("--align", a->align, "'auto': align the standard head from the detected face (frontal)");
+                     sub.add_option("--mask", a->mask, "hair mask (png, white = hair)")->check(CLI::ExistingFile);
+                     sub.add_option("--rough-mask", a->roughMask, "rough hair mask refined with GrabCut")->check(CLI::ExistingFile);
+                     sub.add_option("--db", a->db, "hairstyle database (.hdb); default: the built-in one")->check(CLI::ExistingFile);
+                     sub.add_option("--cache", a->cache, "cache folder of the built-in database")->capture_default_str();
+                     sub.add_option("--strands", a->strands, "strands grown from the scalp")
+                         ->check(CLI::Range(1, 200000))->capture_default_str();
+                     sub.add_option("--seed", a->seed, "random seed")->capture_default_str();
+                     sub.add_option("--out", a->out, "output folder")->required();
+                     sub.add_option("--truth", a->truth, "ground-truth strands: print scores against them (synthetic tests)")
+                         ->check(CLI::ExistingFile);
+                     sub.add_flag("--no-cut", a->noCut, "skip cutting to the mask");
+                     sub.add_flag("--no-deform", a->noDeform, "skip the 2-D orientation deformation (Eq. 5.6)");
+                     sub.add_flag("--no-shapes", a->noShapes, "skip helix fitting, ICP and skinning");
+                     addImportOptions(sub, a->import);
+                     return [a](CommandContext& ctx) { runSingleViewCommand(*a, ctx); };
+                   }});
 }
 
 }  // namespace hairdig

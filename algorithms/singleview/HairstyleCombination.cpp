@@ -1,0 +1,176 @@
+#include "algorithms/singleview/HairstyleCombination.h"
+
+#include "algorithms/common/ScalpSampler.h"
+#include "algorithms/singleview/AlphaExpansion.h"
+#include "algorithms/singleview/StandardHead.h"
+#include "model/Error.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hairdig {
+
+namespace {
+
+void markVolume(const Hairstyle& hair, ScalarGrid& g, int dilation) {
+  std::vector<std::uint8_t> mark(g.size(), 0);
+  const float voxel = g.voxelSize();
+  for (std::size_t s = 0; s < hair.strandCount(); ++s) {
+    const auto pts = hair.strand(s);
+    for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+      const float len = (pts[k + 1] - pts[k]).norm();
+      const int steps = std::max(1, int(std::ceil(len / (0.5f * voxel))));
+      for (int t = 0; t <= steps; ++t) {
+        int x, y, z;
+        if (g.cellOf(pts[k] + (pts[k + 1] - pts[k]) * (float(t) / steps), x, y, z)) mark[g.index(x, y, z)] = 1;
+      }
+    }
+  }
+  std::fill(g.data().begin(), g.data().end(), 0.f);
+  for (int z = 0; z < g.nz(); ++z)
+    for (int y = 0; y < g.ny(); ++y)
+      for (int x = 0; x < g.nx(); ++x) {
+        if (!mark[g.index(x, y, z)]) continue;
+        for (int dz = -dilation; dz <= dilation; ++dz)
+          for (int dy = -dilation; dy <= dilation; ++dy)
+            for (int dx = -dilation; dx <= dilation; ++dx)
+              if (g.inside(x + dx, y + dy, z + dz)) g.at(x + dx, y + dy, z + dz) = 1.f;
+      }
+}
+
+}  // namespace
+
+CombinationResult combineExamples(std::span<const CombinationLabel> labels, const HeadModel& head,
+                                  const HairstyleCombinationOptions& o, Progress& progress) {
+  if (labels.empty()) throw InputError("combination: no retrieved example to combine");
+  for (std::size_t l = 0; l < labels.size(); ++l) {
+    const auto& L = labels[l];
+    if (!L.example || L.example->empty() || L.bestStrand < 0 || std::size_t(L.bestStrand) >= L.example->strandCount())
+      throw InputError("combination: label " + std::to_string(l) + " has no valid example strand");
+  }
+  if (!(o.voxelMm > 0) || !(o.tau >= -1 && o.tau <= 1)) throw InputError("combination: invalid options");
+  const Eigen::AlignedBox3f box = o.box.isEmpty() ? hairBox(head) : o.box;
+  const int L = int(labels.size());
+  CombinationResult r;
+
+  // Fields F_l on one common grid.
+  OrientationFieldOptions fo;
+  fo.voxelMm = o.voxelMm;
+  fo.directed = true;
+  fo.paddingMm = 0;
+  r.fields.resize(L);
+  std::vector<ScalarGrid> volumes(L);
+  for (int l = 0; l < L; ++l) {
+    SubProgress sp(progress, 0.4 * l / L, 0.4 * (l + 1) / L, "field of example " + std::to_string(l + 1));
+    r.fields[l] = buildOrientationFieldFromStrands(*labels[l].example, box, fo, sp);
+    const VectorGrid& d = r.fields[l].direction;
+    volumes[l] = ScalarGrid(d.nx(), d.ny(), d.nz(), d.origin(), d.voxelSize(), 0.f);
+    markVolume(*labels[l].example, volumes[l], o.occupancyDilation);
+  }
+  const VectorGrid& ref = r.fields[0].direction;
+  for (int l = 1; l < L; ++l)
+    if (r.fields[l].direction.nx() != ref.nx() || r.fields[l].direction.ny() != ref.ny() ||
+        r.fields[l].direction.nz() != ref.nz())
+      throw std::logic_error("combination: fields on different grids");
+  const int nx = ref.nx(), ny = ref.ny(), nz = ref.nz();
+  const int N = nx * ny * nz;
+  const float voxel = ref.voxelSize();
+
+  // Data term (Eq. 5.4): distance from each cell centre to the best strand S_l, in cells.
+  MrfProblem mrf;
+  mrf.nodes = N;
+  mrf.labels = L;
+  mrf.unary.assign(std::size_t(N) * L, 0.0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& rz) {
+    for (int z = rz.begin(); z < rz.end(); ++z)
+      for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x) {
+          const Vec3f c = ref.cellCenter(x, y, z);
+          const std::size_t i = ref.index(x, y, z);
+          for (int l = 0; l < L; ++l) {
+            const auto s = labels[l].example->strand(std::size_t(labels[l].bestStrand));
+            float best = std::numeric_limits<float>::infinity();
+            for (std::size_t k = 0; k + 1 < s.size(); ++k) {
+              const Vec3f ab = s[k + 1] - s[k];
+              const float l2 = ab.squaredNorm();
+              const float t = l2 > 0 ? std::clamp((c - s[k]).dot(ab) / l2, 0.f, 1.f) : 0.f;
+              best = std::min(best, (c - (s[k] + t * ab)).squaredNorm());
+            }
+            if (s.size() == 1) best = (c - s[0]).squaredNorm();
+            mrf.unary[i * L + l] = o.dataWeight * std::sqrt(best) / voxel;
+          }
+        }
+  });
+  progress.report(0.5, "combination data term");
+
+  // Smoothness (Eq. 5.5) over the 6-neighbourhood.
+  mrf.edges.reserve(std::size_t(N) * 3);
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const int i = int(ref.index(x, y, z));
+        if (x + 1 < nx) mrf.edges.emplace_back(i, int(ref.index(x + 1, y, z)));
+        if (y + 1 < ny) mrf.edges.emplace_back(i, int(ref.index(x, y + 1, z)));
+        if (z + 1 < nz) mrf.edges.emplace_back(i, int(ref.index(x, y, z + 1)));
+      }
+  const auto& edges = mrf.edges;
+  const double tau = o.tau, c5 = o.compatibleCost, c100 = o.incompatibleCost;
+  std::vector<const std::vector<Vec3f>*> dirs(L);
+  for (int l = 0; l < L; ++l) dirs[l] = &r.fields[l].direction.data();
+  mrf.pairwise = [&edges, &dirs, tau, c5, c100](int e, int li, int lj) -> double {
+    if (li == lj) return 0.0;
+    const auto [i, j] = edges[std::size_t(e)];
+    const float dot = (*dirs[li])[std::size_t(i)].dot((*dirs[lj])[std::size_t(j)]);
+    return dot > tau ? c5 : c100;
+  };
+  MrfExpansionOptions ao;
+  ao.maxCycles = o.maxCycles;
+  SubProgress ap(progress, 0.5, 0.95, "alpha-expansion");
+  const MrfExpansionResult ar = alphaExpansion(mrf, {}, ao, ap);
+  r.initialEnergy = ar.initialEnergy;
+  r.energy = ar.energy;
+  r.cycles = ar.cycles;
+
+  r.labels = LabelGrid(nx, ny, nz, ref.origin(), voxel, 0);
+  r.combined.direction = VectorGrid(nx, ny, nz, ref.origin(), voxel, Vec3f::Zero());
+  r.combined.density = ScalarGrid(nx, ny, nz, ref.origin(), voxel, 0.f);
+  r.combined.directed = true;
+  r.occupancy = ScalarGrid(nx, ny, nz, ref.origin(), voxel, 0.f);
+  r.cellsPerLabel.assign(L, 0);
+  for (int i = 0; i < N; ++i) {
+    const int l = ar.labels[std::size_t(i)];
+    r.labels.data()[std::size_t(i)] = l;
+    r.combined.direction.data()[std::size_t(i)] = r.fields[l].direction.data()[std::size_t(i)];
+    r.occupancy.data()[std::size_t(i)] = volumes[l].data()[std::size_t(i)];
+    r.combined.density.data()[std::size_t(i)] = volumes[l].data()[std::size_t(i)];
+    ++r.cellsPerLabel[std::size_t(l)];
+  }
+  r.volumes = std::move(volumes);
+  progress.report(1.0, "combination");
+  return r;
+}
+
+Hairstyle growFromField(const OrientationField& field, const ScalarGrid* occupancy, const HeadModel& head,
+                        const CombinedGrowthOptions& o, Progress& progress) {
+  const std::vector<ScalpSample> roots = sampleScalp(head, o.strands, o.seed);
+  std::vector<GrowSeed> seeds(roots.size());
+  for (std::size_t i = 0; i < roots.size(); ++i) seeds[i].position = roots[i].position + 0.5f * roots[i].normal;
+  const auto sdf = headSignedDistance(head);
+  GrowInputs gi;
+  gi.field = &field;
+  gi.occupancy = occupancy;
+  gi.headSignedDistance = sdf.get();
+  return growStrands(gi, seeds, o.grower, progress);
+}
+
+Hairstyle growCombinedHairstyle(const CombinationResult& c, const HeadModel& head, const CombinedGrowthOptions& o,
+                                Progress& progress) {
+  if (c.combined.empty()) throw InputError("combination: nothing to grow from (run the combination first)");
+  return growFromField(c.combined, &c.occupancy, head, o, progress);
+}
+
+}  // namespace hairdig

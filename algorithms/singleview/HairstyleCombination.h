@@ -1,0 +1,77 @@
+// HairstyleCombination: combining the retrieved examples into one large-scale structure
+// (thesis sec. 5.3.2, Eq. 5.3-5.5). Each label l is one retrieved example E_l with its best
+// matching strand S_l. On a grid over the standard hair volume every cell g gets one label by
+// minimising
+//   E = sum_g E_d(g, l_g) + sum_{g ~ h} E_s(g, h, l_g, l_h)                         (Eq. 5.3)
+//   E_d(g, l) = dataWeight * min_{s in S_l} |p(g) - p(s)| / voxelMm                 (Eq. 5.4, in cells)
+//   E_s = 0 if l_g = l_h; compatibleCost (5) if F_lg(g) . F_lh(h) > tau (0.7);
+//         incompatibleCost (100) otherwise                                           (Eq. 5.5)
+// over the 6-neighbourhood, with alpha-expansion on max-flow (AlphaExpansion). F_l is the directed
+// 3-D orientation field of E_l's strands, diffused into the whole grid (common/OrientationField).
+// Outputs: the label grid, the combined field F_c (the assigned label's direction per cell) and the
+// combined hair volume (the assigned example's volume per cell, its strands' cells dilated by one).
+// growCombinedHairstyle grows strands from uniform scalp roots through F_c inside that volume: the
+// combined hairstyle H_c.
+#pragma once
+
+#include "algorithms/common/OrientationField.h"
+#include "algorithms/common/StrandGrower.h"
+#include "model/Grid3.h"
+#include "model/Hairstyle.h"
+#include "model/HeadModel.h"
+#include "model/Progress.h"
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hairdig {
+
+struct CombinationLabel {
+  const Hairstyle* example = nullptr;   // the retrieved example's strands (standard-head frame)
+  int bestStrand = -1;                  // S_l, index into example
+};
+
+struct HairstyleCombinationOptions {
+  float voxelMm = 8.f;            // combination grid cell (mm)
+  float tau = 0.7f;               // compatibility threshold of Eq. 5.5 (dot product)
+  double compatibleCost = 5;      // Eq. 5.5
+  double incompatibleCost = 100;  // Eq. 5.5
+  double dataWeight = 1;          // weight of Eq. 5.4 (per cell of distance)
+  int occupancyDilation = 1;      // cells added around each example's strands for its hair volume
+  int maxCycles = 6;              // alpha-expansion passes
+  Eigen::AlignedBox3f box;        // empty = hairBox(head)
+};
+
+struct CombinationResult {
+  LabelGrid labels;               // label per cell (index into the labels given)
+  OrientationField combined;      // F_c (direction per cell) with density = assigned volume
+  ScalarGrid occupancy;           // 1 inside the combined hair volume, 0 outside
+  std::vector<OrientationField> fields;   // F_l per label
+  std::vector<ScalarGrid> volumes;        // hair volume of each label's example (1 inside)
+  double initialEnergy = 0, energy = 0;   // before (per-cell data arg-min) / after alpha-expansion
+  int cycles = 0;
+  std::vector<std::size_t> cellsPerLabel;
+};
+
+// Throws InputError without labels or with a label whose example or best strand is invalid.
+CombinationResult combineExamples(std::span<const CombinationLabel> labels, const HeadModel& head,
+                                  const HairstyleCombinationOptions& options, Progress& progress);
+
+struct CombinedGrowthOptions {
+  std::size_t strands = 10000;   // roots on the scalp (uniform by area)
+  std::uint64_t seed = 7;
+  StrandGrowerOptions grower;    // resampleTo = 100 points by default
+};
+
+// H_c: strands grown from the scalp through F_c inside the combined volume, off the head.
+Hairstyle growCombinedHairstyle(const CombinationResult& combination, const HeadModel& head,
+                                const CombinedGrowthOptions& options, Progress& progress);
+
+// Grows strands through one example's field (the baseline "single best retrieved example").
+Hairstyle growFromField(const OrientationField& field, const ScalarGrid* occupancy, const HeadModel& head,
+                        const CombinedGrowthOptions& options, Progress& progress);
+
+}  // namespace hairdig

@@ -1,0 +1,55 @@
+#include "algorithms/singleview/SingleViewEvaluation.h"
+
+#include "algorithms/common/StrandMetrics.h"
+#include "algorithms/synth/PhotoRenderer.h"
+
+#include <cmath>
+
+namespace hairdig {
+
+SingleViewScores scoreSingleView(const Hairstyle& result, const Hairstyle& truth, const Camera& camera,
+                                 const HeadModel& head, Progress& progress) {
+  PhotoRenderOptions ro;
+  ro.camera = camera;
+  ro.supersample = 1;
+  SubProgress p1(progress, 0.0, 0.3, "render truth");
+  const RenderedPhoto t = renderPhoto(truth, head, ro, p1);
+  SubProgress p2(progress, 0.3, 0.6, "render result");
+  const RenderedPhoto r = renderPhoto(result, head, ro, p2);
+  SingleViewScores s;
+  std::size_t inter = 0, uni = 0, n = 0;
+  double err = 0;
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      const bool a = t.hairMask.row(y)[x] != 0, b = r.hairMask.row(y)[x] != 0;
+      inter += a && b;
+      uni += a || b;
+      if (a && b) {
+        const std::size_t i = t.orientation.index(x, y);
+        err += orientationAngleDifference(t.orientation.angle[i], r.orientation.angle[i]);
+        ++n;
+      }
+    }
+  s.silhouetteIoU = uni ? double(inter) / uni : 0;
+  s.orientationErrorDeg = n ? err / n * 180.0 / 3.14159265358979323846 : 90;
+  EvalOptions eo;
+  eo.thresholds = {{4.f, 40.f}};
+  SubProgress p3(progress, 0.6, 1.0, "strand metrics");
+  const EvalResult e = evaluateStrands(result, truth, eo, p3);
+  s.f1 = e.thresholds[0].f1;
+  s.precision = e.thresholds[0].precision;
+  s.recall = e.thresholds[0].recall;
+  return s;
+}
+
+Hairstyle baselineHairstyle(const SingleViewResult& result, const HeadModel& head, std::size_t strands,
+                            Progress& progress) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < result.matches.size(); ++k)
+    if (result.matches[k].cost < result.matches[best].cost) best = k;
+  CombinedGrowthOptions go;
+  go.strands = strands;
+  return growFromField(result.combination.fields.at(best), &result.combination.volumes.at(best), head, go, progress);
+}
+
+}  // namespace hairdig

@@ -1,0 +1,32 @@
+// SingleViewEvaluation: scores of a single-view result against a synthetic ground truth (the
+// targets of the chapter-5 pipeline; the thesis evaluates visually, sec. 5.5.3):
+// - silhouette IoU: the hair masks of renderPhoto for result and truth in the photo's camera;
+// - orientation error: mean sign-free angle (degrees) between the rendered 2-D orientation maps,
+//   over the pixels of the truth mask that the result covers too;
+// - F1 at (4 mm, 40 deg) of common/StrandMetrics.
+// baselineHairstyle gives the comparison "single best retrieved example" (no combination, no
+// cutting or refinement): strands grown through the field of the stroke's best example.
+#pragma once
+
+#include "algorithms/singleview/SingleViewPipeline.h"
+#include "model/Camera.h"
+#include "model/Hairstyle.h"
+#include "model/HeadModel.h"
+#include "model/Progress.h"
+
+namespace hairdig {
+
+struct SingleViewScores {
+  double silhouetteIoU = 0;
+  double orientationErrorDeg = 0;
+  double f1 = 0, precision = 0, recall = 0;   // at (4 mm, 40 deg)
+};
+
+SingleViewScores scoreSingleView(const Hairstyle& result, const Hairstyle& truth, const Camera& camera,
+                                 const HeadModel& head, Progress& progress);
+
+// The baseline: the match with the smallest mean distance, its example's field grown from the scalp.
+Hairstyle baselineHairstyle(const SingleViewResult& result, const HeadModel& head, std::size_t strands,
+                            Progress& progress);
+
+}  // namespace hairdig

@@ -1,0 +1,239 @@
+#include "algorithms/singleview/SingleViewPipeline.h"
+
+#include "algorithms/common/Random.h"
+#include "algorithms/singleview/StandardHead.h"
+#include "algorithms/synth/DefaultHead.h"
+#include "io/json/CameraJson.h"
+#include "model/Error.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstring>
+#include <cmath>
+#include <limits>
+
+namespace hairdig {
+
+namespace {
+
+class StageTimer {
+ public:
+  StageTimer(std::vector<SingleViewStage>& stages, std::string name)
+      : stages_(stages), name_(std::move(name)), start_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() {
+    stages_.push_back({name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()});
+  }
+
+ private:
+  std::vector<SingleViewStage>& stages_;
+  std::string name_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+void checkDatabase(const HairstyleDatabase& db, const HeadModel& head, const std::string& name) {
+  if (db.empty()) throwInputError(name, "the hairstyle database holds no example");
+  if (db.headFingerprint != headFingerprint(head))
+    throwInputError(name, "the hairstyle database was built for a different standard head");
+  for (std::size_t i = 0; i < db.size(); ++i)
+    if (db.examples[i].strands.empty()) throwInputError(name, "example " + std::to_string(i) + " has no strand");
+}
+
+Camera resolveCamera(const SingleViewInputs& in, const SingleViewOptions& o, std::optional<HeadAlignment>* alignment) {
+  const std::string photoName = in.photo.path.empty() ? std::string("photo") : in.photo.path;
+  if (in.camera) {
+    const Camera& c = *in.camera;
+    if (const std::string p = cameraProblem(c); !p.empty()) throw InputError("camera: " + p);
+    if (c.width != in.photo.width || c.height != in.photo.height)
+      throw InputError("camera: its image is " + std::to_string(c.width) + "x" + std::to_string(c.height) +
+                       " but the photo is " + std::to_string(in.photo.width) + "x" + std::to_string(in.photo.height));
+    return c;
+  }
+  HeadAlignment a = alignHeadAutomatic(in.photo, o.alignment);
+  if (alignment) *alignment = a;
+  return a.camera;
+}
+
+Photo projectedHairMask(const Hairstyle& hair, const Camera& camera, int radiusPx) {
+  cv::Mat m(camera.height, camera.width, CV_8UC1, cv::Scalar(0));
+  for (std::size_t s = 0; s < hair.strandCount(); ++s) {
+    const auto pts = hair.strand(s);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      Eigen::Vector2d a, b;
+      if (!camera.project(pts[i].cast<double>(), a) || !camera.project(pts[i + 1].cast<double>(), b)) continue;
+      cv::line(m, cv::Point(int(std::lround(a.x())), int(std::lround(a.y()))),
+               cv::Point(int(std::lround(b.x())), int(std::lround(b.y()))), cv::Scalar(255), 2);
+    }
+  }
+  const int r = std::max(1, radiusPx);
+  const cv::Mat k = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
+  cv::morphologyEx(m, m, cv::MORPH_CLOSE, k);
+  Photo out = Photo::blank(camera.width, camera.height, 1, 0);
+  std::memcpy(out.pixels.data(), m.data, out.pixels.size());
+  return out;
+}
+
+std::vector<Stroke2D> traceStrokesFromTruth(const Hairstyle& truth, const Camera& camera, int count, std::uint64_t seed,
+                                            const HeadModel* head, float minLengthPx) {
+  std::vector<Stroke2D> out;
+  if (count <= 0 || truth.empty()) return out;
+  std::optional<HeadDepthMap> depth;
+  if (head) depth = renderHeadDepth(*head, camera);
+  struct Candidate {
+    std::size_t strand;
+    Eigen::Vector2f root, tip;
+  };
+  std::vector<Candidate> cand;
+  for (std::size_t s = 0; s < truth.strandCount(); ++s) {
+    const auto pts = truth.strand(s);
+    if (pts.size() < 2) continue;
+    if (depth && depth->occluded(camera, pts[0], 2.f)) continue;
+    bool inside = true;
+    float len = 0;
+    Eigen::Vector2d prev;
+    for (std::size_t i = 0; i < pts.size() && inside; ++i) {
+      Eigen::Vector2d px;
+      if (!camera.project(pts[i].cast<double>(), px) || px.x() < 2 || px.y() < 2 || px.x() > camera.width - 3 ||
+          px.y() > camera.height - 3)
+        inside = false;
+      if (i) len += float((px - prev).norm());
+      prev = px;
+    }
+    if (!inside || len < minLengthPx) continue;
+    Eigen::Vector2d r, t;
+    camera.project(pts.front().cast<double>(), r);
+    camera.project(pts.back().cast<double>(), t);
+    cand.push_back({s, r.cast<float>(), t.cast<float>()});
+  }
+  if (cand.empty()) return out;
+  Rng rng = itemRng(seed, 0);
+  std::vector<std::size_t> chosen{std::size_t(uniform01(rng) * cand.size()) % cand.size()};
+  std::vector<float> dmin(cand.size(), std::numeric_limits<float>::infinity());
+  while (int(chosen.size()) < count && chosen.size() < cand.size()) {
+    const Candidate& c = cand[chosen.back()];
+    std::size_t best = 0;
+    float bd = -1;
+    for (std::size_t i = 0; i < cand.size(); ++i) {
+      const float d = (cand[i].root - c.root).norm() + 0.5f * (cand[i].tip - c.tip).norm();
+      dmin[i] = std::min(dmin[i], d);
+      if (dmin[i] > bd) bd = dmin[i], best = i;
+    }
+    if (bd <= 0) break;
+    chosen.push_back(best);
+  }
+  for (std::size_t ci : chosen) {
+    const auto pts = truth.strand(cand[ci].strand);
+    const std::vector<Vec3f> r = resamplePolyline(pts, 24);
+    Stroke2D s;
+    s.kind = StrokeKind::Guide;
+    for (const auto& p : r) {
+      Eigen::Vector2d px;
+      camera.project(p.cast<double>(), px);
+      s.points.push_back(px.cast<float>());
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptions& o, Progress& progress) {
+  SingleViewResult r;
+  const HeadModel& head = in.head ? *in.head : defaultHead();
+  const std::string photoName = in.photo.path.empty() ? std::string("photo") : in.photo.path;
+  if (in.photo.empty() || in.photo.width <= 0 || in.photo.height <= 0) throwInputError(photoName, "the photo is empty");
+  if (!in.database) throw InputError("single-view: no hairstyle database");
+  checkDatabase(*in.database, head, "hairstyle database");
+  for (const auto& s : in.strokes)
+    if (s.kind == StrokeKind::Guide) r.guideStrokes.push_back(s);
+  if (r.guideStrokes.empty() && !in.strokes.empty())
+    throwInputError(in.strokesName, "no guide stroke (only example or cut strokes)");
+  validateStrokes(r.guideStrokes, in.photo.width, in.photo.height, in.strokesName);
+  if (o.strands == 0) throw InputError("single-view: --strands must be at least 1");
+
+  {
+    StageTimer t(r.stages, "camera");
+    progress.report(0.0, "head alignment");
+    r.camera = resolveCamera(in, o, &r.alignment);
+  }
+  progress.checkCancelled();
+  {
+    StageTimer t(r.stages, "retrieval");
+    progress.report(0.02, "example retrieval");
+    const ProjectedDatabase pd = projectDatabase(*in.database, r.camera);
+    r.matches = retrieveExamples(pd, r.guideStrokes, o.retrieval);
+    for (std::size_t k = 0; k < r.matches.size(); ++k)
+      if (r.matches[k].example < 0)
+        throwInputError(in.strokesName, "stroke " + std::to_string(k) + ": no example strand projects into the photo");
+  }
+  progress.checkCancelled();
+  {
+    StageTimer t(r.stages, "combination");
+    std::vector<CombinationLabel> labels;
+    for (const auto& m : r.matches) labels.push_back({&in.database->examples[std::size_t(m.example)].strands, m.strand});
+    SubProgress sp(progress, 0.05, 0.2, "combination");
+    r.combination = combineExamples(labels, head, o.combination, sp);
+  }
+  {
+    StageTimer t(r.stages, "growth");
+    CombinedGrowthOptions go;
+    go.strands = o.strands;
+    go.seed = splitmix64(o.seed ^ 0x6772);
+    go.grower = o.growth;
+    SubProgress sp(progress, 0.2, 0.35, "growing the combined hairstyle");
+    r.combined = growCombinedHairstyle(r.combination, head, go, sp);
+    if (r.combined.empty()) throw InputError("single-view: no strand could be grown from the combined field");
+  }
+  {
+    StageTimer t(r.stages, "hair mask");
+    progress.report(0.35, "hair mask");
+    if (!in.mask.empty()) {
+      r.hairMask = normalizeHairMask(in.mask, in.photo.width, in.photo.height);
+      r.maskSource = "user";
+    } else if (!in.roughMask.empty()) {
+      r.hairMask = refineHairMask(in.photo, in.roughMask, o.mask);
+      r.maskSource = "grabcut";
+    } else {
+      Photo rough = projectedHairMask(r.combined, r.camera, 6);
+      if (maskCoverage(rough) == 0)
+        throwInputError(photoName, "the combined hairstyle does not project into the photo (check the camera)");
+      r.hairMask = refineHairMask(in.photo, rough, o.mask);
+      r.maskSource = "grabcut from the combined hairstyle";
+    }
+  }
+  progress.checkCancelled();
+  {
+    StageTimer t(r.stages, "orientation map");
+    SubProgress sp(progress, 0.38, 0.45, "orientation map");
+    r.orientation = computeOrientationMap(in.photo, &r.hairMask, o.orientation, sp);
+  }
+  const HeadDepthMap headDepth = renderHeadDepth(head, r.camera);
+  {
+    StageTimer t(r.stages, "cutting");
+    progress.report(0.45, "cutting to the mask");
+    if (o.cut) {
+      r.cut = cutStrands(r.combined, r.hairMask, r.camera, &headDepth, o.cutting, &r.cutStats);
+      if (r.cut.empty()) throwInputError(photoName, "no strand of the combined hairstyle lies inside the hair mask");
+    } else {
+      r.cut = r.combined;
+    }
+  }
+  r.strands = r.cut;
+  if (o.deform) {
+    StageTimer t(r.stages, "deformation");
+    SubProgress sp(progress, 0.47, 0.75, "deforming visible strands (Eq. 5.6)");
+    const auto visible = visibleRoots(r.strands, r.camera, &headDepth);
+    r.deformedStrands = deformStrandsToOrientationMap(r.strands, r.camera, r.orientation, visible, o.deformation, sp);
+  }
+  if (o.refineShapes) {
+    StageTimer t(r.stages, "strand shapes");
+    SubProgress sp(progress, 0.75, 1.0, "strand shapes");
+    r.strands = refineStrandShapes(r.strands, r.camera, o.shapes, sp, &r.shapeStats);
+  }
+  progress.report(1.0, "single-view done");
+  return r;
+}
+
+}  // namespace hairdig

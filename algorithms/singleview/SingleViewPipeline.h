@@ -1,0 +1,108 @@
+// SingleViewPipeline: chapter 5 end to end (single-view hair modeling with a hairstyle database):
+//   camera (manual, or automatic head alignment, 5.3) -> example retrieval per stroke (5.3.1,
+//   Eq. 5.1-5.2) -> combination of the retrieved examples by alpha-expansion (5.3.2, Eq. 5.3-5.5)
+//   -> the combined hairstyle H_c grown from the scalp -> hair mask (user, GrabCut from a rough
+//   one, or GrabCut from H_c's projection) -> cutting to the mask (5.3.3) -> 2-D orientation map
+//   (5.4.1) -> deformation of the visible strands (Eq. 5.6) -> piecewise-helix depth, k-means,
+//   non-rigid ICP and skinning (5.4.2-5.4.3).
+// Every stage is a function of its own header (the GUI calls them one by one); runSingleView
+// chains them and records per-stage timings.
+#pragma once
+
+#include "algorithms/singleview/HairMask.h"
+#include "algorithms/singleview/HairstyleCombination.h"
+#include "algorithms/singleview/HairstyleDatabase.h"
+#include "algorithms/singleview/HeadAlignment.h"
+#include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/singleview/StrandCutter.h"
+#include "algorithms/singleview/StrandDeformation2D.h"
+#include "algorithms/singleview/StrandShapeRefinement.h"
+#include "algorithms/singleview/StrokeRetrieval.h"
+#include "model/Camera.h"
+#include "model/Hairstyle.h"
+#include "model/HeadModel.h"
+#include "model/OrientationMap.h"
+#include "model/Photo.h"
+#include "model/Progress.h"
+#include "model/Stroke2D.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hairdig {
+
+struct SingleViewInputs {
+  Photo photo;                                  // the reference photo (RGB)
+  std::vector<Stroke2D> strokes;                // guide strokes, root -> tip (other kinds are ignored)
+  std::optional<Camera> camera;                 // manual camera; empty = automatic head alignment
+  Photo mask;                                   // user hair mask (1 channel); empty = none
+  Photo roughMask;                              // rough mask refined by GrabCut (used when mask is empty)
+  const HairstyleDatabase* database = nullptr;  // required
+  const HeadModel* head = nullptr;              // the standard head (nullptr = defaultHead())
+  std::string strokesName = "strokes";          // for messages
+};
+
+struct SingleViewOptions {
+  std::size_t strands = 10000;                  // strands grown from the scalp for H_c
+  std::uint64_t seed = 1;
+  HeadAlignmentOptions alignment;
+  StrokeRetrievalOptions retrieval;
+  HairstyleCombinationOptions combination;
+  StrandGrowerOptions growth;                   // H_c growth (1 mm steps, 100 points per strand)
+  HairMaskOptions mask;
+  OrientationMap2DOptions orientation;
+  bool cut = true;                              // 5.3.3 cutting to the mask
+  StrandCutterOptions cutting;
+  bool deform = true;                           // 5.4.1 Eq. 5.6
+  StrandDeformationOptions deformation;
+  bool refineShapes = true;                     // 5.4.2-5.4.3
+  StrandShapeOptions shapes;
+};
+
+struct SingleViewStage {
+  std::string name;
+  double seconds = 0;
+};
+
+struct SingleViewResult {
+  Camera camera;
+  std::optional<HeadAlignment> alignment;       // set when the camera came from the face detector
+  std::vector<RetrievalMatch> matches;          // one per guide stroke
+  std::vector<Stroke2D> guideStrokes;
+  CombinationResult combination;
+  Hairstyle combined;                           // H_c (grown from the combined field)
+  Photo hairMask;                               // 1 channel 0/255
+  std::string maskSource;                       // "user", "grabcut", "grabcut from the combined hairstyle"
+  OrientationMap orientation;
+  Hairstyle cut;                                // after cutting
+  CutStats cutStats;
+  std::size_t deformedStrands = 0;
+  StrandShapeStats shapeStats;
+  Hairstyle strands;                            // the final result
+  std::vector<SingleViewStage> stages;
+};
+
+// Throws InputError on bad input (no database, incompatible database, strokes outside the photo,
+// empty mask, no face for automatic alignment, ...). Polls cancellation.
+SingleViewResult runSingleView(const SingleViewInputs& inputs, const SingleViewOptions& options, Progress& progress);
+
+// The camera of the inputs: the manual one (checked against the photo size) or automatic alignment.
+Camera resolveCamera(const SingleViewInputs& inputs, const SingleViewOptions& options,
+                     std::optional<HeadAlignment>* alignment = nullptr);
+
+// A rough hair mask from a hairstyle's projection (points splatted, closed and dilated by radiusPx).
+Photo projectedHairMask(const Hairstyle& hair, const Camera& camera, int radiusPx);
+
+// Checks that a database can be used with `head` (non-empty, built for the same standard head).
+void checkDatabase(const HairstyleDatabase& db, const HeadModel& head, const std::string& name);
+
+// Guide strokes traced from a ground-truth hairstyle for synthetic tests and the demo: `count`
+// strands whose roots are visible (not behind the head) and that project into the image with at
+// least minLengthPx, spread over the image by farthest-point sampling of their projected roots and
+// tips, each projected and resampled to 24 points (root -> tip). Deterministic for a seed.
+std::vector<Stroke2D> traceStrokesFromTruth(const Hairstyle& truth, const Camera& camera, int count, std::uint64_t seed,
+                                            const HeadModel* head = nullptr, float minLengthPx = 60.f);
+
+}  // namespace hairdig

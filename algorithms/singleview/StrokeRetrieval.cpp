@@ -1,0 +1,181 @@
+#include "algorithms/singleview/StrokeRetrieval.h"
+
+#include "model/Error.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace hairdig {
+
+namespace {
+
+constexpr float kFar = 1e7f;
+
+inline float pointSegmentDistance(const Eigen::Vector2f& p, const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+  const Eigen::Vector2f ab = b - a;
+  const float l2 = ab.squaredNorm();
+  float t = l2 > 0 ? (p - a).dot(ab) / l2 : 0.f;
+  t = std::clamp(t, 0.f, 1.f);
+  return (p - (a + t * ab)).norm();
+}
+
+inline float boxDistance(const Eigen::Vector2f& p, const Eigen::Vector4f& b) {
+  const float dx = std::max({b[0] - p.x(), 0.f, p.x() - b[2]});
+  const float dy = std::max({b[1] - p.y(), 0.f, p.y() - b[3]});
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+inline float minDistance(const Eigen::Vector2f& q, std::span<const Eigen::Vector2f> s, bool seg) {
+  float best = std::numeric_limits<float>::infinity();
+  if (seg && s.size() >= 2) {
+    for (std::size_t j = 0; j + 1 < s.size(); ++j) best = std::min(best, pointSegmentDistance(q, s[j], s[j + 1]));
+  } else {
+    for (const auto& p : s) best = std::min(best, (q - p).norm());
+  }
+  return best;
+}
+
+// Atomic min on a float bound.
+void lowerBound(std::atomic<float>& bound, float v) {
+  float cur = bound.load(std::memory_order_relaxed);
+  while (v < cur && !bound.compare_exchange_weak(cur, v, std::memory_order_relaxed)) {
+  }
+}
+
+}  // namespace
+
+ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& camera) {
+  ProjectedDatabase pd;
+  pd.database = &db;
+  pd.camera = camera;
+  pd.points.resize(db.size());
+  pd.boxes.resize(db.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, db.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const Hairstyle& h = db.examples[e].strands;
+      auto& pts = pd.points[e];
+      auto& boxes = pd.boxes[e];
+      pts.resize(h.pointCount());
+      boxes.resize(h.strandCount());
+      const Eigen::Matrix3f KR = (camera.K() * camera.R).cast<float>();
+      const Eigen::Vector3f Kt = (camera.K() * camera.t).cast<float>();
+      for (std::size_t k = 0; k < h.pointCount(); ++k) {
+        const Eigen::Vector3f x = KR * h.points()[k] + Kt;
+        pts[k] = x.z() > 1.f ? Eigen::Vector2f(x.x() / x.z(), x.y() / x.z()) : Eigen::Vector2f(kFar, kFar);
+      }
+      for (std::size_t s = 0; s < h.strandCount(); ++s) {
+        Eigen::Vector4f b(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
+        for (std::size_t k = h.strandBegin(s); k < h.strandEnd(s); ++k) {
+          b[0] = std::min(b[0], pts[k].x());
+          b[1] = std::min(b[1], pts[k].y());
+          b[2] = std::max(b[2], pts[k].x());
+          b[3] = std::max(b[3], pts[k].y());
+        }
+        boxes[s] = b;
+      }
+    }
+  });
+  return pd;
+}
+
+std::vector<Eigen::Vector2f> resampleStroke(const Stroke2D& stroke, int n) {
+  n = std::max(n, 2);
+  std::vector<Eigen::Vector2f> out;
+  if (stroke.points.empty()) return out;
+  if (stroke.points.size() == 1 || stroke.length() <= 0) return std::vector<Eigen::Vector2f>(n, stroke.points.front());
+  std::vector<Vec3f> p3;
+  p3.reserve(stroke.points.size());
+  for (const auto& p : stroke.points) p3.emplace_back(p.x(), p.y(), 0.f);
+  // Drop repeated points so resamplePolyline gets a proper polyline.
+  std::vector<Vec3f> clean{p3.front()};
+  for (std::size_t i = 1; i < p3.size(); ++i)
+    if ((p3[i] - clean.back()).norm() > 1e-6f) clean.push_back(p3[i]);
+  if (clean.size() < 2) return std::vector<Eigen::Vector2f>(n, stroke.points.front());
+  for (const auto& q : resamplePolyline(clean, std::size_t(n))) out.emplace_back(q.x(), q.y());
+  return out;
+}
+
+double strokeStrandDistance(std::span<const Eigen::Vector2f> u, std::span<const Eigen::Vector2f> s, bool seg) {
+  double d = 0;
+  for (const auto& q : u) d += minDistance(q, s, seg);
+  return d;
+}
+
+RetrievalMatch retrieveExample(const ProjectedDatabase& pd, const Stroke2D& stroke, const StrokeRetrievalOptions& o) {
+  if (!pd.database || pd.database->empty()) throw InputError("hairstyle database: it holds no example");
+  if (stroke.points.empty()) throw InputError("strokes: a stroke has no point");
+  const std::vector<Eigen::Vector2f> u = resampleStroke(stroke, o.strokeSamples);
+  const HairstyleDatabase& db = *pd.database;
+  std::atomic<float> bound{std::numeric_limits<float>::infinity()};
+  std::vector<RetrievalMatch> perExample(db.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, db.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t e = r.begin(); e < r.end(); ++e) {
+      const Hairstyle& h = db.examples[e].strands;
+      const auto& pts = pd.points[e];
+      const auto& boxes = pd.boxes[e];
+      RetrievalMatch best;
+      for (std::size_t s = 0; s < h.strandCount(); ++s) {
+        const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
+        float lb = 0;
+        for (const auto& q : u) lb += boxDistance(q, boxes[s]);
+        if (lb > limit) continue;
+        const std::span<const Eigen::Vector2f> sp(pts.data() + h.strandBegin(s), h.strandSize(s));
+        float sum = 0;
+        bool pruned = false;
+        for (const auto& q : u) {
+          sum += minDistance(q, sp, o.pointToSegment);
+          if (sum > limit) {
+            pruned = true;
+            break;
+          }
+        }
+        if (pruned) continue;
+        if (sum < best.cost) {
+          best.cost = sum;
+          best.example = int(e);
+          best.strand = int(s);
+          lowerBound(bound, sum);
+        }
+      }
+      perExample[e] = best;
+    }
+  });
+  RetrievalMatch out;
+  for (const auto& m : perExample)
+    if (m.example >= 0 && m.cost < out.cost) out = m;   // examples in order: ties keep the first
+  out.samples = int(u.size());
+  return out;
+}
+
+std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& pd, std::span<const Stroke2D> strokes,
+                                             const StrokeRetrievalOptions& o) {
+  std::vector<RetrievalMatch> out;
+  out.reserve(strokes.size());
+  for (const auto& s : strokes) out.push_back(retrieveExample(pd, s, o));
+  return out;
+}
+
+void validateStrokes(std::span<const Stroke2D> strokes, int width, int height, const std::string& name) {
+  if (strokes.empty()) throwInputError(name, "no stroke: draw at least one guide stroke from root to tip");
+  const float tol = 2.f;
+  for (std::size_t k = 0; k < strokes.size(); ++k) {
+    const Stroke2D& s = strokes[k];
+    const std::string which = "stroke " + std::to_string(k);
+    if (s.points.size() < 2) throwInputError(name, which + " has fewer than 2 points");
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      const auto& p = s.points[i];
+      if (!p.allFinite()) throwInputError(name, which + " point " + std::to_string(i) + " is not finite");
+      if (p.x() < -tol || p.y() < -tol || p.x() > width - 1 + tol || p.y() > height - 1 + tol)
+        throwInputError(name, which + " point " + std::to_string(i) + " (" + std::to_string(p.x()) + ", " +
+                                  std::to_string(p.y()) + ") lies outside the " + std::to_string(width) + "x" +
+                                  std::to_string(height) + " photo");
+    }
+    if (s.length() < 5.f) throwInputError(name, which + " is shorter than 5 pixels");
+  }
+}
+
+}  // namespace hairdig

@@ -1,0 +1,70 @@
+// StrokeRetrieval: example retrieval from user strokes (thesis sec. 5.3.1, Eq. 5.1-5.2).
+// Every strand S of every example E is projected into the photo with the aligned camera T; a
+// stroke U (root -> tip, resampled to strokeSamples points evenly by arc length) is compared with
+//   D(U, S) = sum_{s_i in U} min_{s_j in S} |p(s_i) - p(s_j)|             (Eq. 5.1, pixels)
+// where the min runs over the projected strand polyline (its segments, so the coarse stored
+// sampling does not bias long strands; pointToSegment = false uses its vertices only), and
+//   D(U, E) = min_{S in E} D(U, S)                                          (Eq. 5.2).
+// The best example and its best strand are returned. Speed: the database is projected once per
+// camera (ProjectedDatabase, parallel); a query prunes a strand as soon as the bounding-box lower
+// bound or the running sum exceeds the best cost found so far (an atomic shared by the parallel
+// example loop). Pruning is strict, ties go to the smaller (example, strand), so the answer does
+// not depend on the thread count.
+#pragma once
+
+#include "algorithms/singleview/HairstyleDatabase.h"
+#include "model/Camera.h"
+#include "model/Stroke2D.h"
+
+#include <Eigen/Core>
+
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace hairdig {
+
+struct StrokeRetrievalOptions {
+  int strokeSamples = 16;       // samples of the stroke in Eq. 5.1 (>= 2)
+  bool pointToSegment = true;   // distance to the projected polyline (true) or to its vertices
+};
+
+struct ProjectedDatabase {
+  const HairstyleDatabase* database = nullptr;
+  Camera camera;
+  // Per example: projected points (pixels; points behind the camera get a far-away sentinel),
+  // in the layout of example.strands, and per strand its pixel bounding box (x0, y0, x1, y1).
+  std::vector<std::vector<Eigen::Vector2f>> points;
+  std::vector<std::vector<Eigen::Vector4f>> boxes;
+};
+
+ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& camera);
+
+struct RetrievalMatch {
+  int example = -1;   // index into the database
+  int strand = -1;    // best strand of that example
+  double cost = std::numeric_limits<double>::infinity();   // D(U, E) in pixels (sum over samples)
+  double meanDistancePx() const { return cost; }
+  int samples = 0;
+};
+
+// Resamples a stroke to n points evenly spaced by arc length (a 1-point stroke is repeated).
+std::vector<Eigen::Vector2f> resampleStroke(const Stroke2D& stroke, int n);
+
+// Eq. 5.1 for one projected strand (pixels).
+double strokeStrandDistance(std::span<const Eigen::Vector2f> strokeSamples, std::span<const Eigen::Vector2f> strand,
+                            bool pointToSegment);
+
+// The best example for one stroke. Throws InputError for an empty stroke or database.
+RetrievalMatch retrieveExample(const ProjectedDatabase& projected, const Stroke2D& stroke,
+                               const StrokeRetrievalOptions& options);
+// One match per stroke, in stroke order (match.cost / samples = mean distance per sample, px).
+std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& projected, std::span<const Stroke2D> strokes,
+                                             const StrokeRetrievalOptions& options);
+
+// Checks the strokes against an image: at least one stroke, each with >= 2 points and a length
+// >= 5 px, and every point inside [0, width) x [0, height) (with a 2 px tolerance). Throws
+// InputError "<name>: stroke k ..." otherwise.
+void validateStrokes(std::span<const Stroke2D> strokes, int width, int height, const std::string& name);
+
+}  // namespace hairdig

@@ -1,0 +1,91 @@
+// Retrieval (Eq. 5.1-5.2): finds the example and strand a stroke was traced from, agrees with
+// brute force, and rejects strokes outside the photo.
+#include "SingleViewFixture.h"
+
+#include "algorithms/singleview/StrokeRetrieval.h"
+#include "model/Error.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+using namespace hairdig;
+
+namespace {
+
+Stroke2D strokeFromStrand(std::span<const Vec3f> strand, const Camera& cam) {
+  Stroke2D s;
+  for (const auto& p : strand) {
+    Eigen::Vector2d px;
+    cam.project(p.cast<double>(), px);
+    s.points.push_back(px.cast<float>());
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(Retrieval, FindsTheExampleAStrokeWasTracedFrom) {
+  const HairstyleDatabase& db = test::tinyDatabase();
+  for (const std::string view : {"front", "back", "right"}) {
+    const Camera cam = viewCamera(view, 1024, 1024);
+    const ProjectedDatabase pd = projectDatabase(db, cam);
+    for (int e : {0, 1, 2, 4}) {
+      const Hairstyle& h = db.examples[std::size_t(e)].strands;
+      const std::size_t s = (h.strandCount() * 7) / 13;
+      const Stroke2D stroke = strokeFromStrand(h.strand(s), cam);
+      const RetrievalMatch m = retrieveExample(pd, stroke, {});
+      EXPECT_EQ(m.example, e) << view;
+      EXPECT_LT(m.cost / m.samples, 0.5) << view;
+    }
+  }
+}
+
+TEST(Retrieval, PruningMatchesBruteForce) {
+  const HairstyleDatabase& db = test::tinyDatabase();
+  const Camera cam = viewCamera("three-quarter", 800, 800);
+  const ProjectedDatabase pd = projectDatabase(db, cam);
+  Stroke2D stroke;
+  for (int i = 0; i < 10; ++i) stroke.points.emplace_back(380.f + 4.f * i, 250.f + 25.f * i);
+  StrokeRetrievalOptions o;
+  const RetrievalMatch m = retrieveExample(pd, stroke, o);
+  const auto u = resampleStroke(stroke, o.strokeSamples);
+  double best = std::numeric_limits<double>::infinity();
+  int be = -1, bs = -1;
+  for (std::size_t e = 0; e < db.size(); ++e) {
+    const Hairstyle& h = db.examples[e].strands;
+    for (std::size_t s = 0; s < h.strandCount(); ++s) {
+      const double d = strokeStrandDistance(u, {pd.points[e].data() + h.strandBegin(s), h.strandSize(s)}, true);
+      if (d < best) best = d, be = int(e), bs = int(s);
+    }
+  }
+  EXPECT_EQ(m.example, be);
+  EXPECT_EQ(m.strand, bs);
+  EXPECT_NEAR(m.cost, best, 1e-3 * best + 1e-4);
+}
+
+TEST(Retrieval, StrokeStrandDistanceIsEquation51) {
+  const std::vector<Eigen::Vector2f> u = {{0, 0}, {10, 0}};
+  const std::vector<Eigen::Vector2f> s = {{0, 3}, {10, 3}};
+  EXPECT_NEAR(strokeStrandDistance(u, s, false), 6.0, 1e-6);
+  const std::vector<Eigen::Vector2f> u2 = {{5, 0}};
+  EXPECT_NEAR(strokeStrandDistance(u2, s, true), 3.0, 1e-6);
+  EXPECT_NEAR(strokeStrandDistance(u2, s, false), std::sqrt(25.0 + 9.0), 1e-5);
+}
+
+TEST(Retrieval, StrokesOutsideThePhotoAreRejected) {
+  Stroke2D s;
+  s.points = {{10, 10}, {2000, 10}};
+  std::vector<Stroke2D> v{s};
+  try {
+    validateStrokes(v, 1024, 1024, "s.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("s.json"), std::string::npos);
+  }
+  EXPECT_THROW(validateStrokes({}, 1024, 1024, "s.json"), InputError);
+  s.points = {{10, 10}, {11, 10}};
+  v = {s};
+  EXPECT_THROW(validateStrokes(v, 1024, 1024, "s.json"), InputError);
+}
