@@ -116,6 +116,28 @@ std::vector<Eigen::Vector3f> polylineTangents(const Centerline& c) {
   return t;
 }
 
+TubeFrames parallelTransportFrames(const Centerline& c) {
+  TubeFrames f;
+  const int m = int(c.size());
+  f.tangent = polylineTangents(c);
+  f.normal.resize(static_cast<std::size_t>(m));
+  f.binormal.resize(static_cast<std::size_t>(m));
+  if (m == 0) return f;
+  // Parallel transport: the normal of ring k+1 is the normal of ring k rotated by the minimal
+  // rotation taking tangent k to tangent k+1.
+  const Eigen::Vector3f& t0 = f.tangent[0];
+  Eigen::Vector3f axis = Eigen::Vector3f::UnitX();
+  if (std::abs(t0.x()) > std::abs(t0.y()) && std::abs(t0.x()) > std::abs(t0.z())) axis = Eigen::Vector3f::UnitZ();
+  f.normal[0] = (axis - t0 * t0.dot(axis)).normalized();
+  for (int k = 1; k < m; ++k) {
+    const Eigen::Quaternionf q = Eigen::Quaternionf::FromTwoVectors(f.tangent[k - 1], f.tangent[k]);
+    Eigen::Vector3f n = q * f.normal[k - 1];
+    f.normal[k] = (n - f.tangent[k] * f.tangent[k].dot(n)).normalized();
+  }
+  for (int k = 0; k < m; ++k) f.binormal[k] = f.tangent[k].cross(f.normal[k]);
+  return f;
+}
+
 Tube buildTube(const Centerline& c, const std::vector<float>& radius, int sides) {
   const int m = int(c.size());
   if (m < 2) throw std::invalid_argument("tube: a centerline needs at least 2 points");
@@ -126,28 +148,15 @@ Tube buildTube(const Centerline& c, const std::vector<float>& radius, int sides)
   for (float r : radius)
     if (!(r > 0.f) || !std::isfinite(r)) throw std::invalid_argument("tube: radius must be positive");
 
-  const std::vector<Eigen::Vector3f> tan = polylineTangents(c);
-  // Parallel transport: the normal of ring k+1 is the normal of ring k rotated by the minimal
-  // rotation taking tangent k to tangent k+1.
-  std::vector<Eigen::Vector3f> nrm(static_cast<std::size_t>(m));
-  {
-    const Eigen::Vector3f& t0 = tan[0];
-    Eigen::Vector3f axis = Eigen::Vector3f::UnitX();
-    if (std::abs(t0.x()) > std::abs(t0.y()) && std::abs(t0.x()) > std::abs(t0.z())) axis = Eigen::Vector3f::UnitZ();
-    nrm[0] = (axis - t0 * t0.dot(axis)).normalized();
-    for (int k = 1; k < m; ++k) {
-      const Eigen::Quaternionf q = Eigen::Quaternionf::FromTwoVectors(tan[k - 1], tan[k]);
-      Eigen::Vector3f n = q * nrm[k - 1];
-      n = (n - tan[k] * tan[k].dot(n)).normalized();
-      nrm[k] = n;
-    }
-  }
+  const TubeFrames fr = parallelTransportFrames(c);
+  const std::vector<Eigen::Vector3f>& tan = fr.tangent;
+  const std::vector<Eigen::Vector3f>& nrm = fr.normal;
   Tube tube;
   TriangleMesh& mesh = tube.mesh;
   mesh.vertices.reserve(std::size_t(m) * sides + 2);
   tube.orientations.reserve(mesh.vertices.capacity());
   for (int k = 0; k < m; ++k) {
-    const Eigen::Vector3f bn = tan[k].cross(nrm[k]);
+    const Eigen::Vector3f& bn = fr.binormal[k];
     for (int j = 0; j < sides; ++j) {
       const double th = 2.0 * std::numbers::pi * j / sides;
       mesh.vertices.push_back(c[k] + radius[k] * (float(std::cos(th)) * nrm[k] + float(std::sin(th)) * bn));

@@ -48,6 +48,14 @@ float segmentDistance(const Eigen::Vector3f& p0, const Eigen::Vector3f& p1, cons
 // Unit tangents of a polyline (central differences, second-order one-sided at the ends).
 std::vector<Eigen::Vector3f> polylineTangents(const Centerline& c);
 
+// Rotation-minimising (parallel-transport) frame along a polyline: unit tangent (polylineTangents),
+// normal and binormal = tangent x normal, one per vertex. The frame of the tube rings (buildTube) and
+// of cross-section (barycentric) coordinates inside a tube (BraidStrandSynthesizer).
+struct TubeFrames {
+  std::vector<Eigen::Vector3f> tangent, normal, binormal;
+};
+TubeFrames parallelTransportFrames(const Centerline& c);
+
 // Builds one tube along c with the given per-vertex radius (radius.size() == c.size(), > 0).
 // Throws std::invalid_argument for fewer than 2 points, repeated consecutive points or sides < 3.
 Tube buildTube(const Centerline& c, const std::vector<float>& radius, int sides);

@@ -4,11 +4,17 @@
 #include "algorithms/pipeline/HeadArgs.h"
 #include "algorithms/pipeline/ImportArgs.h"
 
+#include "algorithms/braid/BraidCurves.h"
+#include "algorithms/braid/BraidScaleLines.h"
+#include "algorithms/braid/BraidSynthesizer.h"
 #include "algorithms/synth/CaptureRig.h"
+#include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/PhotoRenderer.h"
 #include "algorithms/synth/VirtualScanner.h"
+#include "io/DataFile.h"
 #include "io/ImageIO.h"
+#include "io/MeshIO.h"
 #include "io/OrientationMapIO.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
@@ -17,6 +23,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <memory>
 
 namespace hairdig {
@@ -43,6 +50,12 @@ struct PhotoArgs {
   PhotoRenderOptions options;
   HeadArgs head;
   ImportArgs import;
+};
+
+struct BraidArgs {
+  BraidSynthOptions options;
+  std::string type = "three-strand", out;
+  bool ascii = false;
 };
 
 // Reads the ground-truth strands a capture is simulated from, as a report stage.
@@ -106,6 +119,37 @@ void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
   if (!a.orientationOut.empty()) writeOrientationMap(a.orientationOut, photo.orientation);
   if (!a.orientationPreview.empty()) writePhoto(a.orientationPreview, orientationMapToColor(photo.orientation));
   if (!a.cameraOut.empty()) writeCamerasJson(a.cameraOut, {photo.camera});
+}
+
+void runBraid(const BraidArgs& a, CommandContext& ctx) {
+  const HeadModel& head = defaultHead();
+  BraidSynthOptions opt = a.options;
+  if (!parseBraidType(a.type, opt.type) || opt.type == BraidType::Custom)
+    throw InputError("synth braid: unknown --type '" + a.type +
+                     "' (three-strand, four-strand, dutch-five-strand or fishtail)");
+  BraidSynthResult r;
+  {
+    RunReport::Stage s(ctx.report, "synthesize braid");
+    r = synthesizeBraid(head, opt, ctx.progress);
+    s.set("type", a.type).set("braids", r.truth.braids.size()).set("centerlines", r.truth.centerlineCount())
+        .set("strands", r.hair.strandCount()).set("scan_points", r.scan.cloud.size())
+        .set("hair_points", r.hairCloud.size());
+  }
+  RunReport::Stage s(ctx.report, "write");
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec) throw InputError(a.out + ": cannot create the output folder (" + ec.message() + ")");
+  const fs::path d(a.out);
+  const PlyEncoding enc = a.ascii ? PlyEncoding::Ascii : PlyEncoding::BinaryLittleEndian;
+  writePointCloudPly((d / "scan.ply").string(), r.hairCloud, enc);
+  writePointCloudPly((d / "scan-full.ply").string(), r.scan.cloud, enc);
+  writeScaleLinesJson((d / "lines.json").string(), r.scaleLines);
+  writeBraidCurvesJson((d / "truth-centerlines.json").string(), r.truth);
+  const TriangleMesh tubes = braidTubeMesh(r.truth);
+  writeMesh((d / "truth-tubes.obj").string(), tubes);
+  writeMesh((d / "truth-tubes.ply").string(), tubes);
+  saveHairstyle((d / "truth-strands.data").string(), r.hair);
 }
 
 }  // namespace
@@ -174,13 +218,40 @@ void addSynthCommand(std::vector<CommandDef>& table) {
                      addImportOptions(*ph, p->import);
                      ph->callback([chosen, p] { *chosen = [p](CommandContext& c) { runPhoto(*p, c); }; });
 
-                     CLI::App* br = sub.add_subcommand("braid", "a braided hairstyle and its depth scan (not yet available)");
-                     br->allow_extras();
-                     br->callback([chosen] {
-                       *chosen = [](CommandContext&) {
-                         throw InputError("'synth braid' is not yet available in this build of hairdig");
-                       };
-                     });
+                     auto b = std::make_shared<BraidArgs>();
+                     CLI::App* br = sub.add_subcommand(
+                         "braid", "a braided hairstyle on the default head, its depth scan and ground truth (chapter 4)");
+                     br->add_option("--type", b->type, "three-strand, four-strand, dutch-five-strand or fishtail")
+                         ->capture_default_str();
+                     br->add_option("--length", b->options.lengthMm, "braid length (mm)")->check(CLI::Range(10.0, 2000.0))
+                         ->capture_default_str();
+                     br->add_option("--bend", b->options.bend, "total sideways bend over the braid (rad)")
+                         ->check(CLI::Range(-3.0, 3.0))->capture_default_str();
+                     br->add_option("--twist", b->options.twist, "total twist about the braid axis (rad)")
+                         ->check(CLI::Range(-12.0, 12.0))->capture_default_str();
+                     br->add_option("--width-taper", b->options.widthTaper,
+                                    "width and thickness shrink to (1 - X) at the braid's end")
+                         ->check(CLI::Range(0.0, 0.9))->capture_default_str();
+                     br->add_option("--braids", b->options.braids, "1 (centre back) or 2 (left and right)")
+                         ->check(CLI::Range(1, 2))->capture_default_str();
+                     br->add_option("--size", b->options.sizeScale, "scale of the braid model")
+                         ->check(CLI::Range(0.2, 5.0))->capture_default_str();
+                     br->add_option("--strands", b->options.hairStrands, "hair strands")
+                         ->check(CLI::Range(10, 200000))->capture_default_str();
+                     br->add_option("--noise", b->options.scan.positionNoiseMm, "scan position noise sigma (mm)")
+                         ->check(CLI::Range(0.0, 20.0))->capture_default_str();
+                     br->add_option("--orientation-noise", b->options.scan.orientationNoiseDeg,
+                                    "scan orientation noise sigma (degrees)")
+                         ->check(CLI::Range(0.0, 90.0))->capture_default_str();
+                     br->add_option("--outliers", b->options.scan.outlierFraction, "fraction of outliers in the scan")
+                         ->check(CLI::Range(0.0, 0.9))->capture_default_str();
+                     br->add_option("--seed", b->options.seed, "random seed")->capture_default_str();
+                     br->add_option("--out", b->out,
+                                    "output folder: scan.ply (hair points), scan-full.ply (with labels), lines.json, "
+                                    "truth-centerlines.json, truth-tubes.obj/.ply, truth-strands.data")
+                         ->required();
+                     br->add_flag("--ascii", b->ascii, "write ASCII PLY");
+                     br->callback([chosen, b] { *chosen = [b](CommandContext& c) { runBraid(*b, c); }; });
 
                      return [chosen](CommandContext& ctx) {
                        if (*chosen) (*chosen)(ctx);

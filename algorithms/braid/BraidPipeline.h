@@ -1,0 +1,74 @@
+// BraidPipeline: the whole braid capture of chapter 4 behind one call, shared by `hairdig braid`,
+// `hairdig demo` and the GUI.
+//   1. database (section 4.3): the chosen procedural types + user patches, each with its tail patch;
+//   2. scale (section 4.4): the three scale lines give the per-patch scale estimate;
+//   3. patch fitting (Eq. 4.2, BraidPatchFitter): N random starts per patch, candidates per patch;
+//   4. structure analysis (Eq. 4.3-4.5, BraidStructure): labels, selected patches, connected
+//      centerlines, tubes;
+//   5. strand synthesis (section 4.6, BraidStrandSynthesizer).
+// The per-type fitting error (the smallest Eq. 4.2 error of its regular and tail patches) tells
+// which braid type the scan is (Fig. 4.10).
+#pragma once
+
+#include "algorithms/braid/BraidPatch.h"
+#include "algorithms/braid/BraidPatchFitter.h"
+#include "algorithms/braid/BraidPatchJson.h"
+#include "algorithms/braid/BraidScaleLines.h"
+#include "algorithms/braid/BraidStrandSynthesizer.h"
+#include "algorithms/braid/BraidStructure.h"
+#include "model/Hairstyle.h"
+#include "model/HeadModel.h"
+#include "model/PointCloud.h"
+#include "model/Progress.h"
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hairdig {
+
+struct BraidInputs {
+  PointCloud scan;                        // hair points (mm) with orientations (+ normals)
+  std::string scanName = "scan";          // for error messages
+  BraidScaleLines scaleLines;
+  std::string scaleLinesName = "scale lines";
+  std::vector<SketchedBraid> extraPatches;  // user patches (BraidPatchJson), added to the database
+  const HeadModel* head = nullptr;        // the scalp for the roots; nullptr = the default head
+};
+
+struct BraidOptions {
+  // Built-in types in the database (default: all four); empty + no extra patches = InputError.
+  std::vector<BraidType> types = {BraidType::ThreeStrand, BraidType::FourStrand, BraidType::DutchFiveStrand,
+                                  BraidType::Fishtail};
+  bool tailPatches = true;                // add a tail patch per patch (section 4.4)
+  float scaleFactor = 1.f;                // multiplies the scale-line estimate (robustness tests, Fig. 4.11)
+  ScaleLineCheckOptions scaleCheck;
+  PatchFitOptions fit;
+  BraidStructureOptions structure;
+  BraidStrandOptions strands;
+  bool synthesizeStrands = true;
+  std::uint64_t seed = 1;                 // overrides fit.seed and strands.seed
+};
+
+struct BraidTypeError {
+  std::string type;     // braidTypeName, or the user patch name
+  float error = 0.f;    // smallest Eq. 4.2 error of its patches (mm^2)
+};
+
+struct BraidResult {
+  std::vector<BraidPatch> database;
+  Eigen::Vector3f measuredScale = Eigen::Vector3f::Zero();   // width, period, thickness (mm)
+  std::vector<BraidCandidate> candidates;                    // the labels of the structure analysis
+  std::vector<BraidTypeError> typeErrors;                    // sorted by error
+  std::string bestType;                                      // lowest fitting error
+  BraidStructureResult structure;
+  BraidStrandResult strands;
+  std::map<std::string, double> stageSeconds;                // database, fitting, structure, strands
+};
+
+// Throws InputError for bad scale lines, an empty database, a scan without orientations or
+// without any braid; CancelledError when progress is cancelled.
+BraidResult runBraidCapture(const BraidInputs& inputs, const BraidOptions& options, Progress& progress);
+
+}  // namespace hairdig

@@ -1,0 +1,293 @@
+#include "algorithms/braid/BraidStrandSynthesizer.h"
+
+#include "algorithms/braid/BraidTubes.h"
+#include "algorithms/common/KdTree.h"
+#include "algorithms/common/MeshDistance.h"
+#include "algorithms/common/OrientationField.h"
+#include "algorithms/common/Random.h"
+#include "algorithms/common/ScalpSampler.h"
+
+#include <Eigen/Geometry>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace hairdig {
+
+StrandGrowerOptions BraidStrandOptions::defaultGrow() {
+  StrandGrowerOptions g;
+  g.stepMm = 1.f;
+  g.maxLengthMm = 450.f;
+  g.maxTurnDeg = 50.f;
+  g.minLengthMm = 4.f;
+  g.headClearanceMm = 1.f;
+  g.resampleTo = 0;
+  return g;
+}
+
+namespace {
+
+struct TubeRef {
+  int line;   // global centerline index
+  int braid, local;
+};
+
+}  // namespace
+
+BraidStrandResult synthesizeBraidStrands(const PointCloud& scan, const std::vector<char>& covered,
+                                         const BraidCurveSet& curves, const HeadModel& head,
+                                         const BraidStrandOptions& o, Progress& progress) {
+  BraidStrandResult res;
+  // Flattened tubes.
+  std::vector<const Centerline*> lines;
+  std::vector<const std::vector<float>*> radii;
+  for (const auto& b : curves.braids)
+    for (std::size_t i = 0; i < b.centerlines.size(); ++i) {
+      lines.push_back(&b.centerlines[i]);
+      radii.push_back(&b.radius[i]);
+    }
+  std::vector<TubeFrames> frames;
+  for (const auto* c : lines) frames.push_back(parallelTransportFrames(*c));
+  std::vector<Eigen::Vector3f> cvert;
+  std::vector<std::pair<int, int>> cref;
+  Eigen::AlignedBox3f braidBox;
+  float maxR = 0;
+  for (std::size_t l = 0; l < lines.size(); ++l)
+    for (std::size_t k = 0; k < lines[l]->size(); ++k) {
+      cvert.push_back((*lines[l])[k]);
+      cref.emplace_back(int(l), int(k));
+      braidBox.extend((*lines[l])[k]);
+      maxR = std::max(maxR, (*radii[l])[k]);
+    }
+  // Samples.
+  std::vector<Vec3f> cp, cd, fp, fd;
+  std::vector<float> cw, fw;
+  Eigen::AlignedBox3f fineBox = braidBox;
+  if (!braidBox.isEmpty()) {
+    fineBox.min().array() -= o.braidPaddingMm + maxR;
+    fineBox.max().array() += o.braidPaddingMm + maxR;
+  }
+  Eigen::AlignedBox3f all;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    all.extend(scan.positions[i]);
+    const Vec3f d = scan.orientations[i].normalized();
+    if (!d.allFinite()) continue;
+    const bool cov = i < covered.size() && covered[i];
+    if (!cov) {
+      cp.push_back(scan.positions[i]);
+      cd.push_back(d);
+      cw.push_back(1.f);
+    }
+    if (!braidBox.isEmpty() && fineBox.contains(scan.positions[i])) {
+      fp.push_back(scan.positions[i]);
+      fd.push_back(d);
+      fw.push_back(1.f);
+    }
+  }
+  for (std::size_t l = 0; l < lines.size(); ++l)
+    for (std::size_t k = 0; k < lines[l]->size(); ++k) {
+      cp.push_back((*lines[l])[k]);
+      cd.push_back(frames[l].tangent[k]);
+      cw.push_back(1.f);
+      fp.push_back((*lines[l])[k]);
+      fd.push_back(frames[l].tangent[k]);
+      fw.push_back(3.f);
+    }
+  all.extend(braidBox);
+  all.min().array() -= 20.f;
+  all.max().array() += 20.f;
+
+  progress.report(0.0, "orientation field");
+  OrientationFieldOptions co;
+  co.voxelMm = o.coarseVoxelMm;
+  co.directed = false;
+  NullProgress quiet;
+  const OrientationField coarse = buildOrientationField(cp, cd, cw, all, co, quiet);
+  progress.checkCancelled();
+  OrientationField fine;
+  if (!braidBox.isEmpty()) {
+    progress.report(0.15, "braid orientation field (1 mm)");
+    OrientationFieldOptions fo;
+    fo.voxelMm = o.braidVoxelMm;
+    fo.directed = false;
+    const auto t0 = std::chrono::steady_clock::now();
+    fine = buildOrientationField(fp, fd, fw, fineBox, fo, quiet);
+    res.braidFieldSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.braidFieldCells = {fine.direction.nx(), fine.direction.ny(), fine.direction.nz()};
+  }
+  progress.checkCancelled();
+
+  // Occupancy over the coarse grid and the head's signed distance.
+  progress.report(0.35, "occupancy and head distance");
+  const KdTree3 scanTree(scan.positions);
+  const KdTree3 tubeTree(cvert);
+  ScalarGrid occ(coarse.direction.nx(), coarse.direction.ny(), coarse.direction.nz(), coarse.direction.origin(),
+                 coarse.direction.voxelSize(), 0.f);
+  tbb::parallel_for(0, occ.nz(), [&](int z) {
+    for (int y = 0; y < occ.ny(); ++y)
+      for (int x = 0; x < occ.nx(); ++x) {
+        const Vec3f c = occ.cellCenter(x, y, z);
+        float d = 0;
+        scanTree.nearest(c, &d);
+        float dt = std::numeric_limits<float>::infinity();
+        if (!tubeTree.empty()) tubeTree.nearest(c, &dt);
+        occ.at(x, y, z) = (d <= o.occupancyRadiusMm || dt <= 2.f * maxR + o.braidPaddingMm) ? 1.f : 0.f;
+      }
+  });
+  const MeshDistance headDist(head.worldMesh());
+  const ScalarGrid headSdf = signedDistanceGrid(headDist, all, o.coarseVoxelMm, quiet);
+  progress.checkCancelled();
+
+  // Roots.
+  progress.report(0.5, "growing strands");
+  const std::vector<ScalpSample> cand = sampleScalp(head, o.strands * 3, o.seed);
+  std::vector<GrowSeed> seeds;
+  for (const auto& s : cand) {
+    if (seeds.size() >= o.strands) break;
+    float d = 0;
+    scanTree.nearest(s.position, &d);
+    if (d > o.rootMaxDistanceMm) continue;
+    GrowSeed g;
+    g.position = s.position + 2.f * s.normal.normalized();
+    Vec3f ref = s.normal;
+    if (!cvert.empty()) {
+      // Toward the start of the nearest braid.
+      float best = std::numeric_limits<float>::infinity();
+      for (const auto* c : lines) {
+        const float dd = (c->front() - g.position).norm();
+        if (dd < best) {
+          best = dd;
+          ref = (c->front() - g.position).normalized();
+        }
+      }
+    }
+    Vec3f d0 = coarse.sample(g.position, ref);
+    if (d0.squaredNorm() == 0.f) d0 = ref;
+    if (d0.dot(ref) < 0) d0 = -d0;
+    g.direction = d0;
+    seeds.push_back(g);
+  }
+  GrowInputs gi;
+  gi.field = &coarse;
+  gi.occupancy = &occ;
+  gi.headSignedDistance = &headSdf;
+  StrandGrowerOptions go = o.grow;
+  go.resampleTo = 0;
+  std::vector<std::size_t> kept;
+  const Hairstyle grown = growStrands(gi, seeds, go, quiet, &kept);
+  progress.checkCancelled();
+
+  // Continue in the fine field from where a strand enters the braid region.
+  std::vector<std::vector<Vec3f>> pts(grown.strandCount());
+  std::vector<GrowSeed> fineSeeds;
+  std::vector<std::size_t> fineOf;
+  for (std::size_t s = 0; s < grown.strandCount(); ++s) {
+    const auto st = grown.strand(s);
+    std::size_t e = st.size();
+    if (!fine.empty())
+      for (std::size_t k = 0; k < st.size(); ++k)
+        if (fineBox.contains(st[k])) {
+          e = k;
+          break;
+        }
+    pts[s].assign(st.begin(), st.begin() + std::ptrdiff_t(std::min(e + 1, st.size())));
+    if (e < st.size() && e >= 1) {
+      GrowSeed g;
+      g.position = st[e];
+      Vec3f ref = (st[e] - st[e - 1]).normalized();
+      Vec3f d = fine.sample(g.position, ref);
+      if (d.squaredNorm() == 0.f) d = ref;
+      g.direction = d;
+      fineSeeds.push_back(g);
+      fineOf.push_back(s);
+    } else if (e < st.size()) {
+      pts[s].assign(st.begin(), st.end());
+    }
+  }
+  if (!fineSeeds.empty()) {
+    GrowInputs fi;
+    fi.field = &fine;
+    fi.headSignedDistance = &headSdf;
+    StrandGrowerOptions fgo = go;
+    fgo.minLengthMm = 0.f;
+    std::vector<std::size_t> fk;
+    const Hairstyle fg = growStrands(fi, fineSeeds, fgo, quiet, &fk);
+    for (std::size_t q = 0; q < fg.strandCount(); ++q) {
+      auto& dst = pts[fineOf[fk[q]]];
+      const auto st = fg.strand(q);
+      for (std::size_t k = 1; k < st.size(); ++k) dst.push_back(st[k]);
+    }
+  }
+
+  // Tube following and fuzziness.
+  res.strandTube.assign(pts.size(), -1);
+  std::vector<std::vector<Vec3f>> out(pts.size());
+  tbb::parallel_for(std::size_t(0), pts.size(), [&](std::size_t s) {
+    std::vector<Vec3f>& p = pts[s];
+    std::vector<char> inTube(p.size(), 0);
+    if (!cvert.empty()) {
+      std::vector<int> idx;
+      std::vector<float> dist;
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        tubeTree.knn(p[k], 1, idx, dist);
+        if (idx.empty()) break;
+        const auto [l, v] = cref[std::size_t(idx[0])];
+        const float r = (*radii[l])[std::size_t(v)];
+        if (dist[0] > o.tubeEntryFraction * r) continue;
+        const Centerline& c = *lines[l];
+        const TubeFrames& fr = frames[l];
+        const Vec3f off = p[k] - c[v];
+        float a = off.dot(fr.normal[v]) / r, b = off.dot(fr.binormal[v]) / r;
+        const float rho = std::sqrt(a * a + b * b);
+        if (rho > o.tubeRhoMax) {
+          a *= o.tubeRhoMax / rho;
+          b *= o.tubeRhoMax / rho;
+        }
+        p.resize(k);
+        inTube.resize(k);
+        for (std::size_t q = std::size_t(v); q < c.size(); ++q) {
+          const float rq = (*radii[l])[q];
+          p.push_back(c[q] + rq * (a * fr.normal[q] + b * fr.binormal[q]));
+          inTube.push_back(1);
+        }
+        res.strandTube[s] = l;
+        break;
+      }
+    }
+    // Fuzziness.
+    Rng rng = itemRng(o.seed ^ 0xF0221ull, s);
+    const float ph1 = uniform(rng, 0.f, 6.2831853f), ph2 = uniform(rng, 0.f, 6.2831853f);
+    const float l1 = uniform(rng, 25.f, 60.f), l2 = uniform(rng, 25.f, 60.f);
+    const float amp = uniform(rng, 0.5f, 1.f);
+    std::vector<Vec3f> q = p;
+    float arc = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      if (k > 0) arc += (p[k] - p[k - 1]).norm();
+      const Vec3f t = (p[std::min(k + 1, p.size() - 1)] - p[k > 0 ? k - 1 : 0]).normalized();
+      if (!t.allFinite()) continue;
+      Vec3f u = t.unitOrthogonal(), w = t.cross(u);
+      const float a = amp * (inTube[k] ? o.braidFuzzMm : o.fuzzMm) * std::min(1.f, arc / 30.f);
+      q[k] += a * (std::sin(6.2831853f * arc / l1 + ph1) * u + std::sin(6.2831853f * arc / l2 + ph2) * w);
+    }
+    std::vector<Vec3f> clean;
+    for (const auto& x : q)
+      if (clean.empty() || (x - clean.back()).squaredNorm() > 1e-8f) clean.push_back(x);
+    out[s] = std::move(clean);
+  });
+  for (std::size_t s = 0; s < out.size(); ++s) {
+    if (out[s].size() < 2) continue;
+    res.strands.addStrand(out[s]);
+    if (res.strandTube[s] >= 0) ++res.enteredBraid;
+  }
+  // strandTube follows the kept strands.
+  std::vector<int> tubes;
+  for (std::size_t s = 0; s < out.size(); ++s)
+    if (out[s].size() >= 2) tubes.push_back(res.strandTube[s]);
+  res.strandTube = std::move(tubes);
+  progress.report(1.0, "strands done");
+  return res;
+}
+
+}  // namespace hairdig

@@ -1,0 +1,484 @@
+#include "algorithms/braid/BraidStructure.h"
+
+#include "algorithms/braid/BraidTubes.h"
+#include "algorithms/common/KdTree.h"
+#include "model/Error.h"
+#include "model/Hairstyle.h"
+
+#include <Eigen/Geometry>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <queue>
+
+namespace hairdig {
+
+namespace {
+
+struct Cover {
+  int label;
+  float term;
+};
+
+// Mean nearest-vertex distance from the points of a (restricted by `use`) to polyline b.
+float meanDistance(const Centerline& a, const std::vector<char>& use, const Centerline& b) {
+  double s = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (!use[k]) continue;
+    float d = std::numeric_limits<float>::infinity();
+    for (std::size_t q = 0; q + 1 < b.size(); ++q) d = std::min(d, segmentDistance(a[k], a[k], b[q], b[q + 1]));
+    s += d;
+    ++n;
+  }
+  return n ? float(s / n) : std::numeric_limits<float>::infinity();
+}
+
+Centerline smoothPolyline(Centerline c, int passes) {
+  for (int p = 0; p < passes; ++p) {
+    Centerline q = c;
+    for (std::size_t k = 1; k + 1 < c.size(); ++k) q[k] = 0.25f * c[k - 1] + 0.5f * c[k] + 0.25f * c[k + 1];
+    c = std::move(q);
+  }
+  return c;
+}
+
+Centerline resampleMm(const Centerline& c, float step) {
+  if (c.size() < 2) return c;
+  float len = 0;
+  for (std::size_t k = 1; k < c.size(); ++k) len += (c[k] - c[k - 1]).norm();
+  const std::size_t n = std::max<std::size_t>(2, std::size_t(std::lround(len / step)) + 1);
+  return resamplePolyline(c, n);
+}
+
+}  // namespace
+
+BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::vector<BraidCandidate>& cands,
+                                           const BraidStructureOptions& o, Progress& progress,
+                                           const std::string& name) {
+  BraidStructureResult res;
+  const std::size_t N = scan.size();
+  res.pointLabel.assign(N, -1);
+  res.covered.assign(N, 0);
+  if (cands.empty()) throwInputError(name, "no braid found: no patch fitted the scan well enough");
+  if (!scan.hasOrientations()) throwInputError(name, "the scan needs per-point hair orientations");
+  const int L = int(cands.size());
+
+  // 1. Coverage.
+  progress.report(0.0, "coverage");
+  std::vector<KdTree3> trees;
+  std::vector<Eigen::AlignedBox3f> boxes(cands.size());
+  const float reach = std::sqrt(o.coverThreshold);
+  for (int l = 0; l < L; ++l) {
+    trees.emplace_back(cands[l].geometry.vertices);
+    for (const auto& v : cands[l].geometry.vertices) boxes[l].extend(v);
+    boxes[l].min().array() -= reach;
+    boxes[l].max().array() += reach;
+  }
+  std::vector<std::vector<Cover>> cover(N);
+  tbb::parallel_for(std::size_t(0), N, [&](std::size_t i) {
+    const Eigen::Vector3f& p = scan.positions[i];
+    const Eigen::Vector3f on = scan.orientations[i].normalized();
+    for (int l = 0; l < L; ++l) {
+      if (!boxes[l].contains(p)) continue;
+      float d = 0;
+      const int v = trees[l].nearest(p, &d);
+      if (v < 0 || d > reach) continue;
+      const float ot = std::max(0.f, 2.f - 2.f * std::abs(on.dot(cands[l].geometry.orientations[std::size_t(v)])));
+      const float term = d * d + o.alpha * ot;
+      if (term <= o.coverThreshold) cover[i].push_back({l, term});
+    }
+  });
+  std::vector<int> nodeOf(N, -1), pointOf;
+  for (std::size_t i = 0; i < N; ++i)
+    if (!cover[i].empty()) {
+      nodeOf[i] = int(pointOf.size());
+      pointOf.push_back(int(i));
+      res.covered[i] = 1;
+    }
+  res.braidPoints = pointOf.size();
+  if (pointOf.empty()) throwInputError(name, "no braid found: no fitted patch covers any scan point");
+  progress.checkCancelled();
+
+  // 2. Labelling (Eq. 4.3-4.5).
+  progress.report(0.2, "labelling");
+  PottsGraph g;
+  g.nodes = int(pointOf.size());
+  g.labels = L;
+  g.data.assign(std::size_t(g.nodes) * std::size_t(L), o.uncoveredCost);
+  for (int n = 0; n < g.nodes; ++n)
+    for (const Cover& c : cover[std::size_t(pointOf[n])])
+      g.data[std::size_t(n) * std::size_t(L) + std::size_t(c.label)] =
+          std::min(o.uncoveredCost, cands[c.label].fit.error + o.pointWeight * c.term);
+  {
+    std::vector<Eigen::Vector3f> bp;
+    bp.reserve(pointOf.size());
+    for (int i : pointOf) bp.push_back(scan.positions[std::size_t(i)]);
+    const KdTree3 bt(bp);
+    std::vector<int> idx;
+    std::vector<float> dist;
+    bt.knnBatch(bp, o.neighbors + 1, idx, dist);
+    const float cosMin = std::cos(o.neighborMaxAngleDeg * 3.14159265f / 180.f);
+    const int K = o.neighbors + 1;
+    for (int n = 0; n < g.nodes; ++n)
+      for (int q = 0; q < K; ++q) {
+        const int m = idx[std::size_t(n) * K + q];
+        if (m <= n || dist[std::size_t(n) * K + q] > o.neighborRadiusMm) continue;
+        const float c = std::abs(scan.orientations[std::size_t(pointOf[n])].normalized().dot(
+            scan.orientations[std::size_t(pointOf[m])].normalized()));
+        if (c < cosMin) continue;
+        g.edges.push_back({n, m});
+        g.weights.push_back(o.smoothCost);
+      }
+  }
+  const std::vector<int> labels = alphaExpansion(g, {}, o.expansion, &res.energy);
+  progress.checkCancelled();
+  std::vector<int> count(static_cast<std::size_t>(L), 0);
+  for (int n = 0; n < g.nodes; ++n) {
+    res.pointLabel[std::size_t(pointOf[n])] = labels[std::size_t(n)];
+    ++count[std::size_t(labels[std::size_t(n)])];
+  }
+  for (int l = 0; l < L; ++l)
+    if (count[std::size_t(l)] >= o.minLabelPoints) res.selected.push_back(l);
+  if (res.selected.empty()) throwInputError(name, "no braid found: no fitted patch owns enough scan points");
+
+  // 3. Adjacency of the selected patches.
+  progress.report(0.5, "connecting centerlines");
+  const int S = int(res.selected.size());
+  std::vector<int> selIndex(static_cast<std::size_t>(L), -1);
+  for (int s = 0; s < S; ++s) selIndex[std::size_t(res.selected[s])] = s;
+  std::map<std::pair<int, int>, int> labelEdges;
+  for (const auto& e : g.edges) {
+    const int a = selIndex[std::size_t(labels[std::size_t(e[0])])], b = selIndex[std::size_t(labels[std::size_t(e[1])])];
+    if (a < 0 || b < 0 || a == b) continue;
+    ++labelEdges[{std::min(a, b), std::max(a, b)}];
+  }
+  std::vector<std::vector<char>> adj(static_cast<std::size_t>(S), std::vector<char>(std::size_t(S), 0));
+  for (const auto& [k, v] : labelEdges)
+    if (v >= o.minAdjacentEdges) adj[k.first][k.second] = adj[k.second][k.first] = 1;
+  for (int a = 0; a < S; ++a)
+    for (int b = a + 1; b < S; ++b) {
+      const BraidCandidate& A = cands[res.selected[a]];
+      const BraidCandidate& B = cands[res.selected[b]];
+      const float per = 0.5f * (A.period + B.period);
+      if ((A.fit.center - B.fit.center).norm() < per && std::abs(A.fit.axis().dot(B.fit.axis())) > 0.7f)
+        adj[a][b] = adj[b][a] = 1;
+    }
+  // Head side: centroid of the uncovered points (else the highest point).
+  Eigen::Vector3f headRef = Eigen::Vector3f::Zero();
+  {
+    double cnt = 0;
+    Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < N; ++i)
+      if (!res.covered[i]) {
+        acc += scan.positions[i].cast<double>();
+        cnt += 1;
+      }
+    if (cnt > 0) headRef = (acc / cnt).cast<float>();
+    else headRef = Eigen::Vector3f(0.f, 1e4f, 0.f);
+  }
+  // Components, spanning tree (Prim on centre distances), longest path.
+  std::vector<int> comp(static_cast<std::size_t>(S), -1);
+  int ncomp = 0;
+  for (int s = 0; s < S; ++s) {
+    if (comp[s] >= 0) continue;
+    std::vector<int> stack{s};
+    comp[s] = ncomp;
+    while (!stack.empty()) {
+      const int a = stack.back();
+      stack.pop_back();
+      for (int b = 0; b < S; ++b)
+        if (adj[a][b] && comp[b] < 0) {
+          comp[b] = ncomp;
+          stack.push_back(b);
+        }
+    }
+    ++ncomp;
+  }
+  const auto centreDist = [&](int a, int b) {
+    return (cands[res.selected[a]].fit.center - cands[res.selected[b]].fit.center).norm();
+  };
+  struct Piece {
+    std::vector<int> chain;   // selected indices
+  };
+  std::vector<Piece> braids;
+  for (int c = 0; c < ncomp; ++c) {
+    std::vector<int> mem;
+    for (int s = 0; s < S; ++s)
+      if (comp[s] == c) mem.push_back(s);
+    // Prim.
+    std::vector<std::vector<int>> tree(static_cast<std::size_t>(S));
+    std::vector<char> in(static_cast<std::size_t>(S), 0);
+    in[mem[0]] = 1;
+    for (std::size_t added = 1; added < mem.size(); ++added) {
+      float best = std::numeric_limits<float>::infinity();
+      int ba = -1, bb = -1;
+      for (int a : mem)
+        if (in[a])
+          for (int b : mem)
+            if (!in[b] && adj[a][b] && centreDist(a, b) < best) {
+              best = centreDist(a, b);
+              ba = a;
+              bb = b;
+            }
+      if (bb < 0) break;
+      in[bb] = 1;
+      tree[ba].push_back(bb);
+      tree[bb].push_back(ba);
+    }
+    const auto farthest = [&](int from, std::vector<int>& parent) {
+      std::vector<float> dist(static_cast<std::size_t>(S), -1.f);
+      parent.assign(std::size_t(S), -1);
+      std::vector<int> st{from};
+      dist[from] = 0;
+      int far = from;
+      while (!st.empty()) {
+        const int a = st.back();
+        st.pop_back();
+        if (dist[a] > dist[far]) far = a;
+        for (int b : tree[a])
+          if (dist[b] < 0) {
+            dist[b] = dist[a] + centreDist(a, b);
+            parent[b] = a;
+            st.push_back(b);
+          }
+      }
+      return far;
+    };
+    std::vector<int> parent;
+    const int e1 = farthest(mem[0], parent);
+    const int e2 = farthest(e1, parent);
+    Piece p;
+    for (int v = e2; v >= 0; v = parent[v]) p.chain.push_back(v);   // e2 ... e1
+    if ((cands[res.selected[p.chain.back()]].fit.center - headRef).norm() <
+        (cands[res.selected[p.chain.front()]].fit.center - headRef).norm())
+      std::reverse(p.chain.begin(), p.chain.end());
+    braids.push_back(std::move(p));
+  }
+  // Largest braids first (by patch count, then by position for determinism).
+  std::stable_sort(braids.begin(), braids.end(), [](const Piece& a, const Piece& b) { return a.chain.size() > b.chain.size(); });
+
+  // Covered points tree (for trimming and tube ICP).
+  std::vector<Eigen::Vector3f> cpos, cori;
+  for (std::size_t i = 0; i < N; ++i)
+    if (res.covered[i]) {
+      cpos.push_back(scan.positions[i]);
+      cori.push_back(scan.orientations[i].normalized());
+    }
+  const KdTree3 ctree(cpos);
+
+  // 4. Connection along every chain.
+  std::map<std::string, int> typeVotes;
+  for (const Piece& br : braids) {
+    const int m = int(br.chain.size());
+    std::vector<const BraidCandidate*> P;
+    for (int s : br.chain) P.push_back(&cands[res.selected[s]]);
+    res.chains.push_back({});
+    for (int s : br.chain) res.chains.back().push_back(res.selected[s]);
+    // Oriented centerlines per patch.
+    std::vector<std::vector<Centerline>> lines(static_cast<std::size_t>(m));
+    std::vector<Eigen::Vector3f> dirs(std::size_t(std::max(1, m - 1)));
+    for (int k = 0; k + 1 < m; ++k) dirs[k] = (P[k + 1]->fit.center - P[k]->fit.center).normalized();
+    if (m == 1) {
+      dirs[0] = P[0]->fit.axis();
+      if ((P[0]->fit.center + dirs[0] - headRef).norm() < (P[0]->fit.center - dirs[0] - headRef).norm()) dirs[0] = -dirs[0];
+    }
+    for (int k = 0; k < m; ++k) {
+      const Eigen::Vector3f d = dirs[std::min(k, int(dirs.size()) - 1)];
+      for (Centerline c : P[k]->geometry.centerlines) {
+        if ((c.back() - c.front()).dot(d) < 0) std::reverse(c.begin(), c.end());
+        lines[k].push_back(std::move(c));
+      }
+      typeVotes[braidTypeName(P[k]->type)] += count[std::size_t(res.chains.back()[k])];
+    }
+    // strandOf[k][i]: global strand of line i of patch k.
+    std::vector<std::vector<int>> strandOf(static_cast<std::size_t>(m));
+    int nstrands = int(lines[0].size());
+    strandOf[0].resize(lines[0].size());
+    std::iota(strandOf[0].begin(), strandOf[0].end(), 0);
+    for (int k = 0; k + 1 < m; ++k) {
+      const auto& A = lines[k];
+      const auto& B = lines[k + 1];
+      const Eigen::Vector3f d = dirs[k];
+      const Eigen::Vector3f mid = 0.5f * (P[k]->fit.center + P[k + 1]->fit.center);
+      const float halfB = 0.5f * P[k + 1]->period, halfA = 0.5f * P[k]->period;
+      const int nA = int(A.size()), nB = int(B.size());
+      std::vector<std::vector<float>> cost(static_cast<std::size_t>(nA), std::vector<float>(std::size_t(nB)));
+      for (int i = 0; i < nA; ++i) {
+        std::vector<char> use(A[i].size());
+        int used = 0;
+        for (std::size_t q = 0; q < A[i].size(); ++q) {
+          const float s = (A[i][q] - P[k + 1]->fit.center).dot(d);
+          use[q] = s >= -halfB && (A[i][q] - P[k]->fit.center).dot(d) <= halfA;
+          used += use[q];
+        }
+        for (int j = 0; j < nB; ++j)
+          cost[i][j] = used >= 3 ? meanDistance(A[i], use, B[j]) : (A[i].back() - B[j].front()).norm();
+      }
+      (void)mid;
+      // Assignment of least average distance (all injections for small counts, greedy otherwise).
+      std::vector<int> match(static_cast<std::size_t>(nB), -1);
+      const int lo = std::min(nA, nB), hi = std::max(nA, nB);
+      if (hi <= 8) {
+        std::vector<int> perm(static_cast<std::size_t>(hi));
+        std::iota(perm.begin(), perm.end(), 0);
+        float best = std::numeric_limits<float>::infinity();
+        std::vector<int> bestPerm = perm;
+        do {
+          float c = 0;
+          for (int q = 0; q < lo; ++q) c += nA <= nB ? cost[q][perm[q]] : cost[perm[q]][q];
+          if (c < best) {
+            best = c;
+            bestPerm = perm;
+          }
+        } while (std::next_permutation(perm.begin(), perm.end()));
+        for (int q = 0; q < lo; ++q) {
+          if (nA <= nB) match[bestPerm[q]] = q;
+          else match[q] = bestPerm[q];
+        }
+      } else {
+        std::vector<char> usedA(static_cast<std::size_t>(nA), 0), usedB(std::size_t(nB), 0);
+        for (int r = 0; r < lo; ++r) {
+          float best = std::numeric_limits<float>::infinity();
+          int bi = -1, bj = -1;
+          for (int i = 0; i < nA; ++i)
+            for (int j = 0; j < nB; ++j)
+              if (!usedA[i] && !usedB[j] && cost[i][j] < best) {
+                best = cost[i][j];
+                bi = i;
+                bj = j;
+              }
+          usedA[bi] = usedB[bj] = 1;
+          match[bj] = bi;
+        }
+      }
+      strandOf[k + 1].resize(std::size_t(nB));
+      for (int j = 0; j < nB; ++j) strandOf[k + 1][j] = match[j] >= 0 ? strandOf[k][match[j]] : nstrands++;
+    }
+    // Cut planes and concatenation.
+    std::vector<Centerline> strands(static_cast<std::size_t>(nstrands));
+    for (int k = 0; k < m; ++k)
+      for (std::size_t i = 0; i < lines[k].size(); ++i) {
+        Centerline& out = strands[std::size_t(strandOf[k][i])];
+        for (const auto& p : lines[k][i]) {
+          if (k > 0 && (p - 0.5f * (P[k - 1]->fit.center + P[k]->fit.center)).dot(dirs[k - 1]) < 0) continue;
+          if (k + 1 < m && (p - 0.5f * (P[k]->fit.center + P[k + 1]->fit.center)).dot(dirs[k]) >= 0) continue;
+          if (!out.empty() && (p - out.back()).squaredNorm() < 1e-8f) continue;
+          out.push_back(p);
+        }
+      }
+    BraidCurves curves;
+    float maxRadius = 0;
+    for (const auto* c : P) maxRadius = std::max(maxRadius, c->geometry.tubeRadius);
+    for (auto& c : strands) {
+      // Trim ends without nearby braid points.
+      std::size_t b = 0, e = c.size();
+      const auto near = [&](const Eigen::Vector3f& p) {
+        float d = 0;
+        ctree.nearest(p, &d);
+        return d <= o.trimDistanceMm + maxRadius;
+      };
+      while (b < e && !near(c[b])) ++b;
+      while (e > b && !near(c[e - 1])) --e;
+      Centerline t(c.begin() + std::ptrdiff_t(b), c.begin() + std::ptrdiff_t(e));
+      if (t.size() < 2) continue;
+      t = resampleMm(t, 1.f);
+      t = smoothPolyline(std::move(t), o.smoothingPasses);
+      Centerline clean;
+      for (const auto& p : t)
+        if (clean.empty() || (p - clean.back()).squaredNorm() > 1e-8f) clean.push_back(p);
+      if (clean.size() >= 2) curves.centerlines.push_back(std::move(clean));
+    }
+    if (curves.centerlines.size() < 2) continue;
+    // 5. Radius: half the distance to the nearest other centerline, windowed minimum, clamped.
+    const int nc = int(curves.centerlines.size());
+    curves.radius.resize(std::size_t(nc));
+    for (int i = 0; i < nc; ++i) {
+      std::vector<Eigen::Vector3f> others;
+      for (int j = 0; j < nc; ++j)
+        if (j != i) others.insert(others.end(), curves.centerlines[j].begin(), curves.centerlines[j].end());
+      const KdTree3 ot(others);
+      const Centerline& c = curves.centerlines[i];
+      std::vector<float> r(c.size());
+      for (std::size_t k = 0; k < c.size(); ++k) {
+        float d = 0;
+        ot.nearest(c[k], &d);
+        r[k] = std::clamp(0.5f * d, 0.3f * maxRadius, 1.2f * maxRadius);
+      }
+      std::vector<float> w(c.size());
+      const int win = 6;
+      for (int k = 0; k < int(c.size()); ++k) {
+        float mn = r[k];
+        for (int q = std::max(0, k - win); q <= std::min(int(c.size()) - 1, k + win); ++q) mn = std::min(mn, r[q]);
+        w[k] = mn;
+      }
+      curves.radius[i] = std::move(w);
+    }
+    // Tube ICP: ring offsets toward the braid points.
+    for (int it = 0; it < o.tubeIcpIterations; ++it) {
+      for (int i = 0; i < nc; ++i) {
+        Centerline& c = curves.centerlines[i];
+        const TubeFrames fr = parallelTransportFrames(c);
+        std::vector<Eigen::Vector3f> off(c.size(), Eigen::Vector3f::Zero());
+        std::vector<float> wt(c.size(), 0.f);
+        for (std::size_t k = 0; k < c.size(); ++k) {
+          const float r = curves.radius[i][k];
+          for (int sdx = 0; sdx < o.tubeSides; ++sdx) {
+            const float th = 6.2831853f * float(sdx) / float(o.tubeSides);
+            const Eigen::Vector3f nrm = std::cos(th) * fr.normal[k] + std::sin(th) * fr.binormal[k];
+            const Eigen::Vector3f v = c[k] + r * nrm;
+            float d = 0;
+            const int q = ctree.nearest(v, &d);
+            if (q < 0 || d > r) continue;
+            if (std::abs(cori[std::size_t(q)].dot(fr.tangent[k])) < 0.8f) continue;
+            off[k] += (cpos[std::size_t(q)] - v).dot(nrm) * nrm;
+            wt[k] += 1.f;
+          }
+        }
+        std::vector<Eigen::Vector3f> sm(c.size(), Eigen::Vector3f::Zero());
+        const int win = int(std::ceil(2.f * o.tubeIcpSmoothingMm));
+        for (int k = 0; k < int(c.size()); ++k) {
+          Eigen::Vector3f acc = Eigen::Vector3f::Zero();
+          float ws = 0;
+          for (int q = std::max(0, k - win); q <= std::min(int(c.size()) - 1, k + win); ++q) {
+            const float g = std::exp(-0.5f * float((q - k) * (q - k)) / (o.tubeIcpSmoothingMm * o.tubeIcpSmoothingMm));
+            acc += g * off[q];
+            ws += g * wt[q];
+          }
+          if (ws > 1e-3f) sm[k] = acc / ws;
+        }
+        for (std::size_t k = 0; k < c.size(); ++k) {
+          Eigen::Vector3f step = 0.5f * sm[k];
+          step -= step.dot(fr.tangent[k]) * fr.tangent[k];
+          c[k] += step;
+        }
+      }
+    }
+    for (auto& c : curves.centerlines) {
+      Centerline clean;
+      for (const auto& p : c)
+        if (clean.empty() || (p - clean.back()).squaredNorm() > 1e-8f) clean.push_back(p);
+      c = std::move(clean);
+    }
+    for (int i = 0; i < nc; ++i) curves.radius[i].resize(curves.centerlines[i].size(), curves.radius[i].back());
+    res.curves.braids.push_back(std::move(curves));
+  }
+  if (res.curves.braids.empty()) throwInputError(name, "no braid found: the selected patches do not form a braid");
+  std::string bestType = "custom";
+  int bestVotes = -1;
+  for (const auto& [t, v] : typeVotes)
+    if (v > bestVotes) {
+      bestVotes = v;
+      bestType = t;
+    }
+  res.curves.type = bestType;
+  res.tubes = braidTubeMesh(res.curves, o.tubeSides);
+  progress.report(1.0, "structure done");
+  return res;
+}
+
+}  // namespace hairdig
