@@ -1,10 +1,19 @@
 // `hairdig demo --out DIR`: the embedded default. Synthesises a hairstyle on the default head,
 // a multi-view scan of it with outliers and body points, and a reference photo; writes them all,
-// then evaluates the baseline "the scan itself" (every scan point as a 2 mm segment along its
-// orientation) against the truth and prints the table. Later pipelines join the table as they land.
+// then runs every chapter on them and prints one table against the truth:
+//   - the baseline "the scan itself" (every scan point as a 2 mm segment along its orientation);
+//   - chapter 5: single-view modelling from the photo with strokes traced from the truth, against
+//     the default hairstyle database (built and cached on first use);
+//   - chapter 4: a synthetic three-strand braid, its scan and the braid capture (centerline error,
+//     strand retention).
+// --cases picks a subset.
 #include "algorithms/pipeline/CommandTable.h"
 
+#include "algorithms/braid/BraidEvaluation.h"
+#include "algorithms/braid/BraidPipeline.h"
+#include "algorithms/braid/BraidSynthesizer.h"
 #include "algorithms/common/StrandMetrics.h"
+#include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
@@ -19,11 +28,13 @@
 #include "io/StrandIO.h"
 #include "io/UsdaWriter.h"
 #include "io/json/CameraJson.h"
+#include "io/json/StrokesJson.h"
 #include "model/Error.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -37,6 +48,11 @@ struct DemoArgs {
   std::size_t strands = 10000;
   std::uint64_t seed = 1;
   float outliers = 0.3f;
+  std::vector<std::string> cases = {"single-view", "braid"};
+  int strokes = 5;
+  std::string databaseCache;  // empty = the default cache folder
+
+  bool runs(const std::string& c) const { return std::find(cases.begin(), cases.end(), c) != cases.end(); }
 };
 
 // The scan as a "reconstruction": each point becomes a 2 mm segment along its orientation.
@@ -95,7 +111,7 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
   Hairstyle truth;
   {
     RunReport::Stage s(ctx.report, "synthesize hairstyle");
-    SubProgress sp(ctx.progress, 0.0, 0.3, "hairstyle");
+    SubProgress sp(ctx.progress, 0.0, 0.1, "hairstyle");
     truth = synthesizeHairstyle(head, hopt, sp);
     s.set("strands", truth.strandCount()).set("points", truth.pointCount());
     saveHairstyle(path("truth.hair"), truth);
@@ -108,7 +124,7 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
   VirtualScan scan;
   {
     RunReport::Stage s(ctx.report, "virtual scan");
-    SubProgress sp(ctx.progress, 0.3, 0.55, "scan");
+    SubProgress sp(ctx.progress, 0.1, 0.3, "scan");
     scan = synthesizeScan(truth, head, sopt, sp);
     s.set("points", scan.cloud.size()).set("visible_truth_points", scan.visibleTruth.size());
     writePointCloudPly(path("scan.ply"), scan.cloud);
@@ -116,13 +132,14 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     writeCamerasJson(path("scan_cameras.json"), scan.cameras);
   }
 
+  RenderedPhoto photo;
   {
     RunReport::Stage s(ctx.report, "render photo");
-    SubProgress sp(ctx.progress, 0.55, 0.8, "photo");
+    SubProgress sp(ctx.progress, 0.3, 0.35, "photo");
     PhotoRenderOptions popt;
     popt.camera = viewCamera("front", 1024, 1024);
     popt.seed = a.seed;
-    RenderedPhoto photo = renderPhoto(truth, head, popt, sp);
+    photo = renderPhoto(truth, head, popt, sp);
     writePhoto(path("photo.png"), photo.image);
     writePhoto(path("photo_mask.png"), photo.hairMask);
     writeOrientationMap(path("photo_orientation.png"), photo.orientation);
@@ -131,23 +148,88 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
   }
 
   nlohmann::ordered_json table;
+  EvalOptions eopt;
+  eopt.visible = &scan.visibleTruth;
+  eopt.head = &head;
+  std::printf("hairdig demo: %s, %zu strands, scan of %zu points (%.0f %% outliers), photo 1024x1024\n",
+              a.preset.c_str(), truth.strandCount(), scan.cloud.size(), 100.0 * a.outliers);
+  bool headerPrinted = false;
+  auto addRow = [&](const char* key, const char* label, const EvalResult& r) {
+    table[key] = evalResultToJson(r);
+    if (!headerPrinted) printHeader(r);
+    headerPrinted = true;
+    printRow(label, r);
+    std::fflush(stdout);
+  };
   {
-    RunReport::Stage s(ctx.report, "evaluate baselines");
-    SubProgress sp(ctx.progress, 0.8, 1.0, "evaluate");
-    EvalOptions eopt;
-    eopt.visible = &scan.visibleTruth;
-    eopt.head = &head;
-    const Hairstyle baseline = scanAsSegments(scan.cloud);
-    const EvalResult r = evaluateStrands(baseline, truth, eopt, sp);
-    table["scan_as_segments"] = evalResultToJson(r);
-    std::printf("hairdig demo: %s, %zu strands, scan of %zu points (%.0f %% outliers), photo 1024x1024\n",
-                a.preset.c_str(), truth.strandCount(), scan.cloud.size(), 100.0 * a.outliers);
-    printHeader(r);
-    printRow("scan as 2 mm segments", r);
+    RunReport::Stage s(ctx.report, "evaluate scan as segments");
+    SubProgress sp(ctx.progress, 0.35, 0.4, "evaluate");
+    addRow("scan_as_segments", "scan as 2 mm segments", evaluateStrands(scanAsSegments(scan.cloud), truth, eopt, sp));
+  }
+
+  if (a.runs("single-view")) {
+    RunReport::Stage s(ctx.report, "single-view (chapter 5)");
+    SubProgress dbp(ctx.progress, 0.4, 0.6, "hairstyle database");
+    const std::string cache = a.databaseCache.empty() ? defaultDatabaseCacheDir() : a.databaseCache;
+    bool built = false;
+    const HairstyleDatabase db = loadOrBuildDefaultDatabase(cache, dbp, &built);
+    s.set("database_built", built);
+    SingleViewInputs in;
+    in.photo = photo.image;
+    in.camera = photo.camera;
+    in.strokes = traceStrokesFromTruth(truth, photo.camera, a.strokes, a.seed, &head);
+    in.database = &db;
+    in.head = &head;
+    writeStrokesJson(path("photo_strokes.json"), in.strokes, photo.image.width, photo.image.height);
+    SingleViewOptions o;
+    o.strands = a.strands;
+    o.seed = a.seed;
+    SubProgress sp(ctx.progress, 0.6, 0.75, "single-view");
+    const SingleViewResult r = runSingleView(in, o, sp);
+    saveHairstyle(path("singleview_strands.data"), r.strands);
+    s.set("strokes", in.strokes.size()).set("strands", r.strands.strandCount());
+    EvalOptions sv = eopt;
+    sv.visible = nullptr;
+    char label[64];
+    std::snprintf(label, sizeof label, "single-view, %zu strokes", in.strokes.size());
+    addRow("single_view", label, evaluateStrands(r.strands, truth, sv, sp));
   }
   writeFileAtomically(path("eval.json"), table.dump(2) + "\n");
-  std::printf("wrote %s (truth.hair, truth.usda, head.obj, head_scalp.txt, scan.ply, visible.ply, photo.png, eval.json, ...)\n",
-              a.out.c_str());
+
+  if (a.runs("braid")) {
+    RunReport::Stage s(ctx.report, "braid (chapter 4)");
+    SubProgress synp(ctx.progress, 0.75, 0.8, "braid scan");
+    BraidSynthOptions bo;
+    bo.seed = a.seed;
+    const BraidSynthResult braid = synthesizeBraid(head, bo, synp);
+    writePointCloudPly(path("braid_scan.ply"), braid.hairCloud);
+    saveHairstyle(path("braid_truth.data"), braid.hair);
+    BraidInputs in;
+    in.scan = braid.hairCloud;
+    in.scanName = path("braid_scan.ply");
+    in.scaleLines = braid.scaleLines;
+    in.head = &head;
+    BraidOptions o;
+    o.seed = a.seed;
+    SubProgress sp(ctx.progress, 0.8, 1.0, "braid capture");
+    const BraidResult r = runBraidCapture(in, o, sp);
+    saveHairstyle(path("braid_strands.data"), r.strands.strands);
+    const CenterlineError ce = centerlineError(braid.truth, r.structure.curves);
+    const StrandRetention keep = braidStrandRetention(r.strands.strands, braid.truth);
+    s.set("best_type", r.bestType).set("centerline_error_mm", ce.mean).set("retention", keep.fraction);
+    std::printf("braid (%s): best type %s, mean centerline error %.2f mm, coverage %.2f, %zu strands, %.0f %% stay in their braid strand\n",
+                braidTypeName(bo.type), r.bestType.c_str(), double(ce.mean), double(ce.coverage),
+                r.strands.strands.strandCount(), 100.0 * keep.fraction);
+    nlohmann::ordered_json bj;
+    bj["type"] = braidTypeName(bo.type);
+    bj["best_type"] = r.bestType;
+    bj["centerline_error_mm"] = ce.mean;
+    bj["centerline_coverage"] = ce.coverage;
+    bj["strand_retention"] = keep.fraction;
+    table["braid"] = bj;
+    writeFileAtomically(path("eval.json"), table.dump(2) + "\n");
+  }
+  std::printf("wrote %s (truth.hair, truth.usda, head.obj, scan.ply, photo.png, eval.json, ...)\n", a.out.c_str());
 }
 
 }  // namespace
@@ -163,6 +245,11 @@ void addDemoCommand(std::vector<CommandDef>& table) {
                      sub.add_option("--outliers", a->outliers, "outlier fraction of the scan")
                          ->check(CLI::Range(0.0, 0.95))->capture_default_str();
                      sub.add_option("--seed", a->seed, "random seed")->capture_default_str();
+                     sub.add_option("--cases", a->cases, "chapters to run after the synthesis: single-view, braid")
+                         ->delimiter(',')->check(CLI::IsMember({"single-view", "braid"}))->capture_default_str();
+                     sub.add_option("--strokes", a->strokes, "strokes traced from the truth for single-view")
+                         ->check(CLI::Range(1, 20))->capture_default_str();
+                     sub.add_option("--db-cache", a->databaseCache, "folder of the cached default hairstyle database");
                      return [a](CommandContext& ctx) { runDemo(*a, ctx); };
                    }});
 }
