@@ -1,11 +1,153 @@
-// `hairdig capture`: chapter 3: strands from a point cloud with simulated examples. Registered as a planned command (listed in --help, answers
-// "not yet available", exit 2) until its pipeline lands; replace addPlannedCommand with the real one.
+// `hairdig capture --cloud scan.ply --out strands.data [--head head.obj --scalp scalp.png]
+//  [--db auto|all|none|ID,...|sketch:strokes.json] [--camera cams.json] [--votes votes.json]
+//  [--inspect DIR] [--seed S] [--strands N] [--cache DIR]`: chapter 3, robust hair capture with
+// simulated examples (runCapture in algorithms/capture/CapturePipeline.h). The 18 Super-Helices
+// databases come from the simulate-db cache (simulated on first use).
 #include "algorithms/pipeline/CommandTable.h"
 
+#include "algorithms/capture/CapturePipeline.h"
+#include "algorithms/capture/VotesJson.h"
+#include "algorithms/pipeline/HeadArgs.h"
+#include "io/ImageIO.h"
+#include "io/PointCloudPly.h"
+#include "io/StrandIO.h"
+#include "io/json/CameraJson.h"
+#include "io/json/StrokesJson.h"
+#include "model/Error.h"
+#include "model/Log.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
 namespace hairdig {
+namespace {
+
+std::string captureCacheDir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/hairdig/examples";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/hairdig/examples";
+  return ".hairdig-cache/examples";
+}
+
+struct CaptureArgs {
+  std::string cloud, out, db = "auto", cameras, votes, inspect, cache = captureCacheDir();
+  std::vector<std::string> photos;
+  HeadArgs head;
+  std::uint64_t seed = 1;
+  std::size_t strands = 30000;
+  bool sketchJoins = false;
+  float errorThreshold = 10.f, memberThreshold = 6.f;
+  std::size_t votingCovers = 1200;
+  float wispMaxWidth = 12.f;
+  int tipExtension = -1;
+};
+
+void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
+  CaptureInputs in;
+  CaptureOptions opt;
+  opt.seed = a.seed;
+  opt.voting.seed = a.seed;
+  opt.synthesis.seed = a.seed;
+  opt.synthesis.strandCount = a.strands;
+  opt.sketchReplaces = !a.sketchJoins;
+  opt.voting.errorThreshold = a.errorThreshold;
+  opt.voting.memberThreshold = a.memberThreshold;
+  opt.voting.maxVotingCovers = a.votingCovers;
+  opt.synthesis.maxWidthMm = a.wispMaxWidth;
+  opt.synthesis.minWidthMm = std::min(opt.synthesis.minWidthMm, a.wispMaxWidth);
+  opt.synthesis.maxTipExtension = a.tipExtension;
+  {
+    RunReport::Stage s(ctx.report, "read cloud");
+    in.cloud = readPointCloudPly(a.cloud);
+    in.cloudName = a.cloud;
+    s.set("points", in.cloud.size());
+  }
+  in.head = *resolveHead(a.head);
+  std::vector<std::string> sketchFiles;
+  const auto params = thesisDatabaseParameters();
+  parseDatabaseSpec(a.db, params, opt, sketchFiles);
+  if (!a.cameras.empty()) in.cameras = readCamerasJson(a.cameras);
+  for (const auto& p : a.photos) in.photos.push_back(readPhoto(p));
+  if (!in.photos.empty() && in.photos.size() != in.cameras.size())
+    throw InputError("--photo: " + std::to_string(in.photos.size()) + " photos but " + std::to_string(in.cameras.size()) +
+                     " cameras in --camera");
+  for (const auto& f : sketchFiles) {
+    const auto strokes = readStrokesJson(f);
+    for (const auto& s : strokes)
+      if (s.kind == StrokeKind::Example) in.sketchStrokes.push_back(s);
+    if (in.sketchStrokes.empty()) throw InputError(f + ": no stroke of kind \"example\" (sketched example strands)");
+  }
+  if (!in.sketchStrokes.empty() && in.cameras.empty())
+    throw InputError("--db sketch:...: the strokes need the camera of the photo they were drawn on (--camera cams.json)");
+  std::vector<ExampleDatabase> dbs;
+  if (opt.databaseMode != DatabaseMode::None) {
+    RunReport::Stage s(ctx.report, "example databases");
+    ExampleCacheStats stats;
+    SubProgress sp(ctx.progress, 0.0, 0.05, "example databases");
+    dbs = loadOrSimulateExampleDatabases(a.cache, params, opt.databaseOptions, sp, &stats);
+    s.set("databases", dbs.size()).set("loaded", stats.loaded).set("simulated", stats.simulated);
+    in.databases = &dbs;
+  }
+  const CaptureResult r = runCapture(in, opt, ctx.progress);
+  for (const auto& w : r.warnings) logWarning(w);
+  for (const auto& st : r.stages) {
+    RunReport::Stage s(ctx.report, st.name);
+    s.set("seconds_inner", st.seconds).set("count", st.count);
+  }
+  {
+    RunReport::Stage s(ctx.report, "write");
+    saveHairstyle(a.out, r.strands());
+    if (!a.votes.empty()) writeVotesJson(a.votes, r);
+    if (!a.inspect.empty()) writeCaptureInspection(a.inspect, r);
+    s.set("strands", r.strands().strandCount());
+  }
+  std::string dbNames;
+  for (const auto& n : r.exampleSources) dbNames += (dbNames.empty() ? "" : ", ") + n;
+  std::printf("capture: %zu cover strands, examples from %s, %zu votes, %zu clusters, %zu wisps -> %zu strands in %s\n",
+              r.coverStrands.strandCount(), dbNames.c_str(), r.voting.votes.size(), r.voting.clusters.size(),
+              r.synthesis.wisps.size(), r.strands().strandCount(), a.out.c_str());
+}
+
+}  // namespace
 
 void addCaptureCommand(std::vector<CommandDef>& table) {
-  addPlannedCommand(table, "capture", "chapter 3: strands from a point cloud with simulated examples (not yet available)");
+  table.push_back(
+      {"capture", "chapter 3: strands from a point cloud with simulated examples (votes, mean shift, wisps)",
+       [](CLI::App& sub) -> CommandRunner {
+         auto a = std::make_shared<CaptureArgs>();
+         sub.add_option("--cloud", a->cloud, "captured point cloud (.ply, mm, with orientations ox oy oz)")
+             ->required()->check(CLI::ExistingFile);
+         sub.add_option("--out", a->out, "output strands (.hair .data .obj .usda)")->required();
+         addHeadOptions(sub, a->head);
+         sub.add_option("--db", a->db,
+                        "example databases: auto (select 1-5 by fitting error), all, none, a comma list of indices "
+                        "0-17 or names (c0.03_k1.5), and/or sketch:strokes.json (sketched examples)")
+             ->capture_default_str();
+         sub.add_flag("--sketch-joins", a->sketchJoins, "sketched examples join the selected databases (default: replace)");
+         sub.add_option("--camera", a->cameras, "cameras (.json) of the photos / of the photo the strokes were drawn on")
+             ->check(CLI::ExistingFile);
+         sub.add_option("--photo", a->photos, "photos (one per camera)")->check(CLI::ExistingFile);
+         sub.add_option("--votes", a->votes, "write the votes, their 2-D PCA projection and the modes (.json)");
+         sub.add_option("--inspect", a->inspect, "write cover strands, clusters, ribbons and wisps (+ index.json) here");
+         sub.add_option("--seed", a->seed, "random seed")->capture_default_str();
+         sub.add_option("--strands", a->strands, "number of output strands")->check(CLI::Range(1, 2000000))
+             ->capture_default_str();
+         sub.add_option("--error-threshold", a->errorThreshold, "T_E of Eq. 3.4: mean matching error of a vote (mm)")
+             ->check(CLI::PositiveNumber)->capture_default_str();
+         sub.add_option("--member-threshold", a->memberThreshold, "T_E when a mode reveals its cover strands (mm)")
+             ->check(CLI::PositiveNumber)->capture_default_str();
+         sub.add_option("--voting-covers", a->votingCovers, "cover strands that vote (spread subset)")
+             ->check(CLI::Range(1, 1000000))->capture_default_str();
+         sub.add_option("--wisp-max-width", a->wispMaxWidth, "widest wisp the output strands spread over (mm)")
+             ->check(CLI::NonNegativeNumber)->capture_default_str();
+         sub.add_option("--tip-extension", a->tipExtension,
+                        "example samples kept beyond the last matched one (-1 = the whole example)")
+             ->capture_default_str();
+         sub.add_option("--cache", a->cache, "example database cache folder (see simulate-db)")->capture_default_str();
+         return [a](CommandContext& ctx) { runCaptureCommand(*a, ctx); };
+       }});
 }
 
 }  // namespace hairdig
