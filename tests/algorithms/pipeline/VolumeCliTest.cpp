@@ -103,3 +103,23 @@ TEST_F(VolumeCli, ResolutionOptionAndBadInput) {
   EXPECT_NE(r.err.find("not an OpenVDB file"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("g.hair")));
 }
+
+TEST_F(VolumeCli, PolystripsWriteObjAndAtlas) {
+  synth("truth.data", "straight-short", 500);
+  Result r = run("polystrips --in truth.data --out strips.obj --views 8 --image-size 96 --report ps.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto atlas = nlohmann::json::parse(slurp(path("strips.json")));
+  const std::string obj = slurp(path("strips.obj"));
+  std::size_t faces = 0, pos = 0;
+  while ((pos = obj.find("\nf ", pos)) != std::string::npos) ++faces, ++pos;
+  EXPECT_EQ(atlas["triangles"].get<std::size_t>(), faces);
+  EXPECT_GE(atlas["scalp_coverage"]["after"].get<double>(), atlas["scalp_coverage"]["before"].get<double>());
+  EXPECT_GE(atlas["scalp_coverage"]["after"].get<double>(), 0.95);
+  for (const auto& s : atlas["strips"]) {
+    EXPECT_GE(s["width_category"].get<int>(), 0);
+    EXPECT_LE(s["width_category"].get<int>(), 2);
+  }
+  r = run("polystrips --in truth.data --out strips.ply");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(".obj"), std::string::npos) << r.err;
+}
