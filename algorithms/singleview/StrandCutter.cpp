@@ -3,6 +3,8 @@
 #include "algorithms/common/Random.h"
 #include "model/Error.h"
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -21,21 +23,43 @@ bool insideMaskOrHidden(const Vec3f& p, const Photo& mask, const Camera& camera,
   return headDepth && headDepth->occluded(camera, p, margin);
 }
 
-Hairstyle cutStrands(const Hairstyle& hair, const Photo& mask, const Camera& camera, const HeadDepthMap* headDepth,
+Photo dilateMask(const Photo& mask, int px) {
+  Photo out = Photo::blank(mask.width, mask.height, 1, 0);
+  out.path = mask.path;
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x) out.row(y)[x] = mask.row(y)[x * mask.channels] ? 255 : 0;
+  if (px <= 0 || out.empty()) return out;
+  cv::Mat m(out.height, out.width, CV_8UC1, out.pixels.data());
+  cv::dilate(m, m, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * px + 1, 2 * px + 1)));
+  return out;
+}
+
+Hairstyle cutStrands(const Hairstyle& hair, const Photo& maskIn, const Camera& camera, const HeadDepthMap* headDepth,
                      const StrandCutterOptions& o, CutStats* stats) {
-  const std::string name = mask.path.empty() ? std::string("hair mask") : mask.path;
-  if (mask.empty()) throwInputError(name, "the hair mask is empty");
-  if (mask.width != camera.width || mask.height != camera.height)
-    throwInputError(name, "the mask is " + std::to_string(mask.width) + "x" + std::to_string(mask.height) +
+  const std::string name = maskIn.path.empty() ? std::string("hair mask") : maskIn.path;
+  if (maskIn.empty()) throwInputError(name, "the hair mask is empty");
+  if (maskIn.width != camera.width || maskIn.height != camera.height)
+    throwInputError(name, "the mask is " + std::to_string(maskIn.width) + "x" + std::to_string(maskIn.height) +
                               " but the photo/camera is " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  const Photo mask = dilateMask(maskIn, o.tolerancePx);
   const std::size_t n = hair.strandCount();
   std::vector<std::size_t> keepCount(n, 0);
   std::vector<std::uint8_t> wasCut(n, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t s = r.begin(); s < r.end(); ++s) {
       const auto pts = hair.strand(s);
-      std::size_t k = 0;
-      while (k < pts.size() && insideMaskOrHidden(pts[k], mask, camera, headDepth, o.occlusionMarginMm)) ++k;
+      // k = start of the first run of outsideRun outside points (or of the trailing outside run).
+      std::size_t k = pts.size(), run = 0;
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (insideMaskOrHidden(pts[i], mask, camera, headDepth, o.occlusionMarginMm)) {
+          run = 0;
+          continue;
+        }
+        if (++run >= std::size_t(std::max(1, o.outsideRun)) || i == 0 || i + 1 == pts.size()) {
+          k = i + 1 - run;
+          break;
+        }
+      }
       if (k < pts.size() && k > 0) {
         wasCut[s] = 1;
         Rng rng = itemRng(o.seed, s);

@@ -47,7 +47,22 @@ TEST(StrandCutter, KeepsStrandsInsideTheMaskOrHidden) {
   const Hairstyle cut = cutStrands(hair, mask, cam, &depth, o, &st);
   EXPECT_GT(st.strandsCut, 50u);
   EXPECT_EQ(st.strandsOut + st.strandsRemoved, st.strandsIn);
-  for (const auto& p : cut.points()) ASSERT_TRUE(insideMaskOrHidden(p, mask, cam, &depth, o.occlusionMarginMm));
+  // Inside the (tolerance-dilated) mask, except brief excursions shorter than outsideRun points.
+  const Photo dilated = dilateMask(mask, o.tolerancePx);
+  std::size_t outside = 0;
+  for (std::size_t s = 0; s < cut.strandCount(); ++s) {
+    const auto pts = cut.strand(s);
+    ASSERT_TRUE(insideMaskOrHidden(pts[0], dilated, cam, &depth, o.occlusionMarginMm));
+    ASSERT_TRUE(insideMaskOrHidden(pts[pts.size() - 1], dilated, cam, &depth, o.occlusionMarginMm));
+    int run = 0;
+    for (const auto& p : pts) {
+      const bool in = insideMaskOrHidden(p, dilated, cam, &depth, o.occlusionMarginMm);
+      run = in ? 0 : run + 1;
+      outside += !in;
+      ASSERT_LT(run, o.outsideRun);
+    }
+  }
+  EXPECT_LT(double(outside), 0.02 * double(cut.pointCount()));
   // Deterministic, and never longer than the input.
   const Hairstyle again = cutStrands(hair, mask, cam, &depth, o);
   EXPECT_EQ(again.points(), cut.points());
@@ -58,7 +73,14 @@ TEST(StrandCutter, KeepsStrandsInsideTheMaskOrHidden) {
   // An all-black mask keeps only what the photo cannot judge (points hidden behind the head).
   const Photo black = Photo::blank(512, 512, 1, 0);
   const Hairstyle hidden = cutStrands(hair, black, cam, &depth, o);
-  for (const auto& p : hidden.points()) ASSERT_TRUE(depth.occluded(cam, p, o.occlusionMarginMm));
+  for (std::size_t s = 0; s < hidden.strandCount(); ++s) {
+    ASSERT_TRUE(depth.occluded(cam, hidden.root(s), o.occlusionMarginMm));
+    int run = 0;
+    for (const auto& p : hidden.strand(s)) {
+      run = depth.occluded(cam, p, o.occlusionMarginMm) ? 0 : run + 1;
+      ASSERT_LT(run, o.outsideRun);
+    }
+  }
   EXPECT_THROW(cutStrands(hair, Photo(), cam, &depth, o), InputError);
   EXPECT_THROW(cutStrands(hair, Photo::blank(100, 100, 1, 255), cam, &depth, o), InputError);
 }
