@@ -5,6 +5,7 @@
 #include "model/Error.h"
 #include "model/Log.h"
 
+#include <cstdlib>
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
@@ -346,6 +347,12 @@ std::vector<ExampleDatabase> loadOrSimulateExampleDatabases(const std::string& c
   }
   if (stats) *stats = st;
   return out;
+}
+
+std::string defaultExampleCacheDir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/hairdig/examples";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/hairdig/examples";
+  return ".hairdig-cache/examples";
 }
 
 }  // namespace hairdig

@@ -97,6 +97,10 @@ struct ExampleCacheStats {
   int loaded = 0, simulated = 0, rejected = 0;  // rejected: existing files that failed to load
 };
 
+// The per-user cache folder of the simulated databases: $XDG_CACHE_HOME/hairdig/examples, else
+// $HOME/.cache/hairdig/examples (.hairdig-cache/examples without either). `hairdig simulate-db`, `capture` and `demo` share it.
+std::string defaultExampleCacheDir();
+
 // Loads each database from cacheDir (created if missing) or simulates the missing/invalid ones
 // and writes them back. This is what `hairdig simulate-db` runs.
 std::vector<ExampleDatabase> loadOrSimulateExampleDatabases(const std::string& cacheDir,

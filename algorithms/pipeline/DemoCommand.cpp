@@ -2,6 +2,7 @@
 // a multi-view scan of it with outliers and body points, and a reference photo; writes them all,
 // then runs every chapter on them and prints one table against the truth:
 //   - the baseline "the scan itself" (every scan point as a 2 mm segment along its orientation);
+//   - chapter 3: capture of the scan with the simulated example databases (cached on first use);
 //   - chapter 5: single-view modelling from the photo with strokes traced from the truth, against
 //     the default hairstyle database (built and cached on first use);
 //   - chapter 4: a synthetic three-strand braid, its scan and the braid capture (centerline error,
@@ -12,6 +13,8 @@
 #include "algorithms/braid/BraidEvaluation.h"
 #include "algorithms/braid/BraidPipeline.h"
 #include "algorithms/braid/BraidSynthesizer.h"
+#include "algorithms/capture/CapturePipeline.h"
+#include "algorithms/capture/ExampleDatabase.h"
 #include "algorithms/common/StrandMetrics.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -48,7 +51,7 @@ struct DemoArgs {
   std::size_t strands = 10000;
   std::uint64_t seed = 1;
   float outliers = 0.3f;
-  std::vector<std::string> cases = {"single-view", "braid"};
+  std::vector<std::string> cases = {"capture", "single-view", "braid"};
   int strokes = 5;
   std::string databaseCache;  // empty = the default cache folder
 
@@ -167,9 +170,29 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     addRow("scan_as_segments", "scan as 2 mm segments", evaluateStrands(scanAsSegments(scan.cloud), truth, eopt, sp));
   }
 
+  if (a.runs("capture")) {
+    RunReport::Stage s(ctx.report, "capture (chapter 3)");
+    SubProgress dbp(ctx.progress, 0.4, 0.45, "example databases");
+    const std::vector<ExampleDatabase> dbs = loadOrSimulateExampleDatabases(
+        defaultExampleCacheDir(), thesisDatabaseParameters(), ExampleDatabaseOptions{}, dbp);
+    CaptureInputs in;
+    in.cloud = scan.cloud;
+    in.cloudName = path("scan.ply");
+    in.head = head;
+    in.databases = &dbs;
+    CaptureOptions o;
+    o.seed = a.seed;
+    SubProgress sp(ctx.progress, 0.45, 0.55, "capture");
+    const CaptureResult r = runCapture(in, o, sp);
+    saveHairstyle(path("capture_strands.data"), r.strands());
+    s.set("cover_strands", r.coverStrands.strandCount()).set("clusters", r.voting.clusters.size())
+        .set("strands", r.strands().strandCount());
+    addRow("capture", "capture (voting)", evaluateStrands(r.strands(), truth, eopt, sp));
+  }
+
   if (a.runs("single-view")) {
     RunReport::Stage s(ctx.report, "single-view (chapter 5)");
-    SubProgress dbp(ctx.progress, 0.4, 0.6, "hairstyle database");
+    SubProgress dbp(ctx.progress, 0.55, 0.6, "hairstyle database");
     const std::string cache = a.databaseCache.empty() ? defaultDatabaseCacheDir() : a.databaseCache;
     bool built = false;
     const HairstyleDatabase db = loadOrBuildDefaultDatabase(cache, dbp, &built);
@@ -245,8 +268,8 @@ void addDemoCommand(std::vector<CommandDef>& table) {
                      sub.add_option("--outliers", a->outliers, "outlier fraction of the scan")
                          ->check(CLI::Range(0.0, 0.95))->capture_default_str();
                      sub.add_option("--seed", a->seed, "random seed")->capture_default_str();
-                     sub.add_option("--cases", a->cases, "chapters to run after the synthesis: single-view, braid")
-                         ->delimiter(',')->check(CLI::IsMember({"single-view", "braid"}))->capture_default_str();
+                     sub.add_option("--cases", a->cases, "chapters to run after the synthesis: capture, single-view, braid")
+                         ->delimiter(',')->check(CLI::IsMember({"capture", "single-view", "braid"}))->capture_default_str();
                      sub.add_option("--strokes", a->strokes, "strokes traced from the truth for single-view")
                          ->check(CLI::Range(1, 20))->capture_default_str();
                      sub.add_option("--db-cache", a->databaseCache, "folder of the cached default hairstyle database");

@@ -17,14 +17,8 @@
 namespace hairdig {
 namespace {
 
-std::string defaultCacheDir() {
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/hairdig/examples";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/hairdig/examples";
-  return ".hairdig-cache/examples";
-}
-
 struct SimulateDbArgs {
-  std::string cache = defaultCacheDir();
+  std::string cache = defaultExampleCacheDir();
   std::string exportDir;
   ExampleDatabaseOptions options;
 };
