@@ -87,6 +87,8 @@ StrandRetention braidStrandRetention(const Hairstyle& strands, const BraidCurveS
   const Flat ft = flatten(truth);
   if (ft.v.empty()) return r;
   const KdTree3 tt(ft.v);
+  std::vector<KdTree3> lineTrees;
+  for (const auto* c : ft.lines) lineTrees.emplace_back(*c);
   std::vector<char> entered(strands.strandCount(), 0), stayed(strands.strandCount(), 0);
   tbb::parallel_for(std::size_t(0), strands.strandCount(), [&](std::size_t s) {
     const auto p = strands.strand(s);
@@ -113,10 +115,21 @@ StrandRetention braidStrandRetention(const Hairstyle& strands, const BraidCurveS
     }
     if (line < 0) return;
     entered[s] = 1;
+    const Centerline& cl = *ft.lines[std::size_t(line)];
+    const std::vector<float>& rl = *ft.radius[std::size_t(line)];
     for (std::size_t k = k0; k < p.size(); ++k) {
       int l = -1;
       distanceTo(ft, tt, p[k], &l);
-      if (l != line) return;
+      if (l == line) continue;
+      // Not the nearest centerline: still inside when within the radius of its own tube (points
+      // past the tube's end are judged by the end test below).
+      float dj = 0;
+      const int v = lineTrees[std::size_t(line)].nearest(p[k], &dj);
+      if (v == int(cl.size()) - 1) continue;
+      float d = dj;
+      for (int q = std::max(0, v - 1); q < std::min(int(cl.size()) - 1, v + 1); ++q)
+        d = std::min(d, segmentDistance(p[k], p[k], cl[q], cl[q + 1]));
+      if (d > rl[std::size_t(v)]) return;
     }
     // End: arc length of the truth line beyond the projection of the last point.
     const Centerline& c = *ft.lines[std::size_t(line)];

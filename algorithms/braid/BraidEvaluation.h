@@ -4,8 +4,8 @@
 //    truth centerline; `mean` is the average of the two directed means (mm). `coverage` is the
 //    fraction of truth vertices with a predicted centerline within 2x the truth radius.
 //  - Strand retention: a synthesised strand "enters" true braid strand j at its first point within
-//    the true radius of centerline j; it "stays" when, from there on, every point's nearest true
-//    centerline is j and its last point lies within endToleranceMm (arc length) of j's end.
+//    the true radius of centerline j; it "stays" when, from there on, every point is inside tube j
+//    (centerline j is its nearest true centerline, or it lies within j's radius) and its last point lies within endToleranceMm (arc length) of j's end.
 //    retention = stayed / entered.
 #pragma once
 

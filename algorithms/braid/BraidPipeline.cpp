@@ -74,8 +74,19 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
   // Candidates: the best distinct fits of every patch within candidateErrorRatio of the best fit.
   PatchFitOptions co = fo;
   co.maxCandidateError = std::min(fo.maxCandidateError, fo.candidateErrorRatio * globalBest);
+  std::vector<std::string> keyOf(static_cast<std::size_t>(P));
   for (int p = 0; p < P; ++p) {
     const BraidPatch& patch = res.database[std::size_t(p)];
+    keyOf[std::size_t(p)] = patch.type == BraidType::Custom
+                                ? (patch.tail ? patch.name.substr(0, patch.name.size() - 5) : patch.name)
+                                : braidTypeName(patch.type);
+  }
+  for (int p = 0; p < P; ++p) {
+    const BraidPatch& patch = res.database[std::size_t(p)];
+    if (typeBest[keyOf[std::size_t(p)]] > fo.typeErrorRatio * globalBest) {
+      allFits[std::size_t(p)].clear();
+      continue;
+    }
     SubProgress sub(progress, 0.62, 0.64, "propagating fits");
     auto more = fitter.propagate(patch, p, allFits[std::size_t(p)], co.maxCandidateError, fo, sub);
     for (auto& f : more) allFits[std::size_t(p)].push_back(std::move(f));

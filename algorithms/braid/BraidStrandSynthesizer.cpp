@@ -255,6 +255,28 @@ BraidStrandResult synthesizeBraidStrands(const PointCloud& scan, const std::vect
         res.strandTube[s] = l;
         break;
       }
+      if (res.strandTube[s] < 0 && !p.empty()) {
+        // Ended near the braid without entering: led into the nearest tube (first half only).
+        tubeTree.knn(p.back(), 1, idx, dist);
+        if (!idx.empty() && dist[0] <= o.snapDistanceMm) {
+          const auto [l, v] = cref[std::size_t(idx[0])];
+          const Centerline& c = *lines[l];
+          if (std::size_t(v) * 2 < c.size()) {
+            const TubeFrames& fr = frames[l];
+            const Vec3f from = p.back(), to = c[v];
+            const int steps = int(std::ceil((to - from).norm() / go.stepMm));
+            for (int q = 1; q < steps; ++q) {
+              p.push_back(from + (to - from) * (float(q) / float(steps)));
+              inTube.push_back(0);
+            }
+            for (std::size_t q = std::size_t(v); q < c.size(); ++q) {
+              p.push_back(c[q] + (*radii[l])[q] * 0.f * fr.normal[q]);
+              inTube.push_back(1);
+            }
+            res.strandTube[s] = l;
+          }
+        }
+      }
     }
     // Fuzziness.
     Rng rng = itemRng(o.seed ^ 0xF0221ull, s);

@@ -38,8 +38,9 @@ struct BraidStrandOptions {
   float braidPaddingMm = 10.f;      // braid region = tube bounds + this (mm)
   float occupancyRadiusMm = 12.f;   // growth stays within this of a scan point (mm)
   float rootMaxDistanceMm = 25.f;   // roots need a scan point this close (mm)
-  float tubeEntryFraction = 1.f;    // a strand enters a tube within this x radius of its centerline
-  float tubeRhoMax = 0.85f;         // cross-section coordinates are clamped to this radius fraction
+  float tubeEntryFraction = 1.5f;   // a strand enters a tube within this x radius of its centerline
+  float snapDistanceMm = 15.f;      // a strand ending this close to the first half of a tube is led into it
+  float tubeRhoMax = 0.5f;          // cross-section coordinates are clamped to this radius fraction
   float fuzzMm = 0.4f;              // fuzziness amplitude outside the tubes (mm)
   float braidFuzzMm = 0.15f;        // fuzziness amplitude inside the tubes (mm)
   StrandGrowerOptions grow = defaultGrow();

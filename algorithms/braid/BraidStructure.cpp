@@ -145,6 +145,9 @@ BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::ve
   for (int l = 0; l < L; ++l)
     if (count[std::size_t(l)] >= o.minLabelPoints) res.selected.push_back(l);
   if (res.selected.empty()) throwInputError(name, "no braid found: no fitted patch owns enough scan points");
+  // Points of unselected labels stay in C_b but get no patch label.
+  for (int& l : res.pointLabel)
+    if (l >= 0 && count[std::size_t(l)] < o.minLabelPoints) l = -1;
 
   // 3. Adjacency of the selected patches.
   progress.report(0.5, "connecting centerlines");
@@ -258,6 +261,25 @@ BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::ve
         (cands[res.selected[p.chain.front()]].fit.center - headRef).norm())
       std::reverse(p.chain.begin(), p.chain.end());
     braids.push_back(std::move(p));
+  }
+  // Drop chains that fit much worse than the best one (patches on unbraided hair).
+  {
+    std::vector<double> mean(braids.size(), 0.0);
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t b = 0; b < braids.size(); ++b) {
+      double se = 0, sw = 0;
+      for (int sidx : braids[b].chain) {
+        const int l = res.selected[sidx];
+        se += double(cands[l].fit.error) * count[std::size_t(l)];
+        sw += count[std::size_t(l)];
+      }
+      mean[b] = sw > 0 ? se / sw : 1e30;
+      best = std::min(best, mean[b]);
+    }
+    std::vector<Piece> keep;
+    for (std::size_t b = 0; b < braids.size(); ++b)
+      if (mean[b] <= o.chainErrorRatio * best) keep.push_back(std::move(braids[b]));
+    braids = std::move(keep);
   }
   // Largest braids first (by patch count, then by position for determinism).
   std::stable_sort(braids.begin(), braids.end(), [](const Piece& a, const Piece& b) { return a.chain.size() > b.chain.size(); });

@@ -49,10 +49,11 @@ struct BraidStructureOptions {
   float neighborMaxAngleDeg = 30.f; // neighbours whose orientations differ more get no E_s term
   int minLabelPoints = 40;          // a label must own this many points to select its patch
   int minAdjacentEdges = 3;         // label edges making two selected patches adjacent
+  float chainErrorRatio = 1.4f;     // braids whose mean patch error exceeds ratio x the best braid's are dropped
   float trimDistanceMm = 6.f;       // centerline ends without a covered point this close are trimmed (mm)
   int smoothingPasses = 6;          // Laplacian passes on the connected centerlines
   int tubeSides = 12;               // ring vertices of the output tubes
-  int tubeIcpIterations = 10;       // non-rigid ICP iterations of the tube surface (0 = off)
+  int tubeIcpIterations = 30;       // non-rigid ICP iterations of the tube surface (0 = off)
   float tubeIcpSmoothingMm = 6.f;   // Gaussian sigma of the ring offsets along the centerline (mm)
   AlphaExpansionOptions expansion;
 };

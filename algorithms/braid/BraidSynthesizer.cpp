@@ -270,6 +270,10 @@ BraidSynthResult synthesizeBraid(const HeadModel& head, const BraidSynthOptions&
   for (const auto& s : strands) res.hair.addStrand(s);
   progress.checkCancelled();
 
+  if (!o.runScan) {
+    progress.report(1.0, "done");
+    return res;
+  }
   progress.report(0.3, "virtual scan");
   SubProgress sub(progress, 0.3, 1.0, "virtual scan");
   VirtualScanOptions so = o.scan;

@@ -48,6 +48,7 @@ struct BraidSynthOptions {
   float scalpLiftMm = 1.5f;       // minimum hair height above the head surface (mm); +0..3 mm per strand
   std::uint64_t seed = 1;
   VirtualScanOptions scan = defaultBraidScanOptions();
+  bool runScan = true;            // false: ground truth only (scan and hairCloud stay empty)
 
   static VirtualScanOptions defaultBraidScanOptions();   // noise 1.5 mm, 8 deg, no outliers, 3% holes
 };

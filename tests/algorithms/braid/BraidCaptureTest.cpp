@@ -1,0 +1,375 @@
+// Braid capture (chapter 4): scale lines, alpha-expansion, patch fitting, structure analysis,
+// strand synthesis and the pipeline's error paths, on small generated inputs.
+#include "algorithms/braid/AlphaExpansion.h"
+#include "algorithms/braid/BraidCurves.h"
+#include "algorithms/braid/BraidEvaluation.h"
+#include "algorithms/braid/BraidPatch.h"
+#include "algorithms/braid/BraidPatchFitter.h"
+#include "algorithms/braid/BraidPipeline.h"
+#include "algorithms/braid/BraidScaleLines.h"
+#include "algorithms/braid/BraidSynthesizer.h"
+#include "algorithms/common/KdTree.h"
+#include "algorithms/common/Random.h"
+#include "algorithms/synth/DefaultHead.h"
+#include "model/Error.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <filesystem>
+#include <functional>
+
+using namespace hairdig;
+using Eigen::Vector3f;
+
+namespace {
+
+// A braid "scan" made directly from the ground-truth tubes: tube surface vertices facing away from
+// the body (the visible side), 1.5 mm Gaussian noise, orientations = tube tangents + noise; plus a
+// sheet of unbraided hair above the braid start. Cheap, so unit tests can run the whole pipeline.
+struct TubeScan {
+  BraidSynthResult truth;
+  PointCloud cloud;
+};
+
+TubeScan tubeScan(BraidType type, float noise = 1.5f, std::uint64_t seed = 3) {
+  BraidSynthOptions o;
+  o.type = type;
+  o.lengthMm = 150.f;
+  o.hairStrands = 200;
+  o.runScan = false;
+  o.seed = seed;
+  NullProgress np;
+  TubeScan s;
+  s.truth = synthesizeBraid(defaultHead(), o, np);
+  Rng rng = itemRng(seed, 99);
+  for (const auto& b : s.truth.truth.braids)
+    for (std::size_t i = 0; i < b.centerlines.size(); ++i) {
+      const Tube t = buildTube(b.centerlines[i], b.radius[i], 16);
+      for (std::size_t v = 0; v + 2 < t.mesh.vertices.size(); ++v) {
+        const Vector3f n = t.mesh.normals[v];
+        if (n.z() > 0.3f) continue;   // the braid's back, against the body: not seen
+        Vector3f p = t.mesh.vertices[v] + Vector3f(gaussian(rng, noise), gaussian(rng, noise), gaussian(rng, noise));
+        // Drop points hidden inside the other tubes.
+        bool inside = false;
+        for (std::size_t j = 0; j < b.centerlines.size() && !inside; ++j) {
+          if (j == i) continue;
+          for (std::size_t k = 0; k < b.centerlines[j].size(); k += 2)
+            if ((b.centerlines[j][k] - t.mesh.vertices[v]).norm() < 0.95f * b.radius[j][k]) {
+              inside = true;
+              break;
+            }
+        }
+        if (inside) continue;
+        Vector3f o2 = (t.orientations[v] + Vector3f(gaussian(rng, 0.1f), gaussian(rng, 0.1f), gaussian(rng, 0.1f))).normalized();
+        if (uniform01(rng) < 0.5f) o2 = -o2;
+        s.cloud.positions.push_back(p);
+        s.cloud.normals.push_back(n);
+        s.cloud.orientations.push_back(o2);
+      }
+    }
+  return s;
+}
+
+BraidOptions smallOptions(std::vector<BraidType> types) {
+  BraidOptions o;
+  o.types = std::move(types);
+  o.fit.starts = 40;
+  o.synthesizeStrands = false;
+  o.seed = 5;
+  return o;
+}
+
+BraidInputs inputsOf(const TubeScan& s) {
+  BraidInputs in;
+  in.scan = s.cloud;
+  in.scaleLines = s.truth.scaleLines;
+  return in;
+}
+
+// A flat sheet of straight hair (no braid): 200 x 200 mm in the x-y plane, orientations along y.
+PointCloud hairSheet() {
+  PointCloud c;
+  Rng rng = itemRng(7, 0);
+  for (float x = -100.f; x <= 100.f; x += 1.5f)
+    for (float y = -200.f; y <= 0.f; y += 1.5f) {
+      c.positions.emplace_back(x + gaussian(rng, 0.5f), y, -100.f + 3.f * std::sin(x / 10.f) + gaussian(rng, 0.5f));
+      c.normals.emplace_back(0.f, 0.f, -1.f);
+      c.orientations.emplace_back(0.f, 1.f, 0.f);
+    }
+  return c;
+}
+
+}  // namespace
+
+TEST(BraidScaleLines, JsonRoundTripAndMeasure) {
+  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  const auto dir = std::filesystem::temp_directory_path() / ("braid-lines-" + std::to_string(::getpid()) + ".json");
+  writeScaleLinesJson(dir.string(), s.truth.scaleLines);
+  const BraidScaleLines back = readScaleLinesJson(dir.string());
+  std::filesystem::remove(dir);
+  EXPECT_TRUE(back.x.a.isApprox(s.truth.scaleLines.x.a));
+  EXPECT_TRUE(back.z.b.isApprox(s.truth.scaleLines.z.b));
+  const KdTree3 tree(s.cloud.positions);
+  const Vector3f m = measureBraidScale(back, tree, "lines.json");
+  // The true braid at one third of its length: width and thickness x taper, one period.
+  const BraidPatch unit = buildBraidPatch(defaultBraidModel(BraidType::ThreeStrand), false);
+  EXPECT_NEAR(m.y(), unit.period, 0.5f);
+  EXPECT_GT(m.x(), 0.8f * unit.scale.x());
+  EXPECT_LT(m.x(), unit.scale.x());
+  const Vector3f sc = braidPatchScale(unit, m);
+  EXPECT_NEAR(sc.y(), 1.f, 0.01f);
+}
+
+TEST(BraidScaleLines, BadLinesAreInputErrors) {
+  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  const KdTree3 tree(s.cloud.positions);
+  const auto expectError = [&](BraidScaleLines l, const std::string& what) {
+    try {
+      measureBraidScale(l, tree, "lines.json");
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("lines.json"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  BraidScaleLines zero = s.truth.scaleLines;
+  zero.y.b = zero.y.a;
+  expectError(zero, "zero length");
+  BraidScaleLines off = s.truth.scaleLines;
+  off.x.b += Vector3f(0.f, 0.f, -60.f);
+  expectError(off, "off the scanned surface");
+  BraidScaleLines par = s.truth.scaleLines;
+  par.z = par.y;
+  expectError(par, "not roughly orthogonal");
+  EXPECT_THROW(parseScaleLinesJson(R"({"format":"hairdig-braid-scale-lines","version":1,"x":[[0,0,0],[1,0,0]],"y":[[0,0,0],[0,1,0]]})", "l.json"),
+               InputError);
+  EXPECT_THROW(parseScaleLinesJson(R"({"format":"hairdig-braid-scale-lines","version":1,"x":[[0,0,0],[1,0,0]],"y":[[0,0,0],[0,1,0]],"z":[[0,0,0],[0,0,1]],"w":1})", "l.json"),
+               InputError);
+}
+
+TEST(AlphaExpansion, MatchesBruteForceOnSmallGraphs) {
+  for (int trial = 0; trial < 20; ++trial) {
+    Rng rng = itemRng(11, std::uint64_t(trial));
+    PottsGraph g;
+    g.nodes = 7;
+    g.labels = 3;
+    for (int i = 0; i < g.nodes * g.labels; ++i) g.data.push_back(uniform(rng, 0.f, 10.f));
+    for (int i = 0; i < g.nodes; ++i)
+      for (int j = i + 1; j < g.nodes; ++j)
+        if (uniform01(rng) < 0.4f) {
+          g.edges.push_back({i, j});
+          g.weights.push_back(uniform(rng, 0.f, 6.f));
+        }
+    double e = 0;
+    const auto lab = alphaExpansion(g, {}, {}, &e);
+    EXPECT_NEAR(e, pottsEnergy(g, lab), 1e-9);
+    double best = 1e30;
+    std::vector<int> l(7);
+    for (int code = 0; code < 2187; ++code) {
+      int c = code;
+      for (int i = 0; i < 7; ++i, c /= 3) l[i] = c % 3;
+      best = std::min(best, pottsEnergy(g, l));
+    }
+    EXPECT_GE(e, best - 1e-9);
+    EXPECT_LE(e, 2.0 * best + 1e-9);   // the expansion bound for Potts
+  }
+}
+
+TEST(AlphaExpansion, SmoothsANoisyChain) {
+  // 100 nodes in a chain, true labels 0 | 1 | 2 in thirds, 20% of the data terms flipped.
+  PottsGraph g;
+  g.nodes = 100;
+  g.labels = 3;
+  Rng rng = itemRng(2, 2);
+  for (int i = 0; i < g.nodes; ++i) {
+    int truthLabel = i * 3 / g.nodes;
+    if (uniform01(rng) < 0.2f) truthLabel = (truthLabel + 1) % 3;
+    for (int l = 0; l < 3; ++l) g.data.push_back(l == truthLabel ? 0.f : 10.f);
+    if (i + 1 < g.nodes) {
+      g.edges.push_back({i, i + 1});
+      g.weights.push_back(25.f);
+    }
+  }
+  const auto lab = alphaExpansion(g);
+  int wrong = 0;
+  for (int i = 0; i < g.nodes; ++i) wrong += lab[i] != i * 3 / g.nodes;
+  EXPECT_LE(wrong, 4);
+}
+
+TEST(BraidPatchFitter, RecoversAKnownPoseAndIsDeterministic) {
+  const BraidPatch patch = buildBraidPatch(defaultBraidModel(BraidType::ThreeStrand), false);
+  const Eigen::Matrix3f R = Eigen::AngleAxisf(0.7f, Vector3f(0.3f, 1.f, 0.2f).normalized()).toRotationMatrix();
+  const Vector3f t(5.f, -40.f, 12.f), S(1.1f, 0.95f, 1.05f);
+  PointCloud cloud;
+  Rng rng = itemRng(4, 4);
+  for (std::size_t v = 0; v < patch.surface.vertices.size(); ++v) {
+    const Vector3f& p = patch.surface.vertices[v];
+    if (p.z() < -2.f) continue;   // front half only
+    cloud.positions.push_back(R * S.cwiseProduct(p) + t + Vector3f(gaussian(rng, 0.5f), gaussian(rng, 0.5f), gaussian(rng, 0.5f)));
+    cloud.orientations.push_back(R * S.cwiseProduct(patch.orientations[v]).normalized());
+  }
+  const BraidPatchFitter fitter(cloud);
+  PatchFitOptions o;
+  const Eigen::Matrix3f R0 = Eigen::AngleAxisf(0.15f, Vector3f::UnitX()).toRotationMatrix() * R;
+  const FittedPatch f = fitter.fitFrom(patch, 0, S, R0, t + Vector3f(3.f, 4.f, -2.f), o);
+  const FittedGeometry g = fittedGeometry(patch, f);
+  float maxErr = 0;
+  for (std::size_t i = 0; i < g.centerlines.size(); ++i)
+    for (std::size_t k = 10; k + 10 < g.centerlines[i].size(); ++k)
+      maxErr = std::max(maxErr, (g.centerlines[i][k] - (R * S.cwiseProduct(patch.centerlines[i][k]) + t)).norm());
+  EXPECT_LT(maxErr, 4.f);
+  EXPECT_GT(f.inlierFraction, 0.5f);
+  EXPECT_LT(f.error, fitter.error(patch, FittedPatch{0, 0, S, R0, t + Vector3f(3.f, 4.f, -2.f)}, o));
+  EXPECT_NEAR(f.error, fitter.error(patch, f, o), 1e-3f);
+
+  // Random starts: same seed => same fits, regardless of the thread count.
+  PatchFitOptions few;
+  few.starts = 6;
+  NullProgress np;
+  std::vector<FittedPatch> a, b;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    a = fitter.fit(patch, 0, S, few, np);
+  }
+  b = fitter.fit(patch, 0, S, few, np);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].error, b[i].error);
+    EXPECT_TRUE(a[i].translation == b[i].translation);
+  }
+}
+
+TEST(BraidPipeline, ThreeStrandCenterlinesAndType) {
+  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  NullProgress np;
+  const BraidResult r = runBraidCapture(inputsOf(s), smallOptions({BraidType::ThreeStrand, BraidType::Fishtail}), np);
+  EXPECT_EQ(r.bestType, "three-strand");
+  ASSERT_EQ(r.structure.curves.braids.size(), 1u);
+  EXPECT_EQ(r.structure.curves.braids[0].centerlines.size(), 3u);
+  const CenterlineError ce = centerlineError(s.truth.truth, r.structure.curves);
+  EXPECT_LT(ce.mean, 3.f);
+  EXPECT_GT(ce.coverage, 0.8f);
+  // Labels: only selected candidates, and most braid points labelled.
+  std::size_t labelled = 0;
+  for (int l : r.structure.pointLabel) {
+    if (l < 0) continue;
+    ++labelled;
+    EXPECT_NE(std::find(r.structure.selected.begin(), r.structure.selected.end(), l), r.structure.selected.end());
+  }
+  EXPECT_GT(labelled, s.cloud.size() / 2);
+  EXPECT_FALSE(r.structure.tubes.empty());
+}
+
+TEST(BraidPipeline, ToleratesAScaleOffByTwentyPercent) {
+  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  for (float f : {0.8f, 1.2f}) {
+    NullProgress np;
+    BraidOptions o = smallOptions({BraidType::ThreeStrand});
+    o.scaleFactor = f;
+    const BraidResult r = runBraidCapture(inputsOf(s), o, np);
+    EXPECT_LT(centerlineError(s.truth.truth, r.structure.curves).mean, 5.f) << f;
+  }
+}
+
+TEST(BraidPipeline, StrandsStayInTheirTubes) {
+  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  NullProgress np;
+  BraidOptions o = smallOptions({BraidType::ThreeStrand});
+  o.synthesizeStrands = true;
+  o.strands.strands = 300;
+  const BraidResult r = runBraidCapture(inputsOf(s), o, np);
+  // Roots only where the scan has hair near the scalp: around the braid's start here.
+  ASSERT_GT(r.strands.strands.strandCount(), 5u);
+  EXPECT_GT(r.strands.enteredBraid, 3u);
+  // Every strand that follows a tube ends at that tube's end (its barycentric path).
+  const auto& lines = r.structure.curves.braids[0].centerlines;
+  for (std::size_t i = 0; i < r.strands.strands.strandCount(); ++i) {
+    const int t = r.strands.strandTube[i];
+    if (t < 0 || t >= int(lines.size())) continue;
+    EXPECT_LT((r.strands.strands.tip(i) - lines[std::size_t(t)].back()).norm(),
+              1.5f * r.structure.curves.braids[0].radius[std::size_t(t)].back());
+  }
+  // Inside its tube a strand keeps its cross-section coordinates: within tubeRhoMax x radius (+ fuzz).
+  for (std::size_t i = 0; i < r.strands.strands.strandCount(); ++i) {
+    const int t = r.strands.strandTube[i];
+    if (t < 0 || t >= int(lines.size())) continue;
+    const auto pts = r.strands.strands.strand(i);
+    const auto& c = lines[std::size_t(t)];
+    const auto& rad = r.structure.curves.braids[0].radius[std::size_t(t)];
+    for (std::size_t k = pts.size() - c.size() / 2; k < pts.size(); ++k) {
+      float best = 1e9f;
+      std::size_t bv = 0;
+      for (std::size_t v = 0; v < c.size(); ++v)
+        if ((c[v] - pts[k]).norm() < best) {
+          best = (c[v] - pts[k]).norm();
+          bv = v;
+        }
+      EXPECT_LT(best, o.strands.tubeRhoMax * rad[bv] + 2.f * o.strands.braidFuzzMm + 0.5f);
+    }
+  }
+}
+
+TEST(BraidPipeline, ErrorsAreInputErrors) {
+  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  NullProgress np;
+  // Empty database.
+  EXPECT_THROW(runBraidCapture(inputsOf(s), smallOptions({}), np), InputError);
+  // Bad scale lines.
+  BraidInputs bad = inputsOf(s);
+  bad.scaleLines.x.b = bad.scaleLines.x.a;
+  EXPECT_THROW(runBraidCapture(bad, smallOptions({BraidType::ThreeStrand}), np), InputError);
+  // No orientations.
+  BraidInputs noOri = inputsOf(s);
+  noOri.scan.orientations.clear();
+  EXPECT_THROW(runBraidCapture(noOri, smallOptions({BraidType::ThreeStrand}), np), InputError);
+  // A scan without any braid: a sheet of straight hair.
+  BraidInputs sheet;
+  sheet.scan = hairSheet();
+  sheet.scaleLines.x = {Vector3f(-15.f, -100.f, -100.f), Vector3f(15.f, -100.f, -100.f)};
+  sheet.scaleLines.y = {Vector3f(0.f, -130.f, -100.f), Vector3f(0.f, -70.f, -100.f)};
+  sheet.scaleLines.z = {Vector3f(0.f, -100.f, -100.f), Vector3f(0.f, -100.f, -108.f)};
+  try {
+    const BraidResult r = runBraidCapture(sheet, smallOptions({BraidType::ThreeStrand, BraidType::FourStrand}), np);
+    ADD_FAILURE() << "a braid was found in a sheet of straight hair: best error " << r.typeErrors.front().error;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no braid"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BraidCurves, JsonRoundTripAndTubes) {
+  const TubeScan s = tubeScan(BraidType::FourStrand);
+  const auto p = std::filesystem::temp_directory_path() / ("braid-curves-" + std::to_string(::getpid()) + ".json");
+  writeBraidCurvesJson(p.string(), s.truth.truth);
+  const BraidCurveSet back = readBraidCurvesJson(p.string());
+  std::filesystem::remove(p);
+  ASSERT_EQ(back.braids.size(), 1u);
+  ASSERT_EQ(back.braids[0].centerlines.size(), 4u);
+  EXPECT_EQ(back.type, "four-strand");
+  EXPECT_NEAR(centerlineError(s.truth.truth, back).mean, 0.f, 1e-4f);
+  std::vector<int> tubeOf;
+  const TriangleMesh m = braidTubeMesh(back, 12, &tubeOf);
+  EXPECT_EQ(tubeOf.size(), m.vertices.size());
+  EXPECT_GT(m.volume(), 0.f);
+  EXPECT_THROW(parseBraidCurvesJson(R"({"format":"hairdig-braid-centerlines","version":1,"type":"x","braids":[{"centerlines":[[[0,0,0],[1,0,0]]],"radius":[[1]]}]})", "c.json"),
+               InputError);
+}
+
+TEST(BraidSynthesizer, TruthIsConsistent) {
+  const TubeScan s = tubeScan(BraidType::DutchFiveStrand);
+  const auto& b = s.truth.truth.braids.at(0);
+  EXPECT_EQ(b.centerlines.size(), 5u);
+  // Tubes of different strands do not penetrate (radius <= half the centerline distance).
+  for (std::size_t i = 0; i < b.centerlines.size(); ++i)
+    for (std::size_t j = i + 1; j < b.centerlines.size(); ++j)
+      for (std::size_t k = 0; k < b.centerlines[i].size(); k += 3)
+        EXPECT_GE((b.centerlines[i][k] - b.centerlines[j][k]).norm() + 1e-3f, 0.9f * (b.radius[i][k] + b.radius[j][k]));
+  // Tubes stay outside the body; every hair strand ends inside its tube.
+  for (const auto& c : b.centerlines)
+    for (const auto& p : c) EXPECT_GT(defaultHeadSdf(p), 0.f);
+  for (std::size_t h = 0; h < s.truth.hair.strandCount(); ++h) {
+    const auto& c = b.centerlines[std::size_t(s.truth.strandTube[h])];
+    EXPECT_LT((s.truth.hair.tip(h) - c.back()).norm(), b.radius[std::size_t(s.truth.strandTube[h])].back() + 1e-3f);
+  }
+}
