@@ -285,7 +285,7 @@ SynthesisResult synthesizeFromClusters(const Hairstyle& cover, const VotingResul
   std::vector<double> weight(nw);
   double total = 0;
   for (std::size_t w = 0; w < nw; ++w) {
-    weight[w] = double(res.wisps[w].width) * std::max(1, res.wisps[w].matchedSamples);
+    weight[w] = double(std::max(res.wisps[w].width, 0.1f)) * std::max(1, res.wisps[w].matchedSamples);
     total += weight[w];
   }
   std::vector<std::size_t> count(nw), first(nw + 1, 0);

@@ -6,6 +6,7 @@
 #include "algorithms/pipeline/CommandTable.h"
 
 #include "algorithms/capture/CapturePipeline.h"
+#include "algorithms/capture/CloudValidation.h"
 #include "algorithms/capture/VotesJson.h"
 #include "algorithms/pipeline/HeadArgs.h"
 #include "io/ImageIO.h"
@@ -64,6 +65,11 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
     in.cloudName = a.cloud;
     s.set("points", in.cloud.size());
   }
+  // Refuse unusable clouds before the example databases are loaded or simulated.
+  const CloudCheck check = validateCaptureCloud(in.cloud, a.cloud);
+  if (!check.orientationsUsable)
+    throw InputError(a.cloud + ": the cloud has no usable hair orientations (ox oy oz); estimate them from "
+                                 "photos or the points' line structure first");
   in.head = *resolveHead(a.head);
   std::vector<std::string> sketchFiles;
   const auto params = thesisDatabaseParameters();

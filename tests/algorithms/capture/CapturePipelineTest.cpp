@@ -1,0 +1,144 @@
+#include "algorithms/capture/CapturePipeline.h"
+#include "algorithms/capture/VotesJson.h"
+
+#include "algorithms/common/Random.h"
+#include "algorithms/common/StrandMetrics.h"
+#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/synth/HairstyleSynthesizer.h"
+#include "model/Error.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+using namespace hairdig;
+
+namespace {
+
+// Cover strands made from the truth: the outer part of each strand (the samples farthest from the
+// head centre at their height are what a scan sees; here simply every strand) cut into 20-150 mm
+// pieces with 0.3 mm noise and a random direction.
+Hairstyle truthCoverStrands(const Hairstyle& truth, std::uint64_t seed) {
+  Hairstyle cover;
+  for (std::size_t s = 0; s < truth.strandCount(); s += 3) {
+    Rng rng = itemRng(seed, s);
+    const auto pts = resamplePolyline(truth.strand(s), static_cast<std::size_t>(truth.strandLength(s)) + 2);
+    std::size_t i = 0;
+    while (i + 20 < pts.size()) {
+      const std::size_t len = 20 + static_cast<std::size_t>(uniform01(rng) * 130.f);
+      const std::size_t end = std::min(pts.size(), i + len);
+      std::vector<Vec3f> piece(pts.begin() + static_cast<std::ptrdiff_t>(i), pts.begin() + static_cast<std::ptrdiff_t>(end));
+      for (auto& p : piece) p += Vec3f(gaussian(rng, 0.3f), gaussian(rng, 0.3f), gaussian(rng, 0.3f));
+      if (uniform01(rng) < 0.5f) std::reverse(piece.begin(), piece.end());
+      if (piece.size() >= 2) cover.addStrand(piece);
+      i = end + static_cast<std::size_t>(uniform01(rng) * 30.f);
+    }
+  }
+  return cover;
+}
+
+// A small straight-long-like example database (no simulation in unit tests): canonical strands
+// draped from the top of the 90 mm boundary sphere to the back and hanging down, for 8 azimuthal
+// bends and 3 lengths.
+ExampleDatabase drapedDatabase() {
+  ExampleDatabase db;
+  const float R = 92.f;
+  for (float L : {150.f, 250.f, 350.f})
+    for (int k = 0; k < 8; ++k) {
+      const float side = 0.15f * (k - 3.5f);
+      std::vector<Vec3f> p;
+      for (int i = 0; i < 100; ++i) {
+        const float s = L * i / 99.f, arc = R * 1.5707963f;
+        Vec3f q = s < arc ? Vec3f(0.f, R * std::cos(s / R), -R * std::sin(s / R)) : Vec3f(0.f, -(s - arc), -R);
+        q.x() += side * std::min(s, arc) * 0.5f;
+        p.push_back(q);
+      }
+      db.strands.addStrand(p);
+      db.info.push_back({0.f, L});
+    }
+  return db;
+}
+
+}  // namespace
+
+TEST(CapturePipeline, TruthCoverStrandsGiveRootedPreciseStrandsAndGuiFiles) {
+  const HeadModel& head = defaultHead();
+  HairstyleSynthOptions hs;
+  hs.preset = "straight-long";
+  hs.strands = 900;
+  NullProgress np;
+  const Hairstyle truth = synthesizeHairstyle(head, hs, np);
+  std::vector<ExampleDatabase> dbs{drapedDatabase()};
+  CaptureInputs in;
+  in.head = head;
+  in.cloud.positions = {Vec3f(0, 0, 0)};
+  in.databases = &dbs;
+  in.coverStrands = truthCoverStrands(truth, 3);
+  // Validation needs a plausible cloud: the truth points with orientations.
+  const auto tan = strandTangents(truth);
+  in.cloud.positions = truth.points();
+  in.cloud.orientations = tan;
+  CaptureOptions o;
+  o.databaseOptions.phiSamples = 8;
+  o.voteExamples = {1, 1, 100};
+  o.voting.maxVotingCovers = 300;
+  o.synthesis.strandCount = 3000;
+  const CaptureResult r = runCapture(in, o, np);
+  ASSERT_GT(r.voting.clusters.size(), 5u);
+  ASSERT_GE(r.strands().strandCount(), 2800u);  // strands whose root would leave the scalp are dropped
+  EvalOptions eo;
+  eo.head = &head;
+  const EvalResult e = evaluateStrands(r.strands(), truth, eo, np);
+  EXPECT_GT(e.thresholds[1].precision, 0.6);   // 3 mm / 30 deg
+  EXPECT_GT(e.rootedFraction, 0.95);
+  EXPECT_LT(e.insideHeadFraction, 0.01);
+  // Stage timings for every stage that ran, votes JSON lists every vote once.
+  EXPECT_GE(r.stages.size(), 4u);
+  const auto j = votesToJson(r);
+  std::size_t votes = 0;
+  for (const auto& ex : j["examples"]) {
+    votes += ex["votes"].size();
+    EXPECT_EQ(ex["votes"].size(), ex["projection"].size());
+  }
+  EXPECT_EQ(votes, r.voting.votes.size());
+  EXPECT_EQ(j["clusters"].size(), r.voting.clusters.size());
+}
+
+TEST(CapturePipeline, UnusableInputGivesInputErrors) {
+  NullProgress np;
+  CaptureInputs in;
+  in.head = defaultHead();
+  CaptureOptions o;
+  EXPECT_THROW(runCapture(in, o, np), InputError);  // empty cloud
+  // Orientations all NaN.
+  Rng rng = itemRng(1, 1);
+  for (int i = 0; i < 2000; ++i) {
+    in.cloud.positions.emplace_back(uniform(rng, -100, 100), uniform(rng, -100, 120), uniform(rng, -100, 100));
+    in.cloud.orientations.emplace_back(NAN, NAN, NAN);
+  }
+  try {
+    runCapture(in, o, np);
+    FAIL() << "no error for NaN orientations";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("orientation"), std::string::npos) << e.what();
+  }
+  // Metres instead of millimetres.
+  for (auto& p : in.cloud.positions) p *= 0.001f;
+  for (auto& d : in.cloud.orientations) d = Vec3f::UnitY();
+  EXPECT_THROW(runCapture(in, o, np), InputError);
+}
+
+TEST(CapturePipeline, DatabaseSpecParsing) {
+  const auto params = thesisDatabaseParameters();
+  CaptureOptions o;
+  std::vector<std::string> sketches;
+  parseDatabaseSpec("all", params, o, sketches);
+  EXPECT_EQ(o.databaseMode, DatabaseMode::All);
+  parseDatabaseSpec("3,c0.01_k1.0", params, o, sketches);
+  EXPECT_EQ(o.databaseMode, DatabaseMode::List);
+  EXPECT_EQ(o.databaseList, (std::vector<int>{3, 0}));
+  parseDatabaseSpec("sketch:s.json", params, o, sketches);
+  EXPECT_EQ(sketches, std::vector<std::string>{"s.json"});
+  EXPECT_EQ(o.databaseMode, DatabaseMode::None);
+  EXPECT_THROW(parseDatabaseSpec("c9_k9", params, o, sketches), InputError);
+  EXPECT_THROW(parseDatabaseSpec("18", params, o, sketches), InputError);
+}
