@@ -123,3 +123,25 @@ TEST_F(VolumeCli, PolystripsWriteObjAndAtlas) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(".obj"), std::string::npos) << r.err;
 }
+
+TEST_F(VolumeCli, InterpolateThroughSavedSpaceAndDirect) {
+  synth("A.data", "straight-long", 400, 2);
+  synth("B.data", "bob-bangs", 400, 2);
+  Result r = run("interpolate A.data B.data --t 0.5 --out C.data --synthetic-seeds 0 --save-space space.bin --report ip.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GE(loadHairstyle(path("C.data").string()).strandCount(), 300u);
+  // t = 0 through the saved space regrows A.
+  r = run("interpolate A.data B.data --t 0 --out C0.hair --space space.bin");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("eval --pred C0.hair --truth A.data");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GE(nlohmann::json::parse(r.out)["thresholds"][2]["f1"].get<double>(), 0.7);
+  // The direct strand baseline at t = 0 is A itself.
+  r = run("interpolate A.data B.data --t 0 --method strands --out D0.data");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(loadHairstyle(path("D0.data").string()).points(), loadHairstyle(path("A.data").string()).points());
+  { std::ofstream(path("bad.bin")) << "definitely not a space"; }
+  r = run("interpolate A.data B.data --out E.data --space bad.bin");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.bin"), std::string::npos) << r.err;
+}
