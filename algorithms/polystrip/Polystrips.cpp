@@ -70,7 +70,7 @@ Polystrip averagePolystrips(const Polystrip& a, const Polystrip& b, std::size_t 
   Polystrip out;
   const std::vector<Vec3f> ca = a.center.size() == samples ? a.center : resamplePolyline(a.center, samples);
   const std::vector<Vec3f> cb = b.center.size() == samples ? b.center : resamplePolyline(b.center, samples);
-  auto resampleDir = [&](const Polystrip& s, const std::vector<Vec3f>& dirs) {
+  auto resampleDir = [&](const std::vector<Vec3f>& dirs) {
     std::vector<Vec3f> r(samples);
     for (std::size_t i = 0; i < samples; ++i) {
       const float t = float(i) / float(samples - 1) * float(dirs.size() - 1);
@@ -78,11 +78,10 @@ Polystrip averagePolystrips(const Polystrip& a, const Polystrip& b, std::size_t 
       const float f = t - float(k);
       r[i] = (dirs[k] * (1 - f) + dirs[k + 1] * f);
     }
-    (void)s;
     return r;
   };
-  const auto ba = resampleDir(a, a.binormal), bb = resampleDir(b, b.binormal);
-  const auto na = resampleDir(a, a.normal), nb = resampleDir(b, b.normal);
+  const auto ba = resampleDir(a.binormal), bb = resampleDir(b.binormal);
+  const auto na = resampleDir(a.normal), nb = resampleDir(b.normal);
   out.center.resize(samples);
   out.binormal.resize(samples);
   out.normal.resize(samples);
