@@ -1,0 +1,122 @@
+// End-to-end checks of `hairdig synth braid` and `hairdig braid`: outputs, exit codes, messages.
+#include "algorithms/braid/BraidCurves.h"
+#include "algorithms/braid/BraidScaleLines.h"
+#include "io/PointCloudPly.h"
+#include "io/StrandIO.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace hairdig;
+
+namespace {
+
+std::string binary() {
+  if (const char* b = std::getenv("HAIRDIG_BINARY")) return b;
+  return HAIRDIG_BINARY;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+struct Result {
+  int code = -1;
+  std::string err;
+};
+
+class BraidCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("hairdig-braid-cli-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const Result r = run("synth braid --type three-strand --length 150 --strands 1500 --seed 2 --out '" +
+                         (dir_ / "synth").string() + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static Result run(const std::string& args) {
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string cmd = "'" + binary() + "' --quiet " + args + " >/dev/null 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.err = slurp(err);
+    return r;
+  }
+  static fs::path dir_;
+};
+
+fs::path BraidCli::dir_;
+
+}  // namespace
+
+TEST_F(BraidCli, SynthBraidWritesScanAndTruth) {
+  const fs::path s = dir_ / "synth";
+  for (const char* f : {"scan.ply", "scan-full.ply", "lines.json", "truth-centerlines.json", "truth-tubes.obj",
+                        "truth-tubes.ply", "truth-strands.data"})
+    EXPECT_TRUE(fs::exists(s / f)) << f;
+  const PointCloud scan = readPointCloudPly((s / "scan.ply").string());
+  EXPECT_GT(scan.size(), 1000u);
+  EXPECT_TRUE(scan.hasNormals());
+  EXPECT_TRUE(scan.hasOrientations());
+  const BraidCurveSet t = readBraidCurvesJson((s / "truth-centerlines.json").string());
+  ASSERT_EQ(t.braids.size(), 1u);
+  EXPECT_EQ(t.braids[0].centerlines.size(), 3u);
+  EXPECT_EQ(t.type, "three-strand");
+  EXPECT_EQ(loadHairstyle((s / "truth-strands.data").string()).strandCount(), 1500u);
+}
+
+TEST_F(BraidCli, BraidCaptureRecoversTheCenterlines) {
+  const fs::path s = dir_ / "synth", o = dir_ / "out";
+  const Result r = run("braid --scan '" + (s / "scan.ply").string() + "' --scale-lines '" + (s / "lines.json").string() +
+                       "' --types three-strand,four-strand --starts 40 --strands 500 --seed 3 --truth '" +
+                       (s / "truth-centerlines.json").string() + "' --out '" + o.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"labels.ply", "patches.json", "centerlines.json", "tubes.obj", "strands.data", "summary.json"})
+    EXPECT_TRUE(fs::exists(o / f)) << f;
+  const PointCloud labels = readPointCloudPly((o / "labels.ply").string());
+  ASSERT_TRUE(labels.hasLabels());
+  std::size_t braided = 0;
+  for (int l : labels.labels) braided += l >= 0;
+  EXPECT_GT(braided, 500u);
+  const auto summary = nlohmann::json::parse(slurp(o / "summary.json"));
+  EXPECT_EQ(summary["best_type"], "three-strand");
+  EXPECT_LT(summary["evaluation"]["centerline_error_mm"].get<double>(), 3.0);
+  const auto patches = nlohmann::json::parse(slurp(o / "patches.json"));
+  EXPECT_EQ(patches["type_errors"][0]["type"], "three-strand");
+  EXPECT_GE(patches["patches"].size(), 1u);
+}
+
+TEST_F(BraidCli, BadInputExitsTwoWithAMessage) {
+  const fs::path s = dir_ / "synth";
+  // Zero-length scale line.
+  BraidScaleLines l = readScaleLinesJson((s / "lines.json").string());
+  l.y.b = l.y.a;
+  writeScaleLinesJson((dir_ / "bad-lines.json").string(), l);
+  Result r = run("braid --scan '" + (s / "scan.ply").string() + "' --scale-lines '" + (dir_ / "bad-lines.json").string() +
+                 "' --out '" + (dir_ / "o2").string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("zero length"), std::string::npos) << r.err;
+  // Empty database.
+  r = run("braid --scan '" + (s / "scan.ply").string() + "' --scale-lines '" + (s / "lines.json").string() +
+          "' --types none --out '" + (dir_ / "o3").string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("empty"), std::string::npos) << r.err;
+  r = run("braid --scan '" + (s / "scan.ply").string() + "' --scale-lines '" + (s / "lines.json").string() +
+          "' --types bogus --out '" + (dir_ / "o4").string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
+  r = run("synth braid --type plait --out '" + (dir_ / "o5").string() + "'");
+  EXPECT_EQ(r.code, 2);
+}
