@@ -1,6 +1,7 @@
 #include "gui/Application.h"
 
 #include "gui/MainWindow.h"
+#include "gui/Theme.h"
 #include "gui/Viewport3D.h"
 
 #include <QApplication>
@@ -14,6 +15,7 @@ int runGui(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("hairdig");
   QApplication::setOrganizationName("hairdig");
+  applyDarkTheme(app);
   MainWindow window;
   window.show();
   return app.exec();

@@ -1,38 +1,64 @@
 #include "gui/MainWindow.h"
 
+#include "gui/CapturePanel.h"
+#include "gui/CaptureWorkflow.h"
 #include "gui/DocumentScene.h"
+#include "gui/ExampleDialog.h"
+#include "gui/FileFormats.h"
+#include "gui/HeadPanel.h"
+#include "gui/HighlightOverlay.h"
+#include "gui/JobRunner.h"
+#include "gui/LayersPanel.h"
+#include "gui/Picking.h"
+#include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
+#include "io/ProjectIO.h"
+#include "io/json/PipelineJson.h"
 #include "model/UndoStack.h"
+#include "model/commands/AddLayerCommand.h"
+#include "model/commands/MacroCommand.h"
+#include "model/commands/SetHeadTransformCommand.h"
+#include "model/commands/SetLayerDataCommand.h"
 #include "model/commands/SetLayerDisplayCommand.h"
+#include "model/commands/SetPipelineCommand.h"
+#include "model/commands/SetStrokesCommand.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
-#include <QFutureWatcher>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPointer>
 #include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
-#include <QtConcurrent/QtConcurrentRun>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QUndoView>
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <atomic>
 #include <limits>
 
 namespace hairdig {
 
 namespace {
-
-struct DemoResult {
-  std::shared_ptr<const HeadModel> head;
-  std::shared_ptr<const Hairstyle> style;
-  QString error;   // empty on success
-};
 
 // Height (mm, from the crown down) of the part of a head that camera framing aims at: head and
 // neck, so a bust's torso does not shrink the hair in view.
@@ -42,100 +68,242 @@ constexpr float kHeadFocusHeight = 280.f;
 constexpr std::size_t kSoftwareSegmentBudget = 60000;
 // At most this many points of one layer enter the framing sample.
 constexpr std::size_t kFocusSamplesPerLayer = 20000;
+constexpr int kMaxRecentFiles = 8;
+const char* kRecentKey = "recentFiles";
 
 QString demoLayerName(const DemoSceneOptions& o) {
   return QString("synthetic hairstyle (%1, seed %2)").arg(QString::fromStdString(o.preset)).arg(o.seed);
 }
 
-}  // namespace
+QString vecText(const Eigen::Vector3f& v, int decimals = 2) {
+  return QString("%1, %2, %3").arg(v.x(), 0, 'f', decimals).arg(v.y(), 0, 'f', decimals).arg(v.z(), 0, 'f', decimals);
+}
 
-struct MainWindow::Job {
-  std::shared_ptr<CallbackProgress> progress;
-  QFutureWatcher<DemoResult> watcher;
-};
+}  // namespace
 
 MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
     : QMainWindow(parent), options_(std::move(options)), doc_(std::make_unique<Document>()),
-      undo_(std::make_unique<UndoStack>(*doc_)) {
-  setWindowTitle("hairdig");
-  resize(1280, 800);
+      undoModel_(std::make_unique<UndoStack>(*doc_)), undo_(std::make_unique<UndoAdapter>(*undoModel_)) {
+  setObjectName("mainWindow");
+  resize(1440, 900);
+  setAcceptDrops(true);
+  setDockNestingEnabled(true);
 
   viewport_ = new Viewport3D(this);
+  viewport_->setObjectName("viewport");
   setCentralWidget(viewport_);
   scene_ = std::make_unique<DocumentScene>(*doc_, viewport_->renderer(), [this] { viewport_->requestRender(); });
-  docObserver_ = doc_->addObserver([this](const DocumentChange&) {
+  overlay_ = std::make_unique<HighlightOverlay>(viewport_->renderer());
+  jobs_ = new JobRunner(this);
+
+  if (options_.recoveryDir.isEmpty())
+    options_.recoveryDir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/recovery";
+  autosaver_ = new Autosaver(*doc_, options_.recoveryDir, options_.autosave, this);
+
+  docObserver_ = doc_->addObserver([this](const DocumentChange& c) {
     updateCounts();
     updateFocus();
+    if (c.kind == ChangeKind::LayerRemoved || c.kind == ChangeKind::Reset || c.kind == ChangeKind::LayerChanged) clearPick();
+    updateActions();
   });
+  connect(undo_->qtStack(), &QUndoStack::indexChanged, this, [this](int) {
+    autosaver_->noteEdit();
+    updateTitle();
+  });
+  connect(undo_->qtStack(), &QUndoStack::cleanChanged, this, [this](bool) { updateTitle(); });
 
-  messageLabel_ = new QLabel(this);
-  progressBar_ = new QProgressBar(this);
-  progressBar_->setRange(0, 100);
-  progressBar_->setMaximumWidth(180);
-  progressBar_->setTextVisible(false);
-  progressBar_->hide();
-  countsLabel_ = new QLabel(this);
-  frameLabel_ = new QLabel(this);
-  frameLabel_->setMinimumWidth(90);
-  statusBar()->addWidget(messageLabel_, 1);
-  statusBar()->addWidget(progressBar_);
-  statusBar()->addPermanentWidget(countsLabel_);
-  statusBar()->addPermanentWidget(frameLabel_);
+  createStatusBar();
+  createDocks();
+  createActions();
+  updateCounts();
+  updateTitle();
+  updateActions();
+
   connect(viewport_, &Viewport3D::frameRendered, this, [this](double ms) {
     frameLabel_->setText(QString("%1 ms/frame").arg(ms, 0, 'f', 1));
     if (viewport_->isSoftwareRenderer()) scene_->setInteractiveSegmentBudget(kSoftwareSegmentBudget);
   });
   connect(viewport_, &Viewport3D::interactionStarted, this, [this] { scene_->setInteractive(true); });
   connect(viewport_, &Viewport3D::interactionFinished, this, [this] { scene_->setInteractive(false); });
+  connect(viewport_, &Viewport3D::clicked, this, [this](QPointF p) { pickAt(p); });
 
-  createActions();
-  updateCounts();
-  if (options_.loadDemoScene) loadDemoScene();
+  connect(jobs_, &JobRunner::started, this, [this](const QString& title) {
+    setMessage(title + "…");
+    progressBar_->setValue(0);
+    progressBar_->show();
+    cancelButton_->show();
+    updateActions();
+  });
+  connect(jobs_, &JobRunner::progressed, this, [this](const QString& stage, int percent) {
+    progressBar_->setValue(percent);
+    setMessage(stage.isEmpty() ? jobs_->title() + "…" : QString("%1: %2").arg(jobs_->title(), stage));
+  });
+  connect(jobs_, &JobRunner::finished, this, [this](bool ok, const QString& message) {
+    progressBar_->hide();
+    cancelButton_->hide();
+    if (!ok) setMessage(message == "cancelled" ? jobs_->title() + " cancelled; nothing changed"
+                                               : QString("%1 failed: %2").arg(jobs_->title(), message));
+    updateActions();
+    emit jobFinished(ok, message);
+  });
+  connect(autosaver_, &Autosaver::failed, this, [this](const QString& m) { setMessage("autosave failed: " + m); });
+
+  if (options_.offerRecovery) offerRecovery();
+  if (options_.loadDemoScene && doc_->layers().empty()) loadDemoScene();
   viewport_->setFocus();
 }
 
 MainWindow::~MainWindow() {
-  if (job_) {
-    job_->progress->requestCancel();
-    job_->watcher.waitForFinished();
-  }
+  jobs_->abandon();
+  autosaver_->discard();
   doc_->removeObserver(docObserver_);
+  overlay_.reset();
   scene_.reset();
 }
 
-bool MainWindow::isBusy() const { return job_ && job_->watcher.isRunning(); }
+bool MainWindow::isBusy() const { return jobs_->isBusy(); }
 QString MainWindow::statusMessage() const { return messageLabel_->text(); }
 QString MainWindow::countsText() const { return countsLabel_->text(); }
 
+void MainWindow::setMessage(const QString& text) { messageLabel_->setText(text); }
+
+// ---------------------------------------------------------------------------------------------
+// Layout
+
+void MainWindow::createStatusBar() {
+  messageLabel_ = new QLabel(this);
+  messageLabel_->setObjectName("statusMessage");
+  progressBar_ = new QProgressBar(this);
+  progressBar_->setRange(0, 100);
+  progressBar_->setMaximumWidth(200);
+  progressBar_->setTextVisible(true);
+  progressBar_->hide();
+  cancelButton_ = new QToolButton(this);
+  cancelButton_->setObjectName("cancelButton");
+  cancelButton_->setText("Cancel");
+  cancelButton_->setToolTip("Stop the running job; the document stays as it was");
+  cancelButton_->hide();
+  connect(cancelButton_, &QToolButton::clicked, this, [this] {
+    jobs_->cancel();
+    setMessage(jobs_->title() + ": cancelling…");
+  });
+  countsLabel_ = new QLabel(this);
+  frameLabel_ = new QLabel(this);
+  frameLabel_->setMinimumWidth(130);
+  frameLabel_->setToolTip("Time of the last viewport frame");
+  statusBar()->addWidget(messageLabel_, 1);
+  statusBar()->addWidget(progressBar_);
+  statusBar()->addWidget(cancelButton_);
+  statusBar()->addPermanentWidget(countsLabel_);
+  statusBar()->addPermanentWidget(frameLabel_);
+}
+
+void MainWindow::createDocks() {
+  auto push = [this](std::unique_ptr<Command> c) { undo_->push(std::move(c)); };
+  auto dock = [this](const QString& title, const char* name, QWidget* w, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(w);
+    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+    addDockWidget(area, d);
+    return d;
+  };
+  layersPanel_ = new LayersPanel(*doc_, push, this);
+  QDockWidget* layers = dock("Layers", "layersDock", layersPanel_, Qt::LeftDockWidgetArea);
+  connect(layersPanel_, &LayersPanel::exportRequested, this, &MainWindow::onExport);
+
+  properties_ = new QTreeWidget(this);
+  properties_->setObjectName("propertiesTree");
+  properties_->setColumnCount(2);
+  properties_->setHeaderLabels({"Property", "Value"});
+  properties_->setRootIsDecorated(false);
+  properties_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  QDockWidget* props = dock("Properties", "propertiesDock", properties_, Qt::LeftDockWidgetArea);
+  splitDockWidget(layers, props, Qt::Vertical);
+  clearPick();
+
+  undoView_ = new QUndoView(undo_->qtStack(), this);
+  undoView_->setObjectName("undoView");
+  undoView_->setEmptyLabel("<document as opened>");
+  QDockWidget* history = dock("History", "historyDock", undoView_, Qt::LeftDockWidgetArea);
+  splitDockWidget(props, history, Qt::Vertical);
+
+  headPanel_ = new HeadPanel(*doc_, push, this);
+  QDockWidget* head = dock("Head", "headDock", headPanel_, Qt::RightDockWidgetArea);
+  connect(headPanel_, &HeadPanel::fitRequested, this, [this] { fitHead(); });
+
+  capturePanel_ = new CapturePanel(this);
+  QDockWidget* capture = dock("Capture", "captureDock", capturePanel_, Qt::RightDockWidgetArea);
+  splitDockWidget(head, capture, Qt::Vertical);
+  connect(capturePanel_, &CapturePanel::runRequested, this, [this] { runCapture(); });
+  connect(capturePanel_, &CapturePanel::modeSelected, this, [this](int example, int mode) {
+    overlay_->clear("modeCover");
+    overlay_->clear("modeExample");
+    const auto& ex = capturePanel_->inspection();
+    if (example >= 0 && std::size_t(example) < ex.size() && mode >= 0) {
+      const ExampleVotes& e = ex[std::size_t(example)];
+      const Eigen::Vector3f c = modeColor(mode);
+      if (std::size_t(mode) < e.modeCoverStrands.size()) overlay_->setStrands("modeCover", e.modeCoverStrands[std::size_t(mode)], c, 2.f);
+      if (std::size_t(mode) < e.modeExample.size()) overlay_->setStrands("modeExample", e.modeExample[std::size_t(mode)], {1.f, 1.f, 1.f}, 4.f);
+      setMessage(QString("%1, mode %2: %3 cover strands (colour), transformed example (white)")
+                     .arg(e.name).arg(mode + 1)
+                     .arg(std::size_t(mode) < e.modeCoverStrands.size() ? e.modeCoverStrands[std::size_t(mode)].strandCount() : 0));
+    }
+    viewport_->requestRender();
+  });
+  resizeDocks({layers, head}, {400, 340}, Qt::Horizontal);
+  resizeDocks({layers, props, history}, {330, 200, 170}, Qt::Vertical);
+}
+
 void MainWindow::createActions() {
   QStyle* st = style();
+  // File
   QMenu* file = menuBar()->addMenu("&File");
-  QAction* quit = file->addAction(st->standardIcon(QStyle::SP_DialogCloseButton), "&Quit");
-  quit->setShortcut(QKeySequence::Quit);
+  QAction* newDoc = file->addAction(st->standardIcon(QStyle::SP_FileIcon), "&New", QKeySequence::New, this, [this] {
+    if (maybeDiscard()) clearDocument();
+  });
+  newDoc->setToolTip("Start an empty document");
+  file->addAction("New from &example…", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N), this, &MainWindow::onNewFromExample)
+      ->setToolTip("Synthesise a hairstyle on the default head and scan it (chapter 3 input)");
+  file->addAction(st->standardIcon(QStyle::SP_DialogOpenButton), "&Open project…", QKeySequence::Open, this, &MainWindow::onOpen);
+  recentMenu_ = file->addMenu("Open &recent");
+  rebuildRecentMenu();
+  file->addSeparator();
+  saveAction_ = file->addAction(st->standardIcon(QStyle::SP_DialogSaveButton), "&Save project", QKeySequence::Save, this, &MainWindow::onSave);
+  file->addAction("Save project &as…", QKeySequence::SaveAs, this, &MainWindow::onSaveAs);
+  file->addAction("Save &pipeline…", this, &MainWindow::onSavePipeline)
+      ->setToolTip("Write the steps done so far as a `hairdig run` script that reproduces the result headless");
+  file->addSeparator();
+  file->addAction("&Import…", QKeySequence(Qt::CTRL | Qt::Key_I), this, &MainWindow::onImport)
+      ->setToolTip("Strands (.hair .data .obj), point clouds (.ply), meshes (.obj .ply .off .stl), photos, strokes / cameras (.json)");
+  file->addAction("&Export selected layer…", QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
+    if (LayerId id = layersPanel_->currentLayer()) onExport(id);
+    else setMessage("select a layer in the Layers panel to export it");
+  });
+  file->addSeparator();
+  QAction* quit = file->addAction(st->standardIcon(QStyle::SP_DialogCloseButton), "&Quit", QKeySequence::Quit, this, &QWidget::close);
   quit->setMenuRole(QAction::QuitRole);
-  connect(quit, &QAction::triggered, this, &QWidget::close);
 
+  // Edit
   QMenu* edit = menuBar()->addMenu("&Edit");
-  QAction* undo = edit->addAction(st->standardIcon(QStyle::SP_ArrowBack), "&Undo");
-  undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = edit->addAction(st->standardIcon(QStyle::SP_ArrowForward), "&Redo");
-  redo->setShortcut(QKeySequence::Redo);
-  auto refreshUndo = [this, undo, redo] {
-    undo->setEnabled(undo_->canUndo());
-    undo->setText(undo_->canUndo() ? QString("&Undo %1").arg(QString::fromStdString(undo_->undoText())) : "&Undo");
-    redo->setEnabled(undo_->canRedo());
-    redo->setText(undo_->canRedo() ? QString("&Redo %1").arg(QString::fromStdString(undo_->redoText())) : "&Redo");
-  };
-  undo_->setChangedCallback(refreshUndo);
-  refreshUndo();
-  connect(undo, &QAction::triggered, this, [this] { if (undo_->canUndo()) undo_->undo(); });
-  connect(redo, &QAction::triggered, this, [this] { if (undo_->canRedo()) undo_->redo(); });
+  QAction* undo = undo_->qtStack()->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+  undo->setIcon(st->standardIcon(QStyle::SP_ArrowBack));
+  QAction* redo = undo_->qtStack()->createRedoAction(this, "&Redo");
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  redo->setIcon(st->standardIcon(QStyle::SP_ArrowForward));
+  edit->addAction(undo);
+  edit->addAction(redo);
 
+  // View
   QMenu* view = menuBar()->addMenu("&View");
   QToolBar* bar = addToolBar("View");
   bar->setObjectName("viewToolBar");
   bar->setMovable(false);
   bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  bar->addAction(undo);
+  bar->addAction(redo);
+  bar->addSeparator();
   struct Preset {
     ViewPreset preset;
     const char* text;
@@ -154,6 +322,8 @@ void MainWindow::createActions() {
   for (const Preset& p : presets) {
     QAction* a = view->addAction(p.text);
     a->setShortcut(p.key);
+    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    viewport_->addAction(a);
     a->setToolTip(QString("%1 view (%2)").arg(viewPresetName(p.preset), p.key.toString(QKeySequence::NativeText)));
     connect(a, &QAction::triggered, this, [this, preset = p.preset] { viewport_->setViewPreset(preset); });
     if (p.onToolbar) bar->addAction(a);
@@ -161,38 +331,85 @@ void MainWindow::createActions() {
   view->addSeparator();
   QAction* frame = view->addAction("Frame &all");
   frame->setShortcut(QKeySequence(Qt::Key_F));
+  frame->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  viewport_->addAction(frame);
   connect(frame, &QAction::triggered, viewport_, &Viewport3D::frameAll);
   QAction* reset = view->addAction(st->standardIcon(QStyle::SP_BrowserReload), "&Reset camera");
   reset->setShortcut(QKeySequence(Qt::Key_Home));
+  reset->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  viewport_->addAction(reset);
   connect(reset, &QAction::triggered, viewport_, &Viewport3D::resetCamera);
   bar->addSeparator();
   bar->addAction(reset);
 
   view->addSeparator();
-  QMenu* colour = view->addMenu("Hair &colour");
+  QMenu* colour = view->addMenu("Hair &colour (all hairstyles)");
   auto* group = new QActionGroup(this);
-  const std::pair<const char*, const char*> modes[] = {
-      {"orientation", "&Orientation (|tangent| as RGB)"}, {"solid", "&Solid"}, {"cluster", "&Per strand"}};
+  const std::pair<const char*, const char*> modes[] = {{"orientation", "&Orientation (|tangent| as RGB)"},
+                                                       {"solid", "&Solid"},
+                                                       {"cluster", "&Per strand"},
+                                                       {"scalar", "Root to &tip (scalar)"}};
   for (const auto& [mode, label] : modes) {
     QAction* a = colour->addAction(label);
     a->setCheckable(true);
     a->setChecked(std::string(mode) == LayerDisplay().colorMode);
     group->addAction(a);
     connect(a, &QAction::triggered, this, [this, m = std::string(mode)] {
+      auto macro = std::make_unique<MacroCommand>("Colour hair by " + m);
       for (const Layer& l : doc_->layers()) {
         if (l.kind() != LayerKind::Hairstyle || l.display.colorMode == m) continue;
         LayerDisplay d = l.display;
         d.colorMode = m;
-        undo_->push(std::make_unique<SetLayerDisplayCommand>(l.id, d));
+        macro->add(std::make_unique<SetLayerDisplayCommand>(l.id, d));
       }
+      if (!macro->empty()) undo_->push(std::move(macro));
     });
   }
+  view->addSeparator();
+  panelsMenu_ = view->addMenu("&Panels");
+  for (QDockWidget* d : findChildren<QDockWidget*>()) panelsMenu_->addAction(d->toggleViewAction());
+
+  // Capture (chapter 3)
+  QMenu* capture = menuBar()->addMenu("&Capture");
+  QToolBar* cbar = addToolBar("Capture");
+  cbar->setObjectName("captureToolBar");
+  cbar->setMovable(false);
+  cbar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  QAction* example = capture->addAction("New from &example…", this, &MainWindow::onNewFromExample);
+  QAction* scan = capture->addAction("&Load scan…", this, &MainWindow::onLoadScan);
+  scan->setToolTip("Import a point-cloud scan (.ply) to capture");
+  fitAction_ = capture->addAction("&Fit head", this, [this] { fitHead(); });
+  captureAction_ = capture->addAction("&Run capture", QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] { runCapture(); });
+  for (QAction* a : {example, scan, fitAction_, captureAction_}) cbar->addAction(a);
 }
 
-void MainWindow::setJobStatus(const QString& text, int percent) {
-  messageLabel_->setText(text);
-  progressBar_->setVisible(percent >= 0);
-  if (percent >= 0) progressBar_->setValue(percent);
+// ---------------------------------------------------------------------------------------------
+// State display
+
+void MainWindow::updateTitle() {
+  const QString name = projectPath_.isEmpty() ? QString::fromStdString(doc_->title) : QFileInfo(projectPath_).fileName();
+  setWindowTitle(QString("%1%2 — hairdig").arg(name, undo_->isClean() ? "" : " *"));
+}
+
+void MainWindow::updateActions() {
+  const bool busy = jobs_->isBusy();
+  const Layer* cloud = doc_->firstOfKind(LayerKind::PointCloud);
+  const Layer* head = doc_->firstOfKind(LayerKind::Head);
+  QString why;
+  if (!captureAvailable()) why = captureUnavailableReason();
+  else if (!cloud) why = "Needs a point-cloud scan: File > New from example or Capture > Load scan.";
+  else if (busy) why = "A job is running.";
+  captureAction_->setEnabled(why.isEmpty());
+  captureAction_->setToolTip(why.isEmpty() ? "Run the chapter 3 capture on the scan (background job)" : why);
+  capturePanel_->setRunAvailable(why.isEmpty(), why);
+  QString fitWhy;
+  if (!headFitAvailable()) fitWhy = headFitUnavailableReason();
+  else if (!cloud || !head) fitWhy = "Needs a head and a point-cloud scan.";
+  else if (busy) fitWhy = "A job is running.";
+  fitAction_->setEnabled(fitWhy.isEmpty());
+  fitAction_->setToolTip(fitWhy.isEmpty() ? "Fit the head to the scan's body points (background job)" : fitWhy);
+  headPanel_->fitButton()->setEnabled(fitWhy.isEmpty());
+  headPanel_->fitButton()->setToolTip(fitAction_->toolTip());
 }
 
 void MainWindow::updateCounts() {
@@ -223,22 +440,404 @@ void MainWindow::updateFocus() {
   };
   const auto identity = [](const Eigen::Vector3f& p) { return p; };
   const auto all = [](const Eigen::Vector3f&) { return true; };
+  float floor = -std::numeric_limits<float>::max();
+  for (const Layer& l : doc_->layers()) {
+    auto head = l.get<HeadModel>();
+    if (!head || !l.display.visible) continue;
+    float top = -std::numeric_limits<float>::max();
+    for (const auto& v : head->mesh.vertices) top = std::max(top, head->transform.apply(v).y());
+    floor = std::max(floor, top - kHeadFocusHeight * head->transform.scale);
+  }
+  const auto aboveShoulders = [floor](const Eigen::Vector3f& p) { return p.y() >= floor; };
   for (const Layer& l : doc_->layers()) {
     if (!l.display.visible) continue;
     if (auto h = l.get<Hairstyle>()) {
       sample(h->points(), identity, all);
     } else if (auto c = l.get<PointCloud>()) {
-      sample(c->positions, identity, all);
+      // A scan's body points reach down to the torso: frame the part above the shoulders.
+      sample(c->positions, identity, aboveShoulders);
     } else if (auto head = l.get<HeadModel>()) {
-      // Frame the head and neck, not the shoulders and torso below them.
-      float top = -std::numeric_limits<float>::max();
-      for (const auto& v : head->mesh.vertices) top = std::max(top, head->transform.apply(v).y());
-      const float floor = top - kHeadFocusHeight * head->transform.scale;
-      sample(head->mesh.vertices, [&](const Eigen::Vector3f& v) { return head->transform.apply(v); },
-             [floor](const Eigen::Vector3f& p) { return p.y() >= floor; });
+      sample(head->mesh.vertices, [&](const Eigen::Vector3f& v) { return head->transform.apply(v); }, aboveShoulders);
     }
   }
   viewport_->setFocusPoints(std::move(focus));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Picking
+
+bool MainWindow::pickAt(QPointF position) {
+  const auto hit = pickNearest(*doc_, viewport_->worldToClip(), viewport_->width(), viewport_->height(), position.x(),
+                               position.y());
+  if (!hit) {
+    clearPick();
+    setMessage("nothing under the cursor");
+    viewport_->requestRender();
+    return false;
+  }
+  showPick(*hit);
+  return true;
+}
+
+void MainWindow::clearPick() {
+  if (overlay_) overlay_->clear("pick");
+  if (!properties_) return;
+  properties_->clear();
+  auto* hint = new QTreeWidgetItem(properties_, {"(nothing picked)", "click a strand or point in the viewport"});
+  hint->setDisabled(true);
+}
+
+void MainWindow::showPick(const PickHit& hit) {
+  const Layer* l = doc_->find(hit.layer);
+  if (!l) return;
+  properties_->clear();
+  auto row = [this](const QString& k, const QString& v) { new QTreeWidgetItem(properties_, {k, v}); };
+  row("layer", QString::fromStdString(l->name));
+  const QLocale loc;
+  if (auto h = l->get<Hairstyle>()) {
+    const std::size_t s = hit.element;
+    row("strand", QString("%1 of %2").arg(loc.toString(qulonglong(s))).arg(loc.toString(qulonglong(h->strandCount()))));
+    row("points", QString::number(h->strandSize(s)));
+    row("length", QString("%1 mm").arg(h->strandLength(s), 0, 'f', 1));
+    row("root (mm)", vecText(h->root(s)));
+    row("tip (mm)", vecText(h->tip(s)));
+    row("picked point", QString("%1 at %2").arg(hit.point - h->strandBegin(s)).arg(vecText(hit.position)));
+    if (h->hasThickness()) row("thickness", QString("%1 mm").arg(h->thickness()[hit.point], 0, 'f', 3));
+    Hairstyle one = h->subset(std::vector<std::size_t>{s});
+    overlay_->setStrands("pick", one, {1.0f, 0.85f, 0.2f}, 3.f);
+    layersPanel_->setCurrentLayer(l->id);
+    setMessage(QString("picked strand %1 of %2 (%3 mm)").arg(s).arg(QString::fromStdString(l->name)).arg(h->strandLength(s), 0, 'f', 1));
+  } else if (auto c = l->get<PointCloud>()) {
+    const std::size_t i = hit.element;
+    row("point", QString("%1 of %2").arg(loc.toString(qulonglong(i))).arg(loc.toString(qulonglong(c->size()))));
+    row("position (mm)", vecText(c->positions[i]));
+    if (c->hasOrientations()) row("orientation", vecText(c->orientations[i], 3));
+    if (c->hasNormals()) row("normal", vecText(c->normals[i], 3));
+    if (c->hasConfidence()) row("confidence", QString::number(c->confidence[i], 'f', 3));
+    if (c->hasLabels()) {
+      const int lab = c->labels[i];
+      row("label", QString("%1%2").arg(lab).arg(lab == 0 ? " (hair)" : lab == 1 ? " (body)" : lab == 2 ? " (outlier)" : ""));
+    }
+    if (c->hasColors()) row("colour", vecText(c->colors[i], 3));
+    overlay_->setPoints("pick", {c->positions[i]}, {1.0f, 0.85f, 0.2f}, 10.f);
+    layersPanel_->setCurrentLayer(l->id);
+    setMessage(QString("picked point %1 of %2").arg(i).arg(QString::fromStdString(l->name)));
+  }
+  viewport_->requestRender();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Documents, files, recovery
+
+void MainWindow::clearDocument() {
+  jobs_->abandon();
+  undo_->clear();
+  doc_->clear();
+  projectPath_.clear();
+  capturePanel_->setInspection({}, "No capture run yet.");
+  overlay_->clearAll();
+  undo_->setClean();
+  autosaver_->resetEdits();
+  updateTitle();
+  setMessage("new document");
+}
+
+bool MainWindow::maybeDiscard() {
+  if (undo_->isClean() || !options_.confirmDiscard) return true;
+  const auto r = QMessageBox::question(this, "Unsaved changes", "The document has unsaved changes. Discard them?",
+                                       QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+  return r == QMessageBox::Discard;
+}
+
+void MainWindow::replaceDocument(Document& loaded, const QString& path) {
+  undo_->clear();
+  doc_->clear();
+  for (const Layer& l : loaded.layers()) doc_->insertLayer(l);
+  doc_->setStrokes(loaded.strokes());
+  doc_->setPipeline(loaded.pipeline());
+  doc_->title = loaded.title;
+  projectPath_ = path;
+  capturePanel_->setInspection({}, "No capture run yet.");
+  overlay_->clearAll();
+  undo_->setClean();
+  autosaver_->resetEdits();
+  updateTitle();
+  if (!viewport_->userMovedCamera()) viewport_->resetCamera();
+}
+
+bool MainWindow::openProject(const QString& path) {
+  auto loaded = std::make_shared<Document>();
+  const std::string p = path.toStdString();
+  return jobs_->start(
+      "opening " + QFileInfo(path).fileName(), [loaded, p](Progress&) { loadProject(p, *loaded); },
+      [this, loaded, path] {
+        replaceDocument(*loaded, path);
+        addRecentFile(path);
+        setMessage(QString("opened %1 (%2 layers)").arg(path).arg(doc_->layers().size()));
+      });
+}
+
+bool MainWindow::saveProjectTo(const QString& path) {
+  // A snapshot of the (immutable, shared) layer data is written on the worker thread.
+  auto snap = std::make_shared<Document>();
+  for (const Layer& l : doc_->layers()) snap->insertLayer(l);
+  snap->setStrokes(doc_->strokes());
+  snap->setPipeline(doc_->pipeline());
+  snap->title = QFileInfo(path).completeBaseName().toStdString();
+  const std::string p = path.toStdString();
+  const int index = undo_->qtStack()->index();
+  return jobs_->start(
+      "saving " + QFileInfo(path).fileName(), [snap, p](Progress&) { saveProject(p, *snap); },
+      [this, path, index, title = snap->title] {
+        doc_->title = title;
+        projectPath_ = path;
+        if (undo_->qtStack()->index() == index) undo_->setClean();
+        autosaver_->discard();
+        addRecentFile(path);
+        updateTitle();
+        setMessage("saved " + path);
+      });
+}
+
+bool MainWindow::savePipelineTo(const QString& path) {
+  try {
+    if (doc_->pipeline().empty())
+      throw std::runtime_error("no pipeline steps yet (File > New from example, load a scan or run capture first)");
+    writePipelineJson(path.toStdString(), doc_->pipeline());
+    setMessage(QString("pipeline of %1 steps written to %2; run it with: hairdig run %2").arg(doc_->pipeline().size()).arg(path));
+    return true;
+  } catch (const std::exception& e) {
+    setMessage(QString("cannot save the pipeline: %1").arg(QString::fromUtf8(e.what())));
+    return false;
+  }
+}
+
+void MainWindow::pushLayers(std::vector<Layer> layers, const std::string& text, const std::vector<PipelineStep>& newSteps) {
+  auto macro = std::make_unique<MacroCommand>(text);
+  for (Layer& l : layers) macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
+  if (!newSteps.empty()) {
+    std::vector<PipelineStep> steps = doc_->pipeline();
+    steps.insert(steps.end(), newSteps.begin(), newSteps.end());
+    macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
+  }
+  undo_->push(std::move(macro));
+}
+
+bool MainWindow::importFiles(const QStringList& paths) {
+  if (paths.isEmpty()) return false;
+  if (paths.size() == 1 && lowerExtension(paths.front().toStdString()) == ".hairdig") {
+    if (!maybeDiscard()) return false;
+    return openProject(paths.front());
+  }
+  auto results = std::make_shared<std::vector<ImportedFile>>();
+  std::vector<std::string> files;
+  for (const QString& p : paths) files.push_back(p.toStdString());
+  const QString title = paths.size() == 1 ? "importing " + QFileInfo(paths.front()).fileName()
+                                          : QString("importing %1 files").arg(paths.size());
+  return jobs_->start(
+      title,
+      [results, files](Progress& progress) {
+        for (std::size_t i = 0; i < files.size(); ++i) {
+          progress.report(double(i) / double(files.size()), files[i]);
+          progress.checkCancelled();
+          results->push_back(importFile(files[i]));
+          if (results->back().kind == ImportKind::Project)
+            throw std::runtime_error(files[i] + ": a project; open it with File > Open project");
+        }
+      },
+      [this, results, paths] {
+        auto macro = std::make_unique<MacroCommand>(paths.size() == 1 ? "Import " + QFileInfo(paths.front()).fileName().toStdString()
+                                                                      : "Import " + std::to_string(paths.size()) + " files");
+        std::vector<Stroke2D> strokes = doc_->strokes();
+        bool strokesChanged = false;
+        std::size_t camerasUsed = 0;
+        for (ImportedFile& f : *results) {
+          if (f.kind == ImportKind::Layer) {
+            if (auto h = f.layer.get<Hairstyle>()) f.layer.role = LayerRole::Input, (void)h;
+            macro->add(std::make_unique<AddLayerCommand>(std::move(f.layer)));
+          } else if (f.kind == ImportKind::Strokes) {
+            strokes.insert(strokes.end(), f.strokes.begin(), f.strokes.end());
+            strokesChanged = true;
+          } else if (f.kind == ImportKind::Cameras) {
+            // Cameras go to the photo layers without one, in order.
+            for (const Layer& l : doc_->layers()) {
+              auto p = l.get<CameraPhoto>();
+              if (!p || p->camera || camerasUsed >= f.cameras.size()) continue;
+              auto withCamera = std::make_shared<CameraPhoto>(*p);
+              withCamera->camera = f.cameras[camerasUsed++];
+              macro->add(std::make_unique<SetLayerDataCommand>(l.id, std::shared_ptr<const CameraPhoto>(withCamera), "Set camera"));
+            }
+            if (camerasUsed < f.cameras.size())
+              setMessage(QString("%1 of %2 cameras had no photo without a camera").arg(f.cameras.size() - camerasUsed).arg(f.cameras.size()));
+          }
+        }
+        if (strokesChanged) macro->add(std::make_unique<SetStrokesCommand>(strokes, "Import strokes"));
+        if (!macro->empty()) undo_->push(std::move(macro));
+        for (const QString& p : paths) addRecentFile(p);
+        setMessage(paths.size() == 1 ? "imported " + paths.front() : QString("imported %1 files").arg(paths.size()));
+        if (!viewport_->userMovedCamera()) viewport_->resetCamera();
+      });
+}
+
+bool MainWindow::exportLayerTo(LayerId id, const QString& path) {
+  const Layer* l = doc_->find(id);
+  if (!l) return false;
+  Layer copy = *l;   // shares the immutable data
+  const std::string p = path.toStdString();
+  return jobs_->start("exporting " + QFileInfo(path).fileName(), [copy, p](Progress&) { exportLayer(copy, p); },
+                      [this, path] { setMessage("exported " + path); });
+}
+
+bool MainWindow::newFromExample(const ExampleSceneOptions& options) {
+  auto scene = std::make_shared<ExampleScene>();
+  return jobs_->start(
+      QString("generating example (%1, %2 strands)").arg(QString::fromStdString(options.preset)).arg(options.strands),
+      [scene, options](Progress& progress) { *scene = makeExampleScene(options, progress); },
+      [this, scene, options] {
+        clearDocument();
+        Layer head;
+        head.name = scene->head->name;
+        head.data = scene->head;
+        doc_->insertLayer(std::move(head));
+        Layer truth;
+        truth.name = "ground truth (" + options.preset + ", seed " + std::to_string(options.seed) + ")";
+        truth.data = scene->truth;
+        truth.display.visible = false;
+        truth.sourcePath = kExampleTruthFile;
+        doc_->insertLayer(std::move(truth));
+        Layer scan;
+        scan.name = "scan (" + std::to_string(options.cameras) + " cameras)";
+        scan.data = scene->scan;
+        scan.sourcePath = kExampleScanFile;
+        doc_->insertLayer(std::move(scan));
+        doc_->setPipeline(scene->steps);
+        doc_->title = "example " + options.preset;
+        undo_->setClean();
+        updateTitle();
+        updateActions();
+        viewport_->resetCamera();
+        setMessage(QString("example ready: %1 scan points; ground truth hidden (tick it in Layers)").arg(scene->scan->size()));
+      });
+}
+
+bool MainWindow::fitHead() {
+  const Layer* cloudLayer = doc_->firstOfKind(LayerKind::PointCloud);
+  const Layer* headLayer = doc_->firstOfKind(LayerKind::Head);
+  if (!headFitAvailable() || !cloudLayer || !headLayer) {
+    setMessage(!headFitAvailable() ? headFitUnavailableReason() : "Fit head needs a head and a point-cloud scan");
+    return false;
+  }
+  auto cloud = cloudLayer->get<PointCloud>();
+  auto head = headLayer->get<HeadModel>();
+  const LayerId id = headLayer->id;
+  auto fitted = std::make_shared<SimilarityTransform>();
+  return jobs_->start(
+      "fitting head", [cloud, head, fitted](Progress& p) { *fitted = fitHeadWorkflow(*cloud, *head, p); },
+      [this, id, fitted] {
+        if (!doc_->find(id)) return;
+        undo_->push(std::make_unique<SetHeadTransformCommand>(id, *fitted, "Fit head to scan"));
+        setMessage(QString("head fitted: scale %1, translation %2 mm").arg(fitted->scale, 0, 'f', 3).arg(vecText(fitted->translation, 1)));
+      });
+}
+
+bool MainWindow::runCapture() {
+  const Layer* cloudLayer = nullptr;
+  for (const Layer& l : doc_->layers())
+    if (l.kind() == LayerKind::PointCloud && l.display.visible && !cloudLayer) cloudLayer = &l;
+  if (!cloudLayer) cloudLayer = doc_->firstOfKind(LayerKind::PointCloud);
+  if (!captureAvailable() || !cloudLayer) {
+    setMessage(!captureAvailable() ? captureUnavailableReason() : "Run capture needs a point-cloud scan");
+    return false;
+  }
+  CaptureWorkflowInputs in;
+  in.cloud = cloudLayer->get<PointCloud>();
+  if (const Layer* h = doc_->firstOfKind(LayerKind::Head)) in.head = h->get<HeadModel>();
+  in.cloudPath = cloudLayer->sourcePath;
+  in.databases = capturePanel_->selectedDatabases();
+  if (in.databases.empty()) {
+    setMessage("tick at least one example database in the Capture panel");
+    return false;
+  }
+  auto result = std::make_shared<CaptureWorkflowResult>();
+  return jobs_->start(
+      "capturing", [in, result](Progress& p) { *result = runCaptureWorkflow(in, p); },
+      [this, result, cloudId = cloudLayer->id] {
+        auto macro = std::make_unique<MacroCommand>("Run capture");
+        if (const Layer* h = doc_->firstOfKind(LayerKind::Head); h && result->headTransform)
+          macro->add(std::make_unique<SetHeadTransformCommand>(h->id, *result->headTransform, "Fit head"));
+        if (const Layer* c = doc_->find(cloudId); c && c->display.visible) {
+          LayerDisplay d = c->display;
+          d.visible = false;   // the result replaces the scan in view; tick it to compare
+          macro->add(std::make_unique<SetLayerDisplayCommand>(cloudId, d));
+        }
+        for (Layer& l : result->layers) macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
+        std::vector<PipelineStep> steps = doc_->pipeline();
+        steps.push_back(result->step);
+        macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
+        undo_->push(std::move(macro));
+        capturePanel_->setInspection(result->votes, result->summary);
+        setMessage("capture done: " + result->summary);
+      });
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+  QSettings s;
+  QStringList files = s.value(kRecentKey).toStringList();
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  files.removeAll(abs);
+  files.prepend(abs);
+  while (files.size() > kMaxRecentFiles) files.removeLast();
+  s.setValue(kRecentKey, files);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  if (!recentMenu_) return;
+  recentMenu_->clear();
+  const QStringList files = QSettings().value(kRecentKey).toStringList();
+  for (const QString& f : files) {
+    QAction* a = recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { importFiles({f}); });
+    a->setToolTip(f);
+    a->setStatusTip(f);
+  }
+  if (files.isEmpty()) recentMenu_->addAction("(no recent files)")->setEnabled(false);
+  else {
+    recentMenu_->addSeparator();
+    recentMenu_->addAction("Clear list", this, [this] {
+      QSettings().remove(kRecentKey);
+      rebuildRecentMenu();
+    });
+  }
+}
+
+void MainWindow::offerRecovery() {
+  const QStringList stale = Autosaver::staleRecoveryFiles(options_.recoveryDir);
+  if (stale.isEmpty()) return;
+  const QString newest = stale.front();
+  const QString when = QFileInfo(newest).lastModified().toString("yyyy-MM-dd hh:mm:ss");
+  bool restore = false;
+  if (options_.askRestore) {
+    restore = options_.askRestore(newest);
+  } else {
+    restore = QMessageBox::question(this, "Restore unsaved work?",
+                                    QString("hairdig did not shut down cleanly. A recovery file from %1 was found.\n\n"
+                                            "Restore it?").arg(when),
+                                    QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+  }
+  if (restore) {
+    try {
+      Document loaded;
+      loadProject(newest.toStdString(), loaded);
+      replaceDocument(loaded, QString());
+      // Restored work is unsaved work.
+      undo_->qtStack()->resetClean();
+      updateTitle();
+      setMessage(QString("restored the recovery file from %1; save it to keep it").arg(when));
+    } catch (const std::exception& e) {
+      setMessage(QString("could not restore the recovery file: %1").arg(QString::fromUtf8(e.what())));
+    }
+  }
+  for (const QString& f : stale) Autosaver::removeRecoveryFile(f);
 }
 
 void MainWindow::loadDemoScene() {
@@ -250,52 +849,31 @@ void MainWindow::loadDemoScene() {
     emit demoSceneReady();
     return;
   }
-  startDemoScene();
-}
-
-void MainWindow::startDemoScene() {
-  job_ = std::make_unique<Job>();
-  auto lastPercent = std::make_shared<std::atomic<int>>(-1);
-  job_->progress = std::make_shared<CallbackProgress>([this, lastPercent](double f, const std::string& stage) {
-    const int percent = int(f * 100.0);
-    if (lastPercent->exchange(percent) == percent) return;   // post at most ~100 updates
-    const QString text = QString("generating hairstyle… %1").arg(QString::fromStdString(stage));
-    QMetaObject::invokeMethod(this, [this, text, percent] { if (isBusy()) setJobStatus(text, percent); },
-                              Qt::QueuedConnection);
-  });
-  setJobStatus("generating hairstyle…", 0);
-  connect(&job_->watcher, &QFutureWatcher<DemoResult>::finished, this, [this] {
-    const DemoResult r = job_->watcher.result();
-    if (r.head) addDemoHead(r.head);
-    if (r.style) {
-      addDemoHairstyle(r.style);
-      setJobStatus("ready", -1);
-    } else {
-      setJobStatus(QString("hairstyle generation failed: %1").arg(r.error), -1);
-    }
-    emit demoSceneReady();
-  });
-  std::shared_ptr<CallbackProgress> progress = job_->progress;
+  auto style = std::make_shared<std::shared_ptr<const Hairstyle>>();
   const DemoSceneOptions demo = options_.demo;
-  job_->watcher.setFuture(QtConcurrent::run([this, progress, demo]() -> DemoResult {
-    DemoResult r;
-    try {
-      r.head = std::make_shared<const HeadModel>(demoHead());
-      // Show the head while the hair grows.
-      QMetaObject::invokeMethod(this, [this, head = r.head] { addDemoHead(head); }, Qt::QueuedConnection);
-      r.style = std::make_shared<const Hairstyle>(demoHairstyle(*r.head, demo, *progress));
-    } catch (const CancelledError&) {
-      r.error = "cancelled";
-    } catch (const std::exception& e) {
-      r.error = QString::fromUtf8(e.what());
-    }
-    return r;
-  }));
+  QPointer<MainWindow> self(this);
+  jobs_->start(
+      "generating hairstyle",
+      [self, style, demo](Progress& progress) {
+        auto head = std::make_shared<const HeadModel>(demoHead());
+        // Show the head while the hair grows.
+        QMetaObject::invokeMethod(self, [self, head] { if (self) self->addDemoHead(head); }, Qt::QueuedConnection);
+        *style = std::make_shared<const Hairstyle>(demoHairstyle(*head, demo, progress));
+      },
+      [this, style] {
+        addDemoHairstyle(*style);
+        setMessage("ready: drag to orbit, shift-drag to pan, wheel to zoom, click to pick; File > New from example for a scan");
+        emit demoSceneReady();
+      },
+      [this](const QString& m) {
+        setMessage("hairstyle generation failed: " + m);
+        emit demoSceneReady();
+      });
 }
 
 void MainWindow::addDemoHead(std::shared_ptr<const HeadModel> head) {
   for (const Layer& l : doc_->layers())
-    if (l.get<HeadModel>() == head) return;   // already added
+    if (l.kind() == LayerKind::Head) return;   // already added
   Layer layer;
   layer.name = head->name;
   layer.data = std::move(head);
@@ -309,6 +887,89 @@ void MainWindow::addDemoHairstyle(std::shared_ptr<const Hairstyle> style) {
   layer.data = std::move(style);
   doc_->insertLayer(std::move(layer));
   if (!viewport_->userMovedCamera()) viewport_->resetCamera();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Dialog handlers and window events
+
+void MainWindow::onOpen() {
+  if (!maybeDiscard()) return;
+  const QString path = QFileDialog::getOpenFileName(this, "Open project", QString(), "hairdig projects (*.hairdig)");
+  if (!path.isEmpty()) openProject(path);
+}
+
+void MainWindow::onSave() {
+  if (projectPath_.isEmpty()) onSaveAs();
+  else saveProjectTo(projectPath_);
+}
+
+void MainWindow::onSaveAs() {
+  QString path = QFileDialog::getSaveFileName(this, "Save project", projectPath_, "hairdig projects (*.hairdig)");
+  if (path.isEmpty()) return;
+  if (!path.endsWith(".hairdig")) path += ".hairdig";
+  saveProjectTo(path);
+}
+
+void MainWindow::onImport() {
+  const QStringList paths = QFileDialog::getOpenFileNames(this, "Import", QString(), QString::fromStdString(importFilter()));
+  if (!paths.isEmpty()) importFiles(paths);
+}
+
+void MainWindow::onLoadScan() {
+  const QString path = QFileDialog::getOpenFileName(this, "Load scan", QString(), "Point clouds (*.ply)");
+  if (path.isEmpty()) return;
+  importFiles({path});
+}
+
+void MainWindow::onExport(LayerId id) {
+  const Layer* l = doc_->find(id);
+  if (!l) return;
+  const std::string filter = exportFilter(l->kind());
+  if (filter.empty()) {
+    setMessage(QString("%1 layers cannot be exported").arg(layerKindName(l->kind())));
+    return;
+  }
+  QString path = QFileDialog::getSaveFileName(this, "Export " + QString::fromStdString(l->name),
+                                              QString::fromStdString(l->name), QString::fromStdString(filter));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QString::fromStdString(defaultExportExtension(l->kind()));
+  exportLayerTo(id, path);
+}
+
+void MainWindow::onSavePipeline() {
+  QString path = QFileDialog::getSaveFileName(this, "Save pipeline", "pipeline.json", "hairdig pipeline (*.json)");
+  if (path.isEmpty()) return;
+  if (!path.endsWith(".json")) path += ".json";
+  savePipelineTo(path);
+}
+
+void MainWindow::onNewFromExample() {
+  if (!maybeDiscard()) return;
+  ExampleDialog dialog(this);
+  if (dialog.exec() == QDialog::Accepted) newFromExample(dialog.options());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!maybeDiscard()) {
+    e->ignore();
+    return;
+  }
+  jobs_->abandon();
+  autosaver_->discard();
+  e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  QStringList paths;
+  for (const QUrl& u : e->mimeData()->urls())
+    if (u.isLocalFile()) paths << u.toLocalFile();
+  if (paths.isEmpty()) return;
+  e->acceptProposedAction();
+  if (!importFiles(paths)) setMessage("busy: wait for the running job, then drop again");
 }
 
 }  // namespace hairdig

@@ -1,30 +1,59 @@
-// MainWindow: the application window. The 3D viewport is the central widget; a File menu, a
-// View menu with camera presets (also on a toolbar), and a status bar with the message of the
-// running job (with a progress bar) and the strand / point counts of the visible layers.
-// It owns the Document shown; at start-up it fills it with the demo scene (default head and a
-// synthetic hairstyle), generated off the GUI thread so the window shows at once.
+// MainWindow: the application window (MVC: the Document is the model, the viewport and panels
+// are views observing it, every edit is a Command pushed through the UndoAdapter).
+//   centre   Viewport3D (head, strands, clouds; orbit / pan / zoom; presets; click to pick)
+//   docks    Layers (visibility, colour mode, opacity), Properties (the picked strand / point),
+//            Head (fit + nudge), Capture (databases, run, vote inspection), History (QUndoView)
+//   menus    File (new, new from example, open, recent, save, save as, import, export, save
+//            pipeline, quit), Edit (undo / redo), View (presets, framing, colour, panels),
+//            Capture (new from example, load scan, fit head, run capture)
+//   status   job stage text, progress bar and Cancel; strand / point counts; frame time
+// Long work (generation, file I/O, fitting, capture) runs on a worker thread through JobRunner;
+// results are applied on the GUI thread when the job succeeds, so Cancel leaves the document as
+// it was. An Autosaver writes a recovery project; a stale one found at start-up is offered back.
 #pragma once
 
+#include "gui/Autosaver.h"
 #include "gui/DemoScene.h"
+#include "gui/ExampleScene.h"
 #include "model/Document.h"
 
 #include <QMainWindow>
+#include <QStringList>
 
+#include <functional>
 #include <memory>
 
+class QAction;
 class QLabel;
+class QMenu;
 class QProgressBar;
+class QToolButton;
+class QTreeWidget;
+class QUndoView;
 
 namespace hairdig {
 
+class CapturePanel;
 class DocumentScene;
+class HeadPanel;
+class HighlightOverlay;
+class JobRunner;
+class LayersPanel;
+class UndoAdapter;
 class UndoStack;
 class Viewport3D;
+struct PickHit;
 
 struct MainWindowOptions {
   bool loadDemoScene = true;          // start with the default head and a synthetic hairstyle
   bool generateInBackground = true;   // false: generate the hairstyle in the constructor (tests)
   DemoSceneOptions demo;              // strands, preset and seed of the start-up hairstyle
+  QString recoveryDir;                // autosave folder; empty = <AppLocalDataLocation>/recovery
+  AutosaveOptions autosave;
+  bool offerRecovery = true;          // look for a stale recovery file at start-up
+  // Asked whether to restore a stale recovery file (its path); empty = a message box.
+  std::function<bool(const QString&)> askRestore;
+  bool confirmDiscard = true;         // ask before discarding unsaved edits (false in tests)
 };
 
 class MainWindow : public QMainWindow {
@@ -36,38 +65,105 @@ class MainWindow : public QMainWindow {
 
   Document& document() { return *doc_; }
   Viewport3D* viewport() const { return viewport_; }
-  // True while a background job (the start-up hairstyle) is running.
+  UndoAdapter* undoAdapter() const { return undo_.get(); }
+  JobRunner* jobs() const { return jobs_; }
+  LayersPanel* layersPanel() const { return layersPanel_; }
+  HeadPanel* headPanel() const { return headPanel_; }
+  CapturePanel* capturePanel() const { return capturePanel_; }
+  QTreeWidget* propertiesTree() const { return properties_; }
+  Autosaver* autosaver() const { return autosaver_; }
+  QAction* captureAction() const { return captureAction_; }
+  QAction* fitHeadAction() const { return fitAction_; }
+  // True while a background job runs.
   bool isBusy() const;
   // The status-bar texts (message of the running job; layer counts).
   QString statusMessage() const;
   QString countsText() const;
+  QString projectPath() const { return projectPath_; }
+
+  // The actions of the menus, callable directly (tests, scripts). Each returns false when it
+  // could not start (another job runs); the result arrives with jobFinished().
+  bool newFromExample(const ExampleSceneOptions& options);
+  bool openProject(const QString& path);
+  bool saveProjectTo(const QString& path);
+  bool importFiles(const QStringList& paths);
+  bool exportLayerTo(LayerId id, const QString& path);
+  bool fitHead();
+  bool runCapture();
+  // Writes the document's pipeline steps as a `hairdig run` script; false (status message) on error.
+  bool savePipelineTo(const QString& path);
+  // Selects what pickNearest finds at a viewport position (logical pixels); false when nothing.
+  bool pickAt(QPointF position);
+  void clearDocument();
 
  signals:
   // The start-up hairstyle was added to the document (or failed; then the message says why).
   void demoSceneReady();
+  // A background job ended (ok = false on failure or cancel).
+  void jobFinished(bool ok, const QString& message);
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
 
  private:
+  void createDocks();
   void createActions();
+  void createStatusBar();
   void loadDemoScene();
-  void startDemoScene();   // head, then hairstyle, on a worker thread
   void addDemoHead(std::shared_ptr<const HeadModel> head);
   void addDemoHairstyle(std::shared_ptr<const Hairstyle> style);
   void updateCounts();
   void updateFocus();   // camera framing aims at hair, clouds and the head above the shoulders
-  void setJobStatus(const QString& text, int percent);   // percent < 0 hides the bar
+  void updateTitle();
+  void updateActions();
+  void setMessage(const QString& text);
+  void showPick(const PickHit& hit);
+  void clearPick();
+  void addRecentFile(const QString& path);
+  void rebuildRecentMenu();
+  bool maybeDiscard();
+  void offerRecovery();
+  void replaceDocument(Document& loaded, const QString& path);
+  void pushLayers(std::vector<Layer> layers, const std::string& text, const std::vector<PipelineStep>& newSteps = {});
+
+  // File menu handlers with dialogs.
+  void onOpen();
+  void onSave();
+  void onSaveAs();
+  void onImport();
+  void onExport(LayerId id);
+  void onSavePipeline();
+  void onNewFromExample();
+  void onLoadScan();
 
   MainWindowOptions options_;
   std::unique_ptr<Document> doc_;
-  std::unique_ptr<UndoStack> undo_;
+  std::unique_ptr<UndoStack> undoModel_;
+  std::unique_ptr<UndoAdapter> undo_;
   Viewport3D* viewport_ = nullptr;
   std::unique_ptr<DocumentScene> scene_;
+  std::unique_ptr<HighlightOverlay> overlay_;
+  JobRunner* jobs_ = nullptr;
+  Autosaver* autosaver_ = nullptr;
   int docObserver_ = 0;
+  LayersPanel* layersPanel_ = nullptr;
+  HeadPanel* headPanel_ = nullptr;
+  CapturePanel* capturePanel_ = nullptr;
+  QTreeWidget* properties_ = nullptr;
+  QUndoView* undoView_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* panelsMenu_ = nullptr;
+  QAction* captureAction_ = nullptr;
+  QAction* fitAction_ = nullptr;
+  QAction* saveAction_ = nullptr;
   QLabel* messageLabel_ = nullptr;
   QLabel* countsLabel_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QProgressBar* progressBar_ = nullptr;
-  struct Job;
-  std::unique_ptr<Job> job_;
+  QToolButton* cancelButton_ = nullptr;
+  QString projectPath_;
 };
 
 }  // namespace hairdig

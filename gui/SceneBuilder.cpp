@@ -57,6 +57,30 @@ vtkSmartPointer<vtkUnsignedCharArray> makeColors(std::size_t n) {
   return c;
 }
 
+// A perceptual blue -> teal -> yellow ramp (viridis-like, 5 stops) for scalar colouring, t in [0,1].
+Eigen::Vector3f rampColor(float t) {
+  static const Eigen::Vector3f stops[5] = {{0.27f, 0.00f, 0.33f}, {0.23f, 0.32f, 0.55f}, {0.13f, 0.57f, 0.55f},
+                                           {0.37f, 0.79f, 0.38f}, {0.99f, 0.91f, 0.14f}};
+  const float x = std::clamp(t, 0.f, 1.f) * 4.f;
+  const int i = std::min(3, int(x));
+  return stops[i] + (stops[i + 1] - stops[i]) * (x - float(i));
+}
+
+// A bright, well separated hue per integer key (HSV with s = 0.65, v = 0.95).
+Eigen::Vector3f hashedColor(std::uint64_t key) {
+  const std::uint64_t h = splitmix64(key + 1);
+  const float hue = float(h % 3600) / 600.f;
+  const int sector = int(hue) % 6;
+  const float f = hue - std::floor(hue), v = 0.95f, lo = v * 0.35f;
+  const float up = lo + (v - lo) * f, down = v - (v - lo) * f;
+  return sector == 0   ? Eigen::Vector3f(v, up, lo)
+         : sector == 1 ? Eigen::Vector3f(down, v, lo)
+         : sector == 2 ? Eigen::Vector3f(lo, v, up)
+         : sector == 3 ? Eigen::Vector3f(lo, down, v)
+         : sector == 4 ? Eigen::Vector3f(up, lo, v)
+                       : Eigen::Vector3f(v, lo, down);
+}
+
 unsigned char toByte(float v) { return static_cast<unsigned char>(std::clamp(v, 0.f, 1.f) * 255.f + 0.5f); }
 
 void putColor(unsigned char* dst, const Eigen::Vector3f& c) {
@@ -161,7 +185,7 @@ vtkSmartPointer<vtkUnsignedCharArray> hairstyleColors(const Hairstyle& style, co
   unsigned char* dst = rgb->GetPointer(0);
   const auto& pts = style.points();
   const std::string& mode = display.colorMode;
-  const bool own = mode != "orientation" && mode != "solid" && mode != "cluster" && style.hasColors();
+  const bool own = mode != "orientation" && mode != "solid" && mode != "cluster" && mode != "scalar" && style.hasColors();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, style.strandCount(), 512), [&](const auto& r) {
     for (std::size_t s = r.begin(); s != r.end(); ++s) {
       const std::size_t b = style.strandBegin(s), e = style.strandEnd(s), n = e - b;
@@ -176,19 +200,10 @@ vtkSmartPointer<vtkUnsignedCharArray> hairstyleColors(const Hairstyle& style, co
           putColor(dst + 3 * p, t);
         }
       } else if (mode == "cluster") {
-        const std::uint64_t h = splitmix64(s + 1);
-        // A bright, well separated hue per strand (HSV with s = 0.65, v = 0.95).
-        const float hue = float(h % 3600) / 600.f;
-        const int sector = int(hue) % 6;
-        const float f = hue - std::floor(hue), v = 0.95f, lo = v * 0.35f;
-        const float up = lo + (v - lo) * f, down = v - (v - lo) * f;
-        const Eigen::Vector3f c = sector == 0   ? Eigen::Vector3f(v, up, lo)
-                                  : sector == 1 ? Eigen::Vector3f(down, v, lo)
-                                  : sector == 2 ? Eigen::Vector3f(lo, v, up)
-                                  : sector == 3 ? Eigen::Vector3f(lo, down, v)
-                                  : sector == 4 ? Eigen::Vector3f(up, lo, v)
-                                                : Eigen::Vector3f(v, lo, down);
+        const Eigen::Vector3f c = hashedColor(s);
         for (std::size_t p = b; p < e; ++p) putColor(dst + 3 * p, c);
+      } else if (mode == "scalar") {
+        for (std::size_t p = b; p < e; ++p) putColor(dst + 3 * p, rampColor(n < 2 ? 0.f : float(p - b) / float(n - 1)));
       } else {
         // Solid: darker near the root (self-shadowing), lighter tips, +-12 % per-strand variation.
         const float variation = 0.88f + 0.24f * float(splitmix64(s + 7) % 1000) / 1000.f;
@@ -218,13 +233,24 @@ vtkSmartPointer<vtkPolyData> pointCloudToPolyData(const PointCloud& cloud) {
 vtkSmartPointer<vtkUnsignedCharArray> pointCloudColors(const PointCloud& cloud, const LayerDisplay& display) {
   auto rgb = makeColors(cloud.size());
   unsigned char* dst = rgb->GetPointer(0);
-  const bool orient = display.colorMode == "orientation" && cloud.hasOrientations();
-  const bool own = !orient && display.colorMode != "solid" && cloud.hasColors();
+  const std::string& mode = display.colorMode;
+  const bool orient = mode == "orientation" && cloud.hasOrientations();
+  const bool scalar = mode == "scalar" && cloud.hasConfidence();
+  const bool cluster = mode == "cluster" && cloud.hasLabels();
+  const bool own = !orient && !scalar && !cluster && mode != "solid" && cloud.hasColors();
+  float lo = std::numeric_limits<float>::max(), hi = -lo;
+  if (scalar)
+    for (float c : cloud.confidence) lo = std::min(lo, c), hi = std::max(hi, c);
+  const float range = hi > lo ? hi - lo : 1.f;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     if (orient) {
       const Eigen::Vector3f& o = cloud.orientations[i];
       const float len = o.norm();
       putColor(dst + 3 * i, len > 0.f ? Eigen::Vector3f(o.cwiseAbs() / len) : Eigen::Vector3f(0.5f, 0.5f, 0.5f));
+    } else if (scalar) {
+      putColor(dst + 3 * i, rampColor((cloud.confidence[i] - lo) / range));
+    } else if (cluster) {
+      putColor(dst + 3 * i, hashedColor(std::uint64_t(std::int64_t(cloud.labels[i]) + 1000)));
     } else {
       putColor(dst + 3 * i, own ? cloud.colors[i] : display.solidColor);
     }

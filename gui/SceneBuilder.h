@@ -41,13 +41,15 @@ vtkSmartPointer<vtkPolyData> hairstyleToPolyData(const Hairstyle& style, bool bo
 // Per-point RGB for a hairstyle by display.colorMode:
 //  "orientation": |unit tangent| (central differences); "solid": display.solidColor, darker at the
 //  root and with a small per-strand brightness variation; "cluster": one hashed colour per strand;
-//  anything else: the style's own colours when it has them, else solid.
+//  "scalar": the arc parameter root (0) -> tip (1) through a blue-teal-yellow ramp;
+//  anything else ("file"): the style's own colours when it has them, else solid.
 vtkSmartPointer<vtkUnsignedCharArray> hairstyleColors(const Hairstyle& style, const LayerDisplay& display);
 
 // One vertex per point (a single poly-vertex cell). No colours attached.
 vtkSmartPointer<vtkPolyData> pointCloudToPolyData(const PointCloud& cloud);
-// "orientation" uses |orientation| when present; otherwise the cloud's colours when present,
-// else display.solidColor.
+// "orientation" uses |orientation| when present; "scalar" the confidence (min..max through the
+// ramp); "cluster" one hashed colour per label; otherwise the cloud's colours when present, else
+// display.solidColor.
 vtkSmartPointer<vtkUnsignedCharArray> pointCloudColors(const PointCloud& cloud, const LayerDisplay& display);
 
 // Number of strands that become polyline cells (>= 2 points).

@@ -9,6 +9,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLightKit.h>
 #include <vtkMath.h>
+#include <vtkMatrix4x4.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -63,6 +64,8 @@ struct Viewport3D::Impl {
   bool userMoved = false;
   DragMode drag = DragMode::None;
   QPoint last;
+  QPoint pressAt;
+  int pressTravel = 0;   // pixels moved since the press (click vs drag)
   double lastFrameMs = 0;
   int frames = 0;
   QString rendererName;    // GL_RENDERER of the context
@@ -377,8 +380,21 @@ void Viewport3D::paintGL() {
   emit frameRendered(d_->lastFrameMs);
 }
 
+Eigen::Matrix4d Viewport3D::worldToClip() const {
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  const double aspect = height() > 0 ? double(width()) / height() : 1.0;
+  d_->renderer->ResetCameraClippingRange();
+  vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  Eigen::Matrix4d out;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out(r, c) = m->GetElement(r, c);
+  return out;
+}
+
 void Viewport3D::mousePressEvent(QMouseEvent* e) {
   d_->last = e->position().toPoint();
+  d_->pressAt = d_->last;
+  d_->pressTravel = 0;
   const bool shift = e->modifiers() & Qt::ShiftModifier;
   if (e->button() == Qt::LeftButton) d_->drag = shift ? DragMode::Pan : DragMode::Orbit;
   else if (e->button() == Qt::MiddleButton) d_->drag = DragMode::Pan;
@@ -393,6 +409,7 @@ void Viewport3D::mouseMoveEvent(QMouseEvent* e) {
   const QPoint p = e->position().toPoint();
   const QPoint delta = p - d_->last;
   d_->last = p;
+  d_->pressTravel = std::max(d_->pressTravel, (p - d_->pressAt).manhattanLength());
   if (delta.isNull()) return;
   switch (d_->drag) {
     case DragMode::Orbit: d_->orbit(delta); break;
@@ -406,7 +423,9 @@ void Viewport3D::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void Viewport3D::mouseReleaseEvent(QMouseEvent* e) {
+  const bool click = d_->drag == DragMode::Orbit && d_->pressTravel < 4 && e->button() == Qt::LeftButton;
   d_->drag = DragMode::None;
+  if (click) emit clicked(e->position());
   endInteraction();
   e->accept();
 }

@@ -6,6 +6,7 @@
 //   wheel / right drag zoom (dolly)
 //   keys 1 / Ctrl+1    front / back,  3 / Ctrl+3  right (+x) / left (-x),  7 / Ctrl+7  top / bottom,
 //   0 or Home          the default front three-quarter view framing everything, F frame all.
+//   left click (no drag) emits clicked() for picking.
 // It draws a dark grey-blue gradient background and an orientation axes marker in the corner.
 // VTK types stay in the .cpp; renderer() hands out the scene renderer for DocumentScene.
 #pragma once
@@ -61,6 +62,9 @@ class Viewport3D : public QOpenGLWidget {
   // True once the user moved the camera by mouse (callers then stop auto-framing new content).
   bool userMovedCamera() const;
 
+  // The camera's world -> clip-space matrix for the current viewport aspect (picking).
+  Eigen::Matrix4d worldToClip() const;
+
   // Milliseconds spent in the last VTK Render() + blit, and frames rendered so far.
   double lastFrameMilliseconds() const;
   int framesRendered() const;
@@ -80,6 +84,8 @@ class Viewport3D : public QOpenGLWidget {
   // may draw a lighter level of detail in between.
   void interactionStarted();
   void interactionFinished();
+  // A left click without dragging (< 4 pixels of motion) at a widget position (logical pixels).
+  void clicked(QPointF position);
 
  protected:
   void initializeGL() override;

@@ -93,7 +93,6 @@ class MainWindowTest : public QObject {
   Q_OBJECT
 
  public:
-  static void initMain() { QSurfaceFormat::setDefaultFormat(Viewport3D::defaultFormat()); }
 
  private slots:
   void hairstylePolyDataHasOneLinePerDrawableStrand();
@@ -274,7 +273,7 @@ void MainWindowTest::firstWindowShowsHeadAndHair() {
   MainWindow w;   // the real start-up path: hairstyle generated in the background
   QSignalSpy ready(&w, &MainWindow::demoSceneReady);
   QVERIFY(w.statusMessage().startsWith("generating hairstyle"));
-  QCOMPARE(w.windowTitle(), QString("hairdig"));
+  QVERIFY(w.windowTitle().endsWith("hairdig"));
   w.show();
   QVERIFY(QTest::qWaitForWindowExposed(&w));
   QVERIFY(ready.count() > 0 || ready.wait(60000));
@@ -399,5 +398,9 @@ void MainWindowTest::mouseNavigationMovesTheCamera() {
   QVERIFY(!vp->userMovedCamera());
 }
 
-QTEST_MAIN(MainWindowTest)
+int runMainWindowTest(int argc, char** argv) {
+  MainWindowTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
 #include "MainWindowTest.moc"

@@ -1,0 +1,247 @@
+#include "gui/CaptureWorkflow.h"
+
+// The chapter 3 stages are used as soon as their headers are part of the build.
+#if __has_include("algorithms/capture/CapturePipeline.h")
+#define HAIRDIG_GUI_HAS_CAPTURE 1
+#include "algorithms/capture/CapturePipeline.h"
+#include "algorithms/synth/DefaultHead.h"
+#endif
+#if __has_include("algorithms/capture/HeadFitter.h")
+#define HAIRDIG_GUI_HAS_HEADFIT 1
+#include "algorithms/capture/HeadFitter.h"
+#endif
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+
+namespace hairdig {
+
+#ifdef HAIRDIG_GUI_HAS_CAPTURE
+
+namespace {
+
+// Examples shown in the vote inspector: the ones with the most votes.
+constexpr std::size_t kInspectedExamples = 40;
+// A vote belongs to the nearest mode of its example when closer than this many bandwidths
+// (7-D vote space); farther votes are drawn grey.
+constexpr float kModeBasinBandwidths = 3.f;
+
+std::string cacheDir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/hairdig/examples";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/hairdig/examples";
+  return ".hairdig-cache/examples";
+}
+
+Hairstyle fromPolylines(const std::vector<std::vector<Vec3f>>& lines) {
+  Hairstyle h;
+  for (const auto& l : lines)
+    if (l.size() >= 2) h.addStrand(l);
+  return h;
+}
+
+template <typename T>
+Layer resultLayer(std::string name, T value, LayerRole role, bool visible, std::string colorMode = "orientation") {
+  Layer l;
+  l.name = std::move(name);
+  l.role = role;
+  l.data = std::make_shared<const T>(std::move(value));
+  l.display.visible = visible;
+  l.display.colorMode = std::move(colorMode);
+  return l;
+}
+
+float dist7(const std::array<float, 7>& a, const std::array<float, 7>& b) {
+  float s = 0;
+  for (int k = 0; k < 7; ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
+  return std::sqrt(s);
+}
+
+std::vector<ExampleVotes> inspectVotes(const CaptureResult& r, const StrandVotingOptions& voting) {
+  const VotingResult& v = r.voting;
+  std::map<int, std::vector<int>> votesOf, modesOf;
+  for (std::size_t i = 0; i < v.votes.size(); ++i) votesOf[v.votes[i].example].push_back(int(i));
+  for (std::size_t i = 0; i < v.modes.size(); ++i) modesOf[v.modes[i].example].push_back(int(i));
+  std::vector<std::pair<int, int>> order;   // (-votes, example)
+  for (const auto& [ex, ids] : votesOf) order.emplace_back(-int(ids.size()), ex);
+  std::sort(order.begin(), order.end());
+  if (order.size() > kInspectedExamples) order.resize(kInspectedExamples);
+
+  std::vector<ExampleVotes> out;
+  for (const auto& [negCount, ex] : order) {
+    const std::vector<int>& ids = votesOf[ex];
+    const std::vector<int>& modes = modesOf[ex];
+    // PCA of the example's 7-D votes.
+    Eigen::Matrix<double, 7, 1> mean = Eigen::Matrix<double, 7, 1>::Zero();
+    for (int i : ids)
+      for (int k = 0; k < 7; ++k) mean[k] += v.votes[std::size_t(i)].coords[std::size_t(k)];
+    mean /= double(ids.size());
+    Eigen::Matrix<double, 7, 7> cov = Eigen::Matrix<double, 7, 7>::Zero();
+    for (int i : ids) {
+      Eigen::Matrix<double, 7, 1> d;
+      for (int k = 0; k < 7; ++k) d[k] = v.votes[std::size_t(i)].coords[std::size_t(k)] - mean[k];
+      cov += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 7, 7>> eig(cov);
+    const Eigen::Matrix<double, 7, 1> pc1 = eig.eigenvectors().col(6), pc2 = eig.eigenvectors().col(5);
+    auto project = [&](const std::array<float, 7>& c) {
+      Eigen::Matrix<double, 7, 1> d;
+      for (int k = 0; k < 7; ++k) d[k] = c[std::size_t(k)] - mean[k];
+      return Eigen::Vector2f(float(d.dot(pc1)), float(d.dot(pc2)));
+    };
+    ExampleVotes e;
+    const int db = ex < int(r.examples.database.size()) ? r.examples.database[std::size_t(ex)] : -1;
+    const std::string dbName = db >= 0 && db < int(r.examples.databaseNames.size()) ? r.examples.databaseNames[std::size_t(db)] : "?";
+    e.name = QString("example %1 (%2): %3 votes, %4 modes").arg(ex).arg(QString::fromStdString(dbName)).arg(ids.size()).arg(modes.size());
+    e.plot.title = QString("example %1: %2 votes, %3 modes").arg(ex).arg(ids.size()).arg(modes.size());
+    std::vector<std::vector<int>> modeCovers(modes.size());
+    for (int i : ids) {
+      const Vote& vote = v.votes[std::size_t(i)];
+      e.plot.votes.push_back(project(vote.coords));
+      int best = -1;
+      float bestD = kModeBasinBandwidths * voting.bandwidth;
+      for (std::size_t m = 0; m < modes.size(); ++m) {
+        const float d = dist7(vote.coords, v.modes[std::size_t(modes[m])].coords);
+        if (d < bestD) bestD = d, best = int(m);
+      }
+      e.plot.voteMode.push_back(best);
+      if (best >= 0) modeCovers[std::size_t(best)].push_back(vote.cover);
+    }
+    const Hairstyle& exampleStrand = r.examples.strands;
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+      const VoteMode& mode = v.modes[std::size_t(modes[m])];
+      e.plot.modes.push_back(project(mode.coords));
+      e.plot.modeSupport.push_back(float(modeCovers[m].size()));
+      std::vector<int> covers = modeCovers[m];
+      std::vector<Vec3f> transformed;
+      if (mode.cluster >= 0 && std::size_t(mode.cluster) < v.clusters.size()) {
+        const StrandCluster& c = v.clusters[std::size_t(mode.cluster)];
+        covers = c.covers;
+        transformed = c.examplePoints;
+      } else if (std::size_t(ex) < exampleStrand.strandCount()) {
+        const RigidTransform T = transformFromCoordinates(mode.coords, r.examples.pivot, voting);
+        for (const Vec3f& p : exampleStrand.strand(std::size_t(ex))) transformed.push_back(T.apply(p));
+      }
+      std::sort(covers.begin(), covers.end());
+      covers.erase(std::unique(covers.begin(), covers.end()), covers.end());
+      std::vector<std::size_t> idx;
+      for (int c : covers)
+        if (c >= 0 && std::size_t(c) < r.coverStrands.strandCount()) idx.push_back(std::size_t(c));
+      e.modeCoverStrands.push_back(r.coverStrands.subset(idx));
+      Hairstyle ex1;
+      if (transformed.size() >= 2) ex1.addStrand(transformed);
+      e.modeExample.push_back(std::move(ex1));
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+}  // namespace
+
+bool captureAvailable() { return true; }
+QString captureUnavailableReason() { return {}; }
+
+CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progress& progress) {
+  if (!in.cloud) throw std::invalid_argument("runCaptureWorkflow: no cloud");
+  const std::vector<ExampleDatabaseParams> all = thesisDatabaseParameters();
+  CaptureOptions options;
+  const bool everyDatabase = in.databases.size() == all.size();
+  options.databaseMode = everyDatabase ? DatabaseMode::Auto : DatabaseMode::List;
+  std::vector<ExampleDatabaseParams> params;
+  for (int i : in.databases) {
+    params.push_back(all.at(std::size_t(i)));
+    options.databaseList.push_back(int(params.size()) - 1);
+  }
+  SubProgress dbProgress(progress, 0.0, 0.2, "example databases");
+  const std::vector<ExampleDatabase> dbs =
+      loadOrSimulateExampleDatabases(cacheDir(), params, options.databaseOptions, dbProgress);
+
+  CaptureInputs inputs;
+  inputs.cloud = *in.cloud;
+  inputs.cloudName = in.cloudPath.empty() ? "scan" : in.cloudPath;
+  inputs.head = in.head ? *in.head : defaultHead();
+  inputs.databases = &dbs;
+  SubProgress capProgress(progress, 0.2, 1.0);
+  const CaptureResult r = runCapture(inputs, options, capProgress);
+
+  CaptureWorkflowResult out;
+  out.headTransform = r.head.transform;
+  std::vector<std::size_t> hair;
+  for (std::size_t i = 0; i < r.isHair.size(); ++i)
+    if (r.isHair[i]) hair.push_back(i);
+  out.layers.push_back(resultLayer("hair points", in.cloud->subset(hair), LayerRole::Intermediate, false));
+  out.layers.push_back(resultLayer("cover strands", r.coverStrands, LayerRole::Intermediate, false));
+  {
+    std::vector<std::vector<Vec3f>> lines;
+    for (const StrandCluster& c : r.voting.clusters) lines.push_back(c.examplePoints);
+    out.layers.push_back(resultLayer("clusters (transformed examples)", fromPolylines(lines), LayerRole::Intermediate, false, "cluster"));
+  }
+  {
+    std::vector<std::vector<Vec3f>> lines;
+    for (const Ribbon& rb : r.synthesis.ribbons) lines.push_back(rb.centre);
+    out.layers.push_back(resultLayer("ribbons", fromPolylines(lines), LayerRole::Intermediate, false, "cluster"));
+  }
+  {
+    std::vector<std::vector<Vec3f>> lines;
+    for (const Wisp& w : r.synthesis.wisps) lines.push_back(w.centreline);
+    out.layers.push_back(resultLayer("wisps", fromPolylines(lines), LayerRole::Intermediate, false, "cluster"));
+  }
+  out.layers.push_back(resultLayer("captured strands", r.strands(), LayerRole::Result, true));
+  out.votes = inspectVotes(r, options.voting);
+  out.summary = QString("%1 cover strands, %2 votes, %3 modes, %4 clusters, %5 ribbons, %6 wisps, %7 strands")
+                    .arg(r.coverStrands.strandCount()).arg(r.voting.votes.size()).arg(r.voting.modes.size())
+                    .arg(r.voting.clusters.size()).arg(r.synthesis.ribbons.size()).arg(r.synthesis.wisps.size())
+                    .arg(r.strands().strandCount());
+  std::string db = "auto";
+  if (!everyDatabase) {
+    db.clear();
+    for (int i : in.databases) db += (db.empty() ? "" : ",") + std::to_string(i);
+  }
+  out.step = {"capture", {"--cloud", in.cloudPath.empty() ? std::string("scan.ply") : in.cloudPath, "--db", db,
+                          "--seed", std::to_string(options.seed), "--out", "capture.hair"}};
+  return out;
+}
+
+#else
+
+bool captureAvailable() { return false; }
+
+QString captureUnavailableReason() {
+  return "The chapter 3 capture pipeline (algorithms/capture/CapturePipeline.h) is not part of this build yet.";
+}
+
+CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs&, Progress&) {
+  throw std::runtime_error(captureUnavailableReason().toStdString());
+}
+
+#endif
+
+#ifdef HAIRDIG_GUI_HAS_HEADFIT
+
+bool headFitAvailable() { return true; }
+QString headFitUnavailableReason() { return {}; }
+
+SimilarityTransform fitHeadWorkflow(const PointCloud& cloud, const HeadModel& head, Progress& progress) {
+  return fitHeadToCloud(cloud, head, HeadFitOptions{}, progress).transform;
+}
+
+#else
+
+bool headFitAvailable() { return false; }
+
+QString headFitUnavailableReason() {
+  return "Automatic head fitting (algorithms/capture/HeadFitter.h) is not part of this build yet; "
+         "place the head with the nudge controls.";
+}
+
+SimilarityTransform fitHeadWorkflow(const PointCloud&, const HeadModel&, Progress&) {
+  throw std::runtime_error(headFitUnavailableReason().toStdString());
+}
+
+#endif
+
+}  // namespace hairdig

@@ -1,0 +1,141 @@
+#include "gui/HeadPanel.h"
+
+#include "model/commands/SetHeadTransformCommand.h"
+
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hairdig {
+
+namespace {
+constexpr float kDeg = float(M_PI / 180.0);
+}
+
+Eigen::Quaternionf rotationFromYawPitchRoll(const Eigen::Vector3f& d) {
+  return Eigen::Quaternionf(Eigen::AngleAxisf(d.x() * kDeg, Eigen::Vector3f::UnitY()) *
+                            Eigen::AngleAxisf(d.y() * kDeg, Eigen::Vector3f::UnitX()) *
+                            Eigen::AngleAxisf(d.z() * kDeg, Eigen::Vector3f::UnitZ()))
+      .normalized();
+}
+
+Eigen::Vector3f yawPitchRollFromRotation(const Eigen::Quaternionf& q) {
+  const Eigen::Matrix3f r = q.normalized().toRotationMatrix();
+  // R = Ry(a) Rx(b) Rz(c): r(1,2) = -sin b; r(0,2) = sin a cos b; r(2,2) = cos a cos b;
+  // r(1,0) = cos b sin c; r(1,1) = cos b cos c.
+  const float b = std::asin(std::clamp(-r(1, 2), -1.f, 1.f));
+  float a, c;
+  if (std::abs(std::cos(b)) > 1e-5f) {
+    a = std::atan2(r(0, 2), r(2, 2));
+    c = std::atan2(r(1, 0), r(1, 1));
+  } else {
+    a = std::atan2(-r(2, 0), r(0, 0));
+    c = 0;
+  }
+  return Eigen::Vector3f(a, b, c) / kDeg;
+}
+
+HeadPanel::HeadPanel(Document& doc, Push push, QWidget* parent) : QWidget(parent), doc_(doc), push_(std::move(push)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 6, 6, 6);
+  info_ = new QLabel(this);
+  info_->setWordWrap(true);
+  layout->addWidget(info_);
+  fit_ = new QPushButton("Fit head to scan", this);
+  fit_->setObjectName("fitHeadButton");
+  layout->addWidget(fit_);
+  connect(fit_, &QPushButton::clicked, this, &HeadPanel::fitRequested);
+
+  auto* form = new QFormLayout;
+  form->setLabelAlignment(Qt::AlignRight);
+  const char* labels[7] = {"Move X", "Move Y", "Move Z", "Yaw", "Pitch", "Roll", "Scale"};
+  const char* tips[7] = {"Translation along x (mm, + = the head's left)", "Translation along y (mm, + = up)",
+                         "Translation along z (mm, + = toward the face)", "Rotation about the vertical y axis (degrees)",
+                         "Rotation about x: nod (degrees)", "Rotation about z: tilt (degrees)",
+                         "Uniform scale of the head (1 = as modelled)"};
+  for (int i = 0; i < 7; ++i) {
+    auto* s = new QDoubleSpinBox(this);
+    s->setObjectName(QString("headSpin%1").arg(i));
+    s->setToolTip(tips[i]);
+    s->setKeyboardTracking(false);
+    s->setAccelerated(true);
+    if (i < 3) {
+      s->setRange(-1000, 1000);
+      s->setSingleStep(1.0);
+      s->setDecimals(1);
+      s->setSuffix(" mm");
+    } else if (i < 6) {
+      s->setRange(-180, 180);
+      s->setSingleStep(1.0);
+      s->setDecimals(1);
+      s->setSuffix(" °");
+      s->setWrapping(true);
+    } else {
+      s->setRange(0.5, 2.0);
+      s->setSingleStep(0.01);
+      s->setDecimals(3);
+      s->setValue(1.0);
+    }
+    connect(s, &QDoubleSpinBox::valueChanged, this, [this](double) {
+      if (!updating_) pushTransform();
+    });
+    spins_[std::size_t(i)] = s;
+    form->addRow(labels[i], s);
+  }
+  layout->addLayout(form);
+  reset_ = new QPushButton("Reset placement", this);
+  reset_->setToolTip("Identity transform (undoable)");
+  connect(reset_, &QPushButton::clicked, this, [this] {
+    const Layer* l = doc_.firstOfKind(LayerKind::Head);
+    if (l) push_(std::make_unique<SetHeadTransformCommand>(l->id, SimilarityTransform{}, "Reset head placement"));
+  });
+  layout->addWidget(reset_);
+  layout->addStretch(1);
+
+  observer_ = doc_.addObserver([this](const DocumentChange& c) {
+    if (c.kind != ChangeKind::LayerDisplayChanged && c.kind != ChangeKind::StrokesChanged) refresh();
+  });
+  refresh();
+}
+
+HeadPanel::~HeadPanel() { doc_.removeObserver(observer_); }
+
+void HeadPanel::refresh() {
+  const Layer* l = doc_.firstOfKind(LayerKind::Head);
+  auto head = l ? l->get<HeadModel>() : nullptr;
+  for (auto* s : spins_) s->setEnabled(head != nullptr);
+  reset_->setEnabled(head != nullptr);
+  if (!head) {
+    info_->setText("No head layer. File > New from example adds the default head.");
+    return;
+  }
+  info_->setText(QString("Placing <b>%1</b>. Nudges are undoable (Ctrl+Z).").arg(QString::fromStdString(l->name).toHtmlEscaped()));
+  const SimilarityTransform& t = head->transform;
+  const Eigen::Vector3f ypr = yawPitchRollFromRotation(t.rotation);
+  const double values[7] = {t.translation.x(), t.translation.y(), t.translation.z(), ypr.x(), ypr.y(), ypr.z(), t.scale};
+  updating_ = true;
+  for (int i = 0; i < 7; ++i) {
+    const QSignalBlocker block(spins_[std::size_t(i)]);
+    spins_[std::size_t(i)]->setValue(values[i]);
+  }
+  updating_ = false;
+}
+
+void HeadPanel::pushTransform() {
+  const Layer* l = doc_.firstOfKind(LayerKind::Head);
+  if (!l) return;
+  SimilarityTransform t;
+  t.translation = Eigen::Vector3f(float(spins_[0]->value()), float(spins_[1]->value()), float(spins_[2]->value()));
+  t.rotation = rotationFromYawPitchRoll(Eigen::Vector3f(float(spins_[3]->value()), float(spins_[4]->value()),
+                                                        float(spins_[5]->value())));
+  t.scale = float(spins_[6]->value());
+  push_(std::make_unique<SetHeadTransformCommand>(l->id, t, "Nudge head"));
+}
+
+}  // namespace hairdig

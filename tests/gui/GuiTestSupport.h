@@ -1,0 +1,34 @@
+// Helpers shared by the GUI tests: output paths, waiting for background jobs, and baseline image
+// comparison (F3D style: a missing baseline writes the candidate and fails; a mismatch writes the
+// candidate and a diff image next to it and fails).
+#pragma once
+
+#include <QImage>
+#include <QString>
+
+namespace hairdig {
+class MainWindow;
+}
+
+namespace guitest {
+
+QString outputPath(const QString& name);
+
+// Waits (processing events) until the window's job finished; returns its ok flag.
+bool waitForJob(hairdig::MainWindow& w, int timeoutMs = 60000);
+
+// Renders the viewport (forcing a fresh frame) and grabs it.
+QImage grabViewport(hairdig::MainWindow& w);
+
+struct ImageCompare {
+  bool ok = false;
+  double differingFraction = 1.0;   // pixels whose largest channel difference > channelTolerance
+  QString message;
+};
+
+// Compares with <baselines>/<name>.png: a pixel differs when a channel differs by more than
+// channelTolerance (0..255); the image passes when at most maxFraction of the pixels differ.
+ImageCompare compareWithBaseline(const QImage& image, const QString& name, int channelTolerance = 40,
+                                 double maxFraction = 0.02);
+
+}  // namespace guitest

@@ -1,0 +1,524 @@
+// The main window driven headlessly through the chapter 3 workflow: new from example (synthetic
+// hairstyle + virtual scan), picking, head nudges with undo / redo, layer display edits, cancel,
+// import / export / drag and drop, save and reload, the pipeline script reproducing the example
+// headless, crash recovery, the vote plot, and (when the capture pipeline is in the build) a run
+// of the capture with undo and redo. Viewport screenshots are compared with baselines.
+#include "GuiTestSupport.h"
+
+#include "gui/CapturePanel.h"
+#include "gui/CaptureWorkflow.h"
+#include "gui/DocumentScene.h"
+#include "gui/FileFormats.h"
+#include "gui/HeadPanel.h"
+#include "gui/JobRunner.h"
+#include "gui/LayersPanel.h"
+#include "gui/MainWindow.h"
+#include "gui/Picking.h"
+#include "gui/UndoAdapter.h"
+#include "gui/Viewport3D.h"
+#include "gui/VotePlot.h"
+#include "io/StrandIO.h"
+#include "io/json/PipelineJson.h"
+#include "model/UndoStack.h"
+#include "model/commands/SetLayerDisplayCommand.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QMimeData>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QUrl>
+#include <QtTest>
+
+#include <filesystem>
+
+using namespace hairdig;
+using namespace guitest;
+
+namespace {
+
+MainWindowOptions testOptions(const QString& recoveryDir) {
+  MainWindowOptions o;
+  o.loadDemoScene = false;
+  o.recoveryDir = recoveryDir;
+  o.autosave.intervalSeconds = 0;
+  o.autosave.editsPerSave = 0;
+  o.askRestore = [](const QString&) { return false; };
+  o.confirmDiscard = false;
+  return o;
+}
+
+ExampleSceneOptions smallExample() {
+  ExampleSceneOptions e;
+  e.preset = "wavy";
+  e.strands = 400;
+  e.seed = 3;
+  e.cameras = 8;
+  return e;
+}
+
+bool propertiesContain(QTreeWidget* t, const QString& key, const QString& valuePart) {
+  for (int i = 0; i < t->topLevelItemCount(); ++i)
+    if (t->topLevelItem(i)->text(0) == key && t->topLevelItem(i)->text(1).contains(valuePart)) return true;
+  return false;
+}
+
+// The widget position (logical pixels) of a world point in the viewport.
+QPointF project(Viewport3D* vp, const Eigen::Vector3f& p) {
+  const Eigen::Vector4d c = vp->worldToClip() * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+  return {(c.x() / c.w() + 1.0) * 0.5 * vp->width(), (1.0 - c.y() / c.w()) * 0.5 * vp->height()};
+}
+
+}  // namespace
+
+class WorkflowTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase();
+  void undoAdapterMirrorsTheModelStack();
+  void exampleWorkflowEndToEnd();
+  void cancelLeavesTheDocumentUnchanged();
+  void importExportAndDrop();
+  void crashRecoveryOffersTheAutosave();
+  void votePlotSelectsModes();
+  void captureRunUndoRedo();
+
+ private:
+  QTemporaryDir tmp_;
+};
+
+void WorkflowTest::initTestCase() { QVERIFY(tmp_.isValid()); }
+
+void WorkflowTest::undoAdapterMirrorsTheModelStack() {
+  Document doc;
+  UndoStack model(doc);
+  UndoAdapter a(model);
+  Layer l;
+  l.name = "cloud";
+  l.data = std::make_shared<const PointCloud>();
+  const LayerId id = doc.insertLayer(l);
+  for (int i = 1; i <= 5; ++i) {   // a slider drag: five display edits merge into one step
+    LayerDisplay d = doc.find(id)->display;
+    d.opacity = 1.f - 0.1f * float(i);
+    a.push(std::make_unique<SetLayerDisplayCommand>(id, d));
+  }
+  QCOMPARE(a.qtStack()->count(), 1);
+  QCOMPARE(int(model.count()), 1);
+  QCOMPARE(doc.find(id)->display.opacity, 0.5f);
+  a.qtStack()->undo();
+  QCOMPARE(doc.find(id)->display.opacity, 1.f);
+  QCOMPARE(int(model.index()), 0);
+  a.qtStack()->redo();
+  QCOMPARE(doc.find(id)->display.opacity, 0.5f);
+  // The clean state stops merging, in both stacks alike.
+  a.setClean();
+  LayerDisplay d = doc.find(id)->display;
+  d.visible = false;
+  a.push(std::make_unique<SetLayerDisplayCommand>(id, d));
+  QCOMPARE(a.qtStack()->count(), 2);
+  QCOMPARE(int(model.count()), 2);
+  a.qtStack()->setIndex(0);   // what clicking the first row of QUndoView does
+  QCOMPARE(int(model.index()), 0);
+  QVERIFY(doc.find(id)->display.visible);
+  QCOMPARE(doc.find(id)->display.opacity, 1.f);
+}
+
+void WorkflowTest::exampleWorkflowEndToEnd() {
+  const QString dir = tmp_.path() + "/workflow";
+  QDir().mkpath(dir);
+  MainWindow w(testOptions(tmp_.path() + "/recovery-a"));
+  w.resize(1440, 900);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+
+  // Capture needs a scan first (or the pipeline in the build); the tooltip says why.
+  QVERIFY(!w.captureAction()->isEnabled());
+  QVERIFY(!w.captureAction()->toolTip().isEmpty());
+
+  // New from example: head, hidden ground truth, scan; two pipeline steps.
+  const ExampleSceneOptions ex = smallExample();
+  QVERIFY(w.newFromExample(ex));
+  QVERIFY(w.isBusy());
+  QVERIFY(w.statusMessage().startsWith("generating example"));
+  QVERIFY(waitForJob(w));
+  Document& doc = w.document();
+  QCOMPARE(int(doc.layers().size()), 3);
+  const Layer* head = doc.firstOfKind(LayerKind::Head);
+  const Layer* truth = doc.firstOfKind(LayerKind::Hairstyle);
+  const Layer* scan = doc.firstOfKind(LayerKind::PointCloud);
+  QVERIFY(head && truth && scan);
+  QCOMPARE(truth->get<Hairstyle>()->strandCount(), std::size_t(ex.strands));
+  QVERIFY(!truth->display.visible);
+  QVERIFY(scan->get<PointCloud>()->size() > 1000);
+  QCOMPARE(int(doc.pipeline().size()), 2);
+  QCOMPARE(w.layersPanel()->tree()->topLevelItemCount(), 3);
+  QCOMPARE(w.captureAction()->isEnabled(), captureAvailable());
+
+  // Screenshot of the scan, front view, against the baseline (a fixed viewport size, so the
+  // baseline does not depend on the dock layout).
+  w.viewport()->setFixedSize(720, 600);
+  w.viewport()->setViewPreset(ViewPreset::Front);
+  {
+    const QImage img = grabViewport(w);
+    img.save(outputPath("gui_example_scan_front.png"));
+    w.grab().save(outputPath("gui_example_window.png"));
+    const ImageCompare c = compareWithBaseline(img, "example_scan_front");
+    QVERIFY2(c.ok, qPrintable(c.message));
+  }
+  w.viewport()->setMinimumSize(160, 120);
+  w.viewport()->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
+
+  // Picking a scan point shows its properties and highlights it.
+  {
+    const PointCloud& cloud = *scan->get<PointCloud>();
+    // A hair point facing the camera: the one with the largest z among label-0 points near x = 0.
+    std::size_t best = 0;
+    float bestZ = -1e9f;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (cloud.labels[i] == 0 && std::abs(cloud.positions[i].x()) < 30 && cloud.positions[i].z() > bestZ)
+        bestZ = cloud.positions[i].z(), best = i;
+    const QPointF at = project(w.viewport(), cloud.positions[best]);
+    QVERIFY(w.pickAt(at));
+    QVERIFY(propertiesContain(w.propertiesTree(), "layer", QString::fromStdString(scan->name)));
+    QVERIFY(propertiesContain(w.propertiesTree(), "label", "hair"));
+  }
+  // Picking the ground truth strand through the viewport click (show it first, undoably).
+  {
+    LayersPanel* lp = w.layersPanel();
+    QTreeWidgetItem* truthRow = lp->tree()->topLevelItem(doc.indexOf(truth->id));
+    truthRow->setCheckState(0, Qt::Checked);
+    QVERIFY(doc.find(truth->id)->display.visible);
+    QCOMPARE(w.undoAdapter()->qtStack()->count(), 1);
+    lp->tree()->topLevelItem(doc.indexOf(scan->id))->setCheckState(0, Qt::Unchecked);   // scan out of the way
+    QCOMPARE(w.undoAdapter()->qtStack()->count(), 2);
+    const Hairstyle& hs = *doc.find(truth->id)->get<Hairstyle>();
+    const std::size_t s = 17;
+    const Eigen::Vector3f tip = hs.points()[hs.strandEnd(s) - 1];
+    const QPointF at = project(w.viewport(), tip);
+    QTest::mouseClick(w.viewport(), Qt::LeftButton, Qt::NoModifier, at.toPoint());
+    QVERIFY(propertiesContain(w.propertiesTree(), "strand", ""));
+    QVERIFY(propertiesContain(w.propertiesTree(), "length", "mm"));
+    w.undoAdapter()->qtStack()->undo();
+    w.undoAdapter()->qtStack()->undo();
+    QVERIFY(doc.find(scan->id)->display.visible);
+    QVERIFY(!doc.find(truth->id)->display.visible);
+    QVERIFY(w.statusMessage().length() > 0);
+  }
+
+  // Head nudges: three spin-box steps merge into one undo step; undo restores the identity.
+  {
+    HeadPanel* hp = w.headPanel();
+    const int before = w.undoAdapter()->qtStack()->index();   // the redo tail is dropped by the push
+    hp->spinBox(1)->setValue(5.0);
+    hp->spinBox(1)->setValue(10.0);
+    hp->spinBox(3)->setValue(15.0);
+    QCOMPARE(w.undoAdapter()->qtStack()->count(), before + 1);
+    auto moved = doc.firstOfKind(LayerKind::Head)->get<HeadModel>();
+    QVERIFY(std::abs(moved->transform.translation.y() - 10.f) < 1e-4f);
+    const Eigen::Vector3f ypr = yawPitchRollFromRotation(moved->transform.rotation);
+    QVERIFY(std::abs(ypr.x() - 15.f) < 1e-3f);
+    // The head actor follows the model (vertices moved up by 10 mm).
+    w.undoAdapter()->qtStack()->undo();
+    QVERIFY(doc.firstOfKind(LayerKind::Head)->get<HeadModel>()->transform.isIdentity());
+    QCOMPARE(hp->spinBox(1)->value(), 0.0);
+    w.undoAdapter()->qtStack()->redo();
+    QVERIFY(std::abs(doc.firstOfKind(LayerKind::Head)->get<HeadModel>()->transform.translation.y() - 10.f) < 1e-4f);
+    QCOMPARE(hp->spinBox(1)->value(), 10.0);
+    // The Edit menu's actions carry Ctrl+Z / Ctrl+Shift+Z and drive the same history.
+    QAction* undoAct = nullptr;
+    QAction* redoAct = nullptr;
+    for (QAction* a : w.findChildren<QAction*>()) {
+      if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_Z)) undoAct = a;
+      if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)) redoAct = a;
+    }
+    QVERIFY(undoAct && redoAct);
+    QVERIFY(undoAct->text().contains("Nudge head"));
+    undoAct->trigger();
+    QVERIFY(doc.firstOfKind(LayerKind::Head)->get<HeadModel>()->transform.isIdentity());
+    redoAct->trigger();
+    QVERIFY(!doc.firstOfKind(LayerKind::Head)->get<HeadModel>()->transform.isIdentity());
+  }
+
+  // Colour mode through the layers panel.
+  {
+    auto* combo = w.layersPanel()->findChild<QComboBox*>(QString("colourMode-%1").arg(scan->id));
+    QVERIFY(combo);
+    combo->setCurrentIndex(combo->findData("scalar"));
+    QCOMPARE(doc.find(scan->id)->display.colorMode, std::string("scalar"));
+    w.undoAdapter()->qtStack()->undo();
+    QCOMPARE(doc.find(scan->id)->display.colorMode, std::string("orientation"));
+    QCOMPARE(combo->currentData().toString(), QString("orientation"));
+  }
+
+  // Save, then reload into a fresh window: same layers, data, display and pipeline.
+  const QString project = dir + "/example.hairdig";
+  QVERIFY(w.saveProjectTo(project));
+  QVERIFY(waitForJob(w));
+  QVERIFY(QFileInfo::exists(project));
+  QVERIFY(QFileInfo(project + ".d").isDir());
+  QVERIFY(w.undoAdapter()->isClean());
+  QVERIFY(!w.windowTitle().contains('*'));
+  {
+    MainWindow r(testOptions(tmp_.path() + "/recovery-b"));
+    QVERIFY(r.openProject(project));
+    QVERIFY(waitForJob(r));
+    QCOMPARE(r.document().layers().size(), doc.layers().size());
+    for (std::size_t i = 0; i < doc.layers().size(); ++i) {
+      const Layer& a = doc.layers()[i];
+      const Layer& b = r.document().layers()[i];
+      QCOMPARE(b.name, a.name);
+      QCOMPARE(b.kind(), a.kind());
+      QCOMPARE(b.display.visible, a.display.visible);
+    }
+    QCOMPARE(r.document().firstOfKind(LayerKind::Hairstyle)->get<Hairstyle>()->points(),
+             doc.firstOfKind(LayerKind::Hairstyle)->get<Hairstyle>()->points());
+    QCOMPARE(r.document().firstOfKind(LayerKind::PointCloud)->get<PointCloud>()->positions,
+             doc.firstOfKind(LayerKind::PointCloud)->get<PointCloud>()->positions);
+    QCOMPARE(r.document().firstOfKind(LayerKind::Head)->get<HeadModel>()->transform.translation,
+             doc.firstOfKind(LayerKind::Head)->get<HeadModel>()->transform.translation);
+    QCOMPARE(int(r.document().pipeline().size()), 2);
+    QCOMPARE(r.projectPath(), project);
+  }
+
+  // Save pipeline, run it headless: the script reproduces the example's ground truth exactly.
+  const QString pipeline = dir + "/pipeline.json";
+  QVERIFY(w.savePipelineTo(pipeline));
+  QCOMPARE(int(readPipelineJson(pipeline.toStdString()).size()), 2);
+  {
+    QProcess p;
+    p.start(HAIRDIG_BINARY, {"run", pipeline});
+    QVERIFY(p.waitForFinished(60000));
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    const Hairstyle headless = loadHairstyle((dir + "/" + kExampleTruthFile).toStdString());
+    QCOMPARE(headless.points(), doc.firstOfKind(LayerKind::Hairstyle)->get<Hairstyle>()->points());
+    QVERIFY(QFileInfo::exists(dir + "/" + kExampleScanFile));
+    const PointCloud cloud = importFile((dir + "/" + kExampleScanFile).toStdString()).layer.get<PointCloud>()
+                                 ? *importFile((dir + "/" + kExampleScanFile).toStdString()).layer.get<PointCloud>()
+                                 : PointCloud{};
+    QCOMPARE(cloud.positions, doc.firstOfKind(LayerKind::PointCloud)->get<PointCloud>()->positions);
+  }
+}
+
+void WorkflowTest::cancelLeavesTheDocumentUnchanged() {
+  MainWindow w(testOptions(tmp_.path() + "/recovery-c"));
+  w.show();
+  ExampleSceneOptions small = smallExample();
+  small.strands = 100;
+  QVERIFY(w.newFromExample(small));
+  QVERIFY(waitForJob(w));
+  std::vector<LayerData> before;
+  for (const Layer& l : w.document().layers()) before.push_back(l.data);
+  const int undoCount = w.undoAdapter()->qtStack()->count();
+
+  ExampleSceneOptions big = smallExample();
+  big.strands = 60000;
+  QVERIFY(w.newFromExample(big));
+  QVERIFY(!w.newFromExample(big));   // one job at a time
+  auto* cancel = w.findChild<QToolButton*>("cancelButton");
+  QVERIFY(cancel && cancel->isVisible());
+  QTest::qWait(150);
+  QSignalSpy done(&w, &MainWindow::jobFinished);
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  QVERIFY(done.wait(30000));
+  QCOMPARE(done.first().at(0).toBool(), false);
+  QCOMPARE(done.first().at(1).toString(), QString("cancelled"));
+  QVERIFY(w.statusMessage().contains("cancelled"));
+  QCOMPARE(w.document().layers().size(), before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) QVERIFY(w.document().layers()[i].data == before[i]);
+  QCOMPARE(w.undoAdapter()->qtStack()->count(), undoCount);
+  QVERIFY(!cancel->isVisible());
+}
+
+void WorkflowTest::importExportAndDrop() {
+  const QString dir = tmp_.path() + "/io";
+  QDir().mkpath(dir);
+  MainWindow w(testOptions(tmp_.path() + "/recovery-d"));
+  w.show();
+  ExampleSceneOptions small = smallExample();
+  small.strands = 120;
+  QVERIFY(w.newFromExample(small));
+  QVERIFY(waitForJob(w));
+  Document& doc = w.document();
+  const Layer* truth = doc.firstOfKind(LayerKind::Hairstyle);
+  const Layer* scan = doc.firstOfKind(LayerKind::PointCloud);
+  const Layer* head = doc.firstOfKind(LayerKind::Head);
+  const Hairstyle& hs = *truth->get<Hairstyle>();
+  QStringList written;
+  for (const char* ext : {".hair", ".data", ".obj", ".usda"}) {
+    const QString p = dir + "/strands" + ext;
+    QVERIFY(w.exportLayerTo(truth->id, p));
+    QVERIFY(waitForJob(w));
+    QVERIFY(QFileInfo::exists(p));
+    if (std::string(ext) != ".usda") written << p;
+  }
+  QVERIFY(w.exportLayerTo(scan->id, dir + "/scan.ply"));
+  QVERIFY(waitForJob(w));
+  QVERIFY(w.exportLayerTo(head->id, dir + "/head.obj"));
+  QVERIFY(waitForJob(w));
+  QVERIFY(QFileInfo::exists(dir + "/head.obj.scalp.txt"));
+  // Export to a format the kind cannot take fails with a message and writes nothing.
+  QVERIFY(w.exportLayerTo(scan->id, dir + "/scan.hair"));
+  QVERIFY(!waitForJob(w));
+  QVERIFY(w.statusMessage().contains("cannot be written"));
+  QVERIFY(!QFileInfo::exists(dir + "/scan.hair"));
+
+  // Import all of them in one undo step; .obj without faces is polylines, with faces a mesh.
+  const std::size_t layersBefore = doc.layers().size();
+  QVERIFY(w.importFiles(written + QStringList{dir + "/scan.ply", dir + "/head.obj"}));
+  QVERIFY(waitForJob(w));
+  QCOMPARE(doc.layers().size(), layersBefore + 5);
+  int strands = 0, clouds = 0, meshes = 0;
+  for (std::size_t i = layersBefore; i < doc.layers().size(); ++i) {
+    const Layer& l = doc.layers()[i];
+    if (auto h = l.get<Hairstyle>()) {
+      ++strands;
+      QCOMPARE(h->strandCount(), hs.strandCount());
+      for (std::size_t p = 0; p < hs.pointCount(); p += 97)
+        QVERIFY((h->points()[p] - hs.points()[p]).norm() < 1e-3f);   // .data is metres in float
+    }
+    clouds += l.kind() == LayerKind::PointCloud;
+    meshes += l.kind() == LayerKind::Mesh;
+  }
+  QCOMPARE(strands, 3);
+  QCOMPARE(clouds, 1);
+  QCOMPARE(meshes, 1);
+  w.undoAdapter()->qtStack()->undo();
+  QCOMPARE(doc.layers().size(), layersBefore);
+
+  // A bad file: the job fails with the reader's message; nothing is added.
+  QFile bad(dir + "/broken.hair");
+  QVERIFY(bad.open(QIODevice::WriteOnly));
+  bad.write("HAIR\x01\x00", 6);
+  bad.close();
+  QVERIFY(w.importFiles({dir + "/broken.hair"}));
+  QVERIFY(!waitForJob(w));
+  QVERIFY(w.statusMessage().contains("broken.hair"));
+  QCOMPARE(doc.layers().size(), layersBefore);
+
+  // Drag and drop of a file imports it.
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(dir + "/strands.hair")});
+  QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&w, &enter);
+  QVERIFY(enter.isAccepted());
+  QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&w, &drop);
+  QVERIFY(waitForJob(w));
+  QCOMPARE(doc.layers().size(), layersBefore + 1);
+  QCOMPARE(doc.layers().back().name, std::string("strands.hair"));
+}
+
+void WorkflowTest::crashRecoveryOffersTheAutosave() {
+  const QString recovery = tmp_.path() + "/recovery-e";
+  QString stale;
+  {
+    MainWindowOptions o = testOptions(recovery);
+    o.autosave.editsPerSave = 2;
+    MainWindow w(o);
+    ExampleSceneOptions small = smallExample();
+    small.strands = 80;
+    QVERIFY(w.newFromExample(small));
+    QVERIFY(waitForJob(w));
+    const Layer* scan = w.document().firstOfKind(LayerKind::PointCloud);
+    w.layersPanel()->tree()->topLevelItem(w.document().indexOf(scan->id))->setCheckState(0, Qt::Unchecked);
+    QCOMPARE(w.autosaver()->savesDone(), 0);
+    w.headPanel()->spinBox(0)->setValue(3.0);   // the second edit triggers an autosave
+    w.autosaver()->waitForWrite();
+    QTRY_COMPARE(w.autosaver()->savesDone(), 1);
+    QVERIFY(QFileInfo::exists(w.autosaver()->recoveryPath()));
+    // Simulate a crash: the file stays behind under a process id that no longer runs.
+    stale = recovery + "/autosave-999999.hairdig";
+    QVERIFY(QFile::rename(w.autosaver()->recoveryPath(), stale));
+    QVERIFY(QDir().rename(w.autosaver()->recoveryPath() + ".d", stale + ".d"));
+  }
+  QCOMPARE(Autosaver::staleRecoveryFiles(recovery), QStringList{stale});
+  QString asked;
+  MainWindowOptions o = testOptions(recovery);
+  o.askRestore = [&asked](const QString& path) {
+    asked = path;
+    return true;
+  };
+  MainWindow r(o);
+  QCOMPARE(asked, stale);
+  QCOMPARE(int(r.document().layers().size()), 3);
+  QVERIFY(!r.document().firstOfKind(LayerKind::PointCloud)->display.visible);
+  QVERIFY(std::abs(r.document().firstOfKind(LayerKind::Head)->get<HeadModel>()->transform.translation.x() - 3.f) < 1e-5f);
+  QVERIFY(r.windowTitle().contains('*'));   // restored work is unsaved
+  QVERIFY(Autosaver::staleRecoveryFiles(recovery).isEmpty());
+  QVERIFY(!QFileInfo::exists(stale));
+}
+
+void WorkflowTest::votePlotSelectsModes() {
+  VotePlot plot;
+  plot.resize(360, 280);
+  VotePlotData d;
+  d.title = "example 1";
+  for (int i = 0; i < 60; ++i) {
+    const int m = i % 3;
+    d.votes.emplace_back(float(m * 10) + 0.3f * float(i % 7), float(m * 5) - 0.2f * float(i % 5));
+    d.voteMode.push_back(m);
+  }
+  d.modes = {{1, 0}, {11, 5}, {21, 10}};
+  d.modeSupport = {20, 20, 20};
+  plot.setData(d);
+  plot.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&plot));
+  QSignalSpy clicked(&plot, &VotePlot::modeClicked);
+  QTest::mouseClick(&plot, Qt::LeftButton, Qt::NoModifier, plot.modePosition(2).toPoint());
+  QCOMPARE(clicked.count(), 1);
+  QCOMPARE(clicked.first().at(0).toInt(), 2);
+  QCOMPARE(plot.selectedMode(), 2);
+  // Far from every mode: no selection change.
+  QTest::mouseClick(&plot, Qt::LeftButton, Qt::NoModifier, QPoint(2, 2));
+  QCOMPARE(clicked.count(), 1);
+  plot.grab().save(outputPath("gui_vote_plot.png"));
+}
+
+void WorkflowTest::captureRunUndoRedo() {
+  if (!captureAvailable()) QSKIP("the capture pipeline is not in this build yet");
+  MainWindow w(testOptions(tmp_.path() + "/recovery-f"));
+  w.resize(1440, 900);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  QVERIFY(w.newFromExample(smallExample()));
+  QVERIFY(waitForJob(w));
+  const std::size_t before = w.document().layers().size();
+  QVERIFY(w.captureAction()->isEnabled());
+  QVERIFY(w.runCapture());
+  QVERIFY(waitForJob(w, 120000));
+  QVERIFY(w.document().layers().size() > before);
+  QCOMPARE(int(w.document().pipeline().size()), 3);
+  QCOMPARE(w.document().pipeline().back().command, std::string("capture"));
+  CapturePanel* cp = w.capturePanel();
+  QVERIFY(!cp->inspection().empty());
+  const ExampleVotes& first = cp->inspection().front();
+  QVERIFY(!first.plot.votes.empty());
+  if (!first.plot.modes.empty()) {
+    QTest::mouseClick(cp->plot(), Qt::LeftButton, Qt::NoModifier, cp->plot()->modePosition(0).toPoint());
+    QCOMPARE(cp->plot()->selectedMode(), 0);
+  }
+  const QImage img = grabViewport(w);
+  img.save(outputPath("gui_capture_result.png"));
+  w.grab().save(outputPath("gui_capture_window.png"));
+  w.undoAdapter()->qtStack()->undo();
+  QCOMPARE(w.document().layers().size(), before);
+  QCOMPARE(int(w.document().pipeline().size()), 2);
+  w.undoAdapter()->qtStack()->redo();
+  QVERIFY(w.document().layers().size() > before);
+  QCOMPARE(int(w.document().pipeline().size()), 3);
+}
+
+int runWorkflowTest(int argc, char** argv) {
+  WorkflowTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "WorkflowTest.moc"
