@@ -1,0 +1,118 @@
+// End-to-end checks of `hairdig capture`: bad input exits 2 with a clear message before any
+// database work; a sketched-example capture (thesis 3.6, no simulation needed) writes strands,
+// the votes file, the inspection folder and the report.
+#include "algorithms/synth/CaptureRig.h"
+#include "io/PointCloudPly.h"
+#include "io/StrandIO.h"
+#include "io/json/CameraJson.h"
+#include "io/json/StrokesJson.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+namespace fs = std::filesystem;
+using namespace hairdig;
+
+namespace {
+
+std::string binary() {
+  if (const char* b = std::getenv("HAIRDIG_BINARY")) return b;
+  return HAIRDIG_BINARY;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+class CaptureCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("hairdig-capcli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  int run(const std::string& args, std::string* err = nullptr) {
+    const std::string cmd = "cd '" + dir_.string() + "' && HOME='" + dir_.string() + "' '" + binary() + "' --quiet " +
+                            args + " >out.txt 2>err.txt";
+    const int status = std::system(cmd.c_str());
+    if (err) *err = slurp(dir_ / "err.txt");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(CaptureCli, BadCloudsExitTwoWithAReason) {
+  PointCloud empty;
+  writePointCloudPly((dir_ / "empty.ply").string(), empty);
+  std::string err;
+  EXPECT_EQ(run("capture --cloud empty.ply --out o.data", &err), 2);
+  EXPECT_NE(err.find("empty.ply"), std::string::npos) << err;
+  // Metres: a head-sized cloud 1000 x too small.
+  PointCloud m;
+  for (int i = 0; i < 3000; ++i) {
+    const float a = 0.01f * i;
+    m.positions.emplace_back(0.1f * std::cos(a), 0.1f * std::sin(0.7f * a), 0.1f * std::sin(a));
+    m.orientations.emplace_back(0.f, 1.f, 0.f);
+  }
+  writePointCloudPly((dir_ / "metres.ply").string(), m);
+  EXPECT_EQ(run("capture --cloud metres.ply --out o.data", &err), 2);
+  EXPECT_NE(err.find("units"), std::string::npos) << err;
+  // No orientations at all.
+  for (auto& p : m.positions) p *= 1000.f;
+  m.orientations.clear();
+  writePointCloudPly((dir_ / "noorient.ply").string(), m);
+  EXPECT_EQ(run("capture --cloud noorient.ply --out o.data", &err), 2);
+  EXPECT_NE(err.find("orientation"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "o.data"));
+  EXPECT_EQ(run("capture --cloud noorient.ply --out o.data --db nonsense", &err), 2);
+}
+
+TEST_F(CaptureCli, SketchedExamplesCaptureWritesStrandsVotesAndInspection) {
+  ASSERT_EQ(run("synth hairstyle --preset straight-long --strands 1500 --out truth.data"), 0);
+  ASSERT_EQ(run("synth scan --hairstyle truth.data --out scan.ply --outliers 0.3"), 0);
+  // Strokes: a few truth strands projected into a back camera.
+  const Hairstyle truth = loadHairstyle((dir_ / "truth.data").string());
+  const Camera cam = Camera::lookAt({0, 0, -700}, {0, -60, 0}, {0, 1, 0}, 45.0, 800, 800);
+  writeCamerasJson((dir_ / "cams.json").string(), {cam});
+  std::vector<Stroke2D> strokes;
+  for (std::size_t s = 0; s < truth.strandCount() && strokes.size() < 12; s += 97) {
+    if (truth.root(s).z() > -20.f) continue;  // visible from the back
+    Stroke2D st;
+    st.kind = StrokeKind::Example;
+    for (const auto& p : truth.strand(s)) {
+      Eigen::Vector2d px;
+      if (cam.project(p.cast<double>(), px)) st.points.push_back(px.cast<float>());
+    }
+    if (st.points.size() >= 2) strokes.push_back(st);
+  }
+  ASSERT_GE(strokes.size(), 3u);
+  writeStrokesJson((dir_ / "strokes.json").string(), strokes);
+  std::string err;
+  ASSERT_EQ(run("--report rep.json capture --cloud scan.ply --out out.hair --db sketch:strokes.json --camera cams.json "
+                "--votes votes.json --inspect insp --strands 2000",
+                &err),
+            0)
+      << err;
+  const Hairstyle out = loadHairstyle((dir_ / "out.hair").string());
+  EXPECT_GT(out.strandCount(), 1000u);
+  const auto votes = nlohmann::json::parse(slurp(dir_ / "votes.json"));
+  EXPECT_EQ(votes["format"], "hairdig-capture-votes");
+  EXPECT_FALSE(votes["examples"].empty());
+  const auto index = nlohmann::json::parse(slurp(dir_ / "insp" / "index.json"));
+  for (const auto& [k, f] : index["files"].items()) EXPECT_TRUE(fs::exists(dir_ / "insp" / f.get<std::string>())) << k;
+  const auto rep = nlohmann::json::parse(slurp(dir_ / "rep.json"));
+  bool voting = false;
+  for (const auto& s : rep["stages"]) voting = voting || s["name"] == "voting";
+  EXPECT_TRUE(voting);
+}
