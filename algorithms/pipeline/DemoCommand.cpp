@@ -2,7 +2,8 @@
 // a multi-view scan of it with outliers and body points, and a reference photo; writes them all,
 // then runs every chapter on them and prints one table against the truth:
 //   - the baseline "the scan itself" (every scan point as a 2 mm segment along its orientation);
-//   - chapter 3: capture of the scan with the simulated example databases (cached on first use);
+//   - chapter 3: capture of the scan with the simulated example databases (cached on first use),
+//     and its baseline: strands grown from the scalp through the scan's orientation field;
 //   - chapter 5: single-view modelling from the photo with strokes traced from the truth, against
 //     the default hairstyle database (built and cached on first use);
 //   - chapter 4: a synthetic three-strand braid, its scan and the braid capture (centerline error,
@@ -15,6 +16,7 @@
 #include "algorithms/braid/BraidSynthesizer.h"
 #include "algorithms/capture/CapturePipeline.h"
 #include "algorithms/capture/ExampleDatabase.h"
+#include "algorithms/capture/ScalpGrowthBaseline.h"
 #include "algorithms/common/StrandMetrics.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -188,6 +190,12 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     s.set("cover_strands", r.coverStrands.strandCount()).set("clusters", r.voting.clusters.size())
         .set("strands", r.strands().strandCount());
     addRow("capture", "capture (voting)", evaluateStrands(r.strands(), truth, eopt, sp));
+    ScalpBaselineOptions bo;
+    bo.strands = a.strands;
+    bo.seed = a.seed;
+    const Hairstyle baseline = growBaselineFromScalp(scan.cloud, r.isHair, r.head, bo, sp);
+    saveHairstyle(path("capture_baseline_strands.data"), baseline);
+    addRow("capture_scalp_growth_baseline", "baseline: scalp growth", evaluateStrands(baseline, truth, eopt, sp));
   }
 
   if (a.runs("single-view")) {
