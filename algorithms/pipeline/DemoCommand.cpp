@@ -183,7 +183,7 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     in.head = head;
     in.databases = &dbs;
     CaptureOptions o;
-    o.seed = a.seed;
+    o.seed = o.voting.seed = o.synthesis.seed = a.seed;
     SubProgress sp(ctx.progress, 0.45, 0.55, "capture");
     const CaptureResult r = runCapture(in, o, sp);
     saveHairstyle(path("capture_strands.data"), r.strands());
