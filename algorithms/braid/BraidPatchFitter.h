@@ -48,7 +48,7 @@ struct PatchFitOptions {
   float rigidityWeight = 1.f;     // non-rigid: weight keeping node affines near the identity (relative)
   int keepCandidates = 20;        // best distinct fits kept per patch (selectCandidates)
   float distinctFraction = 0.3f;  // fits whose centres are closer than this x scaled period are duplicates
-  float maxCandidateError = 32.f; // fits with a larger error are never candidates (mm^2); braids fit at 13-25, hair sheets at 38+
+  float maxCandidateError = 37.f; // fits with a larger error are never candidates (mm^2); braids fit at 13-25 (36 at -20% scale), hair sheets at 38+
   float candidateErrorRatio = 1.8f;// runBraidCapture: candidates need error <= ratio x the best error of all patches
   float typeErrorRatio = 1.3f;    // runBraidCapture: and a type whose best error is <= ratio x the best of all types
   int propagationRounds = 6;      // propagate(): rounds of shifted restarts from good fits (0 = off)
