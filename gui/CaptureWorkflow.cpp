@@ -1,15 +1,8 @@
 #include "gui/CaptureWorkflow.h"
 
-// The chapter 3 stages are used as soon as their headers are part of the build.
-#if __has_include("algorithms/capture/CapturePipeline.h")
-#define HAIRDIG_GUI_HAS_CAPTURE 1
 #include "algorithms/capture/CapturePipeline.h"
-#include "algorithms/synth/DefaultHead.h"
-#endif
-#if __has_include("algorithms/capture/HeadFitter.h")
-#define HAIRDIG_GUI_HAS_HEADFIT 1
 #include "algorithms/capture/HeadFitter.h"
-#endif
+#include "algorithms/synth/DefaultHead.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -20,8 +13,6 @@
 
 namespace hairdig {
 
-#ifdef HAIRDIG_GUI_HAS_CAPTURE
-
 namespace {
 
 // Examples shown in the vote inspector: the ones with the most votes.
@@ -29,12 +20,6 @@ constexpr std::size_t kInspectedExamples = 40;
 // A vote belongs to the nearest mode of its example when closer than this many bandwidths
 // (7-D vote space); farther votes are drawn grey.
 constexpr float kModeBasinBandwidths = 3.f;
-
-std::string cacheDir() {
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/hairdig/examples";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/hairdig/examples";
-  return ".hairdig-cache/examples";
-}
 
 Hairstyle fromPolylines(const std::vector<std::vector<Vec3f>>& lines) {
   Hairstyle h;
@@ -158,7 +143,7 @@ CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progre
   }
   SubProgress dbProgress(progress, 0.0, 0.2, "example databases");
   const std::vector<ExampleDatabase> dbs =
-      loadOrSimulateExampleDatabases(cacheDir(), params, options.databaseOptions, dbProgress);
+      loadOrSimulateExampleDatabases(defaultExampleCacheDir(), params, options.databaseOptions, dbProgress);
 
   CaptureInputs inputs;
   inputs.cloud = *in.cloud;
@@ -199,28 +184,15 @@ CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progre
   std::string db = "auto";
   if (!everyDatabase) {
     db.clear();
-    for (int i : in.databases) db += (db.empty() ? "" : ",") + std::to_string(i);
+    for (int i : in.databases) {
+      if (!db.empty()) db += ',';
+      db += std::to_string(i);
+    }
   }
   out.step = {"capture", {"--cloud", in.cloudPath.empty() ? std::string("scan.ply") : in.cloudPath, "--db", db,
                           "--seed", std::to_string(options.seed), "--out", "capture.hair"}};
   return out;
 }
-
-#else
-
-bool captureAvailable() { return false; }
-
-QString captureUnavailableReason() {
-  return "The chapter 3 capture pipeline (algorithms/capture/CapturePipeline.h) is not part of this build yet.";
-}
-
-CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs&, Progress&) {
-  throw std::runtime_error(captureUnavailableReason().toStdString());
-}
-
-#endif
-
-#ifdef HAIRDIG_GUI_HAS_HEADFIT
 
 bool headFitAvailable() { return true; }
 QString headFitUnavailableReason() { return {}; }
@@ -228,20 +200,5 @@ QString headFitUnavailableReason() { return {}; }
 SimilarityTransform fitHeadWorkflow(const PointCloud& cloud, const HeadModel& head, Progress& progress) {
   return fitHeadToCloud(cloud, head, HeadFitOptions{}, progress).transform;
 }
-
-#else
-
-bool headFitAvailable() { return false; }
-
-QString headFitUnavailableReason() {
-  return "Automatic head fitting (algorithms/capture/HeadFitter.h) is not part of this build yet; "
-         "place the head with the nudge controls.";
-}
-
-SimilarityTransform fitHeadWorkflow(const PointCloud&, const HeadModel&, Progress&) {
-  throw std::runtime_error(headFitUnavailableReason().toStdString());
-}
-
-#endif
 
 }  // namespace hairdig

@@ -26,14 +26,8 @@
 namespace hairdig {
 namespace {
 
-std::string captureCacheDir() {
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/hairdig/examples";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/hairdig/examples";
-  return ".hairdig-cache/examples";
-}
-
 struct CaptureArgs {
-  std::string cloud, out, db = "auto", cameras, votes, inspect, cache = captureCacheDir();
+  std::string cloud, out, db = "auto", cameras, votes, inspect, cache = defaultExampleCacheDir();
   std::vector<std::string> photos;
   HeadArgs head;
   std::uint64_t seed = 1;
