@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace hairdig {
@@ -17,7 +18,15 @@ template <typename T>
 class Grid3 {
  public:
   Grid3() = default;
-  Grid3(int nx, int ny, int nz, Eigen::Vector3f origin, float voxelSize, T fill = T{})
+  // The zero of T: 0 for numbers, T::Zero() for Eigen vectors (whose T{} is uninitialised).
+  static T zero() {
+    if constexpr (std::is_arithmetic_v<T>)
+      return T(0);
+    else
+      return T::Zero();
+  }
+
+  Grid3(int nx, int ny, int nz, Eigen::Vector3f origin, float voxelSize, T fill = zero())
       : nx_(nx), ny_(ny), nz_(nz), origin_(origin), voxel_(voxelSize) {
     if (nx < 0 || ny < 0 || nz < 0 || !(voxelSize > 0)) throw std::invalid_argument("Grid3: bad dimensions");
     data_.assign(static_cast<std::size_t>(nx) * ny * nz, fill);

@@ -221,7 +221,13 @@ TEST(BraidPatchFitter, RecoversAKnownPoseAndIsDeterministic) {
       maxErr = std::max(maxErr, (g.centerlines[i][k] - (R * S.cwiseProduct(patch.centerlines[i][k]) + t)).norm());
   EXPECT_LT(maxErr, 4.f);
   EXPECT_GT(f.inlierFraction, 0.5f);
-  EXPECT_LT(f.error, fitter.error(patch, FittedPatch{0, 0, S, R0, t + Vector3f(3.f, 4.f, -2.f)}, o));
+  FittedPatch shifted;
+  shifted.patch = 0;
+  shifted.start = 0;
+  shifted.scale = S;
+  shifted.rotation = R0;
+  shifted.translation = t + Vector3f(3.f, 4.f, -2.f);
+  EXPECT_LT(f.error, fitter.error(patch, shifted, o));
   EXPECT_NEAR(f.error, fitter.error(patch, f, o), 1e-3f);
 
   // Random starts: same seed => same fits, regardless of the thread count.

@@ -47,7 +47,13 @@ class BraidCli : public ::testing::Test {
 
   static Result run(const std::string& args) {
     const fs::path err = dir_ / "stderr.txt";
-    const std::string cmd = "'" + binary() + "' --quiet " + args + " >/dev/null 2>'" + err.string() + "'";
+    std::string cmd = "'";
+    cmd += binary();
+    cmd += "' --quiet ";
+    cmd += args;
+    cmd += " >/dev/null 2>'";
+    cmd += err.string();
+    cmd += "'";
     const int status = std::system(cmd.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
