@@ -5,6 +5,7 @@
 #include <QPainterPath>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 
 namespace hairdig {
@@ -104,14 +105,25 @@ void VotePlot::paintEvent(QPaintEvent*) {
   }
   float maxSupport = 1.f;
   for (float s : data_.modeSupport) maxSupport = std::max(maxSupport, s);
+  // Many modes: only the strongest kLabelledModes (and the selected one) get a number, and weak
+  // rings shrink, so the plot stays readable; every ring stays clickable.
+  constexpr std::size_t kLabelledModes = 10;
+  const bool crowded = data_.modes.size() > kLabelledModes;
+  float labelSupport = 0.f;
+  if (crowded && data_.modeSupport.size() >= data_.modes.size()) {
+    std::vector<float> sorted(data_.modeSupport.begin(), data_.modeSupport.begin() + long(data_.modes.size()));
+    std::nth_element(sorted.begin(), sorted.begin() + long(kLabelledModes - 1), sorted.end(), std::greater<float>());
+    labelSupport = sorted[kLabelledModes - 1];
+  }
   for (std::size_t m = 0; m < data_.modes.size(); ++m) {
     const float s = m < data_.modeSupport.size() ? data_.modeSupport[m] : 1.f;
-    const double radius = 7.0 + 9.0 * std::sqrt(s / maxSupport);
+    const double radius = (crowded ? 3.0 : 7.0) + (crowded ? 11.0 : 9.0) * std::sqrt(s / maxSupport);
     const QPointF c = toWidget(data_.modes[m]);
     const bool sel = int(m) == selected_;
     p.setBrush(Qt::NoBrush);
     p.setPen(QPen(sel ? QColor(255, 255, 255) : qcolor(modeColor(int(m))), sel ? 3.0 : 2.0));
     p.drawEllipse(c, radius, radius);
+    if (crowded && !sel && s < labelSupport) continue;
     p.setPen(QColor(235, 238, 242));
     p.drawText(QRectF(c.x() - 20, c.y() - radius - 16, 40, 14), Qt::AlignCenter, QString::number(m + 1));
   }
