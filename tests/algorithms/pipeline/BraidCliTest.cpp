@@ -4,6 +4,8 @@
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
 
+#include "CliTestUtil.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -17,16 +19,6 @@ namespace fs = std::filesystem;
 using namespace hairdig;
 
 namespace {
-
-std::string binary() {
-  if (const char* b = std::getenv("HAIRDIG_BINARY")) return b;
-  return HAIRDIG_BINARY;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 struct Result {
   int code = -1;
@@ -48,7 +40,7 @@ class BraidCli : public ::testing::Test {
   static Result run(const std::string& args) {
     const fs::path err = dir_ / "stderr.txt";
     std::string cmd = "'";
-    cmd += binary();
+    cmd += test::hairdigBinary();
     cmd += "' --quiet ";
     cmd += args;
     cmd += " >/dev/null 2>'";
@@ -57,7 +49,7 @@ class BraidCli : public ::testing::Test {
     const int status = std::system(cmd.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(err);
+    r.err = test::slurp(err);
     return r;
   }
   static fs::path dir_;
@@ -96,10 +88,10 @@ TEST_F(BraidCli, BraidCaptureRecoversTheCenterlines) {
   std::size_t braided = 0;
   for (int l : labels.labels) braided += l >= 0;
   EXPECT_GT(braided, 500u);
-  const auto summary = nlohmann::json::parse(slurp(o / "summary.json"));
+  const auto summary = nlohmann::json::parse(test::slurp(o / "summary.json"));
   EXPECT_EQ(summary["best_type"], "three-strand");
   EXPECT_LT(summary["evaluation"]["centerline_error_mm"].get<double>(), 3.0);
-  const auto patches = nlohmann::json::parse(slurp(o / "patches.json"));
+  const auto patches = nlohmann::json::parse(test::slurp(o / "patches.json"));
   EXPECT_EQ(patches["type_errors"][0]["type"], "three-strand");
   EXPECT_GE(patches["patches"].size(), 1u);
 }

@@ -7,6 +7,8 @@
 #include "io/json/CameraJson.h"
 #include "io/json/StrokesJson.h"
 
+#include "CliTestUtil.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -20,16 +22,6 @@ using namespace hairdig;
 
 namespace {
 
-std::string binary() {
-  if (const char* b = std::getenv("HAIRDIG_BINARY")) return b;
-  return HAIRDIG_BINARY;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 class CaptureCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -41,10 +33,10 @@ class CaptureCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   int run(const std::string& args, std::string* err = nullptr) {
-    const std::string cmd = "cd '" + dir_.string() + "' && HOME='" + dir_.string() + "' '" + binary() + "' --quiet " +
+    const std::string cmd = "cd '" + dir_.string() + "' && HOME='" + dir_.string() + "' '" + test::hairdigBinary() + "' --quiet " +
                             args + " >out.txt 2>err.txt";
     const int status = std::system(cmd.c_str());
-    if (err) *err = slurp(dir_ / "err.txt");
+    if (err) *err = test::slurp(dir_ / "err.txt");
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
   fs::path dir_;
@@ -106,12 +98,12 @@ TEST_F(CaptureCli, SketchedExamplesCaptureWritesStrandsVotesAndInspection) {
       << err;
   const Hairstyle out = loadHairstyle((dir_ / "out.hair").string());
   EXPECT_GT(out.strandCount(), 1000u);
-  const auto votes = nlohmann::json::parse(slurp(dir_ / "votes.json"));
+  const auto votes = nlohmann::json::parse(test::slurp(dir_ / "votes.json"));
   EXPECT_EQ(votes["format"], "hairdig-capture-votes");
   EXPECT_FALSE(votes["examples"].empty());
-  const auto index = nlohmann::json::parse(slurp(dir_ / "insp" / "index.json"));
+  const auto index = nlohmann::json::parse(test::slurp(dir_ / "insp" / "index.json"));
   for (const auto& [k, f] : index["files"].items()) EXPECT_TRUE(fs::exists(dir_ / "insp" / f.get<std::string>())) << k;
-  const auto rep = nlohmann::json::parse(slurp(dir_ / "rep.json"));
+  const auto rep = nlohmann::json::parse(test::slurp(dir_ / "rep.json"));
   bool voting = false;
   for (const auto& s : rep["stages"]) voting = voting || s["name"] == "voting";
   EXPECT_TRUE(voting);

@@ -9,6 +9,8 @@
 #include "io/StrandIO.h"
 #include "io/json/CameraJson.h"
 
+#include "CliTestUtil.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -25,20 +27,7 @@ using namespace hairdig;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string binary() {
-  if (const char* b = std::getenv("HAIRDIG_BINARY")) return b;
-  return HAIRDIG_BINARY;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using Result = test::CliResult;
 
 class Cli : public ::testing::Test {
  protected:
@@ -51,17 +40,7 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + binary() + "' --quiet " + args + " >'" +
-                            out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  Result run(const std::string& args) { return test::runHairdigIn(dir_, args); }
   fs::path path(const std::string& name) const { return dir_ / name; }
 
   // Writes a small ground truth once per test.
@@ -121,7 +100,7 @@ TEST_F(Cli, DataHairDataRoundTripIsExact) {
   ASSERT_EQ(r1.code, 0) << r1.err;
   Result r2 = run("convert b.hair c.data");
   ASSERT_EQ(r2.code, 0) << r2.err;
-  const std::string a = slurp(path("a.data")), c = slurp(path("c.data"));
+  const std::string a = test::slurp(path("a.data")), c = test::slurp(path("c.data"));
   ASSERT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == c) << "the .data -> .hair -> .data round trip changed bytes";
   // And the metres were read as metres: the hairstyle is head-sized in mm.
@@ -134,7 +113,7 @@ TEST_F(Cli, DataHairDataRoundTripIsExact) {
 
 TEST_F(Cli, TruncatedAndGarbageFilesExitTwoNamingTheFile) {
   synthTruth("t.hair");
-  const std::string bytes = slurp(path("t.hair"));
+  const std::string bytes = test::slurp(path("t.hair"));
   {
     std::ofstream(path("cut.hair"), std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() / 2));
     std::ofstream(path("garbage.data"), std::ios::binary) << "this is not a hairstyle at all, just text\n";
@@ -161,7 +140,7 @@ TEST_F(Cli, BadArgumentsAndUnknownCommandsExitTwo) {
 TEST_F(Cli, ReportListsStagesWithTimings) {
   Result r = run("--report r.json synth hairstyle --preset curly --strands 100 --out t.hair");
   ASSERT_EQ(r.code, 0) << r.err;
-  auto j = nlohmann::json::parse(slurp(path("r.json")));
+  auto j = nlohmann::json::parse(test::slurp(path("r.json")));
   EXPECT_EQ(j["command"], "synth");
   ASSERT_FALSE(j["stages"].empty());
   EXPECT_EQ(j["stages"][0]["name"], "synthesize hairstyle");
@@ -183,7 +162,7 @@ TEST_F(Cli, RunReplaysAPipelineAndStopsAtTheFirstFailure) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(path("job/t.hair")));
   EXPECT_TRUE(fs::exists(path("job/t.usda")));
-  auto j = nlohmann::json::parse(slurp(path("rep.json")));
+  auto j = nlohmann::json::parse(test::slurp(path("rep.json")));
   EXPECT_EQ(j["stages"].size(), 3u);   // synthesize, write, convert
   Result b = run("run job/bad.json");
   EXPECT_EQ(b.code, 2);
@@ -263,9 +242,9 @@ TEST_F(Cli, OutputsDoNotDependOnTheThreadCount) {
     ASSERT_EQ(run("--threads " + s + " synth scan --hairstyle h" + s + ".hair --out s" + s + ".ply --cameras 4 --seed 9").code, 0);
     ASSERT_EQ(run("--threads " + s + " synth photo --hairstyle h" + s + ".hair --size 128 --out p" + s + ".png").code, 0);
   }
-  EXPECT_TRUE(slurp(path("h1.hair")) == slurp(path("h2.hair")));
-  EXPECT_TRUE(slurp(path("s1.ply")) == slurp(path("s2.ply")));
-  EXPECT_TRUE(slurp(path("p1.png")) == slurp(path("p2.png")));
+  EXPECT_TRUE(test::slurp(path("h1.hair")) == test::slurp(path("h2.hair")));
+  EXPECT_TRUE(test::slurp(path("s1.ply")) == test::slurp(path("s2.ply")));
+  EXPECT_TRUE(test::slurp(path("p1.png")) == test::slurp(path("p2.png")));
 }
 
 TEST_F(Cli, SimulateDbCachesTheEighteenDatabases) {

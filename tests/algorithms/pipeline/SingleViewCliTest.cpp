@@ -9,6 +9,8 @@
 #include "io/json/CameraJson.h"
 #include "io/json/StrokesJson.h"
 
+#include "CliTestUtil.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -25,15 +27,7 @@ using namespace hairdig;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using Result = test::CliResult;
 
 class SingleViewCli : public ::testing::Test {
  protected:
@@ -50,8 +44,8 @@ class SingleViewCli : public ::testing::Test {
     const int status = std::system(cmd.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
+    r.out = test::slurp(out);
+    r.err = test::slurp(err);
     return r;
   }
   // One scene for all tests: two styles in a database folder, a truth, its photo, mask, camera, strokes.
@@ -84,19 +78,19 @@ TEST_F(SingleViewCli, WritesStrandsRetrievalLabelsAndMaps) {
   EXPECT_GT(h.strandCount(), 300u);
   EXPECT_LE(h.strandCount(), 800u);
   EXPECT_TRUE(fs::exists(dir() / "out/combined.hair"));
-  const auto ret = nlohmann::json::parse(slurp(dir() / "out/retrieved.json"));
+  const auto ret = nlohmann::json::parse(test::slurp(dir() / "out/retrieved.json"));
   ASSERT_EQ(ret["matches"].size(), 3u);
   for (const auto& m : ret["matches"]) {
     EXPECT_TRUE(fs::exists(dir() / "out" / m["strands_file"].get<std::string>()));
     EXPECT_LT(m["mean_distance_px"].get<double>(), 30.0);
   }
-  const auto labels = nlohmann::json::parse(slurp(dir() / "out/labels.json"));
+  const auto labels = nlohmann::json::parse(test::slurp(dir() / "out/labels.json"));
   const auto size = labels["size"];
   EXPECT_EQ(labels["labels"].size(), size[0].get<std::size_t>() * size[1].get<std::size_t>() * size[2].get<std::size_t>());
   for (const auto& l : labels["labels"]) ASSERT_TRUE(l.get<int>() >= 0 && l.get<int>() < 3);
   EXPECT_EQ(readPhoto((dir() / "out/orientation_preview.png").string()).width, 256);
   EXPECT_TRUE(fs::exists(dir() / "out/orientation.png"));
-  const auto rep = nlohmann::json::parse(slurp(dir() / "report.json"));
+  const auto rep = nlohmann::json::parse(test::slurp(dir() / "report.json"));
   bool sawCombination = false;
   for (const auto& s : rep["stages"]) sawCombination |= s["name"] == "combination";
   EXPECT_TRUE(sawCombination);

@@ -3,6 +3,8 @@
 #include "algorithms/volume/VolumeVdb.h"
 #include "io/StrandIO.h"
 
+#include "CliTestUtil.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,20 +20,7 @@ using namespace hairdig;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string binary() {
-  if (const char* b = std::getenv("HAIRDIG_BINARY")) return b;
-  return HAIRDIG_BINARY;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using Result = test::CliResult;
 
 class VolumeCli : public ::testing::Test {
  protected:
@@ -44,17 +33,7 @@ class VolumeCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = "cd '" + dir_.string() + "' && '" + binary() + "' --quiet " + args + " >'" +
-                            out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  Result run(const std::string& args) { return test::runHairdigIn(dir_, args); }
   fs::path path(const std::string& name) const { return dir_ / name; }
   void synth(const std::string& name, const std::string& preset, int strands, int seed = 3) {
     Result r = run("synth hairstyle --preset " + preset + " --strands " + std::to_string(strands) + " --seed " +
@@ -74,7 +53,7 @@ TEST_F(VolumeCli, VolumeRegrowEvalRoundTrip) {
   EXPECT_EQ(v.occupancy.nx(), 128);
   EXPECT_EQ(v.occupancy.ny(), 192);
   EXPECT_EQ(v.occupancy.nz(), 128);
-  const auto rep = nlohmann::json::parse(slurp(path("vol.json")));
+  const auto rep = nlohmann::json::parse(test::slurp(path("vol.json")));
   EXPECT_EQ(rep["command"], "volume");
   r = run("regrow --in hair.vdb --strands 1200 --out grown.hair");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -108,8 +87,8 @@ TEST_F(VolumeCli, PolystripsWriteObjAndAtlas) {
   synth("truth.data", "straight-short", 500);
   Result r = run("polystrips --in truth.data --out strips.obj --views 8 --image-size 96 --report ps.json");
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto atlas = nlohmann::json::parse(slurp(path("strips.json")));
-  const std::string obj = slurp(path("strips.obj"));
+  const auto atlas = nlohmann::json::parse(test::slurp(path("strips.json")));
+  const std::string obj = test::slurp(path("strips.obj"));
   std::size_t faces = 0, pos = 0;
   while ((pos = obj.find("\nf ", pos)) != std::string::npos) ++faces, ++pos;
   EXPECT_EQ(atlas["triangles"].get<std::size_t>(), faces);
