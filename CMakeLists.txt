@@ -64,17 +64,17 @@ hairdig_add_library(hairdig_io DIR io LIBS hairdig_model nlohmann_json::nlohmann
 target_compile_definitions(hairdig_io PRIVATE _USE_MATH_DEFINES)
 # algorithms/common: KD-trees, metrics, RNG, shared numerics.
 hairdig_add_library(hairdig_common DIR algorithms/common LIBS hairdig_model flann::flann_cpp TBB::tbb nlohmann_json::nlohmann_json)
-# CGAL stays behind .cpp boundaries (pimpl) so its headers never reach widely included headers.
-target_link_libraries(hairdig_common PRIVATE CGAL::CGAL)
+# CGAL and maxflow stay behind .cpp boundaries (pimpl) so their headers never reach widely included headers.
+target_link_libraries(hairdig_common PRIVATE CGAL::CGAL PkgConfig::MAXFLOW)
 # algorithms/synth: the default head, synthetic hairstyles, virtual scans and photos.
 hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_common hairdig_io TBB::tbb OpenMeshTools ${OpenCV_LIBS})
 # algorithms/capture (chapter 3) and algorithms/braid (chapter 4).
 find_package(Ceres REQUIRED)
 # algorithms/singleview (chapter 5); capture uses its 2-D orientation maps.
-hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres PkgConfig::MAXFLOW)
+hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres)
 hairdig_add_library(hairdig_capture DIR algorithms/capture LIBS hairdig_singleview hairdig_common hairdig_io TBB::tbb Ceres::ceres)
 # braid synthesis (synth braid) builds on the default head and the virtual scanner.
-hairdig_add_library(hairdig_braid DIR algorithms/braid LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb PkgConfig::MAXFLOW)
+hairdig_add_library(hairdig_braid DIR algorithms/braid LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb)
 # algorithms/volume (7.2: occupancy and flow volumes, OpenVDB) and algorithms/polystrip (6.3).
 hairdig_add_library(hairdig_volume DIR algorithms/volume LIBS hairdig_common hairdig_io TBB::tbb openvdb Imath)
 hairdig_add_library(hairdig_polystrip DIR algorithms/polystrip LIBS hairdig_volume hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS})

@@ -106,13 +106,13 @@ BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::ve
 
   // 2. Labelling (Eq. 4.3-4.5).
   progress.report(0.2, "labelling");
-  PottsGraph g;
+  MrfProblem g;
   g.nodes = int(pointOf.size());
   g.labels = L;
-  g.data.assign(std::size_t(g.nodes) * std::size_t(L), o.uncoveredCost);
+  g.unary.assign(std::size_t(g.nodes) * std::size_t(L), o.uncoveredCost);
   for (int n = 0; n < g.nodes; ++n)
     for (const Cover& c : cover[std::size_t(pointOf[n])])
-      g.data[std::size_t(n) * std::size_t(L) + std::size_t(c.label)] =
+      g.unary[std::size_t(n) * std::size_t(L) + std::size_t(c.label)] =
           std::min(o.uncoveredCost, cands[c.label].fit.error + o.pointWeight * c.term);
   {
     std::vector<Eigen::Vector3f> bp;
@@ -131,11 +131,15 @@ BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::ve
         const float c = std::abs(scan.orientations[std::size_t(pointOf[n])].normalized().dot(
             scan.orientations[std::size_t(pointOf[m])].normalized()));
         if (c < cosMin) continue;
-        g.edges.push_back({n, m});
-        g.weights.push_back(o.smoothCost);
+        g.edges.emplace_back(n, m);
       }
   }
-  const std::vector<int> labels = alphaExpansion(g, {}, o.expansion, &res.energy);
+  const double smoothCost = o.smoothCost;   // Potts E_s (Eq. 4.5)
+  g.pairwise = [smoothCost](int, int a, int b) { return a == b ? 0.0 : smoothCost; };
+  SubProgress expansionProgress(progress, 0.2, 0.5, "labelling");
+  MrfExpansionResult expansion = alphaExpansion(g, {}, o.expansion, expansionProgress);
+  res.energy = expansion.energy;
+  const std::vector<int> labels = std::move(expansion.labels);
   progress.checkCancelled();
   std::vector<int> count(static_cast<std::size_t>(L), 0);
   for (int n = 0; n < g.nodes; ++n) {
@@ -156,7 +160,7 @@ BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::ve
   for (int s = 0; s < S; ++s) selIndex[std::size_t(res.selected[s])] = s;
   std::map<std::pair<int, int>, int> labelEdges;
   for (const auto& e : g.edges) {
-    const int a = selIndex[std::size_t(labels[std::size_t(e[0])])], b = selIndex[std::size_t(labels[std::size_t(e[1])])];
+    const int a = selIndex[std::size_t(labels[std::size_t(e.first)])], b = selIndex[std::size_t(labels[std::size_t(e.second)])];
     if (a < 0 || b < 0 || a == b) continue;
     ++labelEdges[{std::min(a, b), std::max(a, b)}];
   }

@@ -8,7 +8,7 @@
 //     mean per sample) + pointWeight x the point's own distance term when covered, else
 //     uncoveredCost (100); E_s (Eq. 4.5) = smoothCost (100) for different labels on neighbours
 //     (k nearest within neighborRadiusMm whose orientations agree within neighborMaxAngleDeg).
-//     Minimised by alpha-expansion over maxflow (AlphaExpansion.h).
+//     Minimised by alpha-expansion over maxflow (common/AlphaExpansion.h).
 //  3. Selected patches: labels used by >= minLabelPoints points.
 //  4. Connection: selected patches touching in the labelling (>= minAdjacentEdges label edges, or
 //     centres closer than one scaled period with parallel axes) are adjacent; every connected
@@ -25,7 +25,7 @@
 //     orientation), smoothed along the centerline, for tubeIcpIterations.
 #pragma once
 
-#include "algorithms/braid/AlphaExpansion.h"
+#include "algorithms/common/AlphaExpansion.h"
 #include "algorithms/braid/BraidCurves.h"
 #include "algorithms/braid/BraidPatch.h"
 #include "algorithms/braid/BraidPatchFitter.h"
@@ -55,7 +55,7 @@ struct BraidStructureOptions {
   int tubeSides = 12;               // ring vertices of the output tubes
   int tubeIcpIterations = 30;       // non-rigid ICP iterations of the tube surface (0 = off)
   float tubeIcpSmoothingMm = 6.f;   // Gaussian sigma of the ring offsets along the centerline (mm)
-  AlphaExpansionOptions expansion;
+  MrfExpansionOptions expansion{5};   // passes of alpha-expansion over all labels
 };
 
 struct BraidCandidate {

@@ -1,7 +1,7 @@
 #include "algorithms/singleview/HairstyleCombination.h"
 
 #include "algorithms/common/ScalpSampler.h"
-#include "algorithms/singleview/AlphaExpansion.h"
+#include "algorithms/common/AlphaExpansion.h"
 #include "algorithms/singleview/StandardHead.h"
 #include "model/Error.h"
 

@@ -1,6 +1,5 @@
 // Braid capture (chapter 4): scale lines, alpha-expansion, patch fitting, structure analysis,
 // strand synthesis and the pipeline's error paths, on small generated inputs.
-#include "algorithms/braid/AlphaExpansion.h"
 #include "algorithms/braid/BraidCurves.h"
 #include "algorithms/braid/BraidEvaluation.h"
 #include "algorithms/braid/BraidPatch.h"
@@ -147,55 +146,6 @@ TEST(BraidScaleLines, BadLinesAreInputErrors) {
                InputError);
   EXPECT_THROW(parseScaleLinesJson(R"({"format":"hairdig-braid-scale-lines","version":1,"x":[[0,0,0],[1,0,0]],"y":[[0,0,0],[0,1,0]],"z":[[0,0,0],[0,0,1]],"w":1})", "l.json"),
                InputError);
-}
-
-TEST(AlphaExpansion, MatchesBruteForceOnSmallGraphs) {
-  for (int trial = 0; trial < 20; ++trial) {
-    Rng rng = itemRng(11, std::uint64_t(trial));
-    PottsGraph g;
-    g.nodes = 7;
-    g.labels = 3;
-    for (int i = 0; i < g.nodes * g.labels; ++i) g.data.push_back(uniform(rng, 0.f, 10.f));
-    for (int i = 0; i < g.nodes; ++i)
-      for (int j = i + 1; j < g.nodes; ++j)
-        if (uniform01(rng) < 0.4f) {
-          g.edges.push_back({i, j});
-          g.weights.push_back(uniform(rng, 0.f, 6.f));
-        }
-    double e = 0;
-    const auto lab = alphaExpansion(g, {}, {}, &e);
-    EXPECT_NEAR(e, pottsEnergy(g, lab), 1e-9);
-    double best = 1e30;
-    std::vector<int> l(7);
-    for (int code = 0; code < 2187; ++code) {
-      int c = code;
-      for (int i = 0; i < 7; ++i, c /= 3) l[i] = c % 3;
-      best = std::min(best, pottsEnergy(g, l));
-    }
-    EXPECT_GE(e, best - 1e-9);
-    EXPECT_LE(e, 2.0 * best + 1e-9);   // the expansion bound for Potts
-  }
-}
-
-TEST(AlphaExpansion, SmoothsANoisyChain) {
-  // 100 nodes in a chain, true labels 0 | 1 | 2 in thirds, 20% of the data terms flipped.
-  PottsGraph g;
-  g.nodes = 100;
-  g.labels = 3;
-  Rng rng = itemRng(2, 2);
-  for (int i = 0; i < g.nodes; ++i) {
-    int truthLabel = i * 3 / g.nodes;
-    if (uniform01(rng) < 0.2f) truthLabel = (truthLabel + 1) % 3;
-    for (int l = 0; l < 3; ++l) g.data.push_back(l == truthLabel ? 0.f : 10.f);
-    if (i + 1 < g.nodes) {
-      g.edges.push_back({i, i + 1});
-      g.weights.push_back(25.f);
-    }
-  }
-  const auto lab = alphaExpansion(g);
-  int wrong = 0;
-  for (int i = 0; i < g.nodes; ++i) wrong += lab[i] != i * 3 / g.nodes;
-  EXPECT_LE(wrong, 4);
 }
 
 TEST(BraidPatchFitter, RecoversAKnownPoseAndIsDeterministic) {

@@ -1,5 +1,5 @@
-// Alpha-expansion: exact on binary problems, monotone, within the Potts bound of brute force.
-#include "algorithms/singleview/AlphaExpansion.h"
+// Alpha-expansion (common/AlphaExpansion.h, used by Eq. 4.3 and Eq. 5.3): exact on binary problems, monotone, within the Potts bound of brute force.
+#include "algorithms/common/AlphaExpansion.h"
 
 #include "algorithms/common/Random.h"
 
@@ -117,4 +117,25 @@ TEST(AlphaExpansion, RejectsInconsistentProblems) {
   p.unary = {0, 1, 2};
   NullProgress np;
   EXPECT_THROW(alphaExpansion(p, {}, {}, np), std::invalid_argument);
+}
+
+TEST(AlphaExpansion, SmoothsANoisyChainWithPottsCosts) {
+  // 100 nodes in a chain, true labels 0 | 1 | 2 in thirds, 20% of the data terms flipped; the
+  // Potts term of Eq. 4.5 must restore the thirds.
+  MrfProblem p;
+  p.nodes = 100;
+  p.labels = 3;
+  Rng rng = itemRng(2, 2);
+  for (int i = 0; i < p.nodes; ++i) {
+    int truth = i * 3 / p.nodes;
+    if (uniform01(rng) < 0.2f) truth = (truth + 1) % 3;
+    for (int l = 0; l < 3; ++l) p.unary.push_back(l == truth ? 0.0 : 10.0);
+    if (i + 1 < p.nodes) p.edges.emplace_back(i, i + 1);
+  }
+  p.pairwise = [](int, int a, int b) { return a == b ? 0.0 : 25.0; };
+  NullProgress np;
+  const auto r = alphaExpansion(p, {}, {}, np);
+  int wrong = 0;
+  for (int i = 0; i < p.nodes; ++i) wrong += r.labels[i] != i * 3 / p.nodes;
+  EXPECT_LE(wrong, 4);
 }

@@ -1,4 +1,4 @@
-#include "algorithms/singleview/AlphaExpansion.h"
+#include "algorithms/common/AlphaExpansion.h"
 
 #include <maxflow/graph.h>
 

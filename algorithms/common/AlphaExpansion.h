@@ -1,7 +1,7 @@
 // AlphaExpansion: approximate minimisation of a multi-label pairwise MRF energy
 //   E(l) = sum_i D_i(l_i) + sum_{(i,j) in edges} V_ij(l_i, l_j)
-// by alpha-expansion moves (Boykov, Veksler, Zabih 2001; the graph-cut minimisation the thesis
-// cites for Eq. 5.3, Delong et al.). Each move solves one binary problem "keep l_i or switch to
+// by alpha-expansion moves (Boykov, Veksler, Zabih 2001; the graph-cut minimisation the thesis uses for Eq. 4.3 and
+// Eq. 5.3, Delong et al.). Each move solves one binary problem "keep l_i or switch to
 // alpha" exactly with the Boykov-Kolmogorov max-flow (maxflow::Graph<double>), using the
 // Kolmogorov-Zabih construction. Where a pair term is not submodular for the move
 // (V(a,b) > V(a,alpha) + V(alpha,b), e.g. the 0/5/100 costs of Eq. 5.5 between three
