@@ -1,6 +1,7 @@
 #include "algorithms/synth/HairstyleSynthesizer.h"
 
 #include "algorithms/common/MeshDistance.h"
+#include "algorithms/synth/DefaultHead.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
 #include "model/Error.h"
@@ -684,6 +685,15 @@ Hairstyle synthesizeHairstyle(const HeadModel& head, const HairstyleSynthOptions
   for (std::size_t i = 0; i <= options.strands; ++i) offsets[i] = std::uint32_t(i * n);
   out.assign(std::move(points), std::move(offsets));
   return out;
+}
+
+Hairstyle synthesizePreset(const std::string& preset, std::size_t strands, std::uint64_t seed) {
+  HairstyleSynthOptions o;
+  o.preset = preset;
+  o.strands = strands;
+  o.seed = seed;
+  NullProgress np;
+  return synthesizeHairstyle(defaultHead(), o, np);
 }
 
 }  // namespace hairdig

@@ -68,6 +68,9 @@ std::vector<std::string> hairstylePresetNames();
 // Reports progress and polls cancellation (CancelledError).
 Hairstyle synthesizeHairstyle(const HeadModel& head, const HairstyleSynthOptions& options, Progress& progress);
 
+// A preset with its default parameters on the default head (tests, benchmarks, examples).
+Hairstyle synthesizePreset(const std::string& preset, std::size_t strands, std::uint64_t seed = 1);
+
 // The band point used for the ponytail preset on this head (local frame), see ponytailBand.
 Eigen::Vector3f defaultPonytailBand(const HeadModel& head);
 

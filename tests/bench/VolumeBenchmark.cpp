@@ -29,11 +29,7 @@ const Hairstyle& style10k(const std::string& preset) {
   static std::map<std::string, Hairstyle> cache;
   auto it = cache.find(preset);
   if (it != cache.end()) return it->second;
-  NullProgress p;
-  HairstyleSynthOptions o;
-  o.preset = preset;
-  o.strands = 10000;
-  return cache[preset] = synthesizeHairstyle(defaultHead(), o, p);
+  return cache[preset] = synthesizePreset(preset, 10000);
 }
 
 const HairVolume& volumeOf(const std::string& preset) {

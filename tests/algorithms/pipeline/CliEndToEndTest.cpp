@@ -29,28 +29,13 @@ namespace {
 
 using Result = test::CliResult;
 
-class Cli : public ::testing::Test {
+class Cli : public test::CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hairdig-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result run(const std::string& args) { return test::runHairdigIn(dir_, args); }
-  fs::path path(const std::string& name) const { return dir_ / name; }
-
+  Cli() : CliFixture("hairdig-cli") {}
   // Writes a small ground truth once per test.
   void synthTruth(const std::string& name, const std::string& preset = "wavy", int strands = 400) {
-    Result r = run("synth hairstyle --preset " + preset + " --strands " + std::to_string(strands) +
-                   " --seed 3 --out " + name);
-    ASSERT_EQ(r.code, 0) << r.err;
+    synthHairstyle(name, preset, strands);
   }
-
-  fs::path dir_;
 };
 
 double f1At(const nlohmann::json& j, int i) { return j["thresholds"][i]["f1"].get<double>(); }

@@ -10,6 +10,8 @@
 #include <iterator>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
+#include <utility>
 
 namespace hairdig::test {
 
@@ -51,5 +53,35 @@ inline CliResult runHairdigIn(const std::filesystem::path& dir, const std::strin
   r.err = slurp(err);
   return r;
 }
+
+// A fresh working folder per test, named after the prefix, the test and the process, removed
+// afterwards; run() executes one command line in it.
+class CliFixture : public ::testing::Test {
+ protected:
+  explicit CliFixture(std::string prefix) : prefix_(std::move(prefix)) {}
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           (prefix_ + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
+            std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  CliResult run(const std::string& args) { return runHairdigIn(dir_, args); }
+  std::filesystem::path path(const std::string& name) const { return dir_ / name; }
+
+  // `synth hairstyle` ground truth written to `name` in the folder.
+  void synthHairstyle(const std::string& name, const std::string& preset, int strands, int seed = 3) {
+    const CliResult r = run("synth hairstyle --preset " + preset + " --strands " + std::to_string(strands) +
+                            " --seed " + std::to_string(seed) + " --out " + name);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+
+  std::filesystem::path dir_;
+
+ private:
+  std::string prefix_;
+};
 
 }  // namespace hairdig::test

@@ -35,19 +35,7 @@ class SingleViewCli : public ::testing::Test {
     static const fs::path d = fs::temp_directory_path() / ("hairdig-svcli-" + std::to_string(::getpid()));
     return d;
   }
-  static Result run(const std::string& args) {
-    const char* b = std::getenv("HAIRDIG_BINARY");
-    const std::string bin = b ? b : HAIRDIG_BINARY;
-    const fs::path out = dir() / "stdout.txt", err = dir() / "stderr.txt";
-    const std::string cmd = "cd '" + dir().string() + "' && '" + bin + "' --quiet " + args + " >'" + out.string() +
-                            "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = test::slurp(out);
-    r.err = test::slurp(err);
-    return r;
-  }
+  static Result run(const std::string& args) { return test::runHairdigIn(dir(), args); }
   // One scene for all tests: two styles in a database folder, a truth, its photo, mask, camera, strokes.
   static void SetUpTestSuite() {
     fs::remove_all(dir());

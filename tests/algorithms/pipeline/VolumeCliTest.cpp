@@ -22,31 +22,15 @@ namespace {
 
 using Result = test::CliResult;
 
-class VolumeCli : public ::testing::Test {
+class VolumeCli : public test::CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hairdig-volcli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result run(const std::string& args) { return test::runHairdigIn(dir_, args); }
-  fs::path path(const std::string& name) const { return dir_ / name; }
-  void synth(const std::string& name, const std::string& preset, int strands, int seed = 3) {
-    Result r = run("synth hairstyle --preset " + preset + " --strands " + std::to_string(strands) + " --seed " +
-                   std::to_string(seed) + " --out " + name);
-    ASSERT_EQ(r.code, 0) << r.err;
-  }
-  fs::path dir_;
+  VolumeCli() : CliFixture("hairdig-volcli") {}
 };
 
 }  // namespace
 
 TEST_F(VolumeCli, VolumeRegrowEvalRoundTrip) {
-  synth("truth.data", "wavy", 1200);
+  synthHairstyle("truth.data", "wavy", 1200);
   Result r = run("volume --in truth.data --out hair.vdb --report vol.json");
   ASSERT_EQ(r.code, 0) << r.err;
   const HairVolume v = readHairVolumeVdb(path("hair.vdb").string());
@@ -65,7 +49,7 @@ TEST_F(VolumeCli, VolumeRegrowEvalRoundTrip) {
 }
 
 TEST_F(VolumeCli, ResolutionOptionAndBadInput) {
-  synth("truth.data", "straight-short", 300);
+  synthHairstyle("truth.data", "straight-short", 300);
   Result r = run("volume --in truth.data --out small.vdb --res 32,48,32");
   ASSERT_EQ(r.code, 0) << r.err;
   const HairVolume v = readHairVolumeVdb(path("small.vdb").string());
@@ -84,7 +68,7 @@ TEST_F(VolumeCli, ResolutionOptionAndBadInput) {
 }
 
 TEST_F(VolumeCli, PolystripsWriteObjAndAtlas) {
-  synth("truth.data", "straight-short", 500);
+  synthHairstyle("truth.data", "straight-short", 500);
   Result r = run("polystrips --in truth.data --out strips.obj --views 8 --image-size 96 --report ps.json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto atlas = nlohmann::json::parse(test::slurp(path("strips.json")));
@@ -104,8 +88,8 @@ TEST_F(VolumeCli, PolystripsWriteObjAndAtlas) {
 }
 
 TEST_F(VolumeCli, InterpolateThroughSavedSpaceAndDirect) {
-  synth("A.data", "straight-long", 400, 2);
-  synth("B.data", "bob-bangs", 400, 2);
+  synthHairstyle("A.data", "straight-long", 400, 2);
+  synthHairstyle("B.data", "bob-bangs", 400, 2);
   Result r = run("interpolate A.data B.data --t 0.5 --out C.data --synthetic-seeds 0 --save-space space.bin --report ip.json");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_GE(loadHairstyle(path("C.data").string()).strandCount(), 300u);

@@ -17,21 +17,8 @@
 namespace fs = std::filesystem;
 using namespace hairdig;
 
-namespace {
-
-Hairstyle preset(const std::string& name, std::size_t strands, std::uint64_t seed = 1) {
-  HairstyleSynthOptions o;
-  o.preset = name;
-  o.strands = strands;
-  o.seed = seed;
-  NullProgress np;
-  return synthesizeHairstyle(defaultHead(), o, np);
-}
-
-}  // namespace
-
 TEST(Polystrips, EveryStrandCoveredOnceLongestFirst) {
-  const Hairstyle h = preset("straight-short", 1500);
+  const Hairstyle h = synthesizePreset("straight-short", 1500);
   NullProgress np;
   const std::vector<Polystrip> strips = buildPolystrips(h, PolystripOptions{}, np);
   ASSERT_FALSE(strips.empty());
@@ -60,7 +47,7 @@ TEST(Polystrips, EveryStrandCoveredOnceLongestFirst) {
 }
 
 TEST(Polystrips, AverageOfAStripWithItselfIsItself) {
-  const Hairstyle h = preset("wavy", 200);
+  const Hairstyle h = synthesizePreset("wavy", 200);
   NullProgress np;
   const std::vector<Polystrip> strips = buildPolystrips(h, PolystripOptions{}, np);
   const Polystrip avg = averagePolystrips(strips[0], strips[0], strips[0].center.size());
@@ -70,7 +57,7 @@ TEST(Polystrips, AverageOfAStripWithItselfIsItself) {
 }
 
 TEST(PolystripPatching, CoverageIncreasesWithPatching) {
-  const Hairstyle h = preset("straight-short", 600);
+  const Hairstyle h = synthesizePreset("straight-short", 600);
   NullProgress np;
   std::vector<Polystrip> strips = buildPolystrips(h, PolystripOptions{}, np);
   const std::size_t before = strips.size();
@@ -91,7 +78,7 @@ TEST(PolystripPatching, CoverageIncreasesWithPatching) {
 }
 
 TEST(PolystripExport, MeshUvsObjAndAtlasAgree) {
-  const Hairstyle h = preset("bob-bangs", 300);
+  const Hairstyle h = synthesizePreset("bob-bangs", 300);
   NullProgress np;
   const std::vector<Polystrip> strips = buildPolystrips(h, PolystripOptions{}, np);
   const PolystripAtlasOptions ao;
@@ -132,7 +119,7 @@ TEST(PolystripExperiment, AllPresets) {
   if (!std::getenv("HAIRDIG_POLY_EXPERIMENT")) GTEST_SKIP();
   const std::size_t n = std::getenv("N") ? std::atoi(std::getenv("N")) : 3000;
   for (const std::string& p : hairstylePresetNames()) {
-    const Hairstyle h = preset(p, n);
+    const Hairstyle h = synthesizePreset(p, n);
     NullProgress np;
     auto t0 = std::chrono::steady_clock::now();
     std::vector<Polystrip> strips = buildPolystrips(h, PolystripOptions{}, np);

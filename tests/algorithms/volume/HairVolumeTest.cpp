@@ -21,15 +21,6 @@ using namespace hairdig;
 
 namespace {
 
-Hairstyle preset(const std::string& name, std::size_t strands, std::uint64_t seed = 1) {
-  HairstyleSynthOptions o;
-  o.preset = name;
-  o.strands = strands;
-  o.seed = seed;
-  NullProgress np;
-  return synthesizeHairstyle(defaultHead(), o, np);
-}
-
 double f1At4(const Hairstyle& pred, const Hairstyle& truth) {
   NullProgress np;
   EvalOptions eo;
@@ -95,7 +86,7 @@ TEST(DistanceTransform, MatchesBruteForce) {
 }
 
 TEST(HairVolume, OccupancyContainsStrandsAndIsClosed) {
-  const Hairstyle truth = preset("straight-short", 1500);
+  const Hairstyle truth = synthesizePreset("straight-short", 1500);
   NullProgress np;
   const HairVolume vol = buildHairVolume(truth, HairVolumeOptions{}, np);
   ASSERT_EQ(vol.occupancy.nx(), 128);
@@ -130,10 +121,10 @@ TEST(HairVolume, RejectsBadOptionsAndEmptyStyles) {
   EXPECT_THROW(buildHairVolume(Hairstyle{}, HairVolumeOptions{}, np), InputError);
   HairVolumeOptions o;
   o.resolution = {0, 10, 10};
-  EXPECT_THROW(buildHairVolume(preset("straight-short", 10), o, np), InputError);
+  EXPECT_THROW(buildHairVolume(synthesizePreset("straight-short", 10), o, np), InputError);
   o = HairVolumeOptions{};
   o.surfaceOffsetMm = o.closingRadiusMm;
-  EXPECT_THROW(buildHairVolume(preset("straight-short", 10), o, np), InputError);
+  EXPECT_THROW(buildHairVolume(synthesizePreset("straight-short", 10), o, np), InputError);
 }
 
 TEST_F(VolumeFiles, VdbWriteReadIsIdentity) {
@@ -185,7 +176,7 @@ TEST_F(VolumeFiles, VdbReaderRejectsBadFiles) {
 TEST(Regrow, RoundTripF1OnPresets) {
   // strands -> volume -> regrown strands, at the default 128 x 192 x 128 (thesis 7.2).
   for (const std::string p : {"wavy", "bob-bangs"}) {
-    const Hairstyle truth = preset(p, 1500);
+    const Hairstyle truth = synthesizePreset(p, 1500);
     NullProgress np;
     const HairVolume vol = buildHairVolume(truth, HairVolumeOptions{}, np);
     const Hairstyle grown = regrowStrands(vol, defaultHead(), defaultRegrow(1500), np);
@@ -195,7 +186,7 @@ TEST(Regrow, RoundTripF1OnPresets) {
 }
 
 TEST(Regrow, AnyNumberOfStrandsDeterministic) {
-  const Hairstyle truth = preset("straight-short", 800);
+  const Hairstyle truth = synthesizePreset("straight-short", 800);
   NullProgress np;
   HairVolumeOptions o;
   o.resolution = {64, 96, 64};
@@ -213,7 +204,7 @@ TEST(Regrow, AnyNumberOfStrandsDeterministic) {
 }
 
 TEST_F(VolumeFiles, RegrowFromFileEqualsRegrowInMemory) {
-  const Hairstyle truth = preset("bob-bangs", 600);
+  const Hairstyle truth = synthesizePreset("bob-bangs", 600);
   NullProgress np;
   HairVolumeOptions o;
   o.resolution = {64, 96, 64};
@@ -228,7 +219,7 @@ TEST(VolumeExperiment, RoundTripAllPresets) {
   if (!std::getenv("HAIRDIG_VOLUME_EXPERIMENT")) GTEST_SKIP();
   const std::size_t n = std::getenv("N") ? std::atoi(std::getenv("N")) : 3000;
   for (const std::string& p : hairstylePresetNames()) {
-    const Hairstyle truth = preset(p, n);
+    const Hairstyle truth = synthesizePreset(p, n);
     NullProgress np;
     auto t0 = std::chrono::steady_clock::now();
     HairVolume vol = buildHairVolume(truth, HairVolumeOptions{}, np);
@@ -245,7 +236,7 @@ TEST(VolumeExperiment, RoundTripAllPresets) {
 
 TEST(VolumeExperiment, Timing) {
   if (!std::getenv("HAIRDIG_VOLUME_EXPERIMENT")) GTEST_SKIP();
-  const Hairstyle truth = preset("wavy", 10000);
+  const Hairstyle truth = synthesizePreset("wavy", 10000);
   NullProgress np;
   HairVolumeOptions o;
   auto t0 = std::chrono::steady_clock::now();

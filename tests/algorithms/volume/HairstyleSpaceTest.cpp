@@ -26,10 +26,7 @@ const Styles& styles() {
     Styles s;
     NullProgress np;
     for (const std::string& p : hairstylePresetNames()) {
-      HairstyleSynthOptions o;
-      o.preset = p;
-      o.strands = 400;
-      s.hair.push_back(synthesizeHairstyle(defaultHead(), o, np));
+      s.hair.push_back(synthesizePreset(p, 400));
       s.volumes.push_back(spaceVolume(s.hair.back(), HairstyleSpaceOptions{}, np));
       s.names.push_back(p);
     }
