@@ -80,6 +80,8 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
       }
     return best;
   };
+  res.stageSeconds["fitting_starts"] = since(t0);
+  auto tsub = std::chrono::steady_clock::now();
   // Scale calibration: the best distinct fits of the best type, refitted with their scale times
   // each factor; the factor of least mean error corrects the estimate of every patch.
   if (opt.calibrateScale && !opt.calibrationFactors.empty()) {
@@ -93,12 +95,14 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
     any.keepCandidates = std::max(1, opt.calibrationFits);
     std::vector<std::pair<int, FittedPatch>> probes;   // (patch, fit)
     for (int p = 0; p < P; ++p)
-      if (keyOf[std::size_t(p)] == bestKey)
+      if (keyOf[std::size_t(p)] == bestKey && !res.database[std::size_t(p)].tail)
         for (auto& f : selectCandidates(allFits[std::size_t(p)], res.database[std::size_t(p)], any))
           probes.emplace_back(p, std::move(f));
     std::sort(probes.begin(), probes.end(), [](const auto& a, const auto& b) {
       return a.second.error != b.second.error ? a.second.error < b.second.error : a.first < b.first;
     });
+    const float probeLimit = probes.empty() ? 0.f : opt.calibrationErrorRatio * probes.front().second.error;
+    while (!probes.empty() && probes.back().second.error > probeLimit) probes.pop_back();
     if (int(probes.size()) > opt.calibrationFits) probes.resize(std::size_t(opt.calibrationFits));
     const std::size_t F = opt.calibrationFactors.size();
     std::vector<float> err(probes.size() * F, 0.f);
@@ -150,15 +154,21 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
       }
     }
   }
+  res.stageSeconds["fitting_calibration"] = since(tsub);
+  tsub = std::chrono::steady_clock::now();
   std::map<std::string, float> typeBest = bestPerKey();
   float globalBest = std::numeric_limits<float>::infinity();
   for (const auto& [k, v] : typeBest) globalBest = std::min(globalBest, v);
   // Candidates: the best distinct fits of every patch within candidateErrorRatio of the best fit.
   PatchFitOptions co = fo;
   co.maxCandidateError = std::min(fo.maxCandidateError, fo.candidateErrorRatio * globalBest);
+  std::string bestKey;
+  for (const auto& [k, v] : typeBest)
+    if (bestKey.empty() || v < typeBest[bestKey]) bestKey = k;
   for (int p = 0; p < P; ++p) {
     const BraidPatch& patch = res.database[std::size_t(p)];
-    if (typeBest[keyOf[std::size_t(p)]] > fo.typeErrorRatio * globalBest) {
+    if (typeBest[keyOf[std::size_t(p)]] > fo.typeErrorRatio * globalBest ||
+        (opt.singleType && keyOf[std::size_t(p)] != bestKey)) {
       allFits[std::size_t(p)].clear();
       continue;
     }
@@ -168,21 +178,34 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
     auto more = fitter.propagate(patch, p, allFits[std::size_t(p)], limit, fo, sub);
     for (auto& f : more) allFits[std::size_t(p)].push_back(std::move(f));
   }
+  res.stageSeconds["fitting_propagation"] = since(tsub);
+  tsub = std::chrono::steady_clock::now();
+  std::vector<FittedPatch> chosen;
   for (int p = 0; p < P; ++p) {
     const BraidPatch& patch = res.database[std::size_t(p)];
     PatchFitOptions po = co;
     if (patch.tail) po.maxCandidateError = std::min(fo.maxCandidateError, fo.tailCandidateErrorRatio * globalBest);
-    for (auto& f : selectCandidates(std::move(allFits[std::size_t(p)]), patch, po)) {
-      BraidCandidate c;
-      c.geometry = fittedGeometry(patch, f);
-      c.fit = std::move(f);
-      c.type = patch.type;
-      c.name = patch.name;
-      c.period = (patch.period > 0.f ? patch.period : patch.scale.y()) * c.fit.scale.y();
-      c.evidence = fitter.evidence(patch, c.fit, fo);
-      res.candidates.push_back(std::move(c));
-    }
+    for (auto& f : selectCandidates(std::move(allFits[std::size_t(p)]), patch, po)) chosen.push_back(std::move(f));
   }
+  // Polish: ICP continued from each candidate's pose while that lowers its error.
+  res.candidates.resize(chosen.size());
+  tbb::parallel_for(std::size_t(0), chosen.size(), [&](std::size_t k) {
+    FittedPatch f = std::move(chosen[k]);
+    const BraidPatch& patch = res.database[std::size_t(f.patch)];
+    for (int round = 0; round < opt.polishRounds; ++round) {
+      FittedPatch g = fitter.refitScaled(patch, f, 1.f, fo);
+      if (!(g.error < f.error)) break;
+      f = std::move(g);
+    }
+    BraidCandidate& c = res.candidates[k];
+    c.geometry = fittedGeometry(patch, f);
+    c.type = patch.type;
+    c.name = patch.name;
+    c.period = (patch.period > 0.f ? patch.period : patch.scale.y()) * f.scale.y();
+    c.evidence = fitter.evidence(patch, f, fo);
+    c.fit = std::move(f);
+  });
+  res.stageSeconds["fitting_polish"] = since(tsub);
   // No-braid test: the candidates must explain the orientations better than straight hair.
   {
     BraidCandidate bestRejected;
@@ -236,6 +259,7 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
     const HeadModel& head = in.head ? *in.head : defaultHead();
     res.strands = synthesizeBraidStrands(fitter.scan(), res.structure.covered, res.structure.curves, head, st, sub);
     res.stageSeconds["strands"] = since(t0);
+    for (const auto& [k, v] : res.strands.stageSeconds) res.stageSeconds["strands_" + k] = v;
   }
   progress.report(1.0, "braid capture done");
   return res;

@@ -45,7 +45,7 @@ struct BraidOptions {
   bool tailPatches = true;                // add a tail patch per patch (section 4.4)
   float scaleFactor = 1.f;                // multiplies the scale-line estimate (robustness tests, Fig. 4.11)
   // Scale calibration (our addition, for the robustness of Fig. 4.11 beyond the 0.9-1.1 jitter):
-  // the calibrationFits best distinct fits of the best type are refitted with their scale times
+  // the calibrationFits best distinct fits of the best type's regular patch are refitted with their scale times
   // every factor; when the factor of least mean Eq. 4.2 error is not 1, the best distinct fits of
   // every patch are refitted with it and join the fits (candidates, type errors, propagation);
   // when it differs from 1 by more than fit.scaleJitter, the types fitting within typeErrorRatio
@@ -55,9 +55,23 @@ struct BraidOptions {
   // x the straight-hair term. Measured: braid fits 0.2-0.46 (the worst at the braid's start),
   // fits on unbraided scans 5+ (straight), 1.3+ (wavy).
   float braidEvidenceRatio = 0.75f;
+  // One braid type per scan: the structure analysis (labels, connection, tubes) uses only the
+  // patches (regular and tail) of the type with the lowest fitting error (Fig. 4.10). Patches of
+  // different strand counts cannot be connected strand by strand: on a fishtail scan the Dutch
+  // 5-strand patches fit within typeErrorRatio (21 vs 26 mm^2) and, mixed into the labelling, cut
+  // its 7 strands into pieces. false = every type within fit.typeErrorRatio competes in the labelling.
+  bool singleType = true;
+  // Polish (our addition): every candidate's ICP (rigid + non-rigid) is restarted from its own
+  // pose up to polishRounds times while that lowers its Eq. 4.2 error; 30 + 30 iterations from a
+  // random start leave the fits short of convergence (a second round lowers 21-25 to ~19 mm^2).
+  int polishRounds = 2;
   bool calibrateScale = true;
   std::vector<float> calibrationFactors = {0.8f, 0.87f, 0.93f, 1.f, 1.07f, 1.15f, 1.25f};
   int calibrationFits = 6;
+  // Only fits of the best type's regular (untapered) patch within this ratio of its best error
+  // probe the scale: a tail patch prefers a larger scale wherever it sits (its end is half as
+  // wide), and poor fits elsewhere (on the scalp) do not change with the scale.
+  float calibrationErrorRatio = 1.5f;
   ScaleLineCheckOptions scaleCheck;
   PatchFitOptions fit;
   BraidStructureOptions structure;

@@ -6,6 +6,7 @@
 #include "algorithms/common/OrientationField.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
+#include "algorithms/synth/DefaultHead.h"
 
 #include <Eigen/Geometry>
 #include <tbb/parallel_for.h>
@@ -29,10 +30,9 @@ StrandGrowerOptions BraidStrandOptions::defaultGrow() {
 
 namespace {
 
-struct TubeRef {
-  int line;   // global centerline index
-  int braid, local;
-};
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 }  // namespace
 
@@ -99,12 +99,14 @@ BraidStrandResult synthesizeBraidStrands(const PointCloud& scan, const std::vect
   all.min().array() -= 20.f;
   all.max().array() += 20.f;
 
+  auto t0 = std::chrono::steady_clock::now();
   progress.report(0.0, "orientation field");
   OrientationFieldOptions co;
   co.voxelMm = o.coarseVoxelMm;
   co.directed = false;
   NullProgress quiet;
   const OrientationField coarse = buildOrientationField(cp, cd, cw, all, co, quiet);
+  res.stageSeconds["coarse_field"] = since(t0);
   progress.checkCancelled();
   OrientationField fine;
   if (!braidBox.isEmpty()) {
@@ -112,36 +114,63 @@ BraidStrandResult synthesizeBraidStrands(const PointCloud& scan, const std::vect
     OrientationFieldOptions fo;
     fo.voxelMm = o.braidVoxelMm;
     fo.directed = false;
-    const auto t0 = std::chrono::steady_clock::now();
+    t0 = std::chrono::steady_clock::now();
     fine = buildOrientationField(fp, fd, fw, fineBox, fo, quiet);
-    res.braidFieldSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.braidFieldSeconds = since(t0);
+    res.stageSeconds["fine_field"] = res.braidFieldSeconds;
     res.braidFieldCells = {fine.direction.nx(), fine.direction.ny(), fine.direction.nz()};
   }
   progress.checkCancelled();
 
   // Occupancy over the coarse grid and the head's signed distance.
   progress.report(0.35, "occupancy and head distance");
+  t0 = std::chrono::steady_clock::now();
   const KdTree3 scanTree(scan.positions);
   const KdTree3 tubeTree(cvert);
   ScalarGrid occ(coarse.direction.nx(), coarse.direction.ny(), coarse.direction.nz(), coarse.direction.origin(),
                  coarse.direction.voxelSize(), 0.f);
-  tbb::parallel_for(0, occ.nz(), [&](int z) {
-    for (int y = 0; y < occ.ny(); ++y)
-      for (int x = 0; x < occ.nx(); ++x) {
-        const Vec3f c = occ.cellCenter(x, y, z);
-        float d = 0;
-        scanTree.nearest(c, &d);
-        float dt = std::numeric_limits<float>::infinity();
-        if (!tubeTree.empty()) tubeTree.nearest(c, &dt);
-        occ.at(x, y, z) = (d <= o.occupancyRadiusMm || dt <= 2.f * maxR + o.braidPaddingMm) ? 1.f : 0.f;
-      }
-  });
-  const MeshDistance headDist(head.worldMesh());
-  const ScalarGrid headSdf = signedDistanceGrid(headDist, all, o.coarseVoxelMm, quiet);
+  // A cell is occupied when a scan point lies within occupancyRadiusMm of its centre or a tube
+  // vertex within 2 maxR + braidPaddingMm: every point marks the cells of its ball (the same test as
+  // a nearest-point query per cell, at a fraction of the cost).
+  const auto splat = [&occ](const std::vector<Vec3f>& pts, float radius) {
+    const float v = occ.voxelSize(), r2 = radius * radius;
+    const Vec3f& org = occ.origin();
+    for (const Vec3f& p : pts) {
+      const Vec3f lo = (p.array() - radius - org.array()) / v, hi = (p.array() + radius - org.array()) / v;
+      const int x0 = std::max(0, int(std::ceil(lo.x()))), x1 = std::min(occ.nx() - 1, int(std::floor(hi.x())));
+      const int y0 = std::max(0, int(std::ceil(lo.y()))), y1 = std::min(occ.ny() - 1, int(std::floor(hi.y())));
+      const int z0 = std::max(0, int(std::ceil(lo.z()))), z1 = std::min(occ.nz() - 1, int(std::floor(hi.z())));
+      for (int z = z0; z <= z1; ++z)
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x)
+            if ((occ.cellCenter(x, y, z) - p).squaredNorm() <= r2) occ.at(x, y, z) = 1.f;
+    }
+  };
+  splat(scan.positions, o.occupancyRadiusMm);
+  splat(cvert, 2.f * maxR + o.braidPaddingMm);
+  res.stageSeconds["occupancy"] = since(t0);
+  t0 = std::chrono::steady_clock::now();
+  ScalarGrid headSdf;
+  if (o.analyticDefaultHead && &head == &defaultHead()) {
+    const Vec3f ext = all.sizes();
+    const float v = o.coarseVoxelMm;
+    headSdf = ScalarGrid(int(std::ceil(ext.x() / v)) + 1, int(std::ceil(ext.y() / v)) + 1, int(std::ceil(ext.z() / v)) + 1,
+                         all.min(), v, 0.f);
+    tbb::parallel_for(0, headSdf.nz(), [&](int z) {
+      for (int y = 0; y < headSdf.ny(); ++y)
+        for (int x = 0; x < headSdf.nx(); ++x)
+          headSdf.at(x, y, z) = defaultHeadSdf(head.transform.applyInverse(headSdf.cellCenter(x, y, z))) * head.transform.scale;
+    });
+  } else {
+    const MeshDistance headDist(head.worldMesh());
+    headSdf = signedDistanceGrid(headDist, all, o.coarseVoxelMm, quiet);
+  }
+  res.stageSeconds["head_distance"] = since(t0);
   progress.checkCancelled();
 
   // Roots.
   progress.report(0.5, "growing strands");
+  t0 = std::chrono::steady_clock::now();
   const std::vector<ScalpSample> cand = sampleScalp(head, o.strands * 3, o.seed);
   std::vector<GrowSeed> seeds;
   for (const auto& s : cand) {
@@ -221,6 +250,8 @@ BraidStrandResult synthesizeBraidStrands(const PointCloud& scan, const std::vect
     }
   }
 
+  res.stageSeconds["growth"] = since(t0);
+  t0 = std::chrono::steady_clock::now();
   // Tube following and fuzziness.
   res.strandTube.assign(pts.size(), -1);
   res.strandEntry.assign(pts.size(), -1);
@@ -315,6 +346,7 @@ BraidStrandResult synthesizeBraidStrands(const PointCloud& scan, const std::vect
     }
   res.strandTube = std::move(tubes);
   res.strandEntry = std::move(entries);
+  res.stageSeconds["tubes"] = since(t0);
   progress.report(1.0, "strands done");
   return res;
 }

@@ -27,6 +27,8 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace hairdig {
@@ -44,6 +46,9 @@ struct BraidStrandOptions {
   float fuzzMm = 0.4f;              // fuzziness amplitude outside the tubes (mm)
   float braidFuzzMm = 0.15f;        // fuzziness amplitude inside the tubes (mm)
   StrandGrowerOptions grow = defaultGrow();
+  // The head's signed distance: when `head` is defaultHead(), its analytic SDF (defaultHeadSdf, the
+  // surface the mesh was built from) instead of the mesh distance (CGAL), ~30x cheaper.
+  bool analyticDefaultHead = true;
   std::uint64_t seed = 1;
 
   static StrandGrowerOptions defaultGrow();   // 1 mm steps, 450 mm, 50 deg turns, raw steps
@@ -56,6 +61,8 @@ struct BraidStrandResult {
   std::size_t enteredBraid = 0;      // strands that entered a tube
   double braidFieldSeconds = 0;      // time to build the fine field
   std::array<int, 3> braidFieldCells{0, 0, 0};
+  // Seconds per step: coarse_field, fine_field, occupancy, head_distance, growth, tubes.
+  std::map<std::string, double> stageSeconds;
 };
 
 BraidStrandResult synthesizeBraidStrands(const PointCloud& scan, const std::vector<char>& covered,
