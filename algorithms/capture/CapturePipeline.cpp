@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <sstream>
 #include <unordered_set>
@@ -128,6 +129,13 @@ CaptureResult runCapture(const CaptureInputs& in, const CaptureOptions& o, Progr
       if (!check.orientationsUsable) so.useOrientationCoherence = false;
       const HairSegmentationResult seg = segmentHair(in.cloud, res.head, so, sp);
       res.isHair = seg.isHair;
+      if (seg.radiusScale > 1.f) {
+        char note[160];
+        std::snprintf(note, sizeof note,
+                      "point spacing about %.1f mm: hair segmentation radii scaled by %.2f", seg.spacingMm,
+                      seg.radiusScale);
+        res.warnings.push_back(formatInputError(in.cloudName, note));
+      }
       if (seg.hair < 50)
         throw InputError(withNotes(in.cloudName + ": no hair found (" + std::to_string(seg.hair) + " of " +
                          std::to_string(in.cloud.size()) + " points lie " + std::to_string(int(so.minHeadDistanceMm)) +

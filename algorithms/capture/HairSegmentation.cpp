@@ -4,7 +4,9 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace hairdig {
@@ -21,8 +23,8 @@ int findRoot(std::vector<int>& parent, int i) {
 
 }  // namespace
 
-HairSegmentationResult segmentHair(const PointCloud& cloud, const HeadModel& head, const HairSegmentationOptions& o,
-                                   Progress& progress) {
+HairSegmentationResult segmentHair(const PointCloud& cloud, const HeadModel& head,
+                                   const HairSegmentationOptions& options, Progress& progress) {
   HairSegmentationResult res;
   const std::size_t n = cloud.size();
   res.isHair.assign(n, 0);
@@ -49,7 +51,7 @@ HairSegmentationResult segmentHair(const PointCloud& cloud, const HeadModel& hea
         if (!p.allFinite()) continue;
         const int v = headTree.nearest(p);
         const float sd = (p - headTree.point(v)).dot(vn[static_cast<std::size_t>(v)]);
-        stage[i] = sd < o.minHeadDistanceMm ? kBody : sd > o.maxHeadDistanceMm ? kFar : kCandidate;
+        stage[i] = sd < options.minHeadDistanceMm ? kBody : sd > options.maxHeadDistanceMm ? kFar : kCandidate;
       }
     });
   } else {
@@ -59,13 +61,41 @@ HairSegmentationResult segmentHair(const PointCloud& cloud, const HeadModel& hea
   for (auto s : stage) res.body += s == kBody, res.far += s == kFar;
   progress.checkCancelled();
 
-  // 2. Density over the whole cloud (outliers count as neighbours: a uniform outlier is sparse
-  //    whatever its neighbours are).
-  progress.report(0.25, "hair segmentation: density");
+  // Radii for the cloud's point spacing.
+  HairSegmentationOptions o = options;
   std::vector<Eigen::Vector3f> finite;
   for (std::size_t i = 0; i < n; ++i)
     if (cloud.positions[i].allFinite()) finite.push_back(cloud.positions[i]);
   const KdTree3 tree(finite, 32);
+  if (o.scaleToSpacing && !finite.empty()) {
+    std::vector<std::size_t> probe;
+    for (std::size_t i = 0; i < n; ++i)
+      if (stage[i] == kCandidate) probe.push_back(i);
+    const std::size_t stride = std::max<std::size_t>(1, probe.size() / 20000);
+    std::vector<float> nn((probe.size() + stride - 1) / stride, std::numeric_limits<float>::infinity());
+    tbb::parallel_for(std::size_t(0), nn.size(), [&](std::size_t k) {
+      const Eigen::Vector3f& p = cloud.positions[probe[k * stride]];
+      std::vector<int> idx;
+      std::vector<float> d;
+      tree.knn(p, 2, idx, d);
+      for (std::size_t j = 0; j < idx.size(); ++j)
+        if (d[j] > 0.f) nn[k] = std::min(nn[k], d[j]);
+    });
+    nn.erase(std::remove_if(nn.begin(), nn.end(), [](float d) { return !std::isfinite(d); }), nn.end());
+    if (!nn.empty()) {
+      const std::size_t q = std::min(nn.size() - 1, static_cast<std::size_t>(o.spacingQuantile * static_cast<float>(nn.size())));
+      std::nth_element(nn.begin(), nn.begin() + static_cast<std::ptrdiff_t>(q), nn.end());
+      res.spacingMm = nn[q];
+      res.radiusScale = std::max(1.f, res.spacingMm / std::max(o.nominalSpacingMm, 1e-3f));
+      o.neighbourRadiusMm *= res.radiusScale;
+      o.linkRadiusMm *= res.radiusScale;
+      o.coherenceRadiusMm *= res.radiusScale;
+    }
+  }
+
+  // 2. Density over the whole cloud (outliers count as neighbours: a uniform outlier is sparse
+  //    whatever its neighbours are).
+  progress.report(0.25, "hair segmentation: density");
   const float r2 = o.neighbourRadiusMm * o.neighbourRadiusMm;
   std::vector<std::uint8_t> dense(n, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& r) {

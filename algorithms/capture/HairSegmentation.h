@@ -14,6 +14,11 @@
 // 4. when the cloud has orientations and useOrientationCoherence: the confidence-free mean
 //    |cos| between its orientation and its neighbours' is at least minCoherence (a hair point
 //    agrees with the strands around it; random outlier directions do not).
+// Sparse clouds: with scaleToSpacing the three radii (density, link, coherence) grow with the
+// cloud's point spacing, estimated as the spacingQuantile quantile of the nearest-neighbour
+// distances of the head-distance candidates (a low quantile: the dense hair sheet, not the sparse
+// outliers), by max(1, spacing / nominalSpacingMm); so a 100 000-point scan (about 3.3 mm
+// spacing) segments like a 300 000-point one (1.5 mm).
 // Neighbour queries use a KdTree3 (FLANN) in parallel (oneTBB); components by union-find in index
 // order, so the result is independent of the thread count.
 #pragma once
@@ -38,6 +43,10 @@ struct HairSegmentationOptions {
   bool useOrientationCoherence = true; // test 4 (only when the cloud has usable orientations)
   float coherenceRadiusMm = 4.f;       // neighbours of the coherence test (mm)
   float minCoherence = 0.6f;           // mean |cos| to the neighbours' orientations (random: 0.5)
+  bool scaleToSpacing = true;          // scale the radii with the cloud's point spacing (above)
+  float nominalSpacingMm = 0.9f;         // the spacing the radii are meant for: nearest-neighbour
+                                       // quantile of a `synth scan` at its default 1.5 mm spacing (mm)
+  float spacingQuantile = 0.25f;       // quantile of the nearest-neighbour distances taken
 };
 
 struct HairSegmentationResult {
@@ -48,6 +57,8 @@ struct HairSegmentationResult {
   std::size_t sparse = 0;              // rejected by the density test
   std::size_t detached = 0;            // rejected as part of a small component
   std::size_t incoherent = 0;          // rejected by the orientation coherence test
+  float spacingMm = 0;                 // estimated point spacing (0 when not estimated)
+  float radiusScale = 1;               // factor the radii were scaled by
 };
 
 // cloud: world mm (orientations optional). head: fitted (world placement by its transform).

@@ -1,6 +1,5 @@
 #include "algorithms/capture/StrandSynthesis.h"
 
-#include "algorithms/common/MeshDistance.h"
 #include "algorithms/common/OrientationField.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
@@ -46,6 +45,21 @@ float sampleOrOutside(const ScalarGrid& sdf, const Vec3f& p) {
   int x, y, z;
   if (!sdf.cellOf(p, x, y, z)) return 1e9f;
   return sdf.sample(p);
+}
+
+// Signed distance to the head on a grid (HeadProximity: nearest vertex, along its normal): a
+// nearest-neighbour query per cell instead of an exact mesh projection, the same approximation
+// the output points are pushed out of the head with.
+ScalarGrid headDistanceGrid(const HeadProximity& head, const Eigen::AlignedBox3f& box, float voxelMm) {
+  const Vec3f ext = box.sizes();
+  const int nx = int(std::ceil(ext.x() / voxelMm)) + 1, ny = int(std::ceil(ext.y() / voxelMm)) + 1,
+            nz = int(std::ceil(ext.z() / voxelMm)) + 1;
+  ScalarGrid g(nx, ny, nz, box.min(), voxelMm, 0.f);
+  tbb::parallel_for(0, nz, [&](int z) {
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) g.at(x, y, z) = head.signedDistance(g.cellCenter(x, y, z));
+  });
+  return g;
 }
 
 struct Member {
@@ -399,8 +413,7 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   for (const auto& v : mesh.vertices) headBox.extend(v);
   headBox.min().array() -= 3.f * o.headVoxelMm;
   headBox.max().array() += 3.f * o.headVoxelMm;
-  const MeshDistance meshDistance(mesh);
-  const ScalarGrid headSdf = signedDistanceGrid(meshDistance, headBox, o.headVoxelMm, quiet);
+  const ScalarGrid headSdf = headDistanceGrid(head, headBox, o.headVoxelMm);
   progress.checkCancelled();
   // Hair volume: sample cells, dilated by volumeRadiusMm, and filled towards the head centre.
   progress.report(0.6, "hair volume");
@@ -500,6 +513,8 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t s) {
     std::vector<Vec3f>& pts = kept[s];
     for (std::size_t i = 1; i < pts.size(); ++i) {
+      // The grid bounds the distance within about a voxel: only points near the head are tested.
+      if (sampleOrOutside(headSdf, pts[i]) > o.headClearanceMm + 2.f * o.headVoxelMm) continue;
       Vec3f hn;
       const float sd = head.signedDistance(pts[i], &hn);
       if (sd < o.headClearanceMm) pts[i] += (o.headClearanceMm - sd) * hn;

@@ -1,6 +1,6 @@
 // `hairdig capture --cloud scan.ply --out strands.data [--head head.obj --scalp scalp.png]
 //  [--db auto|all|none|ID,...|sketch:strokes.json] [--camera cams.json] [--votes votes.json]
-//  [--inspect DIR] [--seed S] [--strands N] [--cache DIR]`: chapter 3, robust hair capture with
+//  [--inspect DIR] [--baseline-out B] [--seed S] [--strands N] [--cache DIR]`: chapter 3, robust hair capture with
 // simulated examples (runCapture in algorithms/capture/CapturePipeline.h). The 18 Super-Helices
 // databases come from the simulate-db cache (simulated on first use).
 #include "algorithms/pipeline/CommandTable.h"
@@ -8,6 +8,7 @@
 #include "algorithms/capture/CapturePipeline.h"
 #include "algorithms/capture/CloudValidation.h"
 #include "algorithms/capture/HeadFitter.h"
+#include "algorithms/capture/ScalpGrowthBaseline.h"
 #include "algorithms/capture/VotesJson.h"
 #include "algorithms/pipeline/HeadArgs.h"
 #include "io/ImageIO.h"
@@ -28,7 +29,7 @@ namespace hairdig {
 namespace {
 
 struct CaptureArgs {
-  std::string cloud, out, db = "auto", cameras, votes, inspect, cache = defaultExampleCacheDir();
+  std::string cloud, out, db = "auto", cameras, votes, inspect, baselineOut, cache = defaultExampleCacheDir();
   std::vector<std::string> photos;
   HeadArgs head;
   std::uint64_t seed = 1;
@@ -119,6 +120,16 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
     if (!a.inspect.empty()) writeCaptureInspection(a.inspect, r);
     s.set("strands", r.strands().strandCount());
   }
+  if (!a.baselineOut.empty()) {
+    // The comparison method of the chapter-3 evaluation, with as many strands as the capture.
+    RunReport::Stage s(ctx.report, "scalp-growth baseline");
+    ScalpBaselineOptions bo;
+    bo.strands = r.strands().strandCount();
+    bo.seed = a.seed;
+    const Hairstyle baseline = growBaselineFromScalp(in.cloud, r.isHair, r.head, bo, ctx.progress);
+    saveHairstyle(a.baselineOut, baseline);
+    s.set("strands", baseline.strandCount());
+  }
   std::string dbNames;
   for (const auto& n : r.exampleSources) dbNames += (dbNames.empty() ? "" : ", ") + n;
   std::printf("capture: %zu cover strands, examples from %s, %zu votes, %zu clusters, %zu wisps -> %zu strands in %s\n",
@@ -148,6 +159,9 @@ void addCaptureCommand(std::vector<CommandDef>& table) {
              ->check(CLI::ExistingFile);
          sub.add_option("--photo", a->photos, "photos (one per camera)")->check(CLI::ExistingFile);
          sub.add_option("--votes", a->votes, "write the votes, their 2-D PCA projection and the modes (.json)");
+         sub.add_option("--baseline-out", a->baselineOut,
+                        "also write the scalp-growth baseline (strands grown from the scalp through the hair points' "
+                        "orientation field, no examples; as many strands as the capture)");
          sub.add_option("--inspect", a->inspect, "write cover strands, clusters, ribbons and wisps (+ index.json) here");
          sub.add_option("--seed", a->seed, "random seed")->capture_default_str();
          sub.add_option("--strands", a->strands, "number of output strands")->check(CLI::Range(1, 2000000))
