@@ -2,8 +2,8 @@
 
 #include "algorithms/common/OrientationField.h"
 #include "algorithms/volume/HairVolume.h"
-#include "algorithms/volume/VolumeVdb.h"
 #include "gui/DocumentScene.h"
+#include "gui/FileFormats.h"
 #include "gui/JobRunner.h"
 #include "gui/MainWindow.h"
 
@@ -223,19 +223,16 @@ void FieldPanel::setIsoLevel(float level, bool sliceInstead) {
 // Field sources
 
 bool FieldPanel::importVolume(const QString& path) {
-  auto vol = std::make_shared<HairVolume>();
+  auto layers = std::make_shared<std::vector<Layer>>();
   const std::string p = path.toStdString();
   const std::string base = QFileInfo(path).fileName().toStdString();
   return window_.jobs()->start(
-      "importing " + QFileInfo(path).fileName(), [vol, p](Progress&) { *vol = readHairVolumeVdb(p); },
-      [this, vol, base, p] {
-        std::vector<Layer> layers;
-        layers.push_back(fieldLayer(base + " occupancy", vol->occupancy, LayerRole::Input));
-        layers.push_back(fieldLayer(base + " flow", vol->flow, LayerRole::Input));
-        for (Layer& l : layers) l.sourcePath = p;
-        window_.pushLayers(std::move(layers), "Import volume " + base);
+      "importing " + QFileInfo(path).fileName(), [layers, p](Progress&) { *layers = readVolumeLayers(p); },
+      [this, layers, base] {
+        const Eigen::Vector3i dims = dimsOf(layers->front());
+        window_.pushLayers(std::move(*layers), "Import volume " + base);
         window_.showMessage(QString("volume imported: %1 x %2 x %3 cells; occupancy as an iso-surface, flow on a slice")
-                                .arg(vol->occupancy.nx()).arg(vol->occupancy.ny()).arg(vol->occupancy.nz()));
+                                .arg(dims.x()).arg(dims.y()).arg(dims.z()));
       });
 }
 

@@ -98,6 +98,35 @@ void addOutline(PolyBuilder& pb, const Grid3<T>& g, int axis, int slice) {
   pb.line(ids);
 }
 
+// One quad per cell of the settings' slice, coloured by colourOf(cell, colour) (cells for which it
+// returns false are left out), and the slice's outline.
+template <typename T, typename ColourOf>
+void addSliceQuads(PolyBuilder& pb, const Grid3<T>& g, const FieldViewSettings& s, ColourOf colourOf) {
+  const int axis = std::clamp(s.axis, 0, 2);
+  const Eigen::Vector3i dims(g.nx(), g.ny(), g.nz());
+  const int slice = fieldSliceIndex(dims[axis], s.position);
+  int u, v;
+  sliceAxes(axis, u, v);
+  const float h = 0.5f * g.voxelSize();
+  const float du[4] = {-h, h, h, -h}, dv[4] = {-h, -h, h, h};
+  for (int b = 0; b < dims[v]; ++b)
+    for (int a = 0; a < dims[u]; ++a) {
+      const Eigen::Vector3i c = cellOn(axis, slice, a, b);
+      Eigen::Vector3f col;
+      if (!colourOf(c, col)) continue;
+      const Eigen::Vector3f centre = g.cellCenter(c.x(), c.y(), c.z());
+      vtkIdType ids[4];
+      for (int k = 0; k < 4; ++k) {
+        Eigen::Vector3f p = centre;
+        p[u] += du[k];
+        p[v] += dv[k];
+        ids[k] = pb.add(p, col);
+      }
+      pb.polys->InsertNextCell(4, ids);
+    }
+  addOutline(pb, g, axis, slice);
+}
+
 // Unit field direction at p aligned with `ref` (zero when the field vanishes there or p is outside).
 Eigen::Vector3f fieldDirection(const VectorGrid& g, const Eigen::Vector3f& p, const Eigen::Vector3f& ref) {
   const Eigen::Vector3f q = g.toGrid(p);
@@ -192,30 +221,12 @@ vtkSmartPointer<vtkPolyData> vectorFieldPolyData(const VectorGrid& g, const Fiel
 vtkSmartPointer<vtkPolyData> labelFieldPolyData(const LabelGrid& g, const FieldViewSettings& s) {
   PolyBuilder pb;
   if (g.size() == 0) return pb.finish();
-  const int axis = std::clamp(s.axis, 0, 2);
-  const Eigen::Vector3i dims(g.nx(), g.ny(), g.nz());
-  const int slice = fieldSliceIndex(dims[axis], s.position);
-  int u, v;
-  sliceAxes(axis, u, v);
-  const float h = 0.5f * g.voxelSize();
-  for (int b = 0; b < dims[v]; ++b)
-    for (int a = 0; a < dims[u]; ++a) {
-      const Eigen::Vector3i c = cellOn(axis, slice, a, b);
-      const std::int32_t label = g.at(c.x(), c.y(), c.z());
-      if (label < 0) continue;
-      const Eigen::Vector3f centre = g.cellCenter(c.x(), c.y(), c.z());
-      const Eigen::Vector3f col = labelColor(label);
-      vtkIdType ids[4];
-      const float du[4] = {-h, h, h, -h}, dv[4] = {-h, -h, h, h};
-      for (int k = 0; k < 4; ++k) {
-        Eigen::Vector3f p = centre;
-        p[u] += du[k];
-        p[v] += dv[k];
-        ids[k] = pb.add(p, col);
-      }
-      pb.polys->InsertNextCell(4, ids);
-    }
-  addOutline(pb, g, axis, slice);
+  addSliceQuads(pb, g, s, [&g](const Eigen::Vector3i& c, Eigen::Vector3f& col) {
+    const std::int32_t label = g.at(c.x(), c.y(), c.z());
+    if (label < 0) return false;
+    col = labelColor(label);
+    return true;
+  });
   return pb.finish();
 }
 
@@ -223,31 +234,13 @@ vtkSmartPointer<vtkPolyData> scalarFieldPolyData(const ScalarGrid& g, const Fiel
   if (g.size() == 0) return vtkSmartPointer<vtkPolyData>::New();
   if (s.scalarSlice) {
     PolyBuilder pb;
-    const int axis = std::clamp(s.axis, 0, 2);
-    const Eigen::Vector3i dims(g.nx(), g.ny(), g.nz());
-    const int slice = fieldSliceIndex(dims[axis], s.position);
-    int u, v;
-    sliceAxes(axis, u, v);
-    float lo = *std::min_element(g.data().begin(), g.data().end());
-    float hi = *std::max_element(g.data().begin(), g.data().end());
+    const float lo = *std::min_element(g.data().begin(), g.data().end());
+    const float hi = *std::max_element(g.data().begin(), g.data().end());
     const float range = hi > lo ? hi - lo : 1.f;
-    const float h = 0.5f * g.voxelSize();
-    for (int b = 0; b < dims[v]; ++b)
-      for (int a = 0; a < dims[u]; ++a) {
-        const Eigen::Vector3i c = cellOn(axis, slice, a, b);
-        const Eigen::Vector3f centre = g.cellCenter(c.x(), c.y(), c.z());
-        const Eigen::Vector3f col = scalarRampColor((g.at(c.x(), c.y(), c.z()) - lo) / range);
-        vtkIdType ids[4];
-        const float du[4] = {-h, h, h, -h}, dv[4] = {-h, -h, h, h};
-        for (int k = 0; k < 4; ++k) {
-          Eigen::Vector3f p = centre;
-          p[u] += du[k];
-          p[v] += dv[k];
-          ids[k] = pb.add(p, col);
-        }
-        pb.polys->InsertNextCell(4, ids);
-      }
-    addOutline(pb, g, axis, slice);
+    addSliceQuads(pb, g, s, [&](const Eigen::Vector3i& c, Eigen::Vector3f& col) {
+      col = scalarRampColor((g.at(c.x(), c.y(), c.z()) - lo) / range);
+      return true;
+    });
     return pb.finish();
   }
   auto image = vtkSmartPointer<vtkImageData>::New();

@@ -1,5 +1,7 @@
 #include "gui/FileFormats.h"
 
+#include "algorithms/volume/VolumeVdb.h"
+
 #include "io/AtomicFile.h"
 #include "io/HeadIO.h"
 #include "io/ImageIO.h"
@@ -74,6 +76,15 @@ std::string lowerExtension(const std::string& path) {
   return e;
 }
 
+std::vector<Layer> readVolumeLayers(const std::string& path) {
+  HairVolume v = readHairVolumeVdb(path);
+  std::vector<Layer> layers;
+  layers.push_back(hairdig::makeLayer(fileName(path) + " occupancy", std::move(v.occupancy), LayerRole::Input));
+  layers.push_back(hairdig::makeLayer(fileName(path) + " flow", std::move(v.flow), LayerRole::Input));
+  for (Layer& l : layers) l.sourcePath = path;
+  return layers;
+}
+
 ImportedFile importFile(const std::string& path, const ImportOptions& options) {
   const std::string ext = lowerExtension(path);
   ImportedFile out;
@@ -93,6 +104,10 @@ ImportedFile importFile(const std::string& path, const ImportOptions& options) {
     cp.photo = readPhoto(path);
     cp.photo.path = path;
     out.layer = makeLayer(path, std::move(cp));
+  } else if (ext == ".vdb") {
+    std::vector<Layer> layers = readVolumeLayers(path);
+    out.layer = std::move(layers.front());
+    out.moreLayers.assign(std::make_move_iterator(layers.begin() + 1), std::make_move_iterator(layers.end()));
   } else if (ext == ".json") {
     const std::string h = head(path, 4096);
     if (h.find("hairdig-strokes") != std::string::npos) {
@@ -111,9 +126,10 @@ ImportedFile importFile(const std::string& path, const ImportOptions& options) {
 }
 
 std::string importFilter() {
-  return "All supported files (*.hairdig *.hair *.data *.obj *.ply *.off *.stl *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.json);;"
+  return "All supported files (*.hairdig *.hair *.data *.obj *.ply *.off *.stl *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.vdb *.json);;"
          "Strands (*.hair *.data *.obj);;Point clouds (*.ply);;Meshes (*.obj *.ply *.off *.stl);;"
-         "Photos (*.png *.jpg *.jpeg *.bmp *.tif *.tiff);;Strokes / cameras (*.json);;hairdig projects (*.hairdig);;"
+         "Photos (*.png *.jpg *.jpeg *.bmp *.tif *.tiff);;Hair volumes (*.vdb);;Strokes / cameras (*.json);;"
+         "hairdig projects (*.hairdig);;"
          "All files (*)";
 }
 

@@ -4,6 +4,7 @@
 //   clouds   .ply without faces               -> PointCloud layer
 //   meshes   .obj/.ply with faces, .off .stl  -> Mesh layer
 //   photos   .png .jpg .jpeg .bmp .tif .tiff  -> Photo layer
+//   volumes  .vdb (hairdig volume)             -> occupancy ScalarGrid + flow VectorGrid layers
 //   .json    "hairdig-strokes" -> strokes; "hairdig-cameras" -> cameras for the photo layers
 //   .hairdig a project (opened, not imported)
 #pragma once
@@ -22,12 +23,16 @@ enum class ImportKind { Layer, Strokes, Cameras, Project };
 struct ImportedFile {
   ImportKind kind = ImportKind::Layer;
   Layer layer;                      // kind Layer (name = file name, sourcePath = path)
+  std::vector<Layer> moreLayers;    // kind Layer: the file's further layers (a volume's flow grid)
   std::vector<Stroke2D> strokes;    // kind Strokes
   std::vector<Camera> cameras;      // kind Cameras
 };
 
 // Reads a file for import; throws InputError (file: what is wrong) for unreadable or unknown files.
 ImportedFile importFile(const std::string& path, const ImportOptions& options = {});
+
+// The two layers of an OpenVDB hair volume ("<file> occupancy", "<file> flow"), role Input.
+std::vector<Layer> readVolumeLayers(const std::string& path);
 
 // File dialog filters: all importable files, then one entry per family.
 std::string importFilter();

@@ -688,6 +688,7 @@ bool MainWindow::importFiles(const QStringList& paths) {
           if (f.kind == ImportKind::Layer) {
             if (auto h = f.layer.get<Hairstyle>()) f.layer.role = LayerRole::Input, (void)h;
             macro->add(std::make_unique<AddLayerCommand>(std::move(f.layer)));
+            for (Layer& more : f.moreLayers) macro->add(std::make_unique<AddLayerCommand>(std::move(more)));
           } else if (f.kind == ImportKind::Strokes) {
             strokes.insert(strokes.end(), f.strokes.begin(), f.strokes.end());
             strokesChanged = true;

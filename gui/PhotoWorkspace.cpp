@@ -552,6 +552,14 @@ std::uint64_t PhotoWorkspace::resultKey(const std::vector<Stroke2D>& strokes, co
   return h;
 }
 
+bool PhotoWorkspace::resultIsCut() const {
+  const Layer* r = window_.document().find(resultLayer());
+  auto hair = r ? r->get<Hairstyle>() : nullptr;
+  if (!hair) return false;
+  return std::any_of(cutResults_.begin(), cutResults_.end(),
+                     [&hair](const std::weak_ptr<const Hairstyle>& w) { return w.lock() == hair; });
+}
+
 const StrokeModelResult* PhotoWorkspace::currentResult() const {
   auto it = results_.find(resultKey(window_.document().strokes(), currentCamera()));
   return it == results_.end() ? nullptr : it->second.get();
@@ -704,12 +712,28 @@ void PhotoWorkspace::startModelIfIdle() {
   auto result = std::make_shared<StrokeModelResult>();
   modelRunning_ = true;
   const std::size_t guideCount = std::size_t(std::count_if(in.strokes.begin(), in.strokes.end(), [](const Stroke2D& s) { return s.kind == StrokeKind::Guide; }));
+  // A cut the user applied stays applied: the new combination is cut to the current mask too.
+  auto cutMask = resultIsCut() ? maskData() : nullptr;
+  auto cutStats = std::make_shared<CutStats>();
   jobs->start(
       guideCount ? QString("modelling from %1 stroke%2").arg(guideCount).arg(guideCount == 1 ? "" : "s")
                  : QString("re-projecting ponytail curves"),
-      [in, result](Progress& p) { *result = runStrokeModel(in, p); },
-      [this, result, key, token] {
+      [in, result, cutMask, cutStats](Progress& p) {
+        *result = runStrokeModel(in, p);
+        if (cutMask && result->combined && !result->combined->empty()) {
+          p.report(0.95, "cutting to the hair mask");
+          result->combined = std::make_shared<const Hairstyle>(
+              runCut(*result->combined, cutMask->photo, in.camera, *in.head, StrandCutterOptions{}, cutStats.get()));
+        }
+      },
+      [this, result, key, token, cut = bool(cutMask), cutStats] {
         modelRunning_ = false;
+        if (cut && result->combined) {
+          std::erase_if(cutResults_, [](const std::weak_ptr<const Hairstyle>& w) { return w.expired(); });
+          cutResults_.push_back(result->combined);
+          cutInfo_->setText(QString("cut kept after the edit: %1 of %2 strands shortened, %3 removed (undo the cut to lift it)")
+                                .arg(cutStats->strandsCut).arg(cutStats->strandsIn).arg(cutStats->strandsRemoved));
+        }
         if (result->projected) projected_ = result->projected;
         results_[key] = result;
         while (results_.size() > kResultCacheSize) results_.erase(results_.begin());
@@ -873,6 +897,8 @@ bool PhotoWorkspace::applyCut() {
       [hair, mask, cam, head, cut, stats](Progress&) { *cut = runCut(*hair, mask->photo, cam, *head, StrandCutterOptions{}, stats.get()); },
       [this, id, cut, stats] {
         if (!window_.document().find(id)) return;
+        std::erase_if(cutResults_, [](const std::weak_ptr<const Hairstyle>& w) { return w.expired(); });
+        cutResults_.push_back(cut);
         window_.pushCommand(std::make_unique<SetLayerDataCommand>(id, std::shared_ptr<const Hairstyle>(cut), "Cut hairstyle to mask"));
         const QString msg = QString("cut: %1 of %2 strands shortened, %3 removed, %4 kept")
                                 .arg(stats->strandsCut).arg(stats->strandsIn).arg(stats->strandsRemoved).arg(stats->strandsOut);

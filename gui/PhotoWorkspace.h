@@ -114,6 +114,7 @@ class PhotoWorkspace : public QObject {
   void startModelIfIdle();
   void startDatabaseJob(bool quick);
   std::uint64_t resultKey(const std::vector<Stroke2D>& strokes, const Camera& camera) const;
+  bool resultIsCut() const;
   void onNewSyntheticPhoto();
 
   MainWindow& window_;
@@ -161,6 +162,9 @@ class PhotoWorkspace : public QObject {
   QElapsedTimer strokeClock_;
   double lastLatency_ = 0;
   std::map<std::uint64_t, std::shared_ptr<const StrokeModelResult>> results_;
+  // Hairstyles this workspace cut to the mask: while the result layer shows one of them (the cut
+  // was applied and not undone), later stroke edits cut their new combination too.
+  std::vector<std::weak_ptr<const Hairstyle>> cutResults_;
 
   // Cached canvas images.
   const CameraPhoto* shownPhoto_ = nullptr;

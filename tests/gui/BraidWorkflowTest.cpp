@@ -370,6 +370,15 @@ class BraidWorkflowTest : public QObject {
     QCOMPARE(undoCount(w), before + 1);
     QVERIFY(w.document().findByName("hair.vdb occupancy"));
     QVERIFY(w.document().findByName("hair.vdb flow"));
+    // File > Import (and drag and drop) take the same file: two more layers in one more step.
+    const std::size_t layersBefore = w.document().layers().size();
+    QVERIFY(w.importFiles({vdb}));
+    QVERIFY(waitForJob(w, 60000));
+    QCOMPARE(undoCount(w), before + 2);
+    QCOMPARE(w.document().layers().size(), layersBefore + 2);
+    const Layer* imported = &w.document().layers()[layersBefore];
+    QVERIFY(imported->get<ScalarGrid>() && imported->get<ScalarGrid>()->nx() == vol.occupancy.nx());
+    QVERIFY(w.document().layers()[layersBefore + 1].get<VectorGrid>());
     undoAll(w);
     QVERIFY(w.document().layers().empty());
   }

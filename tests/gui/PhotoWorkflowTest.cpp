@@ -333,6 +333,24 @@ class PhotoWorkflowTest : public QObject {
     const double lengthAfter = totalLength(*w.document().find(ws->resultLayer())->get<Hairstyle>());
     QVERIFY2(lengthAfter < 0.95 * lengthBefore, qPrintable(QString("%1 -> %2 mm").arg(lengthBefore).arg(lengthAfter)));
 
+    // The cut stays applied through later stroke edits: reversing stroke 1 twice recombines the
+    // same strokes, and the new combination is cut to the mask as well.
+    ws->setTool(PhotoCanvas::Tool::Edit);
+    {
+      const Stroke2D& first = w.document().strokes()[0];
+      const QPointF mid(first.points[first.points.size() / 2].x(), first.points[first.points.size() / 2].y());
+      QTest::mouseClick(ws->canvas(), Qt::LeftButton, {}, ws->canvas()->toWidget(mid).toPoint());
+      QCOMPARE(ws->canvas()->selectedStroke(), 0);
+      for (int k = 0; k < 2; ++k) {
+        QTest::keyClick(ws->canvas(), Qt::Key_R);
+        QVERIFY(waitForModel(w, ws));
+        QCOMPARE(undo->count(), ++steps);
+      }
+      const double lengthKept = totalLength(*w.document().find(ws->resultLayer())->get<Hairstyle>());
+      QVERIFY2(std::abs(lengthKept - lengthAfter) < 1e-3 * lengthAfter,
+               qPrintable(QString("cut %1 mm, after the edits %2 mm (uncut %3 mm)").arg(lengthAfter).arg(lengthKept).arg(lengthBefore)));
+    }
+
     // Screenshots: the photo view (strokes, mask, head, strands) and the 3-D result.
     ws->setTool(PhotoCanvas::Tool::Align);
     w.viewport()->setViewPreset(ViewPreset::Front);   // a fixed framing, whenever the results arrived
