@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace hairdig {
 namespace {
@@ -110,18 +111,29 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
   opt.cut = !a.noCut;
   opt.deform = !a.noDeform;
   opt.refineShapes = !a.noShapes;
+  // Every pipeline stage becomes a report stage timed by the report's own clock.
+  std::optional<RunReport::Stage> stage;
+  in.stageHook = [&stage, &ctx](const std::string& name, bool begin, const SingleViewResult& r) {
+    if (begin) {
+      stage.emplace(ctx.report, name);
+      return;
+    }
+    if (!stage) return;
+    RunReport::Stage& s = *stage;
+    if (name == "retrieval")
+      s.set("strokes", r.matches.size())
+          .set("ms_per_stroke", 1000 * r.stages.back().seconds / double(std::max<std::size_t>(1, r.matches.size())));
+    if (name == "combination")
+      s.set("labels", r.matches.size()).set("energy_before", r.combination.initialEnergy).set("energy", r.combination.energy);
+    if (name == "growth") s.set("strands", r.combined.strandCount());
+    if (name == "cutting") s.set("cut", r.cutStats.strandsCut).set("removed", r.cutStats.strandsRemoved);
+    if (name == "deformation") s.set("deformed", r.deformedStrands);
+    if (name == "strand shapes") s.set("clusters", r.shapeStats.clusters).set("helix_rms_px", r.shapeStats.meanHelixRmsPx);
+    if (name == "hair mask") s.set("source", r.maskSource);
+    stage.reset();
+  };
   const SingleViewResult r = runSingleView(in, opt, ctx.progress);
-  for (const auto& st : r.stages) {
-    RunReport::Stage s(ctx.report, st.name);
-    s.set("seconds_measured", st.seconds);
-    if (st.name == "retrieval") s.set("strokes", r.matches.size()).set("ms_per_stroke", 1000 * st.seconds / std::max<std::size_t>(1, r.matches.size()));
-    if (st.name == "combination") s.set("labels", r.matches.size()).set("energy_before", r.combination.initialEnergy).set("energy", r.combination.energy);
-    if (st.name == "growth") s.set("strands", r.combined.strandCount());
-    if (st.name == "cutting") s.set("cut", r.cutStats.strandsCut).set("removed", r.cutStats.strandsRemoved);
-    if (st.name == "deformation") s.set("deformed", r.deformedStrands);
-    if (st.name == "strand shapes") s.set("clusters", r.shapeStats.clusters).set("helix_rms_px", r.shapeStats.meanHelixRmsPx);
-    if (st.name == "hair mask") s.set("source", r.maskSource);
-  }
+  stage.reset();
   {
     RunReport::Stage s(ctx.report, "write");
     namespace fs = std::filesystem;
@@ -158,7 +170,7 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     RunReport::Stage s(ctx.report, "score");
     const Hairstyle truth = loadStrandsChecked(a.truth, resolveImport(a.import));
     const SingleViewScores sc = scoreSingleView(r.strands, truth, r.camera, defaultHead(), ctx.progress);
-    const Hairstyle base = baselineHairstyle(r, defaultHead(), a.strands, ctx.progress);
+    const Hairstyle base = baselineHairstyle(r, db, defaultHead(), a.strands, ctx.progress);
     const SingleViewScores sb = scoreSingleView(base, truth, r.camera, defaultHead(), ctx.progress);
     nlohmann::ordered_json j;
     j["silhouette_iou"] = sc.silhouetteIoU;

@@ -80,11 +80,30 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
   const int N = nx * ny * nz;
   const float voxel = ref.voxelSize();
 
+  // The MRF runs over the active cells: those inside some label's hair volume, dilated by
+  // activeMarginCells (elsewhere the combined volume is empty and a cell's label cannot matter; it
+  // keeps its data arg-min). Node n is active cell cells[n].
+  std::vector<int> node(std::size_t(N), -1), cells;
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        bool active = false;
+        const int m = std::max(0, o.activeMarginCells);
+        for (int dz = -m; dz <= m && !active; ++dz)
+          for (int dy = -m; dy <= m && !active; ++dy)
+            for (int dx = -m; dx <= m && !active; ++dx) {
+              if (!ref.inside(x + dx, y + dy, z + dz)) continue;
+              const std::size_t j = ref.index(x + dx, y + dy, z + dz);
+              for (int l = 0; l < L && !active; ++l) active = volumes[l].data()[j] > 0;
+            }
+        if (active) {
+          node[ref.index(x, y, z)] = int(cells.size());
+          cells.push_back(int(ref.index(x, y, z)));
+        }
+      }
+
   // Data term (Eq. 5.4): distance from each cell centre to the best strand S_l, in cells.
-  MrfProblem mrf;
-  mrf.nodes = N;
-  mrf.labels = L;
-  mrf.unary.assign(std::size_t(N) * L, 0.0);
+  std::vector<double> unary(std::size_t(N) * L, 0.0);
   tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& rz) {
     for (int z = rz.begin(); z < rz.end(); ++z)
       for (int y = 0; y < ny; ++y)
@@ -101,39 +120,64 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
               best = std::min(best, (c - (s[k] + t * ab)).squaredNorm());
             }
             if (s.size() == 1) best = (c - s[0]).squaredNorm();
-            mrf.unary[i * L + l] = o.dataWeight * std::sqrt(best) / voxel;
+            unary[i * L + l] = o.dataWeight * std::sqrt(best) / voxel;
+          }
+          if (o.volumeWeight > 0) {
+            double v = 0;
+            for (int l = 0; l < L; ++l) v += volumes[l].data()[i] > 0;
+            v /= L;
+            for (int l = 0; l < L; ++l)
+              unary[i * L + l] += o.volumeWeight * std::abs((volumes[l].data()[i] > 0 ? 1.0 : 0.0) - v);
           }
         }
   });
   progress.report(0.5, "combination data term");
 
-  // Smoothness (Eq. 5.5) over the 6-neighbourhood.
-  mrf.edges.reserve(std::size_t(N) * 3);
+  MrfProblem mrf;
+  mrf.nodes = int(cells.size());
+  mrf.labels = L;
+  mrf.unary.resize(cells.size() * std::size_t(L));
+  for (std::size_t n = 0; n < cells.size(); ++n)
+    std::copy_n(unary.begin() + std::ptrdiff_t(std::size_t(cells[n]) * L), L, mrf.unary.begin() + std::ptrdiff_t(n * L));
+  // Smoothness (Eq. 5.5) over the 6-neighbourhood of the active cells; cellEdges keeps the grid
+  // indices of each edge for the fields.
+  std::vector<std::pair<int, int>> cellEdges;
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x) {
         const int i = int(ref.index(x, y, z));
-        if (x + 1 < nx) mrf.edges.emplace_back(i, int(ref.index(x + 1, y, z)));
-        if (y + 1 < ny) mrf.edges.emplace_back(i, int(ref.index(x, y + 1, z)));
-        if (z + 1 < nz) mrf.edges.emplace_back(i, int(ref.index(x, y, z + 1)));
+        if (node[std::size_t(i)] < 0) continue;
+        auto add = [&](int j) {
+          if (node[std::size_t(j)] < 0) return;
+          mrf.edges.emplace_back(node[std::size_t(i)], node[std::size_t(j)]);
+          cellEdges.emplace_back(i, j);
+        };
+        if (x + 1 < nx) add(int(ref.index(x + 1, y, z)));
+        if (y + 1 < ny) add(int(ref.index(x, y + 1, z)));
+        if (z + 1 < nz) add(int(ref.index(x, y, z + 1)));
       }
-  const auto& edges = mrf.edges;
   const double tau = o.tau, c5 = o.compatibleCost, c100 = o.incompatibleCost;
   std::vector<const std::vector<Vec3f>*> dirs(L);
   for (int l = 0; l < L; ++l) dirs[l] = &r.fields[l].direction.data();
-  mrf.pairwise = [&edges, &dirs, tau, c5, c100](int e, int li, int lj) -> double {
+  mrf.pairwise = [&cellEdges, &dirs, tau, c5, c100](int e, int li, int lj) -> double {
     if (li == lj) return 0.0;
-    const auto [i, j] = edges[std::size_t(e)];
+    const auto [i, j] = cellEdges[std::size_t(e)];
     const float dot = (*dirs[li])[std::size_t(i)].dot((*dirs[lj])[std::size_t(j)]);
     return dot > tau ? c5 : c100;
   };
   MrfExpansionOptions ao;
   ao.maxCycles = o.maxCycles;
   SubProgress ap(progress, 0.5, 0.95, "alpha-expansion");
-  const MrfExpansionResult ar = alphaExpansion(mrf, {}, ao, ap);
+  const MrfExpansionResult ar = mrf.nodes > 0 ? alphaExpansion(mrf, {}, ao, ap) : MrfExpansionResult{};
   r.initialEnergy = ar.initialEnergy;
   r.energy = ar.energy;
   r.cycles = ar.cycles;
+  std::vector<int> cellLabel(std::size_t(N), 0);
+  for (int i = 0; i < N; ++i)
+    cellLabel[std::size_t(i)] = int(std::min_element(unary.begin() + std::ptrdiff_t(std::size_t(i) * L),
+                                                     unary.begin() + std::ptrdiff_t(std::size_t(i + 1) * L)) -
+                                    (unary.begin() + std::ptrdiff_t(std::size_t(i) * L)));
+  for (std::size_t n = 0; n < cells.size(); ++n) cellLabel[std::size_t(cells[n])] = ar.labels[n];
 
   r.labels = LabelGrid(nx, ny, nz, ref.origin(), voxel, 0);
   r.combined.direction = VectorGrid(nx, ny, nz, ref.origin(), voxel, Vec3f::Zero());
@@ -142,7 +186,7 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
   r.occupancy = ScalarGrid(nx, ny, nz, ref.origin(), voxel, 0.f);
   r.cellsPerLabel.assign(L, 0);
   for (int i = 0; i < N; ++i) {
-    const int l = ar.labels[std::size_t(i)];
+    const int l = cellLabel[std::size_t(i)];
     r.labels.data()[std::size_t(i)] = l;
     r.combined.direction.data()[std::size_t(i)] = r.fields[l].direction.data()[std::size_t(i)];
     float occ = volumes[l].data()[std::size_t(i)];

@@ -3,6 +3,7 @@
 // matching strand S_l. On a grid over the standard hair volume every cell g gets one label by
 // minimising
 //   E = sum_g E_d(g, l_g) + sum_{g ~ h} E_s(g, h, l_g, l_h)                         (Eq. 5.3)
+// (g over the cells near some example's hair volume, activeMarginCells)
 //   E_d(g, l) = dataWeight * min_{s in S_l} |p(g) - p(s)| / voxelMm                 (Eq. 5.4, in cells)
 //   E_s = 0 if l_g = l_h; compatibleCost (5) if F_lg(g) . F_lh(h) > tau (0.7);
 //         incompatibleCost (100) otherwise                                           (Eq. 5.5)
@@ -41,8 +42,17 @@ struct HairstyleCombinationOptions {
   double compatibleCost = 5;      // Eq. 5.5
   double incompatibleCost = 100;  // Eq. 5.5
   double dataWeight = 1;          // weight of Eq. 5.4 (per cell of distance)
+  // Volume agreement added to the data term: volumeWeight * |occ_l(g) - v(g)|, occ_l = 1 inside
+  // label l's hair volume, v(g) = the fraction of all labels' volumes holding g (0 = Eq. 5.4 alone).
+  // Far from every stroke Eq. 5.4 hands whole regions (the bangs over the forehead) to whichever
+  // best strand happens to be nearest, even when that example has no hair there and most of
+  // the retrieved examples do.
+  double volumeWeight = 0;
   int occupancyDilation = 1;      // cells added around each example's strands for its hair volume
   int maxCycles = 6;              // alpha-expansion passes
+  // The MRF covers the cells within this many cells of some label's hair volume; the others (no
+  // hair in any example, so no hair in the combination) keep their Eq. 5.4 arg-min label.
+  int activeMarginCells = 1;
   // The combined hair volume keeps a cell of the assigned label's volume only if at least this
   // fraction of all labels' volumes hold it too (0 = off: the assigned label's volume alone). A
   // single long example retrieved among short ones otherwise lends its volume to every cell it

@@ -4,6 +4,7 @@
 #include "model/Error.h"
 
 #include <cmath>
+#include <limits>
 
 namespace hairdig {
 
@@ -53,11 +54,28 @@ SingleViewScores scoreSingleView(const Hairstyle& result, const RenderedPhoto& t
   return s;
 }
 
-Hairstyle baselineHairstyle(const SingleViewResult& result, const HeadModel& head, std::size_t strands,
-                            Progress& progress) {
+std::size_t baselineMatch(const SingleViewResult& result, const HairstyleDatabase& db,
+                          const StrokeRetrievalOptions& retrieval) {
+  if (result.matches.empty()) throw InputError("baseline: no retrieved example");
   std::size_t best = 0;
-  for (std::size_t k = 1; k < result.matches.size(); ++k)
-    if (result.matches[k].cost < result.matches[best].cost) best = k;
+  double bestCost = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < result.matches.size(); ++k) {
+    const int e = result.matches[k].example;
+    if (e < 0 || std::size_t(e) >= db.size()) throw InputError("baseline: a match is not in the database");
+    bool seen = false;
+    for (std::size_t j = 0; j < k; ++j) seen = seen || result.matches[j].example == e;
+    if (seen) continue;
+    double total = 0;
+    for (const auto& stroke : result.guideStrokes)
+      total += exampleStrokeCost(db.examples[std::size_t(e)].strands, result.camera, stroke, retrieval);
+    if (total < bestCost) bestCost = total, best = k;
+  }
+  return best;
+}
+
+Hairstyle baselineHairstyle(const SingleViewResult& result, const HairstyleDatabase& db, const HeadModel& head,
+                            std::size_t strands, Progress& progress, const StrokeRetrievalOptions& retrieval) {
+  const std::size_t best = baselineMatch(result, db, retrieval);
   CombinedGrowthOptions go;
   go.strands = strands;
   return growFromField(result.combination.fields.at(best), &result.combination.volumes.at(best), head, go, progress);

@@ -5,7 +5,9 @@
 //   over the pixels of the truth mask that the result covers too;
 // - F1 at (4 mm, 40 deg) of common/StrandMetrics.
 // baselineHairstyle gives the comparison "single best retrieved example" (no combination, no
-// cutting or refinement): strands grown through the field of the stroke's best example.
+// cutting or refinement): of the examples retrieved for the strokes, the one that best explains
+// all strokes together (the smallest sum over the strokes of its retrieval cost D(U_k, E)), its
+// strands' field grown from the scalp inside its hair volume.
 #pragma once
 
 #include "algorithms/singleview/SingleViewPipeline.h"
@@ -31,8 +33,13 @@ SingleViewScores scoreSingleView(const Hairstyle& result, const Hairstyle& truth
 SingleViewScores scoreSingleView(const Hairstyle& result, const RenderedPhoto& truthRender, const Hairstyle& truth,
                                  const Camera& camera, const HeadModel& head, Progress& progress);
 
-// The baseline: the match with the smallest mean distance, its example's field grown from the scalp.
-Hairstyle baselineHairstyle(const SingleViewResult& result, const HeadModel& head, std::size_t strands,
-                            Progress& progress);
+// The baseline (see above). `database` is the one the result was retrieved from.
+Hairstyle baselineHairstyle(const SingleViewResult& result, const HairstyleDatabase& database, const HeadModel& head,
+                            std::size_t strands, Progress& progress,
+                            const StrokeRetrievalOptions& retrieval = StrokeRetrievalOptions{});
+
+// The index (into result.matches) of the baseline's example.
+std::size_t baselineMatch(const SingleViewResult& result, const HairstyleDatabase& database,
+                          const StrokeRetrievalOptions& retrieval = StrokeRetrievalOptions{});
 
 }  // namespace hairdig

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
+#include <exception>
 #include <cstdio>
 #include <cstring>
 #include <cmath>
@@ -24,14 +25,18 @@ constexpr float kMaxRootDistanceMm = 10.f;   // median root distance from the sc
 
 class StageTimer {
  public:
-  StageTimer(std::vector<SingleViewStage>& stages, std::string name)
-      : stages_(stages), name_(std::move(name)), start_(std::chrono::steady_clock::now()) {}
+  StageTimer(SingleViewResult& result, const SingleViewStageHook& hook, std::string name)
+      : result_(result), hook_(hook), name_(std::move(name)), start_(std::chrono::steady_clock::now()) {
+    if (hook_) hook_(name_, true, result_);
+  }
   ~StageTimer() {
-    stages_.push_back({name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()});
+    result_.stages.push_back({name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()});
+    if (hook_ && !std::uncaught_exceptions()) hook_(name_, false, result_);
   }
 
  private:
-  std::vector<SingleViewStage>& stages_;
+  SingleViewResult& result_;
+  const SingleViewStageHook& hook_;
   std::string name_;
   std::chrono::steady_clock::time_point start_;
 };
@@ -188,13 +193,13 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   else if (!in.roughMask.empty()) normalizeHairMask(in.roughMask, in.photo.width, in.photo.height);
 
   {
-    StageTimer t(r.stages, "camera");
+    StageTimer t(r, in.stageHook, "camera");
     progress.report(0.0, "head alignment");
     r.camera = resolveCamera(in, o, &r.alignment);
   }
   progress.checkCancelled();
   {
-    StageTimer t(r.stages, "retrieval");
+    StageTimer t(r, in.stageHook, "retrieval");
     progress.report(0.02, "example retrieval");
     const ProjectedDatabase pd = projectDatabase(*in.database, r.camera);
     r.matches = retrieveExamples(pd, r.guideStrokes, o.retrieval);
@@ -204,14 +209,14 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   }
   progress.checkCancelled();
   {
-    StageTimer t(r.stages, "combination");
+    StageTimer t(r, in.stageHook, "combination");
     std::vector<CombinationLabel> labels;
     for (const auto& m : r.matches) labels.push_back({&in.database->examples[std::size_t(m.example)].strands, m.strand});
     SubProgress sp(progress, 0.05, 0.2, "combination");
     r.combination = combineExamples(labels, head, o.combination, sp);
   }
   {
-    StageTimer t(r.stages, "growth");
+    StageTimer t(r, in.stageHook, "growth");
     CombinedGrowthOptions go;
     go.strands = o.strands;
     go.seed = splitmix64(o.seed ^ 0x6772);
@@ -221,7 +226,7 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     if (r.combined.empty()) throw InputError("single-view: no strand could be grown from the combined field");
   }
   {
-    StageTimer t(r.stages, "hair mask");
+    StageTimer t(r, in.stageHook, "hair mask");
     progress.report(0.35, "hair mask");
     if (!in.mask.empty()) {
       r.hairMask = std::move(userMask);
@@ -239,13 +244,13 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   }
   progress.checkCancelled();
   {
-    StageTimer t(r.stages, "orientation map");
+    StageTimer t(r, in.stageHook, "orientation map");
     SubProgress sp(progress, 0.38, 0.45, "orientation map");
     r.orientation = computeOrientationMap(in.photo, &r.hairMask, o.orientation, sp);
   }
   const HeadDepthMap headDepth = renderHeadDepth(head, r.camera);
   {
-    StageTimer t(r.stages, "cutting");
+    StageTimer t(r, in.stageHook, "cutting");
     progress.report(0.45, "cutting to the mask");
     if (o.cut) {
       r.cut = cutStrands(r.combined, r.hairMask, r.camera, &headDepth, o.cutting, &r.cutStats);
@@ -257,13 +262,13 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   r.strands = r.cut;
   const auto visible = visibleRoots(r.strands, r.camera, &headDepth);
   if (o.deform) {
-    StageTimer t(r.stages, "deformation");
+    StageTimer t(r, in.stageHook, "deformation");
     SubProgress sp(progress, 0.47, 0.75, "deforming visible strands (Eq. 5.6)");
     r.deformedStrands = deformStrandsToOrientationMap(r.strands, r.camera, r.orientation, visible, o.deformation, sp);
   }
   r.deformed = r.strands;
   if (o.refineShapes) {
-    StageTimer t(r.stages, "strand shapes");
+    StageTimer t(r, in.stageHook, "strand shapes");
     SubProgress sp(progress, 0.75, 1.0, "strand shapes");
     r.strands = refineStrandShapes(r.strands, r.camera, o.shapes, sp, &r.shapeStats,
                                    o.keepVisibleProjection ? &visible : nullptr);

@@ -27,11 +27,17 @@
 #include "model/Stroke2D.h"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace hairdig {
+
+struct SingleViewResult;
+// Called when a stage of runSingleView begins (begin = true) and ends, with the result so far (a
+// caller times the stages with its own clock and reads the stage's counts at its end).
+using SingleViewStageHook = std::function<void(const std::string& stage, bool begin, const SingleViewResult& partial)>;
 
 struct SingleViewInputs {
   Photo photo;                                  // the reference photo (RGB)
@@ -42,6 +48,7 @@ struct SingleViewInputs {
   const HairstyleDatabase* database = nullptr;  // required
   const HeadModel* head = nullptr;              // the standard head (nullptr = defaultHead())
   std::string strokesName = "strokes";          // for messages
+  SingleViewStageHook stageHook;                // optional
 };
 
 struct SingleViewOptions {

@@ -105,6 +105,17 @@ double strokeStrandDistance(std::span<const Eigen::Vector2f> u, std::span<const 
   return d;
 }
 
+double strokeMatchCost(std::span<const Eigen::Vector2f> u, std::span<const Eigen::Vector2f> s,
+                       const StrokeRetrievalOptions& o) {
+  double d = strokeStrandDistance(u, s, o.pointToSegment);
+  if (o.reverseWeight > 0 && !s.empty()) {
+    double r = 0;
+    for (const auto& p : s) r += minDistance(p, u, o.pointToSegment);
+    d += double(o.reverseWeight) * double(u.size()) / double(s.size()) * r;
+  }
+  return d;
+}
+
 RetrievalMatch retrieveExample(const ProjectedDatabase& pd, const Stroke2D& stroke, const StrokeRetrievalOptions& o) {
   if (!pd.database || pd.database->empty()) throw InputError("hairstyle database: it holds no example");
   if (stroke.points.empty()) throw InputError("strokes: a stroke has no point");
@@ -134,6 +145,17 @@ RetrievalMatch retrieveExample(const ProjectedDatabase& pd, const Stroke2D& stro
           }
         }
         if (pruned) continue;
+        if (o.reverseWeight > 0 && !sp.empty()) {
+          const float scale = o.reverseWeight * float(u.size()) / float(sp.size());
+          for (const auto& p : sp) {
+            sum += scale * minDistance(p, u, o.pointToSegment);
+            if (sum > limit) {
+              pruned = true;
+              break;
+            }
+          }
+          if (pruned) continue;
+        }
         if (sum < best.cost) {
           best.cost = sum;
           best.example = int(e);
@@ -157,6 +179,23 @@ std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& pd, std::s
   out.reserve(strokes.size());
   for (const auto& s : strokes) out.push_back(retrieveExample(pd, s, o));
   return out;
+}
+
+double exampleStrokeCost(const Hairstyle& h, const Camera& camera, const Stroke2D& stroke,
+                         const StrokeRetrievalOptions& o) {
+  const std::vector<Eigen::Vector2f> u = resampleStroke(stroke, o.strokeSamples);
+  const Eigen::Matrix3f KR = (camera.K() * camera.R).cast<float>();
+  const Eigen::Vector3f Kt = (camera.K() * camera.t).cast<float>();
+  std::vector<Eigen::Vector2f> pts(h.pointCount());
+  for (std::size_t k = 0; k < h.pointCount(); ++k) {
+    const Eigen::Vector3f x = KR * h.points()[k] + Kt;
+    pts[k] = x.z() > 1.f ? Eigen::Vector2f(x.x() / x.z(), x.y() / x.z()) : Eigen::Vector2f(kFar, kFar);
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < h.strandCount(); ++s)
+    if (h.strandSize(s) > 0)
+      best = std::min(best, strokeMatchCost(u, {pts.data() + h.strandBegin(s), h.strandSize(s)}, o));
+  return best;
 }
 
 void validateStrokes(std::span<const Stroke2D> strokes, int width, int height, const std::string& name) {

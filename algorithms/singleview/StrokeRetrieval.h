@@ -5,6 +5,12 @@
 // where the min runs over the projected strand polyline (its segments, so the coarse stored
 // sampling does not bias long strands; pointToSegment = false uses its vertices only), and
 //   D(U, E) = min_{S in E} D(U, S)                                          (Eq. 5.2).
+// Extension (reverseWeight, 0 = the thesis' one-sided sum): Eq. 5.1 only asks the stroke to lie on
+// the strand, so a long strand passing over a short stroke (a long wavy strand over a bob's side,
+// a strand from the back of the head crossing the bangs) costs as little as a strand that starts
+// and ends where the stroke does. The cost therefore adds the reverse sum, every projected strand
+// vertex's distance to the stroke polyline, scaled to the stroke's sample count:
+//   D'(U, S) = D(U, S) + reverseWeight * |U| / |S| * sum_{s_j in S} min_{u} |p(s_j) - u|.
 // The best example and its best strand are returned. Speed: the database is projected once per
 // camera (ProjectedDatabase, parallel); a query prunes a strand as soon as the bounding-box lower
 // bound or the running sum exceeds the best cost found so far (an atomic shared by the parallel
@@ -27,6 +33,7 @@ namespace hairdig {
 struct StrokeRetrievalOptions {
   int strokeSamples = 16;       // samples of the stroke in Eq. 5.1 (>= 2)
   bool pointToSegment = true;   // distance to the projected polyline (true) or to its vertices
+  float reverseWeight = 1.f;    // weight of the strand-to-stroke sum (0 = Eq. 5.1 alone), see above
 };
 
 struct ProjectedDatabase {
@@ -43,7 +50,7 @@ ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& cam
 struct RetrievalMatch {
   int example = -1;   // index into the database
   int strand = -1;    // best strand of that example
-  double cost = std::numeric_limits<double>::infinity();   // D(U, E) in pixels (sum over samples)
+  double cost = std::numeric_limits<double>::infinity();   // min_S D'(U, S) in pixels (sum over samples)
   double meanDistancePx() const { return cost; }
   int samples = 0;
 };
@@ -55,12 +62,21 @@ std::vector<Eigen::Vector2f> resampleStroke(const Stroke2D& stroke, int n);
 double strokeStrandDistance(std::span<const Eigen::Vector2f> strokeSamples, std::span<const Eigen::Vector2f> strand,
                             bool pointToSegment);
 
+// D'(U, S) of the header comment: Eq. 5.1 plus the weighted reverse sum (pixels).
+double strokeMatchCost(std::span<const Eigen::Vector2f> strokeSamples, std::span<const Eigen::Vector2f> strand,
+                       const StrokeRetrievalOptions& options);
+
 // The best example for one stroke. Throws InputError for an empty stroke or database.
 RetrievalMatch retrieveExample(const ProjectedDatabase& projected, const Stroke2D& stroke,
                                const StrokeRetrievalOptions& options);
 // One match per stroke, in stroke order (match.cost / samples = mean distance per sample, px).
 std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& projected, std::span<const Stroke2D> strokes,
                                              const StrokeRetrievalOptions& options);
+
+// D(U, E) for one given example (its strands projected with `camera`): min over its strands of
+// strokeMatchCost, in pixels (infinity when no strand projects).
+double exampleStrokeCost(const Hairstyle& example, const Camera& camera, const Stroke2D& stroke,
+                         const StrokeRetrievalOptions& options);
 
 // Checks the strokes against an image: at least one stroke, each with >= 2 points and a length
 // >= 5 px, and every point inside [0, width) x [0, height) (with a 2 px tolerance). Throws

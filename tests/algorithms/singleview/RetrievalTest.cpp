@@ -36,7 +36,13 @@ TEST(Retrieval, FindsTheExampleAStrokeWasTracedFrom) {
       const Stroke2D stroke = strokeFromStrand(h.strand(s), cam);
       const RetrievalMatch m = retrieveExample(pd, stroke, {});
       EXPECT_EQ(m.example, e) << view;
-      EXPECT_LT(m.cost / m.samples, 0.5) << view;
+      // Eq. 5.1 (stroke on strand) is ~0; the reverse sum measures the strand's vertices against
+      // the chords of the 16-sample stroke, a pixel or two.
+      const auto u = resampleStroke(stroke, StrokeRetrievalOptions{}.strokeSamples);
+      const std::span<const Eigen::Vector2f> sp(pd.points[std::size_t(m.example)].data() + h.strandBegin(std::size_t(m.strand)),
+                                                h.strandSize(std::size_t(m.strand)));
+      EXPECT_LT(strokeStrandDistance(u, sp, true) / m.samples, 0.5) << view;
+      EXPECT_LT(m.cost / m.samples, 2.0) << view;
     }
   }
 }
@@ -55,7 +61,7 @@ TEST(Retrieval, PruningMatchesBruteForce) {
   for (std::size_t e = 0; e < db.size(); ++e) {
     const Hairstyle& h = db.examples[e].strands;
     for (std::size_t s = 0; s < h.strandCount(); ++s) {
-      const double d = strokeStrandDistance(u, {pd.points[e].data() + h.strandBegin(s), h.strandSize(s)}, true);
+      const double d = strokeMatchCost(u, {pd.points[e].data() + h.strandBegin(s), h.strandSize(s)}, o);
       if (d < best) best = d, be = int(e), bs = int(s);
     }
   }
@@ -71,6 +77,21 @@ TEST(Retrieval, StrokeStrandDistanceIsEquation51) {
   const std::vector<Eigen::Vector2f> u2 = {{5, 0}};
   EXPECT_NEAR(strokeStrandDistance(u2, s, true), 3.0, 1e-6);
   EXPECT_NEAR(strokeStrandDistance(u2, s, false), std::sqrt(25.0 + 9.0), 1e-5);
+}
+
+// The reverse sum: a stroke along the upper half of a long strand prefers a strand that ends where
+// the stroke does, although Eq. 5.1 alone cannot tell them apart.
+TEST(Retrieval, ReverseSumPrefersStrandsEndingAtTheStrokeTip) {
+  std::vector<Eigen::Vector2f> longStrand, shortStrand, u;
+  for (int i = 0; i <= 20; ++i) longStrand.emplace_back(100.f, 100.f + 20.f * i);
+  for (int i = 0; i <= 10; ++i) shortStrand.emplace_back(101.f, 100.f + 20.f * i);
+  for (int i = 0; i <= 15; ++i) u.emplace_back(100.f, 100.f + 200.f * i / 15.f);
+  StrokeRetrievalOptions one;
+  one.reverseWeight = 0;
+  EXPECT_LT(strokeMatchCost(u, longStrand, one), strokeMatchCost(u, shortStrand, one));
+  const StrokeRetrievalOptions both;
+  EXPECT_NEAR(strokeMatchCost(u, shortStrand, both), 16 + 16.0, 1e-3);   // 1 px each way
+  EXPECT_GT(strokeMatchCost(u, longStrand, both), 10 * strokeMatchCost(u, shortStrand, both));
 }
 
 TEST(Retrieval, StrokesOutsideThePhotoAreRejected) {

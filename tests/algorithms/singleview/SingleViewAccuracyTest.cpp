@@ -1,12 +1,13 @@
 // Accuracy harness of the whole chapter-5 pipeline on synthetic photos of styles NOT in the
-// default database (new seeds and parameters), frontal / profile / back, strokes traced from the
+// default database (new seeds, preset default parameters), frontal / profile / back, strokes traced from the
 // truth (3, 5 or 8 per style). Every stage's output is scored against the truth (silhouette IoU,
 // mean 2-D orientation error, F1 at 4 mm / 40 deg): the combined hairstyle H_c, after cutting,
 // after the Eq. 5.6 deformation, the final result, and the single-best-example baseline. Slow
 // (loads or builds the default database, renders and scores every stage), so it is disabled by
 // default: run with --gtest_also_run_disabled_tests --gtest_filter=*Accuracy*.
 // Environment: HAIRDIG_SV_CACHE overrides the database cache folder; HAIRDIG_SV_SCENES="1 5 9"
-// runs only those cases (1..9, style-major); HAIRDIG_SV_STROKES overrides the stroke count.
+// runs only those cases (1..9, style-major); HAIRDIG_SV_STROKES overrides the stroke count;
+// HAIRDIG_SV_SEED adds to the styles' seeds (a second set of held-out styles).
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -22,32 +23,113 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <map>
 #include <set>
 
 using namespace hairdig;
 
-TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
-  const char* env = std::getenv("HAIRDIG_SV_CACHE");
-  NullProgress np;
-  const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
-  struct Scene {
-    std::string preset;
-    std::uint64_t seed;
-    float length;
-    int strokes;
-  };
+namespace {
+
+struct Scene {
+  std::string preset;
+  std::uint64_t seed;
+  int strokes;
+};
+
+// The held-out styles at their preset defaults (what `hairdig synth hairstyle --preset P --seed S`
+// makes; the default database holds seeds >= 1000, with other lengths or volumes). HAIRDIG_SV_SEED adds to the seeds.
+std::vector<Scene> heldOutScenes() {
+  std::uint64_t offset = 0;
+  if (const char* s = std::getenv("HAIRDIG_SV_SEED")) offset = std::strtoull(s, nullptr, 10);
+  return {{"wavy", 501 + offset, 5}, {"straight-long", 502 + offset, 3}, {"bob-bangs", 503 + offset, 8}};
+}
+
+std::set<int> selectedScenes() {
   std::set<int> only;
   if (const char* s = std::getenv("HAIRDIG_SV_SCENES")) {
     std::istringstream in(s);
     for (int k; in >> k;) only.insert(k);
   }
+  return only;
+}
+
+// Truth-vs-result silhouettes as an image: white both, red truth only, green result only.
+// The strokes are drawn in blue with their index's brightness.
+void dumpOverlay(const std::string& file, const Photo& truthMask, const Hairstyle& result, const Camera& camera,
+                 const std::vector<Stroke2D>& strokes = {}) {
+  NullProgress np;
+  PhotoRenderOptions ro;
+  ro.camera = camera;
+  ro.supersample = 1;
+  const RenderedPhoto r = renderPhoto(result, defaultHead(), ro, np);
+  Photo out = Photo::blank(camera.width, camera.height, 3, 0);
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      const bool a = truthMask.row(y)[x] != 0, b = r.hairMask.row(y)[x] != 0;
+      std::uint8_t* px = out.row(y) + 3 * x;
+      px[0] = a ? 255 : 0;
+      px[1] = b ? 255 : 0;
+      px[2] = a && b ? 255 : 0;
+    }
+  for (std::size_t k = 0; k < strokes.size(); ++k)
+    for (const auto& q : resampleStroke(strokes[k], 200)) {
+      const int x = int(q.x()), y = int(q.y());
+      if (x < 1 || y < 1 || x + 1 >= camera.width || y + 1 >= camera.height) continue;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          std::uint8_t* px = out.row(y + dy) + 3 * (x + dx);
+          px[0] = std::uint8_t(20 * k);
+          px[1] = 0;
+          px[2] = 255;
+        }
+    }
+  writePhoto(file, out);
+}
+
+// Development knobs: HAIRDIG_SV_OPT="key=value ..." overrides pipeline options by name.
+void applyOptionOverrides(SingleViewOptions& o) {
+  const char* env = std::getenv("HAIRDIG_SV_OPT");
+  if (!env) return;
+  std::istringstream in(env);
+  for (std::string kv; in >> kv;) {
+    const auto eq = kv.find('=');
+    ASSERT_NE(eq, std::string::npos) << kv;
+    const std::string k = kv.substr(0, eq);
+    const double v = std::atof(kv.c_str() + eq + 1);
+    if (k == "dataWeight") o.combination.dataWeight = v;
+    else if (k == "volumeWeight") o.combination.volumeWeight = v;
+    else if (k == "occupancyVote") o.combination.occupancyVote = float(v);
+    else if (k == "tau") o.combination.tau = float(v);
+    else if (k == "compatibleCost") o.combination.compatibleCost = v;
+    else if (k == "incompatibleCost") o.combination.incompatibleCost = v;
+    else if (k == "voxelMm") o.combination.voxelMm = float(v);
+    else if (k == "reverseWeight") o.retrieval.reverseWeight = float(v);
+    else if (k == "alpha1") o.deformation.alpha1 = v;
+    else if (k == "alpha2") o.deformation.alpha2 = v;
+    else if (k == "iterations") o.deformation.iterations = int(v);
+    else if (k == "anchor") o.deformation.anchorToInitial = v != 0;
+    else if (k == "shapes") o.refineShapes = v != 0;
+    else if (k == "deform") o.deform = v != 0;
+    else FAIL() << "unknown option " << k;
+  }
+}
+
+}  // namespace
+
+// Environment: HAIRDIG_SV_DUMP=DIR writes per scene the truth/result silhouette overlays of the
+// combined, cut and final hairstyles and prints the retrieved examples.
+TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
+  const char* env = std::getenv("HAIRDIG_SV_CACHE");
+  NullProgress np;
+  const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
+  const std::set<int> only = selectedScenes();
   const char* strokeEnv = std::getenv("HAIRDIG_SV_STROKES");
-  const std::vector<Scene> scenes = {
-      {"wavy", 501, 340.f, 5}, {"straight-long", 502, 330.f, 3}, {"bob-bangs", 503, 360.f, 8}};
+  const char* dump = std::getenv("HAIRDIG_SV_DUMP");
+  const std::vector<Scene> scenes = heldOutScenes();
   const std::vector<std::string> views = {"front", "right", "back"};
   const int size = 768;
   int run = 0;
-  std::printf("%-14s %-5s %2s | %-17s | %-17s | %-17s | %-17s | %-17s | %5s |\n", "style", "view", "k",
+  std::printf("%-14s %-5s %4s %2s | %-17s | %-17s | %-17s | %-17s | %-17s | %5s |\n", "style", "view", "seed", "k",
               "combined IoU/ori/F1", "cut", "deformed", "final", "baseline", "run s");
   for (const auto& sc : scenes)
     for (const auto& view : views) {
@@ -56,7 +138,6 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
       HairstyleSynthOptions so;
       so.preset = sc.preset;
       so.seed = sc.seed;
-      so.length = sc.length;
       const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
       PhotoRenderOptions ro;
       ro.camera = viewCamera(view, size, size);
@@ -73,19 +154,51 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
       const int strokes = strokeEnv ? std::atoi(strokeEnv) : sc.strokes;
       in.strokes = traceStrokesFromTruth(truth, photo.camera, strokes, sc.seed, &defaultHead());
       SingleViewOptions opt;
+      applyOptionOverrides(opt);
       const auto t0 = std::chrono::steady_clock::now();
       const SingleViewResult r = runSingleView(in, opt, np);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       auto score = [&](const Hairstyle& h) {
         return scoreSingleView(h, truthRender, truth, photo.camera, defaultHead(), np);
       };
-      const Hairstyle base = baselineHairstyle(r, defaultHead(), opt.strands, np);
+      const Hairstyle base = baselineHairstyle(r, db, defaultHead(), opt.strands, np);
       const SingleViewScores s[5] = {score(r.combined), score(r.cut), score(r.deformed), score(r.strands), score(base)};
-      std::printf("%-14s %-5s %2zu |", sc.preset.c_str(), view.c_str(), in.strokes.size());
+      std::printf("%-14s %-5s %4llu %2zu |", sc.preset.c_str(), view.c_str(), (unsigned long long)sc.seed,
+                  in.strokes.size());
       for (const auto& x : s) std::printf(" %.3f %4.1f %.3f |", x.silhouetteIoU, x.orientationErrorDeg, x.f1);
       std::printf(" %5.1f |", secs);
       for (const auto& st : r.stages) std::printf(" %s %.2f", st.name.c_str(), st.seconds);
       std::printf("\n");
+      if (dump) {
+        const std::string stem = std::string(dump) + "/" + sc.preset + "-" + view + "-";
+        dumpOverlay(stem + "combined.png", truthRender.hairMask, r.combined, photo.camera);
+        dumpOverlay(stem + "cut.png", truthRender.hairMask, r.cut, photo.camera);
+        dumpOverlay(stem + "final.png", truthRender.hairMask, r.strands, photo.camera, in.strokes);
+        dumpOverlay(stem + "baseline.png", truthRender.hairMask, base, photo.camera);
+        for (std::size_t k = 0; k < r.matches.size(); ++k)
+          std::printf("    stroke %zu: %-28s mean %.2f px, %zu cells\n", k,
+                      (db.examples[std::size_t(r.matches[k].example)].name +
+                       (db.examples[std::size_t(r.matches[k].example)].mirrored ? " (m)" : ""))
+                          .c_str(),
+                      r.matches[k].cost / std::max(1, r.matches[k].samples), r.combination.cellsPerLabel[k]);
+        if (std::getenv("HAIRDIG_SV_FAMILIES")) {
+          const ProjectedDatabase pd = projectDatabase(db, photo.camera);
+          for (std::size_t k = 0; k < in.strokes.size(); ++k) {
+            std::map<std::string, std::pair<double, std::string>> fam;
+            for (std::size_t e = 0; e < db.size(); ++e) {
+              const std::string& n = db.examples[e].name;
+              const std::string f = n.substr(0, n.rfind('-'));
+              const double c = exampleStrokeCost(db.examples[e].strands, photo.camera, in.strokes[k], opt.retrieval) /
+                               opt.retrieval.strokeSamples;
+              auto it = fam.find(f);
+              if (it == fam.end() || c < it->second.first) fam[f] = {c, n + (db.examples[e].mirrored ? "m" : "")};
+            }
+            std::printf("    stroke %zu best per family:", k);
+            for (const auto& [f, v] : fam) std::printf(" %s %.2f", v.second.c_str(), v.first);
+            std::printf("\n");
+          }
+        }
+      }
       std::fflush(stdout);
     }
 }
@@ -96,19 +209,8 @@ TEST(SingleViewAccuracy, DISABLED_StageVariants) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
-  struct Scene {
-    std::string preset;
-    std::uint64_t seed;
-    float length;
-    int strokes;
-  };
-  std::set<int> only;
-  if (const char* s = std::getenv("HAIRDIG_SV_SCENES")) {
-    std::istringstream in(s);
-    for (int k; in >> k;) only.insert(k);
-  }
-  const std::vector<Scene> scenes = {
-      {"wavy", 501, 340.f, 5}, {"straight-long", 502, 330.f, 3}, {"bob-bangs", 503, 360.f, 8}};
+  const std::set<int> only = selectedScenes();
+  const std::vector<Scene> scenes = heldOutScenes();
   const std::vector<std::string> views = {"front", "right", "back"};
   const int size = 768;
   int run = 0;
@@ -119,7 +221,6 @@ TEST(SingleViewAccuracy, DISABLED_StageVariants) {
       HairstyleSynthOptions so;
       so.preset = sc.preset;
       so.seed = sc.seed;
-      so.length = sc.length;
       const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
       PhotoRenderOptions ro;
       ro.camera = viewCamera(view, size, size);
