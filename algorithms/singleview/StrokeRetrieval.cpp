@@ -116,55 +116,71 @@ double strokeMatchCost(std::span<const Eigen::Vector2f> u, std::span<const Eigen
   return d;
 }
 
+namespace {
+
+// Best strand of example e with strands s = first, first + step, ... whose cost is <= the shared
+// bound (strict pruning: a strand is skipped only when its partial sum exceeds the bound).
+RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, std::span<const Eigen::Vector2f> u,
+                                   const StrokeRetrievalOptions& o, std::atomic<float>& bound, std::size_t step) {
+  const Hairstyle& h = pd.database->examples[e].strands;
+  const auto& pts = pd.points[e];
+  const auto& boxes = pd.boxes[e];
+  RetrievalMatch best;
+  for (std::size_t s = 0; s < h.strandCount(); s += step) {
+    const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
+    float lb = 0;
+    for (const auto& q : u) lb += boxDistance(q, boxes[s]);
+    if (lb > limit) continue;
+    const std::span<const Eigen::Vector2f> sp(pts.data() + h.strandBegin(s), h.strandSize(s));
+    float sum = 0;
+    bool pruned = false;
+    for (const auto& q : u) {
+      sum += minDistance(q, sp, o.pointToSegment);
+      if (sum > limit) {
+        pruned = true;
+        break;
+      }
+    }
+    if (pruned) continue;
+    if (o.reverseWeight > 0 && !sp.empty()) {
+      const float scale = o.reverseWeight * float(u.size()) / float(sp.size());
+      for (const auto& p : sp) {
+        sum += scale * minDistance(p, u, o.pointToSegment);
+        if (sum > limit) {
+          pruned = true;
+          break;
+        }
+      }
+      if (pruned) continue;
+    }
+    if (sum < best.cost) {
+      best.cost = sum;
+      best.example = int(e);
+      best.strand = int(s);
+      lowerBound(bound, sum);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 RetrievalMatch retrieveExample(const ProjectedDatabase& pd, const Stroke2D& stroke, const StrokeRetrievalOptions& o) {
   if (!pd.database || pd.database->empty()) throw InputError("hairstyle database: it holds no example");
   if (stroke.points.empty()) throw InputError("strokes: a stroke has no point");
   const std::vector<Eigen::Vector2f> u = resampleStroke(stroke, o.strokeSamples);
   const HairstyleDatabase& db = *pd.database;
   std::atomic<float> bound{std::numeric_limits<float>::infinity()};
+  // A sparse pre-pass (every prePassStep-th strand) gives an achievable cost as the initial bound,
+  // so the full pass prunes from its first strand; the bound is the cost of a real strand, hence
+  // never below the optimum, and strict pruning keeps the answer of the full search.
+  if (o.prePassStep > 1)
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, db.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t e = r.begin(); e < r.end(); ++e) bestStrandOfExample(pd, e, u, o, bound, std::size_t(o.prePassStep));
+    });
   std::vector<RetrievalMatch> perExample(db.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, db.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end(); ++e) {
-      const Hairstyle& h = db.examples[e].strands;
-      const auto& pts = pd.points[e];
-      const auto& boxes = pd.boxes[e];
-      RetrievalMatch best;
-      for (std::size_t s = 0; s < h.strandCount(); ++s) {
-        const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
-        float lb = 0;
-        for (const auto& q : u) lb += boxDistance(q, boxes[s]);
-        if (lb > limit) continue;
-        const std::span<const Eigen::Vector2f> sp(pts.data() + h.strandBegin(s), h.strandSize(s));
-        float sum = 0;
-        bool pruned = false;
-        for (const auto& q : u) {
-          sum += minDistance(q, sp, o.pointToSegment);
-          if (sum > limit) {
-            pruned = true;
-            break;
-          }
-        }
-        if (pruned) continue;
-        if (o.reverseWeight > 0 && !sp.empty()) {
-          const float scale = o.reverseWeight * float(u.size()) / float(sp.size());
-          for (const auto& p : sp) {
-            sum += scale * minDistance(p, u, o.pointToSegment);
-            if (sum > limit) {
-              pruned = true;
-              break;
-            }
-          }
-          if (pruned) continue;
-        }
-        if (sum < best.cost) {
-          best.cost = sum;
-          best.example = int(e);
-          best.strand = int(s);
-          lowerBound(bound, sum);
-        }
-      }
-      perExample[e] = best;
-    }
+    for (std::size_t e = r.begin(); e < r.end(); ++e) perExample[e] = bestStrandOfExample(pd, e, u, o, bound, 1);
   });
   RetrievalMatch out;
   for (const auto& m : perExample)

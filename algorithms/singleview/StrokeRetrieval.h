@@ -34,6 +34,7 @@ struct StrokeRetrievalOptions {
   int strokeSamples = 16;       // samples of the stroke in Eq. 5.1 (>= 2)
   bool pointToSegment = true;   // distance to the projected polyline (true) or to its vertices
   float reverseWeight = 1.f;    // weight of the strand-to-stroke sum (0 = Eq. 5.1 alone), see above
+  int prePassStep = 16;         // sparse pre-pass over every n-th strand for the pruning bound (<= 1 = off)
 };
 
 struct ProjectedDatabase {

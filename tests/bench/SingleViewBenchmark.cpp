@@ -53,10 +53,16 @@ void BM_RetrievePerStroke(benchmark::State& state) {
   const Camera cam = viewCamera("front", 1024, 1024);
   const ProjectedDatabase pd = projectDatabase(database(), cam);
   const auto& s = strokes(cam);
+  StrokeRetrievalOptions o;
+  o.prePassStep = int(state.range(0));
   std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(retrieveExample(pd, s[k++ % s.size()], {}));
+  const std::clock_t c0 = std::clock();
+  for (auto _ : state) benchmark::DoNotOptimize(retrieveExample(pd, s[k++ % s.size()], o));
+  // All threads' CPU time per stroke (the wall time depends on the machine's load).
+  state.counters["cpu_ms_all_threads"] =
+      1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC / double(std::max<std::int64_t>(1, state.iterations()));
 }
-BENCHMARK(BM_RetrievePerStroke)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RetrievePerStroke)->Unit(benchmark::kMillisecond)->Arg(16)->Arg(0);
 
 void BM_CombineFiveExamples(benchmark::State& state) {
   const Camera cam = viewCamera("front", 1024, 1024);
