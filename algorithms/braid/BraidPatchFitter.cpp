@@ -383,11 +383,16 @@ BraidPatchFitter::Evidence BraidPatchFitter::evidence(const BraidPatch& patch, c
 
 FittedPatch BraidPatchFitter::refitScaled(const BraidPatch& patch, const FittedPatch& fit, float factor,
                                           const PatchFitOptions& o) const {
+  return refitScaled(patch, fit, Eigen::Vector3f::Constant(factor), o);
+}
+
+FittedPatch BraidPatchFitter::refitScaled(const BraidPatch& patch, const FittedPatch& fit, const Eigen::Vector3f& factor,
+                                          const PatchFitOptions& o) const {
   const Samples s = patchSamples(patch, o.samplePoints);
   Eigen::Vector3f centre = Eigen::Vector3f::Zero();
   for (const auto& p : s.p) centre += p;
   centre /= float(std::max<std::size_t>(1, s.p.size()));
-  const Eigen::Vector3f scale = fit.scale * factor;
+  const Eigen::Vector3f scale = fit.scale.cwiseProduct(factor);
   const Eigen::Vector3f t = fit.translation + fit.rotation * (fit.scale.cwiseProduct(centre) - scale.cwiseProduct(centre));
   FittedPatch f = fitFrom(patch, fit.patch, scale, fit.rotation, t, o);
   f.start = fit.start;
@@ -399,7 +404,7 @@ std::vector<FittedPatch> BraidPatchFitter::propagate(const BraidPatch& patch, in
                                                      const PatchFitOptions& o, Progress& progress) const {
   std::vector<FittedPatch> out;
   const float basePeriod = patch.period > 0.f ? patch.period : patch.scale.y();
-  const auto isDup = [&](const FittedPatch& f, const std::vector<FittedPatch>& set) {
+  const auto isDup = [&](const FittedPatch& f, const std::vector<FittedPatch>& set) {  // initial fits only
     for (const auto& k : set)
       if ((k.center - f.center).norm() < o.distinctFraction * basePeriod * f.scale.y()) return true;
     return false;
@@ -416,21 +421,39 @@ std::vector<FittedPatch> BraidPatchFitter::propagate(const BraidPatch& patch, in
   for (int round = 0; round < o.propagationRounds && !frontier.empty(); ++round) {
     progress.checkCancelled();
     std::vector<FittedPatch> tries(frontier.size() * 2);
+    const float m[3] = {1.f, 1.f - o.propagationScaleStep, 1.f + o.propagationScaleStep};
+    const int variants = o.propagationScaleStep > 0.f ? 3 : 1;
     tbb::parallel_for(std::size_t(0), tries.size(), [&](std::size_t k) {
       const FittedPatch& s = frontier[k / 2];
       const float sign = k % 2 == 0 ? 1.f : -1.f;
       const Eigen::Vector3f axis = s.rotation * Eigen::Vector3f::UnitY();
       const Eigen::Vector3f t = s.translation + sign * o.propagationShift * basePeriod * s.scale.y() * axis;
-      tries[k] = fitFrom(patch, patchIndex, s.scale, s.rotation, t, o);
+      for (int v = 0; v < variants; ++v) {
+        // The cross-section scale about the shifted patch's axis (the braid may narrow or widen).
+        const Eigen::Vector3f sc = s.scale.cwiseProduct(Eigen::Vector3f(m[v], 1.f, m[v]));
+        FittedPatch f = fitFrom(patch, patchIndex, sc, s.rotation, t, o);
+        if (v == 0 || f.error < tries[k].error) tries[k] = std::move(f);
+      }
     });
     std::vector<FittedPatch> next;
     for (auto& f : tries) {
       f.start = nextStart++;
-      if (f.error <= maxError && !isDup(f, known)) {
-        known.push_back(f);
-        next.push_back(f);
-        out.push_back(f);
-      }
+      if (!(f.error <= maxError)) continue;
+      // New, or better than every known fit it duplicates (it then replaces them).
+      bool dup = false, better = true;
+      for (const auto& k : known)
+        if ((k.center - f.center).norm() < o.distinctFraction * basePeriod * f.scale.y()) {
+          dup = true;
+          better = better && f.error < k.error;
+        }
+      if (dup && !better) continue;
+      if (dup)
+        known.erase(std::remove_if(known.begin(), known.end(), [&](const FittedPatch& k) {
+                      return (k.center - f.center).norm() < o.distinctFraction * basePeriod * f.scale.y();
+                    }), known.end());
+      known.push_back(f);
+      next.push_back(f);
+      out.push_back(f);
     }
     frontier = std::move(next);
   }

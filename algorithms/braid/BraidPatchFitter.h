@@ -56,6 +56,8 @@ struct PatchFitOptions {
   float typeErrorRatio = 1.3f;    // runBraidCapture: and a type whose best error is <= ratio x the best of all types
   int propagationRounds = 6;      // propagate(): rounds of shifted restarts from good fits (0 = off)
   float propagationShift = 0.5f;  // propagate(): shift along the fitted axis, in scaled periods
+  float propagationScaleStep = 0.07f;  // propagate(): each shifted restart also tries the cross-section (x, z)
+                                       // scale x (1 -+ step) and keeps the best (0 = off)
   std::uint64_t seed = 1;
 };
 
@@ -106,14 +108,18 @@ class BraidPatchFitter {
                       const PatchFitOptions& options) const;
   // Coverage completion (our addition to the random sampling of section 4.4, so that a long braid
   // is covered end to end with N = 100): every fit with error <= maxError restarts the ICP from
-  // its own pose shifted by +-propagationShift periods along its axis; new fits within maxError
-  // whose centres are not duplicates (distinctFraction) are kept and propagate in the next round.
+  // its own pose shifted by +-propagationShift periods along its axis (cross-section scale times 1 and
+  // 1 -+ propagationScaleStep, the best of the three); new fits within maxError
+  // whose centres are not duplicates (distinctFraction), or that beat every fit they duplicate, are kept and propagate in the next round.
   // Deterministic (seeds in order, parallel within a round).
   std::vector<FittedPatch> propagate(const BraidPatch& patch, int patchIndex, const std::vector<FittedPatch>& fits,
                                      float maxError, const PatchFitOptions& options, Progress& progress) const;
   // The fit restarted (rigid + non-rigid ICP) from its own rigid pose with its scale multiplied
   // by `factor` about the patch centre (the scale calibration of runBraidCapture).
   FittedPatch refitScaled(const BraidPatch& patch, const FittedPatch& fit, float factor,
+                          const PatchFitOptions& options) const;
+  // The same with a per-axis factor (natural frame: x width, y period, z thickness).
+  FittedPatch refitScaled(const BraidPatch& patch, const FittedPatch& fit, const Eigen::Vector3f& factor,
                           const PatchFitOptions& options) const;
   // Braid evidence of a fit: alpha x the mean orientation term of Eq. 4.2 over the scan points
   // matched by the samples (within the trim distance), for the patch's own orientations and for

@@ -193,9 +193,14 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
     FittedPatch f = std::move(chosen[k]);
     const BraidPatch& patch = res.database[std::size_t(f.patch)];
     for (int round = 0; round < opt.polishRounds; ++round) {
-      FittedPatch g = fitter.refitScaled(patch, f, 1.f, fo);
-      if (!(g.error < f.error)) break;
-      f = std::move(g);
+      FittedPatch best;
+      best.error = std::numeric_limits<float>::infinity();
+      for (const float m : {1.f, 1.f - opt.polishScaleStep, 1.f + opt.polishScaleStep}) {
+        FittedPatch g = fitter.refitScaled(patch, f, Eigen::Vector3f(m, 1.f, m), fo);
+        if (g.error < best.error) best = std::move(g);
+      }
+      if (!(best.error < f.error)) break;
+      f = std::move(best);
     }
     BraidCandidate& c = res.candidates[k];
     c.geometry = fittedGeometry(patch, f);

@@ -64,7 +64,10 @@ struct BraidOptions {
   // Polish (our addition): every candidate's ICP (rigid + non-rigid) is restarted from its own
   // pose up to polishRounds times while that lowers its Eq. 4.2 error; 30 + 30 iterations from a
   // random start leave the fits short of convergence (a second round lowers 21-25 to ~19 mm^2).
+  // Each round also tries the cross-section (x, z) scale times 1 -+ polishScaleStep, so the fits
+  // follow a braid that narrows toward its end (the period along y stays).
   int polishRounds = 2;
+  float polishScaleStep = 0.07f;
   bool calibrateScale = true;
   std::vector<float> calibrationFactors = {0.8f, 0.87f, 0.93f, 1.f, 1.07f, 1.15f, 1.25f};
   int calibrationFits = 6;

@@ -40,14 +40,56 @@ BraidStrandResult synthesizeBraidStrands(const PointCloud& scan, const std::vect
                                          const BraidCurveSet& curves, const HeadModel& head,
                                          const BraidStrandOptions& o, Progress& progress) {
   BraidStrandResult res;
-  // Flattened tubes.
-  std::vector<const Centerline*> lines;
-  std::vector<const std::vector<float>*> radii;
+  const KdTree3 scanTree(scan.positions);
+  // Flattened tubes, each extended before its start by startExtensionMm along its start tangent.
+  std::vector<Centerline> extLines;
+  std::vector<std::vector<float>> extRadii;
   for (const auto& b : curves.braids)
     for (std::size_t i = 0; i < b.centerlines.size(); ++i) {
-      lines.push_back(&b.centerlines[i]);
-      radii.push_back(&b.radius[i]);
+      const Centerline& c = b.centerlines[i];
+      Centerline e;
+      std::vector<float> r;
+      const int steps = c.size() >= 2 ? int(std::floor(o.startExtensionMm)) : 0;
+      const Vec3f t = c.size() >= 2 ? Vec3f((c[std::min<std::size_t>(c.size() - 1, 3)] - c[0]).normalized()) : Vec3f::Zero();
+      for (int k = steps; k >= 1 && t.allFinite(); --k) {
+        e.push_back(c[0] - float(k) * t);
+        r.push_back(b.radius[i][0]);
+      }
+      e.insert(e.end(), c.begin(), c.end());
+      r.insert(r.end(), b.radius[i].begin(), b.radius[i].end());
+      // The end: on while the scan still has hair near the extension.
+      if (c.size() >= 2) {
+        const Vec3f te = (c.back() - c[c.size() - std::min<std::size_t>(c.size(), 4)]).normalized();
+        for (int k = 1; k <= int(std::floor(o.endExtensionMm)) && te.allFinite(); ++k) {
+          const Vec3f q = c.back() + float(k) * te;
+          float d = 0;
+          scanTree.nearest(q, &d);
+          if (d > o.extensionSupportMm) break;
+          e.push_back(q);
+          r.push_back(b.radius[i].back());
+        }
+      }
+      extLines.push_back(std::move(e));
+      extRadii.push_back(std::move(r));
     }
+  {
+    std::size_t g = 0;
+    res.followed.type = curves.type;
+    for (const auto& b : curves.braids) {
+      BraidCurves fb;
+      for (std::size_t i = 0; i < b.centerlines.size(); ++i, ++g) {
+        fb.centerlines.push_back(extLines[g]);
+        fb.radius.push_back(extRadii[g]);
+      }
+      res.followed.braids.push_back(std::move(fb));
+    }
+  }
+  std::vector<const Centerline*> lines;
+  std::vector<const std::vector<float>*> radii;
+  for (std::size_t l = 0; l < extLines.size(); ++l) {
+    lines.push_back(&extLines[l]);
+    radii.push_back(&extRadii[l]);
+  }
   std::vector<TubeFrames> frames;
   for (const auto* c : lines) frames.push_back(parallelTransportFrames(*c));
   std::vector<Eigen::Vector3f> cvert;
@@ -125,7 +167,6 @@ BraidStrandResult synthesizeBraidStrands(const PointCloud& scan, const std::vect
   // Occupancy over the coarse grid and the head's signed distance.
   progress.report(0.35, "occupancy and head distance");
   t0 = std::chrono::steady_clock::now();
-  const KdTree3 scanTree(scan.positions);
   const KdTree3 tubeTree(cvert);
   ScalarGrid occ(coarse.direction.nx(), coarse.direction.ny(), coarse.direction.nz(), coarse.direction.origin(),
                  coarse.direction.voxelSize(), 0.f);

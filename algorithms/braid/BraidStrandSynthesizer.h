@@ -8,7 +8,9 @@
 //  - Growth (StrandGrower.h): from each root through the coarse field inside an occupancy grid
 //    (cells within occupancyRadiusMm of a scan point) and outside the head (signed-distance grid);
 //    where a strand enters the braid region it is continued in the fine field.
-//  - Tubes: once a strand comes within tubeEntryFraction x radius of a tube's centerline, its
+//  - Tubes (extended straight by startExtensionMm before their start and by up to endExtensionMm
+//    beyond their end while the scan has hair there, so strands are led in from the braid's true
+//    start and out to its end): once a strand comes within tubeEntryFraction x radius of a tube's centerline, its
 //    cross-section coordinates at the entry (the offset from the centerline in the tube's
 //    parallel-transport frame, divided by the radius: the barycentric coordinates of the entry
 //    point w.r.t. the ring) are kept and every following point is the same coordinates along the
@@ -42,7 +44,10 @@ struct BraidStrandOptions {
   float rootMaxDistanceMm = 25.f;   // roots need a scan point this close (mm)
   float tubeEntryFraction = 1.5f;   // a strand enters a tube within this x radius of its centerline
   float snapDistanceMm = 15.f;      // a strand ending this close to the first half of a tube is led into it
-  float tubeRhoMax = 0.5f;          // cross-section coordinates are clamped to this radius fraction
+  float tubeRhoMax = 0.2f;          // cross-section coordinates are clamped to this radius fraction
+  float startExtensionMm = 8.f;     // tubes are extended this far before their start (straight, mm)
+  float endExtensionMm = 15.f;      // and at most this far beyond their end (straight, mm) while
+  float extensionSupportMm = 6.f;   // a scan point lies within this of the extension (mm)
   float fuzzMm = 0.4f;              // fuzziness amplitude outside the tubes (mm)
   float braidFuzzMm = 0.15f;        // fuzziness amplitude inside the tubes (mm)
   StrandGrowerOptions grow = defaultGrow();
@@ -56,6 +61,7 @@ struct BraidStrandOptions {
 
 struct BraidStrandResult {
   Hairstyle strands;                 // world mm, root -> tip
+  BraidCurveSet followed;            // the tubes the strands follow: the curves extended at both ends
   std::vector<int> strandTube;       // per strand: global centerline index (braid-major) it follows, -1 none
   std::vector<int> strandEntry;      // per strand: the vertex of that centerline where it entered, -1 none
   std::size_t enteredBraid = 0;      // strands that entered a tube

@@ -148,6 +148,25 @@ BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::ve
   }
   for (int l = 0; l < L; ++l)
     if (count[std::size_t(l)] >= o.minLabelPoints) res.selected.push_back(l);
+  // Two selected patches at one place cannot both be links of a chain: the one owning fewer points
+  // is dropped (its points keep no patch label).
+  {
+    std::vector<int> byPoints = res.selected;
+    std::stable_sort(byPoints.begin(), byPoints.end(),
+                     [&](int a, int b) { return count[std::size_t(a)] > count[std::size_t(b)]; });
+    std::vector<int> kept;
+    for (int l : byPoints) {
+      bool dup = false;
+      for (int k : kept)
+        if ((cands[l].fit.center - cands[k].fit.center).norm() <
+            o.duplicateFraction * 0.5f * (cands[l].period + cands[k].period))
+          dup = true;
+      if (dup) count[std::size_t(l)] = 0;
+      else kept.push_back(l);
+    }
+    std::sort(kept.begin(), kept.end());
+    res.selected = std::move(kept);
+  }
   if (res.selected.empty()) throwInputError(name, "no braid found: no fitted patch owns enough scan points");
   // Points of unselected labels stay in C_b but get no patch label.
   for (int& l : res.pointLabel)

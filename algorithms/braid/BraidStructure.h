@@ -9,7 +9,8 @@
 //     uncoveredCost (100); E_s (Eq. 4.5) = smoothCost (100) for different labels on neighbours
 //     (k nearest within neighborRadiusMm whose orientations agree within neighborMaxAngleDeg).
 //     Minimised by alpha-expansion over maxflow (common/AlphaExpansion.h).
-//  3. Selected patches: labels used by >= minLabelPoints points.
+//  3. Selected patches: labels used by >= minLabelPoints points, minus duplicates (a patch centred
+//     within duplicateFraction periods of one owning more points).
 //  4. Connection: selected patches touching in the labelling (>= minAdjacentEdges label edges, or
 //     centres closer than one scaled period with parallel axes) are adjacent; every connected
 //     component is one braid, ordered along the longest path of its centre-distance spanning tree
@@ -48,6 +49,8 @@ struct BraidStructureOptions {
   float neighborRadiusMm = 3.f;     // neighbours farther apart get no E_s term (mm)
   float neighborMaxAngleDeg = 30.f; // neighbours whose orientations differ more get no E_s term
   int minLabelPoints = 40;          // a label must own this many points to select its patch
+  float duplicateFraction = 0.3f;   // of two selected patches with centres closer than this x their period,
+                                    // the one owning fewer points is dropped
   int minAdjacentEdges = 3;         // label edges making two selected patches adjacent
   float chainErrorRatio = 1.4f;     // braids whose mean patch error exceeds ratio x the best braid's are dropped
   float trimDistanceMm = 6.f;       // centerline ends without a covered point this close are trimmed (mm)

@@ -3,7 +3,8 @@
 // with procedural patches (runBraidCapture in algorithms/braid/BraidPipeline.h). Writes to DIR:
 // labels.ply (the scan with a per-point label: the chosen patch, -1 = unbraided), patches.json
 // (database, per-type fitting errors, chosen patches), centerlines.json (BraidCurves.h), tubes.obj,
-// strands.data and summary.json (counts, errors, timings; with --truth also the accuracy).
+// strands.data and summary.json (counts, errors, timings, the scale correction and the braid evidence
+// ratio of the chosen patches; with --truth also the accuracy).
 #include "algorithms/pipeline/CommandTable.h"
 
 #include "algorithms/braid/BraidCurves.h"
@@ -19,6 +20,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -91,7 +93,8 @@ void runBraidCommand(const BraidArgs& a, CommandContext& ctx) {
     s.set("database_patches", r.database.size()).set("candidates", r.candidates.size())
         .set("selected_patches", r.structure.selected.size()).set("braid_points", r.structure.braidPoints)
         .set("braids", r.structure.curves.braids.size()).set("centerlines", r.structure.curves.centerlineCount())
-        .set("strands", r.strands.strands.strandCount()).set("best_type", r.bestType);
+        .set("strands", r.strands.strands.strandCount()).set("best_type", r.bestType)
+        .set("scale_correction", r.scaleCorrection);
     for (const auto& [k, v] : r.stageSeconds) s.set(k + "_seconds", v);
   }
   RunReport::Stage s(ctx.report, "write");
@@ -146,6 +149,23 @@ void runBraidCommand(const BraidArgs& a, CommandContext& ctx) {
   sj["strands_in_braid"] = r.strands.enteredBraid;
   sj["braid_field_seconds"] = r.strands.braidFieldSeconds;
   sj["braid_field_cells"] = r.strands.braidFieldCells;
+  sj["scale_correction"] = r.scaleCorrection;
+  sj["measured_scale_mm"] = {{"width", r.measuredScale.x()}, {"period", r.measuredScale.y()},
+                             {"thickness", r.measuredScale.z()}};
+  // Braid evidence of the chosen patches: their orientation term over the straight-hair term
+  // (BraidPatchFitter::evidence); a patch counts as braid when it is <= the limit.
+  {
+    double worst = 0, sum = 0;
+    for (int c : r.structure.selected) {
+      const auto& e = r.candidates[std::size_t(c)].evidence;
+      const double q = e.straightOrientation > 0.f ? double(e.patchOrientation / e.straightOrientation) : 0.0;
+      worst = std::max(worst, q);
+      sum += q;
+    }
+    sj["evidence_ratio"] = {{"max", worst},
+                            {"mean", r.structure.selected.empty() ? 0.0 : sum / double(r.structure.selected.size())},
+                            {"limit", opt.braidEvidenceRatio}};
+  }
   for (const auto& [k, v] : r.stageSeconds) sj["seconds"][k] = v;
   if (!a.truth.empty()) {
     const CenterlineError ce = centerlineError(truth, r.structure.curves);

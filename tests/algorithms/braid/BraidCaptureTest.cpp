@@ -14,6 +14,8 @@
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <tbb/global_control.h>
 
 #include <filesystem>
@@ -242,13 +244,22 @@ TEST(BraidPipeline, StrandsStayInTheirTubes) {
   // Roots only where the scan has hair near the scalp: around the braid's start here.
   ASSERT_GT(r.strands.strands.strandCount(), 5u);
   EXPECT_GT(r.strands.enteredBraid, 3u);
+  // The followed tubes are the structure's centerlines, extended at both ends.
+  ASSERT_EQ(r.strands.followed.braids.size(), 1u);
+  const auto& lines = r.strands.followed.braids[0].centerlines;
+  const auto& orig = r.structure.curves.braids[0].centerlines;
+  ASSERT_EQ(lines.size(), orig.size());
+  for (std::size_t t = 0; t < lines.size(); ++t) {
+    ASSERT_GE(lines[t].size(), orig[t].size());
+    EXPECT_NE(std::search(lines[t].begin(), lines[t].end(), orig[t].begin(), orig[t].end()), lines[t].end());
+    EXPECT_LE(lines[t].size(), orig[t].size() + std::size_t(o.strands.startExtensionMm + o.strands.endExtensionMm));
+  }
   // Every strand that follows a tube ends at that tube's end (its barycentric path).
-  const auto& lines = r.structure.curves.braids[0].centerlines;
   for (std::size_t i = 0; i < r.strands.strands.strandCount(); ++i) {
     const int t = r.strands.strandTube[i];
     if (t < 0 || t >= int(lines.size())) continue;
     EXPECT_LT((r.strands.strands.tip(i) - lines[std::size_t(t)].back()).norm(),
-              1.5f * r.structure.curves.braids[0].radius[std::size_t(t)].back());
+              1.5f * r.strands.followed.braids[0].radius[std::size_t(t)].back());
   }
   // Inside its tube a strand keeps its cross-section coordinates: within tubeRhoMax x radius (+ fuzz).
   for (std::size_t i = 0; i < r.strands.strands.strandCount(); ++i) {
@@ -256,7 +267,7 @@ TEST(BraidPipeline, StrandsStayInTheirTubes) {
     if (t < 0 || t >= int(lines.size())) continue;
     const auto pts = r.strands.strands.strand(i);
     const auto& c = lines[std::size_t(t)];
-    const auto& rad = r.structure.curves.braids[0].radius[std::size_t(t)];
+    const auto& rad = r.strands.followed.braids[0].radius[std::size_t(t)];
     for (std::size_t k = pts.size() - c.size() / 2; k < pts.size(); ++k) {
       float best = 1e9f;
       std::size_t bv = 0;
