@@ -519,10 +519,18 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
       const float sd = head.signedDistance(pts[i], &hn);
       if (sd < o.headClearanceMm) pts[i] += (o.headClearanceMm - sd) * hn;
     }
-    out[s] = resamplePolyline(pts, std::max<std::size_t>(o.samplesPerStrand, 2));
+    std::size_t samples = std::max<std::size_t>(o.samplesPerStrand, 2);
+    if (o.outputSpacingMm > 0.f) {
+      float len = 0;
+      for (std::size_t i = 1; i < pts.size(); ++i) len += (pts[i] - pts[i - 1]).norm();
+      samples = std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(len / o.outputSpacingMm)) + 1, samples, 65535);
+    }
+    out[s] = resamplePolyline(pts, samples);
   });
   Hairstyle h;
-  h.reserve(out.size(), out.size() * std::max<std::size_t>(o.samplesPerStrand, 2));
+  std::size_t total = 0;
+  for (const auto& s : out) total += s.size();
+  h.reserve(out.size(), total);
   for (const auto& s : out) h.addStrand(s);
   return h;
 }

@@ -81,7 +81,11 @@ struct StrandSynthesisOptions {
   float maxStrandLengthMm = 600.f;   // FromScalp: length cap (mm)
   float maxTurnDeg = 45.f;           // FromScalp: growth stops at a sharper turn per step (degrees)
   float minStrandLengthMm = 10.f;    // FromScalp: shorter strands are dropped (mm)
-  std::size_t samplesPerStrand = 100;
+  std::size_t samplesPerStrand = 100;  // output samples per strand, at least ...
+  float outputSpacingMm = 2.f;       // ... and FromScalp: at most this far apart (mm; 0 = exactly
+                                     // samplesPerStrand). Point-wise recall needs a predicted point
+                                     // within 3 mm: 100 samples on a 400 mm strand are 4 mm apart
+                                     // (wavy, 30 % outliers: visible recall 0.668 -> 0.691 at 2 mm)
   float headClearanceMm = 1.f;    // output points are pushed at least this far out of the head
   std::uint64_t seed = 1;
 };

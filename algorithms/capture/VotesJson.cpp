@@ -29,6 +29,10 @@ nlohmann::ordered_json votesToJson(const CaptureResult& r) {
   root["pivot"] = {r.examples.pivot.x(), r.examples.pivot.y(), r.examples.pivot.z()};
   root["vote_space"] = "t (mm), 10 x Euler YXZ (rad), 100 x example index";
   const auto& votes = r.voting.votes;
+  const auto coverDirection = [&](int c) {
+    const auto& d = r.synthesis.coverDirection;
+    return c >= 0 && static_cast<std::size_t>(c) < d.size() ? int(d[static_cast<std::size_t>(c)]) : 0;
+  };
   std::vector<std::vector<int>> byEx(r.examples.size()), modesByEx(r.examples.size());
   for (std::size_t i = 0; i < votes.size(); ++i) byEx[static_cast<std::size_t>(votes[i].example)].push_back(static_cast<int>(i));
   for (std::size_t m = 0; m < r.voting.modes.size(); ++m)
@@ -62,7 +66,7 @@ nlohmann::ordered_json votesToJson(const CaptureResult& r) {
     for (int i : byEx[e]) {
       const Vote& v = votes[static_cast<std::size_t>(i)];
       vj.push_back({{"cover", v.cover}, {"coords", arr(v.coords)}, {"error", v.error}, {"samples", v.samples},
-                    {"matched", v.matched}});
+                    {"matched", v.matched}, {"cover_direction", coverDirection(v.cover)}});
       pj.push_back(project(v.coords));
     }
     ej["votes"] = std::move(vj);
@@ -79,7 +83,12 @@ nlohmann::ordered_json votesToJson(const CaptureResult& r) {
   root["examples"] = std::move(exs);
   J cl = J::array();
   for (const auto& c : r.voting.clusters)
-    cl.push_back({{"example", c.example}, {"mode", c.mode}, {"density", c.density}, {"covers", c.covers}});
+  {
+    J dirs = J::array();
+    for (int ci : c.covers) dirs.push_back(coverDirection(ci));
+    cl.push_back({{"example", c.example}, {"mode", c.mode}, {"density", c.density}, {"covers", c.covers},
+                  {"cover_directions", std::move(dirs)}});
+  }
   root["clusters"] = std::move(cl);
   return root;
 }

@@ -124,6 +124,7 @@ void applyVariant(StrandSynthesisOptions& o, const std::string& spec) {
     else if (k == "pts") o.pointFieldWeight = v;
     else if (k == "axis") o.fillTowardsAxis = v > 0;
     else if (k == "vol") o.useHairVolume = v > 0;
+    else if (k == "spacing") o.outputSpacingMm = v;
     else if (k == "mode") o.finalStrands = v > 0 ? FinalStrands::AcrossWisps : FinalStrands::FromScalp;
   }
 }
@@ -147,6 +148,7 @@ void BM_CaptureQuality(benchmark::State& state) {
     CaptureInputs in;
     in.cloud = scan.cloud;
     in.head = head;
+    in.headIsFitted = state.range(2) != 0;  // the true head (measures the strands alone)
     in.databases = &dbs;
     CaptureOptions o;
     const auto t0 = std::chrono::steady_clock::now();
@@ -187,11 +189,43 @@ void BM_CaptureQuality(benchmark::State& state) {
     }
   }
 }
-// Args: preset (0 straight-long, 1 wavy, 2 curly), outlier percent.
+// Args: preset (0 straight-long, 1 wavy, 2 curly), outlier percent, true head (1) or fitted (0).
 BENCHMARK(BM_CaptureQuality)
-    ->ArgsProduct({{0, 1, 2}, {30, 60}})
+    ->ArgsProduct({{0, 1, 2}, {0, 30, 60}, {0, 1}})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
+
+// The speed target of issue 3: a scan of about 100 000 points (wavy, 30 % outliers, 3.3 mm point
+// spacing) to 30 000 strands, end to end (head fit, segmentation, cover strands, database
+// selection, voting, synthesis; the 18 databases are loaded from the cache), with the seconds of
+// every stage as counters.
+void BM_Capture100k(benchmark::State& state) {
+  const HeadModel& head = defaultHead();
+  NullProgress np;
+  HairstyleSynthOptions hs;
+  hs.preset = "wavy";
+  hs.strands = 10000;
+  const Hairstyle truth = synthesizeHairstyle(head, hs, np);
+  VirtualScanOptions so;
+  so.outlierFraction = 0.3f;
+  so.pointSpacingMm = 3.3f;
+  const VirtualScan scan = synthesizeScan(truth, head, so, np);
+  const std::vector<ExampleDatabase> dbs = loadOrSimulateExampleDatabases(
+      defaultExampleCacheDir(), thesisDatabaseParameters(), ExampleDatabaseOptions{}, np);
+  for (auto _ : state) {
+    CaptureInputs in;
+    in.cloud = scan.cloud;
+    in.head = head;
+    in.databases = &dbs;
+    const auto t0 = std::chrono::steady_clock::now();
+    const CaptureResult r = runCapture(in, CaptureOptions{}, np);
+    state.counters["total_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.counters["points"] = static_cast<double>(scan.cloud.size());
+    state.counters["strands"] = static_cast<double>(r.strands().strandCount());
+    for (const auto& st : r.stages) state.counters[st.name + "_s"] = st.seconds;
+  }
+}
+BENCHMARK(BM_Capture100k)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

@@ -118,6 +118,14 @@ TEST(CapturePipeline, TruthCoverStrandsGiveRootedPreciseStrandsAndGuiFiles) {
   }
   EXPECT_EQ(votes, r.voting.votes.size());
   EXPECT_EQ(j["clusters"].size(), r.voting.clusters.size());
+  // Every member of a cluster has its direction (+1 / -1) in the clusters' cover_directions.
+  for (const auto& c : j["clusters"]) {
+    ASSERT_EQ(c["cover_directions"].size(), c["covers"].size());
+    for (const auto& d : c["cover_directions"]) EXPECT_EQ(std::abs(d.get<int>()), 1);
+  }
+  for (const auto& ex : j["examples"])
+    for (const auto& v : ex["votes"])
+      EXPECT_EQ(v["cover_direction"].get<int>(), r.synthesis.coverDirection[v["cover"].get<std::size_t>()]);
 }
 
 TEST(CapturePipeline, UnusableInputGivesInputErrors) {
@@ -126,6 +134,9 @@ TEST(CapturePipeline, UnusableInputGivesInputErrors) {
   in.head = defaultHead();
   CaptureOptions o;
   EXPECT_THROW(runCapture(in, o, np), InputError);  // empty cloud
+  // The head is taken as placed: a head fit of a random cloud is HeadFitter's test (and slow);
+  // here the validation and segmentation must refuse the clouds.
+  in.headIsFitted = true;
   // Orientations all NaN.
   Rng rng = itemRng(1, 1);
   for (int i = 0; i < 2000; ++i) {
