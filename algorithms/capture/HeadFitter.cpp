@@ -3,14 +3,17 @@
 #include "algorithms/common/KdTree.h"
 #include "algorithms/common/Random.h"
 #include "model/Error.h"
+#include "model/Grid3.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -44,6 +47,22 @@ SimilarityTransform toTransform(const Sim& m) {
   x.rotation = Eigen::Quaternionf(Eigen::Quaterniond(m.R).normalized().cast<float>());
   x.translation = m.t.cast<float>();
   return x;
+}
+
+// m followed by a similarity about the LOCAL point `pivot`: local q -> m(pivot + k Rd (q - pivot) + u).
+Sim composeLocal(const Sim& m, const Eigen::Vector3d& pivot, double k, const Eigen::Matrix3d& Rd, const Eigen::Vector3d& u) {
+  Sim out;
+  out.s = m.s * k;
+  out.R = m.R * Rd;
+  out.t = m.apply(pivot + u - k * (Rd * pivot));
+  return out;
+}
+
+Eigen::Matrix3d yawPitchRoll(double yawDeg, double pitchDeg, double rollDeg) {
+  return (Eigen::AngleAxisd(yawDeg * kPi / 180.0, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(pitchDeg * kPi / 180.0, Eigen::Vector3d::UnitX()) *
+          Eigen::AngleAxisd(rollDeg * kPi / 180.0, Eigen::Vector3d::UnitZ()))
+      .toRotationMatrix();
 }
 
 struct Pair {
@@ -80,33 +99,159 @@ SurfaceSamples sampleSurface(const HeadModel& head, const std::vector<std::uint8
   return out;
 }
 
+// The closest sample of q (tree), moved within its tangent plane by at most one spacing: the
+// closest surface point c and the signed distance along the sample normal (+ outside).
+inline int closestOnSurface(const SurfaceSamples& surface, int j, const Eigen::Vector3f& q, float spacing,
+                            Eigen::Vector3f& c, float& signedDistance) {
+  const Eigen::Vector3f& s = surface.position[static_cast<std::size_t>(j)];
+  const Eigen::Vector3f& nn = surface.normal[static_cast<std::size_t>(j)];
+  const float along = (q - s).dot(nn);
+  Eigen::Vector3f lateral = (q - s) - along * nn;
+  const float ln = lateral.norm();
+  if (ln > spacing) lateral *= spacing / ln;
+  c = s + lateral;
+  signedDistance = along;
+  return j;
+}
+
+// Signed distance (local mm, + outside) and skin flag of the head on a local grid; the sign is that
+// of the nearest sample's normal, which is right for a closed, outward-oriented mesh.
+struct LocalField {
+  ScalarGrid sdf;
+  Grid3<std::uint8_t> skin;
+  Eigen::Vector3f hi;  // largest grid coordinate (n - 1)
+
+  // False outside the table; d in local mm.
+  bool sample(const Eigen::Vector3f& q, float& d, bool& isSkin) const {
+    const Eigen::Vector3f g = sdf.toGrid(q);
+    if (!(g.x() >= 0 && g.y() >= 0 && g.z() >= 0 && g.x() < hi.x() && g.y() < hi.y() && g.z() < hi.z())) return false;
+    const int x0 = static_cast<int>(g.x()), y0 = static_cast<int>(g.y()), z0 = static_cast<int>(g.z());
+    const float fx = g.x() - float(x0), fy = g.y() - float(y0), fz = g.z() - float(z0);
+    const std::size_t sx = 1, sy = static_cast<std::size_t>(sdf.nx()), sz = sy * static_cast<std::size_t>(sdf.ny());
+    const std::size_t i = sdf.index(x0, y0, z0);
+    const float* v = sdf.data().data();
+    const float c00 = v[i] + fx * (v[i + sx] - v[i]);
+    const float c10 = v[i + sy] + fx * (v[i + sy + sx] - v[i + sy]);
+    const float c01 = v[i + sz] + fx * (v[i + sz + sx] - v[i + sz]);
+    const float c11 = v[i + sz + sy] + fx * (v[i + sz + sy + sx] - v[i + sz + sy]);
+    const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+    d = c0 + fz * (c1 - c0);
+    isSkin = skin.data()[sdf.index(x0 + (fx > 0.5f), y0 + (fy > 0.5f), z0 + (fz > 0.5f))] != 0;
+    return true;
+  }
+};
+
+// Two levels: a coarse table (coarseFactor x voxel) everywhere, the fine one exactly only where the
+// coarse value is within band of the surface (elsewhere the coarse value, whose sign is right and
+// whose magnitude is beyond every truncation that reads it).
+LocalField buildField(const SurfaceSamples& surface, const KdTree3& tree, const Eigen::Vector3f& lo,
+                      const Eigen::Vector3f& hi, float voxel, float spacing, float band, Progress& progress) {
+  auto exact = [&](const Eigen::Vector3f& q, float& d, std::uint8_t& skin) {
+    const int j = tree.nearest(q);
+    Eigen::Vector3f c;
+    float along = 0;
+    closestOnSurface(surface, j, q, spacing, c, along);
+    const float dist = (q - c).norm();
+    d = along < 0 ? -dist : dist;
+    skin = surface.skin[static_cast<std::size_t>(j)];
+  };
+  const Eigen::Vector3f ext = hi - lo;
+  constexpr int kCoarse = 3;
+  const float cv = kCoarse * voxel;
+  ScalarGrid coarse(static_cast<int>(std::ceil(ext.x() / cv)) + 2, static_cast<int>(std::ceil(ext.y() / cv)) + 2,
+                    static_cast<int>(std::ceil(ext.z() / cv)) + 2, lo, cv);
+  tbb::parallel_for(0, coarse.nz(), [&](int z) {
+    std::uint8_t skin;
+    for (int y = 0; y < coarse.ny(); ++y)
+      for (int x = 0; x < coarse.nx(); ++x) exact(coarse.cellCenter(x, y, z), coarse.at(x, y, z), skin);
+  });
+  progress.checkCancelled();
+  // A distance function is 1-Lipschitz: trilinear interpolation errs by at most the distance to the
+  // farthest cell corner.
+  const float thresh = band + cv * std::sqrt(3.f);
+  const int nx = static_cast<int>(std::ceil(ext.x() / voxel)) + 2, ny = static_cast<int>(std::ceil(ext.y() / voxel)) + 2,
+            nz = static_cast<int>(std::ceil(ext.z() / voxel)) + 2;
+  LocalField f{ScalarGrid(nx, ny, nz, lo, voxel), Grid3<std::uint8_t>(nx, ny, nz, lo, voxel),
+               Eigen::Vector3f(float(nx - 1), float(ny - 1), float(nz - 1))};
+  tbb::parallel_for(0, nz, [&](int z) {
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const Eigen::Vector3f q = f.sdf.cellCenter(x, y, z);
+        const float dc = coarse.sample(q);
+        if (std::abs(dc) > thresh) {
+          f.sdf.at(x, y, z) = dc;
+          f.skin.at(x, y, z) = 0;
+        } else {
+          exact(q, f.sdf.at(x, y, z), f.skin.at(x, y, z));
+        }
+      }
+  });
+  return f;
+}
+
+// The truncated one-sided inlier score of placement m (see the header) over world points.
+double robustScore(const LocalField& field, const std::vector<Eigen::Vector3f>& pts, const Sim& m, float tau,
+                   float insidePenalty) {
+  const Eigen::Matrix3f A = (m.R.transpose() / m.s).cast<float>();
+  const Eigen::Vector3f b = (-(m.R.transpose() * m.t) / m.s).cast<float>();
+  const float s = static_cast<float>(m.s), invTau2 = 1.f / (tau * tau);
+  double sum = 0;
+  for (const auto& p : pts) {
+    float d;
+    bool skin;
+    if (!field.sample(A * p + b, d, skin)) continue;
+    d *= s;
+    if (d < -tau)
+      sum -= insidePenalty;
+    else if (skin && d < tau)
+      sum += 1.f - d * d * invTau2;
+  }
+  return sum;
+}
+
+// Deterministic stride subsample of the finite cloud points.
+template <typename T>
+std::vector<Eigen::Matrix<T, 3, 1>> subsample(const PointCloud& cloud, std::size_t want) {
+  std::vector<Eigen::Matrix<T, 3, 1>> out;
+  const std::size_t n = cloud.size();
+  const std::size_t m = want == 0 ? n : std::min(n, want);
+  out.reserve(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t i = static_cast<std::size_t>((static_cast<unsigned long long>(k) * n) / m);
+    if (std::isfinite(cloud.positions[i].squaredNorm())) out.push_back(cloud.positions[i].cast<T>());
+  }
+  return out;
+}
+
 struct Matcher {
   const SurfaceSamples& surface;
   const KdTree3& tree;
   float spacing;
+  bool oneSided;
   const std::vector<Eigen::Vector3d>& points;  // world
   std::vector<Eigen::Vector3d> closest;        // local, per point
-  std::vector<float> distance;                 // world mm, +inf = not a skin pair
+  std::vector<float> distance;                 // world mm, +inf = no pair
   std::vector<float> signedDistance;           // world mm along the sample normal (+ outside)
+  std::vector<std::uint8_t> skinPair;          // 1 = skin pair, 0 = scalp pair inside the head
   std::vector<Eigen::Vector3f> local;
   std::vector<int> nearest;
 
-  // Closest surface points of `points` under transform m (the nearest sample, moved within its
-  // tangent plane by at most one spacing toward the point); pairs that land on scalp samples or
-  // beyond cap get distance +inf.
+  // Closest surface points of `points` under transform m; pairs beyond cap, and scalp pairs
+  // outside the head (or all scalp pairs without oneSided), get distance +inf.
   void match(const Sim& m, float cap) {
     const std::size_t n = points.size();
     local.resize(n);
     closest.resize(n);
     distance.resize(n);
     signedDistance.resize(n);
-    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { local[i] = m.applyInverse(points[i]).cast<float>(); });
+    skinPair.resize(n);
     nearest.resize(n);
     // Bounded nearest search: only samples within the cap matter, and an unbounded search for
     // far-away hair and outliers would visit much of the tree.
     const float capLocal = cap / static_cast<float>(m.s);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& r) {
       for (std::size_t i = r.begin(); i < r.end(); ++i) {
+        local[i] = m.applyInverse(points[i]).cast<float>();
         int best = -1;
         float bestD2 = capLocal * capLocal;
         tree.visitRadius(local[i], capLocal, [&](int idx, float d2) {
@@ -114,31 +259,28 @@ struct Matcher {
           return bestD2;
         });
         nearest[i] = best;
+        if (best < 0) {
+          distance[i] = std::numeric_limits<float>::infinity();
+          closest[i] = local[i].cast<double>();
+          skinPair[i] = 0;
+          continue;
+        }
+        Eigen::Vector3f c;
+        float along = 0;
+        closestOnSurface(surface, best, local[i], spacing, c, along);
+        closest[i] = c.cast<double>();
+        const float d = static_cast<float>(m.s) * (local[i] - c).norm();
+        signedDistance[i] = static_cast<float>(m.s) * along;
+        const bool skin = surface.skin[static_cast<std::size_t>(best)] != 0;
+        skinPair[i] = skin;
+        const bool use = skin || (oneSided && along < 0);
+        distance[i] = (use && d <= cap) ? d : std::numeric_limits<float>::infinity();
       }
-    });
-    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
-      const int j = nearest[i];
-      if (j < 0) {
-        distance[i] = std::numeric_limits<float>::infinity();
-        closest[i] = local[i].cast<double>();
-        return;
-      }
-      const Eigen::Vector3f& q = local[i];
-      const Eigen::Vector3f& s = surface.position[static_cast<std::size_t>(j)];
-      const Eigen::Vector3f& nn = surface.normal[static_cast<std::size_t>(j)];
-      Eigen::Vector3f lateral = (q - s) - (q - s).dot(nn) * nn;
-      const float ln = lateral.norm();
-      if (ln > spacing) lateral *= spacing / ln;
-      const Eigen::Vector3f c = s + lateral;
-      closest[i] = c.cast<double>();
-      const float d = static_cast<float>(m.s) * (q - c).norm();
-      signedDistance[i] = static_cast<float>(m.s) * (q - s).dot(nn);
-      distance[i] = (surface.skin[static_cast<std::size_t>(j)] && d <= cap) ? d : std::numeric_limits<float>::infinity();
     });
   }
 };
 
-// The kept pairs: finite distance, best (1 - trim) of them; sorted by (distance, index).
+// The kept pairs: finite distance, best (1 - trim) of them; sorted by index.
 std::vector<std::uint32_t> keptPairs(const std::vector<float>& distance, float trim) {
   std::vector<Pair> pairs;
   pairs.reserve(distance.size());
@@ -156,12 +298,16 @@ std::vector<std::uint32_t> keptPairs(const std::vector<float>& distance, float t
   return idx;
 }
 
-struct StartResult {
+struct Candidate {
+  Sim sim;
+  double score = -std::numeric_limits<double>::infinity();
+};
+
+struct IcpResult {
   Sim sim;
   int iterations = 0;
   std::size_t inliers = 0;
   double rms = 0;
-  bool valid = false;
 };
 
 }  // namespace
@@ -171,9 +317,13 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
   if (cloud.empty()) throwInputError(kWhat, "the point cloud is empty");
   if (head.mesh.empty()) throwInputError(kWhat, "the head mesh has no faces");
   if (!(o.trimFraction >= 0 && o.trimFraction < 1)) throwInputError(kWhat, "trimFraction must be in [0, 1)");
-  if (!(o.finalPairDistanceMm > 0) || !(o.initialPairDistanceMm >= o.finalPairDistanceMm))
+  if (!(o.finalPairDistanceMm > 0) || !(o.icpInitialPairDistanceMm >= o.finalPairDistanceMm))
     throwInputError(kWhat, "pair distances must satisfy 0 < final <= initial");
-  if (o.iterations < 1) throwInputError(kWhat, "iterations must be >= 1");
+  if (!(o.refineTauMm > 0) || !(o.searchTauMm >= o.refineTauMm)) throwInputError(kWhat, "tau must satisfy 0 < refine <= search");
+  if (!(o.sdfVoxelMm > 0) || !(o.surfaceSpacingMm > 0)) throwInputError(kWhat, "voxel and spacing must be > 0");
+  if (o.searchAngles < 0 || o.searchScales < 0 || !(o.searchTranslationMm >= 0) || !(o.searchStepMm > 0))
+    throwInputError(kWhat, "search ranges must be >= 0 and the step > 0");
+  if (o.iterations < 0) throwInputError(kWhat, "iterations must be >= 0");
   head.checkInvariants();
   progress.report(0.0, "fitting the head");
 
@@ -189,41 +339,46 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
   const SurfaceSamples surface = sampleSurface(head, skinFace, o.surfaceSpacingMm);
   const KdTree3 tree(surface.position);
 
-  // Deterministic stride subsamples of finite points: `pts` for the refinement, `coarse` for the starts.
-  auto subsample = [&cloud](std::size_t want) {
-    std::vector<Eigen::Vector3d> out;
-    const std::size_t n = cloud.size();
-    const std::size_t m = want == 0 ? n : std::min(n, want);
-    out.reserve(m);
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t i = static_cast<std::size_t>((static_cast<unsigned long long>(k) * n) / m);
-      if (std::isfinite(cloud.positions[i].squaredNorm())) out.push_back(cloud.positions[i].cast<double>());
-    }
-    return out;
-  };
-  const std::vector<Eigen::Vector3d> pts = subsample(o.samplePoints);
-  const std::vector<Eigen::Vector3d> coarse = subsample(std::min(o.samplePoints, o.coarsePoints));
+  Eigen::Vector3f blo = head.mesh.vertices.front(), bhi = blo;
+  for (const auto& v : head.mesh.vertices) blo = blo.cwiseMin(v), bhi = bhi.cwiseMax(v);
+  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(o.sdfMarginMm);
+  // The table reads distances up to the search truncation at the smallest searched scale.
+  const SurfaceSamples coarseSurface = sampleSurface(head, skinFace, o.sdfVoxelMm);
+  const KdTree3 coarseTree(coarseSurface.position);
+  const double smallest = std::max(0.3, 1.0 - (o.estimateScale ? o.searchScales * o.searchScaleStep : 0.0));
+  const LocalField field = buildField(coarseSurface, coarseTree, blo - margin, bhi + margin, o.sdfVoxelMm, o.sdfVoxelMm,
+                                      static_cast<float>(o.searchTauMm / (smallest * head.transform.scale)), progress);
+  progress.report(0.1, "fitting the head");
 
-  // Head centre (world, initial transform): rotations and scalings of the starts keep it fixed.
+  // Pivot of the rotations and scalings (local): the centre of the scalp vertices' box (the
+  // cranium), else of the whole mesh.
+  Eigen::Vector3f plo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), phi = -plo;
+  for (std::size_t v = 0; v < head.mesh.vertices.size(); ++v)
+    if (!head.hasScalp() || head.isScalpVertex(static_cast<int>(v)))
+      plo = plo.cwiseMin(head.mesh.vertices[v]), phi = phi.cwiseMax(head.mesh.vertices[v]);
+  if (!(plo.x() <= phi.x())) plo = blo, phi = bhi;
+  const Eigen::Vector3d pivot = (0.5f * (plo + phi)).cast<double>();
+
+  const std::vector<Eigen::Vector3f> searchPts = subsample<float>(cloud, o.searchPoints);
+  const std::vector<Eigen::Vector3f> refinePts = subsample<float>(cloud, o.refinePoints);
+  const std::vector<Eigen::Vector3d> refinePtsD = subsample<double>(cloud, o.refinePoints);
+  const std::vector<Eigen::Vector3d> icpPts = subsample<double>(cloud, o.samplePoints);
+  if (icpPts.empty()) throwInputError(kWhat, "the point cloud has no finite point");
+
+  // Base placements: the head's own transform and (when different) one aligned to the cloud's top.
   const Sim s0 = fromTransform(head.transform);
-  Eigen::Vector3d blo = head.mesh.vertices.front().cast<double>(), bhi = blo;
-  for (const auto& v : head.mesh.vertices) {
-    blo = blo.cwiseMin(v.cast<double>());
-    bhi = bhi.cwiseMax(v.cast<double>());
-  }
-  // Starting positions: the head's own transform, and (multiStart) one aligned to the cloud's top.
-  std::vector<Sim> positions{s0};
-  if (o.multiStart && !coarse.empty()) {
+  std::vector<Sim> bases{s0};
+  {
     // Robust top: the 99th percentile of y; the cranium region: cloud points within 120 mm below it.
-    std::vector<double> ys(coarse.size());
-    for (std::size_t i = 0; i < coarse.size(); ++i) ys[i] = coarse[i].y();
+    std::vector<float> ys(refinePts.size());
+    for (std::size_t i = 0; i < refinePts.size(); ++i) ys[i] = refinePts[i].y();
     const std::size_t k = static_cast<std::size_t>(0.99 * static_cast<double>(ys.size() - 1));
     std::nth_element(ys.begin(), ys.begin() + static_cast<std::ptrdiff_t>(k), ys.end());
     const double cloudTop = ys[k];
     Eigen::Vector3d cloudCentre = Eigen::Vector3d::Zero();
     std::size_t cnt = 0;
-    for (const auto& p : coarse)
-      if (p.y() > cloudTop - 120 && p.y() <= cloudTop) cloudCentre += p, ++cnt;
+    for (const auto& p : refinePts)
+      if (p.y() > cloudTop - 120 && p.y() <= cloudTop) cloudCentre += p.cast<double>(), ++cnt;
     double headTop = -1e30;
     for (const auto& v : head.mesh.vertices) headTop = std::max(headTop, s0.apply(v.cast<double>()).y());
     Eigen::Vector3d headCentre = Eigen::Vector3d::Zero();
@@ -237,31 +392,88 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
       shift.y() = (cloudTop - o.hairAboveCrownMm) - headTop;
       Sim s = s0;
       s.t += shift;
-      if (shift.norm() > 1.0) positions.push_back(s);
+      if (shift.norm() > 0.5 * o.searchStepMm) bases.push_back(s);
     }
   }
-  std::vector<Sim> starts;
-  for (const Sim& base : positions) {
-    const Eigen::Vector3d centre = base.apply(0.5 * (blo + bhi));
-    std::vector<Eigen::Matrix3d> rotations{Eigen::Matrix3d::Identity()};
-    if (o.multiStart)
-      for (double sign : {-1.0, 1.0}) {
-        rotations.push_back(Eigen::AngleAxisd(sign * o.startYawDeg * kPi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix());
-        rotations.push_back(Eigen::AngleAxisd(sign * o.startPitchDeg * kPi / 180.0, Eigen::Vector3d::UnitX()).toRotationMatrix());
+
+  // 1. Grid search: bases x rotations x scales x translations (translations in the base's local
+  // frame, so a candidate's local coordinates are the base's minus a constant).
+  std::vector<Eigen::Matrix3d> rotations;
+  for (int a = -o.searchAngles; a <= o.searchAngles; ++a)
+    for (int b = -o.searchAngles; b <= o.searchAngles; ++b)
+      rotations.push_back(yawPitchRoll(a * o.searchAngleStepDeg, b * o.searchAngleStepDeg, 0));
+  std::vector<double> scales;
+  for (int k = -(o.estimateScale ? o.searchScales : 0); k <= (o.estimateScale ? o.searchScales : 0); ++k)
+    scales.push_back(1.0 + k * o.searchScaleStep);
+  const int nt = static_cast<int>(std::floor(o.searchTranslationMm / o.searchStepMm + 1e-6));
+  const int side = 2 * nt + 1;
+  const std::size_t nTrans = static_cast<std::size_t>(side) * side * side;
+  struct Frame {
+    Sim sim;  // base composed with rotation and scale about the pivot
+  };
+  std::vector<Frame> frames;
+  for (const Sim& base : bases)
+    for (const auto& Rd : rotations)
+      for (double k : scales) frames.push_back({composeLocal(base, pivot, k, Rd, Eigen::Vector3d::Zero())});
+  std::vector<double> gridScore(frames.size() * nTrans);
+  const float tauS = o.searchTauMm, invTau2 = 1.f / (tauS * tauS);
+  tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t fi) {
+    progress.checkCancelled();
+    const Sim& m = frames[fi].sim;
+    const float s = static_cast<float>(m.s);
+    std::vector<Eigen::Vector3f> z(searchPts.size());
+    for (std::size_t i = 0; i < searchPts.size(); ++i) z[i] = m.applyInverse(searchPts[i].cast<double>()).cast<float>();
+    const float stepLocal = o.searchStepMm / s;
+    for (std::size_t ti = 0; ti < nTrans; ++ti) {
+      const int ix = static_cast<int>(ti % side) - nt, iy = static_cast<int>((ti / side) % side) - nt,
+                iz = static_cast<int>(ti / (side * side)) - nt;
+      const Eigen::Vector3f u = stepLocal * Eigen::Vector3f(float(ix), float(iy), float(iz));
+      double sum = 0;
+      for (const auto& q : z) {
+        float d;
+        bool skin;
+        if (!field.sample(q - u, d, skin)) continue;
+        d *= s;
+        if (d < -tauS)
+          sum -= o.insidePenalty;
+        else if (skin && d < tauS)
+          sum += 1.f - d * d * invTau2;
       }
-    std::vector<double> scales{1.0};
-    if (o.multiStart && o.estimateScale) scales = {1.0, 1.0 - o.startScaleStep, 1.0 + o.startScaleStep};
-    for (const auto& Rq : rotations)
-      for (double k : scales) {
-        // world' = k * Rq * (world - centre) + centre
-        Sim s;
-        s.s = k * base.s;
-        s.R = Rq * base.R;
-        s.t = k * (Rq * (base.t - centre)) + centre;
-        starts.push_back(s);
-      }
+      gridScore[fi * nTrans + ti] = sum;
+    }
+  });
+  auto gridSim = [&](std::size_t c) {
+    const std::size_t fi = c / nTrans, ti = c % nTrans;
+    const int ix = static_cast<int>(ti % side) - nt, iy = static_cast<int>((ti / side) % side) - nt,
+              iz = static_cast<int>(ti / (side * side)) - nt;
+    const Sim& m = frames[fi].sim;
+    const Eigen::Vector3d u = (o.searchStepMm / m.s) * Eigen::Vector3d(ix, iy, iz);
+    Sim out = m;
+    out.t += m.s * (m.R * u);
+    return out;
+  };
+  progress.report(0.3, "fitting the head");
+
+  // Distinct best candidates (non-maximum suppression on the pivot position, rotation and scale).
+  std::vector<std::size_t> order(gridScore.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  const std::size_t pre = std::min<std::size_t>(order.size(), 2000);
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(pre), order.end(),
+                    [&](std::size_t a, std::size_t b) { return gridScore[a] > gridScore[b] || (gridScore[a] == gridScore[b] && a < b); });
+  std::vector<Candidate> cands;
+  for (std::size_t k = 0; k < pre && static_cast<int>(cands.size()) < std::max(1, o.searchKeep); ++k) {
+    const Sim m = gridSim(order[k]);
+    bool distinct = true;
+    for (const auto& c : cands) {
+      const double dp = (m.apply(pivot) - c.sim.apply(pivot)).norm();
+      const double da = Eigen::AngleAxisd(m.R.transpose() * c.sim.R).angle() * 180.0 / kPi;
+      if (dp < 1.5 * o.searchStepMm && da < 1.5 * o.searchAngleStepDeg && std::abs(m.s / c.sim.s - 1) < 1.5 * o.searchScaleStep)
+        distinct = false;
+    }
+    if (distinct) cands.push_back({m, gridScore[order[k]]});
   }
 
+  // Trimmed similarity ICP with the balanced skin term and the one-sided hair term.
   auto motion = [&](const Sim& a, const Sim& b) {
     double mx = 0;
     for (int c = 0; c < 8; ++c) {
@@ -270,16 +482,14 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
     }
     return mx;
   };
-
-  // Balanced trimming: skin points straddle the surface while hair lies only outside it, so keep
-  // every skin pair inside the surface and only as many of the outside pairs (the closest ones) as
-  // there are inside pairs, times balanceRatio.
+  // Balanced trimming of the skin pairs: every skin pair inside the surface, and as many of the
+  // outside ones (the closest) as there are inside ones, times balanceRatio.
   auto balance = [&](Matcher& m) {
     if (!(o.balanceRatio > 0)) return;
     std::vector<Pair> outside;
     std::size_t inside = 0;
     for (std::size_t i = 0; i < m.distance.size(); ++i) {
-      if (!std::isfinite(m.distance[i])) continue;
+      if (!std::isfinite(m.distance[i]) || !m.skinPair[i]) continue;
       if (m.signedDistance[i] < 0) ++inside;
       else outside.push_back({m.signedDistance[i], static_cast<std::uint32_t>(i)});
     }
@@ -289,33 +499,28 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
     std::nth_element(outside.begin(), outside.begin() + static_cast<std::ptrdiff_t>(keep), outside.end(), less);
     for (std::size_t k = keep; k < outside.size(); ++k) m.distance[outside[k].index] = std::numeric_limits<float>::infinity();
   };
-
-  // Trimmed similarity ICP from `sim` over `points`: the cap shrinks geometrically from capBegin to
-  // capEnd over shrinkIterations, then iterates until converged. Scores inliers within capEnd.
-  auto runIcp = [&](Sim sim, const std::vector<Eigen::Vector3d>& points, int iterations, float capBegin,
-                    float capEnd, int shrinkIterations, bool adaptive, double progressBegin, double progressEnd) {
-    Matcher matcher{surface, tree, o.surfaceSpacingMm, points, {}, {}, {}, {}, {}};
-    const float ratio = std::pow(capEnd / capBegin, 1.f / static_cast<float>(std::max(1, shrinkIterations)));
+  auto runIcp = [&](Sim sim, const std::vector<Eigen::Vector3d>& pts, float capBegin, float capEnd, int iterations,
+                    double progressBegin, double progressEnd) {
+    Matcher matcher{surface, tree, o.surfaceSpacingMm, o.oneSidedHair, pts, {}, {}, {}, {}, {}, {}};
+    const float ratio = std::pow(capEnd / capBegin, 1.f / static_cast<float>(std::max(1, o.capShrinkIterations)));
     float cap = capBegin;
-    StartResult res;
+    IcpResult res;
     int it = 0;
     for (; it < iterations; ++it) {
       progress.checkCancelled();
       progress.report(progressBegin + (progressEnd - progressBegin) * it / iterations, "fitting the head");
       matcher.match(sim, cap);
       std::vector<std::uint32_t> kept = keptPairs(matcher.distance, o.trimFraction);
-      if (adaptive) {
-        std::vector<float> trimmed(matcher.distance.size(), std::numeric_limits<float>::infinity());
-        for (std::uint32_t i : kept) trimmed[i] = matcher.distance[i];
-        matcher.distance.swap(trimmed);
-        balance(matcher);
-        kept = keptPairs(matcher.distance, 0.f);
-      }
+      std::vector<float> trimmed(matcher.distance.size(), std::numeric_limits<float>::infinity());
+      for (std::uint32_t i : kept) trimmed[i] = matcher.distance[i];
+      matcher.distance.swap(trimmed);
+      balance(matcher);
+      kept = keptPairs(matcher.distance, 0.f);
       if (kept.size() < std::max<std::size_t>(o.minPairs, 4)) break;
       Eigen::Matrix3Xd src(3, kept.size()), dst(3, kept.size());
       for (std::size_t k = 0; k < kept.size(); ++k) {
         src.col(static_cast<Eigen::Index>(k)) = matcher.closest[kept[k]];
-        dst.col(static_cast<Eigen::Index>(k)) = points[kept[k]];
+        dst.col(static_cast<Eigen::Index>(k)) = pts[kept[k]];
       }
       const Eigen::Matrix4d A = Eigen::umeyama(src, dst, o.estimateScale);
       Sim next;
@@ -333,61 +538,121 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
         break;
       }
     }
-    matcher.match(sim, capEnd);
-    if (adaptive) balance(matcher);
-    double sum = 0;
-    std::size_t in = 0;
-    for (float d : matcher.distance)
-      if (std::isfinite(d)) sum += double(d) * d, ++in;
     res.sim = sim;
     res.iterations = it;
-    res.inliers = in;
-    res.rms = in ? std::sqrt(sum / static_cast<double>(in)) : 0;
-    res.valid = in >= std::min<std::size_t>(o.minPairs, points.size()) && sim.s >= o.minScale && sim.s <= o.maxScale;
     return res;
   };
-
-  // Coarse: every start on the small subsample; the best few are refined on the full subsample.
-  const int nStarts = static_cast<int>(starts.size());
-  std::vector<StartResult> coarseResults(starts.size());
-  for (int si = 0; si < nStarts; ++si) {
-    coarseResults[si] = runIcp(starts[si], coarse, o.coarseIterations, o.initialPairDistanceMm, o.coarsePairDistanceMm,
-                               o.coarseIterations * 2 / 3, false, 0.6 * si / nStarts, 0.6 * (si + 1) / nStarts);
-  }
-  std::vector<int> order(starts.size());
-  std::iota(order.begin(), order.end(), 0);
-  auto better = [&](const StartResult& a, const StartResult& b) {
-    if (a.valid != b.valid) return a.valid;
-    if (a.inliers != b.inliers) return a.inliers > b.inliers;
-    return a.rms < b.rms;
+  // Skin inliers and their RMS within finalPairDistanceMm (balanced), for the result and the check.
+  auto inlierStats = [&](const Sim& sim, std::size_t& inliers, double& rms) {
+    Matcher matcher{surface, tree, o.surfaceSpacingMm, false, icpPts, {}, {}, {}, {}, {}, {}};
+    matcher.match(sim, o.finalPairDistanceMm);
+    balance(matcher);
+    double sum = 0;
+    inliers = 0;
+    for (float d : matcher.distance)
+      if (std::isfinite(d)) sum += double(d) * d, ++inliers;
+    rms = inliers ? std::sqrt(sum / static_cast<double>(inliers)) : 0;
   };
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return better(coarseResults[a], coarseResults[b]); });
-  const int refine = std::min<int>(nStarts, std::max(1, o.refinedStarts));
-  std::vector<StartResult> results(refine);
-  for (int k = 0; k < refine; ++k) {
-    results[k] = runIcp(coarseResults[order[k]].sim, pts, o.iterations, o.coarsePairDistanceMm, o.finalPairDistanceMm,
-                        o.capShrinkIterations, true, 0.6 + 0.4 * k / refine, 0.6 + 0.4 * (k + 1) / refine);
-    results[k].iterations += coarseResults[order[k]].iterations;
-  }
 
-  int best = -1;
-  for (int k = 0; k < refine; ++k)
-    if (results[k].valid && (best < 0 || better(results[k], results[best]))) best = k;
-  if (best < 0)
+
+  // 2. A short ICP on refinePoints points from each candidate (the cap shrinking from the search
+  // truncation), ranked by the fine score.
+  for (std::size_t ci = 0; ci < cands.size(); ++ci) {
+    const double p0 = 0.3 + 0.2 * static_cast<double>(ci) / cands.size(), p1 = 0.3 + 0.2 * static_cast<double>(ci + 1) / cands.size();
+    const IcpResult r = runIcp(cands[ci].sim, refinePtsD, o.searchTauMm, o.finalPairDistanceMm, o.coarseIterations, p0, p1);
+    if (r.sim.s >= o.minScale && r.sim.s <= o.maxScale) cands[ci].sim = r.sim;
+    cands[ci].score = robustScore(field, refinePts, cands[ci].sim, o.refineTauMm, o.insidePenalty);
+  }
+  // Then a compass (pattern) search on the fine score over (translation, yaw, pitch, roll, scale):
+  // it settles the weakly constrained directions (sliding along the face and neck) that the
+  // point-to-point ICP approaches only slowly.
+  const double angleOfStep = o.searchAngleStepDeg / o.searchStepMm;  // degrees per mm of step
+  const double scaleOfStep = o.searchScaleStep / o.searchStepMm;      // scale per mm of step
+  tbb::parallel_for(std::size_t(0), cands.size(), [&](std::size_t ci) {
+    Sim cur = cands[ci].sim;
+    std::vector<float> taus;
+    for (float t = o.compassTauMm; t > o.refineTauMm; t *= 0.5f) taus.push_back(t);
+    taus.push_back(o.refineTauMm);
+    for (float tau : taus) {
+      progress.checkCancelled();
+      double best = robustScore(field, refinePts, cur, tau, o.insidePenalty);
+      // Rotations and scalings about the centroid of the skin inliers, so that they keep the
+      // constrained region (face, neck) in place instead of swinging it about the cranium.
+      Eigen::Vector3d inlierPivot = pivot;
+      {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        std::size_t n = 0;
+        for (const auto& p : refinePts) {
+          const Eigen::Vector3d q = cur.applyInverse(p.cast<double>());
+          float d;
+          bool skin;
+          if (field.sample(q.cast<float>(), d, skin) && skin && std::abs(d) * cur.s < tau) sum += q, ++n;
+        }
+        if (n >= 10) inlierPivot = sum / static_cast<double>(n);
+      }
+      for (double step = 0.5 * tau; step >= o.refineMinStepMm;) {
+        bool improved = false;
+        for (int dim = 0; dim < 7; ++dim) {
+          if (dim == 6 && !o.estimateScale) continue;
+          for (double sign : {-1.0, 1.0}) {
+            Eigen::Vector3d u = Eigen::Vector3d::Zero();
+            Eigen::Matrix3d Rd = Eigen::Matrix3d::Identity();
+            double k = 1;
+            const double a = sign * step * angleOfStep;
+            if (dim < 3) u[dim] = sign * step / cur.s;
+            else if (dim == 3) Rd = yawPitchRoll(a, 0, 0);
+            else if (dim == 4) Rd = yawPitchRoll(0, a, 0);
+            else if (dim == 5) Rd = yawPitchRoll(0, 0, a);
+            else k = 1 + sign * step * scaleOfStep;
+            const Sim next = composeLocal(cur, inlierPivot, k, Rd, u);
+            if (!(next.s >= o.minScale && next.s <= o.maxScale)) continue;
+            const double sc = robustScore(field, refinePts, next, tau, o.insidePenalty);
+            if (sc > best) best = sc, cur = next, improved = true;
+          }
+        }
+        if (!improved) step *= 0.5;
+      }
+      cands[ci].score = best;
+    }
+    cands[ci].sim = cur;
+  });
+  std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  progress.report(0.5, "fitting the head");
+
+  // 3. The best refinedStarts candidates refined by ICP on samplePoints points.
+  // The ICP's exact closest points beat the tabulated distance, so its best result is taken unless
+  // its fine score falls below the best searched one by more than icpScoreTolerance (table noise).
+  Candidate best = cands.front();
+  bool icpAccepted = false;
+  int iterations = 0;
+  const int refine = o.iterations > 0 ? std::min<int>(static_cast<int>(cands.size()), std::max(1, o.refinedStarts)) : 0;
+  Candidate bestIcp;
+  for (int k = 0; k < refine; ++k) {
+    const IcpResult r = runIcp(cands[k].sim, icpPts, o.icpInitialPairDistanceMm, o.finalPairDistanceMm, o.iterations,
+                               0.5 + 0.45 * k / refine, 0.5 + 0.45 * (k + 1) / refine);
+    const double sc = robustScore(field, refinePts, r.sim, o.refineTauMm, o.insidePenalty);
+    if (sc > bestIcp.score) bestIcp = {r.sim, sc}, iterations = r.iterations;
+  }
+  if (refine > 0 && bestIcp.score >= (1.0 - o.icpScoreTolerance) * best.score) best = bestIcp, icpAccepted = true;
+  std::size_t inliers = 0;
+  double rms = 0;
+  inlierStats(best.sim, inliers, rms);
+  if (inliers < std::min<std::size_t>(o.minPairs, icpPts.size()) || !(best.sim.s >= o.minScale && best.sim.s <= o.maxScale))
     throwInputError(kWhat, "no placement of the head matches the cloud (fewer than " + std::to_string(o.minPairs) +
                                " face/neck points within " + std::to_string(o.finalPairDistanceMm) +
                                " mm; likely cause: the cloud is in other units than mm, far from the "
                                "head's position, or contains no face, neck or shoulders)");
-  const StartResult& r = results[best];
   HeadFitResult out;
-  out.transform = toTransform(r.sim);
+  out.transform = toTransform(best.sim);
   out.fitted = head;
   out.fitted.transform = out.transform;
-  out.rmsMm = static_cast<float>(r.rms);
-  out.inliers = r.inliers;
-  out.inlierFraction = pts.empty() ? 0.f : static_cast<float>(r.inliers) / static_cast<float>(pts.size());
-  out.iterations = r.iterations;
-  out.starts = nStarts;
+  out.rmsMm = static_cast<float>(rms);
+  out.inliers = inliers;
+  out.inlierFraction = static_cast<float>(inliers) / static_cast<float>(icpPts.size());
+  out.iterations = iterations;
+  out.starts = static_cast<int>(gridScore.size());
+  out.score = static_cast<float>(best.score);
+  out.icpAccepted = icpAccepted;
   progress.report(1.0, "fitting the head");
   return out;
 }

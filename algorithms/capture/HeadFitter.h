@@ -3,29 +3,37 @@
 // uniform scale (similarity ICP; each step is Umeyama's closed-form least-squares similarity,
 // Eigen::umeyama, between the kept pairs).
 //
-// Robustness to the hair, outliers and missing data of an unprocessed MVS cloud:
-// - pairs are cloud point -> closest point of the (current) head surface, and only pairs whose
-//   closest face is skin (mean vertex scalpWeight <= skinMaxScalpWeight: face, ears, neck,
-//   shoulders) are used, since hair covers the scalp by up to several cm;
-// - pairs farther than a distance cap are dropped; the cap shrinks geometrically from
-//   initialPairDistanceMm to finalPairDistanceMm, so far-away outliers and hair lying on the
-//   shoulders stop pulling once the fit is close;
-// - of the remaining pairs the worst trimFraction are dropped (trimmed ICP, Chetverikov 2002);
-// - balanced trimming in the fine stage: skin points straddle the surface while hair lies only
-//   outside it, so every pair inside the surface is kept but only the closest balanceRatio x as
-//   many outside pairs (removes the outward bias of hair lying on the neck and shoulders, which
-//   otherwise inflates the scale);
-// - several starts: the head's own transform and that transform moved so that the crown sits
-//   hairAboveCrownMm below the cloud's robust top (99th percentile of y) and centred on the cloud
-//   near the top, each also yawed (+-startYawDeg), pitched (+-startPitchDeg) and scaled
-//   (1 +- startScaleStep) about the head's centre; each runs a short coarse ICP on coarsePoints
-//   points, ranked by skin pairs within coarsePairDistanceMm; the best refinedStarts are refined on
-//   samplePoints points and the one with the most inliers (then the lowest RMS) wins.
+// Robustness to the hair, outliers, missing data and an unknown placement of an unprocessed MVS
+// cloud (the face, ears, neck and shoulders constrain the head; the hair covers the scalp from
+// outside, so hair points may only say "the head is not here" when they fall inside it):
+// 1. Global initialisation. The head's signed distance and a skin flag (face with mean vertex
+//    scalpWeight <= skinMaxScalpWeight) are tabulated on a local grid (sdfVoxelMm). A placement is
+//    scored on a subsample of the cloud by a truncated one-sided inlier score: a point whose
+//    closest surface is skin and lies within tau of it scores 1 - (d / tau)^2 (Epanechnikov), a
+//    point deeper than tau inside the head (skin or scalp) scores -insidePenalty, every other
+//    point (hair outside the scalp, far outliers) 0. Two base placements are tried, the head's
+//    own transform and that transform moved so that the crown sits hairAboveCrownMm below the
+//    cloud's robust top (99th percentile of y) centred on the cloud's upper part; around each an
+//    exhaustive grid of translations (+-searchTranslationMm, step searchStepMm), scales
+//    (searchScales x searchScaleStep) and yaw/pitch rotations (searchAngles x searchAngleStepDeg)
+//    about the head's centre is scored at tau = searchTauMm.
+// 2. The best searchKeep distinct candidates are refined by a compass (pattern) search over the
+//    seven similarity parameters (translation, yaw, pitch, roll, scale) while tau shrinks to
+//    refineTauMm; ranked by that score.
+// 3. The best refinedStarts of them are refined by trimmed similarity ICP (each step Umeyama's
+//    closed-form least-squares similarity, Eigen::umeyama, between the kept pairs; Chetverikov's
+//    trimmed ICP): pairs are cloud point -> closest head-surface point; skin pairs within a
+//    distance cap (shrinking geometrically from icpInitialPairDistanceMm to finalPairDistanceMm),
+//    the worst trimFraction dropped, then balanced (skin points straddle the surface while hair
+//    on the neck and shoulders lies only outside it, so every inside skin pair is kept but only
+//    the closest balanceRatio x as many outside ones); plus the one-sided hair term: a point whose
+//    closest surface is scalp and lies inside the head (within the cap) pulls the scalp past it.
+//    The ICP result replaces the searched one only if its fine score is not lower.
 // The head surface is sampled area-uniformly (surfaceSpacingMm) into a KD-tree (FLANN); the closest
 // point of a cloud point is its nearest sample moved within that sample's tangent plane (by at most
 // one spacing), which is the exact closest point on smooth parts of the mesh. The cloud is
-// subsampled to samplePoints (a fixed stride, deterministic); queries run in parallel with oneTBB,
-// reductions in a fixed order.
+// subsampled with a fixed stride (deterministic); candidates and queries run in parallel with
+// oneTBB, every reduction in a fixed order, so the result does not depend on the thread count.
 #pragma once
 
 #include "model/HeadModel.h"
@@ -37,31 +45,43 @@
 namespace hairdig {
 
 struct HeadFitOptions {
-  float trimFraction = 0.3f;           // worst fraction of the capped skin pairs dropped per iteration
-  float skinMaxScalpWeight = 0.3f;     // faces with a larger mean scalpWeight are not matched
+  float skinMaxScalpWeight = 0.3f;     // faces with a larger mean scalpWeight are scalp (one-sided)
   float surfaceSpacingMm = 1.5f;       // spacing of the head-surface samples matched against (local mm)
-  bool estimateScale = true;           // false: rigid ICP
+  bool estimateScale = true;           // false: rigid (no scale search, rigid ICP)
   float minScale = 0.6f, maxScale = 1.6f;  // a fit whose scale leaves this range is rejected
-  float convergenceMm = 0.005f;        // stop when no corner of the head's box moves more than this (mm)
   std::size_t minPairs = 100;          // fewer skin pairs => InputError (the head is not in the cloud)
-  // Coarse stage: every start, on a small subsample.
-  bool multiStart = true;              // try the rotated / scaled / top-aligned starts (see above)
-  float startYawDeg = 15.f;            // +- yaw (about y) of the extra starts (degrees)
-  float startPitchDeg = 12.f;          // +- pitch (about x) of the extra starts (degrees)
-  float startScaleStep = 0.1f;         // starts at scale x (1 -+ this)
-  float hairAboveCrownMm = 10.f;       // top-aligned start: assumed hair thickness above the crown (mm)
-  std::size_t coarsePoints = 3000;     // cloud points used by the coarse stage
-  int coarseIterations = 30;           // ICP iterations per start
-  float initialPairDistanceMm = 40.f;  // pair distance cap at the first coarse iteration (world mm)
-  float coarsePairDistanceMm = 6.f;    // cap at the end of the coarse stage; starts are ranked by the
-                                       // skin pairs within it
-  // Fine stage: the best refinedStarts starts on the full subsample.
-  int refinedStarts = 2;
+  // 1. Global search (set searchTranslationMm = 0 and searchAngles = searchScales = 0 for none).
+  float sdfVoxelMm = 4.f;              // voxel of the tabulated local signed distance (local mm)
+  float sdfMarginMm = 40.f;            // the table extends this far beyond the head's box (local mm)
+  std::size_t searchPoints = 500;      // cloud points scored per grid candidate
+  float insidePenalty = 1.f;           // score of a point deeper than tau inside the head
+  float hairAboveCrownMm = 10.f;       // top-aligned base: assumed hair thickness above the crown (mm)
+  float searchTranslationMm = 30.f;    // +- translation range around each base (world mm)
+  float searchStepMm = 10.f;           // translation grid step (world mm)
+  int searchAngles = 2;                // yaw and pitch in {-n..n} x searchAngleStepDeg
+  float searchAngleStepDeg = 10.f;     // (degrees)
+  int searchScales = 1;                // scale in 1 + {-n..n} x searchScaleStep
+  float searchScaleStep = 0.08f;
+  float searchTauMm = 10.f;            // score truncation of the grid search (world mm)
+  // 2. Short ICP from each kept candidate.
+  int searchKeep = 8;                  // distinct grid candidates refined
+  std::size_t refinePoints = 3000;     // cloud points of this ICP and of the fine score
+  int coarseIterations = 25;           // ICP iterations per candidate (cap searchTauMm -> finalPairDistanceMm)
+  float refineTauMm = 3.f;             // truncation of the fine score that ranks the candidates (world mm)
+  float compassTauMm = 3.f;            // first truncation of the compass search (halving to refineTauMm)
+  float refineMinStepMm = 0.25f;       // compass search stops below this translation step (world mm)
+  // 3. Trimmed ICP with scale.
+  int refinedStarts = 2;               // best pattern-search results refined by ICP
+  float trimFraction = 0.3f;           // worst fraction of the capped skin pairs dropped per iteration
   std::size_t samplePoints = 20000;    // cloud points used (0 = all)
-  int iterations = 60;                 // maximum ICP iterations of the fine stage
+  int iterations = 40;                 // maximum ICP iterations
+  float icpInitialPairDistanceMm = 8.f;  // pair distance cap at the first ICP iteration (world mm)
   float finalPairDistanceMm = 3.f;     // cap reached after capShrinkIterations (world mm)
-  int capShrinkIterations = 15;        // fine iterations over which the cap shrinks geometrically
-  float balanceRatio = 1.f;            // fine stage: outside pairs kept per inside pair (0 = off)
+  int capShrinkIterations = 10;        // iterations over which the cap shrinks geometrically
+  float balanceRatio = 1.f;            // outside skin pairs kept per inside skin pair (0 = off)
+  float icpScoreTolerance = 0.02f;    // the ICP result is kept unless its fine score is this much lower
+  bool oneSidedHair = true;            // scalp pairs inside the head join the ICP
+  float convergenceMm = 0.005f;        // stop when no corner of the head's box moves more than this (mm)
 };
 
 struct HeadFitResult {
@@ -71,7 +91,9 @@ struct HeadFitResult {
   float inlierFraction = 0.f;      // inlier pairs / sampled cloud points
   int iterations = 0;              // iterations of the winning start
   std::size_t inliers = 0;         // skin pairs within finalPairDistanceMm after the fit
-  int starts = 0;                  // starts tried
+  int starts = 0;                  // grid-search candidates scored
+  float score = 0.f;               // fine robust score (refineTauMm) of the result
+  bool icpAccepted = false;        // the ICP refinement improved the fine score
 };
 
 // cloud: world mm (any attributes ignored). head: mesh in local mm with scalpWeight (without a
