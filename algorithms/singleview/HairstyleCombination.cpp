@@ -102,7 +102,7 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
         }
       }
 
-  // Data term (Eq. 5.4): distance from each cell centre to the best strand S_l, in cells.
+  // Data term (Eq. 5.4): distance from each cell centre to the best strand S_l (mm).
   std::vector<double> unary(std::size_t(N) * L, 0.0);
   tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& rz) {
     for (int z = rz.begin(); z < rz.end(); ++z)
@@ -120,7 +120,7 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
               best = std::min(best, (c - (s[k] + t * ab)).squaredNorm());
             }
             if (s.size() == 1) best = (c - s[0]).squaredNorm();
-            unary[i * L + l] = o.dataWeight * std::sqrt(best) / voxel;
+            unary[i * L + l] = o.dataWeight * std::sqrt(best);
           }
           if (o.volumeWeight > 0) {
             double v = 0;

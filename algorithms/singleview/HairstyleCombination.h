@@ -4,7 +4,7 @@
 // minimising
 //   E = sum_g E_d(g, l_g) + sum_{g ~ h} E_s(g, h, l_g, l_h)                         (Eq. 5.3)
 // (g over the cells near some example's hair volume, activeMarginCells)
-//   E_d(g, l) = dataWeight * min_{s in S_l} |p(g) - p(s)| / voxelMm                 (Eq. 5.4, in cells)
+//   E_d(g, l) = dataWeight * min_{s in S_l} |p(g) - p(s)|                            (Eq. 5.4, mm)
 //   E_s = 0 if l_g = l_h; compatibleCost (5) if F_lg(g) . F_lh(h) > tau (0.7);
 //         incompatibleCost (100) otherwise                                           (Eq. 5.5)
 // over the 6-neighbourhood, with alpha-expansion on max-flow (AlphaExpansion). F_l is the directed
@@ -41,7 +41,9 @@ struct HairstyleCombinationOptions {
   float tau = 0.7f;               // compatibility threshold of Eq. 5.5 (dot product)
   double compatibleCost = 5;      // Eq. 5.5
   double incompatibleCost = 100;  // Eq. 5.5
-  double dataWeight = 1;          // weight of Eq. 5.4 (per cell of distance)
+  // Weight of Eq. 5.4 per mm of distance. (Per 8 mm cell, as before, the 100 of an incompatible
+  // neighbour outweighed the data of a small region, and the bangs of a bob lost their label.)
+  double dataWeight = 1;
   // Volume agreement added to the data term: volumeWeight * |occ_l(g) - v(g)|, occ_l = 1 inside
   // label l's hair volume, v(g) = the fraction of all labels' volumes holding g (0 = Eq. 5.4 alone).
   // Far from every stroke Eq. 5.4 hands whole regions (the bangs over the forehead) to whichever
