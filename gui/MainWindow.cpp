@@ -636,8 +636,14 @@ bool MainWindow::savePipelineTo(const QString& path) {
   try {
     if (doc_->pipeline().empty())
       throw std::runtime_error("no pipeline steps yet (File > New from example, load a scan or run capture first)");
+    const bool singleView = std::any_of(doc_->pipeline().begin(), doc_->pipeline().end(),
+                                        [](const PipelineStep& s) { return s.command == "single-view"; });
+    if (singleView) photoWorkspace_->writePipelineInputs(QFileInfo(path).absolutePath().toStdString());
     writePipelineJson(path.toStdString(), doc_->pipeline());
-    setMessage(QString("pipeline of %1 steps written to %2; run it with: hairdig run %2").arg(doc_->pipeline().size()).arg(path));
+    const std::size_t n = doc_->pipeline().size();
+    setMessage(QString("pipeline of %1 step%2 written to %3%4; run it with: hairdig run %3")
+                   .arg(n).arg(n == 1 ? "" : "s").arg(path)
+                   .arg(singleView ? " with the photo workflow's strokes, camera and mask beside it" : ""));
     return true;
   } catch (const std::exception& e) {
     setMessage(QString("cannot save the pipeline: %1").arg(QString::fromUtf8(e.what())));

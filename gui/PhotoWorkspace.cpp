@@ -12,9 +12,15 @@
 #include "gui/StrokePanel.h"
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
+#include "io/ImageIO.h"
+#include "io/json/CameraJson.h"
+#include "io/json/StrokesJson.h"
 #include "model/commands/AddLayerCommand.h"
 #include "model/commands/LayerUpdateCommand.h"
+#include "model/commands/MacroCommand.h"
 #include "model/commands/SetLayerDataCommand.h"
+#include "model/commands/SetLayerDisplayCommand.h"
+#include "model/commands/SetPipelineCommand.h"
 #include "model/commands/StrokeEditCommand.h"
 
 #include <QAction>
@@ -41,6 +47,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <stdexcept>
 
 namespace hairdig {
 
@@ -49,6 +57,7 @@ namespace {
 const char* kMaskName = "hair mask";
 const char* kResultName = "combined hairstyle";
 const char* kExamplesName = "sketched examples";
+const char* kFinalName = "single-view strands";
 constexpr std::size_t kCanvasStrandLimit = 1500;   // strands projected onto the photo view
 constexpr std::size_t kResultCacheSize = 64;
 
@@ -394,6 +403,12 @@ void PhotoWorkspace::createPanels() {
   cl->addLayout(cr);
   cl->addWidget(cutInfo_);
   layout->addWidget(cutBox);
+  finishButton_ = new QPushButton("Finish strands (Ctrl+Return)");
+  finishButton_->setObjectName("finishStrands");
+  finishButton_->setToolTip("Run the whole single-view pipeline on this photo, its strokes, camera and mask: combination at "
+                            "10 000 strands, cut, deformation to the photo's orientation map (Eq. 5.6) and strand shapes (5.4)");
+  connect(finishButton_, &QPushButton::clicked, this, [this] { finishStrands(); });
+  layout->addWidget(finishButton_);
 
   auto* dbBox = new QGroupBox("Hairstyle database");
   auto* dl = new QVBoxLayout(dbBox);
@@ -446,6 +461,9 @@ void PhotoWorkspace::createMenu() {
   menu->addAction("&Update combined hairstyle", this, [this] { updateResult(); });
   menu->addAction("&Estimate hair mask", this, [this] { estimateMask(); });
   menu->addAction("Apply &cut", this, [this] { applyCut(); });
+  QAction* finish = menu->addAction("&Finish strands", this, [this] { finishStrands(); });
+  finish->setShortcut(QKeySequence("Ctrl+Return"));
+  finish->setToolTip("The whole single-view pipeline: combination, cut, deformation to the photo's orientations, strand shapes");
   menu->addSeparator();
   QMenu* db = menu->addMenu("&Database");
   db->addAction("&Quick (10 examples)", this, [this] { useQuickDatabase(); });
@@ -492,6 +510,11 @@ LayerId PhotoWorkspace::maskLayer() const {
 
 LayerId PhotoWorkspace::resultLayer() const {
   const Layer* l = window_.document().findByName(kResultName);
+  return l && l->kind() == LayerKind::Hairstyle ? l->id : 0;
+}
+
+LayerId PhotoWorkspace::finalLayer() const {
+  const Layer* l = window_.document().findByName(kFinalName);
   return l && l->kind() == LayerKind::Hairstyle ? l->id : 0;
 }
 
@@ -907,6 +930,100 @@ bool PhotoWorkspace::applyCut() {
       });
 }
 
+namespace {
+
+// A photo imported from a file the pipeline can read (a synthetic photo only has a name).
+bool photoFileOnDisk(const CameraPhoto& p) {
+  std::error_code ec;
+  return !p.photo.path.empty() && std::filesystem::is_regular_file(p.photo.path, ec);
+}
+
+}  // namespace
+
+bool PhotoWorkspace::finishStrands() {
+  auto photo = photoData();
+  const int index = currentPhotoIndex();
+  std::vector<Stroke2D> guides;
+  for (const Stroke2D& s : window_.document().strokes())
+    if (s.photoIndex == index && s.kind == StrokeKind::Guide) guides.push_back(s);
+  if (!photo || !photo->camera || guides.empty() || !database_) {
+    window_.showMessage(!photo ? "Finish strands needs a photo: Photo > New synthetic photo, or File > Import"
+                        : !photo->camera ? "Finish strands needs the head aligned: Align automatically, or the Align tool (A)"
+                                         : "Finish strands needs guide strokes: draw them root to tip with the Pen (P)");
+    return false;
+  }
+  auto mask = maskData();
+  auto db = database_;
+  auto head = standardHead_;
+  SingleViewInputs in;
+  in.photo = photo->photo;
+  in.strokes = guides;
+  in.camera = *photo->camera;
+  if (mask) in.mask = mask->photo;
+  in.strokesName = "the strokes of the photo";
+  const SingleViewOptions options;
+  auto result = std::make_shared<SingleViewResult>();
+  PipelineStep step{"single-view", {"--photo", photoFileOnDisk(*photo) ? std::filesystem::absolute(photo->photo.path).string()
+                                                                   : std::string("photo.png"),
+                                    "--strokes", "strokes.json", "--camera", "camera.json"}};
+  if (mask) step.args.insert(step.args.end(), {"--mask", "mask.png"});
+  step.args.insert(step.args.end(), {"--strands", std::to_string(options.strands), "--seed", std::to_string(options.seed),
+                                     "--out", "single-view"});
+  return window_.jobs()->start(
+      QString("finishing strands from %1 stroke%2").arg(guides.size()).arg(guides.size() == 1 ? "" : "s"),
+      [in, options, db, head, result](Progress& p) mutable {
+        in.database = db.get();
+        in.head = head.get();
+        *result = runSingleView(in, options, p);
+      },
+      [this, result, step] {
+        auto macro = std::make_unique<MacroCommand>("Finish strands");
+        auto strands = std::make_shared<const Hairstyle>(std::move(result->strands));
+        if (const LayerId id = finalLayer())
+          macro->add(std::make_unique<SetLayerDataCommand>(id, strands, "Finish strands"));
+        else
+        {
+          Layer l;
+          l.name = kFinalName;
+          l.role = LayerRole::Result;
+          l.data = strands;
+          macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
+        }
+        if (const Layer* c = window_.document().find(resultLayer()); c && c->display.visible) {
+          LayerDisplay d = c->display;
+          d.visible = false;   // the finished strands replace the combination in view; tick it to compare
+          macro->add(std::make_unique<SetLayerDisplayCommand>(c->id, d));
+        }
+        std::vector<PipelineStep> steps = window_.document().pipeline();
+        steps.push_back(step);
+        macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
+        window_.pushCommand(std::move(macro));
+        double total = 0;
+        for (const SingleViewStage& st : result->stages) total += st.seconds;
+        window_.showMessage(QString("finished: %1 strands (%2 deformed to the photo, mask from %3) in %4 s")
+                                .arg(strands->strandCount()).arg(result->deformedStrands)
+                                .arg(QString::fromStdString(result->maskSource)).arg(total, 0, 'f', 1));
+      });
+}
+
+void PhotoWorkspace::writePipelineInputs(const std::string& dir) const {
+  auto photo = photoData();
+  if (!photo) throw std::runtime_error("the pipeline's single-view step needs the photo, which is no longer in the document");
+  const std::filesystem::path d(dir);
+  const int index = currentPhotoIndex();
+  std::vector<Stroke2D> guides;
+  for (const Stroke2D& s : window_.document().strokes())
+    if (s.photoIndex == index && s.kind == StrokeKind::Guide) {
+      guides.push_back(s);
+      guides.back().photoIndex = 0;
+    }
+  if (guides.empty()) throw std::runtime_error("the pipeline's single-view step needs guide strokes; the photo has none now");
+  writeStrokesJson((d / "strokes.json").string(), guides, photo->photo.width, photo->photo.height);
+  writeCameraJson((d / "camera.json").string(), currentCamera());
+  if (auto mask = maskData()) writePhoto((d / "mask.png").string(), mask->photo);
+  if (!photoFileOnDisk(*photo)) writePhoto((d / "photo.png").string(), photo->photo);
+}
+
 void PhotoWorkspace::refreshOrientation() {
   if (!(canvas_->overlays() & PhotoCanvas::OverlayOrientation) || orientationRunning_) return;
   auto p = photoData();
@@ -1166,6 +1283,7 @@ void PhotoWorkspace::updateActions() {
   const Layer* r = window_.document().find(resultLayer());
   const bool hasHair = r && r->get<Hairstyle>() && !r->get<Hairstyle>()->empty();
   cutButton_->setEnabled(!busy && hasHair && maskData());
+  finishButton_->setEnabled(!busy && hasHair && isAligned());
   estimateButton_->setEnabled(!busy && hasHair);
   if (cutInfo_->text().isEmpty() || !hasHair)
     cutInfo_->setText(!hasHair ? "Draw strokes first; then paint or estimate the mask and apply the cut."

@@ -74,6 +74,13 @@ class PhotoWorkspace : public QObject {
   bool useDefaultDatabase();
   bool estimateMask();
   bool applyCut();
+  // The whole of chapter 5 on the current photo, strokes, camera and mask (runSingleView: the
+  // combination at full strand count, cut, Eq. 5.6 deformation, strand shapes) as the
+  // "single-view strands" layer and a `single-view` pipeline step, one undo step.
+  bool finishStrands();
+  // Writes the files the recorded `single-view` steps read (strokes.json, camera.json, mask.png
+  // and photo.png when the photo is not a file on disk) into dir, from the current document.
+  void writePipelineInputs(const std::string& dir) const;
   bool updateResult();
   void clearMask();
   void setTool(PhotoCanvas::Tool tool);
@@ -83,6 +90,7 @@ class PhotoWorkspace : public QObject {
   LayerId maskLayer() const;
   LayerId resultLayer() const;  // "combined hairstyle"
   LayerId examplesLayer() const;
+  LayerId finalLayer() const;   // "single-view strands"
   Camera currentCamera() const;   // the photo's camera, or the unaligned guess
   bool isAligned() const;
   bool isModelPending() const { return modelWanted_ || modelRunning_; }
@@ -135,6 +143,7 @@ class PhotoWorkspace : public QObject {
   QRadioButton* subtractMode_ = nullptr;
   QPushButton* alignButton_ = nullptr;
   QPushButton* cutButton_ = nullptr;
+  QPushButton* finishButton_ = nullptr;
   QPushButton* estimateButton_ = nullptr;
   QActionGroup* tools_ = nullptr;
   std::map<PhotoCanvas::Tool, QAction*> toolActions_;

@@ -18,6 +18,8 @@
 #include "gui/StrokePanel.h"
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
+#include "io/json/CameraJson.h"
+#include "io/json/StrokesJson.h"
 #include "model/commands/AddLayerCommand.h"
 
 #include <QElapsedTimer>
@@ -364,6 +366,32 @@ class PhotoWorkflowTest : public QObject {
     QVERIFY2(c1.ok, qPrintable(c1.message));
     const ImageCompare c2 = compareWithBaseline(viewShot, "photo_viewport");
     QVERIFY2(c2.ok, qPrintable(c2.message));
+
+    // Finish strands: the whole single-view pipeline as one more layer and one more step; the
+    // combination is hidden, the pipeline gains a single-view step whose inputs Save pipeline
+    // writes beside the script.
+    {
+      QVERIFY(ws->finishStrands());
+      QVERIFY(waitForJob(w, 300000));
+      QCoreApplication::processEvents();
+      QCOMPARE(undo->count(), ++steps);
+      const Layer* fin = w.document().find(ws->finalLayer());
+      QVERIFY(fin && fin->get<Hairstyle>() && fin->get<Hairstyle>()->strandCount() > 1000);
+      QVERIFY(!w.document().find(ws->resultLayer())->display.visible);
+      QCOMPARE(w.document().pipeline().back().command, std::string("single-view"));
+      QTemporaryDir scriptDir;
+      const QString script = scriptDir.filePath("pipeline.json");
+      QVERIFY(w.savePipelineTo(script));
+      QVERIFY2(w.statusMessage().contains("strokes, camera and mask"), qPrintable(w.statusMessage()));
+      std::vector<Stroke2D> guides;
+      for (const Stroke2D& st : w.document().strokes())
+        if (st.kind == StrokeKind::Guide) guides.push_back(st);
+      QVERIFY(sameStrokes(readStrokesJson(scriptDir.filePath("strokes.json").toStdString()), guides));
+      QVERIFY(sameCamera(readCameraJson(scriptDir.filePath("camera.json").toStdString()), ws->currentCamera()));
+      QVERIFY(QFileInfo::exists(scriptDir.filePath("mask.png")));
+      QVERIFY(QFileInfo::exists(scriptDir.filePath("photo.png")));   // a synthetic photo has no file of its own
+      qInfo("finish strands: %zu strands; %s", fin->get<Hairstyle>()->strandCount(), qPrintable(w.statusMessage()));
+    }
 
     // Undo every step: the document is the one the synthetic photo started with.
     QCOMPARE(undo->count(), steps);
