@@ -165,13 +165,49 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
   std::string bestKey;
   for (const auto& [k, v] : typeBest)
     if (bestKey.empty() || v < typeBest[bestKey]) bestKey = k;
+  const auto noBraid = [&](const std::string& name, float error, const BraidPatchFitter::Evidence& e) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "no braid found: the best fitting patch (%s, error %.1f mm^2) explains the hair orientations no "
+                  "better than straight, unbraided hair (orientation term %.1f vs %.1f for straight hair)",
+                  name.c_str(), double(error), double(e.patchOrientation), double(e.straightOrientation));
+    throwInputError(in.scanName, buf);
+  };
+  for (int p = 0; p < P; ++p)
+    if (typeBest[keyOf[std::size_t(p)]] > fo.typeErrorRatio * globalBest ||
+        (opt.singleType && keyOf[std::size_t(p)] != bestKey))
+      allFits[std::size_t(p)].clear();
+  // Early no-braid test (the same evidence test as below, before propagation and polish, which only
+  // refine braids): when no candidate of the random starts explains the orientations better than
+  // straight hair, the scan has no braid.
+  {
+    bool braided = false, rejected = false;
+    std::string rejName;
+    FittedPatch rejFit;
+    BraidPatchFitter::Evidence rejEv;
+    for (int p = 0; p < P && !braided; ++p) {
+      const BraidPatch& patch = res.database[std::size_t(p)];
+      PatchFitOptions po = co;
+      if (patch.tail) po.maxCandidateError = std::min(fo.maxCandidateError, fo.tailCandidateErrorRatio * globalBest);
+      for (const auto& f : selectCandidates(allFits[std::size_t(p)], patch, po)) {
+        const BraidPatchFitter::Evidence e = fitter.evidence(patch, f, fo);
+        if (e.patchOrientation <= opt.braidEvidenceRatio * e.straightOrientation) {
+          braided = true;
+          break;
+        }
+        if (!rejected || f.error < rejFit.error) {
+          rejected = true;
+          rejName = patch.name;
+          rejFit = f;
+          rejEv = e;
+        }
+      }
+    }
+    if (!braided && rejected) noBraid(rejName, rejFit.error, rejEv);
+  }
   for (int p = 0; p < P; ++p) {
     const BraidPatch& patch = res.database[std::size_t(p)];
-    if (typeBest[keyOf[std::size_t(p)]] > fo.typeErrorRatio * globalBest ||
-        (opt.singleType && keyOf[std::size_t(p)] != bestKey)) {
-      allFits[std::size_t(p)].clear();
-      continue;
-    }
+    if (allFits[std::size_t(p)].empty()) continue;
     SubProgress sub(progress, 0.62, 0.64, "propagating fits");
     const float limit = patch.tail ? std::min(fo.maxCandidateError, fo.tailCandidateErrorRatio * globalBest)
                                    : co.maxCandidateError;
@@ -225,15 +261,7 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
       }
     }
     res.candidates = std::move(braided);
-    if (res.candidates.empty() && rejected) {
-      char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "no braid found: the best fitting patch (%s, error %.1f mm^2) explains the hair orientations no "
-                    "better than straight, unbraided hair (orientation term %.1f vs %.1f for straight hair)",
-                    bestRejected.name.c_str(), double(bestRejected.fit.error),
-                    double(bestRejected.evidence.patchOrientation), double(bestRejected.evidence.straightOrientation));
-      throwInputError(in.scanName, buf);
-    }
+    if (res.candidates.empty() && rejected) noBraid(bestRejected.name, bestRejected.fit.error, bestRejected.evidence);
   }
   for (const auto& [k, v] : typeBest) res.typeErrors.push_back({k, v});
   std::sort(res.typeErrors.begin(), res.typeErrors.end(),

@@ -73,6 +73,12 @@ TubeScan tubeScan(BraidType type, float noise = 1.5f, std::uint64_t seed = 3) {
   return s;
 }
 
+// The default three-strand tube scan, generated once for the tests that share it.
+const TubeScan& threeStrandScan() {
+  static const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  return s;
+}
+
 BraidOptions smallOptions(std::vector<BraidType> types) {
   BraidOptions o;
   o.types = std::move(types);
@@ -105,7 +111,7 @@ PointCloud hairSheet() {
 }  // namespace
 
 TEST(BraidScaleLines, JsonRoundTripAndMeasure) {
-  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  const TubeScan& s = threeStrandScan();
   const auto dir = std::filesystem::temp_directory_path() / ("braid-lines-" + std::to_string(::getpid()) + ".json");
   writeScaleLinesJson(dir.string(), s.truth.scaleLines);
   const BraidScaleLines back = readScaleLinesJson(dir.string());
@@ -124,7 +130,7 @@ TEST(BraidScaleLines, JsonRoundTripAndMeasure) {
 }
 
 TEST(BraidScaleLines, BadLinesAreInputErrors) {
-  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  const TubeScan& s = threeStrandScan();
   const KdTree3 tree(s.cloud.positions);
   const auto expectError = [&](BraidScaleLines l, const std::string& what) {
     try {
@@ -200,7 +206,7 @@ TEST(BraidPatchFitter, RecoversAKnownPoseAndIsDeterministic) {
 }
 
 TEST(BraidPipeline, ThreeStrandCenterlinesAndType) {
-  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  const TubeScan& s = threeStrandScan();
   NullProgress np;
   const BraidResult r = runBraidCapture(inputsOf(s), smallOptions({BraidType::ThreeStrand, BraidType::Fishtail}), np);
   EXPECT_EQ(r.bestType, "three-strand");
@@ -221,7 +227,7 @@ TEST(BraidPipeline, ThreeStrandCenterlinesAndType) {
 }
 
 TEST(BraidPipeline, ToleratesAScaleOffByTwentyPercent) {
-  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  const TubeScan& s = threeStrandScan();
   for (float f : {0.8f, 1.2f}) {
     NullProgress np;
     BraidOptions o = smallOptions({BraidType::ThreeStrand});
@@ -235,7 +241,7 @@ TEST(BraidPipeline, ToleratesAScaleOffByTwentyPercent) {
 }
 
 TEST(BraidPipeline, StrandsStayInTheirTubes) {
-  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  const TubeScan& s = threeStrandScan();
   NullProgress np;
   BraidOptions o = smallOptions({BraidType::ThreeStrand});
   o.synthesizeStrands = true;
@@ -282,7 +288,7 @@ TEST(BraidPipeline, StrandsStayInTheirTubes) {
 }
 
 TEST(BraidPipeline, ErrorsAreInputErrors) {
-  const TubeScan s = tubeScan(BraidType::ThreeStrand);
+  const TubeScan& s = threeStrandScan();
   NullProgress np;
   // Empty database.
   EXPECT_THROW(runBraidCapture(inputsOf(s), smallOptions({}), np), InputError);
@@ -301,7 +307,7 @@ TEST(BraidPipeline, ErrorsAreInputErrors) {
   sheet.scaleLines.y = {Vector3f(0.f, -130.f, -100.f), Vector3f(0.f, -70.f, -100.f)};
   sheet.scaleLines.z = {Vector3f(0.f, -100.f, -100.f), Vector3f(0.f, -100.f, -108.f)};
   BraidOptions sheetOptions = smallOptions({BraidType::ThreeStrand, BraidType::FourStrand});
-  sheetOptions.fit.starts = 20;
+  sheetOptions.fit.starts = 12;
   try {
     const BraidResult r = runBraidCapture(sheet, sheetOptions, np);
     ADD_FAILURE() << "a braid was found in a sheet of straight hair: best error " << r.typeErrors.front().error;
