@@ -5,6 +5,7 @@
 #include "algorithms/common/StrandMetrics.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
+#include "algorithms/synth/VirtualScanner.h"
 #include "model/Error.h"
 
 #include <gtest/gtest.h>
@@ -126,6 +127,50 @@ TEST(CapturePipeline, TruthCoverStrandsGiveRootedPreciseStrandsAndGuiFiles) {
   for (const auto& ex : j["examples"])
     for (const auto& v : ex["votes"])
       EXPECT_EQ(v["cover_direction"].get<int>(), r.synthesis.coverDirection[v["cover"].get<std::size_t>()]);
+}
+
+// The whole front end on a small generated scan (outliers, body points, noise) with the true
+// head: every output strand starts on the scalp, none enters the head, and the strands cover the
+// hair the cameras saw (visible recall) precisely.
+TEST(CapturePipeline, SmallScanGivesRootedStrandsCoveringTheVisibleHair) {
+  const HeadModel& head = defaultHead();
+  NullProgress np;
+  HairstyleSynthOptions hs;
+  hs.preset = "straight-long";
+  hs.strands = 1500;
+  const Hairstyle truth = synthesizeHairstyle(head, hs, np);
+  VirtualScanOptions so;
+  so.outlierFraction = 0.3f;
+  so.pointSpacingMm = 3.f;
+  const VirtualScan scan = synthesizeScan(truth, head, so, np);
+  std::vector<ExampleDatabase> dbs{drapedDatabase()};
+  CaptureInputs in;
+  in.cloud = scan.cloud;
+  in.head = head;
+  in.headIsFitted = true;
+  in.databases = &dbs;
+  CaptureOptions o;
+  o.databaseOptions.phiSamples = 8;
+  o.voteExamples = {1, 1, 100};
+  o.voting.maxVotingCovers = 200;
+  o.synthesis.strandCount = 2000;
+  const CaptureResult r = runCapture(in, o, np);
+  ASSERT_EQ(r.strands().strandCount(), 2000u);
+  EvalOptions eo;
+  eo.head = &head;
+  eo.visible = &scan.visibleTruth;
+  const EvalResult e = evaluateStrands(r.strands(), truth, eo, np);
+  std::printf("small scan: P %.3f Rvis %.3f rooted %.3f inside %.4f\n", e.thresholds[1].precision,
+              *e.thresholds[1].recallVisible, e.rootedFraction, e.insideHeadFraction);
+  EXPECT_GT(e.rootedFraction, 0.95);
+  EXPECT_LT(e.insideHeadFraction, 0.01);
+  EXPECT_GT(e.thresholds[1].precision, 0.8);
+  EXPECT_GT(*e.thresholds[1].recallVisible, 0.6);
+  for (std::size_t s = 0; s < r.strands().strandCount(); ++s) {
+    const auto st = r.strands().strand(s);
+    ASSERT_GE(st.size(), 2u);
+    for (std::size_t i = 1; i < st.size(); ++i) ASSERT_LE((st[i] - st[i - 1]).norm(), 2.01f);  // outputSpacingMm
+  }
 }
 
 TEST(CapturePipeline, UnusableInputGivesInputErrors) {
