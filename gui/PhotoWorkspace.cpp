@@ -575,6 +575,19 @@ std::uint64_t PhotoWorkspace::resultKey(const std::vector<Stroke2D>& strokes, co
   return h;
 }
 
+std::vector<Stroke2D> PhotoWorkspace::guideStrokesOfCurrentPhoto() const {
+  const int index = currentPhotoIndex();
+  std::vector<Stroke2D> guides;
+  for (const Stroke2D& s : window_.document().strokes())
+    if (s.photoIndex == index && s.kind == StrokeKind::Guide) guides.push_back(s);
+  return guides;
+}
+
+void PhotoWorkspace::rememberCut(std::shared_ptr<const Hairstyle> cut) {
+  std::erase_if(cutResults_, [](const std::weak_ptr<const Hairstyle>& w) { return w.expired(); });
+  cutResults_.push_back(std::move(cut));
+}
+
 bool PhotoWorkspace::resultIsCut() const {
   const Layer* r = window_.document().find(resultLayer());
   auto hair = r ? r->get<Hairstyle>() : nullptr;
@@ -752,8 +765,7 @@ void PhotoWorkspace::startModelIfIdle() {
       [this, result, key, token, cut = bool(cutMask), cutStats] {
         modelRunning_ = false;
         if (cut && result->combined) {
-          std::erase_if(cutResults_, [](const std::weak_ptr<const Hairstyle>& w) { return w.expired(); });
-          cutResults_.push_back(result->combined);
+          rememberCut(result->combined);
           cutInfo_->setText(QString("cut kept after the edit: %1 of %2 strands shortened, %3 removed (undo the cut to lift it)")
                                 .arg(cutStats->strandsCut).arg(cutStats->strandsIn).arg(cutStats->strandsRemoved));
         }
@@ -920,8 +932,7 @@ bool PhotoWorkspace::applyCut() {
       [hair, mask, cam, head, cut, stats](Progress&) { *cut = runCut(*hair, mask->photo, cam, *head, StrandCutterOptions{}, stats.get()); },
       [this, id, cut, stats] {
         if (!window_.document().find(id)) return;
-        std::erase_if(cutResults_, [](const std::weak_ptr<const Hairstyle>& w) { return w.expired(); });
-        cutResults_.push_back(cut);
+        rememberCut(cut);
         window_.pushCommand(std::make_unique<SetLayerDataCommand>(id, std::shared_ptr<const Hairstyle>(cut), "Cut hairstyle to mask"));
         const QString msg = QString("cut: %1 of %2 strands shortened, %3 removed, %4 kept")
                                 .arg(stats->strandsCut).arg(stats->strandsIn).arg(stats->strandsRemoved).arg(stats->strandsOut);
@@ -942,14 +953,12 @@ bool photoFileOnDisk(const CameraPhoto& p) {
 
 bool PhotoWorkspace::finishStrands() {
   auto photo = photoData();
-  const int index = currentPhotoIndex();
-  std::vector<Stroke2D> guides;
-  for (const Stroke2D& s : window_.document().strokes())
-    if (s.photoIndex == index && s.kind == StrokeKind::Guide) guides.push_back(s);
+  const std::vector<Stroke2D> guides = guideStrokesOfCurrentPhoto();
   if (!photo || !photo->camera || guides.empty() || !database_) {
     window_.showMessage(!photo ? "Finish strands needs a photo: Photo > New synthetic photo, or File > Import"
                         : !photo->camera ? "Finish strands needs the head aligned: Align automatically, or the Align tool (A)"
-                                         : "Finish strands needs guide strokes: draw them root to tip with the Pen (P)");
+                        : guides.empty() ? "Finish strands needs guide strokes: draw them root to tip with the Pen (P)"
+                                         : "Finish strands needs the hairstyle database, which is still loading");
     return false;
   }
   auto mask = maskData();
@@ -979,10 +988,9 @@ bool PhotoWorkspace::finishStrands() {
       [this, result, step] {
         auto macro = std::make_unique<MacroCommand>("Finish strands");
         auto strands = std::make_shared<const Hairstyle>(std::move(result->strands));
-        if (const LayerId id = finalLayer())
+        if (const LayerId id = finalLayer()) {
           macro->add(std::make_unique<SetLayerDataCommand>(id, strands, "Finish strands"));
-        else
-        {
+        } else {
           Layer l;
           l.name = kFinalName;
           l.role = LayerRole::Result;
@@ -1010,13 +1018,8 @@ void PhotoWorkspace::writePipelineInputs(const std::string& dir) const {
   auto photo = photoData();
   if (!photo) throw std::runtime_error("the pipeline's single-view step needs the photo, which is no longer in the document");
   const std::filesystem::path d(dir);
-  const int index = currentPhotoIndex();
-  std::vector<Stroke2D> guides;
-  for (const Stroke2D& s : window_.document().strokes())
-    if (s.photoIndex == index && s.kind == StrokeKind::Guide) {
-      guides.push_back(s);
-      guides.back().photoIndex = 0;
-    }
+  std::vector<Stroke2D> guides = guideStrokesOfCurrentPhoto();
+  for (Stroke2D& s : guides) s.photoIndex = 0;   // the script's single photo
   if (guides.empty()) throw std::runtime_error("the pipeline's single-view step needs guide strokes; the photo has none now");
   writeStrokesJson((d / "strokes.json").string(), guides, photo->photo.width, photo->photo.height);
   writeCameraJson((d / "camera.json").string(), currentCamera());

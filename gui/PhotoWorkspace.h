@@ -123,6 +123,8 @@ class PhotoWorkspace : public QObject {
   void startDatabaseJob(bool quick);
   std::uint64_t resultKey(const std::vector<Stroke2D>& strokes, const Camera& camera) const;
   bool resultIsCut() const;
+  void rememberCut(std::shared_ptr<const Hairstyle> cut);
+  std::vector<Stroke2D> guideStrokesOfCurrentPhoto() const;
   void onNewSyntheticPhoto();
 
   MainWindow& window_;
