@@ -638,12 +638,15 @@ bool MainWindow::savePipelineTo(const QString& path) {
       throw std::runtime_error("no pipeline steps yet (File > New from example, load a scan or run capture first)");
     const bool singleView = std::any_of(doc_->pipeline().begin(), doc_->pipeline().end(),
                                         [](const PipelineStep& s) { return s.command == "single-view"; });
-    if (singleView) photoWorkspace_->writePipelineInputs(QFileInfo(path).absolutePath().toStdString());
+    QStringList inputs;
+    if (singleView)
+      for (const std::string& f : photoWorkspace_->writePipelineInputs(QFileInfo(path).absolutePath().toStdString()))
+        inputs << QString::fromStdString(f);
     writePipelineJson(path.toStdString(), doc_->pipeline());
     const std::size_t n = doc_->pipeline().size();
     setMessage(QString("pipeline of %1 step%2 written to %3%4; run it with: hairdig run %3")
                    .arg(n).arg(n == 1 ? "" : "s").arg(path)
-                   .arg(singleView ? " with the photo workflow's strokes, camera and mask beside it" : ""));
+                   .arg(inputs.isEmpty() ? QString() : " with " + inputs.join(", ") + " beside it"));
     return true;
   } catch (const std::exception& e) {
     setMessage(QString("cannot save the pipeline: %1").arg(QString::fromUtf8(e.what())));

@@ -650,9 +650,10 @@ void PhotoWorkspace::clearMask() {
 // ---------------------------------------------------------------------------------------------
 // Background work
 
-void PhotoWorkspace::setDatabase(std::shared_ptr<const HairstyleDatabase> db, const QString& name) {
+void PhotoWorkspace::setDatabase(std::shared_ptr<const HairstyleDatabase> db, const QString& name, bool builtIn) {
   database_ = std::move(db);
   databaseName_ = name;
+  databaseBuiltIn_ = builtIn;
   projected_.reset();
   scheduleRefresh();
 }
@@ -672,7 +673,7 @@ void PhotoWorkspace::startDatabaseJob(bool quick) {
         databaseRunning_ = false;
         const QString name = quick ? QString("quick, %1 examples").arg(db->size())
                                    : QString("default, %1 examples%2").arg(db->size()).arg(*built ? ", built and cached" : "");
-        setDatabase(db, name);
+        setDatabase(db, name, !quick);
         window_.showMessage("hairstyle database ready: " + name);
       },
       [this](const QString& m) {
@@ -976,6 +977,8 @@ bool PhotoWorkspace::finishStrands() {
                                                                    : std::string("photo.png"),
                                     "--strokes", "strokes.json", "--camera", "camera.json"}};
   if (mask) step.args.insert(step.args.end(), {"--mask", "mask.png"});
+  const bool builtIn = databaseBuiltIn_;
+  if (!builtIn) step.args.insert(step.args.end(), {"--db", "database.hdb"});
   step.args.insert(step.args.end(), {"--strands", std::to_string(options.strands), "--seed", std::to_string(options.seed),
                                      "--out", "single-view"});
   return window_.jobs()->start(
@@ -985,7 +988,8 @@ bool PhotoWorkspace::finishStrands() {
         in.head = head.get();
         *result = runSingleView(in, options, p);
       },
-      [this, result, step] {
+      [this, result, step, db, builtIn] {
+        pipelineDatabase_ = builtIn ? nullptr : db;
         auto macro = std::make_unique<MacroCommand>("Finish strands");
         auto strands = std::make_shared<const Hairstyle>(std::move(result->strands));
         if (const LayerId id = finalLayer()) {
@@ -1014,17 +1018,29 @@ bool PhotoWorkspace::finishStrands() {
       });
 }
 
-void PhotoWorkspace::writePipelineInputs(const std::string& dir) const {
+std::vector<std::string> PhotoWorkspace::writePipelineInputs(const std::string& dir) const {
   auto photo = photoData();
   if (!photo) throw std::runtime_error("the pipeline's single-view step needs the photo, which is no longer in the document");
   const std::filesystem::path d(dir);
   std::vector<Stroke2D> guides = guideStrokesOfCurrentPhoto();
   for (Stroke2D& s : guides) s.photoIndex = 0;   // the script's single photo
   if (guides.empty()) throw std::runtime_error("the pipeline's single-view step needs guide strokes; the photo has none now");
+  std::vector<std::string> written{"strokes.json", "camera.json"};
   writeStrokesJson((d / "strokes.json").string(), guides, photo->photo.width, photo->photo.height);
   writeCameraJson((d / "camera.json").string(), currentCamera());
-  if (auto mask = maskData()) writePhoto((d / "mask.png").string(), mask->photo);
-  if (!photoFileOnDisk(*photo)) writePhoto((d / "photo.png").string(), photo->photo);
+  if (auto mask = maskData()) {
+    writePhoto((d / "mask.png").string(), mask->photo);
+    written.push_back("mask.png");
+  }
+  if (!photoFileOnDisk(*photo)) {
+    writePhoto((d / "photo.png").string(), photo->photo);
+    written.push_back("photo.png");
+  }
+  if (pipelineDatabase_) {
+    writeHairstyleDatabase((d / "database.hdb").string(), *pipelineDatabase_);
+    written.push_back("database.hdb");
+  }
+  return written;
 }
 
 void PhotoWorkspace::refreshOrientation() {

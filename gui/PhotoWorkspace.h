@@ -62,7 +62,9 @@ class PhotoWorkspace : public QObject {
   QToolBar* toolBar() const { return toolBar_; }
 
   // The database the strokes retrieve from (null: the default one is loaded on the first stroke).
-  void setDatabase(std::shared_ptr<const HairstyleDatabase> db, const QString& name);
+  // builtIn: it is the built-in default database, which `hairdig single-view` loads by itself;
+  // any other one is written beside a saved pipeline (database.hdb) and passed with --db.
+  void setDatabase(std::shared_ptr<const HairstyleDatabase> db, const QString& name, bool builtIn = false);
   std::shared_ptr<const HairstyleDatabase> database() const { return database_; }
   void setModelOptions(const StrokeModelOptions& o) { modelOptions_ = o; }
   void setSyntheticDefaults(const SyntheticPhotoOptions& o) { synthDefaults_ = o; }
@@ -78,9 +80,11 @@ class PhotoWorkspace : public QObject {
   // combination at full strand count, cut, Eq. 5.6 deformation, strand shapes) as the
   // "single-view strands" layer and a `single-view` pipeline step, one undo step.
   bool finishStrands();
-  // Writes the files the recorded `single-view` steps read (strokes.json, camera.json, mask.png
-  // and photo.png when the photo is not a file on disk) into dir, from the current document.
-  void writePipelineInputs(const std::string& dir) const;
+  // Writes the files the recorded `single-view` steps read (strokes.json, camera.json, mask.png,
+  // photo.png when the photo is not a file on disk, database.hdb when Finish strands used a
+  // database other than the built-in one) into dir, from the current document. Returns the
+  // names of the files written.
+  std::vector<std::string> writePipelineInputs(const std::string& dir) const;
   bool updateResult();
   void clearMask();
   void setTool(PhotoCanvas::Tool tool);
@@ -157,6 +161,9 @@ class PhotoWorkspace : public QObject {
 
   std::shared_ptr<const HairstyleDatabase> database_;
   QString databaseName_;
+  bool databaseBuiltIn_ = false;
+  // The database of the last Finish strands when it is not the built-in one (Save pipeline writes it).
+  std::shared_ptr<const HairstyleDatabase> pipelineDatabase_;
   bool preferQuickDatabase_ = false;
   std::shared_ptr<const ProjectedDatabase> projected_;
   StrokeModelOptions modelOptions_;

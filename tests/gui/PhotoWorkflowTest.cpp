@@ -19,11 +19,13 @@
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
 #include "io/json/CameraJson.h"
+#include "io/StrandIO.h"
 #include "io/json/StrokesJson.h"
 #include "model/commands/AddLayerCommand.h"
 
 #include <QElapsedTimer>
 #include <QListWidget>
+#include <QProcess>
 #include <QSplitter>
 #include <QUndoStack>
 #include <QtTest>
@@ -382,7 +384,7 @@ class PhotoWorkflowTest : public QObject {
       QTemporaryDir scriptDir;
       const QString script = scriptDir.filePath("pipeline.json");
       QVERIFY(w.savePipelineTo(script));
-      QVERIFY2(w.statusMessage().contains("strokes, camera and mask"), qPrintable(w.statusMessage()));
+      QVERIFY2(w.statusMessage().contains("strokes.json, camera.json, mask.png"), qPrintable(w.statusMessage()));
       std::vector<Stroke2D> guides;
       for (const Stroke2D& st : w.document().strokes())
         if (st.kind == StrokeKind::Guide) guides.push_back(st);
@@ -390,7 +392,23 @@ class PhotoWorkflowTest : public QObject {
       QVERIFY(sameCamera(readCameraJson(scriptDir.filePath("camera.json").toStdString()), ws->currentCamera()));
       QVERIFY(QFileInfo::exists(scriptDir.filePath("mask.png")));
       QVERIFY(QFileInfo::exists(scriptDir.filePath("photo.png")));   // a synthetic photo has no file of its own
+      QVERIFY2(w.statusMessage().contains("database.hdb"), qPrintable(w.statusMessage()));   // not the built-in one
       qInfo("finish strands: %zu strands; %s", fin->get<Hairstyle>()->strandCount(), qPrintable(w.statusMessage()));
+
+      // The script redoes it headless: the same strands as the layer (same inputs, seed and
+      // database; the .hair file stores floats).
+      QProcess p;
+      p.start(HAIRDIG_BINARY, {"run", script});
+      QVERIFY(p.waitForFinished(300000));
+      QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+      const Hairstyle headless = loadHairstyle(scriptDir.filePath("single-view/strands.hair").toStdString());
+      const Hairstyle& gui = *fin->get<Hairstyle>();
+      QCOMPARE(headless.strandCount(), gui.strandCount());
+      QCOMPARE(headless.pointCount(), gui.pointCount());
+      double worst = 0;
+      for (std::size_t i = 0; i < gui.pointCount(); ++i)
+        worst = std::max(worst, double((headless.points()[i] - gui.points()[i]).norm()));
+      QVERIFY2(worst < 1e-3, qPrintable(QString("headless strands differ from the GUI's by %1 mm").arg(worst)));
     }
 
     // Undo every step: the document is the one the synthetic photo started with.
