@@ -100,10 +100,9 @@ ImportedFile importFile(const std::string& path, const ImportOptions& options) {
   } else if (isMeshFormat(path)) {
     out.layer = makeLayer(path, readMesh(path));
   } else if (contains(kPhotoExt, ext)) {
-    CameraPhoto cp;
-    cp.photo = readPhoto(path);
-    cp.photo.path = path;
-    out.layer = makeLayer(path, std::move(cp));
+    Photo photo = readPhoto(path);
+    photo.path = path;
+    out.layer = makeLayer(path, CameraPhoto(std::move(photo)));
   } else if (ext == ".vdb") {
     std::vector<Layer> layers = readVolumeLayers(path);
     out.layer = std::move(layers.front());
@@ -176,7 +175,7 @@ void exportLayer(const Layer& layer, const std::string& path) {
     if (hd->hasScalp()) writeScalpVertexList(path + ".scalp.txt", *hd);
   } else if (auto p = layer.get<CameraPhoto>()) {
     if (ext != ".png") refuse();
-    writePhoto(path, p->photo);
+    writePhoto(path, p->photo());
     if (p->camera) writeCameraJson(path + ".camera.json", *p->camera);
   } else {
     refuse();

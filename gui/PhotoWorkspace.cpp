@@ -64,7 +64,7 @@ constexpr std::size_t kResultCacheSize = 64;
 // The hair mask layer; a grey-scale portrait is a photo like any other.
 bool isMask(const Layer& l) {
   auto p = l.get<CameraPhoto>();
-  return p && p->photo.channels == 1 && l.name == kMaskName;
+  return p && p->photo().channels == 1 && l.name == kMaskName;
 }
 
 QImage photoToImage(const Photo& p) {
@@ -532,7 +532,7 @@ std::shared_ptr<const CameraPhoto> PhotoWorkspace::maskData() const {
   const Layer* l = window_.document().find(maskLayer());
   auto m = l ? l->get<CameraPhoto>() : nullptr;
   auto p = photoData();
-  if (!m || !p || m->photo.width != p->photo.width || m->photo.height != p->photo.height) return nullptr;
+  if (!m || !p || m->photo().width != p->photo().width || m->photo().height != p->photo().height) return nullptr;
   return m;
 }
 
@@ -552,7 +552,7 @@ Camera PhotoWorkspace::currentCamera() const {
   auto p = photoData();
   if (!p) return Camera{};
   if (p->camera) return *p->camera;
-  return unalignedCameraGuess(p->photo.width, p->photo.height);
+  return unalignedCameraGuess(p->photo().width, p->photo().height);
 }
 
 bool PhotoWorkspace::isAligned() const {
@@ -623,8 +623,7 @@ void PhotoWorkspace::pushCamera(const Camera& camera, const std::string& text) {
 }
 
 void PhotoWorkspace::pushMask(const Photo& mask, const std::string& text) {
-  auto data = std::make_shared<CameraPhoto>();
-  data->photo = mask;
+  auto data = std::make_shared<CameraPhoto>(mask);
   if (const LayerId id = maskLayer()) {
     window_.pushCommand(std::make_unique<SetLayerDataCommand>(id, std::shared_ptr<const CameraPhoto>(data), text));
   } else {
@@ -644,7 +643,7 @@ void PhotoWorkspace::pushMask(const Photo& mask, const std::string& text) {
 void PhotoWorkspace::clearMask() {
   auto p = photoData();
   if (!p || !maskLayer()) return;
-  pushMask(Photo::blank(p->photo.width, p->photo.height, 1, 0), "Clear mask");
+  pushMask(Photo::blank(p->photo().width, p->photo().height, 1, 0), "Clear mask");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -760,7 +759,7 @@ void PhotoWorkspace::startModelIfIdle() {
         if (cutMask && result->combined && !result->combined->empty()) {
           p.report(0.95, "cutting to the hair mask");
           result->combined = std::make_shared<const Hairstyle>(
-              runCut(*result->combined, cutMask->photo, in.camera, *in.head, StrandCutterOptions{}, cutStats.get()));
+              runCut(*result->combined, cutMask->photo(), in.camera, *in.head, StrandCutterOptions{}, cutStats.get()));
         }
       },
       [this, result, key, token, cut = bool(cutMask), cutStats] {
@@ -846,10 +845,9 @@ bool PhotoWorkspace::newSyntheticPhoto(const SyntheticPhotoOptions& options) {
         doc.insertLayer(std::move(truth));
         Layer photo;
         photo.name = "synthetic photo (" + options.preset + ", " + options.view + ")";
-        auto cp = std::make_shared<CameraPhoto>();
-        cp->photo = out->image;
-        cp->photo.path = "synthetic.png";
-        photo.data = std::shared_ptr<const CameraPhoto>(cp);
+        Photo image = out->image;
+        image.path = "synthetic.png";
+        photo.data = std::make_shared<const CameraPhoto>(std::move(image));
         doc.insertLayer(std::move(photo));
         doc.title = "synthetic photo " + options.preset;
         results_.clear();
@@ -871,7 +869,7 @@ bool PhotoWorkspace::alignAutomatically() {
   }
   auto found = std::make_shared<HeadAlignment>();
   return window_.jobs()->start(
-      "detecting the face", [p, found](Progress&) { *found = alignHeadAutomatic(p->photo, HeadAlignmentOptions{}); },
+      "detecting the face", [p, found](Progress&) { *found = alignHeadAutomatic(p->photo(), HeadAlignmentOptions{}); },
       [this, found] {
         pushCamera(found->camera, "Align head automatically");
         window_.showMessage(QString("head aligned to the detected face (%1, roll %2°); refine with the Align tool (A) if needed")
@@ -905,7 +903,7 @@ bool PhotoWorkspace::estimateMask() {
         prog.report(0.1, "projecting the combined hairstyle");
         const Photo rough = projectedHairMask(*hair, cam, 4);
         prog.report(0.3, "GrabCut");
-        *mask = refineHairMask(p->photo, rough, HairMaskOptions{});
+        *mask = refineHairMask(p->photo(), rough, HairMaskOptions{});
       },
       [this, mask] {
         pushMask(*mask, "Estimate hair mask");
@@ -930,7 +928,7 @@ bool PhotoWorkspace::applyCut() {
   auto stats = std::make_shared<CutStats>();
   return window_.jobs()->start(
       "cutting the hairstyle to the mask",
-      [hair, mask, cam, head, cut, stats](Progress&) { *cut = runCut(*hair, mask->photo, cam, *head, StrandCutterOptions{}, stats.get()); },
+      [hair, mask, cam, head, cut, stats](Progress&) { *cut = runCut(*hair, mask->photo(), cam, *head, StrandCutterOptions{}, stats.get()); },
       [this, id, cut, stats] {
         if (!window_.document().find(id)) return;
         rememberCut(cut);
@@ -947,7 +945,7 @@ namespace {
 // A photo imported from a file the pipeline can read (a synthetic photo only has a name).
 bool photoFileOnDisk(const CameraPhoto& p) {
   std::error_code ec;
-  return !p.photo.path.empty() && std::filesystem::is_regular_file(p.photo.path, ec);
+  return !p.photo().path.empty() && std::filesystem::is_regular_file(p.photo().path, ec);
 }
 
 }  // namespace
@@ -966,14 +964,14 @@ bool PhotoWorkspace::finishStrands() {
   auto db = database_;
   auto head = standardHead_;
   SingleViewInputs in;
-  in.photo = photo->photo;
+  in.photo = photo->photo();
   in.strokes = guides;
   in.camera = *photo->camera;
-  if (mask) in.mask = mask->photo;
+  if (mask) in.mask = mask->photo();
   in.strokesName = "the strokes of the photo";
   const SingleViewOptions options;
   auto result = std::make_shared<SingleViewResult>();
-  PipelineStep step{"single-view", {"--photo", photoFileOnDisk(*photo) ? std::filesystem::absolute(photo->photo.path).string()
+  PipelineStep step{"single-view", {"--photo", photoFileOnDisk(*photo) ? std::filesystem::absolute(photo->photo().path).string()
                                                                    : std::string("photo.png"),
                                     "--strokes", "strokes.json", "--camera", "camera.json"}};
   if (mask) step.args.insert(step.args.end(), {"--mask", "mask.png"});
@@ -1026,14 +1024,14 @@ std::vector<std::string> PhotoWorkspace::writePipelineInputs(const std::string& 
   for (Stroke2D& s : guides) s.photoIndex = 0;   // the script's single photo
   if (guides.empty()) throw std::runtime_error("the pipeline's single-view step needs guide strokes; the photo has none now");
   std::vector<std::string> written{"strokes.json", "camera.json"};
-  writeStrokesJson((d / "strokes.json").string(), guides, photo->photo.width, photo->photo.height);
+  writeStrokesJson((d / "strokes.json").string(), guides, photo->photo().width, photo->photo().height);
   writeCameraJson((d / "camera.json").string(), currentCamera());
   if (auto mask = maskData()) {
-    writePhoto((d / "mask.png").string(), mask->photo);
+    writePhoto((d / "mask.png").string(), mask->photo());
     written.push_back("mask.png");
   }
   if (!photoFileOnDisk(*photo)) {
-    writePhoto((d / "photo.png").string(), photo->photo);
+    writePhoto((d / "photo.png").string(), photo->photo());
     written.push_back("photo.png");
   }
   if (pipelineDatabase_) {
@@ -1056,7 +1054,7 @@ void PhotoWorkspace::refreshOrientation() {
   const bool started = window_.jobs()->start(
       "computing the 2-D orientation map",
       [p, m, image](Progress& prog) {
-        const OrientationMap map = computeOrientationMap(p->photo, m ? &m->photo : nullptr, OrientationMap2DOptions{}, prog);
+        const OrientationMap map = computeOrientationMap(p->photo(), m ? &m->photo() : nullptr, OrientationMap2DOptions{}, prog);
         *image = orientationToImage(map);
       },
       [this, image, key] {
@@ -1128,10 +1126,10 @@ void PhotoWorkspace::scheduleRefresh() {
 void PhotoWorkspace::refresh() {
   auto p = photoData();
   if (p.get() != shownPhoto_) {
-    const bool newImage = !shownPhoto_ || !p || shownPhoto_->photo.pixels.data() != p->photo.pixels.data();
+    const bool newImage = !shownPhoto_ || !p || shownPhoto_->image != p->image;
     shownPhoto_ = p.get();
     if (newImage) {
-      photoImage_ = p ? photoToImage(p->photo) : QImage();
+      photoImage_ = p ? photoToImage(p->photo()) : QImage();
       canvas_->setPhoto(photoImage_);
       orientationKey_ = {nullptr, nullptr};
       canvas_->setOrientationImage({});
@@ -1142,7 +1140,7 @@ void PhotoWorkspace::refresh() {
   auto m = maskData();
   if (m.get() != shownMask_) {
     shownMask_ = m.get();
-    canvas_->setMaskImage(m ? photoToImage(m->photo) : QImage());
+    canvas_->setMaskImage(m ? photoToImage(m->photo()) : QImage());
   }
   refreshHead();
   refreshStrands();
@@ -1287,8 +1285,8 @@ void PhotoWorkspace::updateActions() {
   auto p = photoData();
   const bool busy = window_.jobs()->isBusy();
   if (p)
-    photoInfo_->setText(QString("%1 × %2 px%3").arg(p->photo.width).arg(p->photo.height)
-                            .arg(p->photo.path.empty() ? QString() : " · " + QString::fromStdString(p->photo.path)));
+    photoInfo_->setText(QString("%1 × %2 px%3").arg(p->photo().width).arg(p->photo().height)
+                            .arg(p->photo().path.empty() ? QString() : " · " + QString::fromStdString(p->photo().path)));
   else
     photoInfo_->setText("No photo. Render a synthetic one, or File > Import a .png / .jpg portrait.");
   if (!p) alignInfo_->setText("—");

@@ -304,11 +304,11 @@ nlohmann::ordered_json layerJson(const Layer& l, std::vector<SideFile>& files) {
           }
         } else if constexpr (std::is_same_v<T, CameraPhoto>) {
           file = base + ".png";
-          data["path"] = x.photo.path;
-          data["width"] = x.photo.width;
-          data["height"] = x.photo.height;
-          data["channels"] = x.photo.channels;
-          files.push_back({file, {}, nullptr, [p = ptr](const std::string& out) { writePhoto(out, p->photo); }});
+          data["path"] = x.photo().path;
+          data["width"] = x.photo().width;
+          data["height"] = x.photo().height;
+          data["channels"] = x.photo().channels;
+          files.push_back({file, {}, nullptr, [p = ptr](const std::string& out) { writePhoto(out, p->photo()); }});
           if (x.camera) {
             const std::string problem = cameraProblem(*x.camera);
             if (!problem.empty()) throw std::invalid_argument(what + ": camera: " + problem);
@@ -411,15 +411,15 @@ Layer readLayer(const JsonCursor& c, const fs::path& folder) {
     }
     case LayerKind::Photo: {
       data.allowOnly({"path", "width", "height", "channels", "camera_file"});
-      auto cp = std::make_shared<CameraPhoto>();
-      cp->photo = readImageAnyChannels(path);
+      Photo image = readImageAnyChannels(path);
       const long long w = data["width"].integer(0, 1 << 20), h = data["height"].integer(0, 1 << 20),
                       ch = data["channels"].integer(1, 4);
-      if (cp->photo.width != w || cp->photo.height != h || cp->photo.channels != ch)
-        throwInputError(path, "is " + std::to_string(cp->photo.width) + "x" + std::to_string(cp->photo.height) + "x" +
-                                  std::to_string(cp->photo.channels) + ", the project expects " + std::to_string(w) + "x" +
+      if (image.width != w || image.height != h || image.channels != ch)
+        throwInputError(path, "is " + std::to_string(image.width) + "x" + std::to_string(image.height) + "x" +
+                                  std::to_string(image.channels) + ", the project expects " + std::to_string(w) + "x" +
                                   std::to_string(h) + "x" + std::to_string(ch));
-      cp->photo.path = data["path"].string();
+      image.path = data["path"].string();
+      auto cp = std::make_shared<CameraPhoto>(std::move(image));
       if (data.has("camera_file")) cp->camera = readCameraJson(sideFile(data["camera_file"]));
       l.data = std::shared_ptr<const CameraPhoto>(std::move(cp));
       break;

@@ -2,6 +2,11 @@
 
 namespace hairdig {
 
+const Photo& CameraPhoto::photo() const {
+  static const Photo none;
+  return image ? *image : none;
+}
+
 const char* layerKindName(LayerKind k) {
   switch (k) {
     case LayerKind::Hairstyle: return "hairstyle";

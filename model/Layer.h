@@ -19,9 +19,18 @@
 
 namespace hairdig {
 
+// A photo (or a mask) with its camera once aligned. The pixels are shared between the versions
+// of the layer, so an alignment step copies a camera, not the image.
 struct CameraPhoto {
-  Photo photo;
+  CameraPhoto() = default;
+  explicit CameraPhoto(Photo p, std::optional<Camera> c = {})
+      : image(std::make_shared<const Photo>(std::move(p))), camera(std::move(c)) {}
+
+  std::shared_ptr<const Photo> image;
   std::optional<Camera> camera;
+
+  // The pixels (an empty Photo when there are none).
+  const Photo& photo() const;
 };
 
 using LayerData = std::variant<std::shared_ptr<const Hairstyle>, std::shared_ptr<const PointCloud>,

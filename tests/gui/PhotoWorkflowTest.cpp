@@ -156,10 +156,9 @@ class PhotoWorkflowTest : public QObject {
     MainWindow w(quietWindowOptions(recovery.path()));
     Layer l;
     l.name = "wall";
-    auto cp = std::make_shared<CameraPhoto>();
-    cp->photo = Photo::blank(320, 240, 3, 128);
-    cp->photo.path = "wall.png";
-    l.data = std::shared_ptr<const CameraPhoto>(cp);
+    Photo wall = Photo::blank(320, 240, 3, 128);
+    wall.path = "wall.png";
+    l.data = std::make_shared<const CameraPhoto>(std::move(wall));
     w.pushLayers({l}, "Import wall");
     QCoreApplication::processEvents();
     PhotoWorkspace* ws = w.photoWorkspace();
@@ -200,6 +199,7 @@ class PhotoWorkflowTest : public QObject {
     QUndoStack* undo = w.undoAdapter()->qtStack();
     QCOMPARE(undo->count(), 0);
     const Snapshot start = snapshot(w.document());
+    const std::shared_ptr<const Photo> unalignedImage = w.document().find(ws->photoLayer())->get<CameraPhoto>()->image;
     const Camera truthCamera = viewCamera(so.view, so.size, so.size);
     const Eigen::Vector3d pivot = headPivot(defaultHead());
     auto pivotError = [&] {
@@ -236,6 +236,9 @@ class PhotoWorkflowTest : public QObject {
     }
     QVERIFY(ws->isAligned());
     QVERIFY2(pivotError() < 3.0, qPrintable(QString("pivot %1 px off").arg(pivotError())));
+    // The alignment steps share the photo's pixels with the unaligned version (undo keeps a
+    // camera per step, not a copy of the image).
+    QVERIFY(w.document().find(ws->photoLayer())->get<CameraPhoto>()->image == unalignedImage);
 
     // Three guide strokes traced from the truth, drawn with the pen; each edit and its result are
     // one undo step.

@@ -75,15 +75,14 @@ Document fullDocument() {
   head.transform.rotation = Eigen::Quaternionf(Eigen::AngleAxisf(0.3f, Eigen::Vector3f(0, 1, 0)));
   head.transform.translation = Eigen::Vector3f(1.5f, -2.f, 3.25f);
   doc.insertLayer(layer("head", std::make_shared<const HeadModel>(head)));
-  auto photo = std::make_shared<CameraPhoto>();
-  photo->photo = Photo::blank(7, 5, 3);
-  for (std::size_t i = 0; i < photo->photo.pixels.size(); ++i) photo->photo.pixels[i] = std::uint8_t(i * 37);
-  photo->photo.path = "/captures/front.png";
+  Photo front = Photo::blank(7, 5, 3);
+  for (std::size_t i = 0; i < front.pixels.size(); ++i) front.pixels[i] = std::uint8_t(i * 37);
+  front.path = "/captures/front.png";
+  auto photo = std::make_shared<CameraPhoto>(std::move(front));
   photo->camera = Camera::lookAt(Eigen::Vector3d(10, 20, 600), Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0),
                                  30, 7, 5);
   doc.insertLayer(layer("photo", std::shared_ptr<const CameraPhoto>(photo)));
-  auto grey = std::make_shared<CameraPhoto>();
-  grey->photo = Photo::blank(4, 3, 1, 200);
+  auto grey = std::make_shared<CameraPhoto>(Photo::blank(4, 3, 1, 200));
   doc.insertLayer(layer("mask", std::shared_ptr<const CameraPhoto>(grey)));
   doc.insertLayer(layer("mesh", std::make_shared<const TriangleMesh>(octahedron(12.5f)), LayerRole::Result));
   doc.insertLayer(layer("flow", grid<Eigen::Vector3f>(Eigen::Vector3f(0, 1, 0), Eigen::Vector3f(0.6f, 0, -0.8f)),
@@ -135,11 +134,11 @@ void expectSameLayerData(const Layer& a, const Layer& b) {
     }
     case LayerKind::Photo: {
       const auto &x = *a.get<CameraPhoto>(), &y = *b.get<CameraPhoto>();
-      EXPECT_EQ(x.photo.width, y.photo.width);
-      EXPECT_EQ(x.photo.height, y.photo.height);
-      EXPECT_EQ(x.photo.channels, y.photo.channels);
-      EXPECT_EQ(x.photo.pixels, y.photo.pixels);
-      EXPECT_EQ(x.photo.path, y.photo.path);
+      EXPECT_EQ(x.photo().width, y.photo().width);
+      EXPECT_EQ(x.photo().height, y.photo().height);
+      EXPECT_EQ(x.photo().channels, y.photo().channels);
+      EXPECT_EQ(x.photo().pixels, y.photo().pixels);
+      EXPECT_EQ(x.photo().path, y.photo().path);
       ASSERT_EQ(x.camera.has_value(), y.camera.has_value());
       if (x.camera) {
         EXPECT_EQ(x.camera->R, y.camera->R);
