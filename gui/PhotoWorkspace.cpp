@@ -29,6 +29,8 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -467,7 +469,12 @@ void PhotoWorkspace::createMenu() {
   menu->addSeparator();
   QMenu* db = menu->addMenu("&Database");
   db->addAction("&Quick (10 examples)", this, [this] { useQuickDatabase(); });
-  db->addAction("&Default (124 examples)", this, [this] { useDefaultDatabase(); });
+  db->addAction("&Default (built in)", this, [this] { useDefaultDatabase(); });
+  db->addAction("&Open file…", this, [this] {
+       const QString path = QFileDialog::getOpenFileName(&window_, "Open hairstyle database", QString(),
+                                                         "Hairstyle databases (*.hdb)");
+       if (!path.isEmpty()) openDatabase(path);
+     })->setToolTip("A database built from your own strand files with `hairdig database --from DIR --out db.hdb`");
   menu->addSeparator();
   showViewAction_ = menu->addAction("Show photo &view");
   showViewAction_->setCheckable(true);
@@ -653,6 +660,7 @@ void PhotoWorkspace::setDatabase(std::shared_ptr<const HairstyleDatabase> db, co
   database_ = std::move(db);
   databaseName_ = name;
   databaseBuiltIn_ = builtIn;
+  databaseFile_.clear();
   projected_.reset();
   scheduleRefresh();
 }
@@ -695,6 +703,32 @@ bool PhotoWorkspace::useDefaultDatabase() {
   if (window_.jobs()->isBusy()) return false;
   startDatabaseJob(false);
   return true;
+}
+
+bool PhotoWorkspace::openDatabase(const QString& path) {
+  if (window_.jobs()->isBusy()) return false;
+  auto db = std::make_shared<HairstyleDatabase>();
+  auto head = standardHead_;
+  const std::string file = path.toStdString();
+  databaseRunning_ = true;
+  const bool ok = window_.jobs()->start(
+      "opening the hairstyle database " + QFileInfo(path).fileName(),
+      [db, head, file](Progress&) {
+        *db = readHairstyleDatabase(file);
+        checkDatabase(*db, *head, file);
+      },
+      [this, db, path, file] {
+        databaseRunning_ = false;
+        setDatabase(db, QString("%1, %2 examples").arg(QFileInfo(path).fileName()).arg(db->size()));
+        databaseFile_ = std::filesystem::absolute(file).string();
+        window_.showMessage("hairstyle database ready: " + databaseName_);
+      },
+      [this](const QString& m) {
+        databaseRunning_ = false;
+        afterJobMessage_ = "cannot use the hairstyle database: " + m;
+      });
+  if (!ok) databaseRunning_ = false;
+  return ok;
 }
 
 void PhotoWorkspace::requestModel(std::uint64_t token) {
@@ -976,7 +1010,9 @@ bool PhotoWorkspace::finishStrands() {
                                     "--strokes", "strokes.json", "--camera", "camera.json"}};
   if (mask) step.args.insert(step.args.end(), {"--mask", "mask.png"});
   const bool builtIn = databaseBuiltIn_;
-  if (!builtIn) step.args.insert(step.args.end(), {"--db", "database.hdb"});
+  const std::string dbFile = databaseFile_;
+  if (!dbFile.empty()) step.args.insert(step.args.end(), {"--db", dbFile});
+  else if (!builtIn) step.args.insert(step.args.end(), {"--db", "database.hdb"});
   step.args.insert(step.args.end(), {"--strands", std::to_string(options.strands), "--seed", std::to_string(options.seed),
                                      "--out", "single-view"});
   return window_.jobs()->start(
@@ -986,8 +1022,8 @@ bool PhotoWorkspace::finishStrands() {
         in.head = head.get();
         *result = runSingleView(in, options, p);
       },
-      [this, result, step, db, builtIn] {
-        pipelineDatabase_ = builtIn ? nullptr : db;
+      [this, result, step, db, builtIn, dbFile] {
+        pipelineDatabase_ = builtIn || !dbFile.empty() ? nullptr : db;
         auto macro = std::make_unique<MacroCommand>("Finish strands");
         auto strands = std::make_shared<const Hairstyle>(std::move(result->strands));
         if (const LayerId id = finalLayer()) {

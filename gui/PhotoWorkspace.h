@@ -74,6 +74,9 @@ class PhotoWorkspace : public QObject {
   bool alignAutomatically();
   bool useQuickDatabase();
   bool useDefaultDatabase();
+  // A database built with `hairdig database --from DIR` (.hdb), checked against the standard
+  // head; a saved pipeline refers to the file.
+  bool openDatabase(const QString& path);
   bool estimateMask();
   bool applyCut();
   // The whole of chapter 5 on the current photo, strokes, camera and mask (runSingleView: the
@@ -162,6 +165,7 @@ class PhotoWorkspace : public QObject {
   std::shared_ptr<const HairstyleDatabase> database_;
   QString databaseName_;
   bool databaseBuiltIn_ = false;
+  std::string databaseFile_;   // the .hdb the database was opened from, when it was
   // The database of the last Finish strands when it is not the built-in one (Save pipeline writes it).
   std::shared_ptr<const HairstyleDatabase> pipelineDatabase_;
   bool preferQuickDatabase_ = false;

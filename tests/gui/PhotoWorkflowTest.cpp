@@ -19,6 +19,7 @@
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
 #include "io/json/CameraJson.h"
+#include "io/AtomicFile.h"
 #include "io/StrandIO.h"
 #include "io/json/StrokesJson.h"
 #include "model/commands/AddLayerCommand.h"
@@ -169,6 +170,32 @@ class PhotoWorkflowTest : public QObject {
     QVERIFY2(w.statusMessage().contains("No frontal face"), qPrintable(w.statusMessage()));
     QCOMPARE(ws->canvas()->tool(), PhotoCanvas::Tool::Align);
     QVERIFY(!ws->isAligned());
+  }
+
+  // Photo > Database > Open file: a database written by `hairdig database` is used as is; a
+  // truncated one is refused with its file named and the current database kept.
+  void openDatabaseFile() {
+    QTemporaryDir recovery;
+    MainWindow w(quietWindowOptions(recovery.path()));
+    PhotoWorkspace* ws = w.photoWorkspace();
+    const std::string good = (recovery.path() + "/mine.hdb").toStdString();
+    writeHairstyleDatabase(good, *testDatabase());
+    QVERIFY(ws->openDatabase(QString::fromStdString(good)));
+    QVERIFY(waitForJob(w));
+    QCoreApplication::processEvents();
+    QVERIFY(ws->database());
+    QCOMPARE(ws->database()->size(), testDatabase()->size());
+    QVERIFY2(w.statusMessage().contains("mine.hdb"), qPrintable(w.statusMessage()));
+    const auto opened = ws->database();
+
+    std::string bytes = readWholeFile(good);
+    const std::string bad = (recovery.path() + "/broken.hdb").toStdString();
+    writeFileAtomically(bad, bytes.substr(0, bytes.size() / 2));
+    QVERIFY(ws->openDatabase(QString::fromStdString(bad)));
+    QVERIFY(!waitForJob(w));
+    QCoreApplication::processEvents();
+    QVERIFY2(w.statusMessage().contains("broken.hdb"), qPrintable(w.statusMessage()));
+    QCOMPARE(ws->database(), opened);
   }
 
   void syntheticPhotoStrokesCutAndUndo() {
