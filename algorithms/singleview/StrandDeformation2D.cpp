@@ -21,7 +21,7 @@ using Solver = Eigen::SimplicialLDLT<SpMat>;
 
 std::unique_ptr<Solver> factorise(int n, const StrandDeformationOptions& o) {
   std::vector<Eigen::Triplet<double>> t;
-  for (int i = 0; i < n; ++i) t.emplace_back(i, i, i == 0 ? o.rootWeight : 1.0);
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, i == 0 ? o.rootWeight : o.positionWeight);
   // Orientation rows: p_{i+1} - p_i.
   for (int i = 0; i + 1 < n; ++i) {
     const int a = i, b = i + 1;
@@ -117,7 +117,7 @@ std::size_t deformStrandsToOrientationMap(Hairstyle& hair, const Camera& camera,
         if (delta <= 1e-9) break;
         const std::vector<Eigen::Vector2d>& pbar = o.anchorToInitial ? p0 : p;
         for (int i = 0; i < n; ++i) {
-          const double w = i == 0 ? o.rootWeight : 1.0;
+          const double w = i == 0 ? o.rootWeight : o.positionWeight;
           bx[i] = w * pbar[i].x();
           by[i] = w * pbar[i].y();
         }

@@ -33,6 +33,7 @@ struct StrandDeformationOptions {
   double alpha2 = 10;          // curvature weight of Eq. 5.6
   int iterations = 100;        // gradual deformation steps (thesis: 100)
   double rootWeight = 1e4;     // weight holding the root's projection in place
+  double positionWeight = 1;   // weight of the position term |p_i - pbar_i|^2 (Eq. 5.6: 1)
   bool anchorToInitial = true; // pbar = positions before the deformation (false: before each step)
   float minConfidence = 0.02f; // map pixels below this confidence give no orientation pull
 };

@@ -165,35 +165,122 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
 
 }  // namespace
 
+namespace {
+
+// Per example, its best strand for the stroke samples u, for every example whose cost c satisfies
+// c + floor <= (1 + slack) (c* + floor), c* the best example's cost (the others are pruned:
+// example = -1). Strict pruning against that limit of the running best, so the kept examples'
+// costs are exact.
+std::vector<RetrievalMatch> perExampleMatches(const ProjectedDatabase& pd, std::span<const Eigen::Vector2f> u,
+                                              const StrokeRetrievalOptions& o, float slack, float floor) {
+  const HairstyleDatabase& db = *pd.database;
+  std::atomic<float> bound{std::numeric_limits<float>::infinity()};
+  const float scale = 1.f + std::max(0.f, slack);
+  auto limitOf = [&](float b) { return slack > 0 ? (b + floor) * scale - floor : b; };
+  // A sparse pre-pass (every prePassStep-th strand) gives an achievable cost as the initial bound,
+  // so the full pass prunes from its first strand; the bound is the cost of a real strand, hence
+  // never below the optimum, and strict pruning keeps the answer of the full search.
+  auto pass = [&](std::size_t step, std::vector<RetrievalMatch>* out) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, db.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t e = r.begin(); e < r.end(); ++e) {
+        std::atomic<float> local{limitOf(bound.load(std::memory_order_relaxed))};
+        RetrievalMatch m = bestStrandOfExample(pd, e, u, o, local, step);
+        if (m.example >= 0) lowerBound(bound, float(m.cost));
+        if (out) (*out)[e] = m;
+      }
+    });
+  };
+  if (o.prePassStep > 1) pass(std::size_t(o.prePassStep), nullptr);
+  std::vector<RetrievalMatch> perExample(db.size());
+  pass(1, &perExample);
+  const float limit = limitOf(bound.load());
+  for (auto& m : perExample)
+    if (m.example >= 0 && m.cost > limit) m = RetrievalMatch{};
+  return perExample;
+}
+
+RetrievalMatch bestOf(const std::vector<RetrievalMatch>& perExample, int samples) {
+  RetrievalMatch out;
+  for (const auto& m : perExample)
+    if (m.example >= 0 && m.cost < out.cost) out = m;   // examples in order: ties keep the first
+  out.samples = samples;
+  return out;
+}
+
+}  // namespace
+
 RetrievalMatch retrieveExample(const ProjectedDatabase& pd, const Stroke2D& stroke, const StrokeRetrievalOptions& o) {
   if (!pd.database || pd.database->empty()) throw InputError("hairstyle database: it holds no example");
   if (stroke.points.empty()) throw InputError("strokes: a stroke has no point");
   const std::vector<Eigen::Vector2f> u = resampleStroke(stroke, o.strokeSamples);
-  const HairstyleDatabase& db = *pd.database;
-  std::atomic<float> bound{std::numeric_limits<float>::infinity()};
-  // A sparse pre-pass (every prePassStep-th strand) gives an achievable cost as the initial bound,
-  // so the full pass prunes from its first strand; the bound is the cost of a real strand, hence
-  // never below the optimum, and strict pruning keeps the answer of the full search.
-  if (o.prePassStep > 1)
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, db.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t e = r.begin(); e < r.end(); ++e) bestStrandOfExample(pd, e, u, o, bound, std::size_t(o.prePassStep));
-    });
-  std::vector<RetrievalMatch> perExample(db.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, db.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t e = r.begin(); e < r.end(); ++e) perExample[e] = bestStrandOfExample(pd, e, u, o, bound, 1);
-  });
-  RetrievalMatch out;
-  for (const auto& m : perExample)
-    if (m.example >= 0 && m.cost < out.cost) out = m;   // examples in order: ties keep the first
-  out.samples = int(u.size());
-  return out;
+  return bestOf(perExampleMatches(pd, u, o, 0.f, 0.f), int(u.size()));
 }
 
 std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& pd, std::span<const Stroke2D> strokes,
                                              const StrokeRetrievalOptions& o) {
   std::vector<RetrievalMatch> out;
   out.reserve(strokes.size());
-  for (const auto& s : strokes) out.push_back(retrieveExample(pd, s, o));
+  const bool joint = strokes.size() > 1 && o.consistencyWeight > 0 && o.candidateSlack > 0;
+  if (!joint) {
+    for (const auto& s : strokes) out.push_back(retrieveExample(pd, s, o));
+    return out;
+  }
+  if (!pd.database || pd.database->empty()) throw InputError("hairstyle database: it holds no example");
+  const std::size_t K = strokes.size(), E = pd.database->size();
+  std::vector<std::vector<Eigen::Vector2f>> u(K);
+  std::vector<std::vector<RetrievalMatch>> per(K);
+  std::vector<double> best(K);
+  for (std::size_t k = 0; k < K; ++k) {
+    if (strokes[k].points.empty()) throw InputError("strokes: a stroke has no point");
+    u[k] = resampleStroke(strokes[k], o.strokeSamples);
+    per[k] = perExampleMatches(pd, u[k], o, o.candidateSlack, o.consistencyFloorPx * float(u[k].size()));
+    best[k] = bestOf(per[k], int(u[k].size())).cost;
+  }
+  // Normalised cost of example e for stroke j, (c + s0) / (best_j + s0), truncated at
+  // consistencyCap (an example that misses one stroke entirely is not ruled out by it).
+  const double cap = std::max(1.0, double(o.consistencyCap));
+  auto ratio = [&](std::size_t j, double c) {
+    const double s0 = double(o.consistencyFloorPx) * double(u[j].size());
+    return std::min(cap, (c + s0) / (best[j] + s0));
+  };
+  // Candidates of every stroke, and their costs on the other strokes (computed where retrieval
+  // pruned them, up to the truncation).
+  std::vector<std::pair<std::size_t, std::size_t>> need;   // (stroke j, example e)
+  std::vector<std::uint8_t> candidate(E, 0);
+  for (std::size_t k = 0; k < K; ++k)
+    for (std::size_t e = 0; e < E; ++e) candidate[e] |= per[k][e].example >= 0;
+  for (std::size_t j = 0; j < K; ++j)
+    for (std::size_t e = 0; e < E; ++e)
+      if (candidate[e] && per[j][e].example < 0) need.emplace_back(j, e);
+  std::vector<double> extra(need.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, need.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const auto [j, e] = need[i];
+      const double s0 = double(o.consistencyFloorPx) * double(u[j].size());
+      std::atomic<float> limit{float(cap * (best[j] + s0) - s0)};
+      const RetrievalMatch m = bestStrandOfExample(pd, e, u[j], o, limit, 1);
+      extra[i] = m.example >= 0 ? m.cost : std::numeric_limits<double>::infinity();
+    }
+  });
+  std::vector<std::vector<double>> cost(K, std::vector<double>(E, std::numeric_limits<double>::infinity()));
+  for (std::size_t j = 0; j < K; ++j)
+    for (std::size_t e = 0; e < E; ++e)
+      if (per[j][e].example >= 0) cost[j][e] = per[j][e].cost;
+  for (std::size_t i = 0; i < need.size(); ++i) cost[need[i].first][need[i].second] = extra[i];
+  for (std::size_t k = 0; k < K; ++k) {
+    double bestScore = std::numeric_limits<double>::infinity();
+    RetrievalMatch chosen;
+    for (std::size_t e = 0; e < E; ++e) {
+      if (per[k][e].example < 0) continue;
+      double others = 0;
+      for (std::size_t j = 0; j < K; ++j)
+        if (j != k) others += ratio(j, cost[j][e]);
+      const double score = ratio(k, cost[k][e]) + double(o.consistencyWeight) * others / double(K - 1);
+      if (score < bestScore) bestScore = score, chosen = per[k][e];
+    }
+    chosen.samples = int(u[k].size());
+    out.push_back(chosen);
+  }
   return out;
 }
 

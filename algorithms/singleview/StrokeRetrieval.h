@@ -35,6 +35,11 @@ struct StrokeRetrievalOptions {
   bool pointToSegment = true;   // distance to the projected polyline (true) or to its vertices
   float reverseWeight = 1.f;    // weight of the strand-to-stroke sum (0 = Eq. 5.1 alone), see above
   int prePassStep = 16;         // sparse pre-pass over every n-th strand for the pruning bound (<= 1 = off)
+  // Consistent retrieval of several strokes (retrieveExamples, see above; 0 = every stroke on its own).
+  float consistencyWeight = 1.f;   // weight of the other strokes' mean normalised cost
+  float candidateSlack = 0.3f;     // candidates: normalised cost r_k(E) <= 1 + slack (see retrieveExamples)
+  float consistencyCap = 3.f;      // normalised costs are truncated here
+  float consistencyFloorPx = 2.f;  // px per sample added to costs before normalising
 };
 
 struct ProjectedDatabase {
@@ -71,6 +76,14 @@ double strokeMatchCost(std::span<const Eigen::Vector2f> strokeSamples, std::span
 RetrievalMatch retrieveExample(const ProjectedDatabase& projected, const Stroke2D& stroke,
                                const StrokeRetrievalOptions& options);
 // One match per stroke, in stroke order (match.cost / samples = mean distance per sample, px).
+// With several strokes and consistencyWeight > 0, a stroke's example is chosen among its
+// candidates (r_k(E) <= 1 + candidateSlack, r below; D(U_k, E) of Eq. 5.2) by
+//   r_k(E) + consistencyWeight * mean_{j != k} r_j(E),  r_j(E) = min(cap, (D(U_j, E) + f) / (D_j* + f))
+// (D_j* = stroke j's best cost, f = consistencyFloorPx per sample): of two examples that explain a
+// stroke about equally well, the one that also explains the other strokes wins (an extension of
+// the thesis: Eq. 5.2 alone hands a straight stroke to a curly example 1 px closer, and the
+// combination then grows curls into straight hair). The returned strand is the chosen example's
+// best strand for the stroke.
 std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& projected, std::span<const Stroke2D> strokes,
                                              const StrokeRetrievalOptions& options);
 

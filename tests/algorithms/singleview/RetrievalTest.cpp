@@ -110,3 +110,62 @@ TEST(Retrieval, StrokesOutsideThePhotoAreRejected) {
   v = {s};
   EXPECT_THROW(validateStrokes(v, 1024, 1024, "s.json"), InputError);
 }
+
+namespace {
+
+// An example of vertical strands (front view: x world = -x image) at the given world x offsets.
+DatabaseExample verticalStrands(const std::string& name, std::initializer_list<float> xs) {
+  DatabaseExample e;
+  e.name = name;
+  for (float x : xs) {
+    std::vector<Vec3f> s;
+    for (int i = 0; i < 12; ++i) s.emplace_back(x, 80.f - 10.f * i, 100.f);
+    e.strands.addStrand(s);
+  }
+  return e;
+}
+
+}  // namespace
+
+// Consistent retrieval: stroke 0 lies on a strand of example A and 0.3 mm off a strand of B,
+// stroke 1 lies on B only. Eq. 5.2 alone gives A and B; the joint choice gives B twice (B explains
+// both strokes and is within the slack for stroke 0), and every match is its example's best strand.
+TEST(Retrieval, ConsistentRetrievalPrefersTheExampleExplainingAllStrokes) {
+  HairstyleDatabase db;
+  db.examples.push_back(verticalStrands("A", {0.f}));
+  db.examples.push_back(verticalStrands("B", {0.3f, 60.f}));
+  db.examples.push_back(verticalStrands("C", {-60.f}));
+  const Camera cam = viewCamera("front", 800, 800);
+  const ProjectedDatabase pd = projectDatabase(db, cam);
+  std::vector<Stroke2D> strokes(2);
+  for (int k = 0; k < 2; ++k) {
+    strokes[std::size_t(k)].kind = StrokeKind::Guide;
+    for (int i = 0; i < 8; ++i) {
+      Eigen::Vector2d px;
+      cam.project(Eigen::Vector3d(k == 0 ? 0.0 : 60.0, 75.0 - 14.0 * i, 100.0), px);
+      strokes[std::size_t(k)].points.push_back(px.cast<float>());
+    }
+  }
+  StrokeRetrievalOptions alone;
+  alone.consistencyWeight = 0;
+  const auto independent = retrieveExamples(pd, strokes, alone);
+  ASSERT_EQ(independent.size(), 2u);
+  EXPECT_EQ(independent[0].example, 0);
+  EXPECT_EQ(independent[1].example, 1);
+  EXPECT_EQ(independent[0].example, retrieveExample(pd, strokes[0], alone).example);
+  const StrokeRetrievalOptions joint;
+  const auto m = retrieveExamples(pd, strokes, joint);
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0].example, 1);
+  EXPECT_EQ(m[1].example, 1);
+  EXPECT_EQ(m[0].strand, 0);
+  EXPECT_EQ(m[1].strand, 1);
+  // The chosen match is within the slack of the stroke's best cost.
+  const double f = joint.consistencyFloorPx * m[0].samples;
+  EXPECT_LE(m[0].cost + f, (1 + joint.candidateSlack) * (independent[0].cost + f) + 1e-3);
+  EXPECT_NEAR(m[0].cost, exampleStrokeCost(db.examples[1].strands, cam, strokes[0], joint), 1e-3);
+  // A far-off alternative (more than the slack) is not taken for consistency's sake.
+  StrokeRetrievalOptions tight = joint;
+  tight.candidateSlack = 0.01f;
+  EXPECT_EQ(retrieveExamples(pd, strokes, tight)[0].example, 0);
+}

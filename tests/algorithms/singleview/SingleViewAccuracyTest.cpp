@@ -108,6 +108,9 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "alpha2") o.deformation.alpha2 = v;
     else if (k == "iterations") o.deformation.iterations = int(v);
     else if (k == "anchor") o.deformation.anchorToInitial = v != 0;
+    else if (k == "positionWeight") o.deformation.positionWeight = v;
+    else if (k == "consistency") o.retrieval.consistencyWeight = float(v);
+    else if (k == "slack") o.retrieval.candidateSlack = float(v);
     else if (k == "shapes") o.refineShapes = v != 0;
     else if (k == "deform") o.deform = v != 0;
     else FAIL() << "unknown option " << k;
