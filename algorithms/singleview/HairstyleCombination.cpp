@@ -199,6 +199,21 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
     r.combined.density.data()[std::size_t(i)] = occ;
     ++r.cellsPerLabel[std::size_t(l)];
   }
+  r.exampleGroup.resize(L);
+  for (int l = 0; l < L; ++l) {
+    r.exampleGroup[l] = l;
+    for (int k = 0; k < l; ++k)
+      if (labels[k].example == labels[l].example) {
+        r.exampleGroup[l] = k;
+        break;
+      }
+  }
+  r.vote = ScalarGrid(nx, ny, nz, ref.origin(), voxel, 0.f);
+  for (int i = 0; i < N; ++i) {
+    int votes = 0;
+    for (int k = 0; k < L; ++k) votes += volumes[k].data()[std::size_t(i)] > 0;
+    r.vote.data()[std::size_t(i)] = votes > 0 && float(votes) >= o.occupancyVote * float(L) ? 1.f : 0.f;
+  }
   r.volumes = std::move(volumes);
   progress.report(1.0, "combination");
   return r;
@@ -220,7 +235,65 @@ Hairstyle growFromField(const OrientationField& field, const ScalarGrid* occupan
 Hairstyle growCombinedHairstyle(const CombinationResult& c, const HeadModel& head, const CombinedGrowthOptions& o,
                                 Progress& progress) {
   if (c.combined.empty()) throw InputError("combination: nothing to grow from (run the combination first)");
-  return growFromField(c.combined, &c.occupancy, head, o, progress);
+  const std::size_t L = c.fields.size();
+  if (!o.labelConsistent || L < 2 || c.exampleGroup.size() != L || c.vote.size() != c.labels.size())
+    return growFromField(c.combined, &c.occupancy, head, o, progress);
+  const std::vector<ScalpSample> roots = sampleScalp(head, o.strands, o.seed);
+  std::vector<GrowSeed> seeds(roots.size());
+  for (std::size_t i = 0; i < roots.size(); ++i) seeds[i].position = roots[i].position + 0.5f * roots[i].normal;
+  const auto sdf = headSignedDistance(head);
+  std::vector<std::size_t> groups;
+  for (std::size_t l = 0; l < L; ++l)
+    if (c.exampleGroup[l] == int(l)) groups.push_back(l);
+  // Per group: the strands grown through its field inside its volume where the vote keeps hair,
+  // and per seed the candidate's index in them (or none).
+  std::vector<Hairstyle> grown(groups.size());
+  std::vector<std::vector<int>> strandOfSeed(groups.size(), std::vector<int>(seeds.size(), -1));
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    progress.checkCancelled();
+    const std::size_t l = groups[g];
+    ScalarGrid occ = c.volumes[l];
+    for (std::size_t i = 0; i < occ.size(); ++i) occ.data()[i] = occ.data()[i] > 0 && c.vote.data()[i] > 0 ? 1.f : 0.f;
+    GrowInputs gi;
+    gi.field = &c.fields[l];
+    gi.occupancy = &occ;
+    gi.headSignedDistance = sdf.get();
+    SubProgress sp(progress, double(g) / groups.size(), double(g + 1) / groups.size(), "growing through example " +
+                                                                                          std::to_string(g + 1));
+    std::vector<std::size_t> kept;
+    grown[g] = growStrands(gi, seeds, o.grower, sp, &kept);
+    for (std::size_t k = 0; k < kept.size(); ++k) strandOfSeed[g][kept[k]] = int(k);
+  }
+  // Per seed: the candidate with the largest fraction of points in cells of its own example.
+  std::vector<std::pair<int, int>> choice(seeds.size(), {-1, -1});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      double best = -1, bestLength = -1;
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        const int s = strandOfSeed[g][i];
+        if (s < 0) continue;
+        const auto pts = grown[g].strand(std::size_t(s));
+        std::size_t own = 0, n = 0;
+        for (const auto& p : pts) {
+          int x, y, z;
+          if (!c.labels.cellOf(p, x, y, z)) continue;
+          ++n;
+          own += c.exampleGroup[std::size_t(c.labels.at(x, y, z))] == int(groups[g]);
+        }
+        const double f = n ? double(own) / double(n) : 0.0;
+        const double len = grown[g].strandLength(std::size_t(s));
+        if (f > best + 1e-9 || (std::abs(f - best) <= 1e-9 && len > bestLength)) {
+          best = f;
+          bestLength = len;
+          choice[i] = {int(g), s};
+        }
+      }
+    }
+  });
+  Hairstyle out;
+  for (const auto& [g, s] : choice)
+    if (g >= 0) out.addStrand(grown[std::size_t(g)].strand(std::size_t(s)));
+  return out;
 }
 
 }  // namespace hairdig

@@ -69,6 +69,8 @@ struct CombinationResult {
   ScalarGrid occupancy;           // 1 inside the combined hair volume, 0 outside
   std::vector<OrientationField> fields;   // F_l per label
   std::vector<ScalarGrid> volumes;        // hair volume of each label's example (1 inside)
+  std::vector<int> exampleGroup;          // per label: the first label with the same example (labels sharing one)
+  ScalarGrid vote;                        // 1 where at least occupancyVote of the labels' volumes hold the cell
   double initialEnergy = 0, energy = 0;   // before (per-cell data arg-min) / after alpha-expansion
   int cycles = 0;
   std::vector<std::size_t> cellsPerLabel;
@@ -82,9 +84,17 @@ struct CombinedGrowthOptions {
   std::size_t strands = 10000;   // roots on the scalp (uniform by area)
   std::uint64_t seed = 7;
   StrandGrowerOptions grower;    // resampleTo = 100 points by default
+  // Label-consistent growth (an extension, false = through F_c): from every root one strand is
+  // grown through each retrieved example's own field F_l, inside its volume where the labels' vote
+  // keeps hair, and the root keeps the strand with the largest fraction of points in cells labelled
+  // with that example (ties: the longer, then the first label). Growing through F_c instead
+  // follows the label of the root's cells: a bob's bangs labelled bob in front of the forehead but
+  // another example at the hairline roots (combed back there) are never reached by any strand.
+  bool labelConsistent = true;
 };
 
-// H_c: strands grown from the scalp through F_c inside the combined volume, off the head.
+// H_c: strands grown from the scalp through the combination (label-consistent, or through F_c
+// inside the combined volume), off the head.
 Hairstyle growCombinedHairstyle(const CombinationResult& combination, const HeadModel& head,
                                 const CombinedGrowthOptions& options, Progress& progress);
 

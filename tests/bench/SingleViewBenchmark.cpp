@@ -15,6 +15,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <ctime>
 
@@ -63,6 +64,25 @@ void BM_RetrievePerStroke(benchmark::State& state) {
       1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC / double(std::max<std::int64_t>(1, state.iterations()));
 }
 BENCHMARK(BM_RetrievePerStroke)->Unit(benchmark::kMillisecond)->Arg(16)->Arg(0);
+
+// The five strokes together (retrieveExamples: candidates within the slack of each stroke and the
+// consistent choice among them; Arg 0 = consistencyWeight 0, every stroke on its own). Time per
+// iteration is for all five strokes; ms_per_stroke divides the wall time by five.
+void BM_RetrieveFiveStrokes(benchmark::State& state) {
+  const Camera cam = viewCamera("front", 1024, 1024);
+  const ProjectedDatabase pd = projectDatabase(database(), cam);
+  const auto& s = strokes(cam);
+  StrokeRetrievalOptions o;
+  if (state.range(0) == 0) o.consistencyWeight = 0;
+  const std::clock_t c0 = std::clock();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) benchmark::DoNotOptimize(retrieveExamples(pd, s, o));
+  const double n = double(std::max<std::int64_t>(1, state.iterations())) * double(s.size());
+  state.counters["ms_per_stroke"] =
+      1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n;
+  state.counters["cpu_ms_all_threads_per_stroke"] = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC / n;
+}
+BENCHMARK(BM_RetrieveFiveStrokes)->Unit(benchmark::kMillisecond)->Arg(1)->Arg(0);
 
 void BM_CombineFiveExamples(benchmark::State& state) {
   const Camera cam = viewCamera("front", 1024, 1024);

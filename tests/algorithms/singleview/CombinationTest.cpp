@@ -3,9 +3,12 @@
 #include "SingleViewFixture.h"
 
 #include "algorithms/singleview/HairstyleCombination.h"
+#include "algorithms/singleview/StandardHead.h"
 #include "model/Error.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace hairdig;
 
@@ -78,4 +81,56 @@ TEST(Combination, InvalidLabelsAreInputErrors) {
   const HairstyleDatabase& db = test::tinyDatabase();
   std::vector<CombinationLabel> labels{{&db.examples[0].strands, 1 << 20}};
   EXPECT_THROW(combineExamples(labels, defaultHead(), {}, np), InputError);
+}
+
+// Label-consistent growth: example A's field runs backward (-z), B's forward (+z); the cells of a
+// middle slab |z| <= 30 mm carry A, all others B (a bob's bangs in front of the forehead labelled
+// with the bob while the hairline roots carry another example combed back). Through F_c a strand
+// from a middle-slab root follows A backward and stalls where B's field turns it round; the
+// label-consistent growth keeps B's strand (most of its points lie in B's cells) and reaches the
+// front.
+TEST(Combination, LabelConsistentGrowthReachesRegionsOfTheRootsOtherExample) {
+  const Eigen::AlignedBox3f box = hairBox(defaultHead());
+  const float voxel = 8.f;
+  const Eigen::Vector3f ext = box.sizes();
+  const int nx = int(std::ceil(ext.x() / voxel)) + 1, ny = int(std::ceil(ext.y() / voxel)) + 1,
+            nz = int(std::ceil(ext.z() / voxel)) + 1;
+  CombinationResult c;
+  c.labels = LabelGrid(nx, ny, nz, box.min(), voxel, 0);
+  c.fields.resize(2);
+  c.volumes.assign(2, ScalarGrid(nx, ny, nz, box.min(), voxel, 1.f));
+  c.vote = ScalarGrid(nx, ny, nz, box.min(), voxel, 1.f);
+  c.occupancy = ScalarGrid(nx, ny, nz, box.min(), voxel, 1.f);
+  c.exampleGroup = {0, 1};
+  for (int l = 0; l < 2; ++l) {
+    c.fields[std::size_t(l)].direction =
+        VectorGrid(nx, ny, nz, box.min(), voxel, Vec3f(0.f, 0.f, l == 0 ? -1.f : 1.f));
+    c.fields[std::size_t(l)].density = ScalarGrid(nx, ny, nz, box.min(), voxel, 1.f);
+  }
+  c.combined.direction = VectorGrid(nx, ny, nz, box.min(), voxel, Vec3f::Zero());
+  c.combined.density = ScalarGrid(nx, ny, nz, box.min(), voxel, 1.f);
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const int l = std::abs(c.labels.cellCenter(x, y, z).z()) <= 30.f ? 0 : 1;
+        c.labels.at(x, y, z) = l;
+        c.combined.direction.at(x, y, z) = c.fields[std::size_t(l)].direction.at(x, y, z);
+      }
+  NullProgress np;
+  auto frontReach = [&](bool consistent) {
+    CombinedGrowthOptions go;
+    go.strands = 600;
+    go.labelConsistent = consistent;
+    const Hairstyle h = growCombinedHairstyle(c, defaultHead(), go, np);
+    std::size_t middle = 0, reach = 0;
+    for (std::size_t s = 0; s < h.strandCount(); ++s) {
+      if (std::abs(h.root(s).z()) > 20.f) continue;
+      ++middle;
+      reach += h.strand(s).back().z() > 60.f;
+    }
+    EXPECT_GT(middle, 20u);
+    return double(reach) / double(std::max<std::size_t>(1, middle));
+  };
+  EXPECT_LT(frontReach(false), 0.1);
+  EXPECT_GT(frontReach(true), 0.8);
 }

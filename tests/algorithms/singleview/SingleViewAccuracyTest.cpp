@@ -299,3 +299,73 @@ TEST(SingleViewAccuracy, DISABLED_RealPhotoAlignment) {
     }
   }
 }
+
+// Combination probe (development aid, disabled): for the truth strands of one scene
+// (HAIRDIG_SV_SCENES, first entry) whose points project into the truth mask but not into the
+// combined hairstyle's render, counts per label how often such a point's cell carries that label,
+// lies inside that label's volume and inside the combined volume, and the mean agreement of the
+// combined field with the truth tangent there.
+TEST(SingleViewAccuracy, DISABLED_CombinationProbe) {
+  const char* env = std::getenv("HAIRDIG_SV_CACHE");
+  NullProgress np;
+  const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
+  const std::set<int> only = selectedScenes();
+  const int which = only.empty() ? 7 : *only.begin();
+  const std::vector<Scene> scenes = heldOutScenes();
+  const std::vector<std::string> views = {"front", "right", "back"};
+  const Scene sc = scenes[std::size_t((which - 1) / 3)];
+  const std::string view = views[std::size_t((which - 1) % 3)];
+  HairstyleSynthOptions so;
+  so.preset = sc.preset;
+  so.seed = sc.seed;
+  const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
+  PhotoRenderOptions ro;
+  ro.camera = viewCamera(view, 768, 768);
+  const RenderedPhoto photo = renderPhoto(truth, defaultHead(), ro, np);
+  SingleViewInputs in;
+  in.photo = photo.image;
+  in.camera = photo.camera;
+  in.mask = photo.hairMask;
+  in.database = &db;
+  in.strokes = traceStrokesFromTruth(truth, photo.camera, sc.strokes, sc.seed, &defaultHead());
+  SingleViewOptions opt;
+  opt.deform = false;
+  opt.refineShapes = false;
+  applyOptionOverrides(opt);
+  const SingleViewResult r = runSingleView(in, opt, np);
+  PhotoRenderOptions to;
+  to.camera = photo.camera;
+  to.supersample = 1;
+  const RenderedPhoto comb = renderPhoto(r.combined, defaultHead(), to, np);
+  const std::size_t L = r.matches.size();
+  std::vector<std::size_t> label(L, 0), inLabelVolume(L, 0), inCombined(L, 0);
+  std::vector<double> agree(L, 0);
+  std::size_t missed = 0;
+  const HeadDepthMap hd = renderHeadDepth(defaultHead(), photo.camera);
+  for (std::size_t s = 0; s < truth.strandCount(); ++s) {
+    const auto pts = truth.strand(s);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      Eigen::Vector2d px;
+      if (!photo.camera.project(pts[i].cast<double>(), px)) continue;
+      const int x = int(px.x()), y = int(px.y());
+      if (x < 0 || y < 0 || x >= 768 || y >= 768) continue;
+      if (!photo.hairMask.row(y)[x] || comb.hairMask.row(y)[x]) continue;
+      if (hd.occluded(photo.camera, pts[i], 2.f)) continue;
+      int cx, cy, cz;
+      if (!r.combination.labels.cellOf(pts[i], cx, cy, cz)) continue;
+      ++missed;
+      const std::size_t l = std::size_t(r.combination.labels.at(cx, cy, cz));
+      ++label[l];
+      inLabelVolume[l] += r.combination.volumes[l].at(cx, cy, cz) > 0;
+      inCombined[l] += r.combination.occupancy.at(cx, cy, cz) > 0;
+      const Vec3f t = (pts[i + 1] - pts[i]).normalized();
+      agree[l] += r.combination.combined.direction.at(cx, cy, cz).dot(t);
+    }
+  }
+  std::printf("%s %s: %zu visible truth points missed by H_c\n", sc.preset.c_str(), view.c_str(), missed);
+  for (std::size_t l = 0; l < L; ++l)
+    std::printf("  label %zu %-26s cells %6zu: missed points %6zu, in its volume %6zu, in combined volume %6zu, "
+                "field . tangent %.2f\n",
+                l, db.examples[std::size_t(r.matches[l].example)].name.c_str(), r.combination.cellsPerLabel[l], label[l],
+                inLabelVolume[l], inCombined[l], label[l] ? agree[l] / double(label[l]) : 0.0);
+}
