@@ -135,22 +135,31 @@ HairSegmentationResult segmentHair(const PointCloud& cloud, const HeadModel& hea
     progress.report(0.5, "hair segmentation: orientation coherence");
     const KdTree3 ctree(cpos, 32);
     const float c2 = o.coherenceRadiusMm * o.coherenceRadiusMm;
+    const float cosAxial = std::cos(o.axialConeDeg * 3.14159265f / 180.f);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cand.size(), 512), [&](const auto& r) {
       for (std::size_t k = r.begin(); k < r.end(); ++k) {
         const Eigen::Vector3f d = cloud.orientations[cand[k]];
         const float dn = d.norm();
         if (!(dn > 0.5f) || !std::isfinite(dn)) continue;  // no orientation: not judged
-        double sum = 0;
-        int cnt = 0;
+        double sum = 0, axialSum = 0;
+        int cnt = 0, axial = 0;
         ctree.visitRadius(cpos[k], o.coherenceRadiusMm, [&](int j, float d2) {
           if (j != static_cast<int>(k) && d2 <= c2) {
             const Eigen::Vector3f e = cloud.orientations[cand[static_cast<std::size_t>(j)]];
             const float en = e.norm();
-            if (en > 0.5f && std::isfinite(en)) sum += std::abs(d.dot(e)) / (dn * en), ++cnt;
+            if (en > 0.5f && std::isfinite(en)) {
+              const float c = std::abs(d.dot(e)) / (dn * en);
+              sum += c, ++cnt;
+              const Eigen::Vector3f v = cpos[static_cast<std::size_t>(j)] - cpos[k];
+              const float vn = v.norm();
+              if (vn > 1e-6f && std::abs(v.dot(d)) >= cosAxial * vn * dn) axialSum += c, ++axial;
+            }
           }
           return c2;
         });
-        if (cnt > 0 && sum / cnt < o.minCoherence) keep[k] = 0;
+        const bool coherent = cnt == 0 || sum / cnt >= o.minCoherence ||
+                              (axial >= o.minAxialNeighbours && axialSum / axial >= o.minAxialCoherence);
+        if (!coherent) keep[k] = 0;
       }
     });
     for (auto k : keep) res.incoherent += k == 0;

@@ -13,7 +13,11 @@
 //    blobs are small and detached from the hair surface);
 // 4. when the cloud has orientations and useOrientationCoherence: the confidence-free mean
 //    |cos| between its orientation and its neighbours' is at least minCoherence (a hair point
-//    agrees with the strands around it; random outlier directions do not).
+//    agrees with the strands around it; random outlier directions do not), or the mean |cos| over
+//    the neighbours that lie along its orientation (within axialConeDeg of its line, at least
+//    minAxialNeighbours of them) is at least minAxialCoherence: on curls the neighbours along the
+//    same strand agree while those across the curl do not, so the plain mean of a curly sheet is
+//    near random; a random direction's axial neighbours are hair of unrelated direction.
 // Sparse clouds: with scaleToSpacing the three radii (density, link, coherence) grow with the
 // cloud's point spacing, estimated as the spacingQuantile quantile of the nearest-neighbour
 // distances of the head-distance candidates (a low quantile: the dense hair sheet, not the sparse
@@ -43,6 +47,10 @@ struct HairSegmentationOptions {
   bool useOrientationCoherence = true; // test 4 (only when the cloud has usable orientations)
   float coherenceRadiusMm = 4.f;       // neighbours of the coherence test (mm)
   float minCoherence = 0.6f;           // mean |cos| to the neighbours' orientations (random: 0.5)
+  float axialConeDeg = 30.f;           // or: neighbours within this angle of the point's line ... (degrees)
+  int minAxialNeighbours = 2;          // ... at least this many ...
+  float minAxialCoherence = 0.6f;      // ... agree this much (mean |cos|; curly, 30 % outliers:
+                                       // cover-strand visible recall 0.53 -> see CAPTURE notes)
   bool scaleToSpacing = true;          // scale the radii with the cloud's point spacing (above)
   float nominalSpacingMm = 0.9f;         // the spacing the radii are meant for: nearest-neighbour
                                        // quantile of a `synth scan` at its default 1.5 mm spacing (mm)

@@ -299,6 +299,119 @@ void addTangents(std::span<const Vec3f> s, float sign, float w, std::vector<Vec3
   }
 }
 
+// Step 6, cover-anchored strands (see the header): every oriented cover strand, extended backwards
+// through the reversed flow field until it stops at the head; kept when it stopped within
+// rootSnapMm of the scalp (then rooted on the nearest scalp point) and extended forwards from its
+// tip through the field. Cover order; deterministic.
+struct AnchoredCovers {
+  std::vector<std::vector<Vec3f>> rooted;    // scalp root first
+  std::vector<std::vector<Vec3f>> unrooted;  // backward extension stopped away from the scalp
+};
+
+AnchoredCovers coverAnchoredStrands(const Hairstyle& cover, const std::vector<std::int8_t>& sign,
+                                    const OrientationField& field, const GrowInputs& gi,
+                                    const StrandGrowerOptions& go, const ScalpSurface& scalp,
+                                    const StrandSynthesisOptions& o) {
+  OrientationField back = field;
+  for (auto& d : back.direction.data()) d = -d;
+  GrowInputs bi = gi;
+  bi.field = &back;
+  StrandGrowerOptions po = go;
+  po.minLengthMm = 0.f;
+  po.resampleTo = 0;
+  std::vector<std::size_t> ids;
+  std::vector<std::vector<Vec3f>> oriented;
+  for (std::size_t c = 0; c < cover.strandCount(); ++c) {
+    if (sign[c] == 0 || cover.strandSize(c) < 2 || cover.strandLength(c) < o.minStrandLengthMm) continue;
+    const auto s = cover.strand(c);
+    std::vector<Vec3f> pts(s.begin(), s.end());
+    if (sign[c] < 0) std::reverse(pts.begin(), pts.end());
+    ids.push_back(c);
+    oriented.push_back(std::move(pts));
+  }
+  const std::size_t n = oriented.size();
+  std::vector<GrowSeed> backSeeds(n), tipSeeds(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& p = oriented[k];
+    backSeeds[k] = {p.front(), Vec3f(-(p[1] - p[0]).normalized())};
+    tipSeeds[k] = {p.back(), Vec3f((p.back() - p[p.size() - 2]).normalized())};
+  }
+  NullProgress quiet;
+  std::vector<std::size_t> fromBack, fromTip;
+  const Hairstyle backs = growStrands(bi, backSeeds, po, quiet, &fromBack);
+  const Hairstyle tips = growStrands(gi, tipSeeds, po, quiet, &fromTip);
+  std::vector<int> backOf(n, -1), tipOf(n, -1);
+  for (std::size_t s = 0; s < fromBack.size(); ++s) backOf[fromBack[s]] = static_cast<int>(s);
+  for (std::size_t s = 0; s < fromTip.size(); ++s) tipOf[fromTip[s]] = static_cast<int>(s);
+  std::vector<std::vector<Vec3f>> out(n);
+  std::vector<std::uint8_t> rooted(n, 0);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) {
+    std::vector<Vec3f> pts;
+    if (backOf[k] >= 0) {
+      const auto b = backs.strand(static_cast<std::size_t>(backOf[k]));
+      pts.assign(b.rbegin(), b.rend() - 1);  // reversed, without the seed (= the cover's first sample)
+    }
+    const Vec3f end = pts.empty() ? oriented[k].front() : pts.front();
+    float gap = 0;
+    const int si = scalp.nearest(end, &gap);
+    rooted[k] = si >= 0 && gap <= o.rootSnapMm;
+    if (rooted[k]) pts.insert(pts.begin(), scalp.positions()[static_cast<std::size_t>(si)]);
+    pts.insert(pts.end(), oriented[k].begin(), oriented[k].end());
+    if (tipOf[k] >= 0 && o.coverExtendTips) {
+      const auto t = tips.strand(static_cast<std::size_t>(tipOf[k]));
+      pts.insert(pts.end(), t.begin() + 1, t.end());
+    }
+    out[k] = std::move(pts);
+  });
+  AnchoredCovers a;
+  for (std::size_t k = 0; k < n; ++k)
+    if (out[k].size() >= 2) (rooted[k] ? a.rooted : a.unrooted).push_back(std::move(out[k]));
+  return a;
+}
+
+// Unrooted cover-anchored bodies joined onto rooted strands: the rooted sample nearest to the
+// body's first sample within coverJoinMm whose tangent is within coverJoinDeg of the body's start
+// direction; the result is that strand's prefix followed by the body. Body order; deterministic.
+std::vector<std::vector<Vec3f>> joinToRooted(const std::vector<std::vector<Vec3f>>& bodies,
+                                             const std::vector<std::vector<Vec3f>>& rooted,
+                                             const StrandSynthesisOptions& o) {
+  std::vector<Vec3f> pts;
+  std::vector<std::pair<int, int>> ref;
+  for (std::size_t s = 0; s < rooted.size(); ++s)
+    for (std::size_t i = 1; i + 1 < rooted[s].size(); i += 2) {
+      pts.push_back(rooted[s][i]);
+      ref.push_back({static_cast<int>(s), static_cast<int>(i)});
+    }
+  std::vector<std::vector<Vec3f>> out(bodies.size());
+  if (pts.empty()) return {};
+  const KdTree3 tree(pts, 16);
+  const float cosJ = std::cos(o.coverJoinDeg * 3.14159265f / 180.f), r2 = o.coverJoinMm * o.coverJoinMm;
+  tbb::parallel_for(std::size_t(0), bodies.size(), [&](std::size_t b) {
+    const auto& body = bodies[b];
+    const Vec3f d0 = (body[1] - body[0]).normalized();
+    int best = -1;
+    float bestD = std::numeric_limits<float>::infinity();
+    tree.visitRadius(body.front(), o.coverJoinMm, [&](int j, float d2) {
+      if (d2 > r2 || d2 > bestD || (d2 == bestD && j > best)) return r2;
+      const auto [s, i] = ref[static_cast<std::size_t>(j)];
+      const auto& st = rooted[static_cast<std::size_t>(s)];
+      const Vec3f t = st[static_cast<std::size_t>(i + 1)] - st[static_cast<std::size_t>(i - 1)];
+      if (t.norm() > 1e-6f && t.normalized().dot(d0) >= cosJ) bestD = d2, best = j;
+      return r2;
+    });
+    if (best < 0) return;
+    const auto [s, i] = ref[static_cast<std::size_t>(best)];
+    const auto& st = rooted[static_cast<std::size_t>(s)];
+    std::vector<Vec3f> p(st.begin(), st.begin() + i + 1);
+    p.insert(p.end(), body.begin(), body.end());
+    out[b] = std::move(p);
+  });
+  std::vector<std::vector<Vec3f>> kept;
+  for (auto& p : out)
+    if (!p.empty()) kept.push_back(std::move(p));
+  return kept;
+}
+
 // Step 6 (FromScalp): see the header.
 Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const ScalpSurface& scalp,
                            const HeadProximity& head, const StrandSynthesisOptions& o, std::span<const Vec3f> hairPos,
@@ -309,11 +422,12 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     if (res.coverDirection[c] != 0) addTangents(cover.strand(c), float(res.coverDirection[c]), 1.f, pos, dir, wt);
   // Cover strands of no cluster: the sign the oriented samples near them agree on (else: the end
   // nearer the scalp is the root).
+  const std::size_t nc = cover.strandCount();
+  std::vector<std::int8_t> coverSign(res.coverDirection.begin(), res.coverDirection.end());
   {
     const std::size_t oriented = pos.size();
     std::unique_ptr<KdTree3> tree;
     if (oriented > 0) tree = std::make_unique<KdTree3>(std::span<const Vec3f>(pos.data(), oriented), 16);
-    const std::size_t nc = cover.strandCount();
     std::vector<std::int8_t> sign(nc, 0);
     tbb::parallel_for(std::size_t(0), nc, [&](std::size_t c) {
       if (res.coverDirection[c] != 0 || cover.strandSize(c) < 2) return;
@@ -356,7 +470,10 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
         pointDir[i] = d.normalized() * (d.dot(ref) >= 0.f ? 1.f : -1.f);
       });
     for (std::size_t c = 0; c < nc; ++c)
-      if (sign[c] != 0) addTangents(cover.strand(c), float(sign[c]), o.unclusteredFieldWeight, pos, dir, wt);
+      if (sign[c] != 0) {
+        addTangents(cover.strand(c), float(sign[c]), o.unclusteredFieldWeight, pos, dir, wt);
+        coverSign[c] = sign[c];
+      }
     for (std::size_t i = 0; i < np; ++i)
       if (pointDir[i].squaredNorm() > 0.f) {
         pos.push_back(hairPos[i]);
@@ -482,8 +599,24 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   go.headClearanceMm = o.headClearanceMm;
   go.resampleTo = 0;
   std::vector<std::vector<Vec3f>> kept;
-  std::size_t want = o.strandCount;
-  for (int round = 0; round < 4 && kept.size() < o.strandCount; ++round) {
+  AnchoredCovers anchored;
+  const std::size_t cap = static_cast<std::size_t>(std::floor(double(o.coverStrandShare) * double(o.strandCount)));
+  auto thin = [](std::vector<std::vector<Vec3f>>& v, std::size_t n) {
+    if (v.size() <= n) return;
+    std::vector<std::vector<Vec3f>> sub;
+    sub.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) sub.push_back(std::move(v[k * v.size() / n]));
+    v = std::move(sub);
+  };
+  if (cap > 0) {
+    progress.report(0.65, "cover-anchored strands");
+    anchored = coverAnchoredStrands(cover, coverSign, field, gi, go, scalp, o);
+    thin(anchored.rooted, cap);
+    kept = anchored.rooted;
+    res.coverAnchored = kept.size();
+  }
+  std::size_t want = o.strandCount - kept.size();
+  for (int round = 0; round < 4 && kept.size() < o.strandCount && want > 0; ++round) {
     const std::vector<ScalpSample> roots =
         sampleScalp(head.head(), want, o.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(round));
     std::vector<GrowSeed> seeds;
@@ -508,6 +641,15 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     const double survival = double(grown.strandCount()) / double(seeds.size());
     want = static_cast<std::size_t>(std::ceil(double(o.strandCount - std::min(o.strandCount, kept.size())) / survival * 1.1)) + 16;
     progress.checkCancelled();
+  }
+  if (cap > res.coverAnchored && !anchored.unrooted.empty() && o.coverJoinMm > 0.f) {
+    // Join the unrooted ones onto the rooted strands; they replace scalp-grown strands (the last ones).
+    std::vector<std::vector<Vec3f>> joined = joinToRooted(anchored.unrooted, kept, o);
+    thin(joined, cap - res.coverAnchored);
+    const std::size_t room = o.strandCount > joined.size() ? o.strandCount - joined.size() : 0;
+    if (kept.size() > room) kept.resize(std::max(room, res.coverAnchored));
+    res.coverAnchored += joined.size();
+    for (auto& j : joined) kept.push_back(std::move(j));
   }
   std::vector<std::vector<Vec3f>> out(kept.size());
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t s) {

@@ -86,6 +86,13 @@ struct StrandSynthesisOptions {
                                      // samplesPerStrand). Point-wise recall needs a predicted point
                                      // within 3 mm: 100 samples on a 400 mm strand are 4 mm apart
                                      // (wavy, 30 % outliers: visible recall 0.668 -> 0.691 at 2 mm)
+  float coverStrandShare = 1.f;   // FromScalp: up to this fraction of strandCount are cover-anchored
+                                  // strands (oriented cover strands joined to the scalp backwards
+                                  // through the flow field); the rest grow from scalp roots
+  bool coverExtendTips = true;    // cover-anchored: continue through the field beyond the cover's tip
+  float coverJoinMm = 6.f;        // cover-anchored: one whose backward extension stops farther from the
+                                  // scalp joins the rooted strand passing this close to its start (mm) ...
+  float coverJoinDeg = 45.f;      // ... in about its direction (degrees)
   float headClearanceMm = 1.f;    // output points are pushed at least this far out of the head
   std::uint64_t seed = 1;
 };
@@ -118,6 +125,7 @@ struct SynthesisResult {
   std::vector<std::int8_t> coverDirection;  // per cover strand: +1 stored root -> tip, -1 reversed, 0 unknown
   std::size_t droppedWisps = 0, droppedStrands = 0;
   std::size_t rootsTried = 0;               // FromScalp: scalp roots grown (kept + dropped)
+  std::size_t coverAnchored = 0;            // FromScalp: output strands that contain a cover strand
 };
 
 // Approximate signed distance to a closed head mesh (world): nearest vertex v with normal n_v,

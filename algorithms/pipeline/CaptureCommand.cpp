@@ -21,6 +21,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -40,7 +41,65 @@ struct CaptureArgs {
   std::size_t votingCovers = 1200;
   float wispMaxWidth = 12.f;
   int tipExtension = -1;
+  std::vector<std::string> tune;
 };
+
+// --tune KEY=VALUE: overrides one numeric field of CaptureOptions (for parameter studies).
+void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
+  struct Key {
+    const char* name;
+    float* f;
+    int* i;
+  };
+  const Key keys[] = {
+      {"segmentation.minCoherence", &o.segmentation.minCoherence, nullptr},
+      {"segmentation.minAxialCoherence", &o.segmentation.minAxialCoherence, nullptr},
+      {"segmentation.axialConeDeg", &o.segmentation.axialConeDeg, nullptr},
+      {"segmentation.coherenceRadiusMm", &o.segmentation.coherenceRadiusMm, nullptr},
+      {"segmentation.neighbourRadiusMm", &o.segmentation.neighbourRadiusMm, nullptr},
+      {"segmentation.minNeighbours", nullptr, &o.segmentation.minNeighbours},
+      {"segmentation.maxHeadDistanceMm", &o.segmentation.maxHeadDistanceMm, nullptr},
+      {"cover.fieldVoxelMm", &o.cover.fieldVoxelMm, nullptr},
+      {"cover.occupancyRadiusMm", &o.cover.occupancyRadiusMm, nullptr},
+      {"cover.seedSpacingMm", &o.cover.seedSpacingMm, nullptr},
+      {"cover.stepMm", &o.cover.stepMm, nullptr},
+      {"cover.maxLengthMm", &o.cover.maxLengthMm, nullptr},
+      {"cover.minLengthMm", &o.cover.minLengthMm, nullptr},
+      {"cover.maxTurnDeg", &o.cover.maxTurnDeg, nullptr},
+      {"cover.maxMeanDistanceMm", &o.cover.maxMeanDistanceMm, nullptr},
+      {"voting.icpIterations", nullptr, &o.voting.icpIterations},
+      {"voting.screenKeep", nullptr, &o.voting.screenKeep},
+      {"voting.bandwidth", &o.voting.bandwidth, nullptr},
+      {"synthesis.fieldVoxelMm", &o.synthesis.fieldVoxelMm, nullptr},
+      {"synthesis.unclusteredFieldWeight", &o.synthesis.unclusteredFieldWeight, nullptr},
+      {"synthesis.pointFieldWeight", &o.synthesis.pointFieldWeight, nullptr},
+      {"synthesis.wispFieldWeight", &o.synthesis.wispFieldWeight, nullptr},
+      {"synthesis.volumeRadiusMm", &o.synthesis.volumeRadiusMm, nullptr},
+      {"synthesis.fillDepthMm", &o.synthesis.fillDepthMm, nullptr},
+      {"synthesis.growStepMm", &o.synthesis.growStepMm, nullptr},
+      {"synthesis.maxTurnDeg", &o.synthesis.maxTurnDeg, nullptr},
+      {"synthesis.outputSpacingMm", &o.synthesis.outputSpacingMm, nullptr},
+      {"synthesis.coverStrandShare", &o.synthesis.coverStrandShare, nullptr},
+      {"synthesis.coverJoinMm", &o.synthesis.coverJoinMm, nullptr},
+      {"synthesis.coverJoinDeg", &o.synthesis.coverJoinDeg, nullptr},
+  };
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    const std::string k = item.substr(0, eq);
+    const Key* found = nullptr;
+    for (const auto& key : keys)
+      if (k == key.name) found = &key;
+    char* end = nullptr;
+    const double v = eq == std::string::npos ? 0 : std::strtod(item.c_str() + eq + 1, &end);
+    if (!found || eq == std::string::npos || !end || *end != '\0' || !std::isfinite(v)) {
+      std::string names;
+      for (const auto& key : keys) names += std::string(names.empty() ? "" : ", ") + key.name;
+      throw InputError("--tune: '" + item + "' is not KEY=NUMBER with KEY one of " + names);
+    }
+    if (found->f) *found->f = static_cast<float>(v);
+    else *found->i = static_cast<int>(v);
+  }
+}
 
 void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   CaptureInputs in;
@@ -56,6 +115,7 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   opt.synthesis.maxWidthMm = a.wispMaxWidth;
   opt.synthesis.minWidthMm = std::min(opt.synthesis.minWidthMm, a.wispMaxWidth);
   opt.synthesis.maxTipExtension = a.tipExtension;
+  applyTune(a.tune, opt);
   {
     RunReport::Stage s(ctx.report, "read cloud");
     in.cloud = readPointCloudPly(a.cloud);
@@ -132,9 +192,10 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   }
   std::string dbNames;
   for (const auto& n : r.exampleSources) dbNames += (dbNames.empty() ? "" : ", ") + n;
-  std::printf("capture: %zu cover strands, examples from %s, %zu votes, %zu clusters, %zu wisps -> %zu strands in %s\n",
+  std::printf("capture: %zu cover strands, examples from %s, %zu votes, %zu clusters, %zu wisps -> %zu strands "
+              "(%zu cover-anchored) in %s\n",
               r.coverStrands.strandCount(), dbNames.c_str(), r.voting.votes.size(), r.voting.clusters.size(),
-              r.synthesis.wisps.size(), r.strands().strandCount(), a.out.c_str());
+              r.synthesis.wisps.size(), r.strands().strandCount(), r.synthesis.coverAnchored, a.out.c_str());
 }
 
 }  // namespace
@@ -177,6 +238,9 @@ void addCaptureCommand(std::vector<CommandDef>& table) {
          sub.add_option("--tip-extension", a->tipExtension,
                         "example samples kept beyond the last matched one (-1 = the whole example)")
              ->capture_default_str();
+         sub.add_option("--tune", a->tune,
+                        "KEY=VALUE: override one numeric capture option (parameter studies; e.g. "
+                        "synthesis.fieldVoxelMm=2, cover.maxTurnDeg=40; a wrong key lists them all)");
          sub.add_option("--cache", a->cache, "example database cache folder (see simulate-db)")->capture_default_str();
          return [a](CommandContext& ctx) { runCaptureCommand(*a, ctx); };
        }});
