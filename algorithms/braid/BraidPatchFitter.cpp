@@ -169,6 +169,26 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
   std::vector<Eigen::Vector3f> x(n), c(n);
   std::vector<float> w(n);
   const float trim = o.trimDistanceMm;
+  // Correspondence: among the matchNeighbors closest scan points, the one of least Eq. 4.2 distance.
+  std::vector<int> knnIdx;
+  std::vector<float> knnDist;
+  const auto match = [&](const Eigen::Vector3f& q, const Eigen::Vector3f& dir, float maxDist, float& dist) {
+    if (o.matchNeighbors <= 1) return tree_->nearest(q, &dist);
+    tree_->knn(q, o.matchNeighbors, knnIdx, knnDist);
+    int best = -1;
+    float bestCost = std::numeric_limits<float>::infinity();
+    for (std::size_t j = 0; j < knnIdx.size(); ++j) {
+      if (knnDist[j] > maxDist) break;
+      const float cost = knnDist[j] * knnDist[j] + o.alpha * orientTerm(scan_.orientations[std::size_t(knnIdx[j])], dir);
+      if (cost < bestCost) {
+        bestCost = cost;
+        best = knnIdx[j];
+        dist = knnDist[j];
+      }
+    }
+    if (best < 0) dist = std::numeric_limits<float>::infinity();
+    return best;
+  };
 
   // Rigid ICP.
   for (int it = 0; it < o.rigidIterations; ++it) {
@@ -178,7 +198,7 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
     for (std::size_t i = 0; i < n; ++i) {
       x[i] = f.rotation * sp[i] + f.translation;
       float d = 0;
-      const int k = tree_->nearest(x[i], &d);
+      const int k = match(x[i], f.rotation * so[i], tr, d);
       w[i] = 0.f;
       if (k < 0 || d > tr) continue;
       c[i] = scan_.positions[std::size_t(k)];
@@ -222,11 +242,12 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
     double wsum = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector3f xd = f.apply(s.p[i]);
+      const Eigen::Vector3f od = f.applyDirection(s.p[i], s.o[i]);
       float d = 0;
-      const int k = tree_->nearest(xd, &d);
+      const int k = match(xd, od, trim, d);
       if (k < 0 || d > trim) continue;
       const Eigen::Vector3f ci = scan_.positions[std::size_t(k)];
-      const float cs = scan_.orientations[std::size_t(k)].dot(f.applyDirection(s.p[i], s.o[i]));
+      const float cs = scan_.orientations[std::size_t(k)].dot(od);
       const double wi = 0.05 + double(cs) * cs;
       wsum += wi;
       const int ks[2] = {k0[i], k0[i] + 1};
@@ -334,9 +355,23 @@ std::vector<FittedPatch> BraidPatchFitter::fit(const BraidPatch& patch, int patc
     if (progress.cancelled()) return;
     Rng rng = itemRng(o.seed ^ h, std::uint64_t(st));
     const std::size_t pi = std::min(scan_.size() - 1, std::size_t(uniform01(rng) * float(scan_.size())));
-    Eigen::Quaternionf q(gaussian(rng), gaussian(rng), gaussian(rng), gaussian(rng));
-    if (q.squaredNorm() < 1e-12f) q = Eigen::Quaternionf::Identity();
-    q.normalize();
+    // A uniformly random unit quaternion, redrawn (up to maxStartDraws times) until the patch's
+    // braiding axis lies within startAxisConeDeg of the hair orientation at the start point and
+    // its face side (+z) on the outer side of the surface normal.
+    const Eigen::Vector3f& hairDir = scan_.orientations[pi];
+    const bool useNormal = scan_.hasNormals() && scan_.normals[pi].allFinite() && scan_.normals[pi].squaredNorm() > 0.5f;
+    const float cosCone = std::cos(o.startAxisConeDeg * 3.14159265f / 180.f);
+    Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
+    for (int draw = 0; draw < std::max(1, o.maxStartDraws); ++draw) {
+      q = Eigen::Quaternionf(gaussian(rng), gaussian(rng), gaussian(rng), gaussian(rng));
+      if (q.squaredNorm() < 1e-12f) q = Eigen::Quaternionf::Identity();
+      q.normalize();
+      if (o.startAxisConeDeg >= 90.f) break;
+      const Eigen::Matrix3f Rq = q.toRotationMatrix();
+      if (std::abs(Rq.col(1).dot(hairDir)) < cosCone) continue;
+      if (useNormal && Rq.col(2).dot(scan_.normals[pi]) < 0.f) continue;
+      break;
+    }
     const float sj = uniform(rng, 1.f - o.scaleJitter, 1.f + o.scaleJitter);
     const Eigen::Vector3f scale = est * sj;
     const Eigen::Matrix3f R = q.toRotationMatrix();
@@ -409,12 +444,18 @@ std::vector<FittedPatch> BraidPatchFitter::propagate(const BraidPatch& patch, in
       if ((k.center - f.center).norm() < o.distinctFraction * basePeriod * f.scale.y()) return true;
     return false;
   };
+  const auto byError = [](const FittedPatch& a, const FittedPatch& b) {
+    return a.error != b.error ? a.error < b.error : a.start < b.start;
+  };
+  std::vector<FittedPatch> sorted = fits;
+  std::stable_sort(sorted.begin(), sorted.end(), byError);
   std::vector<FittedPatch> known;
   std::vector<FittedPatch> frontier;
-  for (const auto& f : fits)
+  const std::size_t cap = std::size_t(std::max(1, o.propagationFrontier));
+  for (const auto& f : sorted)
     if (f.error <= maxError && !isDup(f, known)) {
       known.push_back(f);
-      frontier.push_back(f);
+      if (frontier.size() < cap) frontier.push_back(f);
     }
   int nextStart = 0;
   for (const auto& f : fits) nextStart = std::max(nextStart, f.start + 1);
@@ -435,9 +476,11 @@ std::vector<FittedPatch> BraidPatchFitter::propagate(const BraidPatch& patch, in
         if (v == 0 || f.error < tries[k].error) tries[k] = std::move(f);
       }
     });
+    for (auto& f : tries) f.start = nextStart++;
+    std::stable_sort(tries.begin(), tries.end(), byError);
     std::vector<FittedPatch> next;
     for (auto& f : tries) {
-      f.start = nextStart++;
+      if (next.size() >= cap) break;
       if (!(f.error <= maxError)) continue;
       // New, or better than every known fit it duplicates (it then replaces them).
       bool dup = false, better = true;

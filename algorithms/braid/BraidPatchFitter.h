@@ -2,7 +2,11 @@
 //
 // For one example patch P_e of the database, N fits (starts) each begin from a random pose: the
 // patch centre at a uniformly drawn scan point (moved inward along that point's normal by a quarter
-// of the patch thickness when the scan has normals), a uniformly random unit quaternion, and a
+// of the patch thickness when the scan has normals), a uniformly random unit quaternion (redrawn
+// until the patch's braiding axis is within startAxisConeDeg of the hair orientation at that point
+// and its face side looks out of the surface: our addition; a uniform quaternion wastes most starts
+// across the hair flow, and a fishtail's 7 thin locks then got no start in the right basin on one
+// of two seeds), and a
 // scale of U(1 - scaleJitter, 1 + scaleJitter) times the per-axis estimate from the scale lines.
 // Then rigidIterations of rigid ICP (closest scan point per patch sample from a KdTree3, weighted
 // Kabsch; the correspondence weight is the squared cosine between the patch and scan orientations,
@@ -40,9 +44,16 @@ struct PatchFitOptions {
   int rigidIterations = 30;       // thesis: 30
   int nonRigidIterations = 30;    // thesis: 30
   float alpha = 100.f;            // orientation weight of Eq. 4.2 (thesis: 100)
+  // Start orientation (our addition): the random quaternion is redrawn until the patch's y axis is within
+  // this angle of the hair orientation at the start point (and its +z face on the outer side of the
+  // point's normal, when the scan has normals); >= 90 = any quaternion, as in the thesis.
+  float startAxisConeDeg = 30.f;
+  int maxStartDraws = 200;        // redraws before the last drawn quaternion is taken as it is
   float scaleJitter = 0.1f;       // initial scale in [1 - j, 1 + j] x the estimate (thesis: 0.9-1.1)
   float trimDistanceMm = 8.f;     // correspondences farther than this are rejected (mm)
   int samplePoints = 600;         // patch surface samples used by ICP
+  int matchNeighbors = 8;         // ICP correspondence: of this many closest scan points, the one of least Eq. 4.2
+                                  // distance (1 = the closest point)
   int deformationNodes = 6;       // non-rigid: affine nodes along the patch's y axis (>= 2)
   float smoothWeight = 1.f;       // non-rigid: ED smoothness weight (relative)
   float rigidityWeight = 1.f;     // non-rigid: weight keeping node affines near the identity (relative)
@@ -55,6 +66,7 @@ struct PatchFitOptions {
   float tailCandidateErrorRatio = 1.8f;// the same for tail patches (poor tail fits at the braid's start swap strands)
   float typeErrorRatio = 1.3f;    // runBraidCapture: and a type whose best error is <= ratio x the best of all types
   int propagationRounds = 6;      // propagate(): rounds of shifted restarts from good fits (0 = off)
+  int propagationFrontier = 8;    // propagate(): at most this many fits (the best) restart per round
   float propagationShift = 0.5f;  // propagate(): shift along the fitted axis, in scaled periods
   float propagationScaleStep = 0.07f;  // propagate(): each shifted restart also tries the cross-section (x, z)
                                        // scale x (1 -+ step) and keeps the best (0 = off)
@@ -111,6 +123,8 @@ class BraidPatchFitter {
   // its own pose shifted by +-propagationShift periods along its axis (cross-section scale times 1 and
   // 1 -+ propagationScaleStep, the best of the three); new fits within maxError
   // whose centres are not duplicates (distinctFraction), or that beat every fit they duplicate, are kept and propagate in the next round.
+  // Each round propagates at most propagationFrontier fits, the best first (bounded time: uncapped,
+  // a fishtail's many near-equal fits took 120 s).
   // Deterministic (seeds in order, parallel within a round).
   std::vector<FittedPatch> propagate(const BraidPatch& patch, int patchIndex, const std::vector<FittedPatch>& fits,
                                      float maxError, const PatchFitOptions& options, Progress& progress) const;

@@ -82,75 +82,95 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
   };
   res.stageSeconds["fitting_starts"] = since(t0);
   auto tsub = std::chrono::steady_clock::now();
-  // Scale calibration: the best distinct fits of the best type, refitted with their scale times
-  // each factor; the factor of least mean error corrects the estimate of every patch.
+  // Scale calibration, per type: every type's best distinct fits of its regular patch, refitted
+  // with their scale times each factor; the factor of least mean error corrects the estimate of
+  // that type's patches, so each type is ranked at its own best scale (Fig. 4.11).
+  std::map<std::string, float> keyFactor;
   if (opt.calibrateScale && !opt.calibrationFactors.empty()) {
     progress.report(0.58, "scale calibration");
-    std::map<std::string, float> best = bestPerKey();
-    std::string bestKey;
-    for (const auto& [k, v] : best)
-      if (bestKey.empty() || v < best[bestKey]) bestKey = k;
+    std::vector<std::string> keys;
+    for (const auto& k : keyOf)
+      if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
     PatchFitOptions any = fo;
     any.maxCandidateError = std::numeric_limits<float>::infinity();
     any.keepCandidates = std::max(1, opt.calibrationFits);
-    std::vector<std::pair<int, FittedPatch>> probes;   // (patch, fit)
-    for (int p = 0; p < P; ++p)
-      if (keyOf[std::size_t(p)] == bestKey && !res.database[std::size_t(p)].tail)
-        for (auto& f : selectCandidates(allFits[std::size_t(p)], res.database[std::size_t(p)], any))
-          probes.emplace_back(p, std::move(f));
-    std::sort(probes.begin(), probes.end(), [](const auto& a, const auto& b) {
-      return a.second.error != b.second.error ? a.second.error < b.second.error : a.first < b.first;
-    });
-    const float probeLimit = probes.empty() ? 0.f : opt.calibrationErrorRatio * probes.front().second.error;
-    while (!probes.empty() && probes.back().second.error > probeLimit) probes.pop_back();
-    if (int(probes.size()) > opt.calibrationFits) probes.resize(std::size_t(opt.calibrationFits));
+    struct Probe {
+      std::size_t key;
+      int patch;
+      FittedPatch fit;
+    };
+    std::vector<Probe> probes;
+    for (std::size_t ki = 0; ki < keys.size(); ++ki) {
+      std::vector<Probe> kp;
+      for (int p = 0; p < P; ++p)
+        if (keyOf[std::size_t(p)] == keys[ki] && !res.database[std::size_t(p)].tail)
+          for (auto& f : selectCandidates(allFits[std::size_t(p)], res.database[std::size_t(p)], any))
+            kp.push_back({ki, p, std::move(f)});
+      std::stable_sort(kp.begin(), kp.end(), [](const Probe& a, const Probe& b) {
+        return a.fit.error != b.fit.error ? a.fit.error < b.fit.error : a.patch < b.patch;
+      });
+      const float limit = kp.empty() ? 0.f : opt.calibrationErrorRatio * kp.front().fit.error;
+      while (!kp.empty() && kp.back().fit.error > limit) kp.pop_back();
+      if (int(kp.size()) > opt.calibrationFits) kp.resize(std::size_t(opt.calibrationFits));
+      for (auto& q : kp) probes.push_back(std::move(q));
+    }
     const std::size_t F = opt.calibrationFactors.size();
     std::vector<float> err(probes.size() * F, 0.f);
     tbb::parallel_for(std::size_t(0), err.size(), [&](std::size_t k) {
-      const auto& [p, f] = probes[k / F];
-      err[k] = fitter.refitScaled(res.database[std::size_t(p)], f, opt.calibrationFactors[k % F], fo).error;
+      const Probe& q = probes[k / F];
+      err[k] = fitter.refitScaled(res.database[std::size_t(q.patch)], q.fit, opt.calibrationFactors[k % F], fo).error;
     });
-    float bestMean = std::numeric_limits<float>::infinity();
-    for (std::size_t m = 0; m < F && !probes.empty(); ++m) {
-      double sum = 0;
-      for (std::size_t q = 0; q < probes.size(); ++q) sum += err[q * F + m];
-      const float mean = float(sum / double(probes.size()));
-      if (mean < bestMean) {
-        bestMean = mean;
-        res.scaleCorrection = opt.calibrationFactors[m];
+    for (std::size_t ki = 0; ki < keys.size(); ++ki) {
+      float bestMean = std::numeric_limits<float>::infinity(), factor = 1.f;
+      for (std::size_t m = 0; m < F; ++m) {
+        double sum = 0;
+        int n = 0;
+        for (std::size_t q = 0; q < probes.size(); ++q)
+          if (probes[q].key == ki) {
+            sum += err[q * F + m];
+            ++n;
+          }
+        if (n == 0) break;
+        const float mean = float(sum / double(n));
+        if (mean < bestMean) {
+          bestMean = mean;
+          factor = opt.calibrationFactors[m];
+        }
       }
+      keyFactor[keys[ki]] = factor;
     }
-    if (std::abs(res.scaleCorrection - 1.f) > 1e-3f) {
-      for (int p = 0; p < P; ++p) {
-        progress.checkCancelled();
-        PatchFitOptions top = any;
-        top.keepCandidates = fo.keepCandidates;
-        const std::vector<FittedPatch> seeds = selectCandidates(allFits[std::size_t(p)], res.database[std::size_t(p)], top);
-        std::vector<FittedPatch> refits(seeds.size());
-        tbb::parallel_for(std::size_t(0), seeds.size(), [&](std::size_t k) {
-          refits[k] = fitter.refitScaled(res.database[std::size_t(p)], seeds[k], res.scaleCorrection, fo);
-          refits[k].start = fo.starts + seeds[k].start;
-        });
-        for (auto& f : refits) allFits[std::size_t(p)].push_back(std::move(f));
-      }
+    // The best distinct fits of every patch whose type is off, refitted with its factor.
+    std::vector<std::pair<int, FittedPatch>> seeds;
+    for (int p = 0; p < P; ++p) {
+      if (std::abs(keyFactor[keyOf[std::size_t(p)]] - 1.f) <= 1e-3f) continue;
+      PatchFitOptions top = any;
+      top.keepCandidates = fo.keepCandidates;
+      for (auto& f : selectCandidates(allFits[std::size_t(p)], res.database[std::size_t(p)], top)) seeds.emplace_back(p, std::move(f));
     }
+    std::vector<FittedPatch> refits(seeds.size());
+    tbb::parallel_for(std::size_t(0), seeds.size(), [&](std::size_t k) {
+      const auto& [p, f] = seeds[k];
+      refits[k] = fitter.refitScaled(res.database[std::size_t(p)], f, keyFactor[keyOf[std::size_t(p)]], fo);
+      refits[k].start = fo.starts + f.start;
+    });
+    for (std::size_t k = 0; k < seeds.size(); ++k) allFits[std::size_t(seeds[k].first)].push_back(std::move(refits[k]));
+    progress.checkCancelled();
     // Off by more than the start jitter: the random starts again with the corrected estimate, for
     // the types that now fit well.
-    if (std::abs(res.scaleCorrection - 1.f) > fo.scaleJitter) {
-      best = bestPerKey();
-      float top = std::numeric_limits<float>::infinity();
-      for (const auto& [k, v] : best) top = std::min(top, v);
-      PatchFitOptions again = fo;
-      again.seed = fo.seed ^ 0x5CA1Eull;
-      for (int p = 0; p < P; ++p) {
-        if (best[keyOf[std::size_t(p)]] > fo.typeErrorRatio * top) continue;
-        const BraidPatch& patch = res.database[std::size_t(p)];
-        SubProgress sub(progress, 0.58, 0.62, "fitting with the calibrated scale");
-        const Eigen::Vector3f est = braidPatchScale(patch, res.measuredScale) * opt.scaleFactor * res.scaleCorrection;
-        for (auto& f : fitter.fit(patch, p, est, again, sub)) {
-          f.start += 2 * fo.starts;
-          allFits[std::size_t(p)].push_back(std::move(f));
-        }
+    std::map<std::string, float> best = bestPerKey();
+    float top = std::numeric_limits<float>::infinity();
+    for (const auto& [k, v] : best) top = std::min(top, v);
+    PatchFitOptions again = fo;
+    again.seed = fo.seed ^ 0x5CA1Eull;
+    for (int p = 0; p < P; ++p) {
+      const float factor = keyFactor[keyOf[std::size_t(p)]];
+      if (std::abs(factor - 1.f) <= fo.scaleJitter || best[keyOf[std::size_t(p)]] > fo.typeErrorRatio * top) continue;
+      const BraidPatch& patch = res.database[std::size_t(p)];
+      SubProgress sub(progress, 0.58, 0.62, "fitting with the calibrated scale");
+      const Eigen::Vector3f est = braidPatchScale(patch, res.measuredScale) * opt.scaleFactor * factor;
+      for (auto& f : fitter.fit(patch, p, est, again, sub)) {
+        f.start += 2 * fo.starts;
+        allFits[std::size_t(p)].push_back(std::move(f));
       }
     }
   }
@@ -165,6 +185,7 @@ BraidResult runBraidCapture(const BraidInputs& in, const BraidOptions& opt, Prog
   std::string bestKey;
   for (const auto& [k, v] : typeBest)
     if (bestKey.empty() || v < typeBest[bestKey]) bestKey = k;
+  if (keyFactor.count(bestKey)) res.scaleCorrection = keyFactor[bestKey];
   const auto noBraid = [&](const std::string& name, float error, const BraidPatchFitter::Evidence& e) {
     char buf[256];
     std::snprintf(buf, sizeof buf,

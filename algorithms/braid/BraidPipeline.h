@@ -44,12 +44,15 @@ struct BraidOptions {
                                   BraidType::Fishtail};
   bool tailPatches = true;                // add a tail patch per patch (section 4.4)
   float scaleFactor = 1.f;                // multiplies the scale-line estimate (robustness tests, Fig. 4.11)
-  // Scale calibration (our addition, for the robustness of Fig. 4.11 beyond the 0.9-1.1 jitter):
-  // the calibrationFits best distinct fits of the best type's regular patch are refitted with their scale times
-  // every factor; when the factor of least mean Eq. 4.2 error is not 1, the best distinct fits of
-  // every patch are refitted with it and join the fits (candidates, type errors, propagation);
-  // when it differs from 1 by more than fit.scaleJitter, the types fitting within typeErrorRatio
-  // of the best also get a second round of random starts with the corrected estimate.
+  // Scale calibration (our addition, for the robustness of Fig. 4.11 beyond the 0.9-1.1 jitter), per
+  // type: the calibrationFits best distinct fits of each type's regular patch are refitted with their
+  // scale times every factor; the factor of least mean Eq. 4.2 error is that type's correction. When
+  // it is not 1, the best distinct fits of the type's patches are refitted with it and join the
+  // fits (type errors, candidates, propagation); when it differs from 1 by more than
+  // fit.scaleJitter and the type fits within typeErrorRatio of the best, its patches also get a
+  // second round of random starts with the corrected estimate. Every type is so ranked at its own
+  // best scale: one correction from the best type alone (measured at random-start errors) let a
+  // wrong type win at x0.8 (four-strand 22 vs Dutch 34 mm^2 on a Dutch scan; 22 vs 14 calibrated).
   // No-braid test: a candidate must explain the scan's orientations clearly better than straight
   // hair along its axis (BraidPatchFitter::evidence): patch orientation term <= braidEvidenceRatio
   // x the straight-hair term. Measured: braid fits 0.2-0.46 (the worst at the braid's start),
@@ -91,7 +94,7 @@ struct BraidTypeError {
 struct BraidResult {
   std::vector<BraidPatch> database;
   Eigen::Vector3f measuredScale = Eigen::Vector3f::Zero();   // width, period, thickness (mm)
-  float scaleCorrection = 1.f;                               // calibration factor applied (1 = none)
+  float scaleCorrection = 1.f;                               // calibration factor of the best type (1 = none)
   std::vector<BraidCandidate> candidates;                    // the labels of the structure analysis
   std::vector<BraidTypeError> typeErrors;                    // sorted by error
   std::string bestType;                                      // lowest fitting error

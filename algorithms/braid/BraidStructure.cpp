@@ -55,6 +55,81 @@ Centerline resampleMm(const Centerline& c, float step) {
   return resamplePolyline(c, n);
 }
 
+// Non-rigid ICP of a braid's tube set to the braid points C_b (the last step of section 4.5).
+// Every iteration: each ring vertex v = c + r n of every tube takes the closest braid point q
+// within one radius whose orientation agrees with the tube (|cos| >= 0.8) and whose closest
+// centerline is this tube's (a point on a neighbouring tube never pulls this one); its normal
+// residual ((q - v) . n) n is a sample of the displacement at c. All centerline vertices then move
+// by half the Gaussian-weighted mean (sigma tubeIcpSmoothingMm, in space) of the samples of *all*
+// tubes nearby, tangential part removed: one displacement field for the whole braid, so the tubes
+// move together and their crossings keep the patch geometry (a per-tube field pulled the thin
+// locks of a fishtail into their neighbours: retention 0.90 -> 0.98 on the same fit without it).
+void alignTubes(BraidCurves& curves, const std::vector<Eigen::Vector3f>& cpos, const std::vector<Eigen::Vector3f>& cori,
+                const KdTree3& ctree, const BraidStructureOptions& o) {
+  const int nc = int(curves.centerlines.size());
+  const float sigma = std::max(0.5f, o.tubeIcpSmoothingMm);
+  for (int it = 0; it < o.tubeIcpIterations; ++it) {
+    std::vector<Eigen::Vector3f> cv;
+    std::vector<int> cline;
+    for (int i = 0; i < nc; ++i)
+      for (const auto& p : curves.centerlines[i]) {
+        cv.push_back(p);
+        cline.push_back(i);
+      }
+    const KdTree3 lineTree(cv);
+    std::vector<TubeFrames> frames;
+    for (const auto& c : curves.centerlines) frames.push_back(parallelTransportFrames(c));
+    // Residual samples per centerline vertex (parallel), concatenated in vertex order.
+    std::vector<std::vector<Eigen::Vector3f>> perVertex(cv.size());
+    std::vector<std::size_t> firstOf(std::size_t(nc) + 1, 0);
+    for (int i = 0; i < nc; ++i) firstOf[std::size_t(i) + 1] = firstOf[std::size_t(i)] + curves.centerlines[i].size();
+    tbb::parallel_for(std::size_t(0), cv.size(), [&](std::size_t g) {
+      const int i = cline[g];
+      const std::size_t k = g - firstOf[std::size_t(i)];
+      const TubeFrames& fr = frames[std::size_t(i)];
+      const float r = curves.radius[i][k];
+      for (int sdx = 0; sdx < o.tubeSides; ++sdx) {
+        const float th = 6.2831853f * float(sdx) / float(o.tubeSides);
+        const Eigen::Vector3f nrm = std::cos(th) * fr.normal[k] + std::sin(th) * fr.binormal[k];
+        const Eigen::Vector3f v = cv[g] + r * nrm;
+        float d = 0;
+        const int q = ctree.nearest(v, &d);
+        if (q < 0 || d > r) continue;
+        if (std::abs(cori[std::size_t(q)].dot(fr.tangent[k])) < 0.8f) continue;
+        if (cline[std::size_t(lineTree.nearest(cpos[std::size_t(q)]))] != i) continue;
+        perVertex[g].push_back((cpos[std::size_t(q)] - v).dot(nrm) * nrm);
+      }
+    });
+    std::vector<Eigen::Vector3f> samplePos, sampleVec;
+    for (std::size_t g = 0; g < cv.size(); ++g)
+      for (const auto& d : perVertex[g]) {
+        samplePos.push_back(cv[g]);
+        sampleVec.push_back(d);
+      }
+    if (samplePos.empty()) break;
+    const KdTree3 sampleTree(samplePos);
+    const float inv2s2 = 0.5f / (sigma * sigma), r2 = 4.f * sigma * sigma;
+    std::vector<Eigen::Vector3f> step(cv.size(), Eigen::Vector3f::Zero());
+    tbb::parallel_for(std::size_t(0), cv.size(), [&](std::size_t g) {
+      Eigen::Vector3f acc = Eigen::Vector3f::Zero();
+      float ws = 0;
+      sampleTree.visitRadius(cv[g], 2.f * sigma, [&](int j, float d2) {
+        const float w = std::exp(-d2 * inv2s2);
+        acc += w * sampleVec[std::size_t(j)];
+        ws += w;
+        return r2;
+      });
+      if (ws > 1e-3f) step[g] = 0.5f * acc / ws;
+    });
+    std::size_t g = 0;
+    for (int i = 0; i < nc; ++i) {
+      Centerline& c = curves.centerlines[i];
+      const TubeFrames& fr = frames[std::size_t(i)];
+      for (std::size_t k = 0; k < c.size(); ++k, ++g) c[k] += step[g] - step[g].dot(fr.tangent[k]) * fr.tangent[k];
+    }
+  }
+}
+
 }  // namespace
 
 BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::vector<BraidCandidate>& cands,
@@ -463,46 +538,8 @@ BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::ve
       }
       curves.radius[i] = std::move(w);
     }
-    // Tube ICP: ring offsets toward the braid points.
-    for (int it = 0; it < o.tubeIcpIterations; ++it) {
-      for (int i = 0; i < nc; ++i) {
-        Centerline& c = curves.centerlines[i];
-        const TubeFrames fr = parallelTransportFrames(c);
-        std::vector<Eigen::Vector3f> off(c.size(), Eigen::Vector3f::Zero());
-        std::vector<float> wt(c.size(), 0.f);
-        for (std::size_t k = 0; k < c.size(); ++k) {
-          const float r = curves.radius[i][k];
-          for (int sdx = 0; sdx < o.tubeSides; ++sdx) {
-            const float th = 6.2831853f * float(sdx) / float(o.tubeSides);
-            const Eigen::Vector3f nrm = std::cos(th) * fr.normal[k] + std::sin(th) * fr.binormal[k];
-            const Eigen::Vector3f v = c[k] + r * nrm;
-            float d = 0;
-            const int q = ctree.nearest(v, &d);
-            if (q < 0 || d > r) continue;
-            if (std::abs(cori[std::size_t(q)].dot(fr.tangent[k])) < 0.8f) continue;
-            off[k] += (cpos[std::size_t(q)] - v).dot(nrm) * nrm;
-            wt[k] += 1.f;
-          }
-        }
-        std::vector<Eigen::Vector3f> sm(c.size(), Eigen::Vector3f::Zero());
-        const int win = int(std::ceil(2.f * o.tubeIcpSmoothingMm));
-        for (int k = 0; k < int(c.size()); ++k) {
-          Eigen::Vector3f acc = Eigen::Vector3f::Zero();
-          float ws = 0;
-          for (int q = std::max(0, k - win); q <= std::min(int(c.size()) - 1, k + win); ++q) {
-            const float g = std::exp(-0.5f * float((q - k) * (q - k)) / (o.tubeIcpSmoothingMm * o.tubeIcpSmoothingMm));
-            acc += g * off[q];
-            ws += g * wt[q];
-          }
-          if (ws > 1e-3f) sm[k] = acc / ws;
-        }
-        for (std::size_t k = 0; k < c.size(); ++k) {
-          Eigen::Vector3f step = 0.5f * sm[k];
-          step -= step.dot(fr.tangent[k]) * fr.tangent[k];
-          c[k] += step;
-        }
-      }
-    }
+    // Tube ICP: one smooth displacement field for all tubes of the braid, toward the braid points.
+    alignTubes(curves, cpos, cori, ctree, o);
     for (auto& c : curves.centerlines) {
       Centerline clean;
       for (const auto& p : c)

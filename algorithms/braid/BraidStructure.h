@@ -21,9 +21,11 @@
 //     resampled to 1 mm and smoothed.
 //  5. Tubes: radius per vertex = half the distance to the nearest other centerline (grown until
 //     the tubes touch, as for the database), windowed minimum, clamped to the patches' radius;
-//     then non-rigid ICP of the tube surface to C_b: each ring moves by the mean radial residual of
-//     its vertices to their closest braid points (inliers within one radius and agreeing
-//     orientation), smoothed along the centerline, for tubeIcpIterations.
+//     then non-rigid ICP of the tube set to C_b, tubeIcpIterations times: the radial residuals of
+//     every tube's ring vertices to their closest braid points (inliers within one radius, agreeing
+//     orientation, and closest to this tube's centerline) are samples of one displacement field
+//     for the whole braid, Gaussian-smoothed in space (tubeIcpSmoothingMm), so neighbouring tubes
+//     move together and keep their crossings.
 #pragma once
 
 #include "algorithms/common/AlphaExpansion.h"
@@ -57,7 +59,7 @@ struct BraidStructureOptions {
   int smoothingPasses = 6;          // Laplacian passes on the connected centerlines
   int tubeSides = 12;               // ring vertices of the output tubes
   int tubeIcpIterations = 30;       // non-rigid ICP iterations of the tube surface (0 = off)
-  float tubeIcpSmoothingMm = 6.f;   // Gaussian sigma of the ring offsets along the centerline (mm)
+  float tubeIcpSmoothingMm = 6.f;   // Gaussian sigma (in space) of the tube ICP displacement field (mm)
   MrfExpansionOptions expansion{5};   // passes of alpha-expansion over all labels
 };
 
