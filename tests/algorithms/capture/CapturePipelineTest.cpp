@@ -173,6 +173,81 @@ TEST(CapturePipeline, SmallScanGivesRootedStrandsCoveringTheVisibleHair) {
   }
 }
 
+// Curly hair on a small generated scan (30 % outliers, true head): the curl-tolerant coherence
+// test keeps the curly hair points (the plain mean |cos| test dropped ~40 % of them), and the
+// cover-anchored final strands (cover strands joined to the scalp) reach far more of the visible
+// hair than strands grown from the scalp only (measured: visible recall 0.19 from the scalp only).
+TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) {
+  const HeadModel& head = defaultHead();
+  NullProgress np;
+  HairstyleSynthOptions hs;
+  hs.preset = "curly";
+  hs.strands = 1000;
+  const Hairstyle truth = synthesizeHairstyle(head, hs, np);
+  VirtualScanOptions so;
+  so.outlierFraction = 0.3f;
+  so.pointSpacingMm = 3.f;
+  const VirtualScan scan = synthesizeScan(truth, head, so, np);
+  std::vector<ExampleDatabase> dbs{drapedDatabase()};
+  CaptureInputs in;
+  in.cloud = scan.cloud;
+  in.head = head;
+  in.headIsFitted = true;
+  in.databases = &dbs;
+  CaptureOptions o;
+  o.databaseOptions.phiSamples = 8;
+  o.voteExamples = {1, 1, 100};
+  o.voting.maxVotingCovers = 200;
+  o.synthesis.strandCount = 2000;
+  const CaptureResult r = runCapture(in, o, np);
+  std::size_t hair = 0, kept = 0, outliersKept = 0, outliers = 0;
+  for (std::size_t i = 0; i < scan.cloud.size(); ++i) {
+    hair += scan.cloud.labels[i] == 0;
+    kept += scan.cloud.labels[i] == 0 && r.isHair[i];
+    outliers += scan.cloud.labels[i] == 2;
+    outliersKept += scan.cloud.labels[i] == 2 && r.isHair[i];
+  }
+  EvalOptions eo;
+  eo.head = &head;
+  eo.visible = &scan.visibleTruth;
+  const EvalResult e = evaluateStrands(r.strands(), truth, eo, np);
+  const ScalpSurface scalp(r.head);
+  const HeadProximity prox(r.head);
+  StrandSynthesisOptions fromScalpOnly = o.synthesis;
+  fromScalpOnly.coverStrandShare = 0.f;
+  std::vector<Vec3f> hp, hd;
+  for (std::size_t i = 0; i < scan.cloud.size(); ++i)
+    if (r.isHair[i]) hp.push_back(scan.cloud.positions[i]), hd.push_back(r.orientations[i]);
+  const SynthesisResult old = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, fromScalpOnly, np, hp, hd);
+  const EvalResult eOld = evaluateStrands(old.strands, truth, eo, np);
+  std::printf("curly small scan: hair points kept %.3f, outliers kept %.3f; P %.3f Rvis %.3f rooted %.3f "
+              "(%zu cover-anchored); from the scalp only P %.3f Rvis %.3f\n",
+              double(kept) / double(hair), double(outliersKept) / double(outliers), e.thresholds[1].precision,
+              *e.thresholds[1].recallVisible, e.rootedFraction, r.synthesis.coverAnchored,
+              eOld.thresholds[1].precision, *eOld.thresholds[1].recallVisible);
+  // The plain mean |cos| coherence test alone (the axial path disabled).
+  HairSegmentationOptions plain = o.segmentation;
+  plain.minAxialCoherence = 2.f;
+  const HairSegmentationResult seg = segmentHair(scan.cloud, head, plain, np);
+  std::size_t keptPlain = 0, outliersPlain = 0;
+  for (std::size_t i = 0; i < scan.cloud.size(); ++i) {
+    keptPlain += scan.cloud.labels[i] == 0 && seg.isHair[i];
+    outliersPlain += scan.cloud.labels[i] == 2 && seg.isHair[i];
+  }
+  std::printf("plain coherence test: hair points kept %.3f, outliers kept %.3f\n", double(keptPlain) / double(hair),
+              double(outliersPlain) / double(outliers));
+  EXPECT_GT(double(kept), double(keptPlain) + 0.1 * double(hair));
+  // It lets more of the outliers that lie in the hair layer through (measured 0.16 -> 0.28 of all
+  // outliers here; the cover strands' precision stays as it was).
+  EXPECT_LT(double(outliersKept), double(outliersPlain) + 0.15 * double(outliers));
+  EXPECT_GT(r.synthesis.coverAnchored, r.strands().strandCount() / 10);
+  EXPECT_GT(e.rootedFraction, 0.95);
+  EXPECT_LT(e.insideHeadFraction, 0.01);
+  EXPECT_GT(*e.thresholds[1].recallVisible, 0.3);  // measured 0.352
+  EXPECT_GT(*e.thresholds[1].recallVisible, *eOld.thresholds[1].recallVisible + 0.1);  // 0.189 from the scalp only
+  EXPECT_GT(e.thresholds[1].precision, 0.5);  // measured 0.559
+}
+
 TEST(CapturePipeline, UnusableInputGivesInputErrors) {
   NullProgress np;
   CaptureInputs in;
