@@ -264,7 +264,9 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   if (o.deform) {
     StageTimer t(r, in.stageHook, "deformation");
     SubProgress sp(progress, 0.47, 0.75, "deforming visible strands (Eq. 5.6)");
-    r.deformedStrands = deformStrandsToOrientationMap(r.strands, r.camera, r.orientation, visible, o.deformation, sp);
+    const std::vector<std::uint8_t> which =
+        o.deformHiddenRoots ? std::vector<std::uint8_t>(r.strands.strandCount(), 1) : visible;
+    r.deformedStrands = deformStrandsToOrientationMap(r.strands, r.camera, r.orientation, which, o.deformation, sp);
   }
   r.deformed = r.strands;
   if (o.refineShapes) {

@@ -63,6 +63,7 @@ struct SingleViewOptions {
   bool cut = true;                              // 5.3.3 cutting to the mask
   StrandCutterOptions cutting;
   bool deform = true;                           // 5.4.1 Eq. 5.6
+  bool deformHiddenRoots = false;               // also deform strands whose root is hidden (default: visible roots only)
   StrandDeformationOptions deformation;
   bool refineShapes = true;                     // 5.4.2-5.4.3
   StrandShapeOptions shapes;

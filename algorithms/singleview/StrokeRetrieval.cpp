@@ -39,6 +39,39 @@ inline float minDistance(const Eigen::Vector2f& q, std::span<const Eigen::Vector
   return best;
 }
 
+// Distance from q to the polyline s plus the orientation penalty w (1 - |cos|) between the unit
+// stroke tangent t and the nearest segment (w = 0: minDistance).
+inline float orientedDistance(const Eigen::Vector2f& q, const Eigen::Vector2f& t, std::span<const Eigen::Vector2f> s,
+                              bool seg, float w) {
+  if (!(w > 0) || s.size() < 2) return minDistance(q, s, seg);
+  float best = std::numeric_limits<float>::infinity();
+  std::size_t at = 0;
+  if (seg) {
+    for (std::size_t j = 0; j + 1 < s.size(); ++j) {
+      const float d = pointSegmentDistance(q, s[j], s[j + 1]);
+      if (d < best) best = d, at = j;
+    }
+  } else {
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      const float d = (q - s[j]).norm();
+      if (d < best) best = d, at = std::min(j, s.size() - 2);
+    }
+  }
+  const Eigen::Vector2f d = s[at + 1] - s[at];
+  const float n = d.norm();
+  return n > 1e-6f ? best + w * (1.f - std::abs(d.dot(t)) / n) : best;
+}
+
+// Unit tangents of the stroke samples (central differences).
+std::vector<Eigen::Vector2f> strokeTangents(std::span<const Eigen::Vector2f> u) {
+  std::vector<Eigen::Vector2f> t(u.size(), Eigen::Vector2f::Zero());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const Eigen::Vector2f d = u[std::min(i + 1, u.size() - 1)] - u[i > 0 ? i - 1 : 0];
+    if (d.norm() > 1e-6f) t[i] = d.normalized();
+  }
+  return t;
+}
+
 // Atomic min on a float bound.
 void lowerBound(std::atomic<float>& bound, float v) {
   float cur = bound.load(std::memory_order_relaxed);
@@ -107,7 +140,9 @@ double strokeStrandDistance(std::span<const Eigen::Vector2f> u, std::span<const 
 
 double strokeMatchCost(std::span<const Eigen::Vector2f> u, std::span<const Eigen::Vector2f> s,
                        const StrokeRetrievalOptions& o) {
-  double d = strokeStrandDistance(u, s, o.pointToSegment);
+  double d = 0;
+  const std::vector<Eigen::Vector2f> t = strokeTangents(u);
+  for (std::size_t i = 0; i < u.size(); ++i) d += orientedDistance(u[i], t[i], s, o.pointToSegment, o.orientationWeightPx);
   if (o.reverseWeight > 0 && !s.empty()) {
     double r = 0;
     for (const auto& p : s) r += minDistance(p, u, o.pointToSegment);
@@ -126,6 +161,7 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
   const auto& pts = pd.points[e];
   const auto& boxes = pd.boxes[e];
   RetrievalMatch best;
+  const std::vector<Eigen::Vector2f> tangents = strokeTangents(u);
   for (std::size_t s = 0; s < h.strandCount(); s += step) {
     const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
     float lb = 0;
@@ -134,8 +170,8 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
     const std::span<const Eigen::Vector2f> sp(pts.data() + h.strandBegin(s), h.strandSize(s));
     float sum = 0;
     bool pruned = false;
-    for (const auto& q : u) {
-      sum += minDistance(q, sp, o.pointToSegment);
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      sum += orientedDistance(u[i], tangents[i], sp, o.pointToSegment, o.orientationWeightPx);
       if (sum > limit) {
         pruned = true;
         break;

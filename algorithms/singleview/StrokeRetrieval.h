@@ -34,6 +34,7 @@ struct StrokeRetrievalOptions {
   int strokeSamples = 16;       // samples of the stroke in Eq. 5.1 (>= 2)
   bool pointToSegment = true;   // distance to the projected polyline (true) or to its vertices
   float reverseWeight = 1.f;    // weight of the strand-to-stroke sum (0 = Eq. 5.1 alone), see above
+  float orientationWeightPx = 0.f;  // px added per stroke sample times (1 - |cos|) to the nearest segment (0 = off)
   int prePassStep = 16;         // sparse pre-pass over every n-th strand for the pruning bound (<= 1 = off)
   // Consistent retrieval of several strokes (retrieveExamples, see above; 0 = every stroke on its own).
   float consistencyWeight = 1.f;   // weight of the other strokes' mean normalised cost

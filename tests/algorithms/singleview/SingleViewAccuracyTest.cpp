@@ -109,6 +109,8 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "iterations") o.deformation.iterations = int(v);
     else if (k == "anchor") o.deformation.anchorToInitial = v != 0;
     else if (k == "positionWeight") o.deformation.positionWeight = v;
+    else if (k == "deformHidden") o.deformHiddenRoots = v != 0;
+    else if (k == "orientationPx") o.retrieval.orientationWeightPx = float(v);
     else if (k == "consistency") o.retrieval.consistencyWeight = float(v);
     else if (k == "slack") o.retrieval.candidateSlack = float(v);
     else if (k == "shapes") o.refineShapes = v != 0;
@@ -169,7 +171,8 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
       std::printf("%-14s %-5s %4llu %2zu |", sc.preset.c_str(), view.c_str(), (unsigned long long)sc.seed,
                   in.strokes.size());
       for (const auto& x : s) std::printf(" %.3f %4.1f %.3f |", x.silhouetteIoU, x.orientationErrorDeg, x.f1);
-      std::printf(" %5.1f |", secs);
+      std::printf(" %5.1f | P/R final %.3f/%.3f base %.3f/%.3f |", secs, s[3].precision, s[3].recall, s[4].precision,
+                  s[4].recall);
       for (const auto& st : r.stages) std::printf(" %s %.2f", st.name.c_str(), st.seconds);
       std::printf("\n");
       if (dump) {
