@@ -37,8 +37,8 @@ struct StrokeRetrievalOptions {
   float orientationWeightPx = 0.f;  // px added per stroke sample times (1 - |cos|) to the nearest segment (0 = off)
   int prePassStep = 16;         // sparse pre-pass over every n-th strand for the pruning bound (<= 1 = off)
   // Consistent retrieval of several strokes (retrieveExamples, see above; 0 = every stroke on its own).
-  float consistencyWeight = 1.f;   // weight of the other strokes' mean normalised cost
-  float candidateSlack = 0.3f;     // candidates: normalised cost r_k(E) <= 1 + slack (see retrieveExamples)
+  float consistencyWeight = 3.f;   // weight of the other strokes' mean normalised cost
+  float candidateSlack = 0.6f;     // candidates: normalised cost r_k(E) <= 1 + slack (see retrieveExamples)
   float consistencyCap = 3.f;      // normalised costs are truncated here
   float consistencyFloorPx = 2.f;  // px per sample added to costs before normalising
 };

@@ -131,6 +131,7 @@ TEST(Combination, LabelConsistentGrowthReachesRegionsOfTheRootsOtherExample) {
     EXPECT_GT(middle, 20u);
     return double(reach) / double(std::max<std::size_t>(1, middle));
   };
+  EXPECT_TRUE(CombinedGrowthOptions{}.labelConsistent);   // the pipeline's default
   EXPECT_LT(frontReach(false), 0.1);
   EXPECT_GT(frontReach(true), 0.8);
 }
