@@ -83,14 +83,10 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
       {"synthesis.coverJoinMm", &o.synthesis.coverJoinMm, nullptr},
       {"synthesis.coverJoinDeg", &o.synthesis.coverJoinDeg, nullptr},
   };
-  float extendTips = o.synthesis.coverExtendTips ? 1.f : 0.f;
-  const std::size_t nKeys = sizeof keys / sizeof keys[0];
-  (void)nKeys;
   for (const auto& item : items) {
     const auto eq = item.find('=');
-    if (item.rfind("synthesis.coverExtendTips=", 0) == 0) {
-      extendTips = std::strtof(item.c_str() + eq + 1, nullptr);
-      o.synthesis.coverExtendTips = extendTips != 0.f;
+    if (item.rfind("synthesis.coverExtendTips=", 0) == 0) {  // the one boolean: 0 = false
+      o.synthesis.coverExtendTips = std::strtof(item.c_str() + eq + 1, nullptr) != 0.f;
       continue;
     }
     const std::string k = item.substr(0, eq);
