@@ -36,8 +36,8 @@
 //         direction (that strand's prefix, then the cover); its tip continues through the field.
 //         A gridded field averages curls whose phase differs between neighbouring wisps; the
 //         cover strands keep them (100k-point scans, 30 % outliers, true head: visible recall
-//         from the scalp only -> with them 0.62 -> 0.88 wavy, 0.68 -> 0.89 straight-long, curly
-//         0.44 -> 0.60); the remaining strands grow from scalp roots;
+//         from the scalp only -> with them 0.62 -> 0.88 wavy, 0.68 -> 0.89 straight-long; curly
+//         0.44 without -> 0.60 with the joins); the remaining strands grow from scalp roots;
 //     then pushed out of the head and resampled (FinalStrands::FromScalp, the default).
 //     FinalStrands::AcrossWisps (the earlier variant) spreads strandCount strands over the wisps by
 //     width x matched length instead, each offset across its wisp (u in the ribbon plane, v along
