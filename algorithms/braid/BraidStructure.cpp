@@ -14,6 +14,7 @@
 #include <map>
 #include <numeric>
 #include <queue>
+#include <stdexcept>
 
 namespace hairdig {
 
@@ -66,6 +67,7 @@ Centerline resampleMm(const Centerline& c, float step) {
 // locks of a fishtail into their neighbours: retention 0.90 -> 0.98 on the same fit without it).
 void alignTubes(BraidCurves& curves, const std::vector<Eigen::Vector3f>& cpos, const std::vector<Eigen::Vector3f>& cori,
                 const KdTree3& ctree, const BraidStructureOptions& o) {
+  if (cpos.empty() || curves.centerlines.empty()) return;
   const int nc = int(curves.centerlines.size());
   const float sigma = std::max(0.5f, o.tubeIcpSmoothingMm);
   for (int it = 0; it < o.tubeIcpIterations; ++it) {
@@ -131,6 +133,16 @@ void alignTubes(BraidCurves& curves, const std::vector<Eigen::Vector3f>& cpos, c
 }
 
 }  // namespace
+
+void alignBraidTubes(BraidCurves& curves, const std::vector<Eigen::Vector3f>& points,
+                     const std::vector<Eigen::Vector3f>& orientations, const BraidStructureOptions& o) {
+  if (points.size() != orientations.size()) throw std::invalid_argument("alignBraidTubes: one orientation per point");
+  if (curves.radius.size() != curves.centerlines.size()) throw std::invalid_argument("alignBraidTubes: one radius per centerline");
+  std::vector<Eigen::Vector3f> ori(orientations.size());
+  for (std::size_t i = 0; i < ori.size(); ++i) ori[i] = orientations[i].normalized();
+  const KdTree3 tree(points);
+  alignTubes(curves, points, ori, tree, o);
+}
 
 BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::vector<BraidCandidate>& cands,
                                            const BraidStructureOptions& o, Progress& progress,

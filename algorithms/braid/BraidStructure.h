@@ -83,6 +83,11 @@ struct BraidStructureResult {
   std::size_t braidPoints = 0;         // |C_b|
 };
 
+// Step 5's non-rigid ICP on its own: moves the centerlines of one braid (radius kept) toward the
+// braid points (positions, unit orientations), tubeIcpIterations times (see the header comment).
+void alignBraidTubes(BraidCurves& curves, const std::vector<Eigen::Vector3f>& braidPoints,
+                     const std::vector<Eigen::Vector3f>& braidOrientations, const BraidStructureOptions& options);
+
 // Throws InputError("<name>: no braid found ...") when no candidate covers any point or no
 // label keeps enough points. Deterministic.
 BraidStructureResult analyzeBraidStructure(const PointCloud& scan, const std::vector<BraidCandidate>& candidates,

@@ -6,6 +6,7 @@
 #include "algorithms/braid/BraidPatchFitter.h"
 #include "algorithms/braid/BraidPipeline.h"
 #include "algorithms/braid/BraidScaleLines.h"
+#include "algorithms/braid/BraidStructure.h"
 #include "algorithms/braid/BraidSynthesizer.h"
 #include "algorithms/common/KdTree.h"
 #include "algorithms/common/Random.h"
@@ -83,6 +84,8 @@ BraidOptions smallOptions(std::vector<BraidType> types) {
   BraidOptions o;
   o.types = std::move(types);
   o.fit.starts = 40;
+  o.fit.propagationFrontier = 4;   // a 150 mm braid: a few fits spread along it are enough
+  o.calibrationFactors = {0.8f, 0.9f, 1.f, 1.12f, 1.25f};
   o.synthesizeStrands = false;
   o.seed = 5;
   return o;
@@ -230,9 +233,11 @@ TEST(BraidPipeline, ToleratesAScaleOffByTwentyPercent) {
   const TubeScan& s = threeStrandScan();
   for (float f : {0.8f, 1.2f}) {
     NullProgress np;
-    BraidOptions o = smallOptions({BraidType::ThreeStrand});
+    // Two types in the database: each is calibrated on its own, the right one must still win (Fig. 4.11).
+    BraidOptions o = smallOptions({BraidType::ThreeStrand, BraidType::DutchFiveStrand});
     o.scaleFactor = f;
     const BraidResult r = runBraidCapture(inputsOf(s), o, np);
+    EXPECT_EQ(r.bestType, "three-strand") << f;
     EXPECT_LT(centerlineError(s.truth.truth, r.structure.curves).mean, 3.f) << f;
     // The calibration moves the estimate back toward the true scale.
     if (f < 1.f) EXPECT_GT(r.scaleCorrection, 1.05f);
@@ -420,4 +425,45 @@ TEST(BraidPipeline, NoBraidInUnbraidedHairWhateverTheErrorLimit) {
     EXPECT_NE(std::string(e.what()).find("no braid found"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("straight"), std::string::npos) << e.what();
   }
+}
+
+TEST(BraidStructure, TubeIcpAlignsTheThinLocksOfAFishtailWithoutSwappingThem) {
+  // The fishtail's 7 locks (radius 1.2-1.7 mm) shifted by 1 mm across the braid: the tube ICP must
+  // bring them back toward the scan and leave every lock nearest its own true lock (a per-tube
+  // ICP pulled locks into their neighbours at the crossings: retention 0.90 -> 0.98 without it).
+  const TubeScan s = tubeScan(BraidType::Fishtail);
+  const BraidCurves& truth = s.truth.truth.braids[0];
+  BraidCurves c = truth;
+  const Vector3f shift(1.f, 0.f, 0.3f);
+  for (auto& line : c.centerlines)
+    for (auto& p : line) p += shift;
+  const auto ownDistanceAndIdentity = [&](const BraidCurves& b, float& meanOwn) {
+    double sum = 0;
+    std::size_t n = 0, own = 0;
+    for (std::size_t i = 0; i < b.centerlines.size(); ++i)
+      for (std::size_t k = 5; k + 5 < b.centerlines[i].size(); k += 3) {
+        const Vector3f& p = b.centerlines[i][k];
+        float best = 1e9f, mine = 1e9f;
+        for (std::size_t j = 0; j < truth.centerlines.size(); ++j)
+          for (std::size_t q = 0; q + 1 < truth.centerlines[j].size(); ++q) {
+            const float d = segmentDistance(p, p, truth.centerlines[j][q], truth.centerlines[j][q + 1]);
+            best = std::min(best, d);
+            if (j == i) mine = std::min(mine, d);
+          }
+        sum += mine;
+        own += mine <= best + 1e-4f;
+        ++n;
+      }
+    meanOwn = float(sum / double(n));
+    return float(double(own) / double(n));
+  };
+  float before = 0, after = 0;
+  ownDistanceAndIdentity(c, before);
+  alignBraidTubes(c, s.cloud.positions, s.cloud.orientations, BraidStructureOptions{});
+  const float identity = ownDistanceAndIdentity(c, after);
+  EXPECT_GT(before, 0.8f);
+  EXPECT_LT(after, 0.85f * before);   // measured: 0.95 -> 0.71 mm (1.5 mm noise, one side seen)
+  EXPECT_GT(identity, 0.97f);
+  ASSERT_EQ(c.radius.size(), c.centerlines.size());
+  for (std::size_t i = 0; i < c.centerlines.size(); ++i) EXPECT_EQ(c.radius[i].size(), c.centerlines[i].size());
 }
