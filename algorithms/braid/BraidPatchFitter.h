@@ -8,7 +8,8 @@
 // across the hair flow, and a fishtail's 7 thin locks then got no start in the right basin on one
 // of two seeds), and a
 // scale of U(1 - scaleJitter, 1 + scaleJitter) times the per-axis estimate from the scale lines.
-// Then rigidIterations of rigid ICP (closest scan point per patch sample from a KdTree3, weighted
+// Then rigidIterations of rigid ICP (per patch sample, of its matchNeighbors closest scan points (KdTree3)
+// the one of least Eq. 4.2 distance, so a crossing lock of another direction is not matched; weighted
 // Kabsch; the correspondence weight is the squared cosine between the patch and scan orientations,
 // correspondences farther than the trim distance are rejected; the first third of the iterations
 // use twice the trim distance) and nonRigidIterations of non-rigid ICP: an embedded deformation
