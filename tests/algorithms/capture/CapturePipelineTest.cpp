@@ -59,6 +59,41 @@ ExampleDatabase drapedDatabase() {
   return db;
 }
 
+// A small generated scan of a preset (30 % outliers, body points, 3 mm spacing) captured on the
+// true head with the draped database and cheap voting, 2000 output strands.
+struct SmallScanCapture {
+  Hairstyle truth;
+  VirtualScan scan;
+  CaptureOptions options;
+  CaptureResult result;
+};
+
+SmallScanCapture captureSmallScan(const std::string& preset, std::size_t truthStrands) {
+  const HeadModel& head = defaultHead();
+  NullProgress np;
+  SmallScanCapture run;
+  HairstyleSynthOptions hs;
+  hs.preset = preset;
+  hs.strands = truthStrands;
+  run.truth = synthesizeHairstyle(head, hs, np);
+  VirtualScanOptions so;
+  so.outlierFraction = 0.3f;
+  so.pointSpacingMm = 3.f;
+  run.scan = synthesizeScan(run.truth, head, so, np);
+  std::vector<ExampleDatabase> dbs{drapedDatabase()};
+  CaptureInputs in;
+  in.cloud = run.scan.cloud;
+  in.head = head;
+  in.headIsFitted = true;
+  in.databases = &dbs;
+  run.options.databaseOptions.phiSamples = 8;
+  run.options.voteExamples = {1, 1, 100};
+  run.options.voting.maxVotingCovers = 200;
+  run.options.synthesis.strandCount = 2000;
+  run.result = runCapture(in, run.options, np);
+  return run;
+}
+
 }  // namespace
 
 TEST(CapturePipeline, TruthCoverStrandsGiveRootedPreciseStrandsAndGuiFiles) {
@@ -135,26 +170,10 @@ TEST(CapturePipeline, TruthCoverStrandsGiveRootedPreciseStrandsAndGuiFiles) {
 TEST(CapturePipeline, SmallScanGivesRootedStrandsCoveringTheVisibleHair) {
   const HeadModel& head = defaultHead();
   NullProgress np;
-  HairstyleSynthOptions hs;
-  hs.preset = "straight-long";
-  hs.strands = 1500;
-  const Hairstyle truth = synthesizeHairstyle(head, hs, np);
-  VirtualScanOptions so;
-  so.outlierFraction = 0.3f;
-  so.pointSpacingMm = 3.f;
-  const VirtualScan scan = synthesizeScan(truth, head, so, np);
-  std::vector<ExampleDatabase> dbs{drapedDatabase()};
-  CaptureInputs in;
-  in.cloud = scan.cloud;
-  in.head = head;
-  in.headIsFitted = true;
-  in.databases = &dbs;
-  CaptureOptions o;
-  o.databaseOptions.phiSamples = 8;
-  o.voteExamples = {1, 1, 100};
-  o.voting.maxVotingCovers = 200;
-  o.synthesis.strandCount = 2000;
-  const CaptureResult r = runCapture(in, o, np);
+  const SmallScanCapture run = captureSmallScan("straight-long", 1500);
+  const Hairstyle& truth = run.truth;
+  const VirtualScan& scan = run.scan;
+  const CaptureResult& r = run.result;
   ASSERT_EQ(r.strands().strandCount(), 2000u);
   EvalOptions eo;
   eo.head = &head;
@@ -180,26 +199,11 @@ TEST(CapturePipeline, SmallScanGivesRootedStrandsCoveringTheVisibleHair) {
 TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) {
   const HeadModel& head = defaultHead();
   NullProgress np;
-  HairstyleSynthOptions hs;
-  hs.preset = "curly";
-  hs.strands = 1000;
-  const Hairstyle truth = synthesizeHairstyle(head, hs, np);
-  VirtualScanOptions so;
-  so.outlierFraction = 0.3f;
-  so.pointSpacingMm = 3.f;
-  const VirtualScan scan = synthesizeScan(truth, head, so, np);
-  std::vector<ExampleDatabase> dbs{drapedDatabase()};
-  CaptureInputs in;
-  in.cloud = scan.cloud;
-  in.head = head;
-  in.headIsFitted = true;
-  in.databases = &dbs;
-  CaptureOptions o;
-  o.databaseOptions.phiSamples = 8;
-  o.voteExamples = {1, 1, 100};
-  o.voting.maxVotingCovers = 200;
-  o.synthesis.strandCount = 2000;
-  const CaptureResult r = runCapture(in, o, np);
+  const SmallScanCapture run = captureSmallScan("curly", 1000);
+  const Hairstyle& truth = run.truth;
+  const VirtualScan& scan = run.scan;
+  const CaptureResult& r = run.result;
+  const CaptureOptions& o = run.options;
   std::size_t hair = 0, kept = 0, outliersKept = 0, outliers = 0;
   for (std::size_t i = 0; i < scan.cloud.size(); ++i) {
     hair += scan.cloud.labels[i] == 0;
