@@ -211,6 +211,35 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
 
 // Stage study (development aid, disabled): the pipeline up to cutting once, then variants of the
 // strand-shape stages scored side by side. HAIRDIG_SV_SCENES as above.
+// A held-out scene rendered from one view (size x size) with strokes traced from its truth, as
+// the inputs of the pipeline up to the cut (no deformation, no strand shapes): what the stage
+// probes score.
+struct StageScene {
+  Hairstyle truth;
+  RenderedPhoto photo;
+  SingleViewInputs inputs;
+  SingleViewOptions options;
+};
+
+StageScene stageScene(const Scene& sc, const std::string& view, int size, const HairstyleDatabase& db, Progress& np) {
+  StageScene scene;
+  HairstyleSynthOptions so;
+  so.preset = sc.preset;
+  so.seed = sc.seed;
+  scene.truth = synthesizeHairstyle(defaultHead(), so, np);
+  PhotoRenderOptions ro;
+  ro.camera = viewCamera(view, size, size);
+  scene.photo = renderPhoto(scene.truth, defaultHead(), ro, np);
+  scene.inputs.photo = scene.photo.image;
+  scene.inputs.camera = scene.photo.camera;
+  scene.inputs.mask = scene.photo.hairMask;
+  scene.inputs.database = &db;
+  scene.inputs.strokes = traceStrokesFromTruth(scene.truth, scene.photo.camera, sc.strokes, sc.seed, &defaultHead());
+  scene.options.deform = false;
+  scene.options.refineShapes = false;
+  return scene;
+}
+
 TEST(SingleViewAccuracy, DISABLED_StageVariants) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
@@ -224,27 +253,14 @@ TEST(SingleViewAccuracy, DISABLED_StageVariants) {
     for (const auto& view : views) {
       ++run;
       if (!only.empty() && !only.count(run)) continue;
-      HairstyleSynthOptions so;
-      so.preset = sc.preset;
-      so.seed = sc.seed;
-      const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
-      PhotoRenderOptions ro;
-      ro.camera = viewCamera(view, size, size);
-      const RenderedPhoto photo = renderPhoto(truth, defaultHead(), ro, np);
+      const StageScene scene = stageScene(sc, view, size, db, np);
+      const Hairstyle& truth = scene.truth;
+      const RenderedPhoto& photo = scene.photo;
       PhotoRenderOptions to;
       to.camera = photo.camera;
       to.supersample = 1;
       const RenderedPhoto truthRender = renderPhoto(truth, defaultHead(), to, np);
-      SingleViewInputs in;
-      in.photo = photo.image;
-      in.camera = photo.camera;
-      in.mask = photo.hairMask;
-      in.database = &db;
-      in.strokes = traceStrokesFromTruth(truth, photo.camera, sc.strokes, sc.seed, &defaultHead());
-      SingleViewOptions opt;
-      opt.deform = false;
-      opt.refineShapes = false;
-      const SingleViewResult r = runSingleView(in, opt, np);
+      const SingleViewResult r = runSingleView(scene.inputs, scene.options, np);
       double mapErr = 0;
       std::size_t mapN = 0;
       for (int y = 0; y < size; ++y)
@@ -318,24 +334,11 @@ TEST(SingleViewAccuracy, DISABLED_CombinationProbe) {
   const std::vector<std::string> views = {"front", "right", "back"};
   const Scene sc = scenes[std::size_t((which - 1) / 3)];
   const std::string view = views[std::size_t((which - 1) % 3)];
-  HairstyleSynthOptions so;
-  so.preset = sc.preset;
-  so.seed = sc.seed;
-  const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
-  PhotoRenderOptions ro;
-  ro.camera = viewCamera(view, 768, 768);
-  const RenderedPhoto photo = renderPhoto(truth, defaultHead(), ro, np);
-  SingleViewInputs in;
-  in.photo = photo.image;
-  in.camera = photo.camera;
-  in.mask = photo.hairMask;
-  in.database = &db;
-  in.strokes = traceStrokesFromTruth(truth, photo.camera, sc.strokes, sc.seed, &defaultHead());
-  SingleViewOptions opt;
-  opt.deform = false;
-  opt.refineShapes = false;
-  applyOptionOverrides(opt);
-  const SingleViewResult r = runSingleView(in, opt, np);
+  StageScene scene = stageScene(sc, view, 768, db, np);
+  const Hairstyle& truth = scene.truth;
+  const RenderedPhoto& photo = scene.photo;
+  applyOptionOverrides(scene.options);
+  const SingleViewResult r = runSingleView(scene.inputs, scene.options, np);
   PhotoRenderOptions to;
   to.camera = photo.camera;
   to.supersample = 1;
