@@ -3,9 +3,10 @@
 // chapter 5 (algorithms/singleview/SingleViewPipeline). Writes into DIR: strands.hair (final),
 // combined.hair (H_c), retrieved.json + retrieved_<k>.hair (the best example and strand per
 // stroke), labels.json (the combination's label grid), orientation.png (16-bit map) and
-// orientation_preview.png, mask.png, camera.json. With --truth, also scores the result and the
-// single-best-example baseline (silhouette IoU, orientation error, F1 at 4 mm / 40 deg) and prints
-// them as JSON.
+// orientation_preview.png, mask.png (+ mask_trimap.png: GrabCut's trimap, black = background,
+// dark grey = probable background, light grey = probable hair, white = hair), camera.json. With
+// --truth, also scores the result and the single-best-example baseline (silhouette IoU,
+// orientation error, F1 at 4 mm / 40 deg) and prints them as JSON.
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/ImportArgs.h"
 
@@ -163,6 +164,13 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     writeOrientationMap((out / "orientation.png").string(), r.orientation);
     writePhoto((out / "orientation_preview.png").string(), orientationMapToColor(r.orientation));
     writePhoto((out / "mask.png").string(), r.hairMask);
+    if (!r.maskTrimap.empty()) {
+      // Viewable trimap: black background, dark grey probable background, light grey probable hair, white hair.
+      Photo view = r.maskTrimap;
+      static constexpr std::uint8_t kShade[4] = {0, 255, 80, 170};
+      for (auto& v : view.pixels) v = kShade[v & 3];
+      writePhoto((out / "mask_trimap.png").string(), view);
+    }
     writeCameraJson((out / "camera.json").string(), r.camera);
     s.set("strands", r.strands.strandCount()).set("points", r.strands.pointCount());
   }

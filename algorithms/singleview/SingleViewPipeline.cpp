@@ -231,15 +231,22 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     if (!in.mask.empty()) {
       r.hairMask = std::move(userMask);
       r.maskSource = "user";
-    } else if (!in.roughMask.empty()) {
-      r.hairMask = refineHairMask(in.photo, in.roughMask, o.mask);
-      r.maskSource = "grabcut";
     } else {
-      Photo rough = projectedHairMask(r.combined, r.camera, 6);
-      if (maskCoverage(rough) == 0)
-        throwInputError(photoName, "the combined hairstyle does not project into the photo (check the camera)");
-      r.hairMask = refineHairMask(in.photo, rough, o.mask);
-      r.maskSource = "grabcut from the combined hairstyle";
+      // GrabCut from everything known: the rough mask or H_c's visible projection (probable hair),
+      // the aligned head's face (background), the strokes (definite hair).
+      HairMaskPriors priors;
+      priors.camera = &r.camera;
+      priors.head = &head;
+      priors.strokes = r.guideStrokes;
+      if (!in.roughMask.empty()) priors.roughMask = &in.roughMask;
+      else priors.hair = &r.combined;
+      if (r.alignment && r.alignment->eyesDetected) {
+        priors.eyes = {r.alignment->leftEye, r.alignment->rightEye};
+        priors.faceBox = r.alignment->face;
+      }
+      r.hairMask = automaticHairMask(in.photo, priors, o.mask, &r.maskTrimap);
+      r.maskSource = in.roughMask.empty() ? "grabcut from the combined hairstyle, head and strokes"
+                                          : "grabcut from the rough mask, head and strokes";
     }
   }
   progress.checkCancelled();

@@ -1,8 +1,9 @@
 // SingleViewPipeline: chapter 5 end to end (single-view hair modeling with a hairstyle database):
 //   camera (manual, or automatic head alignment, 5.3) -> example retrieval per stroke (5.3.1,
 //   Eq. 5.1-5.2) -> combination of the retrieved examples by alpha-expansion (5.3.2, Eq. 5.3-5.5)
-//   -> the combined hairstyle H_c grown from the scalp -> hair mask (user, GrabCut from a rough
-//   one, or GrabCut from H_c's projection) -> cutting to the mask (5.3.3) -> 2-D orientation map
+//   -> the combined hairstyle H_c grown from the scalp -> hair mask (user, or automaticHairMask:
+//   GrabCut from a rough one or from H_c's visible projection, with the aligned head's face as
+//   background and the strokes as definite hair) -> cutting to the mask (5.3.3) -> 2-D orientation map
 //   (5.4.1) -> deformation of the visible strands (Eq. 5.6) -> piecewise-helix depth, k-means,
 //   non-rigid ICP and skinning (5.4.2-5.4.3).
 // Every stage is a function of its own header (the GUI calls them one by one); runSingleView
@@ -83,7 +84,9 @@ struct SingleViewResult {
   CombinationResult combination;
   Hairstyle combined;                           // H_c (grown from the combined field)
   Photo hairMask;                               // 1 channel 0/255
-  std::string maskSource;                       // "user", "grabcut", "grabcut from the combined hairstyle"
+  Photo maskTrimap;                             // the GrabCut trimap (TrimapLabel values; empty for a user mask)
+  std::string maskSource;                       // "user", "grabcut from the rough mask, head and strokes",
+                                                // "grabcut from the combined hairstyle, head and strokes"
   OrientationMap orientation;
   Hairstyle cut;                                // after cutting
   CutStats cutStats;
