@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -189,6 +191,42 @@ LocalField buildField(const SurfaceSamples& surface, const KdTree3& tree, const 
   return f;
 }
 
+// FNV-1a over raw bytes (the cache key of the tables below).
+void hashBytes(std::uint64_t& h, const void* data, std::size_t n) {
+  const auto* b = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+}
+
+// The table of buildField for this head (local mesh, skin faces) and grid, built once and reused:
+// the GUI refits the same head and every fit of one head builds the same table. The key is the
+// content (vertices, faces, skin flags, box, voxel, band), so a changed head never gets a stale
+// table; the last few tables are kept.
+std::shared_ptr<const LocalField> cachedField(const HeadModel& head, const std::vector<std::uint8_t>& skinFace,
+                                              const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, float voxel,
+                                              float band, Progress& progress) {
+  std::uint64_t key = 1469598103934665603ull;
+  hashBytes(key, head.mesh.vertices.data(), head.mesh.vertices.size() * sizeof(head.mesh.vertices[0]));
+  hashBytes(key, head.mesh.faces.data(), head.mesh.faces.size() * sizeof(head.mesh.faces[0]));
+  hashBytes(key, skinFace.data(), skinFace.size());
+  const float params[8] = {lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), voxel, band};
+  hashBytes(key, params, sizeof(params));
+  static std::mutex mutex;
+  static std::vector<std::pair<std::uint64_t, std::shared_ptr<const LocalField>>> cache;
+  constexpr std::size_t kKept = 4;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [k, f] : cache)
+      if (k == key) return f;
+  }
+  const SurfaceSamples coarseSurface = sampleSurface(head, skinFace, voxel);
+  const KdTree3 coarseTree(coarseSurface.position);
+  auto field = std::make_shared<const LocalField>(buildField(coarseSurface, coarseTree, lo, hi, voxel, voxel, band, progress));
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= kKept) cache.erase(cache.begin());
+  cache.emplace_back(key, field);
+  return field;
+}
+
 // The truncated one-sided inlier score of placement m (see the header) over world points.
 double robustScore(const LocalField& field, const std::vector<Eigen::Vector3f>& pts, const Sim& m, float tau,
                    float insidePenalty) {
@@ -343,11 +381,11 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
   for (const auto& v : head.mesh.vertices) blo = blo.cwiseMin(v), bhi = bhi.cwiseMax(v);
   const Eigen::Vector3f margin = Eigen::Vector3f::Constant(o.sdfMarginMm);
   // The table reads distances up to the search truncation at the smallest searched scale.
-  const SurfaceSamples coarseSurface = sampleSurface(head, skinFace, o.sdfVoxelMm);
-  const KdTree3 coarseTree(coarseSurface.position);
   const double smallest = std::max(0.3, 1.0 - (o.estimateScale ? o.searchScales * o.searchScaleStep : 0.0));
-  const LocalField field = buildField(coarseSurface, coarseTree, blo - margin, bhi + margin, o.sdfVoxelMm, o.sdfVoxelMm,
-                                      static_cast<float>(o.searchTauMm / (smallest * head.transform.scale)), progress);
+  const std::shared_ptr<const LocalField> fieldPtr =
+      cachedField(head, skinFace, blo - margin, bhi + margin, o.sdfVoxelMm,
+                  static_cast<float>(o.searchTauMm / (smallest * head.transform.scale)), progress);
+  const LocalField& field = *fieldPtr;
   progress.report(0.1, "fitting the head");
 
   // Pivot of the rotations and scalings (local): the centre of the scalp vertices' box (the
