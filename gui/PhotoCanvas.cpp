@@ -130,6 +130,23 @@ void PhotoCanvas::fitToView() {
   update();
 }
 
+bool PhotoCanvas::frameHead() {
+  if (photo_.isNull() || contours_.isEmpty() || width() < 2 || height() < 2) return false;
+  QRectF box;
+  for (const QLineF& l : contours_) box |= QRectF(l.p1(), l.p2()).normalized();
+  // Room for hair: half a head on either side, above, and a whole head below (shoulder length).
+  const double w = box.width(), h = box.height();
+  if (!(w > 1 && h > 1)) return false;
+  const QRectF view = QRectF(box.left() - 0.5 * w, box.top() - 0.35 * h, 2.0 * w, 2.2 * h).intersected(QRectF(QPointF(0, 0), photo_.size()));
+  if (view.isEmpty()) return false;
+  const double margin = 12;
+  zoom_ = std::clamp(std::min((width() - 2 * margin) / view.width(), (height() - 2 * margin) / view.height()), 0.02, 32.0);
+  offset_ = QPointF(width() / 2.0, height() / 2.0) - view.center() * zoom_;
+  fitted_ = false;
+  update();
+  return true;
+}
+
 QPointF PhotoCanvas::toImage(QPointF w) const { return (w - offset_) / zoom_; }
 QPointF PhotoCanvas::toWidget(QPointF i) const { return i * zoom_ + offset_; }
 
@@ -313,10 +330,27 @@ void PhotoCanvas::paintEvent(QPaintEvent*) {
     QFont f = font();
     f.setBold(true);
     p.setFont(f);
+    // Each stroke's number beside its root; where roots crowd (strokes drawn from the crown), a
+    // label moves down its stroke to the first place that does not cover an earlier label.
+    QVector<QRectF> placed;
     for (const CanvasStroke& st : strokes_) {
       if (st.points.isEmpty() || st.label.isEmpty()) continue;
-      const QPointF at = toWidget(st.points.front()) + QPointF(-8, -10);
-      const QRectF box(at.x() - 10, at.y() - 9, 20 + 7 * std::max(0, int(st.label.size()) - 1), 16);
+      const double w = 20 + 7 * std::max(0, int(st.label.size()) - 1);
+      auto boxAt = [w](QPointF at) { return QRectF(at.x() - 10, at.y() - 9, w, 16); };
+      QRectF box = boxAt(toWidget(st.points.front()) + QPointF(-8, -10));
+      double along = 0;
+      for (int i = 1; i < st.points.size(); ++i) {
+        bool free = true;
+        for (const QRectF& q : placed) free = free && !q.adjusted(-2, -2, 2, 2).intersects(box);
+        if (free) break;
+        const QPointF a = toWidget(st.points[i - 1]), b = toWidget(st.points[i]);
+        along += std::hypot(b.x() - a.x(), b.y() - a.y());
+        if (along < 18) continue;
+        const QPointF d = (b - a) / std::max(1e-9, std::hypot(b.x() - a.x(), b.y() - a.y()));
+        box = boxAt(b + QPointF(d.y(), -d.x()) * 14);
+        along = 0;
+      }
+      placed << box;
       p.setPen(Qt::NoPen);
       p.setBrush(QColor(20, 20, 22, 200));
       p.drawRoundedRect(box, 4, 4);
@@ -572,6 +606,9 @@ void PhotoCanvas::keyPressEvent(QKeyEvent* e) {
     case Qt::Key_F:
       fitted_ = true;
       fitToView();
+      return;
+    case Qt::Key_H:
+      frameHead();
       return;
     case Qt::Key_Escape:
       drawing_.clear();

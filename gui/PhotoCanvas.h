@@ -3,7 +3,7 @@
 // the projected head wireframe with the alignment handles, the projected strands, the strokes)
 // and turns mouse input into edits it reports by signal; it never edits the document itself.
 // View: wheel zooms about the cursor, middle drag or space + drag pans, F (or double-click with
-// the middle button) fits the photo. Tools (setTool):
+// the middle button) fits the photo, H frames the projected head (with room for long hair). Tools (setTool):
 //   Navigate     left drag pans
 //   Align        drag inside the ring = move, the knob = rotate, a corner square = scale
 //   Guide pen    draw a guide stroke root -> tip (press, move, release)
@@ -76,6 +76,9 @@ class PhotoCanvas : public QWidget {
 
   double zoom() const { return zoom_; }
   void fitToView();
+  // Zooms onto the projected head wireframe, enlarged for the hair around it; false without one.
+  bool frameHead();
+  bool isFitted() const { return fitted_; }   // showing the whole photo (not zoomed or panned by the user)
   QPointF toImage(QPointF widgetPos) const;
   QPointF toWidget(QPointF imagePos) const;
   // Index of the stroke nearest to an image point within tolerance (image px), or -1.

@@ -906,6 +906,12 @@ bool PhotoWorkspace::alignAutomatically() {
       "detecting the face", [p, found](Progress&) { *found = alignHeadAutomatic(p->photo(), HeadAlignmentOptions{}); },
       [this, found] {
         pushCamera(found->camera, "Align head automatically");
+        // A portrait shows much more than the head: zoom onto it for drawing strokes (F shows
+        // the whole photo again), unless the user has zoomed already.
+        if (canvas_->isFitted()) {
+          refreshHead();
+          canvas_->frameHead();
+        }
         window_.showMessage(QString("head aligned to the detected face (%1, roll %2°); refine with the Align tool (A) if needed")
                                 .arg(found->eyesDetected ? "eyes found" : "eyes estimated from the face box")
                                 .arg(found->rollDeg, 0, 'f', 1));

@@ -7,6 +7,7 @@
 // A small in-memory database (three presets + mirrors) keeps it fast; the default one is never built.
 #include "GuiTestSupport.h"
 
+#include "algorithms/singleview/HeadAlignment.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
 #include "algorithms/synth/DefaultHead.h"
@@ -100,6 +101,21 @@ double totalLength(const Hairstyle& h) {
   double l = 0;
   for (std::size_t s = 0; s < h.strandCount(); ++s) l += h.strandLength(s);
   return l;
+}
+
+// Shows the window at the size of the screenshots and gives its photo workspace the small test
+// database and a fast model (a coarser combination grid than the default).
+PhotoWorkspace* preparePhotoWindow(MainWindow& w, std::size_t strands) {
+  w.resize(1500, 950);
+  w.show();
+  if (!QTest::qWaitForWindowExposed(&w)) return nullptr;
+  PhotoWorkspace* ws = w.photoWorkspace();
+  ws->setDatabase(testDatabase(), "test database");
+  StrokeModelOptions mo;
+  mo.strands = strands;
+  mo.combinationVoxelMm = 12;
+  ws->setModelOptions(mo);
+  return ws;
 }
 
 }  // namespace
@@ -198,18 +214,104 @@ class PhotoWorkflowTest : public QObject {
     QCOMPARE(ws->database(), opened);
   }
 
+  // A real photograph (tests/data/photos: the NASA portrait of Eileen Collins, public domain):
+  // imported as a file, aligned automatically from the detected face, five guide strokes drawn
+  // on her hair with the pen; the result lies on her hair, and undo goes back to the import.
+  void realPhotoAlignAndStrokes() {
+    const QString photo = QStringLiteral(HAIRDIG_TEST_DATA_DIR "/photos/astronaut.jpg");
+    const std::string strokesFile = HAIRDIG_TEST_DATA_DIR "/photos/astronaut_strokes.json";
+    QVERIFY2(QFileInfo::exists(photo), qPrintable(photo));
+    QTemporaryDir recovery;
+    MainWindow w(quietWindowOptions(recovery.path()));
+    PhotoWorkspace* ws = preparePhotoWindow(w, 1500);
+    QVERIFY(ws);
+    QVERIFY(w.importFiles({photo}));
+    QVERIFY(waitForJob(w));
+    QCoreApplication::processEvents();
+    QVERIFY(ws->photoLayer() != 0);
+    QVERIFY(ws->view()->isVisible());
+    QUndoStack* undo = w.undoAdapter()->qtStack();
+    const Snapshot start = snapshot(w.document());
+    const int startSteps = undo->count();
+
+    // Automatic alignment: the standard head's eye midpoint lands between her eyes (measured by
+    // hand on the 512 x 512 image: (202, 100) and (246, 103)), at the right size.
+    QVERIFY(ws->alignAutomatically());
+    QVERIFY(waitForJob(w));
+    QCoreApplication::processEvents();
+    QVERIFY(ws->isAligned());
+    QCOMPARE(undo->count(), startSteps + 1);
+    QVERIFY(!ws->canvas()->isFitted());   // zoomed onto the head for drawing
+    QVERIFY(ws->canvas()->zoom() > 1.5 * double(ws->canvas()->width()) / ws->canvas()->photo().width());
+    const double scale = ws->canvas()->photo().width() / 512.0;
+    const HeadAlignmentOptions ao;
+    Eigen::Vector2d mid, left, right;
+    const Camera cam = ws->currentCamera();
+    QVERIFY(cam.project(ao.eyeMidpointMm, mid));
+    QVERIFY(cam.project(ao.eyeMidpointMm - Eigen::Vector3d(0.5 * ao.eyeDistanceMm, 0, 0), left));
+    QVERIFY(cam.project(ao.eyeMidpointMm + Eigen::Vector3d(0.5 * ao.eyeDistanceMm, 0, 0), right));
+    const Eigen::Vector2d measuredMid = Eigen::Vector2d(224, 101.5) * scale;
+    QVERIFY2((mid - measuredMid).norm() < 8 * scale, qPrintable(QString("eye midpoint %1 px off").arg((mid - measuredMid).norm())));
+    const double eyeDistance = (right - left).norm() / scale;
+    QVERIFY2(eyeDistance > 36 && eyeDistance < 52, qPrintable(QString("projected eye distance %1 px (measured 44)").arg(eyeDistance)));
+
+    // Five strokes drawn with the pen, root to tip; each retrieves an example and updates the
+    // combined hairstyle.
+    ws->setTool(PhotoCanvas::Tool::GuidePen);
+    const std::vector<Stroke2D> strokes = readStrokesJson(strokesFile);
+    QVERIFY(strokes.size() >= 3);
+    for (std::size_t k = 0; k < strokes.size(); ++k) {
+      std::vector<QPointF> pts;
+      for (const auto& q : strokes[k].points) pts.emplace_back(q.x() * scale, q.y() * scale);
+      dragOnCanvas(ws->canvas(), pts);
+      QVERIFY(waitForModel(w, ws));
+    }
+    QCOMPARE(undo->count(), startSteps + 1 + int(strokes.size()));
+    const Layer* r = w.document().find(ws->resultLayer());
+    QVERIFY(r && r->get<Hairstyle>());
+    const Hairstyle& hair = *r->get<Hairstyle>();
+    QVERIFY(hair.strandCount() > 300);
+    // The combined hairstyle covers her head: most projected points lie in the box around her
+    // hair and face (hand-measured: x 145-310, y 10-200 on the 512 image), and its top reaches
+    // the top of her hair (y about 15).
+    std::size_t inside = 0, projected = 0;
+    double top = 1e9;
+    for (const Vec3f& p : hair.points()) {
+      Eigen::Vector2d q;
+      if (!cam.project(p.cast<double>(), q)) continue;
+      ++projected;
+      q /= scale;
+      top = std::min(top, q.y());
+      inside += (q.x() > 145 && q.x() < 310 && q.y() > 10 && q.y() < 200) ? 1 : 0;
+    }
+    QVERIFY(projected > 0);
+    const double insideFraction = double(inside) / double(projected);
+    qInfo("real photo: %zu strands, %.1f %% of the points over her head, top at y = %.1f px", hair.strandCount(), 100 * insideFraction, top);
+    QVERIFY2(insideFraction > 0.8, qPrintable(QString("%1 % of the points over her head").arg(100 * insideFraction)));
+    QVERIFY2(std::abs(top - 15) < 15, qPrintable(QString("top of the hairstyle at y = %1 px").arg(top)));
+
+    ws->setTool(PhotoCanvas::Tool::Align);
+    w.viewport()->setViewPreset(ViewPreset::Front);
+    QCoreApplication::processEvents();
+    const QImage canvasShot = ws->canvas()->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    canvasShot.save(outputPath("photo_real_canvas.png"));
+    w.grab().save(outputPath("photo_real_window.png"));
+    const ImageCompare c = compareWithBaseline(canvasShot, "photo_real_canvas");
+    QVERIFY2(c.ok, qPrintable(c.message));
+
+    while (undo->index() > startSteps) undo->undo();
+    QCoreApplication::processEvents();
+    const Snapshot end = snapshot(w.document());
+    QVERIFY(end.layers == start.layers);
+    QVERIFY(end.strokes.empty());
+    QVERIFY(!ws->isAligned());
+  }
+
   void syntheticPhotoStrokesCutAndUndo() {
     QTemporaryDir recovery;
     MainWindow w(quietWindowOptions(recovery.path()));
-    w.resize(1500, 950);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    PhotoWorkspace* ws = w.photoWorkspace();
-    ws->setDatabase(testDatabase(), "test database");
-    StrokeModelOptions mo;
-    mo.strands = 1200;
-    mo.combinationVoxelMm = 12;   // a coarser combination grid keeps the test fast
-    ws->setModelOptions(mo);
+    PhotoWorkspace* ws = preparePhotoWindow(w, 1200);
+    QVERIFY(ws);
 
     SyntheticPhotoOptions so;
     so.preset = "straight-long";
@@ -385,8 +487,11 @@ class PhotoWorkflowTest : public QObject {
                qPrintable(QString("cut %1 mm, after the edits %2 mm (uncut %3 mm)").arg(lengthAfter).arg(lengthKept).arg(lengthBefore)));
     }
 
-    // Screenshots: the photo view (strokes, mask, head, strands) and the 3-D result.
+    // Screenshots: the photo view (strokes, mask, head, strands; F shows the whole photo again
+    // after the automatic alignment zoomed onto the head) and the 3-D result.
     ws->setTool(PhotoCanvas::Tool::Align);
+    QTest::keyClick(ws->canvas(), Qt::Key_F);
+    QVERIFY(ws->canvas()->isFitted());
     w.viewport()->setViewPreset(ViewPreset::Front);   // a fixed framing, whenever the results arrived
     QCoreApplication::processEvents();
     const QImage canvasShot = ws->canvas()->grab().toImage().convertToFormat(QImage::Format_RGB32);
