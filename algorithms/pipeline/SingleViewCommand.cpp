@@ -97,6 +97,13 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     }
     s.set("width", in.photo.width).set("height", in.photo.height).set("strokes", in.strokes.size());
   }
+  SingleViewOptions opt;
+  if (!in.camera) {
+    // Automatic alignment before the database: a photo without a frontal face fails at once.
+    RunReport::Stage s(ctx.report, "alignment");
+    in.alignment = alignHeadAutomatic(in.photo, opt.alignment);
+    s.set("eyes_detected", in.alignment->eyesDetected).set("roll_deg", in.alignment->rollDeg);
+  }
   {
     RunReport::Stage s(ctx.report, "database");
     bool built = false;
@@ -106,7 +113,6 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     s.set("examples", db.size()).set("built", built);
   }
   in.database = &db;
-  SingleViewOptions opt;
   opt.strands = a.strands;
   opt.seed = a.seed;
   opt.cut = !a.noCut;

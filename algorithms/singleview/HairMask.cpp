@@ -220,13 +220,16 @@ Photo hairTrimap(int width, int height, const HairMaskPriors& p, const HairMaskO
   gc.setTo(label(TrimapLabel::ProbableBackground), outer);
   gc.setTo(label(TrimapLabel::ProbableHair), probable);
   if (p.roughMask) {
+    // The rough mask's interior is definite hair, except where the standard head shows skin (a
+    // quick rough mask around the head covers the forehead and temples too).
     cv::Mat inner;
     cv::erode(probable, inner, ellipse(o.bandPx));
+    if (head) inner &= ~head->skin;
     gc.setTo(label(TrimapLabel::Hair), inner);
   }
   if (head) {
     // Skin of the standard head: probable background unless the hair is in front of it (H_c) or
-    // the user's rough mask says hair.
+    // the rough mask says probable hair.
     cv::Mat skin = head->skin.clone();
     if (!fromHair.empty()) skin &= ~fromHair;
     if (p.roughMask) skin &= ~probable;

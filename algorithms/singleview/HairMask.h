@@ -7,8 +7,9 @@
 //   else definite background.
 // - automaticHairMask: the trimap of everything the pipeline knows (hairTrimap), from weakest to
 //   strongest: probable hair where the combined hairstyle H_c projects in view (points hidden behind
-//   the aligned standard head dropped) or the user's rough mask, and where the head's scalp is in
-//   view; a band of bandPx around it probable background; the rest definite background; the
+//   the aligned standard head dropped) and where the head's scalp is in view, or else the user's
+//   rough mask (its interior eroded by bandPx definite hair where the head shows no skin); a band
+//   of bandPx around it probable background; the rest definite background; the
 //   standard head's visible skin (scalpWeight < 0.5: forehead, ears, neck) probable background
 //   unless H_c covers it; the face core (skin in front, below the brows and above the chin, within
 //   faceCoreHalfWidthMm of the midline, head-local mm) and the detected face box below the eyes and

@@ -87,7 +87,9 @@ Camera resolveCamera(const SingleViewInputs& in, const SingleViewOptions& o, std
                        " but the photo is " + std::to_string(in.photo.width) + "x" + std::to_string(in.photo.height));
     return c;
   }
-  HeadAlignment a = alignHeadAutomatic(in.photo, o.alignment);
+  if (in.alignment && (in.alignment->camera.width != in.photo.width || in.alignment->camera.height != in.photo.height))
+    throw InputError("head alignment: it was made for another photo size");
+  const HeadAlignment a = in.alignment ? *in.alignment : alignHeadAutomatic(in.photo, o.alignment);
   if (alignment) *alignment = a;
   return a.camera;
 }

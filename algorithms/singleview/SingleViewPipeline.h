@@ -44,6 +44,7 @@ struct SingleViewInputs {
   Photo photo;                                  // the reference photo (RGB)
   std::vector<Stroke2D> strokes;                // guide strokes, root -> tip (other kinds are ignored)
   std::optional<Camera> camera;                 // manual camera; empty = automatic head alignment
+  std::optional<HeadAlignment> alignment;       // automatic alignment done beforehand (used when camera is empty)
   Photo mask;                                   // user hair mask (1 channel); empty = none
   Photo roughMask;                              // rough mask refined by GrabCut (used when mask is empty)
   const HairstyleDatabase* database = nullptr;  // required

@@ -211,16 +211,30 @@ TEST(RealPhoto, AutomaticAlignmentFindsHerEyesAndHead) {
               e.top, ref.hairTop, ref.fringe, e.left, e.right, ref.hairLeft, ref.hairRight, e.faceLeft, e.faceRight,
               ref.faceLeft, ref.faceRight, e.chin, ref.chin);
   {
+    // The standard head's silhouette (cyan), its hairline (scalp boundary, yellow), the eyes used
+    // (red) and the hand-measured ones (green), the detected face box (red).
     cv::Mat img = toBgr(astronaut());
+    const HeadDepthMap depth = renderHeadDepth(defaultHead(), a.camera);
+    cv::Mat sil(512, 512, CV_8UC1, cv::Scalar(0)), scalp(512, 512, CV_8UC1, cv::Scalar(0));
+    for (int y = 0; y < 512; ++y)
+      for (int x = 0; x < 512; ++x) sil.at<std::uint8_t>(y, x) = std::isfinite(depth.at(x, y)) ? 255 : 0;
     const TriangleMesh& mesh = defaultHead().mesh;
     for (const auto& f : mesh.faces) {
-      Eigen::Vector2d p[3];
-      bool ok = true;
-      for (int k = 0; k < 3; ++k) ok = ok && a.camera.project(mesh.vertices[f[k]].cast<double>(), p[k]);
-      if (!ok || mesh.vertices[f[0]].z() < 0 || (&f - mesh.faces.data()) % 7) continue;
-      for (int k = 0; k < 3; ++k)
-        cv::line(img, cv::Point2d(p[k].x(), p[k].y()), cv::Point2d(p[(k + 1) % 3].x(), p[(k + 1) % 3].y()),
-                 cv::Scalar(255, 200, 0), 1, cv::LINE_AA);
+      if (!defaultHead().isScalpFace(int(&f - mesh.faces.data()))) continue;
+      std::vector<cv::Point> tri;
+      bool visible = true;
+      for (int k = 0; k < 3; ++k) {
+        Eigen::Vector2d px;
+        visible = visible && a.camera.project(mesh.vertices[f[k]].cast<double>(), px) &&
+                  !depth.occluded(a.camera, mesh.vertices[f[k]], 2.f);
+        tri.emplace_back(int(std::lround(px.x())), int(std::lround(px.y())));
+      }
+      if (visible) cv::fillConvexPoly(scalp, tri, cv::Scalar(255));
+    }
+    for (const auto& [m, colour] : {std::pair{sil, cv::Scalar(255, 255, 0)}, std::pair{scalp, cv::Scalar(0, 255, 255)}}) {
+      std::vector<std::vector<cv::Point>> contours;
+      cv::findContours(m.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+      cv::drawContours(img, contours, -1, colour, 1, cv::LINE_AA);
     }
     for (const auto& eye : {a.leftEye, a.rightEye}) cv::circle(img, cv::Point2d(eye.x(), eye.y()), 3, cv::Scalar(0, 0, 255), -1);
     for (const auto& eye : {ref.leftEye, ref.rightEye}) cv::circle(img, cv::Point2d(eye.x(), eye.y()), 2, cv::Scalar(0, 255, 0), -1);
@@ -321,6 +335,40 @@ TEST(RealPhoto, OrientationConfidenceIsHighOnHairLowOnSkinAndBackdrop) {
     if (!ref.pixels[i]) {
       ASSERT_EQ(masked.confidence[i], 0.f);
     }
+}
+
+TEST(RealPhoto, RoughMaskIsRefinedWithTheHeadAndTheStrokes) {
+  // A quick rough mask a user might paint: an ellipse around her whole head, face included.
+  cv::Mat roughMat = cv::Mat::zeros(512, 512, CV_8UC1);
+  cv::ellipse(roughMat, cv::Point(228, 78), cv::Size(88, 72), 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  Photo rough = Photo::blank(512, 512, 1, 0);
+  std::memcpy(rough.pixels.data(), roughMat.data, rough.pixels.size());
+  rough.path = "rough.png";
+  const HeadAlignment a = alignHeadAutomatic(astronaut(), HeadAlignmentOptions{});
+  const Photo before = refineHairMask(astronaut(), rough, HairMaskOptions{});
+  HairMaskPriors priors;
+  priors.camera = &a.camera;
+  priors.head = &defaultHead();
+  priors.roughMask = &rough;
+  priors.strokes = strokes();
+  priors.eyes = {a.leftEye, a.rightEye};
+  priors.faceBox = a.face;
+  Photo trimap;
+  const Photo after = automaticHairMask(astronaut(), priors, HairMaskOptions{}, &trimap);
+  const double iouBefore = maskIoU(before, referenceMask()), iouAfter = maskIoU(after, referenceMask());
+  std::printf("rough ellipse: GrabCut of the rough mask alone IoU %.3f, with head and strokes %.3f\n", iouBefore, iouAfter);
+  if (std::getenv("HAIRDIG_PHOTO_DEBUG_DIR")) {
+    writeDebug("rough_before.png", maskOverlay(astronaut(), before, cv::Scalar(0, 0, 255)));
+    writeDebug("rough_after.png", maskOverlay(astronaut(), after, cv::Scalar(0, 0, 255)));
+  }
+  // Every trimap label is a GrabCut label; strokes are definite hair, the eyes definite background.
+  for (std::uint8_t v : trimap.pixels) ASSERT_LE(v, 3);
+  for (const Stroke2D& st : strokes())
+    for (const auto& p : st.points)
+      EXPECT_EQ(trimap.row(int(std::lround(p.y())))[int(std::lround(p.x()))], std::uint8_t(TrimapLabel::Hair));
+  EXPECT_EQ(trimap.row(int(a.leftEye.y()))[int(a.leftEye.x())], std::uint8_t(TrimapLabel::Background));
+  EXPECT_GT(iouAfter, iouBefore + 0.1);
+  EXPECT_GT(iouAfter, 0.8);
 }
 
 TEST(RealPhoto, WholePipelineOnTheAstronaut) {
