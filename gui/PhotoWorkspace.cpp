@@ -904,7 +904,9 @@ bool PhotoWorkspace::alignAutomatically() {
   auto found = std::make_shared<HeadAlignment>();
   return window_.jobs()->start(
       "detecting the face", [p, found](Progress&) { *found = alignHeadAutomatic(p->photo(), HeadAlignmentOptions{}); },
-      [this, found] {
+      [this, p, found] {
+        detectedFace_ = found;
+        detectedFaceImage_ = p->image;
         pushCamera(found->camera, "Align head automatically");
         // A portrait shows much more than the head: zoom onto it for drawing strokes (F shows
         // the whole photo again), unless the user has zoomed already.
@@ -937,13 +939,29 @@ bool PhotoWorkspace::estimateMask() {
   }
   const Camera cam = currentCamera();
   auto mask = std::make_shared<Photo>();
+  // Everything known about where the hair is: H_c's visible projection, the aligned head's skin
+  // and face, the detected eyes and face box (while the camera is the detected one) and the strokes.
+  auto face = detectedFace_;
+  const bool faceStillApplies = face && face->eyesDetected && detectedFaceImage_ == p->image && face->camera.K() == cam.K() &&
+                                face->camera.R == cam.R && face->camera.t == cam.t;
+  if (!faceStillApplies) face.reset();
+  auto head = standardHead_;
+  std::vector<Stroke2D> strokes = guideStrokesOfCurrentPhoto();
   return window_.jobs()->start(
       "estimating the hair mask (GrabCut)",
-      [p, hair, cam, mask](Progress& prog) {
-        prog.report(0.1, "projecting the combined hairstyle");
-        const Photo rough = projectedHairMask(*hair, cam, 4);
+      [p, hair, cam, mask, face, head, strokes](Progress& prog) {
+        prog.report(0.1, "hair trimap from the head, the strokes and the combined hairstyle");
+        HairMaskPriors priors;
+        priors.camera = &cam;
+        priors.head = head.get();
+        priors.hair = hair.get();
+        priors.strokes = strokes;
+        if (face) {
+          priors.eyes = {face->leftEye, face->rightEye};
+          priors.faceBox = face->face;
+        }
         prog.report(0.3, "GrabCut");
-        *mask = refineHairMask(p->photo(), rough, HairMaskOptions{});
+        *mask = automaticHairMask(p->photo(), priors, HairMaskOptions{});
       },
       [this, mask] {
         pushMask(*mask, "Estimate hair mask");

@@ -45,6 +45,7 @@ class QToolBar;
 namespace hairdig {
 
 class MainWindow;
+struct HeadAlignment;
 class StrokePanel;
 struct HeadDepthMap;
 
@@ -173,6 +174,10 @@ class PhotoWorkspace : public QObject {
   StrokeModelOptions modelOptions_;
   SyntheticPhotoOptions synthDefaults_;
   std::shared_ptr<const HeadModel> standardHead_;
+  // The last automatic alignment and the pixels it was found on: its eyes and face box tell
+  // Estimate mask where the face is while the camera is still the detected one.
+  std::shared_ptr<const HeadAlignment> detectedFace_;
+  std::shared_ptr<const Photo> detectedFaceImage_;
   const HeadModel* wireframeHead_ = nullptr;
   HeadWireframe wireframe_;
 

@@ -7,6 +7,7 @@
 // A small in-memory database (three presets + mirrors) keeps it fast; the default one is never built.
 #include "GuiTestSupport.h"
 
+#include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HeadAlignment.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -289,6 +290,25 @@ class PhotoWorkflowTest : public QObject {
     qInfo("real photo: %zu strands, %.1f %% of the points over her head, top at y = %.1f px", hair.strandCount(), 100 * insideFraction, top);
     QVERIFY2(insideFraction > 0.8, qPrintable(QString("%1 % of the points over her head").arg(100 * insideFraction)));
     QVERIFY2(std::abs(top - 15) < 15, qPrintable(QString("top of the hairstyle at y = %1 px").arg(top)));
+
+    // Estimate mask: the automatic mask keeps her hair and leaves her face out (hand-picked pixels
+    // of the 512 image: hair above the fringe and at both sides, skin of the forehead, between
+    // the eyes, the cheeks, the chin).
+    QVERIFY(ws->estimateMask());
+    QVERIFY(waitForJob(w));
+    QCoreApplication::processEvents();
+    QCOMPARE(undo->count(), startSteps + 2 + int(strokes.size()));
+    {
+      const Layer* m = w.document().find(ws->maskLayer());
+      QVERIFY(m && m->get<CameraPhoto>());
+      const Photo& mask = m->get<CameraPhoto>()->photo();
+      auto at = [&](int x, int y) { return int(mask.row(int(y * scale))[int(x * scale) * mask.channels]); };
+      for (auto [x, y] : std::vector<std::pair<int, int>>{{225, 35}, {175, 70}, {290, 80}, {160, 100}})
+        QVERIFY2(at(x, y) > 127, qPrintable(QString("hair pixel (%1, %2) left out of the mask").arg(x).arg(y)));
+      for (auto [x, y] : std::vector<std::pair<int, int>>{{225, 88}, {224, 102}, {200, 135}, {250, 135}, {225, 170}})
+        QVERIFY2(at(x, y) <= 127, qPrintable(QString("skin pixel (%1, %2) in the mask").arg(x).arg(y)));
+      qInfo("estimated mask: %.1f %% of the photo", 100 * maskCoverage(mask));
+    }
 
     ws->setTool(PhotoCanvas::Tool::Align);
     w.viewport()->setViewPreset(ViewPreset::Front);
