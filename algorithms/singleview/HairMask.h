@@ -11,8 +11,9 @@
 //   rough mask (its interior eroded by bandPx definite hair where the head shows no skin); a band
 //   of bandPx around it probable background; the rest definite background; the
 //   standard head's visible skin (scalpWeight < 0.5: forehead, ears, neck) probable background
-//   unless H_c covers it; the face core (skin in front, below the brows and above the chin, within
-//   faceCoreHalfWidthMm of the midline, head-local mm) and the detected face box below the eyes and
+//   (inside a rough mask: probable hair); the face core (skin in front, below the brows and above the chin, within
+//   faceCoreHalfWidthMm of the midline, head-local mm, and facing the camera: not in profiles,
+//   where hair may hang in front of the cheek) and the detected face box below the eyes and
 //   the eyes definite background; the guide strokes definite hair (last: the user's word wins).
 //   After GrabCut only the connected hair regions that touch a stroke are kept (all regions of at
 //   least 2 % of the largest without strokes).
@@ -41,6 +42,7 @@ struct HairMaskOptions {
   float faceCoreBottomMm = -125.f;   // ... above this head-local y (mm; the chin is at y ~ -120)
   float faceCoreHalfWidthMm = 46.f;  // ... within this head-local |x| (mm; the eyes are at +-32)
   float faceCoreFrontMm = 30.f;      // ... in front of this head-local z (mm; the face is at z ~ 90)
+  float faceCoreMinFacing = 0.5f;    // ... and facing the camera: cos(normal, direction to the camera) above this
   float eyeRadiusFraction = 0.3f;    // detected eyes: definite background disc, radius x eye distance
 };
 
