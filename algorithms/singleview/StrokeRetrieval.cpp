@@ -72,6 +72,12 @@ std::vector<Eigen::Vector2f> strokeTangents(std::span<const Eigen::Vector2f> u) 
   return t;
 }
 
+// Whether a projected strand vertex enters the reverse sum: every vertex, or (reverseInsideImage)
+// only those inside the photo.
+inline bool countsInReverse(const Eigen::Vector2f& p, const StrokeRetrievalOptions& o, const Eigen::Vector2f& size) {
+  return !o.reverseInsideImage || (p.x() >= 0 && p.y() >= 0 && p.x() <= size.x() && p.y() <= size.y());
+}
+
 // Atomic min on a float bound.
 void lowerBound(std::atomic<float>& bound, float v) {
   float cur = bound.load(std::memory_order_relaxed);
@@ -139,14 +145,16 @@ double strokeStrandDistance(std::span<const Eigen::Vector2f> u, std::span<const 
 }
 
 double strokeMatchCost(std::span<const Eigen::Vector2f> u, std::span<const Eigen::Vector2f> s,
-                       const StrokeRetrievalOptions& o) {
+                       const StrokeRetrievalOptions& o, const Eigen::Vector2f& imageSize) {
   double d = 0;
   const std::vector<Eigen::Vector2f> t = strokeTangents(u);
   for (std::size_t i = 0; i < u.size(); ++i) d += orientedDistance(u[i], t[i], s, o.pointToSegment, o.orientationWeightPx);
   if (o.reverseWeight > 0 && !s.empty()) {
     double r = 0;
-    for (const auto& p : s) r += minDistance(p, u, o.pointToSegment);
-    d += double(o.reverseWeight) * double(u.size()) / double(s.size()) * r;
+    std::size_t n = 0;
+    for (const auto& p : s)
+      if (countsInReverse(p, o, imageSize)) r += minDistance(p, u, o.pointToSegment), ++n;
+    if (n) d += double(o.reverseWeight) * double(u.size()) / double(n) * r;
   }
   return d;
 }
@@ -162,6 +170,7 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
   const auto& boxes = pd.boxes[e];
   RetrievalMatch best;
   const std::vector<Eigen::Vector2f> tangents = strokeTangents(u);
+  const Eigen::Vector2f imageSize(float(pd.camera.width), float(pd.camera.height));
   for (std::size_t s = 0; s < h.strandCount(); s += step) {
     const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
     float lb = 0;
@@ -179,8 +188,12 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
     }
     if (pruned) continue;
     if (o.reverseWeight > 0 && !sp.empty()) {
-      const float scale = o.reverseWeight * float(u.size()) / float(sp.size());
+      std::size_t n = 0;
+      for (const auto& p : sp) n += countsInReverse(p, o, imageSize);
+      const float scale = n ? o.reverseWeight * float(u.size()) / float(n) : 0.f;
       for (const auto& p : sp) {
+        if (!n) break;
+        if (!countsInReverse(p, o, imageSize)) continue;
         sum += scale * minDistance(p, u, o.pointToSegment);
         if (sum > limit) {
           pruned = true;
@@ -333,7 +346,8 @@ double exampleStrokeCost(const Hairstyle& h, const Camera& camera, const Stroke2
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t s = 0; s < h.strandCount(); ++s)
     if (h.strandSize(s) > 0)
-      best = std::min(best, strokeMatchCost(u, {pts.data() + h.strandBegin(s), h.strandSize(s)}, o));
+      best = std::min(best, strokeMatchCost(u, {pts.data() + h.strandBegin(s), h.strandSize(s)}, o,
+                                            Eigen::Vector2f(float(camera.width), float(camera.height))));
   return best;
 }
 

@@ -34,6 +34,10 @@ struct StrokeRetrievalOptions {
   int strokeSamples = 16;       // samples of the stroke in Eq. 5.1 (>= 2)
   bool pointToSegment = true;   // distance to the projected polyline (true) or to its vertices
   float reverseWeight = 1.f;    // weight of the strand-to-stroke sum (0 = Eq. 5.1 alone), see above
+  // The reverse sum runs over the strand vertices that project inside the photo only (mean over
+  // them): hair leaving the frame (long hair below the shoulders in a head-and-shoulders photo)
+  // cannot be traced, and the full sum ranks every example longer than the frame behind short ones.
+  bool reverseInsideImage = true;
   float orientationWeightPx = 0.f;  // px added per stroke sample times (1 - |cos|) to the nearest segment (0 = off)
   int prePassStep = 16;         // sparse pre-pass over every n-th strand for the pruning bound (<= 1 = off)
   // Consistent retrieval of several strokes (retrieveExamples, see above; 0 = every stroke on its own).
@@ -69,9 +73,12 @@ std::vector<Eigen::Vector2f> resampleStroke(const Stroke2D& stroke, int n);
 double strokeStrandDistance(std::span<const Eigen::Vector2f> strokeSamples, std::span<const Eigen::Vector2f> strand,
                             bool pointToSegment);
 
-// D'(U, S) of the header comment: Eq. 5.1 plus the weighted reverse sum (pixels).
+// D'(U, S) of the header comment: Eq. 5.1 plus the weighted reverse sum (pixels). With
+// reverseInsideImage only the strand vertices inside [0, imageSize] enter the reverse sum (its
+// mean over them).
 double strokeMatchCost(std::span<const Eigen::Vector2f> strokeSamples, std::span<const Eigen::Vector2f> strand,
-                       const StrokeRetrievalOptions& options);
+                       const StrokeRetrievalOptions& options,
+                       const Eigen::Vector2f& imageSize = Eigen::Vector2f::Constant(std::numeric_limits<float>::max()));
 
 // The best example for one stroke. Throws InputError for an empty stroke or database.
 RetrievalMatch retrieveExample(const ProjectedDatabase& projected, const Stroke2D& stroke,

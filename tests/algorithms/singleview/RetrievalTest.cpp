@@ -61,13 +61,30 @@ TEST(Retrieval, PruningMatchesBruteForce) {
   for (std::size_t e = 0; e < db.size(); ++e) {
     const Hairstyle& h = db.examples[e].strands;
     for (std::size_t s = 0; s < h.strandCount(); ++s) {
-      const double d = strokeMatchCost(u, {pd.points[e].data() + h.strandBegin(s), h.strandSize(s)}, o);
+      const double d = strokeMatchCost(u, {pd.points[e].data() + h.strandBegin(s), h.strandSize(s)}, o,
+                                       Eigen::Vector2f(float(cam.width), float(cam.height)));
       if (d < best) best = d, be = int(e), bs = int(s);
     }
   }
   EXPECT_EQ(m.example, be);
   EXPECT_EQ(m.strand, bs);
   EXPECT_NEAR(m.cost, best, 1e-3 * best + 1e-4);
+}
+
+// The reverse sum leaves out strand vertices outside the photo: a strand that follows the stroke
+// and continues past the image border costs what the part inside costs; a strand that leaves the
+// stroke inside the photo is still penalised.
+TEST(Retrieval, ReverseSumIgnoresVerticesOutsideThePhoto) {
+  std::vector<Eigen::Vector2f> u, leaving, astray;
+  for (int i = 0; i < 16; ++i) u.emplace_back(50.f, 40.f + 10.f * i);   // y 40..190 in a 100 x 195 photo
+  for (int i = 0; i < 24; ++i) leaving.emplace_back(50.f, 40.f + 10.f * i);   // to y = 270, past the border
+  for (int i = 0; i < 24; ++i) astray.emplace_back(50.f + (i > 15 ? 5.f * (i - 15) : 0.f), 40.f + 7.f * i);
+  const Eigen::Vector2f size(100.f, 195.f);
+  StrokeRetrievalOptions in, all;
+  all.reverseInsideImage = false;
+  EXPECT_LT(strokeMatchCost(u, leaving, in, size), 1e-3);
+  EXPECT_GT(strokeMatchCost(u, leaving, all, size), 16 * 10.0);
+  EXPECT_GT(strokeMatchCost(u, astray, in, size), 16 * 2.0);
 }
 
 TEST(Retrieval, StrokeStrandDistanceIsEquation51) {

@@ -104,6 +104,7 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "incompatibleCost") o.combination.incompatibleCost = v;
     else if (k == "voxelMm") o.combination.voxelMm = float(v);
     else if (k == "reverseWeight") o.retrieval.reverseWeight = float(v);
+    else if (k == "reverseInside") o.retrieval.reverseInsideImage = v != 0;
     else if (k == "alpha1") o.deformation.alpha1 = v;
     else if (k == "alpha2") o.deformation.alpha2 = v;
     else if (k == "iterations") o.deformation.iterations = int(v);
@@ -374,4 +375,96 @@ TEST(SingleViewAccuracy, DISABLED_CombinationProbe) {
                 "field . tangent %.2f\n",
                 l, db.examples[std::size_t(r.matches[l].example)].name.c_str(), r.combination.cellsPerLabel[l], label[l],
                 inLabelVolume[l], inCombined[l], label[l] ? agree[l] / double(label[l]) : 0.0);
+}
+
+// Orientation floor probe (development aid, disabled): per scene (HAIRDIG_SV_SCENES), the mean
+// 2-D orientation error against the truth render (supersample 1, the harness's reference) of the
+// photo's own orientation (supersample 2), of the photo's Gabor map, and of the truth orientation
+// smoothed in a (2r+1)^2 window (doubled-angle mean): how far from the per-pixel truth even a
+// perfect smooth estimate of the hair flow stays.
+TEST(SingleViewAccuracy, DISABLED_OrientationFloor) {
+  NullProgress np;
+  const std::set<int> only = selectedScenes();
+  const std::vector<Scene> scenes = heldOutScenes();
+  const std::vector<std::string> views = {"front", "right", "back"};
+  const int size = 768;
+  int run = 0;
+  for (const auto& sc : scenes)
+    for (const auto& view : views) {
+      ++run;
+      if (!only.empty() && !only.count(run)) continue;
+      HairstyleSynthOptions so;
+      so.preset = sc.preset;
+      so.seed = sc.seed;
+      const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
+      PhotoRenderOptions ro;
+      ro.camera = viewCamera(view, size, size);
+      const RenderedPhoto photo = renderPhoto(truth, defaultHead(), ro, np);
+      PhotoRenderOptions to;
+      to.camera = photo.camera;
+      to.supersample = 1;
+      const RenderedPhoto t = renderPhoto(truth, defaultHead(), to, np);
+      const OrientationMap map = computeOrientationMap(photo.image, &photo.hairMask, OrientationMap2DOptions{}, np);
+      auto error = [&](auto angleAt) {
+        double e = 0;
+        std::size_t n = 0;
+        for (int y = 0; y < size; ++y)
+          for (int x = 0; x < size; ++x)
+            if (t.hairMask.row(y)[x] && photo.hairMask.row(y)[x]) {
+              e += orientationAngleDifference(angleAt(x, y), t.orientation.angle[t.orientation.index(x, y)]);
+              ++n;
+            }
+        return n ? e / double(n) * 57.29578 : 90.0;
+      };
+      std::printf("%s %s: photo ss2 %.1f, Gabor map %.1f", sc.preset.c_str(), view.c_str(),
+                  error([&](int x, int y) { return photo.orientation.angle[photo.orientation.index(x, y)]; }),
+                  error([&](int x, int y) { return map.angle[map.index(x, y)]; }));
+      for (int r : {1, 2, 4, 8}) {
+        auto smoothed = [&](int x, int y) {
+          double c = 0, s = 0;
+          for (int dy = -r; dy <= r; ++dy)
+            for (int dx = -r; dx <= r; ++dx) {
+              const int u = x + dx, v = y + dy;
+              if (u < 0 || v < 0 || u >= size || v >= size || !t.hairMask.row(v)[u]) continue;
+              const float a = t.orientation.angle[t.orientation.index(u, v)];
+              c += std::cos(2 * a);
+              s += std::sin(2 * a);
+            }
+          double a = 0.5 * std::atan2(s, c);
+          if (a < 0) a += 3.14159265358979323846;
+          return float(a);
+        };
+        std::printf(", truth smoothed r=%d %.1f", r, error(smoothed));
+      }
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+}
+
+// Database example probe (development aid, disabled): for the default-database styles given by
+// index in HAIRDIG_SV_EXAMPLES, the overlay of the synthesised source (red) and the stored,
+// regrown example (green) from HAIRDIG_SV_VIEW (front), written to HAIRDIG_SV_DUMP, and the IoU.
+TEST(SingleViewAccuracy, DISABLED_DatabaseExampleProbe) {
+  const char* env = std::getenv("HAIRDIG_SV_CACHE");
+  const char* dump = std::getenv("HAIRDIG_SV_DUMP");
+  const char* list = std::getenv("HAIRDIG_SV_EXAMPLES");
+  if (!dump || !list) GTEST_SKIP() << "HAIRDIG_SV_DUMP and HAIRDIG_SV_EXAMPLES not set";
+  const std::string view = std::getenv("HAIRDIG_SV_VIEW") ? std::getenv("HAIRDIG_SV_VIEW") : "front";
+  NullProgress np;
+  const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
+  const auto styles = defaultDatabaseStyles();
+  std::istringstream in(list);
+  for (std::size_t i; in >> i;) {
+    ASSERT_LT(i, styles.size());
+    const Hairstyle source = synthesizeHairstyle(defaultHead(), styles[i], np);
+    PhotoRenderOptions to;
+    to.camera = viewCamera(view, 768, 768);
+    to.supersample = 1;
+    const RenderedPhoto t = renderPhoto(source, defaultHead(), to, np);
+    const SingleViewScores s = scoreSingleView(db.examples[i].strands, t, source, to.camera, defaultHead(), np);
+    std::printf("%s: IoU %.3f ori %.1f F1 %.3f P %.3f R %.3f\n", db.examples[i].name.c_str(), s.silhouetteIoU,
+                s.orientationErrorDeg, s.f1, s.precision, s.recall);
+    dumpOverlay(std::string(dump) + "/example-" + db.examples[i].name + "-" + view + ".png", t.hairMask,
+                db.examples[i].strands, to.camera);
+  }
 }
