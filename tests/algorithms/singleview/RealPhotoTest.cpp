@@ -3,7 +3,8 @@
 // hand-annotated reference (eye centres, hair/face extents, hair outline polygon), a cat (no human
 // face) and the greyscale "cameraman" (a three-quarter profile). Asserts: automatic alignment puts
 // the standard head's eyes and outline where hers are; the automatic hair mask (no --mask)
-// matches the reference outline and keeps off her face; strands are rooted on the scalp; the
+// matches the reference outline and keeps off her face, and a rough ellipse around her head is
+// refined with the head and the strokes far better than alone; strands are rooted on the scalp; the
 // rendered result covers her hair and follows the photo's orientation map; no face = a clear
 // message naming the file. HAIRDIG_PHOTO_DEBUG_DIR=<dir> writes overlays (alignment, masks,
 // orientation map, result) to look at.
