@@ -39,7 +39,7 @@ struct SingleViewArgs {
   std::size_t strands = 10000;
   std::uint64_t seed = 1;
   int traceStrokes = 0;
-  bool noCut = false, noDeform = false, noShapes = false;
+  bool noCut = false, noVolumeFit = false, noDeform = false, noShapes = false;
   ImportArgs import;
 };
 
@@ -116,6 +116,7 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
   opt.strands = a.strands;
   opt.seed = a.seed;
   opt.cut = !a.noCut;
+  opt.volumeFit = !a.noVolumeFit;
   opt.deform = !a.noDeform;
   opt.refineShapes = !a.noShapes;
   // Every pipeline stage becomes a report stage timed by the report's own clock.
@@ -137,6 +138,12 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     if (name == "deformation") s.set("deformed", r.deformedStrands);
     if (name == "strand shapes") s.set("clusters", r.shapeStats.clusters).set("helix_rms_px", r.shapeStats.meanHelixRmsPx);
     if (name == "hair mask") s.set("source", r.maskSource);
+    if (name == "volume fit")
+      s.set("sectors_expanded", r.volumeFit.sectorsExpanded)
+          .set("mean_offset_mm", r.volumeFit.meanOffsetMm)
+          .set("max_offset_mm", r.volumeFit.maxOffsetMm)
+          .set("silhouette_iou_before", r.volumeFit.silhouetteIoUBefore)
+          .set("silhouette_iou_after", r.volumeFit.silhouetteIoUAfter);
     stage.reset();
   };
   const SingleViewResult r = runSingleView(in, opt, ctx.progress);
@@ -225,6 +232,8 @@ void addSingleViewCommand(std::vector<CommandDef>& table) {
                      sub.add_option("--truth", a->truth, "ground-truth strands: print scores against them (synthetic tests)")
                          ->check(CLI::ExistingFile);
                      sub.add_flag("--no-cut", a->noCut, "skip cutting to the mask");
+                     sub.add_flag("--no-volume-fit", a->noVolumeFit,
+                                  "skip moving the combined hairstyle outward to the mask's silhouette before cutting");
                      sub.add_flag("--no-deform", a->noDeform, "skip the 2-D orientation deformation (Eq. 5.6)");
                      sub.add_flag("--no-shapes", a->noShapes, "skip helix fitting, ICP and skinning");
                      addImportOptions(sub, a->import);

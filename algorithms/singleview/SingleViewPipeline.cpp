@@ -252,6 +252,14 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     }
   }
   progress.checkCancelled();
+  if (o.volumeFit) {
+    StageTimer t(r, in.stageHook, "volume fit");
+    progress.report(0.37, "fitting the hair volume to the mask");
+    r.fitted = fitVolumeToSilhouette(r.combined, r.hairMask, r.camera, head, o.volume, &r.volumeFit);
+  } else {
+    r.fitted = r.combined;
+  }
+  progress.checkCancelled();
   {
     StageTimer t(r, in.stageHook, "orientation map");
     SubProgress sp(progress, 0.38, 0.45, "orientation map");
@@ -262,10 +270,10 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     StageTimer t(r, in.stageHook, "cutting");
     progress.report(0.45, "cutting to the mask");
     if (o.cut) {
-      r.cut = cutStrands(r.combined, r.hairMask, r.camera, &headDepth, o.cutting, &r.cutStats);
+      r.cut = cutStrands(r.fitted, r.hairMask, r.camera, &headDepth, o.cutting, &r.cutStats);
       if (r.cut.empty()) throwInputError(photoName, "no strand of the combined hairstyle lies inside the hair mask");
     } else {
-      r.cut = r.combined;
+      r.cut = r.fitted;
     }
   }
   r.strands = r.cut;

@@ -3,7 +3,9 @@
 //   Eq. 5.1-5.2) -> combination of the retrieved examples by alpha-expansion (5.3.2, Eq. 5.3-5.5)
 //   -> the combined hairstyle H_c grown from the scalp -> hair mask (user, or automaticHairMask:
 //   GrabCut from a rough one or from H_c's visible projection, with the aligned head's face as
-//   background and the strokes as definite hair) -> cutting to the mask (5.3.3) -> 2-D orientation map
+//   background and the strokes as definite hair) -> fitting H_c's volume to the mask's silhouette
+//   (SilhouetteVolumeFit, beyond the thesis: strands moved outward where the mask extends beyond
+//   them) -> cutting to the mask (5.3.3) -> 2-D orientation map
 //   (5.4.1) -> deformation of the visible strands (Eq. 5.6) -> piecewise-helix depth, k-means,
 //   non-rigid ICP and skinning (5.4.2-5.4.3).
 // Every stage is a function of its own header (the GUI calls them one by one); runSingleView
@@ -15,6 +17,7 @@
 #include "algorithms/singleview/HairstyleDatabase.h"
 #include "algorithms/singleview/HeadAlignment.h"
 #include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/singleview/SilhouetteVolumeFit.h"
 #include "algorithms/singleview/StrandCutter.h"
 #include "algorithms/singleview/StrandDeformation2D.h"
 #include "algorithms/singleview/StrandShapeRefinement.h"
@@ -62,6 +65,8 @@ struct SingleViewOptions {
   StrandGrowerOptions growth;                   // H_c growth (1 mm steps, 100 points per strand)
   HairMaskOptions mask;
   OrientationMap2DOptions orientation;
+  bool volumeFit = true;                        // move H_c outward to the mask's silhouette before cutting (SilhouetteVolumeFit)
+  SilhouetteVolumeFitOptions volume;
   bool cut = true;                              // 5.3.3 cutting to the mask
   StrandCutterOptions cutting;
   bool deform = true;                           // 5.4.1 Eq. 5.6
@@ -89,6 +94,8 @@ struct SingleViewResult {
   std::string maskSource;                       // "user", "grabcut from the rough mask, head and strokes",
                                                 // "grabcut from the combined hairstyle, head and strokes"
   OrientationMap orientation;
+  Hairstyle fitted;                             // H_c after the volume fit (= combined when off)
+  SilhouetteVolumeFitStats volumeFit;
   Hairstyle cut;                                // after cutting
   CutStats cutStats;
   std::size_t deformedStrands = 0;

@@ -417,16 +417,16 @@ TEST(RealPhoto, WholePipelineOnTheAstronaut) {
       ++n;
     }
   const double orientationErr = weight > 0 ? agree / weight : 90, orientationErrU = n ? agreeUnweighted / double(n) : 90;
-  const double combinedErr = orientationError(r.combined, r);
+  const double combinedErr = orientationError(r.combined, r), cutErr = orientationError(r.cut, r);
   std::printf("pipeline %.1f s; mask IoU %.3f (old default %.3f), face pixels marked hair %.3f; rooted %.3f; "
-              "result IoU %.3f, inside the reference %.3f; orientation error %.1f deg (confidence-weighted; H_c %.1f), %.1f deg (plain) over %zu px\n",
+              "result IoU %.3f, inside the reference %.3f; orientation error %.1f deg (confidence-weighted; H_c %.1f, cut %.1f), %.1f deg (plain) over %zu px\n",
               run.seconds, maskIoU_, oldIoU, double(faceHair) / double(facePixels), rootedFraction, resultIoU, resultPrecision,
-              orientationErr, combinedErr, orientationErrU, n);
+              orientationErr, combinedErr, cutErr, orientationErrU, n);
   for (const auto& st : r.stages) std::printf("  %s %.2f s\n", st.name.c_str(), st.seconds);
 
   if (std::getenv("HAIRDIG_PHOTO_DEBUG_DIR")) {
     // Silhouette and orientation of each stage's strands.
-    for (const auto& [name, hair] : {std::pair{"combined", &r.combined}, std::pair{"cut", &r.cut},
+    for (const auto& [name, hair] : {std::pair{"combined", &r.combined}, std::pair{"fitted", &r.fitted}, std::pair{"cut", &r.cut},
                                      std::pair{"deformed", &r.deformed}, std::pair{"final", &r.strands}}) {
       Photo sil;
       const double e = orientationError(*hair, r, &sil);
@@ -473,14 +473,17 @@ TEST(RealPhoto, WholePipelineOnTheAstronaut) {
   EXPECT_GT(maskIoU_, oldIoU + 0.25);
   EXPECT_LT(double(faceHair) / double(facePixels), 0.02);
   EXPECT_GT(rootedFraction, 0.95);
-  // The result stays inside her hair (0.977 of its pixels) but covers only part of it: IoU 0.33
-  // (0.42 with the default database and 10 000 strands). No database style has her volume (her
-  // hair stands ~30 mm off the standard scalp) or a fringe over the forehead, and cutting only
-  // removes hair, so IoU >= 0.75 is out of reach for this photo; the bound guards what is reached.
+  // The result stays inside her hair. Without the volume fit (SilhouetteVolumeFit, --no-volume-fit)
+  // it covered only part of it: IoU 0.33 (0.42 with the default database and 10 000 strands), 0.977
+  // inside, as no database style has her volume (her hair stands ~30 mm off the standard scalp).
+  // Moving H_c outward to the mask's silhouette before the cut: IoU 0.583 (0.564+ with the default
+  // database), 0.988 inside. What is left is mostly the fringe over her forehead (inside the
+  // outline, which moving outward cannot reach), so IoU >= 0.75 is still out of reach here.
   EXPECT_GT(resultPrecision, 0.93);
-  EXPECT_GT(resultIoU, 0.3);
-  // Orientation: 34.0 deg confidence-weighted error against the photo's map (38.1 for H_c before
-  // the deformation of Eq. 5.6; a random field scores 45). The deformation must move toward the photo.
-  EXPECT_LT(orientationErr, 38.0);
-  EXPECT_LT(orientationErr, combinedErr - 1.0);
+  EXPECT_GT(resultIoU, 0.52);
+  // Orientation: 37.2 deg confidence-weighted error against the photo's map (40.4 for the fitted
+  // and cut H_c before the deformation of Eq. 5.6, 38.1 for H_c itself over its smaller area; a
+  // random field scores 45). The deformation must move toward the photo.
+  EXPECT_LT(orientationErr, 38.5);
+  EXPECT_LT(orientationErr, cutErr - 1.0);
 }
