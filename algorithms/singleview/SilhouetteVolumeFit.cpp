@@ -78,9 +78,8 @@ class SectorGeometry {
   std::vector<float> radius_;
 };
 
-cv::Mat rasterise(const Hairstyle& hair, const Camera& camera, int lineWidth) {
-  cv::Mat m(camera.height, camera.width, CV_8UC1, cv::Scalar(0));
-  for (std::size_t s = 0; s < hair.strandCount(); ++s) {
+void rasteriseRange(const Hairstyle& hair, const Camera& camera, int lineWidth, std::size_t from, std::size_t to, cv::Mat& m) {
+  for (std::size_t s = from; s < to; ++s) {
     const auto pts = hair.strand(s);
     Eigen::Vector2d a, b;
     bool okA = !pts.empty() && camera.project(pts[0].cast<double>(), a);
@@ -94,6 +93,19 @@ cv::Mat rasterise(const Hairstyle& hair, const Camera& camera, int lineWidth) {
       okA = okB;
     }
   }
+}
+
+// The projection of every strand segment (0/255); chunks are drawn in parallel and OR-ed (order-free).
+cv::Mat rasterise(const Hairstyle& hair, const Camera& camera, int lineWidth) {
+  constexpr std::size_t kChunks = 8;
+  std::vector<cv::Mat> parts(kChunks);
+  const std::size_t n = hair.strandCount();
+  tbb::parallel_for(std::size_t(0), kChunks, [&](std::size_t c) {
+    parts[c] = cv::Mat(camera.height, camera.width, CV_8UC1, cv::Scalar(0));
+    rasteriseRange(hair, camera, lineWidth, n * c / kChunks, n * (c + 1) / kChunks, parts[c]);
+  });
+  cv::Mat m = parts[0];
+  for (std::size_t c = 1; c < kChunks; ++c) cv::bitwise_or(m, parts[c], m);
   return m;
 }
 

@@ -476,14 +476,13 @@ TEST(RealPhoto, WholePipelineOnTheAstronaut) {
   // The result stays inside her hair. Without the volume fit (SilhouetteVolumeFit, --no-volume-fit)
   // it covered only part of it: IoU 0.33 (0.42 with the default database and 10 000 strands), 0.977
   // inside, as no database style has her volume (her hair stands ~30 mm off the standard scalp).
-  // Moving H_c outward to the mask's silhouette before the cut: IoU 0.583 (0.564+ with the default
-  // database), 0.988 inside. What is left is mostly the fringe over her forehead (inside the
+  // Moving H_c outward to the mask's silhouette before the cut: IoU 0.578 (0.608 with the default
+  // database), 0.988 inside (0.974). What is left is mostly the fringe over her forehead (inside the
   // outline, which moving outward cannot reach), so IoU >= 0.75 is still out of reach here.
   EXPECT_GT(resultPrecision, 0.93);
   EXPECT_GT(resultIoU, 0.52);
-  // Orientation: 37.2 deg confidence-weighted error against the photo's map (40.4 for the fitted
-  // and cut H_c before the deformation of Eq. 5.6, 38.1 for H_c itself over its smaller area; a
-  // random field scores 45). The deformation must move toward the photo.
+  // Orientation: 33.9 deg confidence-weighted error against the photo's map (36.6 for the fitted
+  // and cut H_c before the deformation of Eq. 5.6, 38.1 for H_c itself; a random field scores 45). The deformation must move toward the photo.
   EXPECT_LT(orientationErr, 38.5);
   EXPECT_LT(orientationErr, cutErr - 1.0);
 }
