@@ -305,7 +305,7 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
       const std::size_t ks = std::size_t(k);
       if (maskR.radius[ks] < 0 || hairR.radius[ks] < 0 || maskR.border[ks] || hairR.border[ks]) continue;
       const float shortfall = maskR.radius[ks] - o.marginPx - hairR.radius[ks];
-      if (shortfall > 0) inc[ks] = float(shortfall * mmPerPx);
+      if (shortfall > (it == 0 ? o.minShortfallPx : 0.f)) inc[ks] = float(shortfall * mmPerPx);
     }
     const std::vector<float> sm = smoothCircular(inc, o.smoothingDeg / (360.f / float(nSec)));
     bool any = false;

@@ -40,6 +40,7 @@ struct SilhouetteVolumeFitOptions {
   float smoothingDeg = 9.f;       // Gaussian sigma of the offsets over sectors (degrees)
   float quantile = 0.97f;         // a sector's outer radius: this quantile of its pixels' radii (mask / projection)
   float marginPx = 1.f;           // the target radius stays this far inside the mask's (px; the cut tolerates 3 px)
+  float minShortfallPx = 3.f;     // sectors short of the target by less than this are left alone (px; retrieval noise)
   float maxOffsetMm = 45.f;       // largest total outward offset (mm)
   float rampMm = 25.f;            // the offset grows smoothly from 0 at the root to full at this arc length (mm)
   float radialPower = 4.f;        // a point moves by (its projected radius / its sector's outer radius)^radialPower
