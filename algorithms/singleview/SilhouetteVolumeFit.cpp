@@ -188,7 +188,7 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
   // Per point: its sector coordinate (from the original projection, -1 = unprojectable), its
   // arc-length ramp and its outward direction.
   const std::size_t nPts = hair.pointCount();
-  std::vector<float> secCoord(nPts, -1.f), ramp(nPts, 0.f), radius(nPts, 0.f);
+  std::vector<float> secCoord(nPts, -1.f), ramp(nPts, 0.f), radius(nPts, 0.f), sdf0(nPts, 0.f);
   std::vector<Vec3f> dir(nPts, Vec3f::Zero());
   const auto& P = hair.points();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, hair.strandCount()), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -197,6 +197,7 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
       for (std::size_t i = hair.strandBegin(s); i < hair.strandEnd(s); ++i) {
         if (i > hair.strandBegin(s)) arc += (P[i] - P[i - 1]).norm();
         ramp[i] = o.rampMm > 0 ? smoothstep01(arc / o.rampMm) : (i > hair.strandBegin(s) ? 1.f : 0.f);
+        sdf0[i] = sdf(P[i]);
         const Vec3f d = P[i] - c3;
         const float far = d.norm() - o.maxRadiusMm;
         if (far > 0) ramp[i] *= o.falloffMm > 0 ? 1 - smoothstep01(far / o.falloffMm) : 0.f;
@@ -240,8 +241,9 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
         std::size_t pushes = 0;
         bool moved = false;
         std::vector<Vec3f> pts(P.begin() + std::ptrdiff_t(b), P.begin() + std::ptrdiff_t(e));
-        auto guard = [&](Vec3f& q, const Vec3f& original) {
-          const float d0 = sdf(original), limit = std::min(o.clearanceMm, d0);
+        auto guard = [&](Vec3f& q, std::size_t idx) {
+          const Vec3f& original = P[idx];
+          const float limit = std::min(o.clearanceMm, sdf0[idx]);
           float d = sdf(q);
           if (d >= limit) return;
           for (int it = 0; it < 4 && d < limit; ++it) {
@@ -265,7 +267,7 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
           const float wr = R0 > 0 ? std::pow(std::clamp(radius[i] / R0, 0.f, 1.f), o.radialPower) : 1.f;
           if (wr * ramp[i] <= 0) continue;
           pts[i - b] = P[i] + ramp[i] * wr * off * dir[i];
-          guard(pts[i - b], P[i]);
+          guard(pts[i - b], i);
           moved = true;
         }
         if (moved && o.preserveLength && pts.size() >= 2) {
@@ -285,7 +287,7 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
               rs.front() = P[b];
               // The re-sampled points interpolate moved points: guard them again against the
               // original point of the same index.
-              for (std::size_t i = 1; i < rs.size(); ++i) guard(rs[i], P[b + i]);
+              for (std::size_t i = 1; i < rs.size(); ++i) guard(rs[i], b + i);
               pts = std::move(rs);
             }
           }
