@@ -63,7 +63,7 @@ struct SilhouetteVolumeFitStats {
   float maxOffsetMm = 0;              // largest sector offset (mm)
   std::size_t movedPoints = 0;        // points displaced by more than 0.1 mm
   std::size_t pushedOut = 0;          // moved points pushed back out of the head's clearance
-  double silhouetteIoUBefore = 0;     // IoU of the rasterised projection with the mask, before / after
+  double silhouetteIoUBefore = 0;     // IoU of the rasterised projection (hidden hair included) with the mask, before / after
   double silhouetteIoUAfter = 0;
   std::vector<float> sectorOffsetMm;  // final offset per sector (mm), sector k covers angles [k, k+1) * 360/sectors deg
 };
