@@ -476,8 +476,8 @@ TEST(RealPhoto, WholePipelineOnTheAstronaut) {
   // The result stays inside her hair. Without the volume fit (SilhouetteVolumeFit, --no-volume-fit)
   // it covered only part of it: IoU 0.33 (0.42 with the default database and 10 000 strands), 0.977
   // inside, as no database style has her volume (her hair stands ~30 mm off the standard scalp).
-  // Moving H_c outward to the mask's silhouette before the cut: IoU 0.578 (0.608 with the default
-  // database), 0.988 inside (0.974). What is left is mostly the fringe over her forehead (inside the
+  // Moving H_c outward to the mask's silhouette before the cut: IoU 0.579 (0.606 with the default
+  // database), 0.988 inside (0.975). What is left is mostly the fringe over her forehead (inside the
   // outline, which moving outward cannot reach), so IoU >= 0.75 is still out of reach here.
   EXPECT_GT(resultPrecision, 0.93);
   EXPECT_GT(resultIoU, 0.52);
