@@ -1,5 +1,6 @@
 // `hairdig single-view --photo p.png --strokes s.json [--camera cam.json | --align auto]
-// [--mask m.png | --rough-mask r.png] [--db db.hdb] [--strands 10000] --out DIR [--truth T]`:
+// [--mask m.png | --rough-mask r.png] [--db db.hdb] [--strands 10000] [--no-cut] [--no-volume-fit]
+// [--no-deform] [--no-shapes] --out DIR [--truth T]`:
 // chapter 5 (algorithms/singleview/SingleViewPipeline). Writes into DIR: strands.hair (final),
 // combined.hair (H_c), retrieved.json + retrieved_<k>.hair (the best example and strand per
 // stroke), labels.json (the combination's label grid), orientation.png (16-bit map) and
