@@ -120,6 +120,29 @@ void applyOptionOverrides(SingleViewOptions& o) {
   }
 }
 
+// A held-out scene from one view (size x size): its truth, the photo rendered of it and the truth
+// render at supersample 1 (the reference every probe scores against).
+struct RenderedScene {
+  Hairstyle truth;
+  RenderedPhoto photo, truthRender;
+};
+
+RenderedScene renderScene(const Scene& sc, const std::string& view, int size, Progress& np) {
+  RenderedScene scene;
+  HairstyleSynthOptions so;
+  so.preset = sc.preset;
+  so.seed = sc.seed;
+  scene.truth = synthesizeHairstyle(defaultHead(), so, np);
+  PhotoRenderOptions ro;
+  ro.camera = viewCamera(view, size, size);
+  scene.photo = renderPhoto(scene.truth, defaultHead(), ro, np);
+  PhotoRenderOptions to;
+  to.camera = scene.photo.camera;
+  to.supersample = 1;
+  scene.truthRender = renderPhoto(scene.truth, defaultHead(), to, np);
+  return scene;
+}
+
 }  // namespace
 
 // Environment: HAIRDIG_SV_DUMP=DIR writes per scene the truth/result silhouette overlays of the
@@ -141,17 +164,10 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
     for (const auto& view : views) {
       ++run;
       if (!only.empty() && !only.count(run)) continue;
-      HairstyleSynthOptions so;
-      so.preset = sc.preset;
-      so.seed = sc.seed;
-      const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
-      PhotoRenderOptions ro;
-      ro.camera = viewCamera(view, size, size);
-      const RenderedPhoto photo = renderPhoto(truth, defaultHead(), ro, np);
-      PhotoRenderOptions to;
-      to.camera = photo.camera;
-      to.supersample = 1;
-      const RenderedPhoto truthRender = renderPhoto(truth, defaultHead(), to, np);
+      const RenderedScene scene = renderScene(sc, view, size, np);
+      const Hairstyle& truth = scene.truth;
+      const RenderedPhoto& photo = scene.photo;
+      const RenderedPhoto& truthRender = scene.truthRender;
       SingleViewInputs in;
       in.photo = photo.image;
       in.camera = photo.camera;
@@ -215,22 +231,14 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
 // A held-out scene rendered from one view (size x size) with strokes traced from its truth, as
 // the inputs of the pipeline up to the cut (no deformation, no strand shapes): what the stage
 // probes score.
-struct StageScene {
-  Hairstyle truth;
-  RenderedPhoto photo;
+struct StageScene : RenderedScene {
   SingleViewInputs inputs;
   SingleViewOptions options;
 };
 
 StageScene stageScene(const Scene& sc, const std::string& view, int size, const HairstyleDatabase& db, Progress& np) {
   StageScene scene;
-  HairstyleSynthOptions so;
-  so.preset = sc.preset;
-  so.seed = sc.seed;
-  scene.truth = synthesizeHairstyle(defaultHead(), so, np);
-  PhotoRenderOptions ro;
-  ro.camera = viewCamera(view, size, size);
-  scene.photo = renderPhoto(scene.truth, defaultHead(), ro, np);
+  static_cast<RenderedScene&>(scene) = renderScene(sc, view, size, np);
   scene.inputs.photo = scene.photo.image;
   scene.inputs.camera = scene.photo.camera;
   scene.inputs.mask = scene.photo.hairMask;
@@ -257,10 +265,7 @@ TEST(SingleViewAccuracy, DISABLED_StageVariants) {
       const StageScene scene = stageScene(sc, view, size, db, np);
       const Hairstyle& truth = scene.truth;
       const RenderedPhoto& photo = scene.photo;
-      PhotoRenderOptions to;
-      to.camera = photo.camera;
-      to.supersample = 1;
-      const RenderedPhoto truthRender = renderPhoto(truth, defaultHead(), to, np);
+      const RenderedPhoto& truthRender = scene.truthRender;
       const SingleViewResult r = runSingleView(scene.inputs, scene.options, np);
       double mapErr = 0;
       std::size_t mapN = 0;
@@ -393,17 +398,9 @@ TEST(SingleViewAccuracy, DISABLED_OrientationFloor) {
     for (const auto& view : views) {
       ++run;
       if (!only.empty() && !only.count(run)) continue;
-      HairstyleSynthOptions so;
-      so.preset = sc.preset;
-      so.seed = sc.seed;
-      const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
-      PhotoRenderOptions ro;
-      ro.camera = viewCamera(view, size, size);
-      const RenderedPhoto photo = renderPhoto(truth, defaultHead(), ro, np);
-      PhotoRenderOptions to;
-      to.camera = photo.camera;
-      to.supersample = 1;
-      const RenderedPhoto t = renderPhoto(truth, defaultHead(), to, np);
+      const RenderedScene scene = renderScene(sc, view, size, np);
+      const RenderedPhoto& photo = scene.photo;
+      const RenderedPhoto& t = scene.truthRender;
       const OrientationMap map = computeOrientationMap(photo.image, &photo.hairMask, OrientationMap2DOptions{}, np);
       auto error = [&](auto angleAt) {
         double e = 0;
