@@ -227,6 +227,10 @@ void BraidWorkspace::createPanel() {
     window_.tabifyDockWidget(dock_, fields);
     capture->raise();
   }
+  if (auto* head = window_.findChild<QDockWidget*>("headDock"))
+    connect(dock_, &QDockWidget::visibilityChanged, head, [head](bool shown) {
+      if (shown) head->raise();
+    });
 }
 
 void BraidWorkspace::createMenu() {

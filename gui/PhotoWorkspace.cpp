@@ -436,7 +436,17 @@ void PhotoWorkspace::createPanels() {
   // Share the right column with the chapter-3 panels: Photo with Capture, Strokes with Head; both
   // are raised when a photo arrives.
   if (auto* capture = window_.findChild<QDockWidget*>("captureDock")) window_.tabifyDockWidget(capture, photoDock_);
-  if (auto* head = window_.findChild<QDockWidget*>("headDock")) window_.tabifyDockWidget(head, strokesDock_);
+  if (auto* head = window_.findChild<QDockWidget*>("headDock")) {
+    window_.tabifyDockWidget(head, strokesDock_);
+    // The upper tab follows the lower one: Strokes with Photo, Head with the scan workflows.
+    connect(photoDock_, &QDockWidget::visibilityChanged, strokesDock_, [this](bool shown) {
+      if (shown) strokesDock_->raise();
+    });
+    if (auto* capture = window_.findChild<QDockWidget*>("captureDock"))
+      connect(capture, &QDockWidget::visibilityChanged, head, [head](bool shown) {
+        if (shown) head->raise();
+      });
+  }
   connect(strokePanel_, &StrokePanel::strokeSelected, canvas_, &PhotoCanvas::setSelectedStroke);
   connect(strokePanel_, &StrokePanel::deleteRequested, this, strokePanelHooks_.first);
   connect(strokePanel_, &StrokePanel::reverseRequested, this, strokePanelHooks_.second);
