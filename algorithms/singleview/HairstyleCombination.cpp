@@ -52,7 +52,7 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
     if (!L.example || L.example->empty() || L.bestStrand < 0 || std::size_t(L.bestStrand) >= L.example->strandCount())
       throw InputError("combination: label " + std::to_string(l) + " has no valid example strand");
   }
-  if (!(o.voxelMm > 0) || !(o.tau >= -1 && o.tau <= 1)) throw InputError("combination: invalid options");
+  if (!(o.voxelMm > 0) || !(o.tau >= -1 && o.tau <= 1) || !(o.dataCapMm > 0) || !(o.consensusWeight >= 0)) throw InputError("combination: invalid options");
   const Eigen::AlignedBox3f box = o.box.isEmpty() ? hairBox(head) : o.box;
   const int L = int(labels.size());
   CombinationResult r;
@@ -102,7 +102,17 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
         }
       }
 
-  // Data term (Eq. 5.4): distance from each cell centre to the best strand S_l (mm).
+  // Data term (Eq. 5.4): distance from each cell centre to the best strand S_l (mm), capped, plus
+  // the label's consensus prior (options).
+  std::vector<double> prior(std::size_t(L), 0.0);
+  {
+    double lo = std::numeric_limits<double>::infinity();
+    for (const auto& lab : labels) lo = std::min(lo, lab.consensusCostPx);
+    for (int l = 0; l < L; ++l) {
+      const double d = labels[std::size_t(l)].consensusCostPx - lo;
+      prior[std::size_t(l)] = o.consensusWeight > 0 ? o.consensusWeight * (std::isfinite(d) ? d : 1e6) : 0.0;
+    }
+  }
   std::vector<double> unary(std::size_t(N) * L, 0.0);
   tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& rz) {
     for (int z = rz.begin(); z < rz.end(); ++z)
@@ -120,7 +130,7 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
               best = std::min(best, (c - (s[k] + t * ab)).squaredNorm());
             }
             if (s.size() == 1) best = (c - s[0]).squaredNorm();
-            unary[i * L + l] = o.dataWeight * std::sqrt(best);
+            unary[i * L + l] = o.dataWeight * std::min(std::sqrt(best), o.dataCapMm) + prior[std::size_t(l)];
           }
           if (o.volumeWeight > 0) {
             double v = 0;

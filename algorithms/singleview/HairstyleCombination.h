@@ -34,6 +34,9 @@ namespace hairdig {
 struct CombinationLabel {
   const Hairstyle* example = nullptr;   // the retrieved example's strands (standard-head frame)
   int bestStrand = -1;                  // S_l, index into example
+  // How well the example explains ALL strokes (exampleConsensusCosts: mean px per stroke sample;
+  // 0 = unknown, every label alike). Only its differences between labels matter (consensusWeight).
+  double consensusCostPx = 0;
 };
 
 struct HairstyleCombinationOptions {
@@ -50,6 +53,18 @@ struct HairstyleCombinationOptions {
   // best strand happens to be nearest, even when that example has no hair there and most of
   // the retrieved examples do.
   double volumeWeight = 0;
+  // Consensus data term (beyond the thesis; dataCapMm = infinity and consensusWeight = 0 give
+  // Eq. 5.4 alone): E_d(g, l) = dataWeight * min(Eq. 5.4 distance, dataCapMm)
+  //                              + consensusWeight * (consensusCostPx_l - min_k consensusCostPx_k).
+  // Eq. 5.4 alone hands the cells no stroke informs (far from every best strand) to whichever best
+  // strand happens to be nearest, so a region of the head far from the strokes grows from an
+  // example retrieved for one stroke it barely matched (a 29 px match among 7 px ones), and the
+  // combination came out worse in 3-D than the single example that explains all strokes. Capped,
+  // every label costs the same there and the example that explains all strokes together (the
+  // smallest consensus cost, the baseline's choice) owns those cells; near a stroke its own label
+  // still wins unless its example explains the strokes much worse than the consensus.
+  float dataCapMm = 40.f;         // mm
+  double consensusWeight = 1;     // data cost (mm-equivalent) per px of consensus cost above the best label's
   int occupancyDilation = 1;      // cells added around each example's strands for its hair volume
   int maxCycles = 6;              // alpha-expansion passes
   // The MRF covers the cells within this many cells of some label's hair volume; the others (no
@@ -58,8 +73,12 @@ struct HairstyleCombinationOptions {
   // The combined hair volume keeps a cell of the assigned label's volume only if at least this
   // fraction of all labels' volumes hold it too (0 = off: the assigned label's volume alone). A
   // single long example retrieved among short ones otherwise lends its volume to every cell it
-  // wins far from the strokes and the grown hair overflows the photo's silhouette.
-  float occupancyVote = 0.5f;
+  // wins far from the strokes and the grown hair overflows the photo's silhouette. Off by default
+  // since the consensus term gives those cells to the example that explains all strokes: the vote
+  // counts labels, not examples, so four strokes retrieving one example out-voted the consensus
+  // example's own volume where it owned the cells, and H_c lost hair the baseline keeps (wavy
+  // front 501: F1 .925 -> .932 with the vote off, bob back .972 -> .971).
+  float occupancyVote = 0.f;
   Eigen::AlignedBox3f box;        // empty = hairBox(head)
 };
 

@@ -208,12 +208,21 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     for (std::size_t k = 0; k < r.matches.size(); ++k)
       if (r.matches[k].example < 0)
         throwInputError(in.strokesName, "stroke " + std::to_string(k) + ": no example strand projects into the photo");
+    if (o.combination.consensusWeight > 0) {
+      std::vector<int> examples;
+      for (const auto& m : r.matches) examples.push_back(m.example);
+      r.consensusCosts = exampleConsensusCosts(pd, r.guideStrokes, examples, o.retrieval);
+    } else {
+      r.consensusCosts.assign(r.matches.size(), 0.0);
+    }
   }
   progress.checkCancelled();
   {
     StageTimer t(r, in.stageHook, "combination");
     std::vector<CombinationLabel> labels;
-    for (const auto& m : r.matches) labels.push_back({&in.database->examples[std::size_t(m.example)].strands, m.strand});
+    for (std::size_t k = 0; k < r.matches.size(); ++k)
+      labels.push_back({&in.database->examples[std::size_t(r.matches[k].example)].strands, r.matches[k].strand,
+                        r.consensusCosts[k]});
     SubProgress sp(progress, 0.05, 0.2, "combination");
     r.combination = combineExamples(labels, head, o.combination, sp);
   }

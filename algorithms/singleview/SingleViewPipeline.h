@@ -86,6 +86,7 @@ struct SingleViewResult {
   Camera camera;
   std::optional<HeadAlignment> alignment;       // set when the camera came from the face detector
   std::vector<RetrievalMatch> matches;          // one per guide stroke
+  std::vector<double> consensusCosts;           // per match: its example's mean px per sample over all strokes
   std::vector<Stroke2D> guideStrokes;
   CombinationResult combination;
   Hairstyle combined;                           // H_c (grown from the combined field)

@@ -100,6 +100,13 @@ std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& projected,
 double exampleStrokeCost(const Hairstyle& example, const Camera& camera, const Stroke2D& stroke,
                          const StrokeRetrievalOptions& options);
 
+// Per given example (index into the database), its mean cost per stroke sample over all strokes:
+// sum_k D'(U_k, E) / sum_k |U_k| (D' of the header comment, the cost exampleStrokeCost gives): how
+// well one example explains every stroke at once (infinity when none of its strands projects).
+// Parallel over (stroke, example) pairs; exact (no truncation), deterministic.
+std::vector<double> exampleConsensusCosts(const ProjectedDatabase& projected, std::span<const Stroke2D> strokes,
+                                          std::span<const int> examples, const StrokeRetrievalOptions& options);
+
 // Checks the strokes against an image: at least one stroke, each with >= 2 points and a length
 // >= 5 px, and every point inside [0, width) x [0, height) (with a 2 px tolerance). Throws
 // InputError "<name>: stroke k ..." otherwise.

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace hairdig;
 
@@ -28,6 +29,7 @@ TEST(Combination, LabelsFollowTheBestStrandsAndTheEnergyDrops) {
   NullProgress np;
   HairstyleCombinationOptions o;
   o.voxelMm = 10.f;
+  o.dataCapMm = std::numeric_limits<float>::infinity();   // Eq. 5.4 alone (no consensus term)
   const CombinationResult r = combineExamples(labels, defaultHead(), o, np);
   EXPECT_LE(r.energy, r.initialEnergy);
   EXPECT_GT(r.cellsPerLabel[0], 0u);
@@ -134,4 +136,62 @@ TEST(Combination, LabelConsistentGrowthReachesRegionsOfTheRootsOtherExample) {
   EXPECT_TRUE(CombinedGrowthOptions{}.labelConsistent);   // the pipeline's default
   EXPECT_LT(frontReach(false), 0.1);
   EXPECT_GT(frontReach(true), 0.8);
+}
+
+// The consensus data term: the short style's best strand on the right (x < 0) with a poor
+// consensus cost (it explains the strokes badly), the long style's on the left, the consensus
+// label. Cells far (> dataCapMm) from both best strands go to the consensus label (plain Eq. 5.4
+// hands the right half of the head to the short style, whose best strand is nearer there).
+TEST(Combination, CellsNoStrokeInformsGoToTheConsensusLabel) {
+  const HairstyleDatabase& db = test::tinyDatabase();
+  const Hairstyle& a = db.examples[0].strands;
+  const Hairstyle& b = db.examples[1].strands;
+  int sa = -1, sb = -1;
+  for (std::size_t s = 0; s < a.strandCount() && sa < 0; ++s)
+    if (a.root(s).x() < -40 && a.root(s).y() > 40) sa = int(s);
+  for (std::size_t s = 0; s < b.strandCount() && sb < 0; ++s)
+    if (b.root(s).x() > 40 && b.root(s).y() > 40) sb = int(s);
+  ASSERT_GE(sa, 0);
+  ASSERT_GE(sb, 0);
+  std::vector<CombinationLabel> labels{{&a, sa, 10.0}, {&b, sb, 5.0}};
+  NullProgress np;
+  auto run = [&](double consensusWeight, float cap) {
+    HairstyleCombinationOptions o;
+    o.voxelMm = 8.f;
+    o.consensusWeight = consensusWeight;
+    o.dataCapMm = cap;
+    return combineExamples(labels, defaultHead(), o, np);
+  };
+  auto distance = [&](int l, const Vec3f& c) {
+    float best = std::numeric_limits<float>::infinity();
+    for (const auto& p : labels[std::size_t(l)].example->strand(std::size_t(labels[std::size_t(l)].bestStrand)))
+      best = std::min(best, (p - c).norm());
+    return best;
+  };
+  // Fraction of the active cells (inside some volume) far from both strands that carry label 1, and
+  // of the cells on strand 0 that carry label 0.
+  auto fractions = [&](const CombinationResult& r, float cap) {
+    std::size_t far = 0, farConsensus = 0, on = 0, onOwn = 0;
+    for (int z = 0; z < r.labels.nz(); ++z)
+      for (int y = 0; y < r.labels.ny(); ++y)
+        for (int x = 0; x < r.labels.nx(); ++x) {
+          const std::size_t i = r.labels.index(x, y, z);
+          if (!(r.volumes[0].data()[i] > 0 || r.volumes[1].data()[i] > 0)) continue;
+          const Vec3f c = r.labels.cellCenter(x, y, z);
+          const float d0 = distance(0, c), d1 = distance(1, c);
+          if (d0 > cap + 10 && d1 > cap + 10) ++far, farConsensus += r.labels.data()[i] == 1;
+          if (d0 < 5) ++on, onOwn += r.labels.data()[i] == 0;
+        }
+    EXPECT_GT(far, 100u);
+    EXPECT_GT(on, 3u);
+    return std::pair<double, double>(double(farConsensus) / double(std::max<std::size_t>(far, 1)),
+                                     double(onOwn) / double(std::max<std::size_t>(on, 1)));
+  };
+  const CombinationResult with = run(1.0, 40.f);
+  const double farWith = fractions(with, 40.f).first;
+  EXPECT_GT(farWith, 0.97);
+  EXPECT_GT(with.cellsPerLabel[0], 0u);
+  const auto [farPlain, onPlain] = fractions(run(0.0, std::numeric_limits<float>::infinity()), 40.f);
+  EXPECT_LT(farPlain, 0.8);   // Eq. 5.4 alone: the nearer best strand wins
+  EXPECT_GT(onPlain, 0.9);
 }

@@ -103,6 +103,8 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "compatibleCost") o.combination.compatibleCost = v;
     else if (k == "incompatibleCost") o.combination.incompatibleCost = v;
     else if (k == "voxelMm") o.combination.voxelMm = float(v);
+    else if (k == "dataCap") o.combination.dataCapMm = float(v);
+    else if (k == "consensus") o.combination.consensusWeight = v;
     else if (k == "reverseWeight") o.retrieval.reverseWeight = float(v);
     else if (k == "reverseInside") o.retrieval.reverseInsideImage = v != 0;
     else if (k == "alpha1") o.deformation.alpha1 = v;
@@ -188,8 +190,8 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
       std::printf("%-14s %-5s %4llu %2zu |", sc.preset.c_str(), view.c_str(), (unsigned long long)sc.seed,
                   in.strokes.size());
       for (const auto& x : s) std::printf(" %.3f %4.1f %.3f |", x.silhouetteIoU, x.orientationErrorDeg, x.f1);
-      std::printf(" %5.1f | P/R final %.3f/%.3f base %.3f/%.3f |", secs, s[3].precision, s[3].recall, s[4].precision,
-                  s[4].recall);
+      std::printf(" %5.1f | P/R comb %.3f/%.3f final %.3f/%.3f base %.3f/%.3f |", secs, s[0].precision, s[0].recall,
+                  s[3].precision, s[3].recall, s[4].precision, s[4].recall);
       for (const auto& st : r.stages) std::printf(" %s %.2f", st.name.c_str(), st.seconds);
       std::printf("\n");
       if (dump) {
@@ -464,4 +466,99 @@ TEST(SingleViewAccuracy, DISABLED_DatabaseExampleProbe) {
     dumpOverlay(std::string(dump) + "/example-" + db.examples[i].name + "-" + view + ".png", t.hairMask,
                 db.examples[i].strands, to.camera);
   }
+}
+
+// Demo probe (development aid, disabled): the single-view case of `hairdig demo` (wavy seed 1,
+// 10 000 strands, front 1024 x 1024, 5 strokes traced with seed 1, automatic hair mask) with
+// HAIRDIG_SV_OPT overrides; prints the retrieved examples and the stage and baseline scores.
+TEST(SingleViewAccuracy, DISABLED_DemoCase) {
+  const char* env = std::getenv("HAIRDIG_SV_CACHE");
+  NullProgress np;
+  const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
+  const Scene sc{"wavy", 1, 5};
+  const RenderedScene scene = renderScene(sc, "front", 1024, np);
+  SingleViewInputs in;
+  in.photo = scene.photo.image;
+  in.camera = scene.photo.camera;
+  in.database = &db;
+  in.strokes = traceStrokesFromTruth(scene.truth, scene.photo.camera, sc.strokes, sc.seed, &defaultHead());
+  SingleViewOptions opt;
+  opt.seed = 1;
+  applyOptionOverrides(opt);
+  if (std::getenv("HAIRDIG_SV_TRUTHMASK")) in.mask = scene.photo.hairMask;
+  const SingleViewResult r = runSingleView(in, opt, np);
+  for (std::size_t k = 0; k < r.matches.size(); ++k)
+    std::printf("  stroke %zu: %-28s mean %.2f px, %zu cells\n", k,
+                (db.examples[std::size_t(r.matches[k].example)].name +
+                 (db.examples[std::size_t(r.matches[k].example)].mirrored ? " (m)" : ""))
+                    .c_str(),
+                r.matches[k].cost / std::max(1, r.matches[k].samples), r.combination.cellsPerLabel[k]);
+  std::size_t maskInter = 0, maskUnion = 0;
+  for (int y = 0; y < 1024; ++y)
+    for (int x = 0; x < 1024; ++x) {
+      const bool a = scene.truthRender.hairMask.row(y)[x] != 0, b = r.hairMask.row(y)[x] != 0;
+      maskInter += a && b;
+      maskUnion += a || b;
+    }
+  std::printf("  mask (%s) IoU with the truth %.3f\n", r.maskSource.c_str(), maskUnion ? double(maskInter) / maskUnion : 0.0);
+  auto score = [&](const char* name, const Hairstyle& h) {
+    const auto s = scoreSingleView(h, scene.truthRender, scene.truth, scene.photo.camera, defaultHead(), np);
+    std::printf("  %-10s IoU %.3f ori %4.1f F1 %.3f P %.3f R %.3f\n", name, s.silhouetteIoU, s.orientationErrorDeg, s.f1,
+                s.precision, s.recall);
+    std::fflush(stdout);
+  };
+  score("combined", r.combined);
+  score("fitted", r.fitted);
+  score("cut", r.cut);
+  score("deformed", r.deformed);
+  score("final", r.strands);
+  score("baseline", baselineHairstyle(r, db, defaultHead(), opt.strands, np, opt.retrieval));
+}
+
+// Silhouette probe (development aid, disabled): for the first scene of HAIRDIG_SV_SCENES, the
+// truth-mask pixels the cut hairstyle's render misses, and how many of them have a cut strand
+// point projecting onto them that the head hides (hair behind the shoulders where the photo shows
+// it in front) or no point at all; with the image rows split in thirds.
+TEST(SingleViewAccuracy, DISABLED_SilhouetteProbe) {
+  const char* env = std::getenv("HAIRDIG_SV_CACHE");
+  NullProgress np;
+  const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
+  const std::set<int> only = selectedScenes();
+  const int which = only.empty() ? 1 : *only.begin();
+  const std::vector<Scene> scenes = heldOutScenes();
+  const std::vector<std::string> views = {"front", "right", "back"};
+  const Scene sc = scenes[std::size_t((which - 1) / 3)];
+  const std::string view = views[std::size_t((which - 1) % 3)];
+  StageScene scene = stageScene(sc, view, 768, db, np);
+  applyOptionOverrides(scene.options);
+  const SingleViewResult r = runSingleView(scene.inputs, scene.options, np);
+  PhotoRenderOptions to;
+  to.camera = scene.photo.camera;
+  to.supersample = 1;
+  const RenderedPhoto cut = renderPhoto(r.cut, defaultHead(), to, np);
+  const HeadDepthMap hd = renderHeadDepth(defaultHead(), to.camera);
+  std::vector<std::uint8_t> hidden(768 * 768, 0);
+  for (const auto& p : r.cut.points()) {
+    Eigen::Vector2d px;
+    if (!to.camera.project(p.cast<double>(), px)) continue;
+    const int x = int(px.x()), y = int(px.y());
+    if (x < 0 || y < 0 || x >= 768 || y >= 768) continue;
+    if (hd.occluded(to.camera, p, 2.f)) hidden[std::size_t(y) * 768 + x] = 1;
+  }
+  std::size_t missed[3] = {0, 0, 0}, behind[3] = {0, 0, 0}, extra[3] = {0, 0, 0};
+  for (int y = 0; y < 768; ++y)
+    for (int x = 0; x < 768; ++x) {
+      const bool t = scene.truthRender.hairMask.row(y)[x] != 0, c = cut.hairMask.row(y)[x] != 0;
+      if (c && !t) ++extra[y / 256];
+      if (!t || c) continue;
+      ++missed[y / 256];
+      bool h = false;
+      for (int dy = -1; dy <= 1 && !h; ++dy)
+        for (int dx = -1; dx <= 1 && !h; ++dx)
+          if (x + dx >= 0 && y + dy >= 0 && x + dx < 768 && y + dy < 768) h = hidden[std::size_t(y + dy) * 768 + x + dx];
+      behind[y / 256] += h;
+    }
+  std::printf("%s %s: missed pixels top/middle/bottom %zu/%zu/%zu, of them behind the head %zu/%zu/%zu; extra %zu/%zu/%zu\n",
+              sc.preset.c_str(), view.c_str(), missed[0], missed[1], missed[2], behind[0], behind[1], behind[2],
+              extra[0], extra[1], extra[2]);
 }
