@@ -4,6 +4,7 @@
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
 #include "algorithms/common/StrandGrower.h"
+#include "model/Log.h"
 
 #include <tbb/parallel_for.h>
 
@@ -651,9 +652,30 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     res.coverAnchored += joined.size();
     for (auto& j : joined) kept.push_back(std::move(j));
   }
+  // Curls continued into the unobserved parts (HelicalDetail): observed = near a cover sample.
+  res.helix = estimateHelixShape(cover, o.helical);
+  logDebug("synthesis: helix fits ", res.helix.fitted, " of ", res.helix.tried, " covers, radius ", res.helix.radiusMm,
+           " mm, period ", res.helix.periodMm, " mm, handedness ", res.helix.handedness, res.helix.curly ? " (curly)" : "");
+  std::unique_ptr<KdTree3> coverTree;
+  if (res.helix.curly) {
+    std::vector<Vec3f> cp;
+    cp.reserve(cover.pointCount());
+    for (std::size_t c = 0; c < cover.strandCount(); ++c)
+      for (const auto& p : cover.strand(c)) cp.push_back(p);
+    coverTree = std::make_unique<KdTree3>(cp, 16);
+  }
   std::vector<std::vector<Vec3f>> out(kept.size());
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t s) {
     std::vector<Vec3f>& pts = kept[s];
+    if (coverTree) {
+      std::vector<std::uint8_t> observed(pts.size(), 0);
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        float d = 0;
+        observed[i] = coverTree->nearest(pts[i], &d) >= 0 && d <= o.helical.observedMm;
+      }
+      Rng rng = itemRng(o.seed ^ 0x4E11C0ull, s);
+      recurlStrand(pts, observed, res.helix, o.helical, uniform(rng, 0.f, 6.2831853f));
+    }
     for (std::size_t i = 1; i < pts.size(); ++i) {
       // The grid bounds the distance within about a voxel: only points near the head are tested.
       if (sampleOrOutside(headSdf, pts[i]) > o.headClearanceMm + 2.f * o.headVoxelMm) continue;

@@ -38,6 +38,11 @@
 //         cover strands keep them (100k-point scans, 30 % outliers, true head: visible recall
 //         from the scalp only -> with them 0.62 -> 0.88 wavy, 0.68 -> 0.89 straight-long; curly
 //         0.44 without -> 0.60 with the joins); the remaining strands grow from scalp roots;
+//       - curly hair (HelicalDetail: the covers fit helices of one handedness): every sample
+//         farther than helical.observedMm from a cover sample becomes a helix of the covers' radius /
+//         period about the strand's moving-average axis, in phase with the adjacent observed curl
+//         (the diffused field had averaged the curls into their axes: hidden precision 0.32);
+//         curly 100k-point scans, 30 % outliers: F1 0.43 -> 0.59 (s7), 0.39 -> 0.57 (s11);
 //     then pushed out of the head and resampled (FinalStrands::FromScalp, the default).
 //     FinalStrands::AcrossWisps (the earlier variant) spreads strandCount strands over the wisps by
 //     width x matched length instead, each offset across its wisp (u in the ribbon plane, v along
@@ -45,6 +50,7 @@
 // Deterministic (itemRng per wisp / strand; tbb over clusters and strands; fixed-order splats).
 #pragma once
 
+#include "algorithms/capture/HelicalDetail.h"
 #include "algorithms/capture/ScalpSurface.h"
 #include "algorithms/capture/StrandVoting.h"
 #include "algorithms/capture/WispConnection.h"
@@ -104,6 +110,7 @@ struct StrandSynthesisOptions {
                                   // scalp joins the rooted strand passing this close to its start (mm) ...
   float coverJoinDeg = 45.f;      // ... in about its direction (degrees)
   float headClearanceMm = 1.f;    // output points are pushed at least this far out of the head
+  HelicalDetailOptions helical;   // FromScalp: curls of the covers continued into the unobserved parts
   std::uint64_t seed = 1;
 };
 
@@ -136,6 +143,7 @@ struct SynthesisResult {
   std::size_t droppedWisps = 0, droppedStrands = 0;
   std::size_t rootsTried = 0;               // FromScalp: scalp roots grown (kept + dropped)
   std::size_t coverAnchored = 0;            // FromScalp: output strands that contain a cover strand
+  HelixShape helix;                         // FromScalp: the covers' curl (curly: unobserved parts re-curled)
 };
 
 // Approximate signed distance to a closed head mesh (world): nearest vertex v with normal n_v,

@@ -82,6 +82,11 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
       {"synthesis.coverStrandShare", &o.synthesis.coverStrandShare, nullptr},
       {"synthesis.coverJoinMm", &o.synthesis.coverJoinMm, nullptr},
       {"synthesis.coverJoinDeg", &o.synthesis.coverJoinDeg, nullptr},
+      {"synthesis.helical.radiusScale", &o.synthesis.helical.radiusScale, nullptr},
+      {"synthesis.helical.periodScale", &o.synthesis.helical.periodScale, nullptr},
+      {"synthesis.helical.observedMm", &o.synthesis.helical.observedMm, nullptr},
+      {"synthesis.helical.rampMm", &o.synthesis.helical.rampMm, nullptr},
+      {"synthesis.helical.minFittedShare", &o.synthesis.helical.minFittedShare, nullptr},
   };
   for (const auto& item : items) {
     const auto eq = item.find('=');

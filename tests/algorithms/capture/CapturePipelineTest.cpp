@@ -185,6 +185,7 @@ TEST(CapturePipeline, SmallScanGivesRootedStrandsCoveringTheVisibleHair) {
   EXPECT_LT(e.insideHeadFraction, 0.01);
   EXPECT_GT(e.thresholds[1].precision, 0.8);
   EXPECT_GT(*e.thresholds[1].recallVisible, 0.6);
+  EXPECT_FALSE(r.synthesis.helix.curly);  // straight hair keeps its field-grown shape
   for (std::size_t s = 0; s < r.strands().strandCount(); ++s) {
     const auto st = r.strands().strand(s);
     ASSERT_GE(st.size(), 2u);
@@ -224,6 +225,19 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
     if (r.isHair[i]) hp.push_back(scan.cloud.positions[i]), hd.push_back(r.orientations[i]);
   const SynthesisResult old = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, fromScalpOnly, np, hp, hd);
   const EvalResult eOld = evaluateStrands(old.strands, truth, eo, np);
+  // The curls continued into the unobserved parts (HelicalDetail) against the field-grown shape.
+  StrandSynthesisOptions flat = o.synthesis;
+  flat.helical.enabled = false;
+  const SynthesisResult flatRes = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, flat, np, hp, hd);
+  const EvalResult eFlat = evaluateStrands(flatRes.strands, truth, eo, np);
+  std::printf("curly small scan: helix r %.2f mm P %.2f mm hand %d (%zu of %zu covers); F1 %.3f P %.3f Rvis %.3f, "
+              "field-grown shape F1 %.3f P %.3f Rvis %.3f\n",
+              r.synthesis.helix.radiusMm, r.synthesis.helix.periodMm, r.synthesis.helix.handedness,
+              r.synthesis.helix.fitted, r.synthesis.helix.tried, e.thresholds[1].f1, e.thresholds[1].precision,
+              *e.thresholds[1].recallVisible, eFlat.thresholds[1].f1, eFlat.thresholds[1].precision,
+              *eFlat.thresholds[1].recallVisible);
+  EXPECT_TRUE(r.synthesis.helix.curly);
+  EXPECT_FALSE(flatRes.helix.curly);
   std::printf("curly small scan: hair points kept %.3f, outliers kept %.3f; P %.3f Rvis %.3f rooted %.3f "
               "(%zu cover-anchored); from the scalp only P %.3f Rvis %.3f\n",
               double(kept) / double(hair), double(outliersKept) / double(outliers), e.thresholds[1].precision,
@@ -250,6 +264,7 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
   EXPECT_GT(*e.thresholds[1].recallVisible, 0.3);  // measured 0.352
   EXPECT_GT(*e.thresholds[1].recallVisible, *eOld.thresholds[1].recallVisible + 0.1);  // 0.189 from the scalp only
   EXPECT_GT(e.thresholds[1].precision, 0.5);  // measured 0.559
+  EXPECT_GT(e.thresholds[1].f1, eFlat.thresholds[1].f1 + 0.02);
 }
 
 TEST(CapturePipeline, UnusableInputGivesInputErrors) {

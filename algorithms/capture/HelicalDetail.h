@@ -1,0 +1,67 @@
+// HelicalDetail: curls of the captured hair carried into the parts of the final strands that no
+// capture saw. The thesis' examples are piecewise helical rods (Super-Helices, Sec. 3.3) and its
+// strands are synthesised from the matched examples, so hidden parts inherit the curls; the final
+// strands here grow through a gridded, diffused flow field (StrandSynthesis step 6), which averages
+// curls of different phase into their axis: on a curly scan (helices of radius ~7 mm, period
+// ~26 mm) a field-grown hidden part runs ~60 degrees off the true tangents.
+//  1. estimateHelixShape: a helix (axis = least-variance direction of the tangents, Kasa circle fit
+//     across it, axial advance linear in the unwrapped angle) is fitted to every cover strand; the
+//     hair is curly when enough of them fit with one handedness; radius and period are medians.
+//  2. recurlStrand: observed samples (near the captured data) keep their positions; the axis of
+//     each observed / unobserved run is its own moving average over one helix turn (shrunk
+//     symmetrically at the run's ends); a frame is parallel-transported along the all-sample
+//     moving average; an observed sample's phase is the angle of its offset from the axis in that
+//     frame; every unobserved run becomes axis + helix of the estimated radius / period /
+//     handedness, its phase continued from the adjacent observed run (the tip side first, so the
+//     hidden part towards the root continues the visible curl; samples half a turn to a turn from
+//     the junction), a random phase when the strand has no observed sample; the radius ramps in from
+//     the root (the root stays on the scalp).
+// Limits: the period is the covers' (their field smooths the curls: 35-37 mm on a 26 mm truth;
+// the truth's period made precision worse, 0.541 -> 0.512, since the hidden axes are not the true
+// ones); hidden parts stay much less precise than observed ones.
+#pragma once
+
+#include "model/Hairstyle.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hairdig {
+
+struct HelicalDetailOptions {
+  bool enabled = true;            // false: final strands keep their field-grown shape
+  float minCoverLengthMm = 30.f;  // cover strands shorter than this are not fitted (mm)
+  float maxFitRmsMm = 1.5f;       // a helix fit with larger rms residual is rejected (mm)
+  float minRadiusMm = 2.f;        // fitted radii outside [min, max] are rejected (mm) ...
+  float maxRadiusMm = 20.f;
+  float minSpanRad = 3.14159f;    // ... and fits over less than this unwrapped angle (rad)
+  float minFittedShare = 0.15f;   // curly when at least this share of the long covers fit ...
+  float minHandedness = 0.8f;     // ... and at least this share of the fits turn the same way
+  float minCurlRadiusMm = 3.f;    // and the median radius is at least this (mm)
+  float radiusScale = 1.f;        // applied radius = median fitted radius x this
+  float periodScale = 1.f;        // applied period = median fitted period x this
+  float observedMm = 4.f;         // a strand sample this close to a cover sample is observed (mm; curly s7,
+                                  // 30 % outliers: 2 mm P .541 / F1 .571, 3 mm .527 with periodScale .7, 4 mm .557 / .568)
+  int phaseSamples = 6;           // observed samples next to a run its phase is averaged from when the
+                                  // run is shorter than a turn
+  float rampMm = 30.f;            // the curl radius ramps in over this arc length from the root (mm)
+};
+
+struct HelixShape {
+  bool curly = false;
+  float radiusMm = 0, periodMm = 0;  // median radius, median axial advance per turn (mm)
+  int handedness = 0;                // +1 right-handed, -1 left-handed
+  std::size_t tried = 0, fitted = 0; // long covers, of them fitted
+};
+
+// The helix shape the cover strands share (curly = false for straight or planar-wavy hair).
+HelixShape estimateHelixShape(const Hairstyle& covers, const HelicalDetailOptions& options);
+
+// Re-curls the unobserved samples of one strand (root first) in place; observed[i] != 0 keeps
+// sample i. randomPhase (rad) is used when no sample is observed. No-op unless shape.curly.
+void recurlStrand(std::vector<Vec3f>& pts, std::span<const std::uint8_t> observed, const HelixShape& shape,
+                  const HelicalDetailOptions& options, float randomPhase);
+
+}  // namespace hairdig

@@ -1,0 +1,122 @@
+#include "algorithms/capture/HelicalDetail.h"
+#include "algorithms/common/Random.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace hairdig;
+
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+// Helix about the axis c + t a (a unit, frame u, v = a x u) with radius r, axial period P,
+// handedness h, phase p0; samples every `step` mm of axial advance, from t0 to t1.
+std::vector<Vec3f> helix(const Vec3f& c, const Vec3f& a, float r, float P, int h, float p0, float t0, float t1,
+                         float step) {
+  const Vec3f u = a.unitOrthogonal(), v = a.cross(u);
+  std::vector<Vec3f> out;
+  for (float t = t0; t <= t1 + 1e-4f; t += step) {
+    const float th = p0 + float(h) * 2.f * kPi * t / P;
+    out.push_back(c + t * a + r * (std::cos(th) * u + std::sin(th) * v));
+  }
+  return out;
+}
+
+Hairstyle covers(int hand, float r, float P, std::uint64_t seed) {
+  Hairstyle h;
+  for (int s = 0; s < 60; ++s) {
+    Rng rng = itemRng(seed, std::uint64_t(s));
+    const Vec3f a = Vec3f(uniform(rng, -0.3f, 0.3f), -1.f, uniform(rng, -0.3f, 0.3f)).normalized();
+    std::vector<Vec3f> p = helix(Vec3f(uniform(rng, -50, 50), 0, uniform(rng, -50, 50)), a, r, P, hand,
+                                 uniform(rng, 0, 2 * kPi), 0, 40, 0.5f);
+    for (auto& x : p) x += Vec3f(gaussian(rng, 0.2f), gaussian(rng, 0.2f), gaussian(rng, 0.2f));
+    h.addStrand(p);
+  }
+  return h;
+}
+
+}  // namespace
+
+TEST(HelicalDetail, EstimatesRadiusPeriodAndHandednessOfCurlyCovers) {
+  HelicalDetailOptions o;
+  for (int hand : {-1, 1}) {
+    const HelixShape s = estimateHelixShape(covers(hand, 6.f, 25.f, 3), o);
+    EXPECT_TRUE(s.curly);
+    EXPECT_EQ(s.handedness, hand);
+    EXPECT_NEAR(s.radiusMm, 6.f, 0.6f);
+    EXPECT_NEAR(s.periodMm, 25.f, 2.5f);
+    EXPECT_GT(s.fitted, s.tried / 2);
+  }
+}
+
+TEST(HelicalDetail, StraightAndPlanarWavyCoversAreNotCurly) {
+  HelicalDetailOptions o;
+  Hairstyle straight, wavy;
+  for (int s = 0; s < 60; ++s) {
+    Rng rng = itemRng(5, std::uint64_t(s));
+    std::vector<Vec3f> a, b;
+    const float ph = uniform(rng, 0, 2 * kPi);
+    for (int i = 0; i <= 120; ++i) {
+      const float t = 0.5f * float(i);
+      const Vec3f n(gaussian(rng, 0.2f), gaussian(rng, 0.2f), gaussian(rng, 0.2f));
+      a.push_back(Vec3f(float(s), -t, 0.f) + n);
+      b.push_back(Vec3f(float(s) + 9.f * std::sin(2 * kPi * t / 75.f + ph), -t, 0.f) + n);  // wavy preset's wave
+    }
+    straight.addStrand(a);
+    wavy.addStrand(b);
+  }
+  EXPECT_FALSE(estimateHelixShape(straight, o).curly);
+  EXPECT_FALSE(estimateHelixShape(wavy, o).curly);
+}
+
+// A strand whose root part is hidden (given as the helix's axis, as a diffused flow field grows
+// it) and whose tip part is observed: the hidden part becomes the helix again, in phase with the
+// observed curl (it was ~r = 6 mm off the true helix; a random phase is 4r/pi = 7.6 mm off on average).
+TEST(HelicalDetail, HiddenRootPartContinuesTheObservedCurlInPhase) {
+  const Vec3f c(0, 0, 0), a = Vec3f(0.2f, -1.f, 0.1f).normalized();
+  const float r = 6.f, P = 25.f, p0 = 1.3f;
+  const std::vector<Vec3f> truth = helix(c, a, r, P, -1, p0, 0, 150, 1.f);
+  std::vector<Vec3f> pts = truth;
+  std::vector<std::uint8_t> observed(pts.size(), 1);
+  for (std::size_t i = 0; i < 90; ++i) {  // t < 90 mm hidden: on the axis
+    pts[i] = c + float(i) * a;
+    observed[i] = 0;
+  }
+  pts[0] = truth[0];
+  HelixShape shape;
+  shape.curly = true;
+  shape.radiusMm = r;
+  shape.periodMm = P;
+  shape.handedness = -1;
+  HelicalDetailOptions o;
+  o.rampMm = 1e-3f;
+  std::vector<Vec3f> before = pts;
+  recurlStrand(pts, observed, shape, o, 0.f);
+  double errBefore = 0, errAfter = 0;
+  int n = 0;
+  for (std::size_t i = 30; i < 90; ++i, ++n) {  // away from the root end of the moving average
+    errBefore += (before[i] - truth[i]).norm();
+    errAfter += (pts[i] - truth[i]).norm();
+  }
+  errBefore /= n;
+  errAfter /= n;
+  EXPECT_NEAR(errBefore, r, 0.5);
+  EXPECT_LT(errAfter, 0.5 * r);  // measured 2.2 mm (a 20 degree phase lag from the junction)
+  for (std::size_t i = 90; i < pts.size(); ++i) EXPECT_EQ(pts[i], truth[i]);  // observed samples kept
+  EXPECT_EQ(pts[0], truth[0]);                                                 // root kept
+  // The opposite handedness cannot continue it.
+  std::vector<Vec3f> wrong = before;
+  shape.handedness = 1;
+  recurlStrand(wrong, observed, shape, o, 0.f);
+  double errWrong = 0;
+  for (std::size_t i = 30; i < 90; ++i) errWrong += (wrong[i] - truth[i]).norm();
+  EXPECT_GT(errWrong / n, 3.0);
+  // Not curly: nothing changes.
+  std::vector<Vec3f> same = before;
+  shape.curly = false;
+  recurlStrand(same, observed, shape, o, 0.f);
+  EXPECT_EQ(same, before);
+}
