@@ -1,5 +1,6 @@
 #include "gui/VotePlot.h"
 
+#include <QFontMetricsF>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -103,30 +104,65 @@ void VotePlot::paintEvent(QPaintEvent*) {
     p.setBrush(qcolor(modeColor(m), dim ? 70 : 190));
     p.drawEllipse(toWidget(data_.votes[i]), 2.4, 2.4);
   }
-  float maxSupport = 1.f;
-  for (float s : data_.modeSupport) maxSupport = std::max(maxSupport, s);
-  // Many modes: only the strongest kLabelledModes (and the selected one) get a number, and weak
-  // rings shrink, so the plot stays readable; every ring stays clickable.
-  constexpr std::size_t kLabelledModes = 10;
-  const bool crowded = data_.modes.size() > kLabelledModes;
-  float labelSupport = 0.f;
-  if (crowded && data_.modeSupport.size() >= data_.modes.size()) {
-    std::vector<float> sorted(data_.modeSupport.begin(), data_.modeSupport.begin() + long(data_.modes.size()));
-    std::nth_element(sorted.begin(), sorted.begin() + long(kLabelledModes - 1), sorted.end(), std::greater<float>());
-    labelSupport = sorted[kLabelledModes - 1];
-  }
   for (std::size_t m = 0; m < data_.modes.size(); ++m) {
-    const float s = m < data_.modeSupport.size() ? data_.modeSupport[m] : 1.f;
-    const double radius = (crowded ? 3.0 : 7.0) + (crowded ? 11.0 : 9.0) * std::sqrt(s / maxSupport);
     const QPointF c = toWidget(data_.modes[m]);
     const bool sel = int(m) == selected_;
+    const double radius = ringRadius(m);
     p.setBrush(Qt::NoBrush);
     p.setPen(QPen(sel ? QColor(255, 255, 255) : qcolor(modeColor(int(m))), sel ? 3.0 : 2.0));
     p.drawEllipse(c, radius, radius);
-    if (crowded && !sel && s < labelSupport) continue;
-    p.setPen(QColor(235, 238, 242));
-    p.drawText(QRectF(c.x() - 20, c.y() - radius - 16, 40, 14), Qt::AlignCenter, QString::number(m + 1));
   }
+  p.setClipping(false);
+  for (const ModeLabel& l : modeLabels()) {
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(22, 24, 27, 200));
+    p.drawRoundedRect(l.rect, 3, 3);
+    p.setPen(l.mode == selected_ ? QColor(255, 255, 255) : QColor(235, 238, 242));
+    p.drawText(l.rect, Qt::AlignCenter, QString::number(l.mode + 1));
+  }
+}
+
+double VotePlot::ringRadius(std::size_t mode) const {
+  float maxSupport = 1.f;
+  for (float s : data_.modeSupport) maxSupport = std::max(maxSupport, s);
+  const bool crowded = data_.modes.size() > kLabelledModes;
+  const float s = mode < data_.modeSupport.size() ? data_.modeSupport[mode] : 1.f;
+  // Many modes: weak rings shrink so the plot stays readable.
+  return (crowded ? 3.0 : 7.0) + (crowded ? 11.0 : 9.0) * std::sqrt(s / maxSupport);
+}
+
+std::vector<VotePlot::ModeLabel> VotePlot::modeLabels() const {
+  std::vector<int> order(data_.modes.size());
+  for (std::size_t m = 0; m < order.size(); ++m) order[m] = int(m);
+  auto support = [this](int m) { return std::size_t(m) < data_.modeSupport.size() ? data_.modeSupport[std::size_t(m)] : 1.f; };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    if ((a == selected_) != (b == selected_)) return a == selected_;
+    return support(a) > support(b);
+  });
+  const QFontMetricsF fm(font());
+  const QRectF bounds = plotRect().adjusted(-2, -2, 2, 2);   // inside the frame: clear of the title and axes
+  std::vector<ModeLabel> out;
+  std::size_t unselected = 0;
+  for (int m : order) {
+    if (m != selected_ && unselected >= kLabelledModes) continue;
+    const QPointF c = toWidget(data_.modes[std::size_t(m)]);
+    const double radius = ringRadius(std::size_t(m));
+    const QString text = QString::number(m + 1);
+    const double w = fm.horizontalAdvance(text) + 6.0, h = fm.height() + 1.0;
+    const QRectF candidates[4] = {QRectF(c.x() - w / 2, c.y() - radius - h - 1, w, h),
+                                  QRectF(c.x() - w / 2, c.y() + radius + 1, w, h),
+                                  QRectF(c.x() + radius + 2, c.y() - h / 2, w, h),
+                                  QRectF(c.x() - radius - 2 - w, c.y() - h / 2, w, h)};
+    for (const QRectF& r : candidates) {
+      if (!bounds.contains(r)) continue;
+      const bool free = std::none_of(out.begin(), out.end(), [&r](const ModeLabel& l) { return l.rect.intersects(r); });
+      if (!free) continue;
+      out.push_back({m, r});
+      if (m != selected_) ++unselected;
+      break;
+    }
+  }
+  return out;
 }
 
 void VotePlot::mousePressEvent(QMouseEvent* e) {

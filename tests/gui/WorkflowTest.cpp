@@ -78,6 +78,7 @@ class WorkflowTest : public QObject {
   void importExportAndDrop();
   void crashRecoveryOffersTheAutosave();
   void votePlotSelectsModes();
+  void votePlotLabelsDoNotOverlap();
   void captureRunUndoRedo();
 
  private:
@@ -469,6 +470,43 @@ void WorkflowTest::votePlotSelectsModes() {
   QTest::mouseClick(&plot, Qt::LeftButton, Qt::NoModifier, QPoint(2, 2));
   QCOMPARE(clicked.count(), 1);
   plot.grab().save(outputPath("gui_vote_plot.png"));
+}
+
+void WorkflowTest::votePlotLabelsDoNotOverlap() {
+  // 60 modes in two tight clusters (what a real capture shows): the numbers must not overlap, the
+  // strongest and the selected mode are numbered, weak modes in the crowd are left unnumbered.
+  VotePlot plot;
+  plot.resize(290, 200);
+  VotePlotData d;
+  d.title = "crowded";
+  for (int m = 0; m < 60; ++m) {
+    const float cx = m % 2 ? 10.f : 0.f;
+    d.modes.emplace_back(cx + 0.4f * float(m % 7), 0.3f * float(m % 5));
+    d.modeSupport.push_back(float(100 - m));
+  }
+  d.votes = d.modes;
+  d.voteMode.resize(d.modes.size());
+  for (std::size_t m = 0; m < d.modes.size(); ++m) d.voteMode[m] = int(m);
+  plot.setData(d);
+  plot.setSelectedMode(41);
+  plot.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&plot));
+  const auto labels = plot.modeLabels();
+  QVERIFY(labels.size() >= 3);
+  QVERIFY(labels.size() <= VotePlot::kLabelledModes + 1);
+  bool strongest = false, selected = false;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    strongest = strongest || labels[i].mode == 0;
+    selected = selected || labels[i].mode == 41;
+    QVERIFY(QRectF(plot.rect()).contains(labels[i].rect));
+    QVERIFY(labels[i].rect.top() > 20);   // clear of the title
+    for (std::size_t j = 0; j < i; ++j)
+      QVERIFY2(!labels[i].rect.intersects(labels[j].rect),
+               qPrintable(QString("labels %1 and %2 overlap").arg(labels[i].mode + 1).arg(labels[j].mode + 1)));
+  }
+  QVERIFY(strongest);
+  QVERIFY(selected);
+  plot.grab().save(outputPath("gui_vote_plot_crowded.png"));
 }
 
 void WorkflowTest::captureRunUndoRedo() {
