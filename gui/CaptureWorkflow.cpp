@@ -152,7 +152,7 @@ CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progre
   {
     std::vector<std::vector<Vec3f>> lines;
     for (const StrandCluster& c : r.voting.clusters) lines.push_back(c.examplePoints);
-    out.layers.push_back(makeLayer("clusters (transformed examples)", fromPolylines(lines), LayerRole::Intermediate, false, "cluster"));
+    out.layers.push_back(makeLayer("example clusters", fromPolylines(lines), LayerRole::Intermediate, false, "cluster"));
   }
   {
     std::vector<std::vector<Vec3f>> lines;

@@ -19,12 +19,13 @@ namespace {
 
 enum Column { kName = 0, kColour, kOpacity, kColumns };
 
-QString modeLabel(const QString& mode) {
+// Short enough for the Colour column: strands get one colour per strand, clouds one per label.
+QString modeLabel(const QString& mode, LayerKind kind) {
   if (mode == "orientation") return "orientation";
   if (mode == "solid") return "solid";
-  if (mode == "cluster") return "per strand / label";
+  if (mode == "cluster") return kind == LayerKind::PointCloud ? "per label" : "per strand";
   if (mode == "scalar") return "scalar";
-  if (mode == "file") return "file colours";
+  if (mode == "file") return "from file";
   return mode;
 }
 
@@ -61,9 +62,15 @@ LayersPanel::LayersPanel(Document& doc, Push push, QWidget* parent)
   tree_->header()->setStretchLastSection(false);
   tree_->header()->setSectionResizeMode(kName, QHeaderView::Stretch);
   tree_->header()->setSectionResizeMode(kColour, QHeaderView::Fixed);
-  tree_->header()->resizeSection(kColour, 118);
+  {
+    // The Colour column fits the widest mode name, no wider: the layer names get the rest.
+    QComboBox probe;
+    for (const QString& m : colorModes(LayerKind::Hairstyle)) probe.addItem(modeLabel(m, LayerKind::Hairstyle));
+    probe.setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    tree_->header()->resizeSection(kColour, probe.sizeHint().width() + 4);
+  }
   tree_->header()->setSectionResizeMode(kOpacity, QHeaderView::Fixed);
-  tree_->header()->resizeSection(kOpacity, 72);
+  tree_->header()->resizeSection(kOpacity, 56);
   tree_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
   tree_->setToolTip("Tick to show or hide a layer; double-click a name to rename it.");
   layout->addWidget(tree_);
@@ -180,9 +187,10 @@ void LayersPanel::rebuild() {
     if (!modes.isEmpty()) {
       auto* combo = new QComboBox;
       combo->setObjectName(QString("colourMode-%1").arg(id));
-      for (const QString& m : modes) combo->addItem(modeLabel(m), m);
+      for (const QString& m : modes) combo->addItem(modeLabel(m, l.kind()), m);
       combo->setToolTip("How the layer is coloured: orientation = |direction| as RGB, scalar = root-to-tip "
-                        "(strands) or confidence (clouds), per strand / label = one colour each");
+                        "(strands) or confidence (clouds), per strand / per label = one colour each, from file = the "
+                        "colours stored in the file");
       connect(combo, &QComboBox::currentIndexChanged, this, [this, id, combo](int) {
         const std::string m = combo->currentData().toString().toStdString();
         changeDisplay(id, [m](LayerDisplay& d) { d.colorMode = m; });

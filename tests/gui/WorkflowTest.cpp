@@ -532,6 +532,20 @@ void WorkflowTest::captureRunUndoRedo() {
     QTest::mouseClick(cp->plot(), Qt::LeftButton, Qt::NoModifier, cp->plot()->modePosition(0).toPoint());
     QCOMPARE(cp->plot()->selectedMode(), 0);
   }
+  // Every layer name and colour mode fits its column in the default layout (no "clusters (transformed exa…").
+  {
+    QTreeWidget* tree = w.layersPanel()->tree();
+    const QFontMetrics fm(tree->font());
+    for (int i = 0; i < tree->topLevelItemCount(); ++i) {
+      QTreeWidgetItem* item = tree->topLevelItem(i);
+      const int room = tree->visualItemRect(item).width() > 0 ? tree->columnWidth(0) - 28 : 0;   // minus the check box
+      QVERIFY2(fm.horizontalAdvance(item->text(0)) <= room, qPrintable(item->text(0) + " is cut off"));
+      if (auto* combo = qobject_cast<QComboBox*>(tree->itemWidget(item, 1)))
+        for (int k = 0; k < combo->count(); ++k)
+          QVERIFY2(fm.horizontalAdvance(combo->itemText(k)) + 28 <= tree->columnWidth(1),
+                   qPrintable(combo->itemText(k) + " is cut off"));
+    }
+  }
   const QImage img = grabViewport(w);
   img.save(outputPath("gui_capture_result.png"));
   w.grab().save(outputPath("gui_capture_window.png"));
