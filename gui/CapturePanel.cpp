@@ -45,6 +45,9 @@ CapturePanel::CapturePanel(QWidget* parent) : QWidget(parent) {
   examples_ = new QComboBox(voteBox);
   examples_->setObjectName("exampleChooser");
   examples_->setEnabled(false);
+  examples_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);   // never widens the dock
+  examples_->setMinimumContentsLength(24);
+  examples_->setToolTip("The examples with the most votes; in brackets their example database (c = curvature /mm, k = stiffness)");
   voteLayout->addWidget(examples_);
   plot_ = new VotePlot(voteBox);
   voteLayout->addWidget(plot_, 1);
@@ -73,7 +76,10 @@ void CapturePanel::setInspection(std::vector<ExampleVotes> examples, const QStri
   summary_->setText(summary);
   const QSignalBlocker block(examples_);
   examples_->clear();
-  for (const ExampleVotes& e : examples_data_) examples_->addItem(e.name);
+  for (const ExampleVotes& e : examples_data_) {
+    examples_->addItem(e.name);
+    examples_->setItemData(examples_->count() - 1, e.name, Qt::ToolTipRole);
+  }
   examples_->setEnabled(!examples_data_.empty());
   examples_->setCurrentIndex(examples_data_.empty() ? -1 : 0);
   plot_->setData(examples_data_.empty() ? VotePlotData{} : examples_data_.front().plot);

@@ -69,7 +69,7 @@ std::vector<ExampleVotes> inspectVotes(const CaptureResult& r, const StrandVotin
     ExampleVotes e;
     const int db = ex < int(r.examples.database.size()) ? r.examples.database[std::size_t(ex)] : -1;
     const std::string dbName = db >= 0 && db < int(r.examples.databaseNames.size()) ? r.examples.databaseNames[std::size_t(db)] : "?";
-    e.name = QString("example %1 (%2): %3 votes, %4 modes").arg(ex).arg(QString::fromStdString(dbName)).arg(ids.size()).arg(modes.size());
+    e.name = QString("example %1: %2 votes, %3 modes (%4)").arg(ex).arg(ids.size()).arg(modes.size()).arg(QString::fromStdString(dbName));
     e.plot.title = QString("example %1: %2 votes, %3 modes").arg(ex).arg(ids.size()).arg(modes.size());
     std::vector<std::vector<int>> modeCovers(modes.size());
     for (int i : ids) {

@@ -278,9 +278,10 @@ void MainWindow::createDocks() {
       const Eigen::Vector3f c = modeColor(mode);
       if (std::size_t(mode) < e.modeCoverStrands.size()) overlay_->setStrands("modeCover", e.modeCoverStrands[std::size_t(mode)], c, 2.f);
       if (std::size_t(mode) < e.modeExample.size()) overlay_->setStrands("modeExample", e.modeExample[std::size_t(mode)], {1.f, 1.f, 1.f}, 4.f);
-      setMessage(QString("%1, mode %2: %3 cover strands (colour), transformed example (white)")
-                     .arg(e.name).arg(mode + 1)
-                     .arg(std::size_t(mode) < e.modeCoverStrands.size() ? e.modeCoverStrands[std::size_t(mode)].strandCount() : 0));
+      const std::size_t covers =
+          std::size_t(mode) < e.modeCoverStrands.size() ? e.modeCoverStrands[std::size_t(mode)].strandCount() : 0;
+      setMessage(QString("%1, mode %2: %3 cover strand%4 (colour), transformed example (white)")
+                     .arg(e.name).arg(mode + 1).arg(covers).arg(covers == 1 ? "" : "s"));
     }
     viewport_->requestRender();
   });

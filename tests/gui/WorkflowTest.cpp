@@ -531,6 +531,15 @@ void WorkflowTest::captureRunUndoRedo() {
   if (!first.plot.modes.empty()) {
     QTest::mouseClick(cp->plot(), Qt::LeftButton, Qt::NoModifier, cp->plot()->modePosition(0).toPoint());
     QCOMPARE(cp->plot()->selectedMode(), 0);
+    const std::size_t covers = first.modeCoverStrands.empty() ? 0 : first.modeCoverStrands[0].strandCount();
+    QVERIFY2(w.statusMessage().contains(QString("mode 1: %1 cover strand%2 (").arg(covers).arg(covers == 1 ? "" : "s")),
+             qPrintable(w.statusMessage()));
+    // The example chooser leads with votes and modes (the database name may be cut off; the tooltip has it all).
+    auto* chooser = cp->findChild<QComboBox*>("exampleChooser");
+    QVERIFY(chooser && chooser->isEnabled());
+    const QString shown = chooser->currentText();
+    QVERIFY2(shown.indexOf(" votes, ") > 0 && shown.indexOf(" votes, ") < shown.indexOf('('), qPrintable(shown));
+    QCOMPARE(chooser->itemData(0, Qt::ToolTipRole).toString(), first.name);
   }
   // Every layer name and colour mode fits its column in the default layout (no "clusters (transformed exa…").
   {
