@@ -1372,9 +1372,13 @@ void PhotoWorkspace::updateActions() {
   cutButton_->setEnabled(!busy && hasHair && maskData());
   finishButton_->setEnabled(!busy && hasHair && isAligned());
   estimateButton_->setEnabled(!busy && hasHair);
-  if (cutInfo_->text().isEmpty() || !hasHair)
-    cutInfo_->setText(!hasHair ? "Draw strokes first; then paint or estimate the mask and apply the cut."
-                               : "Paint with Subtract where the hair should end, then Apply cut.");
+  // The hint follows the state; a job's own report (cut applied, cut kept) stays until the next hint.
+  static const QString kNoHairHint = "Draw strokes first; then paint or estimate the mask and apply the cut.";
+  static const QString kMaskHint = "Estimate the mask or paint it (Add / Subtract), then Apply cut.";
+  static const QString kCutHint = "Paint with Subtract where the hair should end, then Apply cut.";
+  const QString hint = !hasHair ? kNoHairHint : maskData() ? kCutHint : kMaskHint;
+  const QString now = cutInfo_->text();
+  if (now.isEmpty() || !hasHair || now == kNoHairHint || now == kMaskHint || now == kCutHint) cutInfo_->setText(hint);
   databaseInfo_->setText(database_ ? QString("Using: %1").arg(databaseName_)
                                    : QString("None loaded yet: the %1 one is loaded on the first stroke.")
                                          .arg(preferQuickDatabase_ ? "quick" : "default"));

@@ -31,6 +31,7 @@
 #include <QProcess>
 #include <QSplitter>
 #include <QUndoStack>
+#include <QLabel>
 #include <QtTest>
 
 using namespace hairdig;
@@ -308,6 +309,13 @@ class PhotoWorkflowTest : public QObject {
       for (auto [x, y] : std::vector<std::pair<int, int>>{{225, 88}, {224, 102}, {200, 135}, {250, 135}, {225, 170}})
         QVERIFY2(at(x, y) <= 127, qPrintable(QString("skin pixel (%1, %2) in the mask").arg(x).arg(y)));
       qInfo("estimated mask: %.1f %% of the photo", 100 * maskCoverage(mask));
+    }
+    // The cut hint follows: strokes and a mask exist, so it says how to cut, not to draw strokes.
+    {
+      auto* cutInfo = w.findChild<QLabel*>("cutInfo");
+      QVERIFY(cutInfo);
+      QVERIFY2(cutInfo->text().contains("Apply cut") && !cutInfo->text().contains("Draw strokes first"),
+               qPrintable(cutInfo->text()));
     }
 
     ws->setTool(PhotoCanvas::Tool::Align);
