@@ -65,6 +65,9 @@ struct HairstyleCombinationOptions {
   // still wins unless its example explains the strokes much worse than the consensus.
   float dataCapMm = 40.f;         // mm
   double consensusWeight = 1;     // data cost (mm-equivalent) per px of consensus cost above the best label's
+  // The consensus cost caps each stroke's excess over the best label's cost here (px per stroke
+  // sample; exampleConsensusCosts), so one stroke no example explains cannot pick the consensus.
+  float consensusExcessCapPx = 10.f;
   int occupancyDilation = 1;      // cells added around each example's strands for its hair volume
   int maxCycles = 6;              // alpha-expansion passes
   // The MRF covers the cells within this many cells of some label's hair volume; the others (no

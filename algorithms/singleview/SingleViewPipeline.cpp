@@ -211,7 +211,8 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     if (o.combination.consensusWeight > 0) {
       std::vector<int> examples;
       for (const auto& m : r.matches) examples.push_back(m.example);
-      r.consensusCosts = exampleConsensusCosts(pd, r.guideStrokes, examples, o.retrieval);
+      r.consensusCosts =
+          exampleConsensusCosts(pd, r.guideStrokes, examples, o.retrieval, o.combination.consensusExcessCapPx);
     } else {
       r.consensusCosts.assign(r.matches.size(), 0.0);
     }
@@ -300,6 +301,13 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     SubProgress sp(progress, 0.75, 1.0, "strand shapes");
     r.strands = refineStrandShapes(r.strands, r.camera, o.shapes, sp, &r.shapeStats,
                                    o.keepVisibleProjection ? &visible : nullptr);
+  }
+  if (o.cut && o.recutFinal) {
+    StageTimer t(r, in.stageHook, "re-cut");
+    StrandCutterOptions co = o.cutting;
+    co.lengthVariation = 0;
+    Hairstyle recut = cutStrands(r.strands, r.hairMask, r.camera, &headDepth, co, &r.recutStats);
+    if (!recut.empty()) r.strands = std::move(recut);
   }
   progress.report(1.0, "single-view done");
   return r;

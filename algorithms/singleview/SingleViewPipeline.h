@@ -7,7 +7,8 @@
 //   (SilhouetteVolumeFit, beyond the thesis: strands moved outward where the mask extends beyond
 //   them) -> cutting to the mask (5.3.3) -> 2-D orientation map
 //   (5.4.1) -> deformation of the visible strands (Eq. 5.6) -> piecewise-helix depth, k-means,
-//   non-rigid ICP and skinning (5.4.2-5.4.3).
+//   non-rigid ICP and skinning (5.4.2-5.4.3) -> the final strands cut to the mask once more
+//   (recutFinal, beyond the thesis).
 // Every stage is a function of its own header (the GUI calls them one by one); runSingleView
 // chains them and records per-stage timings.
 #pragma once
@@ -75,6 +76,10 @@ struct SingleViewOptions {
   bool refineShapes = true;                     // 5.4.2-5.4.3
   StrandShapeOptions shapes;
   bool keepVisibleProjection = true;            // the shape stage changes only the depth of visible strands
+  // Beyond the thesis: the cut (5.3.3, without a second length variation) applied once more to the
+  // final strands. The shape stage's depth changes move the projections of strands with a hidden
+  // root (and any refit strand) across the mask's outline; the photo says there is no hair there.
+  bool recutFinal = true;
 };
 
 struct SingleViewStage {
@@ -86,7 +91,7 @@ struct SingleViewResult {
   Camera camera;
   std::optional<HeadAlignment> alignment;       // set when the camera came from the face detector
   std::vector<RetrievalMatch> matches;          // one per guide stroke
-  std::vector<double> consensusCosts;           // per match: its example's mean px per sample over all strokes
+  std::vector<double> consensusCosts;           // per match: its example's exampleConsensusCosts (px per sample)
   std::vector<Stroke2D> guideStrokes;
   CombinationResult combination;
   Hairstyle combined;                           // H_c (grown from the combined field)
@@ -102,7 +107,8 @@ struct SingleViewResult {
   std::size_t deformedStrands = 0;
   Hairstyle deformed;                           // after Eq. 5.6, before the shape stage (= cut when off)
   StrandShapeStats shapeStats;
-  Hairstyle strands;                            // the final result
+  Hairstyle strands;                            // the final result (after the shape stage and the re-cut)
+  CutStats recutStats;                          // the re-cut of the final strands (recutFinal)
   std::vector<SingleViewStage> stages;
 };
 

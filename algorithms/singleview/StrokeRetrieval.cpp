@@ -334,31 +334,35 @@ std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& pd, std::s
 }
 
 std::vector<double> exampleConsensusCosts(const ProjectedDatabase& pd, std::span<const Stroke2D> strokes,
-                                          std::span<const int> examples, const StrokeRetrievalOptions& o) {
+                                          std::span<const int> examples, const StrokeRetrievalOptions& o,
+                                          float excessCapPx) {
   if (!pd.database) throw InputError("hairstyle database: none given");
   const std::size_t K = strokes.size(), E = examples.size();
   for (const int e : examples)
     if (e < 0 || std::size_t(e) >= pd.database->size()) throw InputError("consensus cost: an example is not in the database");
   std::vector<std::vector<Eigen::Vector2f>> u(K);
-  std::size_t samples = 0;
   for (std::size_t k = 0; k < K; ++k) {
     if (strokes[k].points.empty()) throw InputError("strokes: a stroke has no point");
     u[k] = resampleStroke(strokes[k], o.strokeSamples);
-    samples += u[k].size();
   }
   std::vector<double> cost(K * E, std::numeric_limits<double>::infinity());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, K * E, 1), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) {
       std::atomic<float> bound{std::numeric_limits<float>::infinity()};
       const RetrievalMatch m = bestStrandOfExample(pd, std::size_t(examples[i % E]), u[i / E], o, bound, 1);
-      if (m.example >= 0) cost[i] = m.cost;
+      if (m.example >= 0) cost[i] = m.cost / double(u[i / E].size());
     }
   });
   std::vector<double> out(E, 0.0);
-  for (std::size_t e = 0; e < E; ++e) {
-    for (std::size_t k = 0; k < K; ++k) out[e] += cost[k * E + e];
-    out[e] = samples ? out[e] / double(samples) : 0.0;
+  for (std::size_t k = 0; k < K; ++k) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < E; ++e) best = std::min(best, cost[k * E + e]);
+    for (std::size_t e = 0; e < E; ++e) {
+      const double c = cost[k * E + e];
+      out[e] += !std::isfinite(c) ? c : std::isfinite(best) ? std::min(c - best, double(excessCapPx)) : 0.0;
+    }
   }
+  for (auto& v : out) v = K ? v / double(K) : 0.0;
   return out;
 }
 

@@ -100,12 +100,15 @@ std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& projected,
 double exampleStrokeCost(const Hairstyle& example, const Camera& camera, const Stroke2D& stroke,
                          const StrokeRetrievalOptions& options);
 
-// Per given example (index into the database), its mean cost per stroke sample over all strokes:
-// sum_k D'(U_k, E) / sum_k |U_k| (D' of the header comment, the cost exampleStrokeCost gives): how
-// well one example explains every stroke at once (infinity when none of its strands projects).
-// Parallel over (stroke, example) pairs; exact (no truncation), deterministic.
+// Per given example (index into the database), how well it explains every stroke at once: the
+// mean over the strokes of min(c_k(E) - min_F c_k(F), excessCapPx), c_k(E) = D'(U_k, E) / |U_k|
+// (px per sample, D' of the header comment, the cost exampleStrokeCost gives) and F over the given
+// examples. With the cap, one stroke that no example explains (37 vs 57 px) cannot outweigh the
+// others (infinity = the plain mean excess, the ranking of the sum of costs). Infinity when none
+// of its strands projects. Parallel over (stroke, example) pairs; deterministic.
 std::vector<double> exampleConsensusCosts(const ProjectedDatabase& projected, std::span<const Stroke2D> strokes,
-                                          std::span<const int> examples, const StrokeRetrievalOptions& options);
+                                          std::span<const int> examples, const StrokeRetrievalOptions& options,
+                                          float excessCapPx = std::numeric_limits<float>::infinity());
 
 // Checks the strokes against an image: at least one stroke, each with >= 2 points and a length
 // >= 5 px, and every point inside [0, width) x [0, height) (with a 2 px tolerance). Throws

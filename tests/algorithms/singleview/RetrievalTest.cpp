@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 
 using namespace hairdig;
@@ -185,4 +186,45 @@ TEST(Retrieval, ConsistentRetrievalPrefersTheExampleExplainingAllStrokes) {
   StrokeRetrievalOptions tight = joint;
   tight.candidateSlack = 0.01f;
   EXPECT_EQ(retrieveExamples(pd, strokes, tight)[0].example, 0);
+}
+
+// exampleConsensusCosts: uncapped, the differences between examples are the mean differences of
+// their per-stroke costs D(U_k, E) / |U_k| (exampleStrokeCost); capped, each stroke adds at most
+// the cap, and a stroke's best example adds nothing. One stroke per style (short, long, ponytail)
+// plus one off the hair, which no example explains.
+TEST(Retrieval, ConsensusCostsAreMeanExcessesCappedPerStroke) {
+  const HairstyleDatabase& db = test::tinyDatabase();
+  const Camera cam = viewCamera("front", 512, 512);
+  const ProjectedDatabase pd = projectDatabase(db, cam);
+  std::vector<Stroke2D> strokes;
+  for (int e : {0, 1, 2}) {
+    const Hairstyle& h = db.examples[std::size_t(e)].strands;
+    strokes.push_back(strokeFromStrand(h.strand((h.strandCount() * 5) / 11), cam));
+  }
+  Stroke2D off;
+  off.points = {{20.f, 500.f}, {120.f, 505.f}};
+  strokes.push_back(off);
+  const std::vector<int> examples = {0, 1, 2};
+  const StrokeRetrievalOptions o;
+  const std::vector<double> plain = exampleConsensusCosts(pd, strokes, examples, o);
+  std::vector<std::vector<double>> c(strokes.size(), std::vector<double>(3));
+  for (std::size_t k = 0; k < strokes.size(); ++k)
+    for (int e = 0; e < 3; ++e) c[k][std::size_t(e)] = exampleStrokeCost(db.examples[std::size_t(e)].strands, cam, strokes[k], o) / o.strokeSamples;
+  for (int e = 1; e < 3; ++e) {
+    double d = 0;
+    for (std::size_t k = 0; k < strokes.size(); ++k) d += (c[k][std::size_t(e)] - c[k][0]) / double(strokes.size());
+    EXPECT_NEAR(plain[std::size_t(e)] - plain[0], d, 1e-3);
+  }
+  const float cap = 2.f;
+  const std::vector<double> capped = exampleConsensusCosts(pd, strokes, examples, o, cap);
+  for (int e = 0; e < 3; ++e) {
+    double expected = 0;
+    for (std::size_t k = 0; k < strokes.size(); ++k) {
+      const double best = std::min({c[k][0], c[k][1], c[k][2]});
+      expected += std::min(c[k][std::size_t(e)] - best, double(cap)) / double(strokes.size());
+    }
+    EXPECT_NEAR(capped[std::size_t(e)], expected, 1e-3);
+    EXPECT_GE(capped[std::size_t(e)], 0.0);
+    EXPECT_LE(capped[std::size_t(e)], cap + 1e-9);
+  }
 }

@@ -105,6 +105,7 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "voxelMm") o.combination.voxelMm = float(v);
     else if (k == "dataCap") o.combination.dataCapMm = float(v);
     else if (k == "consensus") o.combination.consensusWeight = v;
+    else if (k == "excessCap") o.combination.consensusExcessCapPx = float(v);
     else if (k == "reverseWeight") o.retrieval.reverseWeight = float(v);
     else if (k == "reverseInside") o.retrieval.reverseInsideImage = v != 0;
     else if (k == "alpha1") o.deformation.alpha1 = v;
@@ -118,6 +119,7 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "slack") o.retrieval.candidateSlack = float(v);
     else if (k == "shapes") o.refineShapes = v != 0;
     else if (k == "deform") o.deform = v != 0;
+    else if (k == "recut") o.recutFinal = v != 0;
     else FAIL() << "unknown option " << k;
   }
 }
@@ -493,6 +495,17 @@ TEST(SingleViewAccuracy, DISABLED_DemoCase) {
                  (db.examples[std::size_t(r.matches[k].example)].mirrored ? " (m)" : ""))
                     .c_str(),
                 r.matches[k].cost / std::max(1, r.matches[k].samples), r.combination.cellsPerLabel[k]);
+  for (std::size_t k = 0; k < r.consensusCosts.size(); ++k) std::printf("  consensus of match %zu: %.2f px\n", k, r.consensusCosts[k]);
+  if (std::getenv("HAIRDIG_SV_FAMILIES"))
+    for (std::size_t k = 0; k < in.strokes.size(); ++k) {
+      std::printf("  stroke %zu:", k);
+      for (const auto& m : r.matches)
+        std::printf(" %s%s %.2f", db.examples[std::size_t(m.example)].name.c_str(),
+                    db.examples[std::size_t(m.example)].mirrored ? "m" : "",
+                    exampleStrokeCost(db.examples[std::size_t(m.example)].strands, r.camera, in.strokes[k], opt.retrieval) /
+                        opt.retrieval.strokeSamples);
+      std::printf("\n");
+    }
   std::size_t maskInter = 0, maskUnion = 0;
   for (int y = 0; y < 1024; ++y)
     for (int x = 0; x < 1024; ++x) {
