@@ -37,7 +37,8 @@ struct HelicalDetailOptions {
   float minRadiusMm = 2.f;        // fitted radii outside [min, max] are rejected (mm) ...
   float maxRadiusMm = 20.f;
   float minSpanRad = 3.14159f;    // ... and fits over less than this unwrapped angle (rad)
-  float minFittedShare = 0.15f;   // curly when at least this share of the long covers fit ...
+  float minFittedShare = 0.05f;   // curly when at least this share of the long covers fit ... (curly
+                                  // scans 14-20 %, 60 % outliers included; wavy 1.2 %, straight-long 0.4 %)
   float minHandedness = 0.8f;     // ... and at least this share of the fits turn the same way
   float minCurlRadiusMm = 3.f;    // and the median radius is at least this (mm)
   float radiusScale = 1.f;        // applied radius = median fitted radius x this
