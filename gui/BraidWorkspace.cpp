@@ -28,7 +28,9 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
+#include <QStyle>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -41,6 +43,21 @@
 namespace hairdig {
 
 namespace {
+
+// A vertically scrolling panel as wide as its contents need (a scroll area alone would cut the
+// rows off on the right).
+class PanelScrollArea : public QScrollArea {
+ public:
+  QSize minimumSizeHint() const override {
+    const int w = widget() ? widget()->minimumSizeHint().width() : 0;
+    return {w + style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4, 120};
+  }
+  QSize sizeHint() const override {
+    const QSize inner = widget() ? widget()->sizeHint() : QSize(200, 200);
+    return {std::max(inner.width(), minimumSizeHint().width()) + style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4,
+            inner.height()};
+  }
+};
 
 constexpr float kHandlePixels = 9.f;      // an endpoint handle takes presses this close (pixels)
 constexpr float kMinLineMm = 1.f;         // shorter lines are "zero length" (BraidScaleLines' check)
@@ -74,7 +91,15 @@ BraidWorkspace::BraidWorkspace(MainWindow& window) : QObject(&window), window_(w
   window_.documentScene()->setDrawnElsewhere(isScaleLinesLayer);
   createPanel();
   createMenu();
-  docObserver_ = window_.document().addObserver([this](const DocumentChange&) { onDocumentChanged(); });
+  docObserver_ = window_.document().addObserver([this](const DocumentChange& c) {
+    onDocumentChanged();
+    // A new field layer brings the Fields panel to the front (it shares a tab with Capture and Braid).
+    if (c.kind != ChangeKind::LayerAdded) return;
+    const Layer* l = window_.document().find(c.layer);
+    const bool field = l && (l->kind() == LayerKind::VectorField || l->kind() == LayerKind::ScalarField ||
+                             l->kind() == LayerKind::LabelField);
+    if (auto* fields = window_.findChild<QDockWidget*>("fieldsDock"); field && fields) fields->raise();
+  });
   connect(window_.jobs(), &JobRunner::started, this, [this] { updateFitAvailability(); });
   connect(window_.jobs(), &JobRunner::finished, this, [this] { updateFitAvailability(); });
   onDocumentChanged();
@@ -219,7 +244,16 @@ void BraidWorkspace::createPanel() {
   });
   layout->addWidget(candidateTree_, 1);
 
-  dock_ = window_.addPanel("Braid", "braidDock", panel, Qt::RightDockWidgetArea);
+  // The panel scrolls when the column is short instead of squashing its rows (it shares the
+  // column with the Head panel).
+  candidateTree_->setMinimumHeight(110);
+  auto* scroll = new PanelScrollArea;
+  scroll->setObjectName("braidPanelScroll");
+  scroll->setWidget(panel);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  dock_ = window_.addPanel("Braid", "braidDock", scroll, Qt::RightDockWidgetArea);
   fieldPanel_ = new FieldPanel(window_);
   QDockWidget* fields = window_.addPanel("Fields", "fieldsDock", fieldPanel_, Qt::RightDockWidgetArea);
   if (auto* capture = window_.findChild<QDockWidget*>("captureDock")) {
@@ -351,6 +385,7 @@ void BraidWorkspace::onDocumentChanged() {
   refreshCandidates();
   updateFitAvailability();
   if (fieldPanel_) fieldPanel_->refresh();
+  if (dock_ && dock_->widget()) dock_->widget()->updateGeometry();   // the panel's width follows its contents
 }
 
 void BraidWorkspace::refreshScanChoices() {

@@ -17,6 +17,7 @@
 #include <QTreeWidget>
 #include <QElapsedTimer>
 #include <QUndoStack>
+#include <QPushButton>
 #include <QtTest>
 
 #include <vtkActor.h>
@@ -226,6 +227,14 @@ class BraidWorkflowTest : public QObject {
     QVERIFY(w.statusMessage().startsWith("candidate"));
     ws->inspectCandidate(-5);   // unknown: clears
     settle(w);
+    w.grab().save(outputPath("braid_window.png"));
+    // The Braid panel scrolls rather than squash its buttons in the shared right column.
+    for (QPushButton* b : w.findChild<QDockWidget*>("braidDock")->findChildren<QPushButton*>())
+      if (b->isVisible())
+        QVERIFY2(b->height() >= b->minimumSizeHint().height() &&
+                     b->mapTo(w.findChild<QDockWidget*>("braidDock"), QPoint(b->width(), 0)).x() <=
+                         w.findChild<QDockWidget*>("braidDock")->width(),
+                 qPrintable(b->text() + " is squashed or cut off"));
     {
       const ImageCompare c = compareWithBaseline(grabViewport(w), "braid_labels_centerlines");
       QVERIFY2(c.ok, qPrintable(c.message));
@@ -314,6 +323,8 @@ class BraidWorkflowTest : public QObject {
     layers[2].data = std::make_shared<const LabelGrid>(labels);
     layers[2].display.visible = false;
     w.pushLayers(std::move(layers), "Add fields");
+    QCoreApplication::processEvents();
+    QVERIFY(!w.findChild<QDockWidget*>("fieldsDock")->visibleRegion().isEmpty());   // new fields raise their panel
     const Layer* fl = w.document().findByName("swirl flow");
     const Layer* ol = w.document().findByName("ball occupancy");
     const Layer* ll = w.document().findByName("sector labels");
@@ -351,6 +362,7 @@ class BraidWorkflowTest : public QObject {
     panel->setSlice(1, 0.55f);
     QVERIFY(polyOf(ll->id)->GetNumberOfPolys() > 300);
     settle(w);
+    w.grab().save(outputPath("fields_window.png"));
     {
       const ImageCompare c = compareWithBaseline(grabViewport(w), "field_streamlines_labels");
       QVERIFY2(c.ok, qPrintable(c.message));
