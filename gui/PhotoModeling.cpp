@@ -118,10 +118,17 @@ StrokeModelResult runStrokeModel(const StrokeModelInputs& in, Progress& progress
     out.retrievalSeconds = secondsSince(tr);
 
     auto tc = std::chrono::steady_clock::now();
-    std::vector<CombinationLabel> labels;
-    for (const RetrievalMatch& m : out.matches)
-      labels.push_back({&in.database->examples[std::size_t(m.example)].strands, m.strand});
     HairstyleCombinationOptions co;
+    std::vector<int> matched;
+    for (const RetrievalMatch& m : out.matches) matched.push_back(m.example);
+    const std::vector<double> consensus =
+        co.consensusWeight > 0
+            ? exampleConsensusCosts(*out.projected, guides, matched, StrokeRetrievalOptions{}, co.consensusExcessCapPx)
+            : std::vector<double>(matched.size(), 0.0);
+    std::vector<CombinationLabel> labels;
+    for (std::size_t k = 0; k < out.matches.size(); ++k)
+      labels.push_back({&in.database->examples[std::size_t(out.matches[k].example)].strands, out.matches[k].strand,
+                        consensus[k]});
     co.voxelMm = in.options.combinationVoxelMm;
     SubProgress cp(progress, 0.1, 0.55, "combining examples");
     const CombinationResult comb = combineExamples(labels, head, co, cp);
