@@ -28,9 +28,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
-#include <QScrollArea>
 #include <QSpinBox>
-#include <QStyle>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -43,21 +41,6 @@
 namespace hairdig {
 
 namespace {
-
-// A vertically scrolling panel as wide as its contents need (a scroll area alone would cut the
-// rows off on the right).
-class PanelScrollArea : public QScrollArea {
- public:
-  QSize minimumSizeHint() const override {
-    const int w = widget() ? widget()->minimumSizeHint().width() : 0;
-    return {w + style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4, 120};
-  }
-  QSize sizeHint() const override {
-    const QSize inner = widget() ? widget()->sizeHint() : QSize(200, 200);
-    return {std::max(inner.width(), minimumSizeHint().width()) + style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4,
-            inner.height()};
-  }
-};
 
 constexpr float kHandlePixels = 9.f;      // an endpoint handle takes presses this close (pixels)
 constexpr float kMinLineMm = 1.f;         // shorter lines are "zero length" (BraidScaleLines' check)
@@ -244,16 +227,7 @@ void BraidWorkspace::createPanel() {
   });
   layout->addWidget(candidateTree_, 1);
 
-  // The panel scrolls when the column is short instead of squashing its rows (it shares the
-  // column with the Head panel).
-  candidateTree_->setMinimumHeight(110);
-  auto* scroll = new PanelScrollArea;
-  scroll->setObjectName("braidPanelScroll");
-  scroll->setWidget(panel);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  dock_ = window_.addPanel("Braid", "braidDock", scroll, Qt::RightDockWidgetArea);
+  dock_ = window_.addPanel("Braid", "braidDock", panel, Qt::RightDockWidgetArea);
   fieldPanel_ = new FieldPanel(window_);
   QDockWidget* fields = window_.addPanel("Fields", "fieldsDock", fieldPanel_, Qt::RightDockWidgetArea);
   if (auto* capture = window_.findChild<QDockWidget*>("captureDock")) {
@@ -385,7 +359,6 @@ void BraidWorkspace::onDocumentChanged() {
   refreshCandidates();
   updateFitAvailability();
   if (fieldPanel_) fieldPanel_->refresh();
-  if (dock_ && dock_->widget()) dock_->widget()->updateGeometry();   // the panel's width follows its contents
 }
 
 void BraidWorkspace::refreshScanChoices() {

@@ -17,7 +17,6 @@
 #include <QTreeWidget>
 #include <QElapsedTimer>
 #include <QUndoStack>
-#include <QPushButton>
 #include <QtTest>
 
 #include <vtkActor.h>
@@ -228,13 +227,6 @@ class BraidWorkflowTest : public QObject {
     ws->inspectCandidate(-5);   // unknown: clears
     settle(w);
     w.grab().save(outputPath("braid_window.png"));
-    // The Braid panel scrolls rather than squash its buttons in the shared right column.
-    for (QPushButton* b : w.findChild<QDockWidget*>("braidDock")->findChildren<QPushButton*>())
-      if (b->isVisible())
-        QVERIFY2(b->height() >= b->minimumSizeHint().height() &&
-                     b->mapTo(w.findChild<QDockWidget*>("braidDock"), QPoint(b->width(), 0)).x() <=
-                         w.findChild<QDockWidget*>("braidDock")->width(),
-                 qPrintable(b->text() + " is squashed or cut off"));
     {
       const ImageCompare c = compareWithBaseline(grabViewport(w), "braid_labels_centerlines");
       QVERIFY2(c.ok, qPrintable(c.message));
