@@ -115,6 +115,10 @@ StrokeModelResult runStrokeModel(const StrokeModelInputs& in, Progress& progress
       out.projected = std::make_shared<const ProjectedDatabase>(projectDatabase(*in.database, in.camera));
     progress.checkCancelled();
     out.matches = retrieveExamples(*out.projected, guides, StrokeRetrievalOptions{});
+    for (std::size_t k = 0; k < out.matches.size(); ++k)
+      if (out.matches[k].example < 0)
+        throw InputError("stroke " + std::to_string(k + 1) +
+                         ": no example strand projects into the photo (is the head aligned?)");
     out.retrievalSeconds = secondsSince(tr);
 
     auto tc = std::chrono::steady_clock::now();
