@@ -238,6 +238,7 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
 struct StageScene : RenderedScene {
   SingleViewInputs inputs;
   SingleViewOptions options;
+  std::string label;   // "preset view"
 };
 
 StageScene stageScene(const Scene& sc, const std::string& view, int size, const HairstyleDatabase& db, Progress& np) {
@@ -250,7 +251,18 @@ StageScene stageScene(const Scene& sc, const std::string& view, int size, const 
   scene.inputs.strokes = traceStrokesFromTruth(scene.truth, scene.photo.camera, sc.strokes, sc.seed, &defaultHead());
   scene.options.deform = false;
   scene.options.refineShapes = false;
+  scene.label = sc.preset + " " + view;
   return scene;
+}
+
+// The one scene a probe studies: the first entry of HAIRDIG_SV_SCENES (1..9, style-major), else
+// `fallback`, at 768 px.
+StageScene probeScene(int fallback, const HairstyleDatabase& db, Progress& np) {
+  const std::set<int> only = selectedScenes();
+  const int which = only.empty() ? fallback : *only.begin();
+  const std::vector<Scene> scenes = heldOutScenes();
+  const std::vector<std::string> views = {"front", "right", "back"};
+  return stageScene(scenes[std::size_t((which - 1) / 3)], views[std::size_t((which - 1) % 3)], 768, db, np);
 }
 
 TEST(SingleViewAccuracy, DISABLED_StageVariants) {
@@ -338,13 +350,7 @@ TEST(SingleViewAccuracy, DISABLED_CombinationProbe) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
-  const std::set<int> only = selectedScenes();
-  const int which = only.empty() ? 7 : *only.begin();
-  const std::vector<Scene> scenes = heldOutScenes();
-  const std::vector<std::string> views = {"front", "right", "back"};
-  const Scene sc = scenes[std::size_t((which - 1) / 3)];
-  const std::string view = views[std::size_t((which - 1) % 3)];
-  StageScene scene = stageScene(sc, view, 768, db, np);
+  StageScene scene = probeScene(7, db, np);
   const Hairstyle& truth = scene.truth;
   const RenderedPhoto& photo = scene.photo;
   applyOptionOverrides(scene.options);
@@ -378,7 +384,7 @@ TEST(SingleViewAccuracy, DISABLED_CombinationProbe) {
       agree[l] += r.combination.combined.direction.at(cx, cy, cz).dot(t);
     }
   }
-  std::printf("%s %s: %zu visible truth points missed by H_c\n", sc.preset.c_str(), view.c_str(), missed);
+  std::printf("%s: %zu visible truth points missed by H_c\n", scene.label.c_str(), missed);
   for (std::size_t l = 0; l < L; ++l)
     std::printf("  label %zu %-26s cells %6zu: missed points %6zu, in its volume %6zu, in combined volume %6zu, "
                 "field . tangent %.2f\n",
@@ -536,13 +542,7 @@ TEST(SingleViewAccuracy, DISABLED_SilhouetteProbe) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
-  const std::set<int> only = selectedScenes();
-  const int which = only.empty() ? 1 : *only.begin();
-  const std::vector<Scene> scenes = heldOutScenes();
-  const std::vector<std::string> views = {"front", "right", "back"};
-  const Scene sc = scenes[std::size_t((which - 1) / 3)];
-  const std::string view = views[std::size_t((which - 1) % 3)];
-  StageScene scene = stageScene(sc, view, 768, db, np);
+  StageScene scene = probeScene(1, db, np);
   applyOptionOverrides(scene.options);
   const SingleViewResult r = runSingleView(scene.inputs, scene.options, np);
   PhotoRenderOptions to;
@@ -571,7 +571,7 @@ TEST(SingleViewAccuracy, DISABLED_SilhouetteProbe) {
           if (x + dx >= 0 && y + dy >= 0 && x + dx < 768 && y + dy < 768) h = hidden[std::size_t(y + dy) * 768 + x + dx];
       behind[y / 256] += h;
     }
-  std::printf("%s %s: missed pixels top/middle/bottom %zu/%zu/%zu, of them behind the head %zu/%zu/%zu; extra %zu/%zu/%zu\n",
-              sc.preset.c_str(), view.c_str(), missed[0], missed[1], missed[2], behind[0], behind[1], behind[2],
+  std::printf("%s: missed pixels top/middle/bottom %zu/%zu/%zu, of them behind the head %zu/%zu/%zu; extra %zu/%zu/%zu\n",
+              scene.label.c_str(), missed[0], missed[1], missed[2], behind[0], behind[1], behind[2],
               extra[0], extra[1], extra[2]);
 }
