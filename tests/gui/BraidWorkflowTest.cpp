@@ -226,10 +226,14 @@ class BraidWorkflowTest : public QObject {
     QVERIFY(w.statusMessage().startsWith("candidate"));
     ws->inspectCandidate(-5);   // unknown: clears
     settle(w);
-    w.grab().save(outputPath("braid_window.png"));
     {
       const ImageCompare c = compareWithBaseline(grabViewport(w), "braid_labels_centerlines");
       QVERIFY2(c.ok, qPrintable(c.message));
+    }
+    {
+      const QImage shot = grabWindow(w);
+      QVERIFY2(!shot.isNull(), "the 3-D view leaves part of the central area empty");
+      shot.save(outputPath("braid_window.png"));
     }
     // The tubes alone.
     {
@@ -354,10 +358,14 @@ class BraidWorkflowTest : public QObject {
     panel->setSlice(1, 0.55f);
     QVERIFY(polyOf(ll->id)->GetNumberOfPolys() > 300);
     settle(w);
-    w.grab().save(outputPath("fields_window.png"));
     {
       const ImageCompare c = compareWithBaseline(grabViewport(w), "field_streamlines_labels");
       QVERIFY2(c.ok, qPrintable(c.message));
+    }
+    {
+      const QImage shot = grabWindow(w);
+      QVERIFY2(!shot.isNull(), "the 3-D view leaves part of the central area empty");
+      shot.save(outputPath("fields_window.png"));
     }
 
     // A volume file of the volume pipeline imports as occupancy + flow layers in one undo step.

@@ -8,6 +8,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QSignalSpy>
+#include <QSplitter>
 #include <QtTest>
 
 namespace guitest {
@@ -41,6 +42,36 @@ QImage grabViewport(hairdig::MainWindow& w) {
   t.start();
   while (vp->framesRendered() <= n && t.elapsed() < 20000) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
   return vp->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+}
+
+bool viewportFillsCentralArea(hairdig::MainWindow& w) {
+  QSplitter* split = w.centralSplitter();
+  hairdig::Viewport3D* vp = w.viewport();
+  if (!vp->isVisible() || vp->height() != split->height()) return false;
+  int used = 0, visible = 0;
+  for (int i = 0; i < split->count(); ++i)
+    if (QWidget* child = split->widget(i); child->isVisible()) {
+      used += child->width();
+      ++visible;
+    }
+  return used + (visible - 1) * split->handleWidth() == split->width();
+}
+
+QImage grabWindow(hairdig::MainWindow& w) {
+  hairdig::Viewport3D* vp = w.viewport();
+  const QSize minimum = vp->minimumSize(), maximum = vp->maximumSize();
+  vp->setMinimumSize(160, 120);
+  vp->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+  QCoreApplication::processEvents();
+  (void)grabViewport(w);
+  const bool fills = viewportFillsCentralArea(w);
+  const QImage shot = w.grab().toImage();
+  vp->setMinimumSize(minimum);
+  vp->setMaximumSize(maximum);
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+  QCoreApplication::processEvents();
+  return fills ? shot : QImage();
 }
 
 ImageCompare compareWithBaseline(const QImage& image, const QString& name, int channelTolerance, double maxFraction) {

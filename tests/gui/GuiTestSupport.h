@@ -22,6 +22,15 @@ bool waitForJob(hairdig::MainWindow& w, int timeoutMs = 60000);
 // Renders the viewport (forcing a fresh frame) and grabs it.
 QImage grabViewport(hairdig::MainWindow& w);
 
+// The whole window as a user sees it: a viewport fixed to a baseline size is released first (so it
+// fills the central area), rendered, grabbed with the window, then fixed to its old size again.
+// Returns a null image when the released viewport does not fill its part of the central splitter.
+QImage grabWindow(hairdig::MainWindow& w);
+
+// True when the viewport takes the full height of the central area and its width together with
+// the other visible views of the central splitter (no empty band beside or below it).
+bool viewportFillsCentralArea(hairdig::MainWindow& w);
+
 struct ImageCompare {
   bool ok = false;
   double differingFraction = 1.0;   // pixels whose largest channel difference > channelTolerance

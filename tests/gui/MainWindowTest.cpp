@@ -1,6 +1,8 @@
 // The first window: MainWindow shows the demo scene (default head + synthetic hairstyle) in the
 // VTK viewport under Xvfb; the grabbed frame must show head and hair, framed, on the gradient.
 // Also: SceneBuilder conversions, DocumentScene's per-layer updates, camera navigation.
+#include "GuiTestSupport.h"
+
 #include "gui/DocumentScene.h"
 #include "gui/MainWindow.h"
 #include "gui/SceneBuilder.h"
@@ -327,6 +329,7 @@ void MainWindowTest::firstWindowShowsHeadAndHair() {
   const QImage img = vp->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
   QVERIFY(!img.isNull());
   QVERIFY(img.save(outputPath("gui_first_window_viewport.png")));
+  QVERIFY(guitest::viewportFillsCentralArea(w));
   QVERIFY(w.grab().save(outputPath("gui_first_window.png")));
   QCOMPARE(img.width(), int(std::lround(vp->width() * vp->devicePixelRatioF())));
 

@@ -105,10 +105,11 @@ double totalLength(const Hairstyle& h) {
   return l;
 }
 
-// Shows the window at the size of the screenshots and gives its photo workspace the small test
-// database and a fast model (a coarser combination grid than the default).
+// Shows the window at the size of the screenshots (the photo canvas and viewport baselines depend
+// on it) and gives its photo workspace the small test database and a fast model (a coarser
+// combination grid than the default).
 PhotoWorkspace* preparePhotoWindow(MainWindow& w, std::size_t strands) {
-  w.resize(1500, 950);
+  w.resize(1500, 990);
   w.show();
   if (!QTest::qWaitForWindowExposed(&w)) return nullptr;
   PhotoWorkspace* ws = w.photoWorkspace();
@@ -323,6 +324,7 @@ class PhotoWorkflowTest : public QObject {
     QCoreApplication::processEvents();
     const QImage canvasShot = ws->canvas()->grab().toImage().convertToFormat(QImage::Format_RGB32);
     canvasShot.save(outputPath("photo_real_canvas.png"));
+    QVERIFY2(viewportFillsCentralArea(w), "the photo and 3-D views leave part of the central area empty");
     w.grab().save(outputPath("photo_real_window.png"));
     const ImageCompare c = compareWithBaseline(canvasShot, "photo_real_canvas");
     QVERIFY2(c.ok, qPrintable(c.message));
@@ -524,6 +526,7 @@ class PhotoWorkflowTest : public QObject {
     QCoreApplication::processEvents();
     const QImage canvasShot = ws->canvas()->grab().toImage().convertToFormat(QImage::Format_RGB32);
     canvasShot.save(outputPath("photo_canvas.png"));
+    QVERIFY2(viewportFillsCentralArea(w), "the photo and 3-D views leave part of the central area empty");
     w.grab().save(outputPath("photo_window.png"));
     const QImage viewShot = grabViewport(w);
     viewShot.save(outputPath("photo_viewport.png"));

@@ -159,9 +159,13 @@ void WorkflowTest::exampleWorkflowEndToEnd() {
   {
     const QImage img = grabViewport(w);
     img.save(outputPath("gui_example_scan_front.png"));
-    w.grab().save(outputPath("gui_example_window.png"));
     const ImageCompare c = compareWithBaseline(img, "example_scan_front");
     QVERIFY2(c.ok, qPrintable(c.message));
+  }
+  {
+    const QImage shot = grabWindow(w);
+    QVERIFY2(!shot.isNull(), "the 3-D view leaves part of the central area empty");
+    shot.save(outputPath("gui_example_window.png"));
   }
   w.viewport()->setMinimumSize(160, 120);
   w.viewport()->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
@@ -557,6 +561,7 @@ void WorkflowTest::captureRunUndoRedo() {
   }
   const QImage img = grabViewport(w);
   img.save(outputPath("gui_capture_result.png"));
+  QVERIFY(viewportFillsCentralArea(w));
   w.grab().save(outputPath("gui_capture_window.png"));
   w.undoAdapter()->qtStack()->undo();
   QCOMPARE(w.document().layers().size(), before);
