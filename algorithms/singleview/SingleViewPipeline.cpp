@@ -269,13 +269,18 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   } else {
     r.fitted = r.combined;
   }
+  const HeadDepthMap headDepth = renderHeadDepth(head, r.camera);
+  if (o.depthFit) {
+    StageTimer t(r, in.stageHook, "depth fit");
+    progress.report(0.375, "bringing hidden hair in front of the body");
+    r.fitted = fitDepthToSilhouette(r.fitted, r.hairMask, r.camera, head, headDepth, o.depth, &r.depthFit);
+  }
   progress.checkCancelled();
   {
     StageTimer t(r, in.stageHook, "orientation map");
     SubProgress sp(progress, 0.38, 0.45, "orientation map");
     r.orientation = computeOrientationMap(in.photo, &r.hairMask, o.orientation, sp);
   }
-  const HeadDepthMap headDepth = renderHeadDepth(head, r.camera);
   {
     StageTimer t(r, in.stageHook, "cutting");
     progress.report(0.45, "cutting to the mask");
@@ -301,6 +306,19 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     SubProgress sp(progress, 0.75, 1.0, "strand shapes");
     r.strands = refineStrandShapes(r.strands, r.camera, o.shapes, sp, &r.shapeStats,
                                    o.keepVisibleProjection ? &visible : nullptr);
+    if (!o.refineHiddenRoots && r.strands.offsets() == r.deformed.offsets()) {
+      auto& pts = r.strands.points();
+      const auto& before = r.deformed.points();
+      for (std::size_t s = 0; s < r.strands.strandCount(); ++s)
+        if (!visible[s])
+          std::copy(before.begin() + std::ptrdiff_t(r.strands.strandBegin(s)),
+                    before.begin() + std::ptrdiff_t(r.strands.strandEnd(s)),
+                    pts.begin() + std::ptrdiff_t(r.strands.strandBegin(s)));
+    }
+  }
+  if (o.depthFit && o.depthFitFinal) {
+    StageTimer t(r, in.stageHook, "final depth fit");
+    r.strands = fitDepthToSilhouette(r.strands, r.hairMask, r.camera, head, headDepth, o.depth, &r.depthFitFinal);
   }
   if (o.cut && o.recutFinal) {
     StageTimer t(r, in.stageHook, "re-cut");

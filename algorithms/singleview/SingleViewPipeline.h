@@ -5,7 +5,8 @@
 //   GrabCut from a rough one or from H_c's visible projection, with the aligned head's face as
 //   background and the strokes as definite hair) -> fitting H_c's volume to the mask's silhouette
 //   (SilhouetteVolumeFit, beyond the thesis: strands moved outward where the mask extends beyond
-//   them) -> cutting to the mask (5.3.3) -> 2-D orientation map
+//   them) -> bringing hidden hair forward over the body where the mask shows it (DepthSilhouetteFit,
+//   beyond the thesis) -> cutting to the mask (5.3.3) -> 2-D orientation map
 //   (5.4.1) -> deformation of the visible strands (Eq. 5.6) -> piecewise-helix depth, k-means,
 //   non-rigid ICP and skinning (5.4.2-5.4.3) -> the final strands cut to the mask once more
 //   (recutFinal, beyond the thesis).
@@ -13,6 +14,7 @@
 // chains them and records per-stage timings.
 #pragma once
 
+#include "algorithms/singleview/DepthSilhouetteFit.h"
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HairstyleCombination.h"
 #include "algorithms/singleview/HairstyleDatabase.h"
@@ -68,6 +70,10 @@ struct SingleViewOptions {
   OrientationMap2DOptions orientation;
   bool volumeFit = true;                        // move H_c outward to the mask's silhouette before cutting (SilhouetteVolumeFit)
   SilhouetteVolumeFitOptions volume;
+  // Beyond the thesis: after the volume fit, strands hidden behind the head/body where the mask
+  // shows hair nobody covers are re-routed in front of the body along their view rays (DepthSilhouetteFit).
+  bool depthFit = true;
+  DepthSilhouetteFitOptions depth;
   bool cut = true;                              // 5.3.3 cutting to the mask
   StrandCutterOptions cutting;
   bool deform = true;                           // 5.4.1 Eq. 5.6
@@ -76,10 +82,16 @@ struct SingleViewOptions {
   bool refineShapes = true;                     // 5.4.2-5.4.3
   StrandShapeOptions shapes;
   bool keepVisibleProjection = true;            // the shape stage changes only the depth of visible strands
+  // false (beyond the thesis): strands whose root is hidden keep their shape through the shape
+  // stage (the photo does not show them; skinning them from the cluster centres only adds error).
+  bool refineHiddenRoots = true;
   // Beyond the thesis: the cut (5.3.3, without a second length variation) applied once more to the
   // final strands. The shape stage's depth changes move the projections of strands with a hidden
   // root (and any refit strand) across the mask's outline; the photo says there is no hair there.
   bool recutFinal = true;
+  // Beyond the thesis: the depth fit applied once more to the final strands, before the re-cut (the
+  // shape stage's depth changes can take re-routed strands back behind the body).
+  bool depthFitFinal = true;
 };
 
 struct SingleViewStage {
@@ -100,8 +112,10 @@ struct SingleViewResult {
   std::string maskSource;                       // "user", "grabcut from the rough mask, head and strokes",
                                                 // "grabcut from the combined hairstyle, head and strokes"
   OrientationMap orientation;
-  Hairstyle fitted;                             // H_c after the volume fit (= combined when off)
+  Hairstyle fitted;                             // H_c after the volume and depth fits (= combined when off)
   SilhouetteVolumeFitStats volumeFit;
+  DepthSilhouetteFitStats depthFit;             // the depth fit (depthFit)
+  DepthSilhouetteFitStats depthFitFinal;        // the depth fit of the final strands (depthFitFinal)
   Hairstyle cut;                                // after cutting
   CutStats cutStats;
   std::size_t deformedStrands = 0;

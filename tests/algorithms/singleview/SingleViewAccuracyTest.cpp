@@ -120,6 +120,15 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "shapes") o.refineShapes = v != 0;
     else if (k == "deform") o.deform = v != 0;
     else if (k == "recut") o.recutFinal = v != 0;
+    else if (k == "depthFit") o.depthFit = v != 0;
+    else if (k == "refineHidden") o.refineHiddenRoots = v != 0;
+    else if (k == "keepProjection") o.keepVisibleProjection = v != 0;
+    else if (k == "depthFitFinal") o.depthFitFinal = v != 0;
+    else if (k == "depthMaxMove") o.depth.maxMoveMm = float(v);
+    else if (k == "depthRamp") o.depth.rampMm = float(v);
+    else if (k == "depthGain") o.depth.minGainPx = int(v);
+    else if (k == "depthClearance") o.depth.clearanceMm = float(v);
+    else if (k == "volumeFit") o.volumeFit = v != 0;
     else FAIL() << "unknown option " << k;
   }
 }
@@ -192,7 +201,8 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
       std::printf("%-14s %-5s %4llu %2zu |", sc.preset.c_str(), view.c_str(), (unsigned long long)sc.seed,
                   in.strokes.size());
       for (const auto& x : s) std::printf(" %.3f %4.1f %.3f |", x.silhouetteIoU, x.orientationErrorDeg, x.f1);
-      std::printf(" %5.1f | P/R comb %.3f/%.3f final %.3f/%.3f base %.3f/%.3f |", secs, s[0].precision, s[0].recall,
+      std::printf(" %5.1f | P/R comb %.3f/%.3f cut %.3f/%.3f deformed %.3f/%.3f final %.3f/%.3f base %.3f/%.3f |", secs,
+                  s[0].precision, s[0].recall, s[1].precision, s[1].recall, s[2].precision, s[2].recall,
                   s[3].precision, s[3].recall, s[4].precision, s[4].recall);
       for (const auto& st : r.stages) std::printf(" %s %.2f", st.name.c_str(), st.seconds);
       std::printf("\n");
@@ -574,4 +584,9 @@ TEST(SingleViewAccuracy, DISABLED_SilhouetteProbe) {
   std::printf("%s: missed pixels top/middle/bottom %zu/%zu/%zu, of them behind the head %zu/%zu/%zu; extra %zu/%zu/%zu\n",
               scene.label.c_str(), missed[0], missed[1], missed[2], behind[0], behind[1], behind[2],
               extra[0], extra[1], extra[2]);
+  std::printf("  depth fit: uncovered %zu, covered %zu, candidates %zu, strands moved %zu, mean move %.1f mm\n",
+              r.depthFit.uncoveredPixels, r.depthFit.coveredPixels, r.depthFit.candidates, r.depthFit.strandsMoved,
+              double(r.depthFit.meanMoveMm));
+  if (const char* dump = std::getenv("HAIRDIG_SV_DUMP"))
+    dumpOverlay(std::string(dump) + "/probe-cut.png", scene.truthRender.hairMask, r.cut, scene.photo.camera);
 }
