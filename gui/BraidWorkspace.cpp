@@ -5,6 +5,7 @@
 #include "gui/HighlightOverlay.h"
 #include "gui/JobRunner.h"
 #include "gui/MainWindow.h"
+#include "gui/PanelScrollArea.h"
 #include "gui/Picking.h"
 #include "gui/SceneBuilder.h"
 #include "gui/UndoAdapter.h"
@@ -19,7 +20,6 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
-#include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -29,6 +29,7 @@
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -105,6 +106,8 @@ void BraidWorkspace::createPanel() {
   auto* exampleRow = new QHBoxLayout;
   exampleType_ = new QComboBox;
   exampleType_->setObjectName("braidExampleType");
+  exampleType_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  exampleType_->setMinimumContentsLength(8);
   for (const char* t : kTypeLabels) exampleType_->addItem(t);
   auto* exampleButton = new QPushButton("New example");
   exampleButton->setObjectName("braidNewExample");
@@ -122,6 +125,8 @@ void BraidWorkspace::createPanel() {
   auto* scanRow = new QHBoxLayout;
   scanCombo_ = new QComboBox;
   scanCombo_->setObjectName("braidScan");
+  scanCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);   // long layer names never widen the panel
+  scanCombo_->setMinimumContentsLength(12);
   scanCombo_->setToolTip("The point cloud the scale lines are drawn on and the fitting reads (needs orientations)");
   scanRow->addWidget(new QLabel("Scan"));
   scanRow->addWidget(scanCombo_, 1);
@@ -163,8 +168,9 @@ void BraidWorkspace::createPanel() {
     lengthLabels_[std::size_t(k)] = len;
     clearButtons_[std::size_t(k)] = clear;
   }
-  auto* hint = new QLabel("Drag on the braid to draw; drag an endpoint to move it. Dragging off the scan, Alt+drag, "
-                          "middle and right drags still move the camera.");
+  auto* hint = new QLabel("Drag on the braid to draw, or an endpoint to move it; Alt, middle and right drags (and "
+                          "drags off the scan) move the camera.");
+  hint->setObjectName("braidLinesHint");
   hint->setWordWrap(true);
   hint->setStyleSheet("color: #9aa3ad;");
   grid->addWidget(hint, 3, 0, 1, 3);
@@ -187,7 +193,7 @@ void BraidWorkspace::createPanel() {
   layout->addWidget(types);
 
   auto* fit = new QGroupBox("Fitting");
-  auto* fl = new QFormLayout(fit);
+  auto* fl = new QGridLayout(fit);
   fl->setContentsMargins(6, 6, 6, 6);
   starts_ = new QSpinBox;
   starts_->setRange(4, 1000);
@@ -197,14 +203,22 @@ void BraidWorkspace::createPanel() {
   strands_->setRange(0, 100000);
   strands_->setSingleStep(500);
   strands_->setValue(3000);
-  strands_->setSpecialValueText("none (structure only)");
   strands_->setToolTip("Output strands grown through the tubes (section 4.6); 0 = stop after the structure analysis");
-  fl->addRow("Random starts", starts_);
-  fl->addRow("Output strands", strands_);
+  strands_->setSpecialValueText("none");
+  auto* startsLabel = new QLabel("Starts");
+  startsLabel->setToolTip(starts_->toolTip());
+  auto* strandsLabel = new QLabel("Strands");
+  strandsLabel->setToolTip(strands_->toolTip());
+  fl->addWidget(startsLabel, 0, 0);
+  fl->addWidget(starts_, 0, 1);
+  fl->addWidget(strandsLabel, 0, 2);
+  fl->addWidget(strands_, 0, 3);
+  fl->setColumnStretch(1, 1);
+  fl->setColumnStretch(3, 1);
   fitButton_ = new QPushButton("Fit braid");
   fitButton_->setObjectName("braidFit");
   connect(fitButton_, &QPushButton::clicked, this, [this] { runFitting(); });
-  fl->addRow(fitButton_);
+  fl->addWidget(fitButton_, 1, 0, 1, 4);
   layout->addWidget(fit);
 
   resultLabel_ = new QLabel("No fitting yet.");
@@ -217,17 +231,33 @@ void BraidWorkspace::createPanel() {
   candidateTree_->setObjectName("braidCandidates");
   candidateTree_->setColumnCount(5);
   candidateTree_->setHeaderLabels({"Label", "Patch", "Error mm²", "Points", "Used"});
+  candidateTree_->headerItem()->setToolTip(2, "Fitting error: mean squared distance of the patch's points to its strands (mm²)");
+  candidateTree_->headerItem()->setToolTip(4, "Selected for the braid (which connected braid it belongs to)");
   candidateTree_->setRootIsDecorated(false);
   candidateTree_->setAlternatingRowColors(true);
+  // As wide as the panel: the patch name gives way (elided, full name in its tooltip) rather than
+  // a horizontal scroll bar hiding the last columns.
+  candidateTree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  candidateTree_->setTextElideMode(Qt::ElideRight);
+  candidateTree_->header()->setStretchLastSection(false);
   candidateTree_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  candidateTree_->header()->setSectionResizeMode(1, QHeaderView::Stretch);
+  candidateTree_->setMinimumHeight(candidateTree_->fontMetrics().height() * 8);
   candidateTree_->setToolTip("Every candidate patch of the fitting; the colour is its label colour in the labels layer. "
                              "Click one to highlight its centerlines.");
   connect(candidateTree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
     if (item) inspectCandidate(item->data(0, Qt::UserRole).toInt());
   });
   layout->addWidget(candidateTree_, 1);
+  // Every row keeps its natural height (the panel scrolls when the dock is shorter); only the
+  // candidate table grows and shrinks.
+  for (QWidget* w : {static_cast<QWidget*>(lines), static_cast<QWidget*>(types), static_cast<QWidget*>(fit),
+                     static_cast<QWidget*>(resultLabel_)})
+    w->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
 
-  dock_ = window_.addPanel("Braid", "braidDock", panel, Qt::RightDockWidgetArea);
+  panelScroll_ = new PanelScrollArea(panel);
+  panelScroll_->setObjectName("braidPanelScroll");
+  dock_ = window_.addPanel("Braid", "braidDock", panelScroll_, Qt::RightDockWidgetArea);
   fieldPanel_ = new FieldPanel(window_);
   QDockWidget* fields = window_.addPanel("Fields", "fieldsDock", fieldPanel_, Qt::RightDockWidgetArea);
   if (auto* capture = window_.findChild<QDockWidget*>("captureDock")) {
@@ -412,6 +442,7 @@ void BraidWorkspace::refreshCandidates() {
       return QIcon(p);
     }());
     item->setText(1, QString::fromStdString(c.name));
+    item->setToolTip(1, QString::fromStdString(c.name));
     item->setText(2, QString::number(c.error, 'f', 1));
     item->setText(3, QString::number(c.points));
     item->setText(4, c.selected ? (c.braid >= 0 ? QString("braid %1").arg(c.braid + 1) : QString("yes")) : QString());
@@ -754,6 +785,8 @@ bool BraidWorkspace::runFitting() {
           if (l.name == kBraidLabelsLayerName) labelsLayer_ = l.id;
         candidateTree_->clear();
         refreshCandidates();
+        // The result and the candidates in view once the panel has laid out the new text.
+        QTimer::singleShot(0, panelScroll_, [this] { panelScroll_->ensureWidgetVisible(candidateTree_, 0, 0); });
         window_.showMessage("braid fitted: " + out->summary + ". Tick layers to compare; click a candidate to highlight it.");
       },
       [this](const QString& message) {

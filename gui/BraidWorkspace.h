@@ -49,6 +49,7 @@ class QTreeWidget;
 namespace hairdig {
 
 class FieldPanel;
+class PanelScrollArea;
 class MainWindow;
 
 class BraidWorkspace : public QObject, private ViewportTool {
@@ -96,6 +97,7 @@ class BraidWorkspace : public QObject, private ViewportTool {
   const ScaleLineOverlay& overlay() const { return *overlay_; }
   FieldPanel* fieldPanel() const { return fieldPanel_; }
   QTreeWidget* candidateTree() const { return candidateTree_; }
+  PanelScrollArea* panelScrollArea() const { return panelScroll_; }
 
  private:
   // ViewportTool
@@ -152,6 +154,7 @@ class BraidWorkspace : public QObject, private ViewportTool {
   QAction* fitAction_ = nullptr;
   std::array<QAction*, 3> drawActions_{};
   QDockWidget* dock_ = nullptr;
+  PanelScrollArea* panelScroll_ = nullptr;
   FieldPanel* fieldPanel_ = nullptr;
 };
 

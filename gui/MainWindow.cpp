@@ -10,6 +10,7 @@
 #include "gui/HighlightOverlay.h"
 #include "gui/JobRunner.h"
 #include "gui/LayersPanel.h"
+#include "gui/PanelScrollArea.h"
 #include "gui/PhotoWorkspace.h"
 #include "gui/Picking.h"
 #include "gui/UndoAdapter.h"
@@ -124,6 +125,7 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   createActions();
   photoWorkspace_ = new PhotoWorkspace(*this);
   braidWorkspace_ = new BraidWorkspace(*this);
+  fitUpperRightDock();
   updateCounts();
   updateTitle();
   updateActions();
@@ -262,7 +264,7 @@ void MainWindow::createDocks() {
   splitDockWidget(props, history, Qt::Vertical);
 
   headPanel_ = new HeadPanel(*doc_, push, this);
-  QDockWidget* head = dock("Head", "headDock", headPanel_, Qt::RightDockWidgetArea);
+  QDockWidget* head = dock("Head", "headDock", new PanelScrollArea(headPanel_, 5 * fontMetrics().height()), Qt::RightDockWidgetArea);
   connect(headPanel_, &HeadPanel::fitRequested, this, [this] { fitHead(); });
 
   capturePanel_ = new CapturePanel(this);
@@ -287,6 +289,26 @@ void MainWindow::createDocks() {
   });
   resizeDocks({layers, head}, {400, 340}, Qt::Horizontal);
   resizeDocks({layers, props, history}, {330, 200, 170}, Qt::Vertical);
+}
+
+// The upper right dock (Head tabbed with Strokes) takes its natural height beside the Capture and
+// Photo panels and gives way to the Braid and Fields panels below it (neither the head placement
+// nor the strokes are part of those workflows; the upper panel scrolls there).
+void MainWindow::fitUpperRightDock() {
+  // Resizing the Head dock resizes its tab group (Head, Strokes).
+  QDockWidget* head = findChild<QDockWidget*>("headDock");
+  if (!head) return;
+  for (const char* name : {"captureDock", "photoDock", "braidDock", "fieldsDock"}) {
+    QDockWidget* lower = findChild<QDockWidget*>(name);
+    if (!lower) continue;
+    const bool compact = std::string(name) == "braidDock" || std::string(name) == "fieldsDock";
+    connect(lower, &QDockWidget::visibilityChanged, this, [this, head, lower, compact](bool shown) {
+      if (!shown || head->isFloating() || lower->isFloating() || dockWidgetArea(head) != dockWidgetArea(lower)) return;
+      const int height = compact ? head->minimumSizeHint().height() : head->sizeHint().height();
+      const int total = std::max(head->height(), head->minimumSizeHint().height()) + lower->height();
+      resizeDocks({head, lower}, {height, std::max(total - height, lower->minimumSizeHint().height())}, Qt::Vertical);
+    });
+  }
 }
 
 void MainWindow::createActions() {

@@ -131,6 +131,7 @@ class MainWindow : public QMainWindow {
   void createDocks();
   void createActions();
   void createStatusBar();
+  void fitUpperRightDock();
   void loadDemoScene();
   void addDemoHead(std::shared_ptr<const HeadModel> head);
   void addDemoHairstyle(std::shared_ptr<const Hairstyle> style);

@@ -9,6 +9,7 @@
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "gui/JobRunner.h"
 #include "gui/MainWindow.h"
+#include "gui/PanelScrollArea.h"
 #include "gui/StrokePanel.h"
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
@@ -432,7 +433,9 @@ void PhotoWorkspace::createPanels() {
   layout->addStretch(1);
   photoDock_ = window_.addPanel("Photo", "photoDock", panel, Qt::RightDockWidgetArea);
   strokePanel_ = new StrokePanel;
-  strokesDock_ = window_.addPanel("Strokes", "strokesDock", strokePanel_, Qt::RightDockWidgetArea);
+  // Scrolls when short, so the upper right column can give way to the Braid and Fields panels.
+  strokesDock_ = window_.addPanel("Strokes", "strokesDock", new PanelScrollArea(strokePanel_, 4 * strokePanel_->fontMetrics().height()),
+                                  Qt::RightDockWidgetArea);
   // Share the right column with the chapter-3 panels: Photo with Capture, Strokes with Head; both
   // are raised when a photo arrives.
   if (auto* capture = window_.findChild<QDockWidget*>("captureDock")) window_.tabifyDockWidget(capture, photoDock_);

@@ -14,6 +14,8 @@
 #include "model/commands/SetLayerDisplayCommand.h"
 
 #include <QDockWidget>
+#include <QLabel>
+#include <QScrollBar>
 #include <QTreeWidget>
 #include <QElapsedTimer>
 #include <QUndoStack>
@@ -226,6 +228,34 @@ class BraidWorkflowTest : public QObject {
     QVERIFY(w.statusMessage().startsWith("candidate"));
     ws->inspectCandidate(-5);   // unknown: clears
     settle(w);
+    // The Braid panel has room: the window keeps the 900 px it was given, the Head dock above gives
+    // way, every row has its natural height (nothing clipped), the candidate table is in view and
+    // shows all its columns without a horizontal scroll bar.
+    {
+      QCOMPARE(w.height(), 900);
+      auto* head = w.findChild<QDockWidget*>("headDock");
+      auto* braid = w.findChild<QDockWidget*>("braidDock");
+      QVERIFY2(head->height() * 3 < braid->height(), qPrintable(QString("head %1, braid %2").arg(head->height()).arg(braid->height())));
+      QCOMPARE(braid->width(), head->width());
+      for (const char* axis : {"x", "y", "z"}) {
+        auto* button = braid->findChild<QWidget*>(QString("braidDraw") + axis);
+        auto* length = braid->findChild<QWidget*>(QString("braidLength") + axis);
+        QVERIFY(button && length);
+        QVERIFY2(button->height() >= button->sizeHint().height(), axis);
+        QVERIFY2(length->height() >= length->sizeHint().height(), axis);
+      }
+      for (const char* name : {"braidLinesHint", "braidResult"}) {
+        auto* label = braid->findChild<QLabel*>(name);
+        QVERIFY(label);
+        QVERIFY2(label->height() >= label->heightForWidth(label->width()), qPrintable(QString("%1 is cut off: %2 of %3 px").arg(name).arg(label->height()).arg(label->heightForWidth(label->width()))));
+      }
+      QTreeWidget* table = ws->candidateTree();
+      QVERIFY(!table->horizontalScrollBar()->isVisible());
+      int columns = 0;
+      for (int c = 0; c < table->columnCount(); ++c) columns += table->columnWidth(c);
+      QVERIFY2(columns <= table->viewport()->width(), qPrintable(QString("columns %1 px in %2 px").arg(columns).arg(table->viewport()->width())));
+      QVERIFY(!table->visibleRegion().isEmpty());
+    }
     {
       const ImageCompare c = compareWithBaseline(grabViewport(w), "braid_labels_centerlines");
       QVERIFY2(c.ok, qPrintable(c.message));
