@@ -48,6 +48,31 @@ QStringList LayersPanel::colorModes(LayerKind kind) {
   }
 }
 
+QString LayersPanel::fixedColourText(LayerKind kind) {
+  switch (kind) {
+    case LayerKind::Head:
+    case LayerKind::Mesh: return "shaded";
+    case LayerKind::Photo: return "image";
+    case LayerKind::VectorField:
+    case LayerKind::ScalarField:
+    case LayerKind::LabelField: return "Fields panel";
+    default: return {};
+  }
+}
+
+namespace {
+
+QString fixedColourTip(LayerKind kind) {
+  switch (kind) {
+    case LayerKind::Head:
+    case LayerKind::Mesh: return "A shaded surface in its own colour; only its opacity can be changed";
+    case LayerKind::Photo: return "Shown in the photo view (Photo > Show photo view)";
+    default: return "How the field is drawn (glyphs, streamlines, slice, iso-surface) is set in the Fields panel";
+  }
+}
+
+}  // namespace
+
 LayersPanel::LayersPanel(Document& doc, Push push, QWidget* parent)
     : QWidget(parent), doc_(doc), push_(std::move(push)) {
   auto* layout = new QVBoxLayout(this);
@@ -161,7 +186,11 @@ void LayersPanel::refreshRow(const Layer& layer) {
   QString tip = QString("%1: %2%3").arg(QString::fromStdString(layer.name), layerKindName(layer.kind()), roleSuffix(layer.role));
   if (!layer.sourcePath.empty()) tip += "\nfrom " + QString::fromStdString(layer.sourcePath);
   item->setToolTip(kName, tip);
-  if (!tree_->itemWidget(item, kColour)) item->setText(kColour, layerKindName(layer.kind()));
+  if (!tree_->itemWidget(item, kColour)) {
+    item->setText(kColour, fixedColourText(layer.kind()));
+    item->setToolTip(kColour, fixedColourTip(layer.kind()));
+    item->setForeground(kColour, tree_->palette().brush(QPalette::Disabled, QPalette::Text));
+  }
   if (auto* combo = qobject_cast<QComboBox*>(tree_->itemWidget(item, kColour))) {
     const QSignalBlocker block(combo);
     const int i = combo->findData(QString::fromStdString(layer.display.colorMode));

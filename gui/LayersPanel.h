@@ -32,6 +32,9 @@ class LayersPanel : public QWidget {
   QTreeWidget* tree() const { return tree_; }
   // The colour modes offered for a layer kind (first = default); empty = no choice.
   static QStringList colorModes(LayerKind kind);
+  // What the Colour column says for a layer without colour modes (greyed; the tooltip says more):
+  // "shaded" (heads, meshes), "image" (photos), "Fields panel" (fields).
+  static QString fixedColourText(LayerKind kind);
 
  signals:
   void currentLayerChanged(LayerId id);

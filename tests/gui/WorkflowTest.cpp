@@ -150,6 +150,16 @@ void WorkflowTest::exampleWorkflowEndToEnd() {
   QVERIFY(scan->get<PointCloud>()->size() > 1000);
   QCOMPARE(int(doc.pipeline().size()), 2);
   QCOMPARE(w.layersPanel()->tree()->topLevelItemCount(), 3);
+  // The head has no colour modes: its Colour cell says how it is drawn, greyed, not its kind name.
+  {
+    QTreeWidget* tree = w.layersPanel()->tree();
+    QTreeWidgetItem* headRow = tree->topLevelItem(w.document().indexOf(head->id));
+    QVERIFY(tree->itemWidget(headRow, 1) == nullptr);
+    QCOMPARE(headRow->text(1), QString("shaded"));
+    QCOMPARE(headRow->foreground(1).color(), tree->palette().color(QPalette::Disabled, QPalette::Text));
+    QVERIFY(!headRow->toolTip(1).isEmpty());
+    QVERIFY(qobject_cast<QComboBox*>(tree->itemWidget(tree->topLevelItem(w.document().indexOf(scan->id)), 1)));
+  }
   QCOMPARE(w.captureAction()->isEnabled(), captureAvailable());
 
   // Screenshot of the scan, front view, against the baseline (a fixed viewport size, so the
