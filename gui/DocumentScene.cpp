@@ -64,6 +64,7 @@ struct DocumentScene::Impl {
     LayerData data;                    // keeps borrowed point arrays alive; released after the actors
     vtkSmartPointer<vtkActor> actor;
     vtkSmartPointer<vtkActor> lod;     // hairstyles over the segment budget: a strand subset
+    std::size_t lodStride = 1;         // the subset is every lodStride-th strand
   };
   std::map<LayerId, Entry> actors;
   std::map<LayerId, FieldViewSettings> fieldViews;
@@ -124,6 +125,7 @@ struct DocumentScene::Impl {
   void buildLod(Entry& e) {
     if (e.lod) renderer->RemoveActor(e.lod);
     e.lod = nullptr;
+    e.lodStride = 1;
     vtkPolyData* full = polyOf(e.actor);
     const vtkIdType lines = full->GetNumberOfLines();
     const vtkIdType segments = full->GetLines()->GetNumberOfConnectivityIds() - lines;
@@ -132,6 +134,7 @@ struct DocumentScene::Impl {
     const vtkIdType k = (segments + budget - 1) / budget;
     e.lod = vtkSmartPointer<vtkActor>::New();
     e.lod->SetMapper(makeMapper(everyKthLine(full, k)));
+    e.lodStride = std::size_t(k);
     e.lod->SetProperty(e.actor->GetProperty());
     e.lod->SetVisibility(false);
     renderer->AddActor(e.lod);
@@ -303,6 +306,14 @@ void DocumentScene::setInteractive(bool on) {
 }
 
 bool DocumentScene::isInteractive() const { return d_->interactive; }
+
+std::size_t DocumentScene::interactiveStrandStride() const {
+  std::size_t stride = 1;
+  if (!d_->interactive) return stride;
+  for (const auto& [id, e] : d_->actors)
+    if (e.lod && e.lod->GetVisibility()) stride = std::max(stride, e.lodStride);
+  return stride;
+}
 
 void DocumentScene::setInteractiveSegmentBudget(std::size_t segments) {
   if (d_->options.interactiveSegmentBudget == segments) return;

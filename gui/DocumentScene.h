@@ -49,6 +49,9 @@ class DocumentScene {
   // Camera moving: draw the subsets instead of over-budget hairstyles.
   void setInteractive(bool on);
   bool isInteractive() const;
+  // While interactive: the largest k of the visible hairstyles drawn as every k-th strand (1 = all
+  // strands drawn, also when not interactive).
+  std::size_t interactiveStrandStride() const;
   void setInteractiveSegmentBudget(std::size_t segments);
   std::size_t actorCount() const;
   // Field layers: slice / style / iso settings (view state, kept per layer id; default-constructed

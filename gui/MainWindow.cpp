@@ -79,6 +79,14 @@ QString demoLayerName(const DemoSceneOptions& o) {
   return QString("synthetic hairstyle (%1, seed %2)").arg(QString::fromStdString(o.preset)).arg(o.seed);
 }
 
+// The status-bar readout of the viewport: the last frame's time, and while the camera moves with
+// a strand subset drawn, which share of the strands it shows.
+QString frameTimeText(double ms, std::size_t stride, bool software) {
+  const QString time = ms >= 1000 ? QString("%1 s").arg(ms / 1000, 0, 'f', 1) : QString("%1 ms").arg(qRound(ms));
+  if (stride > 1) return QString("moving: 1 in %1 strands drawn, %2").arg(stride).arg(time);
+  return QString("last frame %1%2").arg(time, software ? " (software OpenGL)" : "");
+}
+
 QString vecText(const Eigen::Vector3f& v, int decimals = 2) {
   return QString("%1, %2, %3").arg(v.x(), 0, 'f', decimals).arg(v.y(), 0, 'f', decimals).arg(v.z(), 0, 'f', decimals);
 }
@@ -131,8 +139,8 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
   updateActions();
 
   connect(viewport_, &Viewport3D::frameRendered, this, [this](double ms) {
-    frameLabel_->setText(QString("%1 ms/frame").arg(ms, 0, 'f', 1));
     if (viewport_->isSoftwareRenderer()) scene_->setInteractiveSegmentBudget(kSoftwareSegmentBudget);
+    frameLabel_->setText(frameTimeText(ms, scene_->interactiveStrandStride(), viewport_->isSoftwareRenderer()));
   });
   connect(viewport_, &Viewport3D::interactionStarted, this, [this] { scene_->setInteractive(true); });
   connect(viewport_, &Viewport3D::interactionFinished, this, [this] { scene_->setInteractive(false); });
@@ -212,8 +220,12 @@ void MainWindow::createStatusBar() {
   });
   countsLabel_ = new QLabel(this);
   frameLabel_ = new QLabel(this);
-  frameLabel_->setMinimumWidth(130);
-  frameLabel_->setToolTip("Time of the last viewport frame");
+  frameLabel_->setObjectName("frameTime");
+  frameLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  frameLabel_->setMinimumWidth(frameLabel_->fontMetrics().horizontalAdvance(frameTimeText(9999, 1, true)) + 8);
+  frameLabel_->setToolTip("How long the 3-D view took to draw its last frame (VTK render and copy to the window). "
+                          "While the camera moves, large hairstyles draw a strand subset so that navigation stays "
+                          "fluid; the full style is drawn when the camera stops.");
   statusBar()->addWidget(messageLabel_, 1);
   statusBar()->addWidget(progressBar_);
   statusBar()->addWidget(cancelButton_);

@@ -22,6 +22,7 @@
 
 #include <QElapsedTimer>
 #include <QImage>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
@@ -319,11 +320,21 @@ void MainWindowTest::firstWindowShowsHeadAndHair() {
       QTRY_VERIFY_WITH_TIMEOUT(vp->framesRendered() > n, 20000);
       orbitSum += vp->lastFrameMilliseconds();
     }
+    // The status bar says the moving frames show a strand subset (3000 strands of 100 points are
+    // over the software renderer's segment budget).
+    auto* frameTime = w.findChild<QLabel*>("frameTime");
+    QVERIFY(frameTime);
+    if (vp->isSoftwareRenderer())
+      QVERIFY2(frameTime->text().startsWith("moving: 1 in ") && frameTime->text().contains(" strands drawn, "),
+               qPrintable(frameTime->text()));
     QTest::mouseRelease(vp, Qt::LeftButton, Qt::NoModifier, c + QPoint(4 * frames, 0));
     qInfo("orbiting: %.1f ms per VTK frame", orbitSum / frames);
     vp->resetCamera();
     const int n = vp->framesRendered();
     QTRY_VERIFY_WITH_TIMEOUT(vp->framesRendered() > n, 20000);
+    // At rest: the last frame's time, and what renders it when that explains a slow frame.
+    QVERIFY2(frameTime->text().startsWith("last frame ") && frameTime->text().contains(" ms"), qPrintable(frameTime->text()));
+    QCOMPARE(frameTime->text().endsWith("(software OpenGL)"), vp->isSoftwareRenderer());
   }
 
   const QImage img = vp->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
