@@ -306,6 +306,15 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     SubProgress sp(progress, 0.75, 1.0, "strand shapes");
     r.strands = refineStrandShapes(r.strands, r.camera, o.shapes, sp, &r.shapeStats,
                                    o.keepVisibleProjection ? &visible : nullptr);
+    if (o.shapeMaxMoveMm > 0 && r.strands.offsets() == r.deformed.offsets()) {
+      auto& pts = r.strands.points();
+      const auto& before = r.deformed.points();
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const Vec3f d = pts[i] - before[i];
+        const float len = d.norm();
+        if (len > o.shapeMaxMoveMm) pts[i] = before[i] + d * (o.shapeMaxMoveMm / len);
+      }
+    }
     if (!o.refineHiddenRoots && r.strands.offsets() == r.deformed.offsets()) {
       auto& pts = r.strands.points();
       const auto& before = r.deformed.points();

@@ -85,6 +85,11 @@ struct SingleViewOptions {
   // false (beyond the thesis): strands whose root is hidden keep their shape through the shape
   // stage (the photo does not show them; skinning them from the cluster centres only adds error).
   bool refineHiddenRoots = true;
+  // Beyond the thesis: the shape stage moves no point further than this from its place before the
+  // stage (mm, 0 = unlimited; visible strands move along their view rays, so this bounds their depth
+  // change; the skinning's depth swings far from the cluster centres cost precision: straight-long
+  // right 602 final P .978 -> .981 at 3 mm).
+  float shapeMaxMoveMm = 3.f;
   // Beyond the thesis: the cut (5.3.3, without a second length variation) applied once more to the
   // final strands. The shape stage's depth changes move the projections of strands with a hidden
   // root (and any refit strand) across the mask's outline; the photo says there is no hair there.

@@ -121,6 +121,9 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "deform") o.deform = v != 0;
     else if (k == "recut") o.recutFinal = v != 0;
     else if (k == "depthFit") o.depthFit = v != 0;
+    else if (k == "shapeMaxMove") o.shapeMaxMoveMm = float(v);
+    else if (k == "helixDepth") o.shapes.helix.depthWeight = v;
+    else if (k == "icpSmooth") o.shapes.icpSmoothness = v;
     else if (k == "refineHidden") o.refineHiddenRoots = v != 0;
     else if (k == "keepProjection") o.keepVisibleProjection = v != 0;
     else if (k == "depthFitFinal") o.depthFitFinal = v != 0;
@@ -201,7 +204,7 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
       std::printf("%-14s %-5s %4llu %2zu |", sc.preset.c_str(), view.c_str(), (unsigned long long)sc.seed,
                   in.strokes.size());
       for (const auto& x : s) std::printf(" %.3f %4.1f %.3f |", x.silhouetteIoU, x.orientationErrorDeg, x.f1);
-      std::printf(" %5.1f | P/R comb %.3f/%.3f cut %.3f/%.3f deformed %.3f/%.3f final %.3f/%.3f base %.3f/%.3f |", secs,
+      std::printf(" %5.1f | F1 final %.4f base %.4f | P/R comb %.3f/%.3f cut %.3f/%.3f deformed %.3f/%.3f final %.3f/%.3f base %.3f/%.3f |", secs, s[3].f1, s[4].f1,
                   s[0].precision, s[0].recall, s[1].precision, s[1].recall, s[2].precision, s[2].recall,
                   s[3].precision, s[3].recall, s[4].precision, s[4].recall);
       for (const auto& st : r.stages) std::printf(" %s %.2f", st.name.c_str(), st.seconds);
