@@ -1,6 +1,6 @@
 // `hairdig single-view --photo p.png --strokes s.json [--camera cam.json | --align auto]
 // [--mask m.png | --rough-mask r.png] [--db db.hdb] [--strands 10000] [--no-cut] [--no-volume-fit]
-// [--no-deform] [--no-shapes] --out DIR [--truth T]`:
+// [--no-depth-fit] [--no-deform] [--no-shapes] --out DIR [--truth T]`:
 // chapter 5 (algorithms/singleview/SingleViewPipeline). Writes into DIR: strands.hair (final),
 // combined.hair (H_c), retrieved.json + retrieved_<k>.hair (the best example and strand per
 // stroke), labels.json (the combination's label grid), orientation.png (16-bit map) and
@@ -40,7 +40,7 @@ struct SingleViewArgs {
   std::size_t strands = 10000;
   std::uint64_t seed = 1;
   int traceStrokes = 0;
-  bool noCut = false, noVolumeFit = false, noDeform = false, noShapes = false;
+  bool noCut = false, noVolumeFit = false, noDepthFit = false, noDeform = false, noShapes = false;
   ImportArgs import;
 };
 
@@ -118,6 +118,7 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
   opt.seed = a.seed;
   opt.cut = !a.noCut;
   opt.volumeFit = !a.noVolumeFit;
+  opt.depthFit = !a.noDepthFit;
   opt.deform = !a.noDeform;
   opt.refineShapes = !a.noShapes;
   // Every pipeline stage becomes a report stage timed by the report's own clock.
@@ -145,6 +146,13 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
           .set("max_offset_mm", r.volumeFit.maxOffsetMm)
           .set("silhouette_iou_before", r.volumeFit.silhouetteIoUBefore)
           .set("silhouette_iou_after", r.volumeFit.silhouetteIoUAfter);
+    if (name == "depth fit" || name == "final depth fit") {
+      const DepthSilhouetteFitStats& d = name == "depth fit" ? r.depthFit : r.depthFitFinal;
+      s.set("uncovered_px", d.uncoveredPixels)
+          .set("covered_px", d.coveredPixels)
+          .set("strands_moved", d.strandsMoved)
+          .set("mean_move_mm", d.meanMoveMm);
+    }
     stage.reset();
   };
   const SingleViewResult r = runSingleView(in, opt, ctx.progress);
@@ -235,6 +243,8 @@ void addSingleViewCommand(std::vector<CommandDef>& table) {
                      sub.add_flag("--no-cut", a->noCut, "skip cutting to the mask");
                      sub.add_flag("--no-volume-fit", a->noVolumeFit,
                                   "skip moving the combined hairstyle outward to the mask's silhouette before cutting");
+                     sub.add_flag("--no-depth-fit", a->noDepthFit,
+                                  "skip bringing hair hidden behind the body forward where the mask shows it");
                      sub.add_flag("--no-deform", a->noDeform, "skip the 2-D orientation deformation (Eq. 5.6)");
                      sub.add_flag("--no-shapes", a->noShapes, "skip helix fitting, ICP and skinning");
                      addImportOptions(sub, a->import);

@@ -79,9 +79,27 @@ TEST_F(SingleViewCli, WritesStrandsRetrievalLabelsAndMaps) {
   EXPECT_EQ(readPhoto((dir() / "out/orientation_preview.png").string()).width, 256);
   EXPECT_TRUE(fs::exists(dir() / "out/orientation.png"));
   const auto rep = nlohmann::json::parse(test::slurp(dir() / "report.json"));
-  bool sawCombination = false;
-  for (const auto& s : rep["stages"]) sawCombination |= s["name"] == "combination";
+  bool sawCombination = false, sawDepthFit = false;
+  for (const auto& s : rep["stages"]) {
+    sawCombination |= s["name"] == "combination";
+    if (s["name"] == "depth fit") {
+      sawDepthFit = true;
+      EXPECT_LE(s["covered_px"].get<std::size_t>(), s["uncovered_px"].get<std::size_t>());
+    }
+  }
   EXPECT_TRUE(sawCombination);
+  EXPECT_TRUE(sawDepthFit);
+}
+
+TEST_F(SingleViewCli, NoDepthFitSkipsTheStage) {
+  Result r = run("single-view --photo photo.png --strokes strokes.json --camera cam.json --mask mask.png --db db.hdb "
+                 "--strands 300 --no-depth-fit --no-shapes --out out_nodepth --report report_nodepth.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rep = nlohmann::json::parse(test::slurp(dir() / "report_nodepth.json"));
+  for (const auto& s : rep["stages"]) {
+    EXPECT_NE(s["name"], "depth fit");
+    EXPECT_NE(s["name"], "final depth fit");
+  }
 }
 
 TEST_F(SingleViewCli, BadInputExitsTwoWithAClearMessage) {
