@@ -3,7 +3,7 @@
 #include "model/commands/SetHeadTransformCommand.h"
 
 #include <QDoubleSpinBox>
-#include <QFormLayout>
+#include <QGridLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -52,8 +52,12 @@ HeadPanel::HeadPanel(Document& doc, Push push, QWidget* parent) : QWidget(parent
   layout->addWidget(fit_);
   connect(fit_, &QPushButton::clicked, this, &HeadPanel::fitRequested);
 
-  auto* form = new QFormLayout;
-  form->setLabelAlignment(Qt::AlignRight);
+  // Two columns (moves left, rotations right, scale and reset below) so the panel leaves the
+  // column below it room in a 900 px window.
+  auto* form = new QGridLayout;
+  form->setHorizontalSpacing(6);
+  form->setColumnStretch(1, 1);
+  form->setColumnStretch(3, 1);
   const char* labels[7] = {"Move X", "Move Y", "Move Z", "Yaw", "Pitch", "Roll", "Scale"};
   const char* tips[7] = {"Translation along x (mm, + = the head's left)", "Translation along y (mm, + = up)",
                          "Translation along z (mm, + = toward the face)", "Rotation about the vertical y axis (degrees)",
@@ -86,16 +90,21 @@ HeadPanel::HeadPanel(Document& doc, Push push, QWidget* parent) : QWidget(parent
       if (!updating_) pushTransform();
     });
     spins_[std::size_t(i)] = s;
-    form->addRow(labels[i], s);
+    auto* label = new QLabel(labels[i], this);
+    label->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    label->setToolTip(tips[i]);
+    const int row = i < 6 ? i % 3 : 3, column = i < 3 || i == 6 ? 0 : 2;
+    form->addWidget(label, row, column);
+    form->addWidget(s, row, column + 1);
   }
   layout->addLayout(form);
-  reset_ = new QPushButton("Reset placement", this);
-  reset_->setToolTip("Identity transform (undoable)");
+  reset_ = new QPushButton("Reset", this);
+  reset_->setToolTip("Reset the placement to the identity transform (undoable)");
   connect(reset_, &QPushButton::clicked, this, [this] {
     const Layer* l = doc_.firstOfKind(LayerKind::Head);
     if (l) push_(std::make_unique<SetHeadTransformCommand>(l->id, SimilarityTransform{}, "Reset head placement"));
   });
-  layout->addWidget(reset_);
+  form->addWidget(reset_, 3, 2, 1, 2);
   layout->addStretch(1);
 
   observer_ = doc_.addObserver([this](const DocumentChange& c) {

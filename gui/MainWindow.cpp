@@ -50,6 +50,8 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <QTabBar>
+#include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -306,21 +308,40 @@ void MainWindow::createDocks() {
 // The upper right dock (Head tabbed with Strokes) takes its natural height beside the Capture and
 // Photo panels and gives way to the Braid and Fields panels below it (neither the head placement
 // nor the strokes are part of those workflows; the upper panel scrolls there).
+// Applied when a lower panel comes to the front and once when the window is first shown.
 void MainWindow::fitUpperRightDock() {
-  // Resizing the Head dock resizes its tab group (Head, Strokes).
-  QDockWidget* head = findChild<QDockWidget*>("headDock");
-  if (!head) return;
   for (const char* name : {"captureDock", "photoDock", "braidDock", "fieldsDock"}) {
     QDockWidget* lower = findChild<QDockWidget*>(name);
     if (!lower) continue;
-    const bool compact = std::string(name) == "braidDock" || std::string(name) == "fieldsDock";
-    connect(lower, &QDockWidget::visibilityChanged, this, [this, head, lower, compact](bool shown) {
-      if (!shown || head->isFloating() || lower->isFloating() || dockWidgetArea(head) != dockWidgetArea(lower)) return;
-      const int height = compact ? head->minimumSizeHint().height() : head->sizeHint().height();
-      const int total = std::max(head->height(), head->minimumSizeHint().height()) + lower->height();
-      resizeDocks({head, lower}, {height, std::max(total - height, lower->minimumSizeHint().height())}, Qt::Vertical);
+    if (!frontLowerDock_) frontLowerDock_ = lower;
+    connect(lower, &QDockWidget::visibilityChanged, this, [this, lower](bool shown) {
+      if (!shown) return;
+      frontLowerDock_ = lower;
+      fitUpperRightDockTo(lower);
     });
   }
+}
+
+void MainWindow::fitUpperRightDockTo(QDockWidget* lower) {
+  // Resizing the Head dock resizes its tab group (Head, Strokes).
+  QDockWidget* head = findChild<QDockWidget*>("headDock");
+  if (!head || !lower || head->isFloating() || lower->isFloating() || dockWidgetArea(head) != dockWidgetArea(lower)) return;
+  const bool compact = lower->objectName() == "braidDock" || lower->objectName() == "fieldsDock";
+  int height = compact ? head->minimumSizeHint().height() : head->sizeHint().height();
+  // A tab group's size includes its tab bar.
+  for (QTabBar* bar : findChildren<QTabBar*>())
+    for (int i = 0; i < bar->count(); ++i)
+      if (bar->isVisible() && bar->tabText(i) == head->windowTitle()) height += bar->sizeHint().height();
+  const int total = std::max(head->height(), head->minimumSizeHint().height()) + lower->height();
+  resizeDocks({head, lower}, {height, std::max(total - height, lower->minimumSizeHint().height())}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  if (shownOnce_) return;
+  shownOnce_ = true;
+  // The docks have their real sizes only once the window is laid out.
+  QTimer::singleShot(0, this, [this] { fitUpperRightDockTo(frontLowerDock_); });
 }
 
 void MainWindow::createActions() {

@@ -126,12 +126,14 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
+  void showEvent(QShowEvent* e) override;
 
  private:
   void createDocks();
   void createActions();
   void createStatusBar();
   void fitUpperRightDock();
+  void fitUpperRightDockTo(QDockWidget* lower);
   void loadDemoScene();
   void addDemoHead(std::shared_ptr<const HeadModel> head);
   void addDemoHairstyle(std::shared_ptr<const Hairstyle> style);
@@ -187,6 +189,8 @@ class MainWindow : public QMainWindow {
   QSplitter* centralSplitter_ = nullptr;
   PhotoWorkspace* photoWorkspace_ = nullptr;
   BraidWorkspace* braidWorkspace_ = nullptr;
+  QDockWidget* frontLowerDock_ = nullptr;   // the panel in front below the Head / Strokes dock
+  bool shownOnce_ = false;
 };
 
 }  // namespace hairdig

@@ -39,7 +39,10 @@ QSize PanelScrollArea::minimumSizeHint() const {
 
 QSize PanelScrollArea::sizeHint() const {
   const QSize m = minimumSizeHint();
-  const int inner = widget() ? widget()->sizeHint().height() : m.height();
+  int inner = widget() ? widget()->sizeHint().height() : m.height();
+  // Word-wrapped rows: the height the panel needs at the width it has.
+  if (widget() && widget()->hasHeightForWidth() && viewport()->width() > 0)
+    inner = std::max(inner, widget()->heightForWidth(viewport()->width()));
   return {m.width(), std::max(m.height(), inner + 2 * frameWidth())};
 }
 

@@ -22,13 +22,16 @@
 #include "model/UndoStack.h"
 #include "model/commands/SetLayerDisplayCommand.h"
 
+#include <QAbstractScrollArea>
 #include <QAction>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QMimeData>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QToolButton>
@@ -572,6 +575,13 @@ void WorkflowTest::captureRunUndoRedo() {
   const QImage img = grabViewport(w);
   img.save(outputPath("gui_capture_result.png"));
   QVERIFY(viewportFillsCentralArea(w));
+  // Beside the Capture panel the Head panel has its natural height in a 900 px window (no scroll bar).
+  {
+    QCOMPARE(w.height(), 900);
+    auto* headScroll = qobject_cast<QAbstractScrollArea*>(w.findChild<QDockWidget*>("headDock")->widget());
+    QVERIFY(headScroll);
+    QVERIFY(!headScroll->verticalScrollBar()->isVisible());
+  }
   w.grab().save(outputPath("gui_capture_window.png"));
   w.undoAdapter()->qtStack()->undo();
   QCOMPARE(w.document().layers().size(), before);
