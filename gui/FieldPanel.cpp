@@ -130,6 +130,20 @@ void FieldPanel::setCurrentField(LayerId id) {
   if (i >= 0) fieldCombo_->setCurrentIndex(i);
 }
 
+namespace {
+
+// What a field holds, in words (the combo shows it after the layer name).
+QString fieldKindText(LayerKind kind) {
+  switch (kind) {
+    case LayerKind::VectorField: return "directions";
+    case LayerKind::ScalarField: return "scalar";
+    case LayerKind::LabelField: return "labels";
+    default: return layerKindName(kind);
+  }
+}
+
+}  // namespace
+
 void FieldPanel::refresh() {
   const LayerId keep = currentField();
   {
@@ -137,7 +151,7 @@ void FieldPanel::refresh() {
     fieldCombo_->clear();
     for (const Layer& l : window_.document().layers())
       if (isField(l.kind()))
-        fieldCombo_->addItem(QString("%1 (%2)").arg(QString::fromStdString(l.name), layerKindName(l.kind())),
+        fieldCombo_->addItem(QString("%1 (%2)").arg(QString::fromStdString(l.name), fieldKindText(l.kind())),
                              QVariant::fromValue<qulonglong>(l.id));
     const int i = fieldCombo_->findData(QVariant::fromValue<qulonglong>(keep));
     fieldCombo_->setCurrentIndex(i >= 0 ? i : fieldCombo_->count() - 1);

@@ -13,6 +13,7 @@
 #include "gui/Viewport3D.h"
 #include "model/commands/SetLayerDisplayCommand.h"
 
+#include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
 #include <QScrollBar>
@@ -362,6 +363,12 @@ class BraidWorkflowTest : public QObject {
     FieldPanel* panel = w.braidWorkspace()->fieldPanel();
     panel->setCurrentField(fl->id);
     QCOMPARE(panel->currentField(), fl->id);
+    // The field chooser names what a field holds, not the internal kind name ("vector-field").
+    {
+      auto* chooser = panel->findChild<QComboBox*>("fieldLayer");
+      QVERIFY(chooser);
+      QCOMPARE(chooser->currentText(), QString("swirl flow (directions)"));
+    }
     panel->setSlice(2, 0.5f);
     panel->setVectorStyle(FieldStyle::Glyphs, 2);
     const vtkIdType glyphs = polyOf(fl->id)->GetNumberOfLines();
