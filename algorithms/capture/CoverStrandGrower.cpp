@@ -13,6 +13,58 @@
 
 namespace hairdig {
 
+namespace {
+
+// The point-based fine field (see the header, step 1) over the box of the splatted field `coarse`: every
+// point adds its Gaussian-weighted orientation to the cells within 2.5 sigma, its sign aligned with the
+// splatted field at the cell (with the sum so far where that vanishes); points in their fixed order.
+// Cells no point reaches take the splatted field's direction (growth bridges small gaps as before).
+OrientationField pointField(const OrientationField& coarse, const std::vector<Vec3f>& pos,
+                            const std::vector<Vec3f>& dir, const std::vector<float>& weight, const CoverStrandOptions& o) {
+  const ScalarGrid& ref = coarse.density;
+  const float v = o.pointFieldVoxelMm, sigma = std::max(o.pointFieldSigmaMm, 1e-3f), reach = 2.5f * sigma;
+  const Eigen::Vector3f ext = ref.voxelSize() * Eigen::Vector3f(float(ref.nx() - 1), float(ref.ny() - 1), float(ref.nz() - 1));
+  const int nx = std::max(1, int(std::ceil(ext.x() / v)) + 1), ny = std::max(1, int(std::ceil(ext.y() / v)) + 1),
+            nz = std::max(1, int(std::ceil(ext.z() / v)) + 1);
+  OrientationField f;
+  f.directed = false;
+  f.direction = VectorGrid(nx, ny, nz, ref.origin(), v, Vec3f::Zero());
+  f.density = ScalarGrid(nx, ny, nz, ref.origin(), v, 0.f);
+  const float inv2s2 = 1.f / (2 * sigma * sigma), reach2 = reach * reach;
+  const int cells = static_cast<int>(std::ceil(reach / v));
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    const Eigen::Vector3f g = f.direction.toGrid(pos[i]);
+    const int cx = static_cast<int>(std::lround(g.x())), cy = static_cast<int>(std::lround(g.y())),
+              cz = static_cast<int>(std::lround(g.z()));
+    for (int z = cz - cells; z <= cz + cells; ++z)
+      for (int y = cy - cells; y <= cy + cells; ++y)
+        for (int x = cx - cells; x <= cx + cells; ++x) {
+          if (!f.direction.inside(x, y, z)) continue;
+          const Vec3f c = f.direction.cellCenter(x, y, z);
+          const float d2 = (c - pos[i]).squaredNorm();
+          if (d2 > reach2) continue;
+          const float w = weight[i] * std::exp(-d2 * inv2s2);
+          Vec3f& acc = f.direction.at(x, y, z);
+          Vec3f r = coarse.direction.sample(c);
+          if (r.squaredNorm() < 1e-12f) r = acc;
+          acc += dir[i].dot(r) < 0.f ? Vec3f(-w * dir[i]) : Vec3f(w * dir[i]);
+          f.density.at(x, y, z) += w;
+        }
+  }
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        Vec3f& d = f.direction.at(x, y, z);
+        const float n = d.norm();
+        if (n > 1e-9f) d /= n;
+        else d = coarse.direction.sample(f.direction.cellCenter(x, y, z)).normalized();
+        if (!d.allFinite()) d = Vec3f::Zero();
+      }
+  return f;
+}
+
+}  // namespace
+
 Hairstyle growCoverStrands(const CoverStrandInputs& in, const CoverStrandOptions& o, Progress& progress) {
   if (!in.cloud) return {};
   const PointCloud& cloud = *in.cloud;
@@ -34,14 +86,14 @@ Hairstyle growCoverStrands(const CoverStrandInputs& in, const CoverStrandOptions
   if (pos.size() < 10) return {};
   progress.report(0.0, "cover strands: orientation field");
 
-  // 1. Undirected field of the hair points.
+  // 1. Undirected field of the hair points (splatted; replaced by the point-based one below).
   OrientationFieldOptions fo;
   fo.voxelMm = o.fieldVoxelMm;
   fo.directed = false;
-  fo.diffuse = o.diffuseField;
+  fo.diffuse = o.diffuseField && !(o.pointFieldVoxelMm > 0.f);
   fo.paddingMm = o.occupancyRadiusMm + 2 * o.fieldVoxelMm;
   NullProgress quiet;
-  const OrientationField field = buildOrientationField(pos, dir, weight, Eigen::AlignedBox3f(), fo, quiet);
+  OrientationField field = buildOrientationField(pos, dir, weight, Eigen::AlignedBox3f(), fo, quiet);
   progress.checkCancelled();
 
   // 2. Occupancy: cells within occupancyRadiusMm of a hair point (each point marks its ball).
@@ -63,6 +115,8 @@ Hairstyle growCoverStrands(const CoverStrandInputs& in, const CoverStrandOptions
   }
   const KdTree3 tree(pos, 32);
   progress.checkCancelled();
+  if (o.pointFieldVoxelMm > 0.f) field = pointField(field, pos, dir, weight, o);  // the head distance uses the occupancy cells
+  progress.checkCancelled();
 
   // Head signed distance on the field's cells within headBandMm of the head (nearest head vertex,
   // distance along its normal); cells farther away count as outside (+headBandMm): growth that
@@ -81,12 +135,12 @@ Hairstyle growCoverStrands(const CoverStrandInputs& in, const CoverStrandOptions
     }
     for (auto& x : vn) x = x.norm() > 0 ? Eigen::Vector3f(x.normalized()) : Eigen::Vector3f::UnitY();
     const KdTree3 headTree(m.vertices, 16);
-    headSd = ScalarGrid(ref.nx(), ref.ny(), ref.nz(), ref.origin(), ref.voxelSize(), o.headBandMm);
+    headSd = ScalarGrid(occupancy.nx(), occupancy.ny(), occupancy.nz(), occupancy.origin(), occupancy.voxelSize(), o.headBandMm);
     const float band2 = o.headBandMm * o.headBandMm;
-    tbb::parallel_for(0, ref.nz(), [&](int z) {
-      for (int y = 0; y < ref.ny(); ++y)
-        for (int x = 0; x < ref.nx(); ++x) {
-          const Eigen::Vector3f c = ref.cellCenter(x, y, z);
+    tbb::parallel_for(0, occupancy.nz(), [&](int z) {
+      for (int y = 0; y < occupancy.ny(); ++y)
+        for (int x = 0; x < occupancy.nx(); ++x) {
+          const Eigen::Vector3f c = occupancy.cellCenter(x, y, z);
           int best = -1;
           float bd = band2;
           headTree.visitRadius(c, o.headBandMm, [&](int j, float d2) {

@@ -72,6 +72,16 @@ std::vector<ExampleDatabaseParams> thesisDatabaseParameters() {
   return out;
 }
 
+std::vector<ExampleDatabaseParams> databaseParametersUpTo(double curvatureMax) {
+  if (!(curvatureMax >= 0.01 - 1e-9 && curvatureMax <= 0.2 + 1e-9))
+    throw InputError("--curvature-max: " + std::to_string(curvatureMax) + " is outside [0.01, 0.2] (1/mm)");
+  std::vector<ExampleDatabaseParams> out;
+  const int n = static_cast<int>(std::floor(curvatureMax / 0.01 + 1e-6));
+  for (int c = 1; c <= n; ++c)
+    for (int k = 0; k < 3; ++k) out.push_back({0.01 * c, 1.0 + 0.5 * k});
+  return out;
+}
+
 Eigen::Vector3d exampleRoot(const ExampleDatabaseOptions& options) {
   return options.boundary.centre + Eigen::Vector3d(0.0, options.boundary.radius, 0.0);
 }

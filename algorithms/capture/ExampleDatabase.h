@@ -59,6 +59,12 @@ struct ExampleDatabase {
 // The 18 (kappa1^0, k) pairs: kappa1^0 in {0.01, ..., 0.06}, k in {1, 1.5, 2}; kappa-major order.
 std::vector<ExampleDatabaseParams> thesisDatabaseParameters();
 
+// Beyond the thesis: the databases up to curvatureMax (1/mm) in the same 0.01 steps, k in {1, 1.5, 2},
+// kappa-major; curvatureMax = 0.06 gives the thesis' 18, 0.12 (extended set) adds 18 with rest radii down to
+// 8.3 mm (the thesis' range, radius >= 16.7 mm, cannot carry tight curls such as the curly preset's ~0.11 /mm).
+// Throws InputError unless curvatureMax is in [0.01, 0.2].
+std::vector<ExampleDatabaseParams> databaseParametersUpTo(double curvatureMax);
+
 // Root r(0) and frame (m1, m2, t columns) of the canonical setup, rotated by azimuth (radians,
 // about the vertical axis through the boundary centre).
 Eigen::Vector3d exampleRoot(const ExampleDatabaseOptions& options);

@@ -16,9 +16,12 @@
 //     hidden part towards the root continues the visible curl; samples half a turn to a turn from
 //     the junction), a random phase when the strand has no observed sample; the radius ramps in from
 //     the root (the root stays on the scalp).
-// Limits: the period is the covers' (their field smooths the curls: 35-37 mm on a 26 mm truth;
-// the truth's period made precision worse, 0.541 -> 0.512, since the hidden axes are not the true
-// ones); hidden parts stay much less precise than observed ones.
+// Limits: the period is the covers' (35-37 mm on a 26 mm truth: the scan sees short pieces of each
+// curl and a cover joins several across the hidden half-turns, see CoverStrandGrower). The truth's
+// period does not help (periodScale 0.73, curly s7 30 % outliers, extended databases: precision
+// 0.578 -> 0.562, hidden parts 0.409 -> 0.414): the hidden parts' axes, taken from the diffused flow
+// field, are ~29 degrees off the truth's wisp axes (mean, over a one-turn moving average), so hidden
+// parts stay much less precise than observed ones.
 #pragma once
 
 #include "model/Hairstyle.h"

@@ -42,6 +42,7 @@ struct CaptureArgs {
   float wispMaxWidth = 12.f;
   int tipExtension = -1;
   std::vector<std::string> tune;
+  std::string dbSet = "thesis";
 };
 
 // --tune KEY=VALUE: overrides one numeric field of CaptureOptions (for parameter studies).
@@ -60,6 +61,8 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
       {"segmentation.minNeighbours", nullptr, &o.segmentation.minNeighbours},
       {"segmentation.maxHeadDistanceMm", &o.segmentation.maxHeadDistanceMm, nullptr},
       {"cover.fieldVoxelMm", &o.cover.fieldVoxelMm, nullptr},
+      {"cover.pointFieldVoxelMm", &o.cover.pointFieldVoxelMm, nullptr},
+      {"cover.pointFieldSigmaMm", &o.cover.pointFieldSigmaMm, nullptr},
       {"cover.occupancyRadiusMm", &o.cover.occupancyRadiusMm, nullptr},
       {"cover.seedSpacingMm", &o.cover.seedSpacingMm, nullptr},
       {"cover.stepMm", &o.cover.stepMm, nullptr},
@@ -152,7 +155,7 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
     }
   }
   std::vector<std::string> sketchFiles;
-  const auto params = thesisDatabaseParameters();
+  const auto params = databaseParametersUpTo(a.dbSet == "extended" ? 0.12 : 0.06);
   parseDatabaseSpec(a.db, params, opt, sketchFiles);
   if (!a.cameras.empty()) in.cameras = readCamerasJson(a.cameras);
   for (const auto& p : a.photos) in.photos.push_back(readPhoto(p));
@@ -181,6 +184,12 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   for (const auto& st : r.stages) {
     RunReport::Stage s(ctx.report, st.name);
     s.set("seconds_inner", st.seconds).set("count", st.count);
+    if (st.name == "database selection") s.set("databases", r.exampleSources);
+  }
+  if (!r.exampleSources.empty()) {
+    std::string names;
+    for (const auto& n : r.exampleSources) names += (names.empty() ? "" : ", ") + n;
+    logInfo("capture: examples from " + names);
   }
   {
     RunReport::Stage s(ctx.report, "write");
@@ -223,6 +232,12 @@ void addCaptureCommand(std::vector<CommandDef>& table) {
          sub.add_option("--db", a->db,
                         "example databases: auto (select 1-5 by fitting error), all, none, a comma list of indices "
                         "0-17 or names (c0.03_k1.5), and/or sketch:strokes.json (sketched examples)")
+             ->capture_default_str();
+         sub.add_option("--db-set", a->dbSet,
+                        "the databases --db chooses from: thesis (the 18 of Sec. 3.3, kappa1^0 0.01-0.06 /mm) or "
+                        "extended (beyond the thesis: 36, kappa1^0 up to 0.12 /mm, for tight curls; simulated into "
+                        "the cache on first use, see simulate-db --curvature-max)")
+             ->check(CLI::IsMember({"thesis", "extended"}))
              ->capture_default_str();
          sub.add_flag("--sketch-joins", a->sketchJoins, "sketched examples join the selected databases (default: replace)");
          sub.add_option("--camera", a->cameras, "cameras (.json) of the photos / of the photo the strokes were drawn on")

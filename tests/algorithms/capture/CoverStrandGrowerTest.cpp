@@ -1,4 +1,5 @@
 #include "algorithms/capture/CoverStrandGrower.h"
+#include "algorithms/capture/HelicalDetail.h"
 
 #include "algorithms/common/Random.h"
 #include "algorithms/synth/DefaultHead.h"
@@ -60,6 +61,60 @@ TEST(CoverStrandGrower, StaysOutsideTheHead) {
   ASSERT_GT(h.strandCount(), 5u);
   for (std::size_t s = 0; s < h.strandCount(); ++s)
     for (const auto& p : h.strand(s)) EXPECT_GT(defaultHeadSdf(p), -0.5f);
+}
+
+// A tight curl seen from all sides (radius 5 mm, 20 mm per turn along y, far from the head): a wisp of
+// 20 strands within ~1 mm of the helix, 10 degree orientation noise. Both fields follow the turning
+// tangents and the covers keep the curl's period: the stretched covers of the curly scans (period
+// 35 mm on a 26 mm truth) come from the scan seeing only short pieces of each curl, not from the
+// field's 2.5 mm cells.
+TEST(CoverStrandGrower, FollowsAFullyVisibleTightCurl) {
+  const float r = 5.f, pitch = 20.f, k = 2 * 3.14159265f / pitch;
+  PointCloud c;
+  Rng rng = itemRng(5, 0);
+  for (int s = 0; s < 20; ++s) {
+    const Eigen::Vector3f off(uniform(rng, -0.7f, 0.7f), 0.f, uniform(rng, -0.7f, 0.7f));
+    for (float y = 0; y < 80; y += 0.25f) {
+      const Eigen::Vector3f p(300 + r * std::cos(k * y), -400 - y, r * std::sin(k * y));
+      Eigen::Vector3f t(-r * k * std::sin(k * y), -1.f, r * k * std::cos(k * y));
+      t.normalize();
+      const Eigen::Vector3f n(gaussian(rng, 0.1f), gaussian(rng, 0.1f), gaussian(rng, 0.1f));
+      c.positions.push_back(p + off);
+      c.orientations.push_back((t + n).normalized());
+    }
+  }
+  NullProgress np;
+  CoverStrandInputs in;
+  in.cloud = &c;
+  in.head = &defaultHead();
+  // Mean angle (degrees) between the covers' tangents and the helix tangent at their height.
+  auto check = [&](const CoverStrandOptions& o) {
+    const Hairstyle h = growCoverStrands(in, o, np);
+    ASSERT_GT(h.strandCount(), 5u);
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t s = 0; s < h.strandCount(); ++s) {
+      const auto pts = h.strand(s);
+      for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+        const float y = -400 - pts[i].y();
+        const Eigen::Vector3f t = Eigen::Vector3f(-r * k * std::sin(k * y), -1.f, r * k * std::cos(k * y)).normalized();
+        const Eigen::Vector3f d = (pts[i + 1] - pts[i - 1]).normalized();
+        sum += std::acos(std::min(1.f, std::abs(d.dot(t)))) * 180 / 3.14159265;
+        ++n;
+      }
+    }
+    EXPECT_LT(sum / double(n), 8.0) << "mean tangent error (deg), point field cell " << o.pointFieldVoxelMm;
+    HelicalDetailOptions ho;
+    ho.minCurlRadiusMm = 2.f;
+    const HelixShape shape = estimateHelixShape(h, ho);
+    EXPECT_TRUE(shape.curly);
+    EXPECT_NEAR(shape.periodMm, pitch, 0.1f * pitch);
+    EXPECT_NEAR(shape.radiusMm, r, 0.2f * r);
+  };
+  CoverStrandOptions point;
+  point.pointFieldVoxelMm = 1.f;
+  check(CoverStrandOptions{});
+  check(point);
 }
 
 }  // namespace

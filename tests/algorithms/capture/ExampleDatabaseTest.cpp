@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <cmath>
@@ -78,6 +79,44 @@ TEST(ExampleDatabase, ThesisParametersAre18CurvatureStiffnessPairs) {
   EXPECT_DOUBLE_EQ(d.simulation.gravityWeight, 4.1e-5);
   EXPECT_DOUBLE_EQ(d.simulation.collisionWeight, 0.1);
   EXPECT_EQ(exampleDatabaseFileName(p[4]), "examples_c0.02_k1.5.hdb");
+}
+
+namespace {
+double meanCurvature(const std::vector<Eigen::Vector3d>& p) {
+  double sum = 0;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const Eigen::Vector3d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
+    sum += std::atan2(a.cross(b).norm(), a.dot(b)) / (0.5 * (a.norm() + b.norm()));
+  }
+  return sum / double(p.size() - 2);
+}
+}  // namespace
+
+// Beyond the thesis: databaseParametersUpTo(0.06) is the thesis set, 0.12 adds 18 tighter rest
+// curvatures in the same order; only those carry curls as tight as the curly preset's (~0.106 /mm:
+// helix radius 7 mm, period 26 mm), every thesis database stays below 0.07 /mm.
+TEST(ExampleDatabase, ExtendedParametersReachTheCurlyPresetsCurvature) {
+  const auto thesis = thesisDatabaseParameters();
+  const auto same = databaseParametersUpTo(0.06), ext = databaseParametersUpTo(0.12);
+  ASSERT_EQ(same.size(), 18u);
+  ASSERT_EQ(ext.size(), 36u);
+  for (std::size_t i = 0; i < 18; ++i) {
+    EXPECT_DOUBLE_EQ(same[i].kappa1Rest, thesis[i].kappa1Rest);
+    EXPECT_DOUBLE_EQ(ext[i].stiffness, thesis[i].stiffness);
+    EXPECT_DOUBLE_EQ(ext[i].kappa1Rest, thesis[i].kappa1Rest);
+  }
+  EXPECT_NEAR(ext[35].kappa1Rest, 0.12, 1e-12);
+  EXPECT_DOUBLE_EQ(ext[35].stiffness, 2.0);
+  EXPECT_EQ(exampleDatabaseFileName(ext[30]), "examples_c0.11_k1.0.hdb");
+  EXPECT_THROW(databaseParametersUpTo(0.5), InputError);
+  EXPECT_THROW(databaseParametersUpTo(0.0), InputError);
+  ExampleDatabaseOptions o;
+  o.pointsPerStrand = 60;
+  const double curly = 7.0 / (49.0 + std::pow(26.0 / (2 * std::numbers::pi), 2));
+  for (double k : {1.0, 2.0}) {
+    EXPECT_LT(meanCurvature(simulateExampleStrand({0.06, k}, o, 1.0, 150.0)), 0.07) << k;
+    EXPECT_NEAR(meanCurvature(simulateExampleStrand(ext[30 + (k > 1.5 ? 2 : 0)], o, 1.0, 150.0)), curly, 0.1 * curly) << k;
+  }
 }
 
 TEST(ExampleDatabase, RootFrameIsTheThesisSetup) {
