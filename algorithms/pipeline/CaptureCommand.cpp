@@ -231,7 +231,7 @@ void addCaptureCommand(std::vector<CommandDef>& table) {
                       "use the default head where it is (default: fit it to the cloud; a --head is never refitted)");
          sub.add_option("--db", a->db,
                         "example databases: auto (select 1-5 by fitting error), all, none, a comma list of indices "
-                        "0-17 or names (c0.03_k1.5), and/or sketch:strokes.json (sketched examples)")
+                        "0-17 (0-35 with --db-set extended) or names (c0.03_k1.5), and/or sketch:strokes.json (sketched examples)")
              ->capture_default_str();
          sub.add_option("--db-set", a->dbSet,
                         "the databases --db chooses from: thesis (the 18 of Sec. 3.3, kappa1^0 0.01-0.06 /mm) or "
