@@ -1,7 +1,6 @@
 #include "algorithms/singleview/DepthSilhouetteFit.h"
 
 #include "algorithms/singleview/HairMask.h"
-#include "algorithms/synth/DefaultHead.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -12,8 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <memory>
-#include <numeric>
 
 namespace hairdig {
 
@@ -87,14 +84,7 @@ Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& maskIn, const
     return hair;
   }
 
-  std::function<float(const Vec3f&)> sdf;
-  std::shared_ptr<const ScalarGrid> grid;
-  if (isDefaultHead(head)) {
-    sdf = [](const Vec3f& p) { return defaultHeadSdf(p); };
-  } else {
-    grid = headSignedDistance(head);
-    sdf = [g = grid.get()](const Vec3f& p) { return g->sample(p); };
-  }
+  const std::function<float(const Vec3f&)> sdf = headDistanceFunction(head);
   const Eigen::Vector3d C = camera.center();
   const int rad = std::max(0, o.lineWidthPx / 2);
 

@@ -2,7 +2,6 @@
 
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/StandardHead.h"
-#include "algorithms/synth/DefaultHead.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -168,15 +167,7 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
   const SectorGeometry geo(camera.width, camera.height, c2, nSec);
   const float limitPx = float(o.maxRadiusMm / mmPerPx);
 
-  // Head distance: the analytic SDF for the default head, else the cached grid.
-  std::function<float(const Vec3f&)> sdf;
-  std::shared_ptr<const ScalarGrid> grid;
-  if (isDefaultHead(head)) {
-    sdf = [](const Vec3f& p) { return defaultHeadSdf(p); };
-  } else {
-    grid = headSignedDistance(head);
-    sdf = [g = grid.get()](const Vec3f& p) { return g->sample(p); };
-  }
+  const std::function<float(const Vec3f&)> sdf = headDistanceFunction(head);
   auto normalAt = [&sdf](const Vec3f& p) {
     const float e = 1.f;
     Vec3f n(sdf(p + Vec3f(e, 0, 0)) - sdf(p - Vec3f(e, 0, 0)), sdf(p + Vec3f(0, e, 0)) - sdf(p - Vec3f(0, e, 0)),

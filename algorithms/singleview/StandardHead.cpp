@@ -66,6 +66,11 @@ std::shared_ptr<const ScalarGrid> headSignedDistance(const HeadModel& head) {
   return grid;
 }
 
+std::function<float(const Vec3f&)> headDistanceFunction(const HeadModel& head) {
+  if (isDefaultHead(head)) return [](const Vec3f& p) { return defaultHeadSdf(p); };
+  return [grid = headSignedDistance(head)](const Vec3f& p) { return grid->sample(p); };
+}
+
 bool HeadDepthMap::occluded(const Camera& camera, const Vec3f& p, float marginMm) const {
   Eigen::Vector2d px;
   double z = 0;

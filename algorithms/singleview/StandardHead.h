@@ -5,6 +5,7 @@
 // - HeadDepthMap: camera-space depth (mm) of the front-most head triangle per pixel (CPU z-buffer),
 //   used to tell a hair point hidden behind the head from one that is in view, and to decide the
 //   visibility of strand roots (thesis 5.4.1: a strand is visible iff its root is).
+// - headDistanceFunction: the same as a function, exact (analytic) for the default head.
 // - hairBox: the standard volume the database fields and the combination grid cover.
 #pragma once
 
@@ -15,6 +16,7 @@
 
 #include <Eigen/Geometry>
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -27,6 +29,11 @@ bool isDefaultHead(const HeadModel& head);
 // A signed distance grid covering `box` at voxelMm (mm). Cached for the default head (4 mm over
 // hairBox()); other heads go through MeshDistance (slower, computed per call).
 std::shared_ptr<const ScalarGrid> headSignedDistance(const HeadModel& head);
+
+// The head's signed distance as a function (mm, negative inside): the exact analytic
+// defaultHeadSdf for the default head, else a sample of headSignedDistance(head) (the function
+// keeps the grid alive).
+std::function<float(const Vec3f&)> headDistanceFunction(const HeadModel& head);
 
 // The box (mm) that holds the hair of every database example around the standard head:
 // x [-190, 190], y [-420, 190], z [-190, 200] for the default head (head bounds + margins).

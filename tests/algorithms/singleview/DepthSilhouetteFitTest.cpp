@@ -5,6 +5,7 @@
 // along view rays), roots stay, counts are kept, no point enters the head; the original style
 // fitted to its own mask hardly changes; the result does not depend on the thread count; a mask of
 // the wrong size is an InputError.
+#include "SingleViewFixture.h"
 #include "algorithms/singleview/DepthSilhouetteFit.h"
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -22,13 +23,7 @@ using namespace hairdig;
 
 namespace {
 
-Photo silhouette(const Hairstyle& h, const Camera& cam) {
-  PhotoRenderOptions ro;
-  ro.camera = cam;
-  ro.supersample = 1;
-  NullProgress np;
-  return renderPhoto(h, defaultHead(), ro, np).hairMask;
-}
+using test::silhouette;
 
 struct Case {
   Camera camera;

@@ -4,6 +4,7 @@
 // point counts and strand lengths are kept; per-sector offsets are smooth; a style fitted to its
 // own mask hardly moves; the result does not depend on the thread count; a mask of the wrong size
 // is an InputError.
+#include "SingleViewFixture.h"
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/SilhouetteVolumeFit.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -35,13 +36,7 @@ Hairstyle shortStyle(float volumeMm) {
   return synthesizeHairstyle(defaultHead(), s, np);
 }
 
-Photo silhouette(const Hairstyle& h, const Camera& cam) {
-  PhotoRenderOptions ro;
-  ro.camera = cam;
-  ro.supersample = 1;
-  NullProgress np;
-  return renderPhoto(h, defaultHead(), ro, np).hairMask;
-}
+using test::silhouette;
 
 struct Case {
   Camera camera;

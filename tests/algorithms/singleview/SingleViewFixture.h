@@ -1,15 +1,26 @@
 // Shared small fixtures of the single-view tests: a tiny hairstyle database on the default head
-// (a few synthetic styles, few strands), built once per test process.
+// (a few synthetic styles, few strands), built once per test process; the hair mask a style
+// renders to.
 #pragma once
 
 #include "algorithms/singleview/HairstyleDatabase.h"
 #include "algorithms/synth/CaptureRig.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
+#include "algorithms/synth/PhotoRenderer.h"
 
 #include <mutex>
 
 namespace hairdig::test {
+
+// The hair mask of `h` on the default head seen by `cam` (no supersampling).
+inline Photo silhouette(const Hairstyle& h, const Camera& cam) {
+  PhotoRenderOptions ro;
+  ro.camera = cam;
+  ro.supersample = 1;
+  NullProgress np;
+  return renderPhoto(h, defaultHead(), ro, np).hairMask;
+}
 
 inline HairstyleDatabaseOptions tinyDatabaseOptions() {
   HairstyleDatabaseOptions o;
