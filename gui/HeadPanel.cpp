@@ -4,9 +4,12 @@
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QStringList>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -49,12 +52,29 @@ HeadPanel::HeadPanel(Document& doc, Push push, QWidget* parent) : QWidget(parent
   layout->addWidget(info_);
   fit_ = new QPushButton("Fit head to scan", this);
   fit_->setObjectName("fitHeadButton");
-  layout->addWidget(fit_);
   connect(fit_, &QPushButton::clicked, this, &HeadPanel::fitRequested);
+  toggle_ = new QToolButton(this);
+  toggle_->setObjectName("headPlacementToggle");
+  toggle_->setText("Placement");
+  toggle_->setCheckable(true);
+  toggle_->setChecked(true);
+  toggle_->setArrowType(Qt::DownArrow);
+  toggle_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  toggle_->setToolTip("Show or fold away the placement spin boxes (move, rotate, scale the head)");
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(fit_, 1);
+  buttons->addWidget(toggle_);
+  layout->addLayout(buttons);
+  connect(toggle_, &QToolButton::toggled, this, [this](bool on) {
+    setPlacementExpanded(on);
+    emit placementToggled(on);
+  });
 
   // Two columns (moves left, rotations right, scale and reset below) so the panel leaves the
   // column below it room in a 900 px window.
-  auto* form = new QGridLayout;
+  placement_ = new QWidget(this);
+  auto* form = new QGridLayout(placement_);
+  form->setContentsMargins(0, 0, 0, 0);
   form->setHorizontalSpacing(6);
   form->setColumnStretch(1, 1);
   form->setColumnStretch(3, 1);
@@ -64,7 +84,7 @@ HeadPanel::HeadPanel(Document& doc, Push push, QWidget* parent) : QWidget(parent
                          "Rotation about x: nod (degrees)", "Rotation about z: tilt (degrees)",
                          "Uniform scale of the head (1 = as modelled)"};
   for (int i = 0; i < 7; ++i) {
-    auto* s = new QDoubleSpinBox(this);
+    auto* s = new QDoubleSpinBox(placement_);
     s->setObjectName(QString("headSpin%1").arg(i));
     s->setToolTip(tips[i]);
     s->setKeyboardTracking(false);
@@ -90,15 +110,15 @@ HeadPanel::HeadPanel(Document& doc, Push push, QWidget* parent) : QWidget(parent
       if (!updating_) pushTransform();
     });
     spins_[std::size_t(i)] = s;
-    auto* label = new QLabel(labels[i], this);
+    auto* label = new QLabel(labels[i], placement_);
     label->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     label->setToolTip(tips[i]);
     const int row = i < 6 ? i % 3 : 3, column = i < 3 || i == 6 ? 0 : 2;
     form->addWidget(label, row, column);
     form->addWidget(s, row, column + 1);
   }
-  layout->addLayout(form);
-  reset_ = new QPushButton("Reset", this);
+  layout->addWidget(placement_);
+  reset_ = new QPushButton("Reset", placement_);
   reset_->setToolTip("Reset the placement to the identity transform (undoable)");
   connect(reset_, &QPushButton::clicked, this, [this] {
     const Layer* l = doc_.firstOfKind(LayerKind::Head);
@@ -120,11 +140,8 @@ void HeadPanel::refresh() {
   auto head = l ? l->get<HeadModel>() : nullptr;
   for (auto* s : spins_) s->setEnabled(head != nullptr);
   reset_->setEnabled(head != nullptr);
-  if (!head) {
-    info_->setText("No head layer. File > New from example adds the default head.");
-    return;
-  }
-  info_->setText(QString("Placing <b>%1</b>. Nudges are undoable (Ctrl+Z).").arg(QString::fromStdString(l->name).toHtmlEscaped()));
+  updateInfo();
+  if (!head) return;
   const SimilarityTransform& t = head->transform;
   const Eigen::Vector3f ypr = yawPitchRollFromRotation(t.rotation);
   const double values[7] = {t.translation.x(), t.translation.y(), t.translation.z(), ypr.x(), ypr.y(), ypr.z(), t.scale};
@@ -134,6 +151,42 @@ void HeadPanel::refresh() {
     spins_[std::size_t(i)]->setValue(values[i]);
   }
   updating_ = false;
+}
+
+void HeadPanel::setPlacementExpanded(bool expanded) {
+  {
+    const QSignalBlocker block(toggle_);
+    toggle_->setChecked(expanded);
+  }
+  toggle_->setArrowType(expanded ? Qt::DownArrow : Qt::RightArrow);
+  placement_->setVisible(expanded);
+  updateInfo();
+}
+
+bool HeadPanel::placementExpanded() const { return toggle_->isChecked(); }
+
+QString HeadPanel::placementSummary() const {
+  const Layer* l = doc_.firstOfKind(LayerKind::Head);
+  auto head = l ? l->get<HeadModel>() : nullptr;
+  if (!head) return "No head layer.";
+  const SimilarityTransform& t = head->transform;
+  const Eigen::Vector3f ypr = yawPitchRollFromRotation(t.rotation);
+  QStringList parts;
+  // Below the spin boxes' resolution (0.1 mm, 0.1 degree, 0.001) a value reads as zero.
+  if (t.translation.norm() >= 0.05f) parts << QString("moved %1 mm").arg(double(t.translation.norm()), 0, 'f', 1);
+  const char* names[3] = {"yaw", "pitch", "roll"};
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(ypr[k]) >= 0.05f) parts << QString("%1 %2°").arg(names[k]).arg(double(ypr[k]), 0, 'f', 1);
+  if (std::abs(t.scale - 1.f) >= 0.0005f) parts << QString("scale %1").arg(double(t.scale), 0, 'f', 3);
+  const QString name = QString("<b>%1</b>").arg(QString::fromStdString(l->name).toHtmlEscaped());
+  return parts.isEmpty() ? name + " as modelled (not moved)" : name + ": " + parts.join(", ");
+}
+
+void HeadPanel::updateInfo() {
+  const Layer* l = doc_.firstOfKind(LayerKind::Head);
+  if (!l) info_->setText("No head layer. File > New from example adds the default head.");
+  else if (!placementExpanded()) info_->setText(placementSummary());
+  else info_->setText(QString("Placing <b>%1</b>. Nudges are undoable (Ctrl+Z).").arg(QString::fromStdString(l->name).toHtmlEscaped()));
 }
 
 void HeadPanel::pushTransform() {

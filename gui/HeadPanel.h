@@ -3,7 +3,9 @@
 // similarity transform world = s R local + t: translation x y z (mm), rotation yaw (about y),
 // pitch (about x), roll (about z) in degrees, applied R = Ry(yaw) Rx(pitch) Rz(roll), and uniform
 // scale. Every spin-box change is a SetHeadTransformCommand; a run of changes merges into one undo
-// step. The panel observes the document and shows the current head's transform.
+// step. The panel observes the document and shows the current head's transform. The spin boxes
+// fold away behind a "Placement" toggle (workspaces that do not place the head show the panel
+// folded: a one-line summary of the placement and the Fit button, whole rows only).
 #pragma once
 
 #include "model/Command.h"
@@ -19,6 +21,8 @@
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
+class QToolButton;
+class QWidget;
 
 namespace hairdig {
 
@@ -37,12 +41,23 @@ class HeadPanel : public QWidget {
   QPushButton* fitButton() const { return fit_; }
   // 0 tx, 1 ty, 2 tz, 3 yaw, 4 pitch, 5 roll, 6 scale.
   QDoubleSpinBox* spinBox(int i) const { return spins_[std::size_t(i)]; }
+  QToolButton* placementToggle() const { return toggle_; }
+  QLabel* infoLabel() const { return info_; }
+
+  // Shows (true) or folds away (false) the placement spin boxes; no signal.
+  void setPlacementExpanded(bool expanded);
+  bool placementExpanded() const;
+  // The one-line text of the folded panel: "<b>default head</b>: moved 0.7 mm, scale 0.997".
+  QString placementSummary() const;
 
  signals:
   void fitRequested();
+  // The user opened or folded the placement spin boxes with the toggle.
+  void placementToggled(bool expanded);
 
  private:
   void refresh();
+  void updateInfo();
   void pushTransform();
 
   Document& doc_;
@@ -51,6 +66,8 @@ class HeadPanel : public QWidget {
   QPushButton* fit_ = nullptr;
   QPushButton* reset_ = nullptr;
   QLabel* info_ = nullptr;
+  QToolButton* toggle_ = nullptr;
+  QWidget* placement_ = nullptr;   // the spin boxes and Reset
   std::array<QDoubleSpinBox*, 7> spins_{};
   bool updating_ = false;
 };

@@ -278,7 +278,7 @@ void MainWindow::createDocks() {
   splitDockWidget(props, history, Qt::Vertical);
 
   headPanel_ = new HeadPanel(*doc_, push, this);
-  QDockWidget* head = dock("Head", "headDock", new PanelScrollArea(headPanel_, 5 * fontMetrics().height()), Qt::RightDockWidgetArea);
+  QDockWidget* head = dock("Head", "headDock", new PanelScrollArea(headPanel_, 2 * fontMetrics().height()), Qt::RightDockWidgetArea);
   connect(headPanel_, &HeadPanel::fitRequested, this, [this] { fitHead(); });
 
   capturePanel_ = new CapturePanel(this);
@@ -305,10 +305,13 @@ void MainWindow::createDocks() {
   resizeDocks({layers, props, history}, {330, 200, 170}, Qt::Vertical);
 }
 
-// The upper right dock (Head tabbed with Strokes) takes its natural height beside the Capture and
-// Photo panels and gives way to the Braid and Fields panels below it (neither the head placement
-// nor the strokes are part of those workflows; the upper panel scrolls there).
-// Applied when a lower panel comes to the front and once when the window is first shown.
+// The upper right dock group (Head tabbed with Strokes) serves the Capture and Photo panels below
+// it: beside them it takes its natural height with the head's placement spin boxes open (beside
+// Capture the Head tab comes to the front). Beside the Braid panel the Head panel is folded to its
+// summary line and Fit button (whole rows, no scroll bar); beside the Fields panel, which uses
+// neither the head nor strokes, the group is hidden and comes back with the next other panel
+// (only what this hid; View > Panels still shows or hides it by hand). The Placement toggle's
+// state is kept per kind of panel.
 void MainWindow::fitUpperRightDock() {
   for (const char* name : {"captureDock", "photoDock", "braidDock", "fieldsDock"}) {
     QDockWidget* lower = findChild<QDockWidget*>(name);
@@ -317,17 +320,56 @@ void MainWindow::fitUpperRightDock() {
     connect(lower, &QDockWidget::visibilityChanged, this, [this, lower](bool shown) {
       if (!shown) return;
       frontLowerDock_ = lower;
-      fitUpperRightDockTo(lower);
+      applyUpperRightWorkspace(lower);
     });
   }
+  for (const char* name : {"headDock", "strokesDock"})
+    if (QDockWidget* d = findChild<QDockWidget*>(name))
+      connect(d->toggleViewAction(), &QAction::triggered, this, [this, d] { hiddenForFields_.removeAll(d); });
+  connect(headPanel_, &HeadPanel::placementToggled, this, [this](bool expanded) {
+    const bool beside = frontLowerDock_ && frontLowerDock_->objectName() == "braidDock";
+    (beside ? placementOpenBesideBraid_ : placementOpenBesideCapture_) = expanded;
+    QTimer::singleShot(0, this, [this] { fitUpperRightDockTo(frontLowerDock_); });
+  });
+  if (frontLowerDock_) headPanel_->setPlacementExpanded(frontLowerDock_->objectName() == "braidDock" ? placementOpenBesideBraid_ : placementOpenBesideCapture_);
+}
+
+void MainWindow::applyUpperRightWorkspace(QDockWidget* lower) {
+  QDockWidget* head = findChild<QDockWidget*>("headDock");
+  if (!head || !lower) return;
+  const QString kind = lower->objectName();
+  if (kind == "fieldsDock") {
+    if (lower->isFloating()) return;
+    for (const char* name : {"headDock", "strokesDock"}) {
+      QDockWidget* d = findChild<QDockWidget*>(name);
+      if (!d || d->isHidden() || d->isFloating() || dockWidgetArea(d) != dockWidgetArea(lower)) continue;
+      hiddenForFields_.push_back(d);
+      d->hide();
+    }
+    return;
+  }
+  const bool restored = !hiddenForFields_.isEmpty();
+  for (const QPointer<QDockWidget>& d : hiddenForFields_)
+    if (d) d->show();
+  hiddenForFields_.clear();
+  if (kind == "captureDock" || (restored && kind == "braidDock")) head->raise();
+  else if (restored && kind == "photoDock")
+    if (QDockWidget* strokes = findChild<QDockWidget*>("strokesDock")) strokes->raise();
+  headPanel_->setPlacementExpanded(kind == "braidDock" ? placementOpenBesideBraid_ : placementOpenBesideCapture_);
+  fitUpperRightDockTo(lower);
+  // Once the folded or opened panel has laid out its rows.
+  QTimer::singleShot(0, this, [this, lower] {
+    if (frontLowerDock_ == lower) fitUpperRightDockTo(lower);
+  });
 }
 
 void MainWindow::fitUpperRightDockTo(QDockWidget* lower) {
   // Resizing the Head dock resizes its tab group (Head, Strokes).
   QDockWidget* head = findChild<QDockWidget*>("headDock");
-  if (!head || !lower || head->isFloating() || lower->isFloating() || dockWidgetArea(head) != dockWidgetArea(lower)) return;
-  const bool compact = lower->objectName() == "braidDock" || lower->objectName() == "fieldsDock";
-  int height = compact ? head->minimumSizeHint().height() : head->sizeHint().height();
+  if (!head || !lower || head->isHidden() || head->isFloating() || lower->isFloating() ||
+      dockWidgetArea(head) != dockWidgetArea(lower))
+    return;
+  int height = head->sizeHint().height();
   // A tab group's size includes its tab bar.
   for (QTabBar* bar : findChildren<QTabBar*>())
     for (int i = 0; i < bar->count(); ++i)

@@ -17,7 +17,9 @@
 #include "gui/ExampleScene.h"
 #include "model/Document.h"
 
+#include <QList>
 #include <QMainWindow>
+#include <QPointer>
 #include <QStringList>
 
 #include <functional>
@@ -134,6 +136,7 @@ class MainWindow : public QMainWindow {
   void createStatusBar();
   void fitUpperRightDock();
   void fitUpperRightDockTo(QDockWidget* lower);
+  void applyUpperRightWorkspace(QDockWidget* lower);
   void loadDemoScene();
   void addDemoHead(std::shared_ptr<const HeadModel> head);
   void addDemoHairstyle(std::shared_ptr<const Hairstyle> style);
@@ -190,6 +193,9 @@ class MainWindow : public QMainWindow {
   PhotoWorkspace* photoWorkspace_ = nullptr;
   BraidWorkspace* braidWorkspace_ = nullptr;
   QDockWidget* frontLowerDock_ = nullptr;   // the panel in front below the Head / Strokes dock
+  QList<QPointer<QDockWidget>> hiddenForFields_;   // upper docks hidden beside the Fields panel
+  bool placementOpenBesideCapture_ = true;    // Head panel's spin boxes beside Capture / Photo
+  bool placementOpenBesideBraid_ = false;     // ... beside Braid
   bool shownOnce_ = false;
 };
 

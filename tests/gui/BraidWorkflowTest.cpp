@@ -8,15 +8,20 @@
 #include "gui/BraidWorkspace.h"
 #include "gui/DocumentScene.h"
 #include "gui/FieldPanel.h"
+#include "gui/HeadPanel.h"
 #include "gui/MainWindow.h"
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
 #include "model/commands/SetLayerDisplayCommand.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QPushButton>
 #include <QLabel>
 #include <QScrollBar>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QElapsedTimer>
 #include <QUndoStack>
@@ -250,6 +255,30 @@ class BraidWorkflowTest : public QObject {
         QVERIFY(label);
         QVERIFY2(label->height() >= label->heightForWidth(label->width()), qPrintable(QString("%1 is cut off: %2 of %3 px").arg(name).arg(label->height()).arg(label->heightForWidth(label->width()))));
       }
+      // The Head panel above is folded to whole rows (summary, Fit button, Placement toggle): no
+      // scroll bar, no half-visible spin-box row; unfolding it shows the spin boxes, still unscrolled.
+      {
+        HeadPanel* hp = w.headPanel();
+        auto* headScroll = qobject_cast<QAbstractScrollArea*>(head->widget());
+        QVERIFY(headScroll);
+        QVERIFY(!hp->placementExpanded());
+        QVERIFY(!hp->spinBox(0)->isVisible());
+        QVERIFY(!headScroll->verticalScrollBar()->isVisible());
+        QVERIFY(hp->fitButton()->isVisible() && hp->placementToggle()->isVisible());
+        QVERIFY(headScroll->viewport()->height() >= hp->sizeHint().height());
+        QVERIFY2(hp->infoLabel()->text().contains("default head"), qPrintable(hp->infoLabel()->text()));
+        hp->placementToggle()->click();
+        QVERIFY(hp->spinBox(0)->isVisible());
+        QTRY_VERIFY(headScroll->viewport()->height() >= hp->sizeHint().height());
+        QVERIFY(!headScroll->verticalScrollBar()->isVisible());
+        const int unfolded = headScroll->viewport()->height();
+        hp->placementToggle()->click();
+        QVERIFY(!hp->spinBox(0)->isVisible());
+        // Back to the folded height (within a few pixels of the tab group's rounding).
+        QTRY_VERIFY(headScroll->viewport()->height() <= hp->sizeHint().height() + 12);
+        QVERIFY(headScroll->viewport()->height() < unfolded);
+        QVERIFY(!headScroll->verticalScrollBar()->isVisible());
+      }
       QTreeWidget* table = ws->candidateTree();
       QVERIFY(!table->horizontalScrollBar()->isVisible());
       int columns = 0;
@@ -352,6 +381,11 @@ class BraidWorkflowTest : public QObject {
     w.pushLayers(std::move(layers), "Add fields");
     QCoreApplication::processEvents();
     QVERIFY(!w.findChild<QDockWidget*>("fieldsDock")->visibleRegion().isEmpty());   // new fields raise their panel
+    // Beside the Fields panel the Head / Strokes group (unused there) is hidden.
+    auto* headDock = w.findChild<QDockWidget*>("headDock");
+    auto* strokesDock = w.findChild<QDockWidget*>("strokesDock");
+    QVERIFY(headDock && strokesDock);
+    QVERIFY(headDock->isHidden() && strokesDock->isHidden());
     const Layer* fl = w.document().findByName("swirl flow");
     const Layer* ol = w.document().findByName("ball occupancy");
     const Layer* ll = w.document().findByName("sector labels");
@@ -428,6 +462,24 @@ class BraidWorkflowTest : public QObject {
     const Layer* imported = &w.document().layers()[layersBefore];
     QVERIFY(imported->get<ScalarGrid>() && imported->get<ScalarGrid>()->nx() == vol.occupancy.nx());
     QVERIFY(w.document().layers()[layersBefore + 1].get<VectorGrid>());
+    // Another panel brings the group back where it was (Head and Strokes tabbed together, Head in
+    // front beside Capture), unfolded beside Capture.
+    w.findChild<QDockWidget*>("captureDock")->raise();
+    settle(w);
+    QVERIFY(!headDock->isHidden() && !strokesDock->isHidden());
+    QVERIFY(w.tabifiedDockWidgets(headDock).contains(strokesDock));
+    QVERIFY(!headDock->visibleRegion().isEmpty());
+    QVERIFY(w.headPanel()->placementExpanded());
+    QCOMPARE(w.dockWidgetArea(headDock), Qt::RightDockWidgetArea);
+    QVERIFY(headDock->geometry().bottom() < w.findChild<QDockWidget*>("captureDock")->geometry().top());
+    // A panel closed by hand stays closed: the Fields panel only restores what it hid.
+    headDock->toggleViewAction()->trigger();
+    QVERIFY(headDock->isHidden());
+    w.findChild<QDockWidget*>("fieldsDock")->raise();
+    settle(w);
+    w.findChild<QDockWidget*>("captureDock")->raise();
+    settle(w);
+    QVERIFY(headDock->isHidden() && !strokesDock->isHidden());
     undoAll(w);
     QVERIFY(w.document().layers().empty());
   }
