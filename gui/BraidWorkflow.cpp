@@ -180,12 +180,20 @@ BraidFitOutput runBraidFitting(const BraidFitRequest& req, Progress& progress) {
   if (req.options.synthesizeStrands && !r.strands.strands.empty())
     out.layers.push_back(makeLayer(kBraidStrandsLayerName, r.strands.strands, LayerRole::Result, false, "solid"));
 
-  out.summary = QString("%1: %2 candidates, %3 selected patches, %4 braid(s) with %5 centerlines, %6 of %7 points braided")
-                    .arg(QString::fromStdString(r.bestType)).arg(n).arg(selectedCount)
-                    .arg(r.structure.curves.braids.size()).arg(r.structure.curves.centerlineCount())
-                    .arg(r.structure.braidPoints).arg(in.scan.size());
-  if (req.options.synthesizeStrands)
-    out.summary += QString(", %1 strands (%2 in the braid)").arg(r.strands.strands.strandCount()).arg(r.strands.enteredBraid);
+  out.candidateCount = n;
+  out.selectedCount = selectedCount;
+  out.braidCount = r.structure.curves.braids.size();
+  out.centerlineCount = r.structure.curves.centerlineCount();
+  out.braidedPoints = r.structure.braidPoints;
+  out.scanPoints = in.scan.size();
+  out.strandsGrown = req.options.synthesizeStrands;
+  out.strandCount = r.strands.strands.strandCount();
+  out.strandsInBraid = r.strands.enteredBraid;
+  auto count = [](std::size_t k, const char* one, const char* many) { return QString("%1 %2").arg(k).arg(k == 1 ? one : many); };
+  out.summary = QString("%1, %2 of %3 patches selected, %4 with %5")
+                    .arg(QString::fromStdString(r.bestType)).arg(selectedCount).arg(n)
+                    .arg(count(out.braidCount, "braid", "braids"), count(out.centerlineCount, "centerline", "centerlines"));
+  if (out.strandsGrown) out.summary += ", " + count(out.strandCount, "strand", "strands");
   return out;
 }
 

@@ -7,7 +7,7 @@
 //    returned as layers: the per-point label colouring of the multi-label result (Fig. 4.6c: every
 //    scan point in the colour of its patch label, unbraided points grey), the candidate patches,
 //    the selected patches (centerlines and surfaces), the connected centerlines, the tubes and the
-//    strands; plus a table of the candidates for the inspector and a one-line summary.
+//    strands; plus a table of the candidates for the inspector, the result's counts and a one-line summary.
 #pragma once
 
 #include "algorithms/braid/BraidPipeline.h"
@@ -69,7 +69,17 @@ struct BraidFitOutput {
   Eigen::Vector3f measuredScale = Eigen::Vector3f::Zero();
   std::vector<BraidTypeError> typeErrors;
   std::string bestType;
-  QString summary;
+  // The counts the Braid panel lists (and the summary line names).
+  std::size_t candidateCount = 0;    // candidate patches of the structure analysis
+  std::size_t selectedCount = 0;     // selected patches
+  std::size_t braidCount = 0;        // connected braids
+  std::size_t centerlineCount = 0;   // their centerlines
+  std::size_t braidedPoints = 0;     // scan points inside a braid (|C_b|)
+  std::size_t scanPoints = 0;
+  bool strandsGrown = false;         // strands were synthesized (Strands > 0)
+  std::size_t strandCount = 0;
+  std::size_t strandsInBraid = 0;    // of them, strands that entered a tube
+  QString summary;                   // one line for the status bar
   std::map<std::string, double> stageSeconds;
 };
 

@@ -25,10 +25,12 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStringList>
 #include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
@@ -66,6 +68,37 @@ QString swatch(const Eigen::Vector3f& c) {
 }
 
 QString mm(float v) { return QString("%1 mm").arg(v, 0, 'f', 1); }
+
+QString counted(std::size_t k, const char* one, const char* many) {
+  return QString("%1 %2").arg(QLocale().toString(qulonglong(k)), QString::fromUtf8(k == 1 ? one : many));
+}
+
+// The fitting result as a two-column form (what / how much), one short row per count.
+QString resultHtml(const BraidFitOutput& out) {
+  const QLocale loc;
+  QStringList rows;
+  auto row = [&rows](const QString& what, const QString& value) {
+    rows << QString("<tr><td style='padding-right:10px; color:#a0a4ab'>%1</td><td>%2</td></tr>").arg(what, value);
+  };
+  row("Best type", QString("<b>%1</b>").arg(QString::fromStdString(out.bestType).toHtmlEscaped()));
+  row("Patches", QString("%1 selected of %2").arg(out.selectedCount).arg(counted(out.candidateCount, "candidate", "candidates")));
+  row("Braids", QString("%1, %2").arg(counted(out.braidCount, "braid", "braids"),
+                                      counted(out.centerlineCount, "centerline", "centerlines")));
+  const double share = out.scanPoints ? 100.0 * double(out.braidedPoints) / double(out.scanPoints) : 0.0;
+  row("Points", QString("%1 of %2 braided (%3 %)")
+                    .arg(loc.toString(qulonglong(out.braidedPoints)), loc.toString(qulonglong(out.scanPoints)))
+                    .arg(share, 0, 'f', 0));
+  if (out.strandsGrown)
+    row("Strands", QString("%1 (%2 through the braid)").arg(loc.toString(qulonglong(out.strandCount)),
+                                                              loc.toString(qulonglong(out.strandsInBraid))));
+  row("Scale used", QString("x %1 · y %2 · z %3 mm")
+                      .arg(out.measuredScale.x(), 0, 'f', 1).arg(out.measuredScale.y(), 0, 'f', 1).arg(out.measuredScale.z(), 0, 'f', 1));
+  QStringList errors;
+  for (const auto& t : out.typeErrors)
+    errors << QString("%1 %2").arg(QString::fromStdString(t.type).toHtmlEscaped()).arg(t.error, 0, 'f', 1);
+  if (!errors.isEmpty()) row(out.typeErrors.size() == 1 ? "Type error" : "Type errors", errors.join(", ") + " mm²");
+  return "<table cellspacing='0' cellpadding='1'>" + rows.join("") + "</table>";
+}
 
 }  // namespace
 
@@ -774,11 +807,7 @@ bool BraidWorkspace::runFitting() {
         }
         for (Layer& l : out->layers) macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
         candidates_ = out->candidates;
-        QStringList errors;
-        for (const auto& t : out->typeErrors) errors << QString("%1 %2").arg(QString::fromStdString(t.type)).arg(t.error, 0, 'f', 1);
-        resultText_ = QString("<b>%1</b><br>measured width %2, period %3, thickness %4<br>type errors (mm²): %5")
-                          .arg(out->summary.toHtmlEscaped(), mm(out->measuredScale.x()), mm(out->measuredScale.y()),
-                               mm(out->measuredScale.z()), errors.join(", ").toHtmlEscaped());
+        resultText_ = resultHtml(*out);
         labelsLayer_ = 0;
         window_.pushCommand(std::move(macro));
         for (const Layer& l : window_.document().layers())

@@ -255,6 +255,15 @@ class BraidWorkflowTest : public QObject {
         QVERIFY(label);
         QVERIFY2(label->height() >= label->heightForWidth(label->width()), qPrintable(QString("%1 is cut off: %2 of %3 px").arg(name).arg(label->height()).arg(label->heightForWidth(label->width()))));
       }
+      // The result reads as a short form, one count per row, "1 braid" (no "braid(s)").
+      {
+        const QString result = braid->findChild<QLabel*>("braidResult")->text();
+        QVERIFY2(result.contains("<table") && !result.contains("(s)"), qPrintable(result));
+        const std::size_t braids = ws->exampleTruth().braids.size();
+        QVERIFY2(result.contains(braids == 1 ? QString("1 braid,") : QString("%1 braids,").arg(braids)), qPrintable(result));
+        for (const char* row : {"Best type", "Patches", "Points", "Strands", "Scale used"})
+          QVERIFY2(result.contains(row), row);
+      }
       // The Head panel above is folded to whole rows (summary, Fit button, Placement toggle): no
       // scroll bar, no half-visible spin-box row; unfolding it shows the spin boxes, still unscrolled.
       {
