@@ -528,15 +528,18 @@ void MainWindow::updateActions() {
   const Layer* head = doc_->firstOfKind(LayerKind::Head);
   QString why;
   if (!captureAvailable()) why = captureUnavailableReason();
-  else if (!cloud) why = "Needs a point-cloud scan: File > New from example or Capture > Load scan.";
-  else if (busy) why = "A job is running.";
+  else if (!cloud) why = "Run capture needs a point-cloud scan: File > New from example, or Capture > Load scan.";
+  else if (busy) why = "Run capture waits for the running job to finish.";
   captureAction_->setEnabled(why.isEmpty());
   captureAction_->setToolTip(why.isEmpty() ? "Run the chapter 3 capture on the scan (background job)" : why);
   capturePanel_->setRunAvailable(why.isEmpty(), why);
   QString fitWhy;
   if (!headFitAvailable()) fitWhy = headFitUnavailableReason();
-  else if (!cloud || !head) fitWhy = "Needs a head and a point-cloud scan.";
-  else if (busy) fitWhy = "A job is running.";
+  else if (!cloud && !head)
+    fitWhy = "Fit head needs a head and a point-cloud scan: File > New from example adds both (the default head and a scan).";
+  else if (!head) fitWhy = "Fit head needs a head layer: File > Import a head mesh, or File > New from example.";
+  else if (!cloud) fitWhy = "Fit head needs a point-cloud scan to fit to: Capture > Load scan, or File > New from example.";
+  else if (busy) fitWhy = "Fit head waits for the running job to finish.";
   fitAction_->setEnabled(fitWhy.isEmpty());
   fitAction_->setToolTip(fitWhy.isEmpty() ? "Fit the head to the scan's body points (background job)" : fitWhy);
   headPanel_->fitButton()->setEnabled(fitWhy.isEmpty());

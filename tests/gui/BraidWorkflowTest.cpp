@@ -395,6 +395,9 @@ class BraidWorkflowTest : public QObject {
     auto* strokesDock = w.findChild<QDockWidget*>("strokesDock");
     QVERIFY(headDock && strokesDock);
     QVERIFY(headDock->isHidden() && strokesDock->isHidden());
+    // The toolbar keeps Fit head, disabled, saying why.
+    QVERIFY(!w.fitHeadAction()->isEnabled());
+    QVERIFY2(w.fitHeadAction()->toolTip().contains("needs a head and a point-cloud scan"), qPrintable(w.fitHeadAction()->toolTip()));
     const Layer* fl = w.document().findByName("swirl flow");
     const Layer* ol = w.document().findByName("ball occupancy");
     const Layer* ll = w.document().findByName("sector labels");

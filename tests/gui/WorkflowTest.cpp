@@ -134,7 +134,10 @@ void WorkflowTest::exampleWorkflowEndToEnd() {
 
   // Capture needs a scan first (or the pipeline in the build); the tooltip says why.
   QVERIFY(!w.captureAction()->isEnabled());
-  QVERIFY(!w.captureAction()->toolTip().isEmpty());
+  QVERIFY2(w.captureAction()->toolTip().contains("needs a point-cloud scan"), qPrintable(w.captureAction()->toolTip()));
+  // Fit head has neither a head nor a scan: its tooltip names what is missing, and where to get it.
+  QVERIFY(!w.fitHeadAction()->isEnabled());
+  QVERIFY2(w.fitHeadAction()->toolTip().contains("needs a head and a point-cloud scan"), qPrintable(w.fitHeadAction()->toolTip()));
 
   // New from example: head, hidden ground truth, scan; two pipeline steps.
   const ExampleSceneOptions ex = smallExample();
