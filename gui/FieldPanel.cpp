@@ -35,6 +35,13 @@ Layer fieldLayer(std::string name, T grid, LayerRole role = LayerRole::Intermedi
   return l;
 }
 
+float voxelOf(const Layer& l) {
+  if (auto g = l.get<VectorGrid>()) return g->voxelSize();
+  if (auto g = l.get<ScalarGrid>()) return g->voxelSize();
+  if (auto g = l.get<LabelGrid>()) return g->voxelSize();
+  return 0.f;
+}
+
 Eigen::Vector3i dimsOf(const Layer& l) {
   if (auto g = l.get<VectorGrid>()) return {g->nx(), g->ny(), g->nz()};
   if (auto g = l.get<ScalarGrid>()) return {g->nx(), g->ny(), g->nz()};
@@ -65,7 +72,7 @@ FieldPanel::FieldPanel(MainWindow& window, QWidget* parent) : QWidget(parent), w
   setObjectName("fieldPanel");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
-  auto* form = new QFormLayout;
+  auto* form = form_ = new QFormLayout;
   fieldCombo_ = new QComboBox;
   fieldCombo_->setObjectName("fieldLayer");
   axisCombo_ = new QComboBox;
@@ -78,6 +85,7 @@ FieldPanel::FieldPanel(MainWindow& window, QWidget* parent) : QWidget(parent), w
   positionLabel_ = new QLabel("-");
   positionLabel_->setMinimumWidth(70);
   auto* posRow = new QHBoxLayout;
+  positionRow_ = posRow;
   posRow->addWidget(position_, 1);
   posRow->addWidget(positionLabel_);
   styleCombo_ = new QComboBox;
@@ -94,7 +102,11 @@ FieldPanel::FieldPanel(MainWindow& window, QWidget* parent) : QWidget(parent), w
   iso_->setSingleStep(0.05);
   iso_->setValue(0.5);
   scalarSlice_ = new QCheckBox("coloured slice instead of iso-surface");
+  grid_ = new QLabel;
+  grid_->setObjectName("fieldGrid");
+  grid_->setToolTip("Cells along x, y, z and the voxel size");
   form->addRow("Field", fieldCombo_);
+  form->addRow("Grid", grid_);
   form->addRow("Slice axis", axisCombo_);
   form->addRow("Position", posRow);
   form->addRow("Vectors as", styleCombo_);
@@ -157,6 +169,7 @@ void FieldPanel::refresh() {
     fieldCombo_->setCurrentIndex(i >= 0 ? i : fieldCombo_->count() - 1);
   }
   info_->setVisible(fieldCombo_->count() == 0);
+  form_->setRowVisible(fieldCombo_, fieldCombo_->count() > 0);
   loadSettings();
 }
 
@@ -164,15 +177,18 @@ void FieldPanel::loadSettings() {
   const Layer* l = window_.document().find(currentField());
   for (QWidget* w : std::initializer_list<QWidget*>{axisCombo_, position_, styleCombo_, stride_, iso_, scalarSlice_})
     w->setEnabled(l != nullptr);
+  const bool vec = l && l->kind() == LayerKind::VectorField, scalar = l && l->kind() == LayerKind::ScalarField;
+  form_->setRowVisible(grid_, l != nullptr);
+  form_->setRowVisible(axisCombo_, l != nullptr);
+  form_->setRowVisible(positionRow_, l != nullptr);
+  form_->setRowVisible(styleCombo_, vec);
+  form_->setRowVisible(stride_, vec);
+  form_->setRowVisible(iso_, scalar);
+  form_->setRowVisible(scalarSlice_, scalar);
   if (!l) {
     positionLabel_->setText("-");
     return;
   }
-  const bool vec = l->kind() == LayerKind::VectorField, scalar = l->kind() == LayerKind::ScalarField;
-  styleCombo_->setEnabled(vec);
-  stride_->setEnabled(vec);
-  iso_->setEnabled(scalar);
-  scalarSlice_->setEnabled(scalar);
   const FieldViewSettings s = window_.documentScene()->fieldView(l->id);
   loading_ = true;
   axisCombo_->setCurrentIndex(s.axis);
@@ -186,6 +202,7 @@ void FieldPanel::loadSettings() {
   axisCombo_->setEnabled(slice);
   position_->setEnabled(slice);
   const Eigen::Vector3i d = dimsOf(*l);
+  grid_->setText(QString("%1 × %2 × %3 cells of %4 mm").arg(d.x()).arg(d.y()).arg(d.z()).arg(double(voxelOf(*l)), 0, 'f', 1));
   const int cell = fieldSliceIndex(d[s.axis], s.position);
   positionLabel_->setText(slice ? QString("cell %1/%2").arg(cell).arg(d[s.axis]) : QString("-"));
 }

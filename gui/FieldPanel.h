@@ -1,7 +1,8 @@
 // FieldPanel: the Fields dock (issue 6 item 7). Chooses a field layer of the document and how it
 // is drawn (FieldView.h): slice axis and position (slider), glyphs or streamlines and their
 // density for vector fields, the iso level (or a coloured slice) for scalar fields. The settings
-// are view state held by DocumentScene per layer (not undoable edits, like the camera).
+// are view state held by DocumentScene per layer (not undoable edits, like the camera). Only the
+// rows that apply to the chosen field's kind are shown; without field layers, only how to get one.
 // It also makes field layers, each as one undoable edit, on a background job:
 //   - Import volume: an OpenVDB file of the volume pipeline (readHairVolumeVdb) -> occupancy
 //     (ScalarField, iso-surface) + flow (VectorField);
@@ -20,6 +21,8 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
+class QLayout;
 class QLabel;
 class QSlider;
 class QSpinBox;
@@ -58,6 +61,8 @@ class FieldPanel : public QWidget {
 
   MainWindow& window_;
   bool loading_ = false;
+  QFormLayout* form_ = nullptr;
+  QLayout* positionRow_ = nullptr;
   QComboBox* fieldCombo_ = nullptr;
   QComboBox* axisCombo_ = nullptr;
   QSlider* position_ = nullptr;
@@ -67,6 +72,7 @@ class FieldPanel : public QWidget {
   QDoubleSpinBox* iso_ = nullptr;
   QCheckBox* scalarSlice_ = nullptr;
   QLabel* info_ = nullptr;
+  QLabel* grid_ = nullptr;   // the chosen field's cells and voxel size
 };
 
 }  // namespace hairdig

@@ -415,6 +415,18 @@ class BraidWorkflowTest : public QObject {
       QVERIFY(chooser);
       QCOMPARE(chooser->currentText(), QString("swirl flow (directions)"));
     }
+    // Only the rows of the chosen field's kind are shown: vectors (style, density), occupancy (iso
+    // level), labels (slice only).
+    {
+      auto shown = [panel](const char* name) { return panel->findChild<QWidget*>(name)->isVisibleTo(panel); };
+      QVERIFY(shown("fieldStyle") && shown("fieldPosition") && !shown("fieldIso"));
+      QCOMPARE(panel->findChild<QLabel*>("fieldGrid")->text(), QString("48 × 48 × 48 cells of 3.0 mm"));
+      panel->setCurrentField(ol->id);
+      QVERIFY(!shown("fieldStyle") && shown("fieldIso"));
+      panel->setCurrentField(ll->id);
+      QVERIFY(!shown("fieldStyle") && !shown("fieldIso") && shown("fieldPosition") && shown("fieldAxis"));
+      panel->setCurrentField(fl->id);
+    }
     panel->setSlice(2, 0.5f);
     panel->setVectorStyle(FieldStyle::Glyphs, 2);
     const vtkIdType glyphs = polyOf(fl->id)->GetNumberOfLines();
@@ -494,6 +506,9 @@ class BraidWorkflowTest : public QObject {
     QVERIFY(headDock->isHidden() && !strokesDock->isHidden());
     undoAll(w);
     QVERIFY(w.document().layers().empty());
+    // Without field layers the panel only says how to get one.
+    QVERIFY(!panel->findChild<QWidget*>("fieldLayer")->isVisibleTo(panel));
+    QVERIFY(!panel->findChild<QWidget*>("fieldAxis")->isVisibleTo(panel));
   }
 };
 
