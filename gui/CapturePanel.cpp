@@ -40,6 +40,7 @@ CapturePanel::CapturePanel(QWidget* parent) : QWidget(parent) {
   auto* voteBox = new QGroupBox("Votes of an example strand (Fig. 3.6)", this);
   auto* voteLayout = new QVBoxLayout(voteBox);
   summary_ = new QLabel("No capture run yet.", voteBox);
+  summary_->setObjectName("captureSummary");
   summary_->setWordWrap(true);
   voteLayout->addWidget(summary_);
   examples_ = new QComboBox(voteBox);

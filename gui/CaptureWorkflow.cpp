@@ -6,6 +6,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <QLocale>
+#include <QStringList>
+
 #include <algorithm>
 #include <cstdlib>
 #include <map>
@@ -166,10 +169,25 @@ CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progre
   }
   out.layers.push_back(makeLayer("captured strands", r.strands(), LayerRole::Result, true));
   out.votes = inspectVotes(r, options.voting);
-  out.summary = QString("%1 cover strands, %2 votes, %3 modes, %4 clusters, %5 ribbons, %6 wisps, %7 strands")
-                    .arg(r.coverStrands.strandCount()).arg(r.voting.votes.size()).arg(r.voting.modes.size())
-                    .arg(r.voting.clusters.size()).arg(r.synthesis.ribbons.size()).arg(r.synthesis.wisps.size())
-                    .arg(r.strands().strandCount());
+  {
+    const QLocale loc;
+    auto n = [&loc](std::size_t k) { return loc.toString(qulonglong(k)); };
+    const QString covers = n(r.coverStrands.strandCount()), votes = n(r.voting.votes.size()),
+                  modes = n(r.voting.modes.size()), clusters = n(r.voting.clusters.size()),
+                  ribbons = n(r.synthesis.ribbons.size()), wisps = n(r.synthesis.wisps.size()),
+                  strands = n(r.strands().strandCount());
+    out.summary = QString("%1 cover strands, %2 votes, %3 modes, %4 clusters, %5 ribbons, %6 wisps, %7 strands")
+                      .arg(covers, votes, modes, clusters, ribbons, wisps, strands);
+    QStringList rows;
+    auto row = [&rows](const QString& what, const QString& value) {
+      rows << QString("<tr><td style='padding-right:10px; color:#a0a4ab'>%1</td><td>%2</td></tr>").arg(what, value);
+    };
+    row("Cover strands", covers);
+    row("Votes", QString("%1 → %2 modes").arg(votes, modes));
+    row("Clusters", QString("%1 → %2 ribbons, %3 wisps").arg(clusters, ribbons, wisps));
+    row("Strands", QString("<b>%1</b>").arg(strands));
+    out.panelSummary = "<table cellspacing='0' cellpadding='1'>" + rows.join("") + "</table>";
+  }
   std::string db = "auto";
   if (!everyDatabase) {
     db.clear();

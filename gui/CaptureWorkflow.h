@@ -29,7 +29,8 @@ struct CaptureWorkflowResult {
   std::vector<Layer> layers;               // hair points, cover strands, clusters, ribbons, wisps, strands
   std::optional<SimilarityTransform> headTransform;   // the fitted head placement
   std::vector<ExampleVotes> votes;
-  QString summary;
+  QString summary;       // one line (status bar): "12,756 cover strands, ..., 30,000 strands"
+  QString panelSummary;  // the Capture panel's form: one row per stage (rich text)
   PipelineStep step;
 };
 

@@ -919,7 +919,7 @@ bool MainWindow::runCapture() {
         steps.push_back(result->step);
         macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
         undo_->push(std::move(macro));
-        capturePanel_->setInspection(result->votes, result->summary);
+        capturePanel_->setInspection(result->votes, result->panelSummary);
         setMessage("capture done: " + result->summary);
       });
 }

@@ -28,6 +28,8 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLocale>
 #include <QMimeData>
 #include <QProcess>
 #include <QPushButton>
@@ -546,6 +548,14 @@ void WorkflowTest::captureRunUndoRedo() {
   QCOMPARE(w.document().pipeline().back().command, std::string("capture"));
   CapturePanel* cp = w.capturePanel();
   QVERIFY(!cp->inspection().empty());
+  // The panel's result is a form of one row per stage; the last row is the captured strand count.
+  {
+    const QString summary = cp->findChild<QLabel*>("captureSummary")->text();
+    const Layer* captured = w.document().findByName("captured strands");
+    QVERIFY(captured);
+    for (const char* row : {"Cover strands", "Votes", "Clusters", "Strands"}) QVERIFY2(summary.contains(row), row);
+    QVERIFY2(summary.contains(QLocale().toString(qulonglong(captured->get<Hairstyle>()->strandCount()))), qPrintable(summary));
+  }
   const ExampleVotes& first = cp->inspection().front();
   QVERIFY(!first.plot.votes.empty());
   if (!first.plot.modes.empty()) {
