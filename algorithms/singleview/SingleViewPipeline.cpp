@@ -329,6 +329,16 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     StageTimer t(r, in.stageHook, "final depth fit");
     r.strands = fitDepthToSilhouette(r.strands, r.hairMask, r.camera, head, headDepth, o.depth, &r.depthFitFinal);
   }
+  if (o.alignFront) {
+    StageTimer t(r, in.stageHook, "front alignment");
+    SubProgress mp(progress, 0.96, 0.97, "orientation map for the front alignment");
+    const OrientationMap fine =
+        o.frontFineMap ? computeOrientationMap(in.photo, &r.hairMask, o.frontOrientation, mp) : OrientationMap{};
+    const auto front = frontStrands(r.strands, r.camera, &headDepth, o.frontMinPixels);
+    SubProgress dp(progress, 0.97, 0.99, "aligning the strands in view to the photo");
+    r.frontAlignedStrands =
+        deformStrandsToOrientationMap(r.strands, r.camera, o.frontFineMap ? fine : r.orientation, front, o.frontAlignment, dp);
+  }
   if (o.cut && o.recutFinal) {
     StageTimer t(r, in.stageHook, "re-cut");
     StrandCutterOptions co = o.cutting;

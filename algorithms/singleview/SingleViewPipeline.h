@@ -8,8 +8,9 @@
 //   them) -> bringing hidden hair forward over the body where the mask shows it (DepthSilhouetteFit,
 //   beyond the thesis) -> cutting to the mask (5.3.3) -> 2-D orientation map
 //   (5.4.1) -> deformation of the visible strands (Eq. 5.6) -> piecewise-helix depth, k-means,
-//   non-rigid ICP and skinning (5.4.2-5.4.3) -> the final strands cut to the mask once more
-//   (recutFinal, beyond the thesis).
+//   non-rigid ICP and skinning (5.4.2-5.4.3) -> the strands in view aligned to the photo's
+//   orientation once more (alignFront, beyond the thesis) -> the final strands cut to the mask
+//   once more (recutFinal, beyond the thesis).
 // Every stage is a function of its own header (the GUI calls them one by one); runSingleView
 // chains them and records per-stage timings.
 #pragma once
@@ -90,6 +91,18 @@ struct SingleViewOptions {
   // change; the skinning's depth swings far from the cluster centres cost precision: straight-long
   // right 602 final P .978 -> .981 at 3 mm).
   float shapeMaxMoveMm = 3.f;
+  // Beyond the thesis (front alignment): after the shape stage and the final depth fit, the strands
+  // that show in the view (frontStrands: front-most at >= frontMinPixels pixels, whatever their
+  // root) are deformed once more by Eq. 5.6 with frontAlignment's weights towards an orientation
+  // map of the photo at frontOrientation's (finer) filter scale. Only image positions change (each
+  // sample keeps its camera depth, the root stays): the shape stage's skinning and the depth fit
+  // move the projections of strands with a hidden root freely, and at the thesis weights the
+  // visible ones follow the map only partly (their render 11-13 deg off it on wavy hair).
+  bool alignFront = false;
+  int frontMinPixels = 4;
+  StrandDeformationOptions frontAlignment{.alpha1 = 30};
+  bool frontFineMap = true;                     // false: align to `orientation`'s map
+  OrientationMap2DOptions frontOrientation{.sigma = 1.f, .lambda = 2.5f, .refinementIterations = 2};
   // Beyond the thesis: the cut (5.3.3, without a second length variation) applied once more to the
   // final strands. The shape stage's depth changes move the projections of strands with a hidden
   // root (and any refit strand) across the mask's outline; the photo says there is no hair there.
@@ -124,6 +137,7 @@ struct SingleViewResult {
   Hairstyle cut;                                // after cutting
   CutStats cutStats;
   std::size_t deformedStrands = 0;
+  std::size_t frontAlignedStrands = 0;          // strands of the front alignment (alignFront)
   Hairstyle deformed;                           // after Eq. 5.6, before the shape stage (= cut when off)
   StrandShapeStats shapeStats;
   Hairstyle strands;                            // the final result (after the shape stage and the re-cut)

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -70,6 +71,41 @@ std::vector<std::uint8_t> visibleRoots(const Hairstyle& hair, const Camera& came
     v[s] = 1;
   }
   return v;
+}
+
+std::vector<std::uint8_t> frontStrands(const Hairstyle& hair, const Camera& camera, const HeadDepthMap* headDepth,
+                                       int minPixels) {
+  const int w = camera.width, h = camera.height;
+  std::vector<int> id(std::size_t(w) * h, -1);
+  std::vector<double> zbuf(id.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t s = 0; s < hair.strandCount(); ++s) {
+    const auto pts = hair.strand(s);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      Eigen::Vector2d a, b;
+      double za, zb;
+      if (!camera.project(pts[i].cast<double>(), a, &za) || !camera.project(pts[i + 1].cast<double>(), b, &zb)) continue;
+      const int n = 1 + int(4 * (b - a).norm());
+      if (n > 4 * (w + h)) continue;
+      for (int k = 0; k <= n; ++k) {
+        const double t = double(k) / n;
+        const Eigen::Vector2d p = a + t * (b - a);
+        const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
+        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        const double z = za + t * (zb - za);
+        const std::size_t j = std::size_t(y) * w + x;
+        if (z < zbuf[j]) zbuf[j] = z, id[j] = int(s);
+      }
+    }
+  }
+  std::vector<int> count(hair.strandCount(), 0);
+  for (std::size_t j = 0; j < id.size(); ++j) {
+    if (id[j] < 0) continue;
+    if (headDepth && headDepth->at(int(j % w), int(j / w)) + 2.0 < zbuf[j]) continue;
+    ++count[std::size_t(id[j])];
+  }
+  std::vector<std::uint8_t> out(hair.strandCount(), 0);
+  for (std::size_t s = 0; s < out.size(); ++s) out[s] = count[s] >= std::max(1, minPixels);
+  return out;
 }
 
 std::size_t deformStrandsToOrientationMap(Hairstyle& hair, const Camera& camera, const OrientationMap& map,

@@ -41,6 +41,14 @@ struct StrandDeformationOptions {
 // 1 per strand whose root is visible in the camera (inside the image, not behind the head).
 std::vector<std::uint8_t> visibleRoots(const Hairstyle& hair, const Camera& camera, const HeadDepthMap* headDepth);
 
+// Beyond the thesis: 1 per strand that shows in the view, i.e. is the front-most hair at
+// minPixels or more pixels of a z-buffer of the projected segments (sampled every 0.25 px, camera
+// depth, pixels where the head is in front skipped). Eq. 5.6 deforms the strands with a visible
+// root; a strand rooted behind the head (far side, back of the neck) can still lie on top where it
+// hangs into view, and the photo's orientation is what its render should show there.
+std::vector<std::uint8_t> frontStrands(const Hairstyle& hair, const Camera& camera, const HeadDepthMap* headDepth,
+                                       int minPixels = 4);
+
 // Deforms the strands with deform[s] != 0 in place; returns how many were deformed.
 std::size_t deformStrandsToOrientationMap(Hairstyle& hair, const Camera& camera, const OrientationMap& map,
                                           const std::vector<std::uint8_t>& deform,

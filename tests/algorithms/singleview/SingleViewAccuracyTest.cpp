@@ -132,6 +132,12 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "depthGain") o.depth.minGainPx = int(v);
     else if (k == "depthClearance") o.depth.clearanceMm = float(v);
     else if (k == "volumeFit") o.volumeFit = v != 0;
+    else if (k == "alignFront") o.alignFront = v != 0;
+    else if (k == "frontMinPixels") o.frontMinPixels = int(v);
+    else if (k == "frontAlpha1") o.frontAlignment.alpha1 = v;
+    else if (k == "frontAlpha2") o.frontAlignment.alpha2 = v;
+    else if (k == "frontIterations") o.frontAlignment.iterations = int(v);
+    else if (k == "frontFineMap") o.frontFineMap = v != 0;
     else FAIL() << "unknown option " << k;
   }
 }
@@ -204,7 +210,9 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
       std::printf("%-14s %-5s %4llu %2zu |", sc.preset.c_str(), view.c_str(), (unsigned long long)sc.seed,
                   in.strokes.size());
       for (const auto& x : s) std::printf(" %.3f %4.1f %.3f |", x.silhouetteIoU, x.orientationErrorDeg, x.f1);
-      std::printf(" %5.1f | F1 final %.4f base %.4f | P/R comb %.3f/%.3f cut %.3f/%.3f deformed %.3f/%.3f final %.3f/%.3f base %.3f/%.3f |", secs, s[3].f1, s[4].f1,
+      std::printf(" %5.1f | F1 final %.4f base %.4f | ori-filtered cut %.1f deformed %.1f final %.1f base %.1f | P/R comb %.3f/%.3f cut %.3f/%.3f deformed %.3f/%.3f final %.3f/%.3f base %.3f/%.3f |", secs, s[3].f1, s[4].f1,
+                  s[1].orientationErrorFilteredDeg, s[2].orientationErrorFilteredDeg, s[3].orientationErrorFilteredDeg,
+                  s[4].orientationErrorFilteredDeg,
                   s[0].precision, s[0].recall, s[1].precision, s[1].recall, s[2].precision, s[2].recall,
                   s[3].precision, s[3].recall, s[4].precision, s[4].recall);
       for (const auto& st : r.stages) std::printf(" %s %.2f", st.name.c_str(), st.seconds);
