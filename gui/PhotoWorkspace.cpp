@@ -1357,11 +1357,16 @@ void PhotoWorkspace::refreshStrokes() {
 void PhotoWorkspace::updateActions() {
   auto p = photoData();
   const bool busy = window_.jobs()->isBusy();
-  if (p)
+  if (p) {
+    // The file's name (its folder in the tooltip): a long path would wrap the row.
+    const QString path = QString::fromStdString(p->photo().path);
     photoInfo_->setText(QString("%1 × %2 px%3").arg(p->photo().width).arg(p->photo().height)
-                            .arg(p->photo().path.empty() ? QString() : " · " + QString::fromStdString(p->photo().path)));
-  else
+                            .arg(path.isEmpty() ? QString() : " · " + QFileInfo(path).fileName()));
+    photoInfo_->setToolTip(path);
+  } else {
     photoInfo_->setText("No photo. Render a synthetic one, or File > Import a .png / .jpg portrait.");
+    photoInfo_->setToolTip(QString());
+  }
   if (!p) alignInfo_->setText("—");
   else if (p->camera) {
     alignInfo_->setText(QString("Aligned: focal %1 px, head %2 mm from the camera.")

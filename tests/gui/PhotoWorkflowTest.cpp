@@ -233,6 +233,13 @@ class PhotoWorkflowTest : public QObject {
     QCoreApplication::processEvents();
     QVERIFY(ws->photoLayer() != 0);
     QVERIFY(ws->view()->isVisible());
+    // The Photo panel names the file (one row), its tooltip the whole path.
+    {
+      auto* info = w.findChild<QLabel*>("photoInfo");
+      QVERIFY(info);
+      QVERIFY2(info->text().endsWith("· astronaut.jpg") && !info->text().contains("/photos/"), qPrintable(info->text()));
+      QVERIFY2(info->toolTip().endsWith("/photos/astronaut.jpg"), qPrintable(info->toolTip()));
+    }
     QUndoStack* undo = w.undoAdapter()->qtStack();
     const Snapshot start = snapshot(w.document());
     const int startSteps = undo->count();
