@@ -85,6 +85,10 @@ StrokePanel::StrokePanel(QWidget* parent) : QWidget(parent) {
   list_->setSpacing(2);
   list_->setUniformItemSizes(true);
   list_->setWordWrap(true);
+  // The list takes the height the panel has (at least one whole thumbnail) and scrolls itself, so
+  // a short dock keeps the buttons and the status line in view instead of scrolling them away.
+  list_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
+  list_->setMinimumHeight(list_->iconSize().height() + 4 * list_->spacing() + 2 * list_->frameWidth());
   layout->addWidget(list_, 1);
   auto* row = new QHBoxLayout;
   reverse_ = new QPushButton("Reverse", this);

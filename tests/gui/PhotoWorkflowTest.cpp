@@ -26,9 +26,12 @@
 #include "io/json/StrokesJson.h"
 #include "model/commands/AddLayerCommand.h"
 
+#include <QAbstractScrollArea>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QListWidget>
 #include <QProcess>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QUndoStack>
 #include <QLabel>
@@ -437,6 +440,13 @@ class PhotoWorkflowTest : public QObject {
       const Stroke2D& drawn = w.document().strokes()[k];
       QVERIFY((drawn.points.front() - traced[k].points.front()).norm() < 1.5);
       QVERIFY((drawn.points.back() - traced[k].points.back()).norm() < 1.5);
+    }
+    // The Strokes dock keeps its buttons and status line in view (the list scrolls by itself).
+    {
+      auto* scroll = qobject_cast<QAbstractScrollArea*>(w.findChild<QDockWidget*>("strokesDock")->widget());
+      QVERIFY(scroll);
+      QTRY_VERIFY(!scroll->verticalScrollBar()->isVisible());
+      QVERIFY(!ws->strokePanel()->findChild<QLabel*>("strokeStatus")->visibleRegion().isEmpty());
     }
     // Labels: three strokes, the result's colours come from the label palette.
     {
