@@ -205,10 +205,12 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     nlohmann::ordered_json j;
     j["silhouette_iou"] = sc.silhouetteIoU;
     j["orientation_error_deg"] = sc.orientationErrorDeg;
+    j["orientation_error_filtered_deg"] = sc.orientationErrorFilteredDeg;
     j["f1_4mm_40deg"] = sc.f1;
     j["baseline"] = {{"silhouette_iou", sb.silhouetteIoU}, {"orientation_error_deg", sb.orientationErrorDeg},
-                     {"f1_4mm_40deg", sb.f1}};
+                     {"orientation_error_filtered_deg", sb.orientationErrorFilteredDeg}, {"f1_4mm_40deg", sb.f1}};
     s.set("silhouette_iou", sc.silhouetteIoU).set("orientation_error_deg", sc.orientationErrorDeg)
+        .set("orientation_error_filtered_deg", sc.orientationErrorFilteredDeg)
         .set("f1", sc.f1).set("baseline_f1", sb.f1).set("baseline_iou", sb.silhouetteIoU);
     std::printf("%s\n", j.dump().c_str());
   } else {

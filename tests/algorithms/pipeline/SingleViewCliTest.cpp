@@ -102,6 +102,26 @@ TEST_F(SingleViewCli, NoDepthFitSkipsTheStage) {
   }
 }
 
+TEST_F(SingleViewCli, TruthScoresTheResultAndTheBaseline) {
+  Result r = run("single-view --photo photo.png --strokes strokes.json --camera cam.json --mask mask.png --db db.hdb "
+                 "--strands 300 --no-shapes --truth truth.hair --out out_scored");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::size_t at = r.out.find("{\"silhouette_iou\"");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(r.out.substr(at));
+  // A straight-long truth modelled from a database that holds a straight-long style.
+  EXPECT_GT(j["silhouette_iou"].get<double>(), 0.6);
+  EXPECT_GT(j["f1_4mm_40deg"].get<double>(), 0.3);
+  for (const auto* key : {"orientation_error_deg", "orientation_error_filtered_deg"}) {
+    EXPECT_GE(j[key].get<double>(), 0.0) << key;
+    EXPECT_LT(j[key].get<double>(), 30.0) << key;
+    EXPECT_GE(j["baseline"][key].get<double>(), 0.0) << key;
+    EXPECT_LE(j["baseline"][key].get<double>(), 90.0) << key;
+  }
+  // Smoothing both renders at the filter scale removes per-pixel crossings, it does not add error.
+  EXPECT_LE(j["orientation_error_filtered_deg"].get<double>(), j["orientation_error_deg"].get<double>() + 1.0);
+}
+
 TEST_F(SingleViewCli, BadInputExitsTwoWithAClearMessage) {
   // A photo without a face and automatic alignment.
   {
