@@ -98,7 +98,11 @@ struct SingleViewOptions {
   // sample keeps its camera depth, the root stays): the shape stage's skinning and the depth fit
   // move the projections of strands with a hidden root freely, and at the thesis weights the
   // visible ones follow the map only partly (their render 11-13 deg off it on wavy hair).
-  bool alignFront = false;
+  // Measured (768 px held-out harness, seeds 501-503 / 601-603): wavy right 17.9 -> 16.9 / 17.4 ->
+  // 15.9 deg, back 18.5 -> 17.6 / 18.1 -> 17.3 deg per pixel, every scene's error lower or equal,
+  // F1 within -.0005 (straight-long back 502 .9248 -> .9243 against a baseline of .9209, 602
+  // .9721 -> .9716 against .9685) or higher, IoU -.006 at most (wavy front 501 .867 -> .861).
+  bool alignFront = true;
   int frontMinPixels = 4;
   StrandDeformationOptions frontAlignment{.alpha1 = 30};
   bool frontFineMap = true;                     // false: align to `orientation`'s map

@@ -11,6 +11,16 @@
 // and per class the result's error, the Gabor map's error, the smoothed truth's (the floor), and
 // the result's distance from the map it was deformed towards are printed. Also: the error of truth
 // subsets rendered alone against the full truth render (crossing-count sensitivity of the metric).
+// ModeFilter: the truth and the photo's Gabor maps smoothed by a mode-seeking (histogram peak)
+// filter instead of the doubled-angle mean.
+// Measured (seed 501, 768 px), wavy right / back before the front alignment: result 17.9 / 18.5,
+// Gabor map 17.3 / 18.4, floor 13.5 / 14.2; the front-most strand is a deformed (visible-root)
+// strand at 86 / 90 % of the pixels, the excess over the floor is spread evenly over every class
+// (3.4-6 deg: deformed or not, edge or interior, high or low confidence, smooth or crossing
+// truth), the result's render is 11.7 / 12.9 deg off the map it was deformed towards; half of
+// the truth's own strands are 10.1 / 11.4 deg off the whole truth per pixel. No Gabor setting
+// or mode filter brings the map below 16.1 / 17.1. With the front alignment: result 16.9 / 17.6,
+// 10.2 / 11.6 off the default map.
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"

@@ -543,8 +543,8 @@ TEST(SingleViewAccuracy, DISABLED_DemoCase) {
   std::printf("  mask (%s) IoU with the truth %.3f\n", r.maskSource.c_str(), maskUnion ? double(maskInter) / maskUnion : 0.0);
   auto score = [&](const char* name, const Hairstyle& h) {
     const auto s = scoreSingleView(h, scene.truthRender, scene.truth, scene.photo.camera, defaultHead(), np);
-    std::printf("  %-10s IoU %.3f ori %4.1f F1 %.3f P %.3f R %.3f\n", name, s.silhouetteIoU, s.orientationErrorDeg, s.f1,
-                s.precision, s.recall);
+    std::printf("  %-10s IoU %.3f ori %4.1f (filtered %4.1f) F1 %.4f P %.3f R %.3f\n", name, s.silhouetteIoU,
+                s.orientationErrorDeg, s.orientationErrorFilteredDeg, s.f1, s.precision, s.recall);
     std::fflush(stdout);
   };
   score("combined", r.combined);
