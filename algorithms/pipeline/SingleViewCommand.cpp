@@ -1,6 +1,6 @@
 // `hairdig single-view --photo p.png --strokes s.json [--camera cam.json | --align auto]
 // [--mask m.png | --rough-mask r.png] [--db db.hdb] [--strands 10000] [--no-cut] [--no-volume-fit]
-// [--no-depth-fit] [--no-deform] [--no-shapes] --out DIR [--truth T]`:
+// [--no-depth-fit] [--no-deform] [--no-shapes] [--no-front-align] --out DIR [--truth T]`:
 // chapter 5 (algorithms/singleview/SingleViewPipeline). Writes into DIR: strands.hair (final),
 // combined.hair (H_c), retrieved.json + retrieved_<k>.hair (the best example and strand per
 // stroke), labels.json (the combination's label grid), orientation.png (16-bit map) and
@@ -40,7 +40,7 @@ struct SingleViewArgs {
   std::size_t strands = 10000;
   std::uint64_t seed = 1;
   int traceStrokes = 0;
-  bool noCut = false, noVolumeFit = false, noDepthFit = false, noDeform = false, noShapes = false;
+  bool noCut = false, noVolumeFit = false, noDepthFit = false, noDeform = false, noShapes = false, noFrontAlign = false;
   ImportArgs import;
 };
 
@@ -121,6 +121,7 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
   opt.depthFit = !a.noDepthFit;
   opt.deform = !a.noDeform;
   opt.refineShapes = !a.noShapes;
+  opt.alignFront = !a.noFrontAlign;
   // Every pipeline stage becomes a report stage timed by the report's own clock.
   std::optional<RunReport::Stage> stage;
   in.stageHook = [&stage, &ctx](const std::string& name, bool begin, const SingleViewResult& r) {
@@ -138,6 +139,7 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     if (name == "growth") s.set("strands", r.combined.strandCount());
     if (name == "cutting") s.set("cut", r.cutStats.strandsCut).set("removed", r.cutStats.strandsRemoved);
     if (name == "deformation") s.set("deformed", r.deformedStrands);
+    if (name == "front alignment") s.set("aligned", r.frontAlignedStrands);
     if (name == "strand shapes") s.set("clusters", r.shapeStats.clusters).set("helix_rms_px", r.shapeStats.meanHelixRmsPx);
     if (name == "hair mask") s.set("source", r.maskSource);
     if (name == "volume fit")
@@ -249,6 +251,8 @@ void addSingleViewCommand(std::vector<CommandDef>& table) {
                                   "skip bringing hair hidden behind the body forward where the mask shows it");
                      sub.add_flag("--no-deform", a->noDeform, "skip the 2-D orientation deformation (Eq. 5.6)");
                      sub.add_flag("--no-shapes", a->noShapes, "skip helix fitting, ICP and skinning");
+                     sub.add_flag("--no-front-align", a->noFrontAlign,
+                                  "skip aligning the strands in view once more to the photo's orientation map");
                      addImportOptions(sub, a->import);
                      return [a](CommandContext& ctx) { runSingleViewCommand(*a, ctx); };
                    }});

@@ -79,9 +79,14 @@ TEST_F(SingleViewCli, WritesStrandsRetrievalLabelsAndMaps) {
   EXPECT_EQ(readPhoto((dir() / "out/orientation_preview.png").string()).width, 256);
   EXPECT_TRUE(fs::exists(dir() / "out/orientation.png"));
   const auto rep = nlohmann::json::parse(test::slurp(dir() / "report.json"));
-  bool sawCombination = false, sawDepthFit = false;
+  bool sawCombination = false, sawDepthFit = false, sawFrontAlignment = false;
   for (const auto& s : rep["stages"]) {
     sawCombination |= s["name"] == "combination";
+    if (s["name"] == "front alignment") {
+      sawFrontAlignment = true;
+      EXPECT_GT(s["aligned"].get<std::size_t>(), 0u);
+      EXPECT_LE(s["aligned"].get<std::size_t>(), 800u);
+    }
     if (s["name"] == "depth fit") {
       sawDepthFit = true;
       EXPECT_LE(s["covered_px"].get<std::size_t>(), s["uncovered_px"].get<std::size_t>());
@@ -89,16 +94,18 @@ TEST_F(SingleViewCli, WritesStrandsRetrievalLabelsAndMaps) {
   }
   EXPECT_TRUE(sawCombination);
   EXPECT_TRUE(sawDepthFit);
+  EXPECT_TRUE(sawFrontAlignment);
 }
 
-TEST_F(SingleViewCli, NoDepthFitSkipsTheStage) {
+TEST_F(SingleViewCli, NoDepthFitAndNoFrontAlignSkipTheirStages) {
   Result r = run("single-view --photo photo.png --strokes strokes.json --camera cam.json --mask mask.png --db db.hdb "
-                 "--strands 300 --no-depth-fit --no-shapes --out out_nodepth --report report_nodepth.json");
+                 "--strands 300 --no-depth-fit --no-shapes --no-front-align --out out_nodepth --report report_nodepth.json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rep = nlohmann::json::parse(test::slurp(dir() / "report_nodepth.json"));
   for (const auto& s : rep["stages"]) {
     EXPECT_NE(s["name"], "depth fit");
     EXPECT_NE(s["name"], "final depth fit");
+    EXPECT_NE(s["name"], "front alignment");
   }
 }
 
