@@ -1,6 +1,7 @@
 #include "algorithms/capture/HelicalDetail.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -132,6 +133,24 @@ HelixShape estimateHelixShape(const Hairstyle& covers, const HelicalDetailOption
   shape.curly = o.enabled && float(shape.fitted) >= o.minFittedShare * float(std::max<std::size_t>(shape.tried, 1)) &&
                 agree >= o.minHandedness && shape.radiusMm >= o.minCurlRadiusMm && shape.periodMm > 0.f;
   return shape;
+}
+
+float wispAxisTurnDeg(const HelixShape& shape, float turnDeg) {
+  if (turnDeg > 0.f) return turnDeg;
+  if (!(shape.periodMm > 0.f)) return 0.f;
+  return std::atan(4.f * shape.radiusMm / shape.periodMm) * 180.f / kPi;
+}
+
+std::vector<Vec3f> turnToWispAxes(std::span<const Vec3f> dirs, std::span<const Vec3f> normals, const HelixShape& shape,
+                                  float turnDeg) {
+  std::vector<Vec3f> out(dirs.begin(), dirs.end());
+  if (!shape.curly || normals.size() != dirs.size()) return out;
+  const float angle = float(shape.handedness) * wispAxisTurnDeg(shape, turnDeg) * kPi / 180.f;
+  tbb::parallel_for(std::size_t(0), out.size(), [&](std::size_t i) {
+    const float len = normals[i].norm();
+    if (len > 1e-6f) out[i] = Eigen::AngleAxisf(angle, normals[i] / len) * dirs[i];
+  });
+  return out;
 }
 
 void recurlStrand(std::vector<Vec3f>& pts, std::span<const std::uint8_t> observed, const HelixShape& shape,

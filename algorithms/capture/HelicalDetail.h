@@ -16,12 +16,19 @@
 //     hidden part towards the root continues the visible curl; samples half a turn to a turn from
 //     the junction), a random phase when the strand has no observed sample; the radius ramps in from
 //     the root (the root stays on the scalp).
+//  3. turnToWispAxes (used by StrandSynthesis for the flow field of the hidden parts): a scan sees
+//     the outer half of every turn, whose tangents lean off the wisp axis about the outward normal
+//     by atan(2 pi r / P |sin theta|), atan(4 r / P) on average, against the handedness; turned
+//     back, the hair points' orientations estimate the wisp axes (curly scans, 15 mm neighbourhoods:
+//     mean 43 -> 16 degrees off the truth's axes), where the diffused curl field had steered the
+//     hidden parts ~30 degrees off them.
 // Limits: the period is the covers' (35-37 mm on a 26 mm truth: the scan sees short pieces of each
-// curl and a cover joins several across the hidden half-turns, see CoverStrandGrower). The truth's
-// period does not help (periodScale 0.73, curly s7 30 % outliers, extended databases: precision
-// 0.578 -> 0.562, hidden parts 0.409 -> 0.414): the hidden parts' axes, taken from the diffused flow
-// field, are ~29 degrees off the truth's wisp axes (mean, over a one-turn moving average), so hidden
-// parts stay much less precise than observed ones.
+// curl and a cover joins several across the hidden half-turns, see CoverStrandGrower); with the
+// axis field the truth's period still does not raise precision (periodScale 0.75, curly s7 30 %
+// outliers: 0.666 -> 0.659). Oracle bounds (tests/algorithms/capture/CurlyOracleProbeTest.cpp,
+// curly truth with its hidden parts replaced): a random phase about the true axis keeps precision
+// 0.83, the axis rotated by 10 / 20 / 30 degrees 0.86 / 0.76 / 0.66, the straight axis 0.53: the
+// hidden parts' axes matter more than their phase.
 #pragma once
 
 #include "model/Hairstyle.h"
@@ -51,6 +58,14 @@ struct HelicalDetailOptions {
   int phaseSamples = 6;           // observed samples next to a run its phase is averaged from when the
                                   // run is shorter than a turn
   float rampMm = 30.f;            // the curl radius ramps in over this arc length from the root (mm)
+  // StrandSynthesis (curly hair): flow-field cells with at most axisMaxDensity sample weight take the
+  // field of the wisp axes estimated from the hair points (see StrandSynthesis step 6).
+  // Curly s7 30 % outliers, precision / F1 at 3 mm: defaults 0.659 / 0.623 (off: 0.555 / 0.588);
+  // axisVoxelMm 9: 0.665 / 0.606; axisTurnDeg 45: 0.662 / 0.608; axisMaxDensity 1 / 3 / 10: 0.666 /
+  // 0.629, 0.648, 0.598.
+  float axisVoxelMm = 6.f;        // cell of that axis field (mm; 0 = off: the diffused curl field)
+  float axisTurnDeg = 0.f;        // the hair points' lean off the axis (degrees; 0 = atan(4 r / P))
+  float axisMaxDensity = 0.f;     // cells of the curl field up to this sample weight take the axis field
 };
 
 struct HelixShape {
@@ -62,6 +77,18 @@ struct HelixShape {
 
 // The helix shape the cover strands share (curly = false for straight or planar-wavy hair).
 HelixShape estimateHelixShape(const Hairstyle& covers, const HelicalDetailOptions& options);
+
+// Wisp-axis directions of curly hair seen from outside (orientations in `dirs`, outward normals in
+// `normals`, same size): a scan sees the outer half of each turn, whose tangents lean off the
+// wisp axis about the normal, against the handedness, by atan(2 pi r / P |sin theta|), on
+// average turnDeg = atan(4 r / P). Each direction is turned back by that angle about its normal
+// (directed stays directed: the turn commutes with the sign). turnDeg <= 0: atan(4 r / P) of the
+// shape. Returns dirs unchanged unless shape.curly; a zero normal leaves its direction as it is.
+std::vector<Vec3f> turnToWispAxes(std::span<const Vec3f> dirs, std::span<const Vec3f> normals, const HelixShape& shape,
+                                  float turnDeg = 0.f);
+
+// The lean of turnToWispAxes in degrees: turnDeg when > 0, else atan(4 r / P) of the shape.
+float wispAxisTurnDeg(const HelixShape& shape, float turnDeg = 0.f);
 
 // Re-curls the unobserved samples of one strand (root first) in place; observed[i] != 0 keeps
 // sample i. randomPhase (rad) is used when no sample is observed. No-op unless shape.curly.

@@ -6,6 +6,7 @@
 #include "algorithms/common/StrandGrower.h"
 #include "model/Log.h"
 
+#include <Eigen/Geometry>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -419,6 +420,10 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
                            std::span<const Vec3f> hairDir, Progress& progress) {
   std::vector<Vec3f> pos, dir;
   std::vector<float> wt;
+  res.helix = estimateHelixShape(cover, o.helical);
+  logDebug("synthesis: helix fits ", res.helix.fitted, " of ", res.helix.tried, " covers, radius ", res.helix.radiusMm,
+           " mm, period ", res.helix.periodMm, " mm, handedness ", res.helix.handedness, res.helix.curly ? " (curly)" : "");
+  std::vector<Vec3f> axisPos, axisDir;
   for (std::size_t c = 0; c < cover.strandCount(); ++c)
     if (res.coverDirection[c] != 0) addTangents(cover.strand(c), float(res.coverDirection[c]), 1.f, pos, dir, wt);
   // Cover strands of no cluster: the sign the oriented samples near them agree on (else: the end
@@ -470,6 +475,18 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
         }
         pointDir[i] = d.normalized() * (d.dot(ref) >= 0.f ? 1.f : -1.f);
       });
+    if (res.helix.curly && o.helical.axisVoxelMm > 0.f) {
+      std::vector<Vec3f> normals;
+      for (std::size_t i = 0; i < np; ++i) {
+        if (pointDir[i].squaredNorm() == 0.f) continue;
+        Vec3f n = hairPos[i] - scalp.headCentre();
+        if (o.fillTowardsAxis && n.dot(scalp.up()) < 0.f) n -= n.dot(scalp.up()) * scalp.up();
+        axisPos.push_back(hairPos[i]);
+        axisDir.push_back(pointDir[i]);
+        normals.push_back(n);
+      }
+      axisDir = turnToWispAxes(axisDir, normals, res.helix, o.helical.axisTurnDeg);
+    }
     for (std::size_t c = 0; c < nc; ++c)
       if (sign[c] != 0) {
         addTangents(cover.strand(c), float(sign[c]), o.unclusteredFieldWeight, pos, dir, wt);
@@ -522,8 +539,37 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   fo.directed = true;
   fo.diffuse = true;
   NullProgress quiet;
-  const OrientationField field = buildOrientationField(pos, dir, wt, box, fo, quiet);
+  const OrientationField curlField = buildOrientationField(pos, dir, wt, box, fo, quiet);
   progress.checkCancelled();
+  // Curly hair (HelicalDetail): the cells no captured sample reached take a field of the wisp AXES.
+  // The scan sees the outer half of each curl, whose tangents all lean one way off the axis (on
+  // average by atan(4 r / P), about the outward normal, against the handedness); diffused inwards
+  // they would steer the hidden parts ~45 degrees off the axes. The hair points' orientations turned
+  // back by that angle about their radial normal and averaged on axisVoxelMm cells estimate the
+  // axes (curly scans: 15 mm neighbourhoods, mean 43 -> 16 degrees off the truth's wisp axes).
+  OrientationField combinedField;
+  if (res.helix.curly && o.helical.axisVoxelMm > 0.f && !axisPos.empty()) {
+    OrientationFieldOptions ao = fo;
+    ao.voxelMm = o.helical.axisVoxelMm;
+    const OrientationField axisField = buildOrientationField(axisPos, axisDir, {}, box, ao, quiet);
+    combinedField = curlField;
+    const VectorGrid& cg = combinedField.direction;
+    auto& cd = combinedField.direction.data();
+    const auto& dens = curlField.density.data();
+    tbb::parallel_for(0, cg.nz(), [&](int z) {
+      for (int y = 0; y < cg.ny(); ++y)
+        for (int x = 0; x < cg.nx(); ++x) {
+          const std::size_t c = cg.index(x, y, z);
+          if (dens[c] > o.helical.axisMaxDensity) continue;
+          const Vec3f d = axisField.sample(cg.cellCenter(x, y, z));
+          if (d.squaredNorm() > 0.f) cd[c] = d;
+        }
+    });
+    logDebug("synthesis: axis field from ", axisPos.size(), " turned hair points (",
+             wispAxisTurnDeg(res.helix, o.helical.axisTurnDeg), " degrees)");
+    progress.checkCancelled();
+  }
+  const OrientationField& field = combinedField.empty() ? curlField : combinedField;
   // Head signed distance over the head's bounds (outside that grid = outside the head).
   progress.report(0.4, "head distance");
   const TriangleMesh mesh = head.head().worldMesh();
@@ -653,9 +699,6 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     for (auto& j : joined) kept.push_back(std::move(j));
   }
   // Curls continued into the unobserved parts (HelicalDetail): observed = near a cover sample.
-  res.helix = estimateHelixShape(cover, o.helical);
-  logDebug("synthesis: helix fits ", res.helix.fitted, " of ", res.helix.tried, " covers, radius ", res.helix.radiusMm,
-           " mm, period ", res.helix.periodMm, " mm, handedness ", res.helix.handedness, res.helix.curly ? " (curly)" : "");
   std::unique_ptr<KdTree3> coverTree;
   if (res.helix.curly) {
     std::vector<Vec3f> cp;

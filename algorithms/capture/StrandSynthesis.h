@@ -43,6 +43,11 @@
 //         period about the strand's moving-average axis, in phase with the adjacent observed curl
 //         (the diffused field had averaged the curls into their axes: hidden precision 0.32);
 //         curly 100k-point scans, 30 % outliers: F1 0.43 -> 0.59 (s7), 0.39 -> 0.57 (s11);
+//       - curly hair: the cells of the field that no sample reached (density <= helical.axisMaxDensity)
+//         take a second field of the wisp AXES: the hair points' orientations turned back by the curl's
+//         lean (HelicalDetail turnToWispAxes), on helical.axisVoxelMm cells, diffused; the diffused
+//         curl field had led the hidden parts ~30 degrees off the wisp axes (curly s7, 30 % outliers:
+//         precision 0.555 -> 0.659, hidden output points 0.38 -> 0.52, F1 0.588 -> 0.623);
 //     then pushed out of the head and resampled (FinalStrands::FromScalp, the default).
 //     FinalStrands::AcrossWisps (the earlier variant) spreads strandCount strands over the wisps by
 //     width x matched length instead, each offset across its wisp (u in the ribbon plane, v along

@@ -90,6 +90,9 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
       {"synthesis.helical.observedMm", &o.synthesis.helical.observedMm, nullptr},
       {"synthesis.helical.rampMm", &o.synthesis.helical.rampMm, nullptr},
       {"synthesis.helical.minFittedShare", &o.synthesis.helical.minFittedShare, nullptr},
+      {"synthesis.helical.axisVoxelMm", &o.synthesis.helical.axisVoxelMm, nullptr},
+      {"synthesis.helical.axisTurnDeg", &o.synthesis.helical.axisTurnDeg, nullptr},
+      {"synthesis.helical.axisMaxDensity", &o.synthesis.helical.axisMaxDensity, nullptr},
   };
   for (const auto& item : items) {
     const auto eq = item.find('=');

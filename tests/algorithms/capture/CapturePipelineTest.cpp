@@ -230,6 +230,13 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
   flat.helical.enabled = false;
   const SynthesisResult flatRes = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, flat, np, hp, hd);
   const EvalResult eFlat = evaluateStrands(flatRes.strands, truth, eo, np);
+  // The hidden parts grown along the diffused curl field instead of the hair points' wisp axes.
+  StrandSynthesisOptions curlField = o.synthesis;
+  curlField.helical.axisVoxelMm = 0.f;
+  const SynthesisResult curlRes = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, curlField, np, hp, hd);
+  const EvalResult eCurl = evaluateStrands(curlRes.strands, truth, eo, np);
+  std::printf("curly small scan: hidden parts along the curl field: F1 %.3f P %.3f Rvis %.3f\n", eCurl.thresholds[1].f1,
+              eCurl.thresholds[1].precision, *eCurl.thresholds[1].recallVisible);
   std::printf("curly small scan: helix r %.2f mm P %.2f mm hand %d (%zu of %zu covers); F1 %.3f P %.3f Rvis %.3f, "
               "field-grown shape F1 %.3f P %.3f Rvis %.3f\n",
               r.synthesis.helix.radiusMm, r.synthesis.helix.periodMm, r.synthesis.helix.handedness,
@@ -265,6 +272,9 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
   EXPECT_GT(*e.thresholds[1].recallVisible, *eOld.thresholds[1].recallVisible + 0.1);  // 0.189 from the scalp only
   EXPECT_GT(e.thresholds[1].precision, 0.5);  // measured 0.559
   EXPECT_GT(e.thresholds[1].f1, eFlat.thresholds[1].f1 + 0.02);
+  // The wisp-axis field for the hidden parts (HelicalDetailOptions::axisVoxelMm) is more precise
+  // than the diffused curl field (measured 0.571 vs 0.531).
+  EXPECT_GT(e.thresholds[1].precision, eCurl.thresholds[1].precision + 0.02);
 }
 
 TEST(CapturePipeline, UnusableInputGivesInputErrors) {

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace hairdig;
@@ -119,4 +120,52 @@ TEST(HelicalDetail, HiddenRootPartContinuesTheObservedCurlInPhase) {
   shape.curly = false;
   recurlStrand(same, observed, shape, o, 0.f);
   EXPECT_EQ(same, before);
+}
+
+// A scan sees the outer half of each curl: those tangents lean atan(4 r / P) on average (47 degrees
+// for r = 7 mm, P = 26 mm) off the wisp axis, about the outward normal, against the handedness.
+// turnToWispAxes turns them back: the mean direction of a helix's outer half is then its axis.
+TEST(HelicalDetail, TurnToWispAxesRecoversTheAxisFromTheOuterHalfOfTheCurls) {
+  const float r = 7.f, P = 26.f;
+  const Vec3f n = Vec3f::UnitZ();  // outward normal of the hair sheet
+  for (const int hand : {-1, 1}) {
+    HelixShape shape;
+    shape.curly = true;
+    shape.radiusMm = r;
+    shape.periodMm = P;
+    shape.handedness = hand;
+    EXPECT_NEAR(wispAxisTurnDeg(shape), 47.1f, 0.1f);
+    double rawWorst = 180, turnedWorst = 0, wrongBest = 180;
+    for (int k = 0; k < 12; ++k) {
+      Rng rng = itemRng(5, std::uint64_t(k));
+      const float phi = uniform(rng, 0.f, 2 * kPi);
+      const Vec3f a(std::cos(phi), std::sin(phi), 0.f);  // axis in the sheet
+      const std::vector<Vec3f> p = helix(Vec3f::Zero(), a, r, P, hand, uniform(rng, 0, 2 * kPi), 0, 200, 0.25f);
+      std::vector<Vec3f> dirs, normals;
+      for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+        const Vec3f axisPoint = (p[i].dot(a)) * a;
+        if ((p[i] - axisPoint).dot(n) <= 0.f) continue;  // the inner half is hidden
+        dirs.push_back((p[i + 1] - p[i - 1]).normalized());
+        normals.push_back(n);
+      }
+      ASSERT_GT(dirs.size(), 100u);
+      const auto angleOfMean = [&](const std::vector<Vec3f>& d) {
+        Vec3f m = Vec3f::Zero();
+        for (const auto& x : d) m += x;
+        return std::acos(std::clamp(m.normalized().dot(a), -1.f, 1.f)) * 180.0 / kPi;
+      };
+      rawWorst = std::min(rawWorst, angleOfMean(dirs));
+      turnedWorst = std::max(turnedWorst, angleOfMean(turnToWispAxes(dirs, normals, shape)));
+      HelixShape mirrored = shape;
+      mirrored.handedness = -hand;
+      wrongBest = std::min(wrongBest, angleOfMean(turnToWispAxes(dirs, normals, mirrored)));
+    }
+    EXPECT_GT(rawWorst, 40.0) << "hand " << hand;     // the outer half leans ~47 degrees
+    EXPECT_LT(turnedWorst, 6.0) << "hand " << hand;   // turned back onto the axis (measured 4.0)
+    EXPECT_GT(wrongBest, 80.0) << "hand " << hand;    // the wrong handedness doubles the lean
+  }
+  // Not curly: unchanged.
+  HelixShape flat;
+  const std::vector<Vec3f> d{Vec3f::UnitX()}, nn{n};
+  EXPECT_EQ(turnToWispAxes(d, nn, flat)[0], Vec3f::UnitX());
 }
