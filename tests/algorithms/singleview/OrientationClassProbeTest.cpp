@@ -21,6 +21,7 @@
 // the truth's own strands are 10.1 / 11.4 deg off the whole truth per pixel. No Gabor setting
 // or mode filter brings the map below 16.1 / 17.1. With the front alignment: result 16.9 / 17.6,
 // 10.2 / 11.6 off the default map.
+#include "HeldOutScenes.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -40,33 +41,8 @@ using namespace hairdig;
 
 namespace {
 
-struct ClassScene {
-  std::string preset;
-  std::uint64_t seed;
-  int strokes;
-  std::string view;
-};
-
-std::vector<ClassScene> classScenes() {
-  std::uint64_t offset = 0;
-  if (const char* s = std::getenv("HAIRDIG_SV_SEED")) offset = std::strtoull(s, nullptr, 10);
-  std::set<int> only;
-  if (const char* s = std::getenv("HAIRDIG_SV_SCENES")) {
-    std::istringstream in(s);
-    for (int k; in >> k;) only.insert(k);
-  }
-  const std::vector<std::pair<std::string, int>> styles = {{"wavy", 5}, {"straight-long", 3}, {"bob-bangs", 8}};
-  const std::vector<std::string> views = {"front", "right", "back"};
-  std::vector<ClassScene> out;
-  int run = 0;
-  for (std::size_t s = 0; s < styles.size(); ++s)
-    for (const auto& v : views) {
-      ++run;
-      if (!only.empty() && !only.count(run)) continue;
-      out.push_back({styles[s].first, 501 + s + offset, styles[s].second, v});
-    }
-  return out;
-}
+using test::HeldOutScene;
+using test::heldOutViewScenes;
 
 // Front-most strand per pixel of the projected segments (sampled every 0.25 px), -1 = none.
 std::vector<int> frontMostStrand(const Hairstyle& h, const Camera& cam) {
@@ -125,7 +101,7 @@ TEST(OrientationClassProbe, DISABLED_ErrorClasses) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
   const int size = 768;
-  for (const auto& sc : classScenes()) {
+  for (const auto& sc : heldOutViewScenes()) {
     HairstyleSynthOptions so;
     so.preset = sc.preset;
     so.seed = sc.seed;
@@ -273,7 +249,7 @@ OrientationMap modeFiltered(const OrientationMap& m, const Photo& mask, int r, i
 TEST(OrientationClassProbe, DISABLED_ModeFilter) {
   NullProgress np;
   const int size = 768;
-  for (const auto& sc : classScenes()) {
+  for (const auto& sc : heldOutViewScenes()) {
     HairstyleSynthOptions so;
     so.preset = sc.preset;
     so.seed = sc.seed;

@@ -18,6 +18,7 @@
 // phase); Eq. 5.6 towards the Gabor map 17.8 / 18.4, towards the smoothed truth 17.2 / 17.9,
 // towards the per-pixel truth 17.8 / 18.5; with both renders smoothed 5 x 5 the Gabor-deformed
 // result is 9.2 / 9.3 off.
+#include "HeldOutScenes.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -38,40 +39,15 @@ using namespace hairdig;
 
 namespace {
 
-struct ProbeScene {
-  std::string preset;
-  std::uint64_t seed;
-  int strokes;
-  std::string view;
-};
-
-std::vector<ProbeScene> probeScenes() {
-  std::uint64_t offset = 0;
-  if (const char* s = std::getenv("HAIRDIG_SV_SEED")) offset = std::strtoull(s, nullptr, 10);
-  std::set<int> only;
-  if (const char* s = std::getenv("HAIRDIG_SV_SCENES")) {
-    std::istringstream in(s);
-    for (int k; in >> k;) only.insert(k);
-  }
-  const std::vector<std::pair<std::string, int>> styles = {{"wavy", 5}, {"straight-long", 3}, {"bob-bangs", 8}};
-  const std::vector<std::string> views = {"front", "right", "back"};
-  std::vector<ProbeScene> out;
-  int run = 0;
-  for (std::size_t s = 0; s < styles.size(); ++s)
-    for (const auto& v : views) {
-      ++run;
-      if (!only.empty() && !only.count(run)) continue;
-      out.push_back({styles[s].first, 501 + s + offset, styles[s].second, v});
-    }
-  return out;
-}
+using test::HeldOutScene;
+using test::heldOutViewScenes;
 
 struct ProbeRender {
   Hairstyle truth;
   RenderedPhoto photo, truthRender;
 };
 
-ProbeRender probeRender(const ProbeScene& sc, int size, Progress& np) {
+ProbeRender probeRender(const HeldOutScene& sc, int size, Progress& np) {
   ProbeRender r;
   HairstyleSynthOptions so;
   so.preset = sc.preset;
@@ -158,7 +134,7 @@ TEST(OrientationProbe, DISABLED_MapVariants) {
   NullProgress np;
   const int size = 768;
   const auto variants = mapVariants();
-  for (const auto& sc : probeScenes()) {
+  for (const auto& sc : heldOutViewScenes()) {
     const ProbeRender r = probeRender(sc, size, np);
     const OrientationMap st = smoothedTruth(r.truthRender, 2);
     std::printf("%s %s:", sc.preset.c_str(), sc.view.c_str());
@@ -180,7 +156,7 @@ TEST(OrientationProbe, DISABLED_DeformationTargets) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
   const int size = 768;
-  for (const auto& sc : probeScenes()) {
+  for (const auto& sc : heldOutViewScenes()) {
     const ProbeRender pr = probeRender(sc, size, np);
     SingleViewInputs in;
     in.photo = pr.photo.image;
@@ -288,7 +264,7 @@ TEST(OrientationProbe, DISABLED_DumpMaps) {
   const char* dump = std::getenv("HAIRDIG_SV_DUMP");
   if (!dump) GTEST_SKIP() << "HAIRDIG_SV_DUMP not set";
   NullProgress np;
-  for (const auto& sc : probeScenes()) {
+  for (const auto& sc : heldOutViewScenes()) {
     const ProbeRender r = probeRender(sc, 768, np);
     const OrientationMap m = computeOrientationMap(r.photo.image, &r.photo.hairMask, OrientationMap2DOptions{}, np);
     const std::string stem = std::string(dump) + "/" + sc.preset + "-" + sc.view + "-";

@@ -1,0 +1,44 @@
+// The held-out single-view scenes of the disabled probes: three styles not in the default database
+// (seeds 501-503, or 501 + HAIRDIG_SV_SEED ... for a second set), each seen from the front, the
+// right and the back, numbered 1-9 in that order; HAIRDIG_SV_SCENES="2 3" keeps only those runs.
+#pragma once
+
+#include <cstdint>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hairdig::test {
+
+struct HeldOutScene {
+  std::string preset;
+  std::uint64_t seed;
+  int strokes;
+  std::string view;   // "front", "right" or "back"
+};
+
+inline std::vector<HeldOutScene> heldOutViewScenes() {
+  std::uint64_t offset = 0;
+  if (const char* s = std::getenv("HAIRDIG_SV_SEED")) offset = std::strtoull(s, nullptr, 10);
+  std::set<int> only;
+  if (const char* s = std::getenv("HAIRDIG_SV_SCENES")) {
+    std::istringstream in(s);
+    for (int k; in >> k;) only.insert(k);
+  }
+  const std::vector<std::pair<std::string, int>> styles = {{"wavy", 5}, {"straight-long", 3}, {"bob-bangs", 8}};
+  const std::vector<std::string> views = {"front", "right", "back"};
+  std::vector<HeldOutScene> out;
+  int run = 0;
+  for (std::size_t s = 0; s < styles.size(); ++s)
+    for (const auto& v : views) {
+      ++run;
+      if (!only.empty() && !only.count(run)) continue;
+      out.push_back({styles[s].first, 501 + s + offset, styles[s].second, v});
+    }
+  return out;
+}
+
+}  // namespace hairdig::test
