@@ -73,8 +73,7 @@ std::vector<std::uint8_t> visibleRoots(const Hairstyle& hair, const Camera& came
   return v;
 }
 
-std::vector<std::uint8_t> frontStrands(const Hairstyle& hair, const Camera& camera, const HeadDepthMap* headDepth,
-                                       int minPixels) {
+std::vector<int> frontMostStrandPerPixel(const Hairstyle& hair, const Camera& camera, std::vector<double>* depth) {
   const int w = camera.width, h = camera.height;
   std::vector<int> id(std::size_t(w) * h, -1);
   std::vector<double> zbuf(id.size(), std::numeric_limits<double>::infinity());
@@ -97,6 +96,15 @@ std::vector<std::uint8_t> frontStrands(const Hairstyle& hair, const Camera& came
       }
     }
   }
+  if (depth) *depth = std::move(zbuf);
+  return id;
+}
+
+std::vector<std::uint8_t> frontStrands(const Hairstyle& hair, const Camera& camera, const HeadDepthMap* headDepth,
+                                       int minPixels) {
+  const int w = camera.width;
+  std::vector<double> zbuf;
+  const std::vector<int> id = frontMostStrandPerPixel(hair, camera, &zbuf);
   std::vector<int> count(hair.strandCount(), 0);
   for (std::size_t j = 0; j < id.size(); ++j) {
     if (id[j] < 0) continue;

@@ -41,6 +41,11 @@ struct StrandDeformationOptions {
 // 1 per strand whose root is visible in the camera (inside the image, not behind the head).
 std::vector<std::uint8_t> visibleRoots(const Hairstyle& hair, const Camera& camera, const HeadDepthMap* headDepth);
 
+// The front-most strand per pixel of the projected segments (sampled every 0.25 px, camera depth),
+// -1 where none; `depth` (optional) receives that strand's depth per pixel (infinity where none).
+std::vector<int> frontMostStrandPerPixel(const Hairstyle& hair, const Camera& camera,
+                                         std::vector<double>* depth = nullptr);
+
 // Beyond the thesis: 1 per strand that shows in the view, i.e. is the front-most hair at
 // minPixels or more pixels of a z-buffer of the projected segments (sampled every 0.25 px, camera
 // depth, pixels where the head is in front skipped). Eq. 5.6 deforms the strands with a visible

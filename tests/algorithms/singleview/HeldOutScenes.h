@@ -1,7 +1,15 @@
 // The held-out single-view scenes of the disabled probes: three styles not in the default database
 // (seeds 501-503, or 501 + HAIRDIG_SV_SEED ... for a second set), each seen from the front, the
 // right and the back, numbered 1-9 in that order; HAIRDIG_SV_SCENES="2 3" keeps only those runs.
+// renderHeldOutScene synthesises a scene's truth and renders its photo (the default
+// supersampling) and its truth render for scoring (supersample 1, as scoreSingleView renders).
 #pragma once
+
+#include "algorithms/synth/CaptureRig.h"
+#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/synth/HairstyleSynthesizer.h"
+#include "algorithms/synth/PhotoRenderer.h"
+#include "model/Progress.h"
 
 #include <cstdint>
 #include <cstdlib>
@@ -39,6 +47,27 @@ inline std::vector<HeldOutScene> heldOutViewScenes() {
       out.push_back({styles[s].first, 501 + s + offset, styles[s].second, v});
     }
   return out;
+}
+
+struct HeldOutRender {
+  Hairstyle truth;
+  RenderedPhoto photo, truthRender;
+};
+
+inline HeldOutRender renderHeldOutScene(const HeldOutScene& sc, int size, Progress& progress) {
+  HeldOutRender r;
+  HairstyleSynthOptions so;
+  so.preset = sc.preset;
+  so.seed = sc.seed;
+  r.truth = synthesizeHairstyle(defaultHead(), so, progress);
+  PhotoRenderOptions ro;
+  ro.camera = viewCamera(sc.view, size, size);
+  r.photo = renderPhoto(r.truth, defaultHead(), ro, progress);
+  PhotoRenderOptions to;
+  to.camera = r.photo.camera;
+  to.supersample = 1;
+  r.truthRender = renderPhoto(r.truth, defaultHead(), to, progress);
+  return r;
 }
 
 }  // namespace hairdig::test

@@ -24,6 +24,7 @@
 #include "HeldOutScenes.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
+#include "algorithms/singleview/StrandDeformation2D.h"
 #include "algorithms/synth/CaptureRig.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
@@ -41,34 +42,7 @@ using namespace hairdig;
 
 namespace {
 
-using test::HeldOutScene;
 using test::heldOutViewScenes;
-
-// Front-most strand per pixel of the projected segments (sampled every 0.25 px), -1 = none.
-std::vector<int> frontMostStrand(const Hairstyle& h, const Camera& cam) {
-  const int w = cam.width, hh = cam.height;
-  std::vector<int> id(std::size_t(w) * hh, -1);
-  std::vector<double> depth(id.size(), std::numeric_limits<double>::infinity());
-  for (std::size_t s = 0; s < h.strandCount(); ++s) {
-    const auto pts = h.strand(s);
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-      Eigen::Vector2d a, b;
-      double za, zb;
-      if (!cam.project(pts[i].cast<double>(), a, &za) || !cam.project(pts[i + 1].cast<double>(), b, &zb)) continue;
-      const int n = 1 + int(4 * (b - a).norm());
-      for (int k = 0; k <= n; ++k) {
-        const double t = double(k) / n;
-        const Eigen::Vector2d p = a + t * (b - a);
-        const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
-        if (x < 0 || y < 0 || x >= w || y >= hh) continue;
-        const double z = za + t * (zb - za);
-        const std::size_t j = std::size_t(y) * w + x;
-        if (z < depth[j]) depth[j] = z, id[j] = int(s);
-      }
-    }
-  }
-  return id;
-}
 
 float smoothedAngle(const RenderedPhoto& t, int x, int y, int r, float* coherence) {
   double c = 0, s = 0;
@@ -102,17 +76,10 @@ TEST(OrientationClassProbe, DISABLED_ErrorClasses) {
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
   const int size = 768;
   for (const auto& sc : heldOutViewScenes()) {
-    HairstyleSynthOptions so;
-    so.preset = sc.preset;
-    so.seed = sc.seed;
-    const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
-    PhotoRenderOptions ro;
-    ro.camera = viewCamera(sc.view, size, size);
-    const RenderedPhoto photo = renderPhoto(truth, defaultHead(), ro, np);
-    PhotoRenderOptions to;
-    to.camera = photo.camera;
-    to.supersample = 1;
-    const RenderedPhoto tr = renderPhoto(truth, defaultHead(), to, np);
+    const test::HeldOutRender hr = test::renderHeldOutScene(sc, size, np);
+    const Hairstyle& truth = hr.truth;
+    const RenderedPhoto& photo = hr.photo;
+    const RenderedPhoto& tr = hr.truthRender;
     SingleViewInputs in;
     in.photo = photo.image;
     in.camera = photo.camera;
@@ -120,10 +87,13 @@ TEST(OrientationClassProbe, DISABLED_ErrorClasses) {
     in.database = &db;
     in.strokes = traceStrokesFromTruth(truth, photo.camera, sc.strokes, sc.seed, &defaultHead());
     const SingleViewResult r = runSingleView(in, SingleViewOptions{}, np);
+    PhotoRenderOptions to;
+    to.camera = photo.camera;
+    to.supersample = 1;
     const RenderedPhoto rr = renderPhoto(r.strands, defaultHead(), to, np);
     const HeadDepthMap hd = renderHeadDepth(defaultHead(), photo.camera);
     const auto visible = visibleRoots(r.strands, photo.camera, &hd);
-    const std::vector<int> front = frontMostStrand(r.strands, photo.camera);
+    const std::vector<int> front = frontMostStrandPerPixel(r.strands, photo.camera);
     // Distance (chessboard, capped) to the outside of the truth mask.
     std::vector<int> dist(std::size_t(size) * size, 0);
     for (int y = 0; y < size; ++y)
@@ -250,17 +220,9 @@ TEST(OrientationClassProbe, DISABLED_ModeFilter) {
   NullProgress np;
   const int size = 768;
   for (const auto& sc : heldOutViewScenes()) {
-    HairstyleSynthOptions so;
-    so.preset = sc.preset;
-    so.seed = sc.seed;
-    const Hairstyle truth = synthesizeHairstyle(defaultHead(), so, np);
-    PhotoRenderOptions ro;
-    ro.camera = viewCamera(sc.view, size, size);
-    const RenderedPhoto photo = renderPhoto(truth, defaultHead(), ro, np);
-    PhotoRenderOptions to;
-    to.camera = photo.camera;
-    to.supersample = 1;
-    const RenderedPhoto tr = renderPhoto(truth, defaultHead(), to, np);
+    const test::HeldOutRender hr = test::renderHeldOutScene(sc, size, np);
+    const RenderedPhoto& photo = hr.photo;
+    const RenderedPhoto& tr = hr.truthRender;
     auto err = [&](const OrientationMap& m) {
       double e = 0;
       std::size_t n = 0;

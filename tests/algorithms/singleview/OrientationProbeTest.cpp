@@ -39,29 +39,7 @@ using namespace hairdig;
 
 namespace {
 
-using test::HeldOutScene;
 using test::heldOutViewScenes;
-
-struct ProbeRender {
-  Hairstyle truth;
-  RenderedPhoto photo, truthRender;
-};
-
-ProbeRender probeRender(const HeldOutScene& sc, int size, Progress& np) {
-  ProbeRender r;
-  HairstyleSynthOptions so;
-  so.preset = sc.preset;
-  so.seed = sc.seed;
-  r.truth = synthesizeHairstyle(defaultHead(), so, np);
-  PhotoRenderOptions ro;
-  ro.camera = viewCamera(sc.view, size, size);
-  r.photo = renderPhoto(r.truth, defaultHead(), ro, np);
-  PhotoRenderOptions to;
-  to.camera = r.photo.camera;
-  to.supersample = 1;
-  r.truthRender = renderPhoto(r.truth, defaultHead(), to, np);
-  return r;
-}
 
 // The truth orientation averaged (doubled angle) over a (2r+1)^2 window of truth-mask pixels.
 OrientationMap smoothedTruth(const RenderedPhoto& t, int r) {
@@ -135,7 +113,7 @@ TEST(OrientationProbe, DISABLED_MapVariants) {
   const int size = 768;
   const auto variants = mapVariants();
   for (const auto& sc : heldOutViewScenes()) {
-    const ProbeRender r = probeRender(sc, size, np);
+    const test::HeldOutRender r = test::renderHeldOutScene(sc, size, np);
     const OrientationMap st = smoothedTruth(r.truthRender, 2);
     std::printf("%s %s:", sc.preset.c_str(), sc.view.c_str());
     for (const auto& [name, o] : variants) {
@@ -157,7 +135,7 @@ TEST(OrientationProbe, DISABLED_DeformationTargets) {
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
   const int size = 768;
   for (const auto& sc : heldOutViewScenes()) {
-    const ProbeRender pr = probeRender(sc, size, np);
+    const test::HeldOutRender pr = test::renderHeldOutScene(sc, size, np);
     SingleViewInputs in;
     in.photo = pr.photo.image;
     in.camera = pr.photo.camera;
@@ -265,7 +243,7 @@ TEST(OrientationProbe, DISABLED_DumpMaps) {
   if (!dump) GTEST_SKIP() << "HAIRDIG_SV_DUMP not set";
   NullProgress np;
   for (const auto& sc : heldOutViewScenes()) {
-    const ProbeRender r = probeRender(sc, 768, np);
+    const test::HeldOutRender r = test::renderHeldOutScene(sc, 768, np);
     const OrientationMap m = computeOrientationMap(r.photo.image, &r.photo.hairMask, OrientationMap2DOptions{}, np);
     const std::string stem = std::string(dump) + "/" + sc.preset + "-" + sc.view + "-";
     writePhoto(stem + "photo.png", r.photo.image);
