@@ -18,6 +18,7 @@
 #include "algorithms/capture/ExampleDatabase.h"
 #include "algorithms/capture/ScalpGrowthBaseline.h"
 #include "algorithms/common/StrandMetrics.h"
+#include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -226,23 +227,15 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     std::snprintf(label, sizeof label, "single-view, %zu strokes", in.strokes.size());
     addRow("single_view", label, evaluateStrands(r.strands, truth, sv, sp));
     const SingleViewScores ps = scoreSingleView(r.strands, truth, photo.camera, head, sp);
-    // The demo gives no mask, so the pipeline segments one (r.maskSource): its IoU against the
-    // rendered truth mask bounds the result's silhouette IoU.
-    std::size_t inter = 0, uni = 0;
-    const bool sameSize = photo.hairMask.width == r.hairMask.width && photo.hairMask.height == r.hairMask.height;
-    for (int y = 0; sameSize && y < photo.hairMask.height; ++y)
-      for (int x = 0; x < photo.hairMask.width; ++x) {
-        const bool t = photo.hairMask.row(y)[x] != 0, m = r.hairMask.row(y)[x] != 0;
-        inter += t && m;
-        uni += t || m;
-      }
-    const double maskIoU = uni ? double(inter) / double(uni) : 0.0;
+    // The demo gives no mask, so the pipeline segments one (r.maskSource); its IoU against the
+    // rendered truth mask says how much of the silhouette error the segmentation explains.
+    const double automaticMaskIoU = maskIoU(photo.hairMask, r.hairMask);
     std::printf("single-view in the photo: silhouette IoU %.3f, 2-D orientation error %.1f deg per pixel, %.1f deg at "
                 "the filter scale; hair mask (%s) IoU %.3f against the truth's\n",
-                ps.silhouetteIoU, ps.orientationErrorDeg, ps.orientationErrorFilteredDeg, r.maskSource.c_str(), maskIoU);
+                ps.silhouetteIoU, ps.orientationErrorDeg, ps.orientationErrorFilteredDeg, r.maskSource.c_str(), automaticMaskIoU);
     table["single_view_photo"] = {{"silhouette_iou", ps.silhouetteIoU},
                                   {"mask_source", r.maskSource},
-                                  {"mask_iou", maskIoU},
+                                  {"mask_iou", automaticMaskIoU},
                                   {"orientation_error_deg", ps.orientationErrorDeg},
                                   {"orientation_error_filtered_deg", ps.orientationErrorFilteredDeg}};
     s.set("silhouette_iou", ps.silhouetteIoU).set("orientation_error_deg", ps.orientationErrorDeg);
