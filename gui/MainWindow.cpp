@@ -374,7 +374,15 @@ void MainWindow::fitUpperRightDockTo(QDockWidget* lower) {
   for (QTabBar* bar : findChildren<QTabBar*>())
     for (int i = 0; i < bar->count(); ++i)
       if (bar->isVisible() && bar->tabText(i) == head->windowTitle()) height += bar->sizeHint().height();
-  const int total = std::max(head->height(), head->minimumSizeHint().height()) + lower->height();
+  // The tab behind in the group keeps a stale geometry: measure the group by the tab in front.
+  int upperHeight = head->height();
+  if (QDockWidget* strokes = findChild<QDockWidget*>("strokesDock");
+      strokes && !strokes->isHidden() && !strokes->isFloating() && !strokes->visibleRegion().isEmpty())
+    upperHeight = strokes->height();
+  const int total = std::max(upperHeight, head->minimumSizeHint().height()) + lower->height();
+  // Beside Photo the upper group shows the Strokes list, which grows with every stroke: the Photo
+  // panel keeps its natural height and the list takes the rest of the column.
+  if (lower->objectName() == "photoDock") height = std::max(height, total - lower->sizeHint().height());
   resizeDocks({head, lower}, {height, std::max(total - height, lower->minimumSizeHint().height())}, Qt::Vertical);
 }
 
