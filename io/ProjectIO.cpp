@@ -7,6 +7,7 @@
 #include "io/PointCloudPly.h"
 #include "io/json/CameraJson.h"
 #include "io/json/JsonSchema.h"
+#include "io/json/JsonVector.h"
 #include "io/json/PipelineJson.h"
 #include "io/json/StrokesJson.h"
 #include "model/Error.h"
@@ -90,14 +91,7 @@ bool safeFileName(const std::string& s) {
 nlohmann::ordered_json vec3Json(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
 Eigen::Vector3f vec3From(const JsonCursor& c) {
-  c.requireSize(3);
-  Eigen::Vector3f v;
-  for (int k = 0; k < 3; ++k) {
-    const double x = c[std::size_t(k)].number(-double(std::numeric_limits<float>::max()),
-                                             double(std::numeric_limits<float>::max()));
-    v[k] = float(x);
-  }
-  return v;
+  return readVector3f(c, -double(std::numeric_limits<float>::max()), double(std::numeric_limits<float>::max()));
 }
 
 // ---- grids ----------------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include "algorithms/braid/BraidTubes.h"
 #include "io/AtomicFile.h"
 #include "io/json/JsonSchema.h"
+#include "io/json/JsonVector.h"
 
 #include <stdexcept>
 
@@ -59,9 +60,7 @@ BraidCurveSet parseBraidCurvesJson(const std::string& text, const std::string& p
       std::vector<float> r;
       for (std::size_t k = 0; k < line.size(); ++k) {
         const JsonCursor p = line[k];
-        p.requireSize(3);
-        const Eigen::Vector3f q(float(p[0].number(-kMaxCoord, kMaxCoord)), float(p[1].number(-kMaxCoord, kMaxCoord)),
-                                float(p[2].number(-kMaxCoord, kMaxCoord)));
+        const Eigen::Vector3f q = readVector3f(p, -kMaxCoord, kMaxCoord);
         if (!c.empty() && (q - c.back()).squaredNorm() <= 0.f) p.fail("repeats the previous point");
         c.push_back(q);
         const float rv = float(rad[k].number(0.0, 1e4));

@@ -3,6 +3,7 @@
 #include "algorithms/braid/BraidTubes.h"
 #include "io/AtomicFile.h"
 #include "io/json/JsonSchema.h"
+#include "io/json/JsonVector.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -47,9 +48,7 @@ SketchedBraid parseSketchedBraidJson(const std::string& text, const std::string&
     c.reserve(m);
     for (std::size_t k = 0; k < m; ++k) {
       const JsonCursor p = line[k];
-      p.requireSize(3);
-      const Eigen::Vector3f q(float(p[0].number(-kMaxCoord, kMaxCoord)), float(p[1].number(-kMaxCoord, kMaxCoord)),
-                              float(p[2].number(-kMaxCoord, kMaxCoord)));
+      const Eigen::Vector3f q = readVector3f(p, -kMaxCoord, kMaxCoord);
       if (!c.empty() && (q - c.back()).squaredNorm() <= 0.f) p.fail("repeats the previous point");
       c.push_back(q);
     }

@@ -3,6 +3,7 @@
 #include "algorithms/common/KdTree.h"
 #include "io/AtomicFile.h"
 #include "io/json/JsonSchema.h"
+#include "io/json/JsonVector.h"
 #include "model/Error.h"
 
 #include <cmath>
@@ -19,9 +20,7 @@ ScaleSegment readSegment(const JsonCursor& c) {
   ScaleSegment s;
   Eigen::Vector3f* ends[2] = {&s.a, &s.b};
   for (std::size_t e = 0; e < 2; ++e) {
-    const JsonCursor p = c[e];
-    p.requireSize(3);
-    for (std::size_t k = 0; k < 3; ++k) (*ends[e])[int(k)] = float(p[k].number(-1e6, 1e6));
+    *ends[e] = readVector3f(c[e], -1e6, 1e6);
   }
   return s;
 }
