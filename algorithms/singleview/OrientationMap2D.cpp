@@ -44,6 +44,8 @@ void validate(const Photo& photo, const Photo* mask, const OrientationMap2DOptio
   if (!(o.lambda > 0.f && o.lambda <= 128.f)) throwInputError("orientation options", "lambda must be in (0, 128] px");
   if (!(o.gamma > 0.05f && o.gamma <= 20.f)) throwInputError("orientation options", "gamma must be in (0.05, 20]");
   if (!(o.sigma / o.gamma <= 64.f)) throwInputError("orientation options", "sigma / gamma must be at most 64 px");
+  if (!(o.chromaWeight >= 0.f && o.chromaWeight <= 100.f))
+    throwInputError("orientation options", "chromaWeight must be in [0, 100]");
   if (o.refinementIterations < 0 || o.refinementIterations > 100)
     throwInputError("orientation options", "refinementIterations must be in 0..100");
   if (o.refinementIterations > 0 && !(o.refinementSigma > 0.f && o.refinementSigma <= 32.f))
@@ -59,6 +61,17 @@ cv::Mat1f luminance(const Photo& photo) {
       g[x] = photo.channels == 1 ? p[0] / 255.f : (0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]) / 255.f;
   }
   return grey;
+}
+
+// The red-blue opponent channel weight * (R - B) / 255 (the per-strand warm / cool tint).
+cv::Mat1f chroma(const Photo& photo, float weight) {
+  cv::Mat1f c(photo.height, photo.width);
+  for (int y = 0; y < photo.height; ++y) {
+    const std::uint8_t* p = photo.row(y);
+    float* g = c[y];
+    for (int x = 0; x < photo.width; ++x, p += photo.channels) g[x] = weight * (float(p[0]) - float(p[2])) / 255.f;
+  }
+  return c;
 }
 
 // Quadrature Gabor pair for strand direction t (real part: zero-mean even kernel, imaginary part:
@@ -111,9 +124,11 @@ OrientationMap computeOrientationMap(const Photo& photo, const Photo* mask, cons
   std::vector<cv::Mat> spectra(N);
   tbb::parallel_for(0, N, [&](int i) { spectra[i] = gaborSpectrum(kPi * i / N, options, radius, dftW, dftH); });
 
-  const cv::Mat1f grey = luminance(photo);
-  cv::Mat1f padded;
-  cv::copyMakeBorder(grey, padded, radius, radius, radius, radius, cv::BORDER_REFLECT_101);
+  std::vector<cv::Mat1f> channels = {luminance(photo)};
+  if (options.chromaWeight > 0.f && photo.channels >= 3) channels.push_back(chroma(photo, options.chromaWeight));
+  std::vector<cv::Mat1f> padded(channels.size());
+  for (std::size_t ch = 0; ch < channels.size(); ++ch)
+    cv::copyMakeBorder(channels[ch], padded[ch], radius, radius, radius, radius, cv::BORDER_REFLECT_101);
 
   auto inMask = [&](int x, int y) { return !mask || mask->row(y)[x] != 0; };
 
@@ -130,23 +145,27 @@ OrientationMap computeOrientationMap(const Photo& photo, const Photo* mask, cons
       for (int x = x0; x < x0 + tw && !any; ++x) any = inMask(x, y);
     if (!any) return;
 
-    cv::Mat1f buf = cv::Mat1f::zeros(dftH, dftW);
-    padded(cv::Rect(x0, y0, tw + 2 * radius, th + 2 * radius)).copyTo(buf(cv::Rect(0, 0, tw + 2 * radius, th + 2 * radius)));
-    cv::Mat spec;
-    cv::dft(buf, spec, cv::DFT_COMPLEX_OUTPUT, th + 2 * radius);
-
-    std::vector<float> resp(std::size_t(N) * tw * th);
-    cv::Mat prod;
-    cv::Mat2f filtered;
-    for (int i = 0; i < N; ++i) {
-      cv::mulSpectrums(spec, spectra[i], prod, 0);
-      cv::dft(prod, filtered, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_COMPLEX_OUTPUT);
-      float* r = resp.data() + std::size_t(i) * tw * th;
-      for (int y = 0; y < th; ++y) {
-        const cv::Vec2f* f = filtered[y + radius] + radius;
-        for (int x = 0; x < tw; ++x) r[std::size_t(y) * tw + x] = std::sqrt(f[x][0] * f[x][0] + f[x][1] * f[x][1]);
+    // Squared energies summed over the channels (luminance, then the chroma when used).
+    std::vector<float> resp(std::size_t(N) * tw * th, 0.f);
+    for (std::size_t ch = 0; ch < padded.size(); ++ch) {
+      cv::Mat1f buf = cv::Mat1f::zeros(dftH, dftW);
+      padded[ch](cv::Rect(x0, y0, tw + 2 * radius, th + 2 * radius))
+          .copyTo(buf(cv::Rect(0, 0, tw + 2 * radius, th + 2 * radius)));
+      cv::Mat spec;
+      cv::dft(buf, spec, cv::DFT_COMPLEX_OUTPUT, th + 2 * radius);
+      cv::Mat prod;
+      cv::Mat2f filtered;
+      for (int i = 0; i < N; ++i) {
+        cv::mulSpectrums(spec, spectra[i], prod, 0);
+        cv::dft(prod, filtered, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_COMPLEX_OUTPUT);
+        float* r = resp.data() + std::size_t(i) * tw * th;
+        for (int y = 0; y < th; ++y) {
+          const cv::Vec2f* f = filtered[y + radius] + radius;
+          for (int x = 0; x < tw; ++x) r[std::size_t(y) * tw + x] += f[x][0] * f[x][0] + f[x][1] * f[x][1];
+        }
       }
     }
+    for (float& v : resp) v = std::sqrt(v);
 
     const std::size_t plane = std::size_t(tw) * th;
     for (int y = 0; y < th; ++y)

@@ -21,6 +21,12 @@
 // `refinementIterations` times, the confidence-weighted doubled-angle field w (cos 2t, sin 2t) is Gaussian-filtered
 // (refinementSigma px) inside the mask; the new angle is its argument / 2 and the new confidence
 // its magnitude (high where the filter bank was confident and neighbours agree).
+// Chroma channel (beyond the thesis, chromaWeight > 0, colour photos): the filter bank also runs on
+// the red-blue opponent channel chromaWeight (R - B) / 255 and F_t is the root of the summed squared
+// energies, so strands that differ in tint but hardly in brightness still show. Measured on the
+// 768 px held-out wavy scenes (seed 601; FineOrientationProbe.MapCandidates), the fine
+// map (sigma 1, lambda 2.5, 2 refinements) per pixel against the truth render: right 14.8 -> 14.1,
+// back 17.0 -> 16.1 deg at weight 3 (1: 14.4 / 16.6, 5: 14.1 / 16.1); the filter bank runs twice.
 // Filtering is done in the Fourier domain on 256 px tiles (tiles without hair are skipped) in
 // parallel with oneTBB; every pixel depends only on the input, so results are thread-count
 // independent.
@@ -39,6 +45,7 @@ struct OrientationMap2DOptions {
   float gamma = 0.75f;            // sigma_u / sigma_v (sigma_v = 2.4 px along the strand)
   int refinementIterations = 3;   // confidence-weighted smoothing passes (0 = raw filter bank)
   float refinementSigma = 1.5f;   // px, Gaussian std-dev of one smoothing pass
+  float chromaWeight = 0.f;       // > 0 (beyond the thesis): the red-blue opponent channel filtered too (see above)
 };
 
 // photo: 1, 3 or 4 channels (alpha ignored). mask: nullptr = everywhere, else 1 channel of the

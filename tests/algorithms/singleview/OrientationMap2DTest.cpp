@@ -207,3 +207,35 @@ TEST(OrientationMap2D, TinyAndNonSquarePhotos) {
   for (int y = 10; y < 30; ++y)
     for (int x = 10; x < 590; ++x) ASSERT_LT(orientationAngleDifference(m.angle[m.index(x, y)], 0.f), 2.f * kPi / 180);
 }
+
+// Stripes of constant luminance that differ only in the red-blue tint: the luminance bank sees
+// nothing (no confidence), the chroma channel (chromaWeight) finds their angle; a grey photo gives
+// the same map with or without the chroma channel.
+TEST(OrientationMap2D, ChromaChannelSeesTintOnlyStripes) {
+  NullProgress np;
+  const int size = 96;
+  const float deg = 35.f, t = deg * kPi / 180;
+  Photo tint = Photo::blank(size, size, 3);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const float u = -x * std::sin(t) + y * std::cos(t);
+      const float c = 30.f * std::cos(2 * kPi * u / 4.5f);
+      std::uint8_t* p = tint.row(y) + 3 * x;
+      p[0] = std::uint8_t(std::lround(128 + c));
+      p[1] = 128;
+      p[2] = std::uint8_t(std::lround(128 - c * 0.299f / 0.114f));   // 0.299 R + 0.114 B constant
+    }
+  OrientationMap2DOptions lumOnly;
+  lumOnly.refinementIterations = 0;
+  OrientationMap2DOptions withChroma = lumOnly;
+  withChroma.chromaWeight = 3.f;
+  const OrientationMap a = computeOrientationMap(tint, nullptr, lumOnly, np);
+  const OrientationMap b = computeOrientationMap(tint, nullptr, withChroma, np);
+  EXPECT_LT(meanOver(a, 12, true), 0.02f * meanOver(b, 12, true)) << "rounding leaves the luminance almost flat";
+  EXPECT_LT(meanOver(b, 12, false, deg), 2.f);
+  const Photo grey = stripes(64, 20);
+  const OrientationMap g0 = computeOrientationMap(grey, nullptr, lumOnly, np);
+  const OrientationMap g1 = computeOrientationMap(grey, nullptr, withChroma, np);
+  EXPECT_EQ(g0.angle, g1.angle);
+  EXPECT_EQ(g0.confidence, g1.confidence);
+}

@@ -138,6 +138,9 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "frontAlpha2") o.frontAlignment.alpha2 = v;
     else if (k == "frontIterations") o.frontAlignment.iterations = int(v);
     else if (k == "frontFineMap") o.frontFineMap = v != 0;
+    else if (k == "frontChroma") o.frontOrientation.chromaWeight = float(v);
+    else if (k == "frontSigma") o.frontOrientation.sigma = float(v);
+    else if (k == "chroma") o.orientation.chromaWeight = float(v);
     else FAIL() << "unknown option " << k;
   }
 }
