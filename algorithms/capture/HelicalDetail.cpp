@@ -153,6 +153,43 @@ std::vector<Vec3f> turnToWispAxes(std::span<const Vec3f> dirs, std::span<const V
   return out;
 }
 
+CoverObservation::CoverObservation(const Hairstyle& covers) {
+  std::vector<Vec3f> pts;
+  pts.reserve(covers.pointCount());
+  tangents_.reserve(covers.pointCount());
+  for (std::size_t c = 0; c < covers.strandCount(); ++c) {
+    const auto st = covers.strand(c);
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const Vec3f t = st[std::min(i + 1, st.size() - 1)] - st[i == 0 ? 0 : i - 1];
+      pts.push_back(st[i]);
+      tangents_.push_back(t.norm() > 1e-6f ? Vec3f(t.normalized()) : Vec3f::Zero());
+    }
+  }
+  if (!pts.empty()) tree_ = std::make_unique<KdTree3>(pts, 16);
+}
+
+std::vector<std::uint8_t> CoverObservation::observed(std::span<const Vec3f> pts, const HelicalDetailOptions& o) const {
+  std::vector<std::uint8_t> obs(pts.size(), 0);
+  if (!tree_) return obs;
+  const float cosMax = std::cos(std::clamp(o.observedMaxDeg, 0.f, 90.f) * kPi / 180.f) - 1e-6f;
+  const std::size_t n = pts.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    float d = 0;
+    const int j = tree_->nearest(pts[i], &d);
+    if (j < 0 || d > o.observedMm) continue;
+    const Vec3f t = pts[std::min(i + 1, n - 1)] - pts[i == 0 ? 0 : i - 1];
+    const Vec3f& ct = tangents_[static_cast<std::size_t>(j)];
+    obs[i] = t.norm() > 1e-6f && ct.squaredNorm() > 0.f ? std::abs(t.normalized().dot(ct)) >= cosMax : cosMax <= 0.f;
+  }
+  return obs;
+}
+
+std::size_t observedEnd(std::span<const std::uint8_t> observed) {
+  for (std::size_t i = observed.size(); i-- > 0;)
+    if (observed[i]) return i + 1;
+  return 0;
+}
+
 void recurlStrand(std::vector<Vec3f>& pts, std::span<const std::uint8_t> observed, const HelixShape& shape,
                   const HelicalDetailOptions& o, float randomPhase) {
   const std::size_t n = pts.size();

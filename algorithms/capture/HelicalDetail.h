@@ -22,6 +22,26 @@
 //     back, the hair points' orientations estimate the wisp axes (curly scans, 15 mm neighbourhoods:
 //     mean 43 -> 16 degrees off the truth's axes), where the diffused curl field had steered the
 //     hidden parts ~30 degrees off them.
+//  4. CoverObservation (beyond the thesis): a strand sample is observed when it lies within
+//     observedMm of a cover sample and runs along that cover (observedMaxDeg); StrandSynthesis cuts
+//     curly strands after their last observed sample (trimUnobservedTips) and replaces scalp-grown
+//     ones with less than minObservedShare observed (fewer strands where no capture constrains them).
+//     Why (DISABLED_PredictionAxisErrorByDepth, curly s7, 30 % outliers, before): 55 % of the output
+//     points lie within 3 mm of the visible truth at precision 0.77, the rest at 0.46 (3-6 mm deep),
+//     0.57 (6-10), 0.61 (10-20); the output's wisp axes there are 25-29 degrees off the truth's (the
+//     probe's floor, measured on the truth itself, is 7). The cover strands are 0.92 precise; the
+//     matched examples' wisps are 0.23 in the hidden parts (axis 36-54 degrees off), so they give no
+//     better interior axes. P / visible recall / F1 at (3 mm, 30 deg), 3000-strand truth, 0.5 mm noise:
+//       before  s7:  0 % .656/.647/.541   30 % .659/.798/.623   60 % .624/.780/.592
+//               s11: 0 % .639/.749/.618   30 % .615/.756/.588   60 % .632/.743/.614
+//       now     s7:  0 % .723/.659/.527   30 % .700/.812/.623   60 % .657/.798/.581
+//               s11: 0 % .725/.692/.588   30 % .698/.763/.586   60 % .656/.771/.600
+//     Tried and dropped (s7, 30 %): the axis field propagated only outside the head (layered from the
+//     samples, then smoothed with the head cells excluded) .642/.733/.531; the axis field for all
+//     growth .518/.713/.530 (with observedMaxDeg 30 still .532/.740/.543); for the cover strands'
+//     extensions only .609/.755/.594; scalp-grown strands re-curled in full (random phase)
+//     .623/.827/.622; no tip extensions at all (coverExtendTips off) .672/.770/.611; minObservedShare
+//     0.5 (with trimmed tips, near-only observation) .691/.788/.602.
 // Limits: the period is the covers' (35-37 mm on a 26 mm truth: the scan sees short pieces of each
 // curl and a cover joins several across the hidden half-turns, see CoverStrandGrower); with the
 // axis field the truth's period still does not raise precision (periodScale 0.75, curly s7 30 %
@@ -31,10 +51,12 @@
 // hidden parts' axes matter more than their phase.
 #pragma once
 
+#include "algorithms/common/KdTree.h"
 #include "model/Hairstyle.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -53,8 +75,17 @@ struct HelicalDetailOptions {
   float minCurlRadiusMm = 3.f;    // and the median radius is at least this (mm)
   float radiusScale = 1.f;        // applied radius = median fitted radius x this
   float periodScale = 1.f;        // applied period = median fitted period x this
-  float observedMm = 4.f;         // a strand sample this close to a cover sample is observed (mm; curly s7,
-                                  // 30 % outliers: 2 mm P .541 / F1 .571, 3 mm .527 with periodScale .7, 4 mm .557 / .568)
+  float observedMm = 2.5f;        // a strand sample this close to a cover sample ... (mm; curly s7, 30 %
+                                  // outliers, before observedMaxDeg: 2 mm P .541 / F1 .571, 3 mm .527 with
+                                  // periodScale .7, 4 mm .557 / .568; with the axis field and trimmed tips
+                                  // 2.5 mm: P .670 / Rvis .809 / F1 .629, 4 mm .670 / .793 / .622)
+  float observedMaxDeg = 30.f;    // ... and whose tangent is within this of the cover's is observed (degrees;
+                                  // 90 = any: a field-grown path crossing a captured curl near it is not that
+                                  // curl; curly s7 30 %: 90 -> 30 Rvis .809 -> .817, F1 .629 -> .638; 20: .824 /
+                                  // .640 but P -.005)
+  bool trimUnobservedTips = true; // StrandSynthesis: curly strands end at their last observed sample
+  float minObservedShare = 0.4f;  // StrandSynthesis: scalp-grown curly strands with a smaller observed share are
+                                  // replaced by strands from other roots (see StrandSynthesis step 6)
   int phaseSamples = 6;           // observed samples next to a run its phase is averaged from when the
                                   // run is shorter than a turn
   float rampMm = 30.f;            // the curl radius ramps in over this arc length from the root (mm)
@@ -89,6 +120,23 @@ std::vector<Vec3f> turnToWispAxes(std::span<const Vec3f> dirs, std::span<const V
 
 // The lean of turnToWispAxes in degrees: turnDeg when > 0, else atan(4 r / P) of the shape.
 float wispAxisTurnDeg(const HelixShape& shape, float turnDeg = 0.f);
+
+// Which samples of a strand the capture saw (observed): within options.observedMm of a cover sample and
+// parallel to that cover within options.observedMaxDeg (sign-agnostic). A path that only crosses a
+// captured curl is not observed there, so HelicalDetail re-curls it.
+class CoverObservation {
+ public:
+  explicit CoverObservation(const Hairstyle& covers);
+  std::vector<std::uint8_t> observed(std::span<const Vec3f> pts, const HelicalDetailOptions& options) const;
+  bool empty() const { return tangents_.empty(); }
+
+ private:
+  std::vector<Vec3f> tangents_;
+  std::unique_ptr<KdTree3> tree_;
+};
+
+// One past the last observed sample (0 when none is observed).
+std::size_t observedEnd(std::span<const std::uint8_t> observed);
 
 // Re-curls the unobserved samples of one strand (root first) in place; observed[i] != 0 keeps
 // sample i. randomPhase (rad) is used when no sample is observed. No-op unless shape.curly.

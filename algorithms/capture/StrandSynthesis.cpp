@@ -662,6 +662,14 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     kept = anchored.rooted;
     res.coverAnchored = kept.size();
   }
+  // Curly hair: which strand samples the capture saw (HelicalDetail CoverObservation).
+  std::unique_ptr<CoverObservation> observation;
+  if (res.helix.curly) observation = std::make_unique<CoverObservation>(cover);
+  auto observedShare = [&](const std::vector<Vec3f>& pts) {
+    const std::vector<std::uint8_t> obs = observation->observed(pts, o.helical);
+    return double(std::count(obs.begin(), obs.end(), std::uint8_t(1))) / double(std::max<std::size_t>(1, obs.size()));
+  };
+  const bool selectObserved = observation && !observation->empty() && o.helical.minObservedShare > 0.f;
   std::size_t want = o.strandCount - kept.size();
   for (int round = 0; round < 4 && kept.size() < o.strandCount && want > 0; ++round) {
     const std::vector<ScalpSample> roots =
@@ -677,15 +685,24 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     res.rootsTried += seeds.size();
     std::vector<std::size_t> from;
     const Hairstyle grown = growStrands(gi, seeds, go, quiet, &from);
-    for (std::size_t s = 0; s < grown.strandCount() && kept.size() < o.strandCount; ++s) {
+    std::vector<std::vector<Vec3f>> candidates(grown.strandCount());
+    std::vector<std::uint8_t> accept(grown.strandCount(), 1);
+    tbb::parallel_for(std::size_t(0), grown.strandCount(), [&](std::size_t s) {
       std::vector<Vec3f> pts{roots[from[s]].position};
       const auto st = grown.strand(s);
       pts.insert(pts.end(), st.begin(), st.end());
-      kept.push_back(std::move(pts));
+      if (selectObserved) accept[s] = observedShare(pts) >= double(o.helical.minObservedShare);
+      candidates[s] = std::move(pts);
+    });
+    std::size_t added = 0;
+    for (std::size_t s = 0; s < candidates.size() && kept.size() < o.strandCount; ++s) {
+      if (!accept[s]) continue;
+      kept.push_back(std::move(candidates[s]));
+      ++added;
     }
-    res.droppedStrands += seeds.size() - grown.strandCount();
-    if (grown.strandCount() == 0) break;
-    const double survival = double(grown.strandCount()) / double(seeds.size());
+    res.droppedStrands += seeds.size() - added;
+    if (added == 0) break;
+    const double survival = double(added) / double(seeds.size());
     want = static_cast<std::size_t>(std::ceil(double(o.strandCount - std::min(o.strandCount, kept.size())) / survival * 1.1)) + 16;
     progress.checkCancelled();
   }
@@ -698,23 +715,19 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     res.coverAnchored += joined.size();
     for (auto& j : joined) kept.push_back(std::move(j));
   }
-  // Curls continued into the unobserved parts (HelicalDetail): observed = near a cover sample.
-  std::unique_ptr<KdTree3> coverTree;
-  if (res.helix.curly) {
-    std::vector<Vec3f> cp;
-    cp.reserve(cover.pointCount());
-    for (std::size_t c = 0; c < cover.strandCount(); ++c)
-      for (const auto& p : cover.strand(c)) cp.push_back(p);
-    coverTree = std::make_unique<KdTree3>(cp, 16);
-  }
+  // Curls continued into the unobserved parts (HelicalDetail): observed = near and along a cover
+  // sample; the unobserved tips are cut (trimUnobservedTips).
   std::vector<std::vector<Vec3f>> out(kept.size());
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t s) {
     std::vector<Vec3f>& pts = kept[s];
-    if (coverTree) {
-      std::vector<std::uint8_t> observed(pts.size(), 0);
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        float d = 0;
-        observed[i] = coverTree->nearest(pts[i], &d) >= 0 && d <= o.helical.observedMm;
+    if (observation) {
+      std::vector<std::uint8_t> observed = observation->observed(pts, o.helical);
+      if (o.helical.trimUnobservedTips) {
+        const std::size_t end = observedEnd(observed);
+        if (end > 0 && end < pts.size()) {
+          pts.resize(std::max<std::size_t>(end, 2));
+          observed.resize(pts.size());
+        }
       }
       Rng rng = itemRng(o.seed ^ 0x4E11C0ull, s);
       recurlStrand(pts, observed, res.helix, o.helical, uniform(rng, 0.f, 6.2831853f));

@@ -48,6 +48,17 @@
 //         lean (HelicalDetail turnToWispAxes), on helical.axisVoxelMm cells, diffused; the diffused
 //         curl field had led the hidden parts ~30 degrees off the wisp axes (curly s7, 30 % outliers:
 //         precision 0.555 -> 0.659, hidden output points 0.38 -> 0.52, F1 0.588 -> 0.623);
+//       - curly hair, beyond the thesis: a sample is observed only when it lies near a cover sample AND
+//         runs along it (HelicalDetail CoverObservation, helical.observedMm 2.5, observedMaxDeg 30: a
+//         field-grown path crossing a captured curl is re-curled, not kept); every strand ends at its
+//         last observed sample (helical.trimUnobservedTips: the grown tips beyond the captured hair run
+//         through the hidden interior, precision ~0.5 there); scalp-grown strands with less than
+//         helical.minObservedShare (0.4) of their samples observed are replaced by strands from further
+//         roots (the rounds below), so fewer strands fill the interior where no capture constrains them.
+//         Curly s7, 30 % outliers, P / visible recall / F1 at 3 mm: 0.659 / 0.798 / 0.623 -> tips trimmed
+//         0.670 / 0.793 / 0.622 -> observed 2.5 mm 0.670 / 0.809 / 0.629 -> along the cover 0.670 / 0.817 /
+//         0.638 -> strand selection 0.700 / 0.812 / 0.623 (tables for both seeds and 0 / 30 / 60 %
+//         outliers in HelicalDetail.h);
 //     then pushed out of the head and resampled (FinalStrands::FromScalp, the default).
 //     FinalStrands::AcrossWisps (the earlier variant) spreads strandCount strands over the wisps by
 //     width x matched length instead, each offset across its wisp (u in the ribbon plane, v along

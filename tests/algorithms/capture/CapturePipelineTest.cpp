@@ -237,6 +237,17 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
   const EvalResult eCurl = evaluateStrands(curlRes.strands, truth, eo, np);
   std::printf("curly small scan: hidden parts along the curl field: F1 %.3f P %.3f Rvis %.3f\n", eCurl.thresholds[1].f1,
               eCurl.thresholds[1].precision, *eCurl.thresholds[1].recallVisible);
+  // Observed = near a cover only (4 mm, any direction), unobserved tips kept, every grown strand kept.
+  StrandSynthesisOptions nearOnly = o.synthesis;
+  nearOnly.helical.observedMm = 4.f;
+  nearOnly.helical.observedMaxDeg = 90.f;
+  nearOnly.helical.trimUnobservedTips = false;
+  nearOnly.helical.minObservedShare = 0.f;
+  const SynthesisResult nearRes = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, nearOnly, np, hp, hd);
+  const EvalResult eNear = evaluateStrands(nearRes.strands, truth, eo, np);
+  std::printf("curly small scan: observed = near a cover only, tips kept, all grown strands: F1 %.3f P %.3f Rvis %.3f\n",
+              eNear.thresholds[1].f1, eNear.thresholds[1].precision, *eNear.thresholds[1].recallVisible);
+  ASSERT_EQ(nearRes.strands.strandCount(), r.strands().strandCount());
   std::printf("curly small scan: helix r %.2f mm P %.2f mm hand %d (%zu of %zu covers); F1 %.3f P %.3f Rvis %.3f, "
               "field-grown shape F1 %.3f P %.3f Rvis %.3f\n",
               r.synthesis.helix.radiusMm, r.synthesis.helix.periodMm, r.synthesis.helix.handedness,
@@ -268,13 +279,40 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
   EXPECT_GT(r.synthesis.coverAnchored, r.strands().strandCount() / 10);
   EXPECT_GT(e.rootedFraction, 0.95);
   EXPECT_LT(e.insideHeadFraction, 0.01);
-  EXPECT_GT(*e.thresholds[1].recallVisible, 0.3);  // measured 0.352
+  EXPECT_GT(*e.thresholds[1].recallVisible, 0.3);  // measured 0.349
   EXPECT_GT(*e.thresholds[1].recallVisible, *eOld.thresholds[1].recallVisible + 0.1);  // 0.189 from the scalp only
-  EXPECT_GT(e.thresholds[1].precision, 0.5);  // measured 0.559
+  EXPECT_GT(e.thresholds[1].precision, 0.5);  // measured 0.588
   EXPECT_GT(e.thresholds[1].f1, eFlat.thresholds[1].f1 + 0.02);
   // The wisp-axis field for the hidden parts (HelicalDetailOptions::axisVoxelMm) is more precise
-  // than the diffused curl field (measured 0.571 vs 0.531).
+  // than the diffused curl field (measured 0.588 vs 0.541).
   EXPECT_GT(e.thresholds[1].precision, eCurl.thresholds[1].precision + 0.02);
+  // Observed along the covers, trimmed tips and the scalp-grown strands that reach the captured
+  // hair (HelicalDetailOptions observedMaxDeg, trimUnobservedTips, minObservedShare) are more precise
+  // than near-only observation with every grown strand and tip.
+  // Measured 0.588 vs 0.571, visible recall 0.349 vs 0.338 (every strand here is cover-anchored, so
+  // minObservedShare has no part in it).
+  EXPECT_GT(e.thresholds[1].precision, eNear.thresholds[1].precision + 0.01);
+  EXPECT_GT(*e.thresholds[1].recallVisible, *eNear.thresholds[1].recallVisible - 0.03);
+  // Every output strand ends where the capture saw it: its tip lies near a cover (the tip sample
+  // may move by the resampling and the push out of the head); measured 2000 of 2000, 1134 with the
+  // tips kept.
+  const CoverObservation observation(r.coverStrands);
+  HelicalDetailOptions loose = o.synthesis.helical;
+  loose.observedMm += 1.f;
+  loose.observedMaxDeg = 90.f;
+  std::size_t seenTips = 0, seenNear = 0;
+  for (std::size_t s = 0; s < r.strands().strandCount(); ++s) {
+    const auto st = r.strands().strand(s);
+    const std::vector<Vec3f> tip(st.end() - 2, st.end());
+    seenTips += observation.observed(tip, loose).back();
+    const auto stn = nearRes.strands.strand(s);
+    const std::vector<Vec3f> tipn(stn.end() - 2, stn.end());
+    seenNear += observation.observed(tipn, loose).back();
+  }
+  std::printf("curly small scan: tips near a cover %zu of %zu (tips kept: %zu)\n", seenTips, r.strands().strandCount(),
+              seenNear);
+  EXPECT_GT(double(seenTips), 0.9 * double(r.strands().strandCount()));
+  EXPECT_GT(seenTips, seenNear + r.strands().strandCount() / 10);
 }
 
 TEST(CapturePipeline, UnusableInputGivesInputErrors) {

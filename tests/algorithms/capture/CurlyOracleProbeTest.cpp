@@ -1,7 +1,7 @@
 // Oracle bounds for capturing curly hair whose interior is unobserved (issue 3, precision at
 // (3 mm, 30 deg)). Not a regression test: DISABLED_, run by hand with
 //   test_capture --gtest_also_run_disabled_tests --gtest_filter='*CurlyOracle*'
-// It needs the cached visible-truth clouds of /tmp/c3 (V_curly_0.3_s<seed>.ply, from
+// It needs the cached visible-truth clouds of /tmp/c4 (V_curly_0.3_s<seed>.ply, from
 // `hairdig synth scan --visible-out`; override the folder with HAIRDIG_ORACLE_DIR) and skips
 // without them. The truth is re-synthesised in-process (curly preset, 3000 strands, seeds 7 and
 // 11, the same bytes as T_curly_s<seed>.hair) together with its wisp axes: the same strands
@@ -22,6 +22,7 @@
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "io/PointCloudPly.h"
+#include "io/StrandIO.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -127,7 +128,7 @@ struct OracleData {
 
 TEST(CurlyOracleProbe, DISABLED_HiddenInteriorBounds) {
   const char* env = std::getenv("HAIRDIG_ORACLE_DIR");
-  const std::string dir = env ? env : "/tmp/c3";
+  const std::string dir = env ? env : "/tmp/c4";
   for (const std::uint64_t seed : {7u, 11u}) {
     const std::string visPath = dir + "/V_curly_0.3_s" + std::to_string(seed) + ".ply";
     if (!std::filesystem::exists(visPath)) GTEST_SKIP() << "no " << visPath;
@@ -254,7 +255,7 @@ TEST(CurlyOracleProbe, DISABLED_HiddenInteriorBounds) {
 // off its axis, see StrandSynthesis / HelicalDetail). Prints mean / median angles per beta.
 TEST(CurlyOracleProbe, DISABLED_VisibleAxisCorrection) {
   const char* env = std::getenv("HAIRDIG_ORACLE_DIR");
-  const std::string dir = env ? env : "/tmp/c3";
+  const std::string dir = env ? env : "/tmp/c4";
   for (const std::uint64_t seed : {7u, 11u}) {
     const std::string scanPath = dir + "/S_curly_0.3_s" + std::to_string(seed) + ".ply";
     if (!std::filesystem::exists(scanPath)) GTEST_SKIP() << "no " << scanPath;
@@ -317,5 +318,147 @@ TEST(CurlyOracleProbe, DISABLED_VisibleAxisCorrection) {
       std::printf("  beta %5.0f: mean %.1f median %.1f deg | %.0f mm average: mean %.1f median %.1f\n", beta, mean / double(ang.size()), ang[ang.size() / 2], radius,
                   am / double(avg.size()), avg[avg.size() / 2]);
     }
+  }
+}
+
+// Where a capture's curly output loses precision, by depth below the visible hair: the output
+// points are binned by their distance to the visible-truth cloud (<= 3 mm = visible, then 3-6,
+// 6-10, 10-20, > 20 mm); per bin the share of points, precision at (3 mm, 30 deg), and the error
+// of the output's wisp AXIS there: the output strand's moving average over +-25 mm of its arc
+// (about one turn of the curl) against the truth's axis tangent (curlRadius = 0, the same
+// strands) at the nearest axis point, and that point's distance. Reads
+// $HAIRDIG_ORACLE_DIR/V_curly_0.3_s<seed>.ply and the prediction $HAIRDIG_ORACLE_DIR/R_s<seed>.data
+// (HAIRDIG_PROBE_PRED overrides the prediction of the first seed; HAIRDIG_PROBE_SEEDS="7,11").
+TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
+  const char* env = std::getenv("HAIRDIG_ORACLE_DIR");
+  const std::string dir = env ? env : "/tmp/c4";
+  const char* seedsEnv = std::getenv("HAIRDIG_PROBE_SEEDS");
+  std::vector<std::uint64_t> seeds;
+  {
+    std::string s = seedsEnv ? seedsEnv : "7";
+    for (std::size_t p = 0; p < s.size();) {
+      const std::size_t q = s.find(',', p);
+      seeds.push_back(std::stoull(s.substr(p, q == std::string::npos ? std::string::npos : q - p)));
+      p = q == std::string::npos ? s.size() : q + 1;
+    }
+  }
+  for (std::size_t si = 0; si < seeds.size(); ++si) {
+    const std::uint64_t seed = seeds[si];
+    const std::string visPath = dir + "/V_curly_0.3_s" + std::to_string(seed) + ".ply";
+    const char* predEnv = std::getenv("HAIRDIG_PROBE_PRED");
+    const std::string predPath =
+        si == 0 && predEnv ? std::string(predEnv) : dir + "/R_s" + std::to_string(seed) + ".data";
+    if (!std::filesystem::exists(visPath) || !std::filesystem::exists(predPath))
+      GTEST_SKIP() << "no " << visPath << " or " << predPath;
+    const PointCloud vis = readPointCloudPly(visPath);
+    const KdTree3 visTree(vis.positions, 16);
+    const Hairstyle pred = loadHairstyle(predPath);
+    NullProgress np;
+    HairstyleSynthOptions o;
+    o.preset = "curly";
+    o.strands = 3000;
+    o.seed = seed;
+    const Hairstyle truth = synthesizeHairstyle(defaultHead(), o, np);
+    o.curlRadius = 0.f;
+    const Hairstyle axis = synthesizeHairstyle(defaultHead(), o, np);
+    const std::vector<Vec3f> truthTan = tangentsOf(truth), axisTan = tangentsOf(axis), predTan = tangentsOf(pred);
+    const KdTree3 truthTree(truth.points(), 16), axisTree(axis.points(), 16);
+    const float c30 = std::cos(30.f * kPi / 180.f);
+    constexpr int kBins = 5;
+    const float edges[kBins] = {0.f, 3.f, 6.f, 10.f, 20.f};
+    long n[kBins] = {}, ok[kBins] = {};
+    double axErr[kBins] = {}, axDist[kBins] = {};
+    long axN[kBins] = {}, axGood[kBins] = {};
+    Vec3f headCentre = Vec3f::Zero();
+    {
+      const TriangleMesh m = defaultHead().worldMesh();
+      for (const auto& v : m.vertices) headCentre += v;
+      headCentre /= float(std::max<std::size_t>(1, m.vertices.size()));
+    }
+    long outside[kBins] = {};
+    constexpr int kArcBins = 5;
+    const float arcEdges[kArcBins] = {0.f, 15.f, 30.f, 60.f, 120.f};
+    long arcN[kArcBins] = {}, arcOk[kArcBins] = {};
+    long errN[3] = {}, errOk[3] = {};
+    for (std::size_t s = 0; s < pred.strandCount(); ++s) {
+      const std::size_t b = pred.strandBegin(s), e = pred.strandEnd(s), m = e - b;
+      std::vector<float> arc(m, 0.f);
+      for (std::size_t i = b + 1; i < e; ++i) arc[i - b] = arc[i - b - 1] + (pred.points()[i] - pred.points()[i - 1]).norm();
+      // Moving-average centre over +-25 mm of arc (about one turn of the output curl).
+      std::vector<Vec3f> centre(m, Vec3f::Zero());
+      std::vector<std::uint8_t> full(m, 0);
+      {
+        std::size_t lo = 0, hi = 0;
+        Vec3f sum = Vec3f::Zero();
+        for (std::size_t k = 0; k < m; ++k) {
+          while (hi < m && arc[hi] <= arc[k] + 25.f) sum += pred.points()[b + hi++];
+          while (arc[lo] < arc[k] - 25.f) sum -= pred.points()[b + lo++];
+          centre[k] = sum / float(hi - lo);
+          full[k] = arc[k] >= 25.f && arc[m - 1] - arc[k] >= 25.f;
+        }
+      }
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t i = b + k;
+        const Vec3f& p = pred.points()[i];
+        float dv = 0;
+        const int vj = visTree.nearest(p, &dv);
+        int bin = 0;
+        while (bin + 1 < kBins && dv > edges[bin + 1]) ++bin;
+        bool good = false;
+        truthTree.visitRadius(p, 3.f, [&](int j, float d2) {
+          if (d2 <= 9.f && std::abs(truthTan[std::size_t(j)].dot(predTan[i])) > c30) good = true;
+          return good ? -1.f : 9.f;
+        });
+        ++n[bin];
+        ok[bin] += good;
+        if (bin > 0) {
+          int ab = 0;
+          while (ab + 1 < kArcBins && arc[k] > arcEdges[ab + 1]) ++ab;
+          ++arcN[ab];
+          arcOk[ab] += good;
+        }
+        if (vj >= 0) {
+          const Vec3f& v = vis.positions[std::size_t(vj)];
+          outside[bin] += (p - v).dot((v - headCentre).normalized()) > 0.f;
+        }
+        // Axis tangent: the centres 10 mm of arc before and after (both full windows).
+        std::size_t k0 = k, k1 = k;
+        while (k0 > 0 && arc[k] - arc[k0] < 10.f) --k0;
+        while (k1 + 1 < m && arc[k1] - arc[k] < 10.f) ++k1;
+        if (!full[k] || !full[k0] || !full[k1] || k0 == k1) continue;
+        const Vec3f t = centre[k1] - centre[k0];
+        if (t.norm() < 1e-3f) continue;
+        float d = 0;
+        const int j = axisTree.nearest(centre[k], &d);
+        const float ang = std::acos(std::min(1.f, std::abs(axisTan[std::size_t(j)].dot(t.normalized())))) * 180.f / kPi;
+        axErr[bin] += ang;
+        axDist[bin] += d;
+        ++axN[bin];
+        axGood[bin] += ang < 15.f;
+        if (bin > 0) {
+          const int eb = ang < 15.f ? 0 : ang < 30.f ? 1 : 2;
+          ++errN[eb];
+          errOk[eb] += good;
+        }
+      }
+    }
+    long total = 0, totalOk = 0;
+    for (int k = 0; k < kBins; ++k) total += n[k], totalOk += ok[k];
+    std::printf("seed %llu: %s, %zu strands, P %.3f\n", (unsigned long long)seed, predPath.c_str(), pred.strandCount(),
+                double(totalOk) / double(std::max(1L, total)));
+    for (int k = 0; k < kBins; ++k)
+      std::printf("  depth %4.0f-%-4s mm: share %.3f P %.3f | axis error mean %.1f deg, < 15 deg %.3f, axis distance %.2f mm, outside %.3f\n",
+                  double(edges[k]), k + 1 < kBins ? std::to_string(int(edges[k + 1])).c_str() : "inf",
+                  double(n[k]) / double(std::max(1L, total)), double(ok[k]) / double(std::max(1L, n[k])),
+                  axErr[k] / double(std::max(1L, axN[k])), double(axGood[k]) / double(std::max(1L, axN[k])),
+                  axDist[k] / double(std::max(1L, axN[k])), double(outside[k]) / double(std::max(1L, n[k])));
+    const char* errName[3] = {"< 15", "15-30", "> 30"};
+    for (int k = 0; k < 3; ++k)
+      std::printf("  hidden, axis error %s deg: share of all %.3f P %.3f\n", errName[k],
+                  double(errN[k]) / double(std::max(1L, total)), double(errOk[k]) / double(std::max(1L, errN[k])));
+    for (int k = 0; k < kArcBins; ++k)
+      std::printf("  hidden, arc from root %4.0f-%-4s mm: share of all %.3f P %.3f\n", double(arcEdges[k]),
+                  k + 1 < kArcBins ? std::to_string(int(arcEdges[k + 1])).c_str() : "inf",
+                  double(arcN[k]) / double(std::max(1L, total)), double(arcOk[k]) / double(std::max(1L, arcN[k])));
   }
 }

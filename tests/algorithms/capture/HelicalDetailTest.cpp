@@ -169,3 +169,44 @@ TEST(HelicalDetail, TurnToWispAxesRecoversTheAxisFromTheOuterHalfOfTheCurls) {
   const std::vector<Vec3f> d{Vec3f::UnitX()}, nn{n};
   EXPECT_EQ(turnToWispAxes(d, nn, flat)[0], Vec3f::UnitX());
 }
+
+// Observed = near AND along a cover: a path that follows a captured curl 1 mm beside it is
+// observed; one crossing the same curl (within observedMm of it, but across its tangent) is not,
+// unless observedMaxDeg allows any direction; samples far from every cover are not observed.
+TEST(HelicalDetail, CoverObservationNeedsThePathToRunAlongTheCover) {
+  Hairstyle cover;
+  const std::vector<Vec3f> curl = helix(Vec3f::Zero(), -Vec3f::UnitY(), 7.f, 26.f, 1, 0.f, 0.f, 52.f, 0.25f);
+  cover.addStrand(curl);
+  const CoverObservation obs(cover);
+  HelicalDetailOptions o;  // 2.5 mm, 30 degrees
+  // Beside the curl: offset 1 mm along the helix' radial direction.
+  std::vector<Vec3f> along;
+  for (const auto& p : curl) {
+    Vec3f radial(p.x(), 0.f, p.z());
+    along.push_back(p + radial.normalized());
+  }
+  const std::vector<std::uint8_t> a = obs.observed(along, o);
+  EXPECT_EQ(std::count(a.begin(), a.end(), std::uint8_t(1)), std::ptrdiff_t(a.size()));
+  // Across the curl at its middle sample: a straight path perpendicular to the curl's tangent there.
+  const std::size_t mid = curl.size() / 2;
+  const Vec3f t = (curl[mid + 1] - curl[mid - 1]).normalized();
+  const Vec3f across = t.unitOrthogonal();
+  std::vector<Vec3f> cross;
+  for (int i = -8; i <= 8; ++i) cross.push_back(curl[mid] + 0.25f * float(i) * across);
+  const std::vector<std::uint8_t> c = obs.observed(cross, o);
+  EXPECT_EQ(std::count(c.begin(), c.end(), std::uint8_t(1)), 0);
+  HelicalDetailOptions anyAngle = o;
+  anyAngle.observedMaxDeg = 90.f;
+  const std::vector<std::uint8_t> c90 = obs.observed(cross, anyAngle);
+  EXPECT_EQ(std::count(c90.begin(), c90.end(), std::uint8_t(1)), std::ptrdiff_t(c90.size()));
+  // Far from the cover.
+  std::vector<Vec3f> far;
+  for (const auto& p : along) far.push_back(p + Vec3f(30.f, 0.f, 0.f));
+  const std::vector<std::uint8_t> f = obs.observed(far, o);
+  EXPECT_EQ(std::count(f.begin(), f.end(), std::uint8_t(1)), 0);
+  // observedEnd: one past the last observed sample.
+  EXPECT_EQ(observedEnd(a), a.size());
+  EXPECT_EQ(observedEnd(f), 0u);
+  std::vector<std::uint8_t> mixed{0, 1, 1, 0, 1, 0, 0};
+  EXPECT_EQ(observedEnd(mixed), 5u);
+}
