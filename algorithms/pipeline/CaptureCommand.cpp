@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <utility>
 
 namespace hairdig {
 namespace {
@@ -93,14 +94,24 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
       {"synthesis.helical.axisVoxelMm", &o.synthesis.helical.axisVoxelMm, nullptr},
       {"synthesis.helical.axisTurnDeg", &o.synthesis.helical.axisTurnDeg, nullptr},
       {"synthesis.helical.axisMaxDensity", &o.synthesis.helical.axisMaxDensity, nullptr},
+      {"synthesis.helical.observedMaxDeg", &o.synthesis.helical.observedMaxDeg, nullptr},
+      {"synthesis.helical.minObservedShare", &o.synthesis.helical.minObservedShare, nullptr},
+  };
+  // The booleans: 0 = false, anything else true.
+  const std::pair<const char*, bool*> flags[] = {
+      {"synthesis.coverExtendTips", &o.synthesis.coverExtendTips},
+      {"synthesis.helical.trimUnobservedTips", &o.synthesis.helical.trimUnobservedTips},
   };
   for (const auto& item : items) {
     const auto eq = item.find('=');
-    if (item.rfind("synthesis.coverExtendTips=", 0) == 0) {  // the one boolean: 0 = false
-      o.synthesis.coverExtendTips = std::strtof(item.c_str() + eq + 1, nullptr) != 0.f;
+    const std::string k = item.substr(0, eq);
+    bool* flag = nullptr;
+    for (const auto& [name, target] : flags)
+      if (eq != std::string::npos && k == name) flag = target;
+    if (flag) {
+      *flag = std::strtof(item.c_str() + eq + 1, nullptr) != 0.f;
       continue;
     }
-    const std::string k = item.substr(0, eq);
     const Key* found = nullptr;
     for (const auto& key : keys)
       if (k == key.name) found = &key;
@@ -109,6 +120,7 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
     if (!found || eq == std::string::npos || !end || *end != '\0' || !std::isfinite(v)) {
       std::string names;
       for (const auto& key : keys) names += std::string(names.empty() ? "" : ", ") + key.name;
+      for (const auto& f : flags) names += std::string(", ") + f.first + " (0 or 1)";
       throw InputError("--tune: '" + item + "' is not KEY=NUMBER with KEY one of " + names);
     }
     if (found->f) *found->f = static_cast<float>(v);
