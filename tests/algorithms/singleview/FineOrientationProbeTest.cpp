@@ -24,6 +24,7 @@
 #include <cstdio>
 
 using namespace hairdig;
+using test::mapError;
 
 namespace {
 
@@ -166,18 +167,6 @@ OrientationMap orientedSmoothing(const OrientationMap& m, const Photo& mask, dou
       o.confidence[i] = float(std::hypot(c, s) / wsum * m.confidence[i]);
     }
   return o;
-}
-
-double mapError(const OrientationMap& a, const OrientationMap& b, const Photo& maskA, const Photo& maskB) {
-  double e = 0;
-  std::size_t n = 0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x)
-      if (maskA.row(y)[x] && maskB.row(y)[x]) {
-        e += orientationAngleDifference(a.angle[a.index(x, y)], b.angle[b.index(x, y)]);
-        ++n;
-      }
-  return n ? e / double(n) * 180 / kPi : 90.0;
 }
 
 }  // namespace

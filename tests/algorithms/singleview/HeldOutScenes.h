@@ -9,6 +9,8 @@
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/PhotoRenderer.h"
+#include "model/OrientationMap.h"
+#include "model/Photo.h"
 #include "model/Progress.h"
 
 #include <cstdint>
@@ -68,6 +70,20 @@ inline HeldOutRender renderHeldOutScene(const HeldOutScene& sc, int size, Progre
   to.supersample = 1;
   r.truthRender = renderPhoto(r.truth, defaultHead(), to, progress);
   return r;
+}
+
+// Mean angle (deg) between two orientation maps over the pixels where both masks are set (90 when
+// none is).
+inline double mapError(const OrientationMap& a, const OrientationMap& b, const Photo& maskA, const Photo& maskB) {
+  double e = 0;
+  std::size_t n = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      if (maskA.row(y)[x] && maskB.row(y)[x]) {
+        e += orientationAngleDifference(a.angle[a.index(x, y)], b.angle[b.index(x, y)]);
+        ++n;
+      }
+  return n ? e / double(n) * 180.0 / 3.14159265358979323846 : 90.0;
 }
 
 }  // namespace hairdig::test

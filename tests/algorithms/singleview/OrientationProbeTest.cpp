@@ -40,6 +40,7 @@ using namespace hairdig;
 namespace {
 
 using test::heldOutViewScenes;
+using test::mapError;
 
 // The truth orientation averaged (doubled angle) over a (2r+1)^2 window of truth-mask pixels.
 OrientationMap smoothedTruth(const RenderedPhoto& t, int r) {
@@ -62,19 +63,6 @@ OrientationMap smoothedTruth(const RenderedPhoto& t, int r) {
       m.confidence[m.index(x, y)] = 1.f;
     }
   return m;
-}
-
-// Mean angle (deg) between two maps over the pixels where both masks are set.
-double mapError(const OrientationMap& a, const OrientationMap& b, const Photo& maskA, const Photo& maskB) {
-  double e = 0;
-  std::size_t n = 0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x)
-      if (maskA.row(y)[x] && maskB.row(y)[x]) {
-        e += orientationAngleDifference(a.angle[a.index(x, y)], b.angle[b.index(x, y)]);
-        ++n;
-      }
-  return n ? e / double(n) * 57.29578 : 90.0;
 }
 
 // HAIRDIG_OP_VARIANTS="name:key=value,key=value;name2:..." or a built-in list.
