@@ -117,6 +117,12 @@ void forHiddenRuns(const Hairstyle& h, const std::vector<char>& hidden,
   }
 }
 
+// The folder of the cached clouds (HAIRDIG_ORACLE_DIR, default /tmp/c4).
+std::string oracleDir() {
+  const char* env = std::getenv("HAIRDIG_ORACLE_DIR");
+  return env ? env : "/tmp/c4";
+}
+
 struct OracleData {
   Hairstyle truth, axis;
   std::vector<Vec3f> truthTan, axisTan;
@@ -127,8 +133,7 @@ struct OracleData {
 }  // namespace
 
 TEST(CurlyOracleProbe, DISABLED_HiddenInteriorBounds) {
-  const char* env = std::getenv("HAIRDIG_ORACLE_DIR");
-  const std::string dir = env ? env : "/tmp/c4";
+  const std::string dir = oracleDir();
   for (const std::uint64_t seed : {7u, 11u}) {
     const std::string visPath = dir + "/V_curly_0.3_s" + std::to_string(seed) + ".ply";
     if (!std::filesystem::exists(visPath)) GTEST_SKIP() << "no " << visPath;
@@ -254,8 +259,7 @@ TEST(CurlyOracleProbe, DISABLED_HiddenInteriorBounds) {
 // turning them about the point normal by beta (the outer half of a left-handed curl leans one way
 // off its axis, see StrandSynthesis / HelicalDetail). Prints mean / median angles per beta.
 TEST(CurlyOracleProbe, DISABLED_VisibleAxisCorrection) {
-  const char* env = std::getenv("HAIRDIG_ORACLE_DIR");
-  const std::string dir = env ? env : "/tmp/c4";
+  const std::string dir = oracleDir();
   for (const std::uint64_t seed : {7u, 11u}) {
     const std::string scanPath = dir + "/S_curly_0.3_s" + std::to_string(seed) + ".ply";
     if (!std::filesystem::exists(scanPath)) GTEST_SKIP() << "no " << scanPath;
@@ -330,8 +334,7 @@ TEST(CurlyOracleProbe, DISABLED_VisibleAxisCorrection) {
 // $HAIRDIG_ORACLE_DIR/V_curly_0.3_s<seed>.ply and the prediction $HAIRDIG_ORACLE_DIR/R_s<seed>.data
 // (HAIRDIG_PROBE_PRED overrides the prediction of the first seed; HAIRDIG_PROBE_SEEDS="7,11").
 TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
-  const char* env = std::getenv("HAIRDIG_ORACLE_DIR");
-  const std::string dir = env ? env : "/tmp/c4";
+  const std::string dir = oracleDir();
   const char* seedsEnv = std::getenv("HAIRDIG_PROBE_SEEDS");
   std::vector<std::uint64_t> seeds;
   {

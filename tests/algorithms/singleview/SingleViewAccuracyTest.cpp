@@ -17,6 +17,8 @@
 #include "io/ImageIO.h"
 #include "model/Error.h"
 
+#include "HeldOutScenes.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -146,26 +148,11 @@ void applyOptionOverrides(SingleViewOptions& o) {
 }
 
 // A held-out scene from one view (size x size): its truth, the photo rendered of it and the truth
-// render at supersample 1 (the reference every probe scores against).
-struct RenderedScene {
-  Hairstyle truth;
-  RenderedPhoto photo, truthRender;
-};
+// render at supersample 1 (the reference every probe scores against; HeldOutScenes.h).
+using RenderedScene = test::HeldOutRender;
 
 RenderedScene renderScene(const Scene& sc, const std::string& view, int size, Progress& np) {
-  RenderedScene scene;
-  HairstyleSynthOptions so;
-  so.preset = sc.preset;
-  so.seed = sc.seed;
-  scene.truth = synthesizeHairstyle(defaultHead(), so, np);
-  PhotoRenderOptions ro;
-  ro.camera = viewCamera(view, size, size);
-  scene.photo = renderPhoto(scene.truth, defaultHead(), ro, np);
-  PhotoRenderOptions to;
-  to.camera = scene.photo.camera;
-  to.supersample = 1;
-  scene.truthRender = renderPhoto(scene.truth, defaultHead(), to, np);
-  return scene;
+  return test::renderHeldOutScene({sc.preset, sc.seed, sc.strokes, view}, size, np);
 }
 
 }  // namespace
