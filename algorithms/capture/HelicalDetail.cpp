@@ -294,11 +294,24 @@ void recurlStrand(std::vector<Vec3f>& pts, std::span<const std::uint8_t> observe
     double cx = 0, cy = 0;
     const bool found = anchor(true, cx, cy) || anchor(false, cx, cy);
     const float theta0 = found ? float(std::atan2(cy, cx)) : randomPhase;
-    for (std::size_t j = a; j <= b; ++j) {
-      if (j == 0) continue;
+    auto helix = [&](std::size_t j, const Vec3f& axis) {
       const float th = theta0 + omega * sigma[j];
       const float ramp = smoothstep01(s[j] / o.rampMm);
-      pts[j] = A[j] + ramp * r * (std::cos(th) * N[j] + std::sin(th) * B[j]);
+      return Vec3f(axis + ramp * r * (std::cos(th) * N[j] + std::sin(th) * B[j]));
+    };
+    // Junction blend: the run's axis ends on the grown path (its window shrinks to nothing there),
+    // so the helix would start a radius away from the observed sample next to it; the offset
+    // between that sample and the helix continued to it fades out over half a turn (or the run).
+    const bool blendRoot = o.junctionFadeTurns > 0 && a > 0, blendTip = o.junctionFadeTurns > 0 && b + 1 < n;
+    const float fade = std::max(1e-3f, std::min(o.junctionFadeTurns * turn, (blendTip ? s[b + 1] : s[b]) - (blendRoot ? s[a - 1] : s[a])));
+    const Vec3f d0 = blendRoot ? Vec3f(pts[a - 1] - helix(a - 1, A[a])) : Vec3f::Zero();
+    const Vec3f d1 = blendTip ? Vec3f(pts[b + 1] - helix(b + 1, A[b])) : Vec3f::Zero();
+    for (std::size_t j = a; j <= b; ++j) {
+      if (j == 0) continue;
+      Vec3f q = helix(j, A[j]);
+      if (blendRoot) q += (1.f - smoothstep01((s[j] - s[a - 1]) / fade)) * d0;
+      if (blendTip) q += (1.f - smoothstep01((s[b + 1] - s[j]) / fade)) * d1;
+      pts[j] = q;
     }
   }
 }

@@ -15,7 +15,14 @@
 //     handedness, its phase continued from the adjacent observed run (the tip side first, so the
 //     hidden part towards the root continues the visible curl; samples half a turn to a turn from
 //     the junction), a random phase when the strand has no observed sample; the radius ramps in from
-//     the root (the root stays on the scalp).
+//     the root (the root stays on the scalp). Junction blend (junctionFadeTurns): a run's axis ends on
+//     the grown path (its window shrinks to nothing there), so the helix would start up to a radius
+//     from the observed sample next to it; the offset between that sample and the helix continued to
+//     it fades over a turn from each end (curly, 30 % outliers, s7 / s11: P .700 / .698 -> .720 /
+//     .725, visible recall .812 / .763 -> .803 / .752, F1 .623 / .586 -> .622 / .585; half a turn
+//     s7 .724 / .796 / .615, a quarter .723 / .792 / .614; where precision was lost, measured by
+//     DISABLED_PredictionAxisErrorByDepth: output points within 3 mm of the visible truth .786 ->
+//     .808 precise; hidden runs shorter than 15 mm between observed ones stay the least precise, .37).
 //  3. turnToWispAxes (used by StrandSynthesis for the flow field of the hidden parts): a scan sees
 //     the outer half of every turn, whose tangents lean off the wisp axis about the outward normal
 //     by atan(2 pi r / P |sin theta|), atan(4 r / P) on average, against the handedness; turned
@@ -34,8 +41,11 @@
 //     better interior axes. P / visible recall / F1 at (3 mm, 30 deg), 3000-strand truth, 0.5 mm noise:
 //       before  s7:  0 % .656/.647/.541   30 % .659/.798/.623   60 % .624/.780/.592
 //               s11: 0 % .639/.749/.618   30 % .615/.756/.588   60 % .632/.743/.614
-//       now     s7:  0 % .723/.659/.527   30 % .700/.812/.623   60 % .657/.798/.581
+//       then    s7:  0 % .723/.659/.527   30 % .700/.812/.623   60 % .657/.798/.581
 //               s11: 0 % .725/.692/.588   30 % .698/.763/.586   60 % .656/.771/.600
+//       now (with the junction blend of recurlStrand)
+//               s7:  0 % .747/.646/.523   30 % .720/.803/.622   60 % .675/.785/.575
+//               s11: 0 % .750/.686/.590   30 % .725/.752/.585   60 % .676/.757/.598
 //     Tried and dropped (s7, 30 %): the axis field propagated only outside the head (layered from the
 //     samples, then smoothed with the head cells excluded) .642/.733/.531; the axis field for all
 //     growth .518/.713/.530 (with observedMaxDeg 30 still .532/.740/.543); for the cover strands'
@@ -92,6 +102,8 @@ struct HelicalDetailOptions {
   int phaseSamples = 6;           // observed samples next to a run its phase is averaged from when the
                                   // run is shorter than a turn
   float rampMm = 30.f;            // the curl radius ramps in over this arc length from the root (mm)
+  float junctionFadeTurns = 1.f;   // an unobserved run's helix meets the observed samples at its ends, the offset fading
+                                  // over this many turns (0 = off; see recurlStrand)
   // StrandSynthesis (curly hair): flow-field cells with at most axisMaxDensity sample weight take the
   // field of the wisp axes estimated from the hair points (see StrandSynthesis step 6).
   // Curly s7 30 % outliers, precision / F1 at 3 mm: defaults 0.659 / 0.623 (off: 0.555 / 0.588);

@@ -383,8 +383,44 @@ TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
     const float arcEdges[kArcBins] = {0.f, 15.f, 30.f, 60.f, 120.f};
     long arcN[kArcBins] = {}, arcOk[kArcBins] = {};
     long errN[3] = {}, errOk[3] = {};
+    // Hidden runs (points > 3 mm from the visible truth) by kind: prefix (root side, before the
+    // first non-hidden point), suffix (after the last), bridges by arc length (< 15, 15-40, > 40 mm).
+    constexpr int kRunKinds = 5;
+    const char* runName[kRunKinds] = {"prefix", "bridge < 15 mm", "bridge 15-40 mm", "bridge > 40 mm", "suffix"};
+    long runN[kRunKinds] = {}, runOk[kRunKinds] = {}, runCount[kRunKinds] = {};
     for (std::size_t s = 0; s < pred.strandCount(); ++s) {
       const std::size_t b = pred.strandBegin(s), e = pred.strandEnd(s), m = e - b;
+      {
+        std::vector<char> hid(m), okp(m);
+        for (std::size_t k = 0; k < m; ++k) {
+          const Vec3f& p = pred.points()[b + k];
+          float dv = 0;
+          visTree.nearest(p, &dv);
+          hid[k] = dv > kHiddenMm;
+          bool good = false;
+          truthTree.visitRadius(p, 3.f, [&](int j, float d2) {
+            if (d2 <= 9.f && std::abs(truthTan[std::size_t(j)].dot(predTan[b + k])) > c30) good = true;
+            return good ? -1.f : 9.f;
+          });
+          okp[k] = good;
+        }
+        for (std::size_t k = 0; k < m;) {
+          if (!hid[k]) {
+            ++k;
+            continue;
+          }
+          std::size_t j = k;
+          float len = 0;
+          while (j < m && hid[j]) {
+            if (j > k) len += (pred.points()[b + j] - pred.points()[b + j - 1]).norm();
+            ++j;
+          }
+          const int kind = k == 0 ? 0 : j == m ? 4 : len < 15.f ? 1 : len < 40.f ? 2 : 3;
+          ++runCount[kind];
+          for (std::size_t q = k; q < j; ++q) ++runN[kind], runOk[kind] += okp[q];
+          k = j;
+        }
+      }
       std::vector<float> arc(m, 0.f);
       for (std::size_t i = b + 1; i < e; ++i) arc[i - b] = arc[i - b - 1] + (pred.points()[i] - pred.points()[i - 1]).norm();
       // Moving-average centre over +-25 mm of arc (about one turn of the output curl).
@@ -459,6 +495,9 @@ TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
     for (int k = 0; k < 3; ++k)
       std::printf("  hidden, axis error %s deg: share of all %.3f P %.3f\n", errName[k],
                   double(errN[k]) / double(std::max(1L, total)), double(errOk[k]) / double(std::max(1L, errN[k])));
+    for (int k = 0; k < kRunKinds; ++k)
+      std::printf("  hidden run %-16s: %ld runs, share of all %.3f P %.3f\n", runName[k], runCount[k],
+                  double(runN[k]) / double(std::max(1L, total)), double(runOk[k]) / double(std::max(1L, runN[k])));
     for (int k = 0; k < kArcBins; ++k)
       std::printf("  hidden, arc from root %4.0f-%-4s mm: share of all %.3f P %.3f\n", double(arcEdges[k]),
                   k + 1 < kArcBins ? std::to_string(int(arcEdges[k + 1])).c_str() : "inf",

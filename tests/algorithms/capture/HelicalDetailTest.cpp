@@ -122,6 +122,56 @@ TEST(HelicalDetail, HiddenRootPartContinuesTheObservedCurlInPhase) {
   EXPECT_EQ(same, before);
 }
 
+// A hidden bridge between two observed curls, grown as the chord from one observed sample to the
+// next (a grown path leaves the data where the data ends). The run's axis is its own moving
+// average, which ends on those samples, so the helix about it starts up to a radius away from them;
+// the junction blend (junctionFadeTurns) fades that offset in, and the strand stays continuous.
+TEST(HelicalDetail, HiddenBridgeMeetsTheObservedCurlsAtBothEnds) {
+  const Vec3f c(0, 0, 0), a = Vec3f(0.1f, -1.f, 0.2f).normalized();
+  const float r = 6.f, P = 25.f;
+  const std::vector<Vec3f> truth = helix(c, a, r, P, 1, 0.4f, 0, 150, 1.f);
+  std::vector<Vec3f> grown = truth;
+  std::vector<std::uint8_t> observed(grown.size(), 1);
+  const std::size_t lo = 40, hi = 90;  // hidden samples [lo, hi)
+  for (std::size_t i = lo; i < hi; ++i) {
+    const float t = float(i - lo + 1) / float(hi - lo + 1);
+    grown[i] = (1 - t) * truth[lo - 1] + t * truth[hi];
+    observed[i] = 0;
+  }
+  HelixShape shape;
+  shape.curly = true;
+  shape.radiusMm = r;
+  shape.periodMm = P;
+  shape.handedness = 1;
+  const auto largestStep = [&](const std::vector<Vec3f>& p) {
+    float m = 0;
+    for (std::size_t i = lo - 2; i < hi + 2; ++i) m = std::max(m, (p[i + 1] - p[i]).norm());
+    return m;
+  };
+  const float truthStep = largestStep(truth);  // 1.8 mm
+  HelicalDetailOptions o;
+  o.rampMm = 1e-3f;
+  std::vector<Vec3f> blended = grown, jumped = grown;
+  recurlStrand(blended, observed, shape, o, 0.f);
+  o.junctionFadeTurns = 0;
+  recurlStrand(jumped, observed, shape, o, 0.f);
+  // Measured: the helix's own largest step 1.8 mm; without the blend 5.9 mm, with it 2.6 mm; mean
+  // error over the bridge 5.9 -> 3.2 mm.
+  EXPECT_GT(largestStep(jumped), truthStep + 0.5f * r);  // without the blend: a jump at a junction
+  EXPECT_LT(largestStep(blended), truthStep + 1.5f);
+  for (std::size_t i = 0; i < grown.size(); ++i) {
+    if (observed[i]) {
+      EXPECT_EQ(blended[i], truth[i]);  // observed samples kept
+    }
+  }
+  double errBlended = 0, errJumped = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    errBlended += (blended[i] - truth[i]).norm();
+    errJumped += (jumped[i] - truth[i]).norm();
+  }
+  EXPECT_LT(errBlended, errJumped);
+}
+
 // A scan sees the outer half of each curl: those tangents lean atan(4 r / P) on average (47 degrees
 // for r = 7 mm, P = 26 mm) off the wisp axis, about the outward normal, against the handedness.
 // turnToWispAxes turns them back: the mean direction of a helix's outer half is then its axis.
