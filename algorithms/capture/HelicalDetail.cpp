@@ -184,6 +184,20 @@ std::vector<std::uint8_t> CoverObservation::observed(std::span<const Vec3f> pts,
   return obs;
 }
 
+void CoverObservation::pullTowardsCovers(std::vector<Vec3f>& pts, std::span<const std::uint8_t> observed,
+                                         float weight) const {
+  if (!tree_ || weight <= 0.f || observed.size() != pts.size()) return;
+  std::vector<Vec3f> out = pts;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (!observed[i]) continue;
+    float d = 0;
+    const int j = tree_->nearest(pts[i], &d);
+    if (j < 0) continue;
+    out[i] = pts[i] + weight * (tree_->point(j) - pts[i]);
+  }
+  pts = std::move(out);
+}
+
 std::size_t observedEnd(std::span<const std::uint8_t> observed) {
   for (std::size_t i = observed.size(); i-- > 0;)
     if (observed[i]) return i + 1;

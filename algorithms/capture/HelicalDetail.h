@@ -43,9 +43,14 @@
 //               s11: 0 % .639/.749/.618   30 % .615/.756/.588   60 % .632/.743/.614
 //       then    s7:  0 % .723/.659/.527   30 % .700/.812/.623   60 % .657/.798/.581
 //               s11: 0 % .725/.692/.588   30 % .698/.763/.586   60 % .656/.771/.600
-//       now (with the junction blend of recurlStrand)
+//       junction blend of recurlStrand
 //               s7:  0 % .747/.646/.523   30 % .720/.803/.622   60 % .675/.785/.575
 //               s11: 0 % .750/.686/.590   30 % .725/.752/.585   60 % .676/.757/.598
+//       now (observed samples pulled halfway towards the covers, coverPull 0.5)
+//               s7:  0 % .760/.652/.527   30 % .726/.811/.625   60 % .676/.794/.577
+//               s11: 0 % .760/.691/.594   30 % .732/.760/.590   60 % .676/.767/.602
+//     (coverPull on s7 30 %: 0 / 0.5 / 0.7 / 1 -> P .720 / .726 / .723 / .713, visible recall .803 /
+//     .811 / .814 / .821, F1 .622 / .625 / .624 / .622.)
 //     Tried and dropped (s7, 30 %): the axis field propagated only outside the head (layered from the
 //     samples, then smoothed with the head cells excluded) .642/.733/.531; the axis field for all
 //     growth .518/.713/.530 (with observedMaxDeg 30 still .532/.740/.543); for the cover strands'
@@ -101,6 +106,8 @@ struct HelicalDetailOptions {
                                   // F1 .638 / .629 / .623 / .609 (fewer hidden points, less total recall)
   int phaseSamples = 6;           // observed samples next to a run its phase is averaged from when the
                                   // run is shorter than a turn
+  float coverPull = 0.5f;         // StrandSynthesis: observed samples move this fraction of the way to their
+                                  // nearest cover sample before the re-curl (CoverObservation::pullTowardsCovers)
   float rampMm = 30.f;            // the curl radius ramps in over this arc length from the root (mm)
   float junctionFadeTurns = 1.f;   // an unobserved run's helix meets the observed samples at its ends, the offset fading
                                   // over this many turns (0 = off; see recurlStrand)
@@ -144,6 +151,11 @@ class CoverObservation {
   explicit CoverObservation(const Hairstyle& covers);
   std::vector<std::uint8_t> observed(std::span<const Vec3f> pts, const HelicalDetailOptions& options) const;
   bool empty() const { return tangents_.empty(); }
+  // Moves every observed sample but the root the fraction `weight` of the way to its nearest cover
+  // sample (0 = no change). An observed sample may lie observedMm off a cover and observedMaxDeg
+  // off its direction, while the covers are the most precise hair there is (0.88 at 3 mm, 30 deg
+  // on the curly scans); halfway keeps the strands apart.
+  void pullTowardsCovers(std::vector<Vec3f>& pts, std::span<const std::uint8_t> observed, float weight) const;
 
  private:
   std::vector<Vec3f> tangents_;

@@ -716,7 +716,8 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     for (auto& j : joined) kept.push_back(std::move(j));
   }
   // Curls continued into the unobserved parts (HelicalDetail): observed = near and along a cover
-  // sample; the unobserved tips are cut (trimUnobservedTips).
+  // sample; the unobserved tips are cut (trimUnobservedTips); the observed samples are pulled
+  // towards the covers (coverPull), the rest re-curled.
   std::vector<std::vector<Vec3f>> out(kept.size());
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t s) {
     std::vector<Vec3f>& pts = kept[s];
@@ -730,6 +731,7 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
         }
       }
       Rng rng = itemRng(o.seed ^ 0x4E11C0ull, s);
+      observation->pullTowardsCovers(pts, observed, o.helical.coverPull);
       recurlStrand(pts, observed, res.helix, o.helical, uniform(rng, 0.f, 6.2831853f));
     }
     for (std::size_t i = 1; i < pts.size(); ++i) {

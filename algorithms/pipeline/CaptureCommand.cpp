@@ -91,6 +91,7 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
       {"synthesis.helical.observedMm", &o.synthesis.helical.observedMm, nullptr},
       {"synthesis.helical.rampMm", &o.synthesis.helical.rampMm, nullptr},
       {"synthesis.helical.junctionFadeTurns", &o.synthesis.helical.junctionFadeTurns, nullptr},
+      {"synthesis.helical.coverPull", &o.synthesis.helical.coverPull, nullptr},
       {"synthesis.helical.minFittedShare", &o.synthesis.helical.minFittedShare, nullptr},
       {"synthesis.helical.axisVoxelMm", &o.synthesis.helical.axisVoxelMm, nullptr},
       {"synthesis.helical.axisTurnDeg", &o.synthesis.helical.axisTurnDeg, nullptr},

@@ -260,3 +260,35 @@ TEST(HelicalDetail, CoverObservationNeedsThePathToRunAlongTheCover) {
   std::vector<std::uint8_t> mixed{0, 1, 1, 0, 1, 0, 0};
   EXPECT_EQ(observedEnd(mixed), 5u);
 }
+
+// pullTowardsCovers: observed samples move the given fraction of the way to the nearest cover
+// sample; the root and the unobserved samples stay.
+TEST(HelicalDetail, ObservedSamplesArePulledHalfwayTowardsTheCovers) {
+  Hairstyle cover;
+  const std::vector<Vec3f> curl = helix(Vec3f::Zero(), -Vec3f::UnitY(), 7.f, 26.f, 1, 0.f, 0.f, 52.f, 0.25f);
+  cover.addStrand(curl);
+  const CoverObservation obs(cover);
+  HelicalDetailOptions o;
+  std::vector<Vec3f> along;
+  for (const auto& p : curl) along.push_back(p + 2.f * Vec3f(p.x(), 0.f, p.z()).normalized());  // 2 mm outside
+  std::vector<std::uint8_t> observed = obs.observed(along, o);
+  ASSERT_EQ(std::count(observed.begin(), observed.end(), std::uint8_t(1)), std::ptrdiff_t(observed.size()));
+  for (std::size_t i = 150; i < 170; ++i) observed[i] = 0;  // an unobserved run
+  std::vector<Vec3f> pulled = along;
+  obs.pullTowardsCovers(pulled, observed, 0.5f);
+  EXPECT_EQ(pulled[0], along[0]);
+  double meanOffset = 0;
+  int n = 0;
+  for (std::size_t i = 1; i < along.size(); ++i) {
+    if (!observed[i]) {
+      EXPECT_EQ(pulled[i], along[i]);
+      continue;
+    }
+    meanOffset += (pulled[i] - curl[i]).norm();
+    ++n;
+  }
+  EXPECT_NEAR(meanOffset / n, 1.0, 0.1);  // was 2 mm
+  std::vector<Vec3f> same = along;
+  obs.pullTowardsCovers(same, observed, 0.f);
+  EXPECT_EQ(same, along);
+}
