@@ -102,6 +102,13 @@ struct SingleViewOptions {
   // 15.9 deg, back 18.5 -> 17.6 / 18.1 -> 17.3 deg per pixel, every scene's error lower or equal,
   // F1 within -.0005 (straight-long back 502 .9248 -> .9243 against a baseline of .9209, 602
   // .9721 -> .9716 against .9685) or higher, IoU -.006 at most (wavy front 501 .867 -> .861).
+  // Tried and left (wavy, seed 601 = HAIRDIG_SV_SEED=100, right / back, per pixel 15.7 / 17.0, IoU
+  // .935 / .967): the alignment repeated, the front strands found again before each pass: 2 passes
+  // 15.4 / 16.9 (IoU .933 / .962), 3 passes 15.4 / 16.9 (IoU .931 / .955; seed 501 16.5 / 17.3 ->
+  // 16.4 / 17.2, IoU -.008 / -.019); the front strands first resampled to <= 3 px per segment 15.9
+  // / 17.0 (F1 -.004), with 2 passes 15.4 / 16.7, with 3 passes and alpha1 60 14.9 / 16.5 but F1
+  // right .914 below the baseline's .916. None reaches 15 on the back view, where the fine map
+  // itself is 16.1 off the truth.
   bool alignFront = true;
   int frontMinPixels = 4;
   StrandDeformationOptions frontAlignment{.alpha1 = 30};
