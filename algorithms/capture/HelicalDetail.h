@@ -56,7 +56,15 @@
 //     growth .518/.713/.530 (with observedMaxDeg 30 still .532/.740/.543); for the cover strands'
 //     extensions only .609/.755/.594; scalp-grown strands re-curled in full (random phase)
 //     .623/.827/.622; no tip extensions at all (coverExtendTips off) .672/.770/.611; minObservedShare
-//     0.5 (with trimmed tips, near-only observation) .691/.788/.602.
+//     0.5 (with trimmed tips, near-only observation) .691/.788/.602. Before the junction blend:
+//     radiusScale 0.6 / 0.8 / 1.25 .714/.789/.581, .708/.802/.607, .686/.823/.632. With it (then
+//     .720/.803/.622): the hidden runs' axes moved towards the head centre by 3 / 6 / -3 mm .705 /
+//     .684 / .711 precise; the short gaps (< P / 4, kept as grown) as Hermite curves between their
+//     observed ends .720/.803/.622, no gap rule .717/.804/.621. With coverPull too (.726/.811/.625):
+//     each observed run pulled onto one cover's polyline (its samples' majority) at 0.5 / 1
+//     .727/.810/.626, .722/.818/.625; unobserved samples kept within 1 / 3 mm outside the nearest
+//     cover sample (radially) no change; observedMm 3.5 / 2 .723/.805/.624, .725/.815/.623;
+//     observedMaxDeg 40 .725/.810/.624; minObservedShare 0.5 .734/.808/.613.
 // Limits: the period is the covers' (35-37 mm on a 26 mm truth: the scan sees short pieces of each
 // curl and a cover joins several across the hidden half-turns, see CoverStrandGrower); with the
 // axis field the truth's period still does not raise precision (periodScale 0.75, curly s7 30 %
