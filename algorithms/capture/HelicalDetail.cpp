@@ -315,9 +315,11 @@ void recurlStrand(std::vector<Vec3f>& pts, std::span<const std::uint8_t> observe
     };
     // Junction blend: the run's axis ends on the grown path (its window shrinks to nothing there),
     // so the helix would start a radius away from the observed sample next to it; the offset
-    // between that sample and the helix continued to it fades out over half a turn (or the run).
+    // between that sample and the helix continued to it fades out over junctionFadeTurns turns
+    // (at most the run's length, so each end keeps its own offset).
     const bool blendRoot = o.junctionFadeTurns > 0 && a > 0, blendTip = o.junctionFadeTurns > 0 && b + 1 < n;
-    const float fade = std::max(1e-3f, std::min(o.junctionFadeTurns * turn, (blendTip ? s[b + 1] : s[b]) - (blendRoot ? s[a - 1] : s[a])));
+    const float runLength = (blendTip ? s[b + 1] : s[b]) - (blendRoot ? s[a - 1] : s[a]);
+    const float fade = std::max(1e-3f, std::min(o.junctionFadeTurns * turn, runLength));
     const Vec3f d0 = blendRoot ? Vec3f(pts[a - 1] - helix(a - 1, A[a])) : Vec3f::Zero();
     const Vec3f d1 = blendTip ? Vec3f(pts[b + 1] - helix(b + 1, A[b])) : Vec3f::Zero();
     for (std::size_t j = a; j <= b; ++j) {

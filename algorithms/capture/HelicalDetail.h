@@ -117,8 +117,8 @@ struct HelicalDetailOptions {
   float coverPull = 0.5f;         // StrandSynthesis: observed samples move this fraction of the way to their
                                   // nearest cover sample before the re-curl (CoverObservation::pullTowardsCovers)
   float rampMm = 30.f;            // the curl radius ramps in over this arc length from the root (mm)
-  float junctionFadeTurns = 1.f;   // an unobserved run's helix meets the observed samples at its ends, the offset fading
-                                  // over this many turns (0 = off; see recurlStrand)
+  float junctionFadeTurns = 1.f;  // an unobserved run's helix meets the observed samples at its ends, the
+                                  // offset fading over this many turns (0 = off; see recurlStrand)
   // StrandSynthesis (curly hair): flow-field cells with at most axisMaxDensity sample weight take the
   // field of the wisp axes estimated from the hair points (see StrandSynthesis step 6).
   // Curly s7 30 % outliers, precision / F1 at 3 mm: defaults 0.659 / 0.623 (off: 0.555 / 0.588);
