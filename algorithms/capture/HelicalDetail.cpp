@@ -187,15 +187,11 @@ std::vector<std::uint8_t> CoverObservation::observed(std::span<const Vec3f> pts,
 void CoverObservation::pullTowardsCovers(std::vector<Vec3f>& pts, std::span<const std::uint8_t> observed,
                                          float weight) const {
   if (!tree_ || weight <= 0.f || observed.size() != pts.size()) return;
-  std::vector<Vec3f> out = pts;
-  for (std::size_t i = 1; i < pts.size(); ++i) {
+  for (std::size_t i = 1; i < pts.size(); ++i) {  // each sample moves by its own nearest cover sample only
     if (!observed[i]) continue;
-    float d = 0;
-    const int j = tree_->nearest(pts[i], &d);
-    if (j < 0) continue;
-    out[i] = pts[i] + weight * (tree_->point(j) - pts[i]);
+    const int j = tree_->nearest(pts[i]);
+    if (j >= 0) pts[i] += weight * (tree_->point(j) - pts[i]);
   }
-  pts = std::move(out);
 }
 
 std::size_t observedEnd(std::span<const std::uint8_t> observed) {
