@@ -662,6 +662,7 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     kept = anchored.rooted;
     res.coverAnchored = kept.size();
   }
+  const std::size_t rootedCovers = res.coverAnchored;
   // Curly hair: which strand samples the capture saw (HelicalDetail CoverObservation).
   std::unique_ptr<CoverObservation> observation;
   if (res.helix.curly) observation = std::make_unique<CoverObservation>(cover);
@@ -715,6 +716,8 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     res.coverAnchored += joined.size();
     for (auto& j : joined) kept.push_back(std::move(j));
   }
+  logDebug("synthesis: ", kept.size(), " strands: ", rootedCovers, " cover-anchored rooted, then ",
+           kept.size() - res.coverAnchored, " grown from the scalp, then ", res.coverAnchored - rootedCovers, " joined");
   // Curls continued into the unobserved parts (HelicalDetail): observed = near and along a cover
   // sample; the unobserved tips are cut (trimUnobservedTips); the observed samples are pulled
   // towards the covers (coverPull), the rest re-curled.

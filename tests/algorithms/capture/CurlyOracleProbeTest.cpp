@@ -16,6 +16,7 @@
 //   straight    the wisp axis itself (no curl),
 // and precision is measured over all points and over the output points that are hidden (the
 // same position rule as /tmp/hc/an).
+#include "algorithms/capture/HelicalDetail.h"
 #include "algorithms/common/KdTree.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/StrandMetrics.h"
@@ -34,6 +35,7 @@
 #include <filesystem>
 #include <functional>
 #include <random>
+#include <memory>
 #include <string>
 
 using namespace hairdig;
@@ -333,6 +335,17 @@ TEST(CurlyOracleProbe, DISABLED_VisibleAxisCorrection) {
 // strands) at the nearest axis point, and that point's distance. Reads
 // $HAIRDIG_ORACLE_DIR/V_curly_0.3_s<seed>.ply and the prediction $HAIRDIG_ORACLE_DIR/R_s<seed>.data
 // (HAIRDIG_PROBE_PRED overrides the prediction of the first seed; HAIRDIG_PROBE_SEEDS="7,11").
+// For the first seed also: the visible band by the output's local turn per sample; with
+// HAIRDIG_PROBE_COVERS (cover_strands.data of capture --inspect) the output split into observed /
+// unobserved (HelicalDetail CoverObservation, default options) x visible band / hidden, the
+// unobserved visible samples into cover holes (> 2.5 mm from a cover) and crossings, and the covers
+// by distance to the scan (HAIRDIG_PROBE_SCAN, default the visible truth); HAIRDIG_PROBE_GROUPS
+// ("a,b": strand index boundaries, e.g. from capture -v "synthesis: N strands: ...") per group.
+// Curly s7, 30 % outliers (session 12): visible observed .570 of all at P .884, visible unobserved
+// .149 at .502 (crossings .099 at .490, holes .051 at .526), hidden observed .044 at .333, hidden
+// unobserved .236 at .560; cover-anchored rooted / scalp-grown / joined strands P .715 / .762 /
+// .683 (observed shares .65 / .63 / .57); covers within 1 / 1-2 / 2-3 / 3-5 mm of the scan: share
+// .34 / .51 / .13 / .02 at P .93 / .89 / .72 / .51.
 TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
   const std::string dir = oracleDir();
   const char* seedsEnv = std::getenv("HAIRDIG_PROBE_SEEDS");
@@ -383,6 +396,58 @@ TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
     const float arcEdges[kArcBins] = {0.f, 15.f, 30.f, 60.f, 120.f};
     long arcN[kArcBins] = {}, arcOk[kArcBins] = {};
     long errN[3] = {}, errOk[3] = {};
+    long turnN[4] = {}, turnOk[4] = {}, badAng[4] = {};
+    // HAIRDIG_PROBE_COVERS (cover_strands.data of --inspect): near points split by observation.
+    std::unique_ptr<CoverObservation> observation;
+    if (const char* cv = std::getenv("HAIRDIG_PROBE_COVERS"); cv && si == 0)
+      observation = std::make_unique<CoverObservation>(loadHairstyle(cv));
+    std::unique_ptr<KdTree3> coverTree;
+    if (const char* cv = std::getenv("HAIRDIG_PROBE_COVERS"); cv && si == 0)
+      coverTree = std::make_unique<KdTree3>(loadHairstyle(cv).points(), 16);
+    long nuFar = 0, nuFarOk = 0, nuNear = 0, nuNearOk = 0;  // near-unobserved: cover > 2.5 mm / within
+    long obsN[2][2] = {}, obsOk[2][2] = {};  // [near][observed]
+    // HAIRDIG_PROBE_GROUPS="a,b,..": strand index boundaries; per group share, P, observed share.
+    std::vector<std::size_t> groupEdges{0};
+    if (const char* ge = std::getenv("HAIRDIG_PROBE_GROUPS"); ge && si == 0)
+      for (std::string g = ge; !g.empty();) {
+        const std::size_t q = g.find(',');
+        groupEdges.push_back(std::stoull(g.substr(0, q)));
+        g = q == std::string::npos ? "" : g.substr(q + 1);
+      }
+    groupEdges.push_back(pred.strandCount());
+    std::vector<long> grN(groupEdges.size(), 0), grOk(groupEdges.size(), 0), grObs(groupEdges.size(), 0),
+        grObsOk(groupEdges.size(), 0), grNear(groupEdges.size(), 0);
+    if (const char* cv = std::getenv("HAIRDIG_PROBE_COVERS"); cv && si == 0) {
+      // Cover samples by distance to the scan (HAIRDIG_PROBE_SCAN): share beyond 3 mm of the visible truth, precision.
+      const Hairstyle covers = loadHairstyle(cv);
+      const std::vector<Vec3f> coverTan = tangentsOf(covers);
+      const char* sc = std::getenv("HAIRDIG_PROBE_SCAN");
+      const PointCloud scan = sc ? readPointCloudPly(sc) : vis;
+      const KdTree3 scanTree(scan.positions, 16);
+      long cn[5] = {}, cfar[5] = {}, cok[5] = {};
+      const float sEdges[5] = {0.f, 1.f, 2.f, 3.f, 5.f};
+      for (std::size_t i = 0; i < covers.pointCount(); ++i) {
+        const Vec3f& p = covers.points()[i];
+        float ds = 0, dv = 0;
+        scanTree.nearest(p, &ds);
+        visTree.nearest(p, &dv);
+        int sb = 0;
+        while (sb + 1 < 5 && ds > sEdges[sb + 1]) ++sb;
+        bool good = false;
+        truthTree.visitRadius(p, 3.f, [&](int j, float d2) {
+          if (d2 <= 9.f && std::abs(truthTan[std::size_t(j)].dot(coverTan[i])) > c30) good = true;
+          return good ? -1.f : 9.f;
+        });
+        ++cn[sb];
+        cfar[sb] += dv > 3.f;
+        cok[sb] += good;
+      }
+      for (int k = 0; k < 5; ++k)
+        std::printf("  covers, scan distance %.0f-%s mm: share %.3f, beyond 3 mm of visible truth %.3f, P %.3f\n",
+                    double(sEdges[k]), k + 1 < 5 ? std::to_string(int(sEdges[k + 1])).c_str() : "inf",
+                    double(cn[k]) / double(std::max<std::size_t>(1, covers.pointCount())),
+                    double(cfar[k]) / double(std::max(1L, cn[k])), double(cok[k]) / double(std::max(1L, cn[k])));
+    }
     // Hidden runs (points > 3 mm from the visible truth) by kind: prefix (root side, before the
     // first non-hidden point), suffix (after the last), bridges by arc length (< 15, 15-40, > 40 mm).
     constexpr int kRunKinds = 5;
@@ -390,6 +455,11 @@ TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
     long runN[kRunKinds] = {}, runOk[kRunKinds] = {}, runCount[kRunKinds] = {};
     for (std::size_t s = 0; s < pred.strandCount(); ++s) {
       const std::size_t b = pred.strandBegin(s), e = pred.strandEnd(s), m = e - b;
+      std::vector<std::uint8_t> observedFlags;
+      if (observation) {
+        const std::vector<Vec3f> pts(pred.points().begin() + std::ptrdiff_t(b), pred.points().begin() + std::ptrdiff_t(e));
+        observedFlags = observation->observed(pts, HelicalDetailOptions{});
+      }
       {
         std::vector<char> hid(m), okp(m);
         for (std::size_t k = 0; k < m; ++k) {
@@ -450,6 +520,42 @@ TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
         });
         ++n[bin];
         ok[bin] += good;
+        {
+          std::size_t gi = 0;
+          while (gi + 2 < groupEdges.size() && s >= groupEdges[gi + 1]) ++gi;
+          ++grN[gi];
+          grOk[gi] += good;
+          grNear[gi] += bin == 0;
+          if (!observedFlags.empty() && observedFlags[k]) ++grObs[gi], grObsOk[gi] += good;
+        }
+        if (!observedFlags.empty()) {
+          if (bin == 0 && !observedFlags[k] && coverTree) {
+            float dc = 0;
+            coverTree->nearest(p, &dc);
+            if (dc > 2.5f) ++nuFar, nuFarOk += good;
+            else ++nuNear, nuNearOk += good;
+          }
+          ++obsN[bin == 0][observedFlags[k] != 0];
+          obsOk[bin == 0][observedFlags[k] != 0] += good;
+        }
+        if (bin == 0) {
+          // Band 0 (near the visible truth): the output's local turn and the best truth angle within 3 mm.
+          float turn = 0;
+          if (k > 0 && k + 1 < m) {
+            const Vec3f a = (p - pred.points()[i - 1]).normalized(), c = (pred.points()[i + 1] - p).normalized();
+            turn = std::acos(std::clamp(a.dot(c), -1.f, 1.f)) * 180.f / kPi;
+          }
+          const int tb = turn < 10.f ? 0 : turn < 20.f ? 1 : turn < 40.f ? 2 : 3;
+          ++turnN[tb];
+          turnOk[tb] += good;
+          float bestCos = 0;
+          truthTree.visitRadius(p, 3.f, [&](int j, float d2) {
+            if (d2 <= 9.f) bestCos = std::max(bestCos, std::abs(truthTan[std::size_t(j)].dot(predTan[i])));
+            return 9.f;
+          });
+          const float best = std::acos(std::min(1.f, bestCos)) * 180.f / kPi;
+          if (!good) ++badAng[best < 40.f ? 0 : best < 50.f ? 1 : best < 70.f ? 2 : 3];
+        }
         if (bin > 0) {
           int ab = 0;
           while (ab + 1 < kArcBins && arc[k] > arcEdges[ab + 1]) ++ab;
@@ -492,6 +598,29 @@ TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
                   axErr[k] / double(std::max(1L, axN[k])), double(axGood[k]) / double(std::max(1L, axN[k])),
                   axDist[k] / double(std::max(1L, axN[k])), double(outside[k]) / double(std::max(1L, n[k])));
     const char* errName[3] = {"< 15", "15-30", "> 30"};
+    if (observation)
+      for (int a = 1; a >= 0; --a)
+        for (int o2 = 1; o2 >= 0; --o2)
+          std::printf("  %s, %s: share of all %.3f P %.3f\n", a ? "near" : "hidden", o2 ? "observed" : "unobserved",
+                      double(obsN[a][o2]) / double(std::max(1L, total)), double(obsOk[a][o2]) / double(std::max(1L, obsN[a][o2])));
+    if (groupEdges.size() > 2)
+      for (std::size_t gi = 0; gi + 1 < groupEdges.size(); ++gi)
+        std::printf("  strands %zu-%zu: share of all %.3f P %.3f near %.3f observed %.3f (P %.3f), unobserved P %.3f\n",
+                    groupEdges[gi], groupEdges[gi + 1], double(grN[gi]) / double(std::max(1L, total)),
+                    double(grOk[gi]) / double(std::max(1L, grN[gi])), double(grNear[gi]) / double(std::max(1L, grN[gi])),
+                    double(grObs[gi]) / double(std::max(1L, grN[gi])), double(grObsOk[gi]) / double(std::max(1L, grObs[gi])),
+                    double(grOk[gi] - grObsOk[gi]) / double(std::max(1L, grN[gi] - grObs[gi])));
+    if (coverTree)
+      std::printf("  near, unobserved: cover farther than 2.5 mm share of all %.3f P %.3f, within (crossing) %.3f P %.3f\n",
+                  double(nuFar) / double(std::max(1L, total)), double(nuFarOk) / double(std::max(1L, nuFar)),
+                  double(nuNear) / double(std::max(1L, total)), double(nuNearOk) / double(std::max(1L, nuNear)));
+    const char* turnName[4] = {"< 10", "10-20", "20-40", "> 40"};
+    for (int k = 0; k < 4; ++k)
+      std::printf("  near, local turn %s deg: share of near %.3f P %.3f\n", turnName[k],
+                  double(turnN[k]) / double(std::max(1L, n[0])), double(turnOk[k]) / double(std::max(1L, turnN[k])));
+    std::printf("  near, imprecise: best truth angle within 3 mm 30-40 %.3f, 40-50 %.3f, 50-70 %.3f, > 70 %.3f\n",
+                double(badAng[0]) / double(std::max(1L, n[0] - ok[0])), double(badAng[1]) / double(std::max(1L, n[0] - ok[0])),
+                double(badAng[2]) / double(std::max(1L, n[0] - ok[0])), double(badAng[3]) / double(std::max(1L, n[0] - ok[0])));
     for (int k = 0; k < 3; ++k)
       std::printf("  hidden, axis error %s deg: share of all %.3f P %.3f\n", errName[k],
                   double(errN[k]) / double(std::max(1L, total)), double(errOk[k]) / double(std::max(1L, errN[k])));

@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -85,6 +86,50 @@ void dumpOverlay(const std::string& file, const Photo& truthMask, const Hairstyl
           px[2] = 255;
         }
     }
+  writePhoto(file, out);
+}
+
+// Per-pixel orientation error of `result` against the truth render (grey = error / 45 deg, clipped; red
+// where only one covers the pixel) and the mean error by image row band (top / middle / bottom third
+// of the truth mask's rows) and by distance to the truth silhouette (<= 4 px, farther).
+void dumpOrientationError(const std::string& file, const RenderedPhoto& truth, const Hairstyle& result,
+                          const Camera& camera) {
+  NullProgress np;
+  PhotoRenderOptions ro;
+  ro.camera = camera;
+  ro.supersample = 1;
+  const RenderedPhoto r = renderPhoto(result, defaultHead(), ro, np);
+  Photo out = Photo::blank(camera.width, camera.height, 3, 0);
+  int y0 = camera.height, y1 = 0;
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x)
+      if (truth.hairMask.row(y)[x]) y0 = std::min(y0, y), y1 = std::max(y1, y);
+  double band[3] = {}, edge[2] = {};
+  long bandN[3] = {}, edgeN[2] = {};
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      const bool a = truth.hairMask.row(y)[x] != 0, b = r.hairMask.row(y)[x] != 0;
+      std::uint8_t* px = out.row(y) + 3 * x;
+      if (a != b) px[0] = 160;
+      if (!(a && b)) continue;
+      const std::size_t i = truth.orientation.index(x, y);
+      const double e = orientationAngleDifference(truth.orientation.angle[i], r.orientation.angle[i]) * 180.0 / 3.14159265;
+      px[0] = px[1] = px[2] = std::uint8_t(std::min(255.0, e / 45.0 * 255.0));
+      const int bi = std::clamp(3 * (y - y0) / std::max(1, y1 - y0 + 1), 0, 2);
+      band[bi] += e, ++bandN[bi];
+      bool nearEdge = false;
+      for (int dy = -4; dy <= 4 && !nearEdge; ++dy)
+        for (int dx = -4; dx <= 4 && !nearEdge; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          nearEdge = xx < 0 || yy < 0 || xx >= camera.width || yy >= camera.height || !truth.hairMask.row(yy)[xx];
+        }
+      edge[nearEdge] += e, ++edgeN[nearEdge];
+    }
+  std::printf("    orientation error by band: top %.1f (%ld px) middle %.1f (%ld) bottom %.1f (%ld); interior %.1f (%ld) "
+              "edge %.1f (%ld)\n",
+              band[0] / std::max(1L, bandN[0]), bandN[0], band[1] / std::max(1L, bandN[1]), bandN[1],
+              band[2] / std::max(1L, bandN[2]), bandN[2], edge[0] / std::max(1L, edgeN[0]), edgeN[0],
+              edge[1] / std::max(1L, edgeN[1]), edgeN[1]);
   writePhoto(file, out);
 }
 
@@ -157,8 +202,11 @@ RenderedScene renderScene(const Scene& sc, const std::string& view, int size, Pr
 
 }  // namespace
 
-// Environment: HAIRDIG_SV_DUMP=DIR writes per scene the truth/result silhouette overlays of the
-// combined, cut and final hairstyles and prints the retrieved examples.
+// Environment: HAIRDIG_SV_DUMP=DIR writes per scene the photo, the truth/result silhouette overlays
+// of the combined, cut and final hairstyles and the final per-pixel orientation error image (with its
+// means by band), and prints the retrieved examples. Wavy seed 601 (session 12): the error is spread
+// evenly as a fine crosshatch (right: top / middle / bottom third 17.1 / 15.0 / 15.1 deg; back 16.9 /
+// 18.2 / 16.1; within 4 px of the silhouette 11.7 / 12.7), no region to fix.
 TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
@@ -213,6 +261,8 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
         dumpOverlay(stem + "cut.png", truthRender.hairMask, r.cut, photo.camera);
         dumpOverlay(stem + "final.png", truthRender.hairMask, r.strands, photo.camera, in.strokes);
         dumpOverlay(stem + "baseline.png", truthRender.hairMask, base, photo.camera);
+        dumpOrientationError(stem + "final-orientation-error.png", truthRender, r.strands, photo.camera);
+        writePhoto(stem + "photo.png", photo.image);
         for (std::size_t k = 0; k < r.matches.size(); ++k)
           std::printf("    stroke %zu: %-28s mean %.2f px, %zu cells\n", k,
                       (db.examples[std::size_t(r.matches[k].example)].name +
