@@ -64,7 +64,11 @@
 //     each observed run pulled onto one cover's polyline (its samples' majority) at 0.5 / 1
 //     .727/.810/.626, .722/.818/.625; unobserved samples kept within 1 / 3 mm outside the nearest
 //     cover sample (radially) no change; observedMm 3.5 / 2 .723/.805/.624, .725/.815/.623;
-//     observedMaxDeg 40 .725/.810/.624; minObservedShare 0.5 .734/.808/.613.
+//     observedMaxDeg 40 .725/.810/.624; minObservedShare 0.5 .734/.808/.613. Session 12: joined
+//     cover-anchored strands (the least precise group, .683) kept only with an observed share >= 0.4 /
+//     0.55 / 0.7 .731/.802/.615, .744/.767/.590, .752/.700/.559; short unobserved gaps (< 0.25 / 0.6 /
+//     1.5 periods) moved with their ends' pull .728/.810/.625, .728/.809/.625, .729/.809/.625 (with
+//     coverPull 1 .721/.819/.623, 0.75 .727/.813/.624).
 // Limits: the period is the covers' (35-37 mm on a 26 mm truth: the scan sees short pieces of each
 // curl and a cover joins several across the hidden half-turns, see CoverStrandGrower); with the
 // axis field the truth's period still does not raise precision (periodScale 0.75, curly s7 30 %
