@@ -666,10 +666,11 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   // Curly hair: which strand samples the capture saw (HelicalDetail CoverObservation).
   std::unique_ptr<CoverObservation> observation;
   if (res.helix.curly) observation = std::make_unique<CoverObservation>(cover);
-  auto observedShare = [&](const std::vector<Vec3f>& pts) {
-    const std::vector<std::uint8_t> obs = observation->observed(pts, o.helical);
+  auto observedShare = [](const std::vector<std::uint8_t>& obs) {
     return double(std::count(obs.begin(), obs.end(), std::uint8_t(1))) / double(std::max<std::size_t>(1, obs.size()));
   };
+  // The observation flags of kept[s] when the selection computed them (scalp-grown strands), else empty.
+  std::vector<std::vector<std::uint8_t>> keptObserved(kept.size());
   const bool selectObserved = observation && !observation->empty() && o.helical.minObservedShare > 0.f;
   std::size_t want = o.strandCount - kept.size();
   for (int round = 0; round < 4 && kept.size() < o.strandCount && want > 0; ++round) {
@@ -687,18 +688,23 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     std::vector<std::size_t> from;
     const Hairstyle grown = growStrands(gi, seeds, go, quiet, &from);
     std::vector<std::vector<Vec3f>> candidates(grown.strandCount());
+    std::vector<std::vector<std::uint8_t>> candidateObserved(grown.strandCount());
     std::vector<std::uint8_t> accept(grown.strandCount(), 1);
     tbb::parallel_for(std::size_t(0), grown.strandCount(), [&](std::size_t s) {
       std::vector<Vec3f> pts{roots[from[s]].position};
       const auto st = grown.strand(s);
       pts.insert(pts.end(), st.begin(), st.end());
-      if (selectObserved) accept[s] = observedShare(pts) >= double(o.helical.minObservedShare);
+      if (selectObserved) {
+        candidateObserved[s] = observation->observed(pts, o.helical);
+        accept[s] = observedShare(candidateObserved[s]) >= double(o.helical.minObservedShare);
+      }
       candidates[s] = std::move(pts);
     });
     std::size_t added = 0;
     for (std::size_t s = 0; s < candidates.size() && kept.size() < o.strandCount; ++s) {
       if (!accept[s]) continue;
       kept.push_back(std::move(candidates[s]));
+      keptObserved.push_back(std::move(candidateObserved[s]));
       ++added;
     }
     res.droppedStrands += seeds.size() - added;
@@ -713,8 +719,10 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
     thin(joined, cap - res.coverAnchored);
     const std::size_t room = o.strandCount > joined.size() ? o.strandCount - joined.size() : 0;
     if (kept.size() > room) kept.resize(std::max(room, res.coverAnchored));
+    keptObserved.resize(kept.size());
     res.coverAnchored += joined.size();
     for (auto& j : joined) kept.push_back(std::move(j));
+    keptObserved.resize(kept.size());
   }
   logDebug("synthesis: ", kept.size(), " strands: ", rootedCovers, " cover-anchored rooted, then ",
            kept.size() - res.coverAnchored, " grown from the scalp, then ", res.coverAnchored - rootedCovers, " joined");
@@ -725,7 +733,8 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t s) {
     std::vector<Vec3f>& pts = kept[s];
     if (observation) {
-      std::vector<std::uint8_t> observed = observation->observed(pts, o.helical);
+      std::vector<std::uint8_t> observed =
+          keptObserved[s].empty() ? observation->observed(pts, o.helical) : std::move(keptObserved[s]);
       if (o.helical.trimUnobservedTips) {
         const std::size_t end = observedEnd(observed);
         if (end > 0 && end < pts.size()) {

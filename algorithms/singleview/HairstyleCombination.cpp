@@ -2,6 +2,7 @@
 
 #include "algorithms/common/ScalpSampler.h"
 #include "algorithms/common/AlphaExpansion.h"
+#include "algorithms/common/StrandOccupancy.h"
 #include "algorithms/singleview/StandardHead.h"
 #include "model/Error.h"
 
@@ -13,36 +14,6 @@
 #include <limits>
 
 namespace hairdig {
-
-namespace {
-
-void markVolume(const Hairstyle& hair, ScalarGrid& g, int dilation) {
-  std::vector<std::uint8_t> mark(g.size(), 0);
-  const float voxel = g.voxelSize();
-  for (std::size_t s = 0; s < hair.strandCount(); ++s) {
-    const auto pts = hair.strand(s);
-    for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
-      const float len = (pts[k + 1] - pts[k]).norm();
-      const int steps = std::max(1, int(std::ceil(len / (0.5f * voxel))));
-      for (int t = 0; t <= steps; ++t) {
-        int x, y, z;
-        if (g.cellOf(pts[k] + (pts[k + 1] - pts[k]) * (float(t) / steps), x, y, z)) mark[g.index(x, y, z)] = 1;
-      }
-    }
-  }
-  std::fill(g.data().begin(), g.data().end(), 0.f);
-  for (int z = 0; z < g.nz(); ++z)
-    for (int y = 0; y < g.ny(); ++y)
-      for (int x = 0; x < g.nx(); ++x) {
-        if (!mark[g.index(x, y, z)]) continue;
-        for (int dz = -dilation; dz <= dilation; ++dz)
-          for (int dy = -dilation; dy <= dilation; ++dy)
-            for (int dx = -dilation; dx <= dilation; ++dx)
-              if (g.inside(x + dx, y + dy, z + dz)) g.at(x + dx, y + dy, z + dz) = 1.f;
-      }
-}
-
-}  // namespace
 
 CombinationResult combineExamples(std::span<const CombinationLabel> labels, const HeadModel& head,
                                   const HairstyleCombinationOptions& o, Progress& progress) {
@@ -69,7 +40,7 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
     r.fields[l] = buildOrientationFieldFromStrands(*labels[l].example, box, fo, sp);
     const VectorGrid& d = r.fields[l].direction;
     volumes[l] = ScalarGrid(d.nx(), d.ny(), d.nz(), d.origin(), d.voxelSize(), 0.f);
-    markVolume(*labels[l].example, volumes[l], o.occupancyDilation);
+    markStrandOccupancy(*labels[l].example, volumes[l], o.occupancyDilation);
   }
   const VectorGrid& ref = r.fields[0].direction;
   for (int l = 1; l < L; ++l)

@@ -4,6 +4,7 @@
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
 #include "algorithms/common/StrandGrower.h"
+#include "algorithms/common/StrandOccupancy.h"
 #include "algorithms/singleview/StandardHead.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "io/AtomicFile.h"
@@ -56,27 +57,7 @@ ScalarGrid hairVolume(const Hairstyle& hair, const Eigen::AlignedBox3f& box, flo
   const Eigen::Vector3f ext = box.sizes();
   ScalarGrid g(int(std::ceil(ext.x() / voxel)) + 1, int(std::ceil(ext.y() / voxel)) + 1,
                int(std::ceil(ext.z() / voxel)) + 1, box.min(), voxel, 0.f);
-  std::vector<std::uint8_t> mark(g.size(), 0);
-  for (std::size_t s = 0; s < hair.strandCount(); ++s) {
-    const auto pts = hair.strand(s);
-    for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
-      const float len = (pts[k + 1] - pts[k]).norm();
-      const int steps = std::max(1, int(std::ceil(len / (0.5f * voxel))));
-      for (int t = 0; t <= steps; ++t) {
-        int x, y, z;
-        if (g.cellOf(pts[k] + (pts[k + 1] - pts[k]) * (float(t) / steps), x, y, z)) mark[g.index(x, y, z)] = 1;
-      }
-    }
-  }
-  for (int z = 0; z < g.nz(); ++z)
-    for (int y = 0; y < g.ny(); ++y)
-      for (int x = 0; x < g.nx(); ++x) {
-        if (!mark[g.index(x, y, z)]) continue;
-        for (int dz = -dilation; dz <= dilation; ++dz)
-          for (int dy = -dilation; dy <= dilation; ++dy)
-            for (int dx = -dilation; dx <= dilation; ++dx)
-              if (g.inside(x + dx, y + dy, z + dz)) g.at(x + dx, y + dy, z + dz) = 1.f;
-      }
+  markStrandOccupancy(hair, g, dilation);
   return g;
 }
 
