@@ -128,6 +128,7 @@ HelixShape estimateHelixShape(const Hairstyle& covers, const HelicalDetailOption
       period.push_back(fits[c].period);
     }
   shape.handedness = hand;
+  shape.handednessShare = agree;
   shape.radiusMm = median(radius);
   shape.periodMm = median(period);
   shape.curly = o.enabled && float(shape.fitted) >= o.minFittedShare * float(std::max<std::size_t>(shape.tried, 1)) &&

@@ -98,7 +98,9 @@ struct HelicalDetailOptions {
   float minSpanRad = 3.14159f;    // ... and fits over less than this unwrapped angle (rad)
   float minFittedShare = 0.05f;   // curly when at least this share of the long covers fit ... (curly
                                   // scans 14-20 %, 60 % outliers included; wavy 1.2 %, straight-long 0.4 %)
-  float minHandedness = 0.8f;     // ... and at least this share of the fits turn the same way
+  float minHandedness = 0.7f;     // ... and at least this share of the fits turn the same way (random helices
+                                  // split about evenly; curly, default synth commands (10 000-strand truth), 60 %
+                                  // outliers s7: 0.79, so 0.8 missed it: P .630 -> .790 at 0.7)
   float minCurlRadiusMm = 3.f;    // and the median radius is at least this (mm)
   float radiusScale = 1.f;        // applied radius = median fitted radius x this
   float periodScale = 1.f;        // applied period = median fitted period x this
@@ -138,6 +140,7 @@ struct HelixShape {
   float radiusMm = 0, periodMm = 0;  // median radius, median axial advance per turn (mm)
   int handedness = 0;                // +1 right-handed, -1 left-handed
   std::size_t tried = 0, fitted = 0; // long covers, of them fitted
+  float handednessShare = 0;         // of the fits, the share that turns the majority's way
 };
 
 // The helix shape the cover strands share (curly = false for straight or planar-wavy hair).

@@ -422,7 +422,8 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   std::vector<float> wt;
   res.helix = estimateHelixShape(cover, o.helical);
   logDebug("synthesis: helix fits ", res.helix.fitted, " of ", res.helix.tried, " covers, radius ", res.helix.radiusMm,
-           " mm, period ", res.helix.periodMm, " mm, handedness ", res.helix.handedness, res.helix.curly ? " (curly)" : "");
+           " mm, period ", res.helix.periodMm, " mm, handedness ", res.helix.handedness, " (share ",
+           res.helix.handednessShare, ")", res.helix.curly ? " (curly)" : "");
   std::vector<Vec3f> axisPos, axisDir;
   for (std::size_t c = 0; c < cover.strandCount(); ++c)
     if (res.coverDirection[c] != 0) addTangents(cover.strand(c), float(res.coverDirection[c]), 1.f, pos, dir, wt);

@@ -93,6 +93,7 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
       {"synthesis.helical.junctionFadeTurns", &o.synthesis.helical.junctionFadeTurns, nullptr},
       {"synthesis.helical.coverPull", &o.synthesis.helical.coverPull, nullptr},
       {"synthesis.helical.minFittedShare", &o.synthesis.helical.minFittedShare, nullptr},
+      {"synthesis.helical.minHandedness", &o.synthesis.helical.minHandedness, nullptr},
       {"synthesis.helical.axisVoxelMm", &o.synthesis.helical.axisVoxelMm, nullptr},
       {"synthesis.helical.axisTurnDeg", &o.synthesis.helical.axisTurnDeg, nullptr},
       {"synthesis.helical.axisMaxDensity", &o.synthesis.helical.axisMaxDensity, nullptr},

@@ -216,7 +216,7 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
   const char* dump = std::getenv("HAIRDIG_SV_DUMP");
   const std::vector<Scene> scenes = heldOutScenes();
   const std::vector<std::string> views = {"front", "right", "back"};
-  const int size = 768;
+  const int size = std::getenv("HAIRDIG_SV_SIZE") ? std::atoi(std::getenv("HAIRDIG_SV_SIZE")) : 768;
   int run = 0;
   std::printf("%-14s %-5s %4s %2s | %-17s | %-17s | %-17s | %-17s | %-17s | %5s |\n", "style", "view", "seed", "k",
               "combined IoU/ori/F1", "cut", "deformed", "final", "baseline", "run s");
@@ -234,7 +234,9 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
       in.mask = photo.hairMask;
       in.database = &db;
       const int strokes = strokeEnv ? std::atoi(strokeEnv) : sc.strokes;
-      in.strokes = traceStrokesFromTruth(truth, photo.camera, strokes, sc.seed, &defaultHead());
+      in.strokes = traceStrokesFromTruth(truth, photo.camera, strokes,
+                                         std::getenv("HAIRDIG_SV_TRACE_SEED") ? std::strtoull(std::getenv("HAIRDIG_SV_TRACE_SEED"), nullptr, 10) : sc.seed,
+                                         &defaultHead());
       SingleViewOptions opt;
       applyOptionOverrides(opt);
       const auto t0 = std::chrono::steady_clock::now();
@@ -269,6 +271,12 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
                        (db.examples[std::size_t(r.matches[k].example)].mirrored ? " (m)" : ""))
                           .c_str(),
                       r.matches[k].cost / std::max(1, r.matches[k].samples), r.combination.cellsPerLabel[k]);
+        if (std::getenv("HAIRDIG_SV_EXAMPLE_SCORES"))
+          for (std::size_t k = 0; k < r.matches.size(); ++k) {
+            const SingleViewScores es = score(db.examples[std::size_t(r.matches[k].example)].strands);
+            std::printf("    stroke %zu example: IoU %.3f orientation %.1f (filtered %.1f) F1 %.3f\n", k, es.silhouetteIoU,
+                        es.orientationErrorDeg, es.orientationErrorFilteredDeg, es.f1);
+          }
         if (std::getenv("HAIRDIG_SV_FAMILIES")) {
           const ProjectedDatabase pd = projectDatabase(db, photo.camera);
           for (std::size_t k = 0; k < in.strokes.size(); ++k) {
@@ -333,7 +341,7 @@ TEST(SingleViewAccuracy, DISABLED_StageVariants) {
   const std::set<int> only = selectedScenes();
   const std::vector<Scene> scenes = heldOutScenes();
   const std::vector<std::string> views = {"front", "right", "back"};
-  const int size = 768;
+  const int size = std::getenv("HAIRDIG_SV_SIZE") ? std::atoi(std::getenv("HAIRDIG_SV_SIZE")) : 768;
   int run = 0;
   for (const auto& sc : scenes)
     for (const auto& view : views) {
@@ -463,7 +471,7 @@ TEST(SingleViewAccuracy, DISABLED_OrientationFloor) {
   const std::set<int> only = selectedScenes();
   const std::vector<Scene> scenes = heldOutScenes();
   const std::vector<std::string> views = {"front", "right", "back"};
-  const int size = 768;
+  const int size = std::getenv("HAIRDIG_SV_SIZE") ? std::atoi(std::getenv("HAIRDIG_SV_SIZE")) : 768;
   int run = 0;
   for (const auto& sc : scenes)
     for (const auto& view : views) {
