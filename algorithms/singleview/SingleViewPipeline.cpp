@@ -1,6 +1,7 @@
 #include "algorithms/singleview/SingleViewPipeline.h"
 
 #include "algorithms/common/Random.h"
+#include "algorithms/singleview/MaskCoverage.h"
 #include "algorithms/singleview/StandardHead.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "io/json/CameraJson.h"
@@ -15,6 +16,7 @@
 #include <cstring>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <algorithm>
 
 namespace hairdig {
@@ -204,7 +206,15 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     StageTimer t(r, in.stageHook, "retrieval");
     progress.report(0.02, "example retrieval");
     const ProjectedDatabase pd = projectDatabase(*in.database, r.camera);
-    r.matches = retrieveExamples(pd, r.guideStrokes, o.retrieval);
+    // The coverage term needs a mask before the hair-mask stage: the user's, else the rough one.
+    std::optional<MaskCells> cells;
+    if (o.retrieval.coverageWeight > 0.f) {
+      if (!userMask.empty()) cells = maskCells(userMask, o.retrieval.coverageCellPx);
+      else if (!in.roughMask.empty())
+        cells = maskCells(normalizeHairMask(in.roughMask, in.photo.width, in.photo.height), o.retrieval.coverageCellPx);
+    }
+    const HeadDepthMap depth = cells ? renderHeadDepth(head, r.camera) : HeadDepthMap{};
+    r.matches = retrieveExamples(pd, r.guideStrokes, o.retrieval, cells ? &*cells : nullptr, cells ? &depth : nullptr);
     for (std::size_t k = 0; k < r.matches.size(); ++k)
       if (r.matches[k].example < 0)
         throwInputError(in.strokesName, "stroke " + std::to_string(k) + ": no example strand projects into the photo");

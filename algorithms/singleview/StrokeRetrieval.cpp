@@ -1,5 +1,6 @@
 #include "algorithms/singleview/StrokeRetrieval.h"
 
+#include "algorithms/singleview/MaskCoverage.h"
 #include "model/Error.h"
 
 #include <tbb/blocked_range.h>
@@ -266,7 +267,8 @@ RetrievalMatch retrieveExample(const ProjectedDatabase& pd, const Stroke2D& stro
 }
 
 std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& pd, std::span<const Stroke2D> strokes,
-                                             const StrokeRetrievalOptions& o) {
+                                             const StrokeRetrievalOptions& o, const MaskCells* mask,
+                                             const HeadDepthMap* headDepth) {
   std::vector<RetrievalMatch> out;
   out.reserve(strokes.size());
   const bool joint = strokes.size() > 1 && o.consistencyWeight > 0 && o.candidateSlack > 0;
@@ -311,6 +313,15 @@ std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& pd, std::s
       extra[i] = m.example >= 0 ? m.cost : std::numeric_limits<double>::infinity();
     }
   });
+  // Mask coverage of the candidates (the share of hair cells they leave empty).
+  std::vector<double> uncovered(E, 0.0);
+  if (mask && o.coverageWeight > 0.f) {
+    std::vector<int> ids;
+    for (std::size_t e = 0; e < E; ++e)
+      if (candidate[e]) ids.push_back(int(e));
+    const std::vector<MaskCoverage> cov = examplesMaskCoverage(pd, ids, *mask, headDepth);
+    for (std::size_t q = 0; q < ids.size(); ++q) uncovered[std::size_t(ids[q])] = 1.0 - cov[q].coverage + cov[q].spill;
+  }
   std::vector<std::vector<double>> cost(K, std::vector<double>(E, std::numeric_limits<double>::infinity()));
   for (std::size_t j = 0; j < K; ++j)
     for (std::size_t e = 0; e < E; ++e)
@@ -324,7 +335,8 @@ std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& pd, std::s
       double others = 0;
       for (std::size_t j = 0; j < K; ++j)
         if (j != k) others += ratio(j, cost[j][e]);
-      const double score = ratio(k, cost[k][e]) + double(o.consistencyWeight) * others / double(K - 1);
+      const double score = ratio(k, cost[k][e]) + double(o.consistencyWeight) * others / double(K - 1) +
+                           double(o.coverageWeight) * uncovered[e];
       if (score < bestScore) bestScore = score, chosen = per[k][e];
     }
     chosen.samples = int(u[k].size());

@@ -45,7 +45,17 @@ struct StrokeRetrievalOptions {
   float candidateSlack = 0.6f;     // candidates: normalised cost r_k(E) <= 1 + slack (see retrieveExamples)
   float consistencyCap = 3.f;      // normalised costs are truncated here
   float consistencyFloorPx = 2.f;  // px per sample added to costs before normalising
+  // Mask coverage (retrieveExamples with a mask, beyond the thesis; see MaskCoverage): a candidate's
+  // score also adds coverageWeight x (the share of the mask's hair cells its strands leave empty +
+  // its spill outside the mask). Held-out scenes at 1024 px, strokes traced with seed 1: a wavy
+  // back view went to a curly example for 3 of 5 strokes (spill 0.26 against the wavy one's 0.03),
+  // F1 0.856 against the baseline's 0.936; with the term 0.946. 0 = retrieval by strokes alone.
+  float coverageWeight = 3.f;
+  int coverageCellPx = 8;          // mask cell (pixels)
 };
+
+struct MaskCells;
+struct HeadDepthMap;
 
 struct ProjectedDatabase {
   const HairstyleDatabase* database = nullptr;
@@ -92,8 +102,11 @@ RetrievalMatch retrieveExample(const ProjectedDatabase& projected, const Stroke2
 // the thesis: Eq. 5.2 alone hands a straight stroke to a curly example 1 px closer, and the
 // combination then grows curls into straight hair). The returned strand is the chosen example's
 // best strand for the stroke.
+// With `mask` (its hair cells) and coverageWeight > 0 the score also adds
+//   coverageWeight * (1 - coverage(E) + spill(E))   (examplesMaskCoverage, with headDepth).
 std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& projected, std::span<const Stroke2D> strokes,
-                                             const StrokeRetrievalOptions& options);
+                                             const StrokeRetrievalOptions& options, const MaskCells* mask = nullptr,
+                                             const HeadDepthMap* headDepth = nullptr);
 
 // D(U, E) for one given example (its strands projected with `camera`): min over its strands of
 // strokeMatchCost, in pixels (infinity when no strand projects).

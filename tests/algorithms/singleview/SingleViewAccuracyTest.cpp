@@ -8,6 +8,7 @@
 // Environment: HAIRDIG_SV_CACHE overrides the database cache folder; HAIRDIG_SV_SCENES="1 5 9"
 // runs only those cases (1..9, style-major); HAIRDIG_SV_STROKES overrides the stroke count;
 // HAIRDIG_SV_SEED adds to the styles' seeds (a second set of held-out styles).
+#include "algorithms/singleview/MaskCoverage.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
@@ -164,6 +165,8 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "orientationPx") o.retrieval.orientationWeightPx = float(v);
     else if (k == "consistency") o.retrieval.consistencyWeight = float(v);
     else if (k == "slack") o.retrieval.candidateSlack = float(v);
+    else if (k == "coverage") o.retrieval.coverageWeight = float(v);
+    else if (k == "coverageCell") o.retrieval.coverageCellPx = int(v);
     else if (k == "shapes") o.refineShapes = v != 0;
     else if (k == "deform") o.deform = v != 0;
     else if (k == "recut") o.recutFinal = v != 0;
@@ -271,12 +274,20 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
                        (db.examples[std::size_t(r.matches[k].example)].mirrored ? " (m)" : ""))
                           .c_str(),
                       r.matches[k].cost / std::max(1, r.matches[k].samples), r.combination.cellsPerLabel[k]);
-        if (std::getenv("HAIRDIG_SV_EXAMPLE_SCORES"))
+        if (std::getenv("HAIRDIG_SV_EXAMPLE_SCORES")) {
+          const ProjectedDatabase pd = projectDatabase(db, photo.camera);
+          std::vector<int> ids;
+          for (const auto& m : r.matches) ids.push_back(m.example);
+          const HeadDepthMap depth = renderHeadDepth(defaultHead(), photo.camera);
+          const std::vector<MaskCoverage> cov =
+              examplesMaskCoverage(pd, ids, maskCells(photo.hairMask, opt.retrieval.coverageCellPx), &depth);
           for (std::size_t k = 0; k < r.matches.size(); ++k) {
             const SingleViewScores es = score(db.examples[std::size_t(r.matches[k].example)].strands);
-            std::printf("    stroke %zu example: IoU %.3f orientation %.1f (filtered %.1f) F1 %.3f\n", k, es.silhouetteIoU,
-                        es.orientationErrorDeg, es.orientationErrorFilteredDeg, es.f1);
+            std::printf("    stroke %zu example: IoU %.3f orientation %.1f (filtered %.1f) F1 %.3f mask coverage %.3f spill %.3f\n", k,
+                        es.silhouetteIoU, es.orientationErrorDeg, es.orientationErrorFilteredDeg, es.f1, cov[k].coverage,
+                        cov[k].spill);
           }
+        }
         if (std::getenv("HAIRDIG_SV_FAMILIES")) {
           const ProjectedDatabase pd = projectDatabase(db, photo.camera);
           for (std::size_t k = 0; k < in.strokes.size(); ++k) {
