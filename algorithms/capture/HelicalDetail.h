@@ -69,6 +69,10 @@
 //     0.55 / 0.7 .731/.802/.615, .744/.767/.590, .752/.700/.559; short unobserved gaps (< 0.25 / 0.6 /
 //     1.5 periods) moved with their ends' pull .728/.810/.625, .728/.809/.625, .729/.809/.625 (with
 //     coverPull 1 .721/.819/.623, 0.75 .727/.813/.624).
+// The tables above use a 3000-strand truth (the probes'); the default synth commands (10 000-strand
+// truth, its denser interior matches more hidden output) give, at (3 mm, 30 deg), P / visible recall:
+// s7 0 / 30 / 60 % outliers .812/.838, .817/.832, .790/.846 (minHandedness 0.7), s11 30 % .798/.865;
+// there minObservedShare 0.5 lowers precision (s7 .810, s11 .795).
 // Limits: the period is the covers' (35-37 mm on a 26 mm truth: the scan sees short pieces of each
 // curl and a cover joins several across the hidden half-turns, see CoverStrandGrower); with the
 // axis field the truth's period still does not raise precision (periodScale 0.75, curly s7 30 %
