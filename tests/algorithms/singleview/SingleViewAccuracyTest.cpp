@@ -57,15 +57,20 @@ std::set<int> selectedScenes() {
   return only;
 }
 
-// Truth-vs-result silhouettes as an image: white both, red truth only, green result only.
-// The strokes are drawn in blue with their index's brightness.
-void dumpOverlay(const std::string& file, const Photo& truthMask, const Hairstyle& result, const Camera& camera,
-                 const std::vector<Stroke2D>& strokes = {}) {
+// `h` on the default head through `camera` without supersampling, as scoreSingleView renders it.
+RenderedPhoto renderForScoring(const Hairstyle& h, const Camera& camera) {
   NullProgress np;
   PhotoRenderOptions ro;
   ro.camera = camera;
   ro.supersample = 1;
-  const RenderedPhoto r = renderPhoto(result, defaultHead(), ro, np);
+  return renderPhoto(h, defaultHead(), ro, np);
+}
+
+// Truth-vs-result silhouettes as an image: white both, red truth only, green result only.
+// The strokes are drawn in blue with their index's brightness.
+void dumpOverlay(const std::string& file, const Photo& truthMask, const Hairstyle& result, const Camera& camera,
+                 const std::vector<Stroke2D>& strokes = {}) {
+  const RenderedPhoto r = renderForScoring(result, camera);
   Photo out = Photo::blank(camera.width, camera.height, 3, 0);
   for (int y = 0; y < camera.height; ++y)
     for (int x = 0; x < camera.width; ++x) {
@@ -95,11 +100,7 @@ void dumpOverlay(const std::string& file, const Photo& truthMask, const Hairstyl
 // of the truth mask's rows) and by distance to the truth silhouette (<= 4 px, farther).
 void dumpOrientationError(const std::string& file, const RenderedPhoto& truth, const Hairstyle& result,
                           const Camera& camera) {
-  NullProgress np;
-  PhotoRenderOptions ro;
-  ro.camera = camera;
-  ro.supersample = 1;
-  const RenderedPhoto r = renderPhoto(result, defaultHead(), ro, np);
+  const RenderedPhoto r = renderForScoring(result, camera);
   Photo out = Photo::blank(camera.width, camera.height, 3, 0);
   int y0 = camera.height, y1 = 0;
   for (int y = 0; y < camera.height; ++y)
