@@ -44,10 +44,11 @@ std::vector<MaskCoverage> examplesMaskCoverage(const ProjectedDatabase& pd, std:
     const Hairstyle& h = pd.database->examples[std::size_t(e)].strands;
     const auto& pts = pd.points[std::size_t(e)];
     std::vector<std::uint8_t> hit(cells.hair.size(), 0);
-    auto mark = [&](const Eigen::Vector2f& p) {
-      if (!(p.x() >= 0.f && p.y() >= 0.f)) return;
-      const int x = int(p.x() / cell), y = int(p.y() / cell);
-      if (x < cells.nx && y < cells.ny) hit[std::size_t(y) * std::size_t(cells.nx) + std::size_t(x)] = 1;
+    const float width = cell * float(cells.nx), height = cell * float(cells.ny);
+    auto mark = [&](const Eigen::Vector2f& p) {  // tested in floats first: no int conversion out of range
+      if (!(p.x() >= 0.f && p.y() >= 0.f && p.x() < width && p.y() < height)) return;
+      const int x = std::min(cells.nx - 1, int(p.x() / cell)), y = std::min(cells.ny - 1, int(p.y() / cell));
+      hit[std::size_t(y) * std::size_t(cells.nx) + std::size_t(x)] = 1;
     };
     std::vector<std::uint8_t> visible(h.pointCount(), 1);
     if (headDepth)

@@ -1,13 +1,13 @@
 // MaskCoverage (beyond the thesis): how much of the photo's hair mask an example's projected
-// strands cover. Retrieval (Eq. 5.1-5.2) looks at the strokes only, so a few strokes that two
-// styles explain about equally (a long wavy stroke down the back lies on strands of a shorter
-// curly style too) can hand the photo to an example that leaves half of the visible hair empty;
-// the mask shows it at once. The mask is read on cells of cellPx x cellPx pixels: hair cells (at
-// least half their pixels hair), empty cells (none) and border cells (the rest, which count for
-// neither). An example covers a hair cell when one of its projected strand segments passes
-// through it (segments walked in steps of half a cell); its coverage is the covered share of the
-// hair cells, its spill the number of empty cells its visible segments (both ends in front of the
-// head, HeadDepthMap) pass through, per hair cell: a style far wider than the photo's hair.
+// strands cover, and how far they spill beyond it. Retrieval (Eq. 5.1-5.2) looks at the strokes
+// only, so a few strokes that two styles explain about equally (long wavy strokes down the back lie
+// on strands of a voluminous curly style too) can hand the photo to an example far wider than the
+// visible hair, or one that leaves part of it empty; the mask shows it at once. The mask is read
+// on cells of cellPx x cellPx pixels: hair cells (at least half their pixels hair), empty cells
+// (none) and border cells (the rest, which count for neither). An example covers a hair cell when
+// one of its projected strand segments passes through it (segments walked in steps of half a
+// cell); its coverage is the covered share of the hair cells, its spill the number of empty cells
+// its visible segments (both ends in front of the head, HeadDepthMap) pass through, per hair cell.
 // Parallel over examples; deterministic.
 #pragma once
 
