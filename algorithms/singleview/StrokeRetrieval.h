@@ -102,7 +102,7 @@ RetrievalMatch retrieveExample(const ProjectedDatabase& projected, const Stroke2
 // the thesis: Eq. 5.2 alone hands a straight stroke to a curly example 1 px closer, and the
 // combination then grows curls into straight hair). The returned strand is the chosen example's
 // best strand for the stroke.
-// With `mask` (its hair cells) and coverageWeight > 0 the score also adds
+// With `mask` (its hair cells) and coverageWeight > 0 that joint score (several strokes) also adds
 //   coverageWeight * (1 - coverage(E) + spill(E))   (examplesMaskCoverage, with headDepth).
 std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& projected, std::span<const Stroke2D> strokes,
                                              const StrokeRetrievalOptions& options, const MaskCells* mask = nullptr,
