@@ -192,15 +192,18 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   validateStrokes(r.guideStrokes, in.photo.width, in.photo.height, in.strokesName);
   if (o.strands == 0) throw InputError("single-view: --strands must be at least 1");
   // Masks are checked before any long stage (an empty or missized mask is an input error).
-  Photo userMask;
+  Photo userMask, roughMask;   // normalised (1 channel, 0 / 255)
   if (!in.mask.empty()) userMask = normalizeHairMask(in.mask, in.photo.width, in.photo.height);
-  else if (!in.roughMask.empty()) normalizeHairMask(in.roughMask, in.photo.width, in.photo.height);
+  else if (!in.roughMask.empty()) roughMask = normalizeHairMask(in.roughMask, in.photo.width, in.photo.height);
 
   {
     StageTimer t(r, in.stageHook, "camera");
     progress.report(0.0, "head alignment");
     r.camera = resolveCamera(in, o, &r.alignment);
   }
+  // The standard head's depth in the camera: occlusion for retrieval's mask coverage, the depth
+  // fits, cutting and the front-most strands.
+  const HeadDepthMap headDepth = renderHeadDepth(head, r.camera);
   progress.checkCancelled();
   {
     StageTimer t(r, in.stageHook, "retrieval");
@@ -208,13 +211,9 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
     const ProjectedDatabase pd = projectDatabase(*in.database, r.camera);
     // The coverage term needs a mask before the hair-mask stage: the user's, else the rough one.
     std::optional<MaskCells> cells;
-    if (o.retrieval.coverageWeight > 0.f) {
-      if (!userMask.empty()) cells = maskCells(userMask, o.retrieval.coverageCellPx);
-      else if (!in.roughMask.empty())
-        cells = maskCells(normalizeHairMask(in.roughMask, in.photo.width, in.photo.height), o.retrieval.coverageCellPx);
-    }
-    const HeadDepthMap depth = cells ? renderHeadDepth(head, r.camera) : HeadDepthMap{};
-    r.matches = retrieveExamples(pd, r.guideStrokes, o.retrieval, cells ? &*cells : nullptr, cells ? &depth : nullptr);
+    const Photo& known = userMask.empty() ? roughMask : userMask;
+    if (o.retrieval.coverageWeight > 0.f && !known.empty()) cells = maskCells(known, o.retrieval.coverageCellPx);
+    r.matches = retrieveExamples(pd, r.guideStrokes, o.retrieval, cells ? &*cells : nullptr, &headDepth);
     for (std::size_t k = 0; k < r.matches.size(); ++k)
       if (r.matches[k].example < 0)
         throwInputError(in.strokesName, "stroke " + std::to_string(k) + ": no example strand projects into the photo");
@@ -279,7 +278,6 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   } else {
     r.fitted = r.combined;
   }
-  const HeadDepthMap headDepth = renderHeadDepth(head, r.camera);
   if (o.depthFit) {
     StageTimer t(r, in.stageHook, "depth fit");
     progress.report(0.375, "bringing hidden hair in front of the body");

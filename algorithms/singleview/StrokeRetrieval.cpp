@@ -313,7 +313,7 @@ std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& pd, std::s
       extra[i] = m.example >= 0 ? m.cost : std::numeric_limits<double>::infinity();
     }
   });
-  // Mask coverage of the candidates (the share of hair cells they leave empty).
+  // Mask coverage of the candidates: the share of hair cells they leave empty plus their spill.
   std::vector<double> uncovered(E, 0.0);
   if (mask && o.coverageWeight > 0.f) {
     std::vector<int> ids;
