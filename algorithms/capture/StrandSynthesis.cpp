@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace hairdig {
@@ -303,8 +304,9 @@ void addTangents(std::span<const Vec3f> s, float sign, float w, std::vector<Vec3
 
 // Step 6, cover-anchored strands (see the header): every oriented cover strand, extended backwards
 // through the reversed flow field until it stops at the head; kept when it stopped within
-// rootSnapMm of the scalp (then rooted on the nearest scalp point) and extended forwards from its
-// tip through the field. Cover order; deterministic.
+// rootSnapMm of the scalp (then rooted on the nearest scalp point) and, when at least
+// extendTipsWhenRootedAtLeast covers were rooted, extended forwards from its tip through the field.
+// Cover order; deterministic.
 struct AnchoredCovers {
   std::vector<std::vector<Vec3f>> rooted;    // scalp root first
   std::vector<std::vector<Vec3f>> unrooted;  // backward extension stopped away from the scalp
@@ -313,7 +315,8 @@ struct AnchoredCovers {
 AnchoredCovers coverAnchoredStrands(const Hairstyle& cover, const std::vector<std::int8_t>& sign,
                                     const OrientationField& field, const GrowInputs& gi,
                                     const StrandGrowerOptions& go, const ScalpSurface& scalp,
-                                    const StrandSynthesisOptions& o) {
+                                    const StrandSynthesisOptions& o,
+                                    std::size_t extendTipsWhenRootedAtLeast) {
   OrientationField back = field;
   for (auto& d : back.direction.data()) d = -d;
   GrowInputs bi = gi;
@@ -332,19 +335,16 @@ AnchoredCovers coverAnchoredStrands(const Hairstyle& cover, const std::vector<st
     oriented.push_back(std::move(pts));
   }
   const std::size_t n = oriented.size();
-  std::vector<GrowSeed> backSeeds(n), tipSeeds(n);
+  std::vector<GrowSeed> backSeeds(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto& p = oriented[k];
     backSeeds[k] = {p.front(), Vec3f(-(p[1] - p[0]).normalized())};
-    tipSeeds[k] = {p.back(), Vec3f((p.back() - p[p.size() - 2]).normalized())};
   }
   NullProgress quiet;
-  std::vector<std::size_t> fromBack, fromTip;
+  std::vector<std::size_t> fromBack;
   const Hairstyle backs = growStrands(bi, backSeeds, po, quiet, &fromBack);
-  const Hairstyle tips = growStrands(gi, tipSeeds, po, quiet, &fromTip);
-  std::vector<int> backOf(n, -1), tipOf(n, -1);
+  std::vector<int> backOf(n, -1);
   for (std::size_t s = 0; s < fromBack.size(); ++s) backOf[fromBack[s]] = static_cast<int>(s);
-  for (std::size_t s = 0; s < fromTip.size(); ++s) tipOf[fromTip[s]] = static_cast<int>(s);
   std::vector<std::vector<Vec3f>> out(n);
   std::vector<std::uint8_t> rooted(n, 0);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t k) {
@@ -359,12 +359,23 @@ AnchoredCovers coverAnchoredStrands(const Hairstyle& cover, const std::vector<st
     rooted[k] = si >= 0 && gap <= o.rootSnapMm;
     if (rooted[k]) pts.insert(pts.begin(), scalp.positions()[static_cast<std::size_t>(si)]);
     pts.insert(pts.end(), oriented[k].begin(), oriented[k].end());
-    if (tipOf[k] >= 0 && o.coverExtendTips) {
-      const auto t = tips.strand(static_cast<std::size_t>(tipOf[k]));
-      pts.insert(pts.end(), t.begin() + 1, t.end());
-    }
     out[k] = std::move(pts);
   });
+  const std::size_t rootedCount = static_cast<std::size_t>(std::count(rooted.begin(), rooted.end(), std::uint8_t(1)));
+  if (rootedCount >= extendTipsWhenRootedAtLeast) {
+    std::vector<GrowSeed> tipSeeds(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& p = oriented[k];
+      tipSeeds[k] = {p.back(), Vec3f((p.back() - p[p.size() - 2]).normalized())};
+    }
+    std::vector<std::size_t> fromTip;
+    const Hairstyle tips = growStrands(gi, tipSeeds, po, quiet, &fromTip);
+    for (std::size_t s = 0; s < fromTip.size(); ++s) {
+      const auto t = tips.strand(s);
+      auto& pts = out[fromTip[s]];
+      pts.insert(pts.end(), t.begin() + 1, t.end());
+    }
+  }
   AnchoredCovers a;
   for (std::size_t k = 0; k < n; ++k)
     if (out[k].size() >= 2) (rooted[k] ? a.rooted : a.unrooted).push_back(std::move(out[k]));
@@ -658,7 +669,13 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   };
   if (cap > 0) {
     progress.report(0.65, "cover-anchored strands");
-    anchored = coverAnchoredStrands(cover, coverSign, field, gi, go, scalp, o);
+    // Tips extended: curly hair always (cut at the last observed sample below); straight and wavy
+    // hair only when the rooted covers take the whole budget (see coverExtendUncurledTips).
+    const std::size_t never = std::numeric_limits<std::size_t>::max();
+    const std::size_t extendAt = !o.coverExtendTips                                ? never
+                                 : res.helix.curly || o.coverExtendUncurledTips ? 0
+                                                                                : cap;
+    anchored = coverAnchoredStrands(cover, coverSign, field, gi, go, scalp, o, extendAt);
     thin(anchored.rooted, cap);
     kept = anchored.rooted;
     res.coverAnchored = kept.size();

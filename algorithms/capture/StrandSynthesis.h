@@ -34,6 +34,13 @@
 //         stops at the head; within rootSnapMm of the scalp it is rooted on the nearest scalp
 //         point, else it joins the rooted strand passing within coverJoinMm of its start in its
 //         direction (that strand's prefix, then the cover); its tip continues through the field.
+//         Straight and wavy hair extend the tips only when the rooted covers take the whole budget
+//         (coverStrandShare x strandCount): then no strand grows from the scalp through the hidden
+//         hair below the covers' tips, and the extensions are the only recall there; otherwise the
+//         scalp-grown strands cover it more precisely (straight-long s1, 30 % outliers, P / R / F1 at
+//         3 mm: 30 000 strands, 14 642 rooted covers: extended .921 / .916 / .919, not .937 / .916 / .926
+//         (baseline .922); 20 000: .909 / .893 / .901, not .931 / .895 / .913; 10 000 (budget full):
+//         extended .920 / .601 / .727, not .948 / .559 / .703);
 //         A gridded field averages curls whose phase differs between neighbouring wisps; the
 //         cover strands keep them (100k-point scans, 30 % outliers, true head: visible recall
 //         from the scalp only -> with them 0.62 -> 0.88 wavy, 0.68 -> 0.89 straight-long; curly
@@ -121,7 +128,10 @@ struct StrandSynthesisOptions {
   float coverStrandShare = 1.f;   // FromScalp: up to this fraction of strandCount are cover-anchored
                                   // strands (oriented cover strands joined to the scalp backwards
                                   // through the flow field); the rest grow from scalp roots
-  bool coverExtendTips = true;    // cover-anchored: continue through the field beyond the cover's tip
+  bool coverExtendTips = true;    // cover-anchored: continue through the field beyond the cover's tip;
+                                  // curly hair always (then cut at its last observed sample, helical),
+                                  // straight / wavy hair only when the rooted covers fill the budget
+  bool coverExtendUncurledTips = false;  // ... straight / wavy hair always (see the header)
   float coverJoinMm = 6.f;        // cover-anchored: one whose backward extension stops farther from the
                                   // scalp joins the rooted strand passing this close to its start (mm) ...
   float coverJoinDeg = 45.f;      // ... in about its direction (degrees)

@@ -103,6 +103,7 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
   // The booleans: 0 = false, anything else true.
   const std::pair<const char*, bool*> flags[] = {
       {"synthesis.coverExtendTips", &o.synthesis.coverExtendTips},
+      {"synthesis.coverExtendUncurledTips", &o.synthesis.coverExtendUncurledTips},
       {"synthesis.helical.trimUnobservedTips", &o.synthesis.helical.trimUnobservedTips},
   };
   for (const auto& item : items) {
