@@ -193,6 +193,55 @@ TEST(CapturePipeline, SmallScanGivesRootedStrandsCoveringTheVisibleHair) {
   }
 }
 
+// Straight hair: the cover-anchored strands end at their cover's tip unless the rooted covers fill
+// the strand budget (then the tips continue through the field, the only strands below them); with
+// room left, scalp-grown strands cover the hidden hair below more precisely (measured on the
+// default straight-long scans: P .921 -> .937 at the same recall).
+TEST(CapturePipeline, StraightCoverTipsExtendOnlyWhenTheCoversFillTheBudget) {
+  NullProgress np;
+  const SmallScanCapture run = captureSmallScan("straight-long", 1500);
+  const CaptureResult& r = run.result;
+  ASSERT_FALSE(r.synthesis.helix.curly);
+  std::vector<Vec3f> ends;
+  for (std::size_t c = 0; c < r.coverStrands.strandCount(); ++c) {
+    const auto s = r.coverStrands.strand(c);
+    if (s.size() < 2) continue;
+    ends.push_back(s.front());
+    ends.push_back(s.back());
+  }
+  const KdTree3 tree(ends, 16);
+  // Output strands whose tip lies on a cover strand's end (within 1 mm).
+  auto tipsOnCoverEnds = [&](const Hairstyle& h) {
+    std::size_t n = 0;
+    for (std::size_t s = 0; s < h.strandCount(); ++s) {
+      float d = 0;
+      tree.nearest(h.strand(s).back(), &d);
+      n += d <= 1.f;
+    }
+    return n;
+  };
+  const ScalpSurface scalp(r.head);
+  const HeadProximity prox(r.head);
+  std::vector<Vec3f> hp, hd;
+  for (std::size_t i = 0; i < run.scan.cloud.size(); ++i)
+    if (r.isHair[i]) hp.push_back(run.scan.cloud.positions[i]), hd.push_back(r.orientations[i]);
+  StrandSynthesisOptions roomy = run.options.synthesis;
+  roomy.strandCount = r.coverStrands.strandCount() + 1000;  // room for scalp-grown strands
+  const SynthesisResult withRoom = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, roomy, np, hp, hd);
+  ASSERT_GT(withRoom.coverAnchored, 100u);
+  ASSERT_GE(withRoom.strands.strandCount(), withRoom.coverAnchored + 1000);
+  roomy.coverExtendUncurledTips = true;
+  const SynthesisResult extended = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, roomy, np, hp, hd);
+  const std::size_t kept = tipsOnCoverEnds(withRoom.strands), ext = tipsOnCoverEnds(extended.strands);
+  std::printf("tips on cover ends: %zu of %zu anchored (extended: %zu); budget full: %zu of %zu\n", kept,
+              withRoom.coverAnchored, ext, tipsOnCoverEnds(r.strands()), r.synthesis.coverAnchored);
+  EXPECT_GE(double(kept), 0.9 * double(withRoom.coverAnchored));
+  EXPECT_LT(double(ext), 0.5 * double(kept));
+  // The default run (2000 strands) is budget-full: its anchored strands continue beyond the covers.
+  EXPECT_GE(r.synthesis.coverAnchored, std::size_t(0.9 * 2000));
+  EXPECT_LT(double(tipsOnCoverEnds(r.strands())), 0.5 * double(r.synthesis.coverAnchored));
+}
+
 // Curly hair on a small generated scan (30 % outliers, true head): the curl-tolerant coherence
 // test keeps the curly hair points (the plain mean |cos| test dropped ~40 % of them), and the
 // cover-anchored final strands (cover strands joined to the scalp) reach far more of the visible
