@@ -40,7 +40,7 @@
 //         scalp-grown strands cover it more precisely (straight-long s1, 30 % outliers, P / R / F1 at
 //         3 mm: 30 000 strands, 14 642 rooted covers: extended .921 / .916 / .919, not .937 / .916 / .926
 //         (baseline .922); 20 000: .909 / .893 / .901, not .931 / .895 / .913; 10 000 (budget full):
-//         extended .920 / .601 / .727, not .948 / .559 / .703);
+//         extended .920 / .601 / .727, not .948 / .559 / .703).
 //         A gridded field averages curls whose phase differs between neighbouring wisps; the
 //         cover strands keep them (100k-point scans, 30 % outliers, true head: visible recall
 //         from the scalp only -> with them 0.62 -> 0.88 wavy, 0.68 -> 0.89 straight-long; curly
