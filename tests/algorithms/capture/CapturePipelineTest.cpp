@@ -94,6 +94,17 @@ SmallScanCapture captureSmallScan(const std::string& preset, std::size_t truthSt
   return run;
 }
 
+// The hair points the capture kept (positions, estimated orientations), as synthesizeFromClusters takes them.
+struct HairPoints {
+  std::vector<Vec3f> positions, orientations;
+};
+HairPoints capturedHairPoints(const SmallScanCapture& run) {
+  HairPoints h;
+  for (std::size_t i = 0; i < run.scan.cloud.size(); ++i)
+    if (run.result.isHair[i]) h.positions.push_back(run.scan.cloud.positions[i]), h.orientations.push_back(run.result.orientations[i]);
+  return h;
+}
+
 }  // namespace
 
 TEST(CapturePipeline, TruthCoverStrandsGiveRootedPreciseStrandsAndGuiFiles) {
@@ -222,9 +233,9 @@ TEST(CapturePipeline, StraightCoverTipsExtendOnlyWhenTheCoversFillTheBudget) {
   };
   const ScalpSurface scalp(r.head);
   const HeadProximity prox(r.head);
-  std::vector<Vec3f> hp, hd;
-  for (std::size_t i = 0; i < run.scan.cloud.size(); ++i)
-    if (r.isHair[i]) hp.push_back(run.scan.cloud.positions[i]), hd.push_back(r.orientations[i]);
+  const HairPoints hairPoints = capturedHairPoints(run);
+  const auto& hp = hairPoints.positions;
+  const auto& hd = hairPoints.orientations;
   StrandSynthesisOptions roomy = run.options.synthesis;
   roomy.strandCount = r.coverStrands.strandCount() + 1000;  // room for scalp-grown strands
   const SynthesisResult withRoom = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, roomy, np, hp, hd);
@@ -269,9 +280,9 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
   const HeadProximity prox(r.head);
   StrandSynthesisOptions fromScalpOnly = o.synthesis;
   fromScalpOnly.coverStrandShare = 0.f;
-  std::vector<Vec3f> hp, hd;
-  for (std::size_t i = 0; i < scan.cloud.size(); ++i)
-    if (r.isHair[i]) hp.push_back(scan.cloud.positions[i]), hd.push_back(r.orientations[i]);
+  const HairPoints hairPoints = capturedHairPoints(run);
+  const auto& hp = hairPoints.positions;
+  const auto& hd = hairPoints.orientations;
   const SynthesisResult old = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, fromScalpOnly, np, hp, hd);
   const EvalResult eOld = evaluateStrands(old.strands, truth, eo, np);
   // The curls continued into the unobserved parts (HelicalDetail) against the field-grown shape.
