@@ -96,7 +96,7 @@ Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& maskIn, const
       // Required forward move of every hidden point; targets are hidden points on uncovered pixels.
       std::vector<float> req(e - b, 0.f);
       std::vector<std::uint8_t> target(e - b, 0);
-      std::size_t first = e - b, targets = 0;
+      std::size_t first = e - b, last = 0, targets = 0;
       double sum = 0;
       float worst = 0;
       for (std::size_t i = b; i < e; ++i) {
@@ -107,6 +107,7 @@ Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& maskIn, const
         if (!uncovered[std::size_t(q.y) * W + q.x]) continue;
         target[i - b] = 1;
         first = std::min(first, i - b);
+        last = i - b;
         ++targets;
         sum += req[i - b];
         worst = std::max(worst, req[i - b]);
@@ -117,28 +118,60 @@ Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& maskIn, const
       // The move per point (see the header), applied along the view rays.
       std::vector<float> arc(e - b, 0.f);
       for (std::size_t i = b + 1; i < e; ++i) arc[i - b] = arc[i - b - 1] + (P[i] - P[i - 1]).norm();
-      std::vector<float> move(e - b, 0.f);
-      const float d0 = req[first];
-      for (std::size_t k = 0; k < first; ++k)
-        move[k] = o.rampMm > 0 ? d0 * smoothstep01((arc[k] - (arc[first] - o.rampMm)) / o.rampMm) : 0.f;
+      // Two move profiles, the first that is valid wins (see the header): A, the hidden points
+      // right before the first target (the run back to the last visible point, where the strand
+      // passes behind the body's outline) each move as far as they need and before that run the
+      // move rises over rampMm to the run's first move; B, the move rises over rampMm to the first
+      // target's move. From the first target on both move by the running maximum.
+      std::vector<float> tail(e - b, 0.f);
       float run = 0;
       for (std::size_t k = first; k < e - b; ++k) {
         if (info[b + k].hidden) run = std::max(run, req[k]);
-        move[k] = run;
+        tail[k] = run;
       }
-      c.moved.assign(P.begin() + std::ptrdiff_t(b), P.begin() + std::ptrdiff_t(e));
-      bool ok = true;
-      for (std::size_t k = 0; k < e - b && ok; ++k) {
-        if (move[k] <= 0) continue;
-        const PointInfo& q = info[b + k];
-        if (q.z <= 0 || q.z - move[k] < 1.f) {
-          ok = false;
-          break;
+      auto ramp = [&](std::vector<float>& move, std::size_t end, float d) {
+        for (std::size_t k = 0; k < end; ++k)
+          move[k] = o.rampMm > 0 ? d * smoothstep01((arc[k] - (arc[end] - o.rampMm)) / o.rampMm) : 0.f;
+      };
+      // Re-routes the strand by `move`; false when a point would end behind the camera or inside the
+      // head, or (strict) the root would leave the scalp or a hidden point before the last target
+      // would be brought forward outside the mask (the cut would end the strand there). The depth
+      // map does not reach beyond the image: a point there after the first target that the move
+      // takes into the body goes further forward (steps of clearanceMm) until it is clear, and so
+      // do the points after it.
+      auto reroute = [&](const std::vector<float>& move, bool strict) {
+        if (strict && move[0] > 0.5f * o.clearanceMm) return false;
+        c.moved.assign(P.begin() + std::ptrdiff_t(b), P.begin() + std::ptrdiff_t(e));
+        const float step = std::max(0.5f, o.clearanceMm);
+        float carry = 0;
+        for (std::size_t k = 0; k < e - b; ++k) {
+          float d = std::max(move[k], k >= first ? carry : 0.f);
+          if (d <= 0) continue;
+          const PointInfo& q = info[b + k];
+          if (strict && k < last && q.hidden && q.x >= 0 && !mask.row(q.y)[q.x]) return false;
+          const Eigen::Vector3d p = P[b + k].cast<double>();
+          const bool outside = sdf(P[b + k]) >= 0;
+          auto at = [&](float dd) { return (C + (p - C) * (double(q.z - dd) / double(q.z))).cast<float>(); };
+          if (q.z <= 0 || q.z - d < 1.f) return false;
+          Vec3f m = at(d);
+          if (outside && q.x < 0 && k >= first)
+            while (sdf(m) < o.clearanceMm && d <= worst + o.maxMoveMm && q.z - d - step >= 1.f) m = at(d += step);
+          if (outside && sdf(m) < -o.clearanceMm) return false;
+          if (k >= first) carry = d;
+          c.moved[k] = m;
         }
-        const Eigen::Vector3d p = P[b + k].cast<double>();
-        const Vec3f m = (C + (p - C) * (double(q.z - move[k]) / double(q.z))).cast<float>();
-        if (sdf(m) < -o.clearanceMm && sdf(P[b + k]) >= 0) ok = false;
-        c.moved[k] = m;
+        return true;
+      };
+      std::size_t runStart = first;
+      while (runStart > 0 && info[b + runStart - 1].hidden) --runStart;
+      std::vector<float> move = tail;
+      for (std::size_t k = runStart; k < first; ++k) move[k] = req[k];
+      ramp(move, runStart, move[runStart]);
+      bool ok = reroute(move, true);
+      if (!ok) {
+        move = tail;
+        ramp(move, first, req[first]);
+        ok = reroute(move, false);
       }
       if (!ok) {
         c.moved.clear();

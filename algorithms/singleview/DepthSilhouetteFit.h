@@ -9,10 +9,20 @@
 //   forward move is its camera depth minus (the head's depth at its pixel - clearanceMm).
 // - Every strand with targets (the largest required move at most maxMoveMm) is re-routed along the
 //   view rays of its points (its projection does not change): from its first target on, each point
-//   moves towards the camera by the running maximum of the required moves (hidden points) so far;
-//   before it, the move grows smoothly from 0 over rampMm of arc length. A re-routed strand that
-//   would enter the head (signed distance below -clearanceMm where the original point was outside)
-//   is not used.
+//   moves towards the camera by the running maximum of the required moves (hidden points) so far.
+//   Before it, the first valid of two profiles: (A) where the strand passes behind the body's
+//   outline (the hidden points right before the first target, back to the last visible one) every
+//   point moves as far as it needs, and before that the move grows smoothly from 0 over rampMm of
+//   arc length to the outline's move; A is used only if the root stays put and no hidden point
+//   before the last target is brought forward outside the mask (it would show where the photo has
+//   no hair, and the cut would end the strand there). (B) the move grows smoothly from 0 over
+//   rampMm to the first target's move. Points beyond the image (after the first target), where the
+//   head's depth map says nothing, go further forward until they are clearanceMm out of the body
+//   (signed distance), and the points after them at least as far. A re-routed strand that would
+//   enter the head (signed distance below -clearanceMm where the original point was outside) is not
+//   used. (Session 14: B alone failed on most strands of long hair hidden behind the shoulders, the
+//   running maximum taking their tips below the frame into the chest; wavy held-out front view
+//   silhouette IoU 0.825 -> 0.885 at 1024 px, 0.868 -> 0.909 at 768 px.)
 // - Greedy cover, sequential and deterministic: candidates in ascending order of their mean
 //   required move (strands closest to the body surface first, then strand index) are accepted when
 //   they newly cover at least minGainPx uncovered pixels (their target segments rasterised

@@ -4,7 +4,9 @@
 // strands come back close to their original places; every point keeps its projection (moves are
 // along view rays), roots stay, counts are kept, no point enters the head; the original style
 // fitted to its own mask hardly changes; the result does not depend on the thread count; a mask of
-// the wrong size is an InputError.
+// the wrong size is an InputError. With the photo cropped at the chest (the pushed hair runs on
+// below the frame, where the depth map knows nothing of the body), the hair still comes back in
+// front, and its parts below the frame stay out of the body.
 #include "SingleViewFixture.h"
 #include "algorithms/singleview/DepthSilhouetteFit.h"
 #include "algorithms/singleview/HairMask.h"
@@ -17,6 +19,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cstdio>
 
 using namespace hairdig;
@@ -110,6 +113,42 @@ TEST(DepthSilhouetteFit, HairPushedBehindTheBodyComesBackInFront) {
   }
   EXPECT_EQ(entered, 0u);
   for (std::size_t s = 0; s < fit.strandCount(); ++s) ASSERT_EQ(fit.root(s), c.behind.root(s)) << s;
+}
+
+TEST(DepthSilhouetteFit, HairRunningOnBelowTheFrameComesBackInFrontAndStaysOutOfTheBody) {
+  const Case& c = behindCase();
+  // The same camera with the image cut at the median row of the pushed points.
+  std::vector<double> rows;
+  for (std::size_t i = 0; i < c.behind.pointCount(); ++i) {
+    if (c.behind.points()[i] == c.truth.points()[i]) continue;
+    Eigen::Vector2d px;
+    if (c.camera.project(c.behind.points()[i].cast<double>(), px)) rows.push_back(px.y());
+  }
+  ASSERT_GT(rows.size(), 1000u);
+  std::nth_element(rows.begin(), rows.begin() + std::ptrdiff_t(rows.size() / 2), rows.end());
+  Camera cropped = c.camera;
+  cropped.height = int(rows[rows.size() / 2]);
+  ASSERT_LT(cropped.height, c.camera.height - 20);
+  const HeadDepthMap depth = renderHeadDepth(defaultHead(), cropped);
+  const Photo mask = silhouette(c.truth, cropped);
+  DepthSilhouetteFitStats st;
+  const Hairstyle fit = fitDepthToSilhouette(c.behind, mask, cropped, defaultHead(), depth, {}, &st);
+  const double before = maskIoU(silhouette(c.behind, cropped), mask);
+  const double after = maskIoU(silhouette(fit, cropped), mask);
+  std::size_t below = 0, entered = 0;
+  for (std::size_t i = 0; i < fit.pointCount(); ++i) {
+    const Vec3f &a = c.behind.points()[i], &b = fit.points()[i];
+    Eigen::Vector2d px;
+    if (a == b || !cropped.project(b.cast<double>(), px) || px.y() < cropped.height) continue;
+    ++below;
+    entered += defaultHeadSdf(a) >= 0.f && defaultHeadSdf(b) < -DepthSilhouetteFitOptions{}.clearanceMm;
+  }
+  std::printf("cropped at row %d: rendered IoU %.3f -> %.3f; %zu strands moved; %zu moved points below the frame, "
+              "%zu of them in the body\n",
+              cropped.height, before, after, st.strandsMoved, below, entered);
+  EXPECT_GT(after, before + 0.06);
+  EXPECT_GT(below, 100u);
+  EXPECT_EQ(entered, 0u);
 }
 
 TEST(DepthSilhouetteFit, StyleFittedToItsOwnMaskHardlyMoves) {

@@ -337,13 +337,14 @@ StageScene stageScene(const Scene& sc, const std::string& view, int size, const 
 }
 
 // The one scene a probe studies: the first entry of HAIRDIG_SV_SCENES (1..9, style-major), else
-// `fallback`, at 768 px.
+// `fallback`, at HAIRDIG_SV_SIZE px (768 unless set).
 StageScene probeScene(int fallback, const HairstyleDatabase& db, Progress& np) {
   const std::set<int> only = selectedScenes();
   const int which = only.empty() ? fallback : *only.begin();
   const std::vector<Scene> scenes = heldOutScenes();
   const std::vector<std::string> views = {"front", "right", "back"};
-  return stageScene(scenes[std::size_t((which - 1) / 3)], views[std::size_t((which - 1) % 3)], 768, db, np);
+  const int size = std::getenv("HAIRDIG_SV_SIZE") ? std::atoi(std::getenv("HAIRDIG_SV_SIZE")) : 768;
+  return stageScene(scenes[std::size_t((which - 1) / 3)], views[std::size_t((which - 1) % 3)], size, db, np);
 }
 
 TEST(SingleViewAccuracy, DISABLED_StageVariants) {
@@ -631,26 +632,27 @@ TEST(SingleViewAccuracy, DISABLED_SilhouetteProbe) {
   to.supersample = 1;
   const RenderedPhoto cut = renderPhoto(r.cut, defaultHead(), to, np);
   const HeadDepthMap hd = renderHeadDepth(defaultHead(), to.camera);
-  std::vector<std::uint8_t> hidden(768 * 768, 0);
+  const int W = to.camera.width, H = to.camera.height;
+  std::vector<std::uint8_t> hidden(std::size_t(W) * std::size_t(H), 0);
   for (const auto& p : r.cut.points()) {
     Eigen::Vector2d px;
     if (!to.camera.project(p.cast<double>(), px)) continue;
     const int x = int(px.x()), y = int(px.y());
-    if (x < 0 || y < 0 || x >= 768 || y >= 768) continue;
-    if (hd.occluded(to.camera, p, 2.f)) hidden[std::size_t(y) * 768 + x] = 1;
+    if (x < 0 || y < 0 || x >= W || y >= H) continue;
+    if (hd.occluded(to.camera, p, 2.f)) hidden[std::size_t(y) * W + x] = 1;
   }
   std::size_t missed[3] = {0, 0, 0}, behind[3] = {0, 0, 0}, extra[3] = {0, 0, 0};
-  for (int y = 0; y < 768; ++y)
-    for (int x = 0; x < 768; ++x) {
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
       const bool t = scene.truthRender.hairMask.row(y)[x] != 0, c = cut.hairMask.row(y)[x] != 0;
-      if (c && !t) ++extra[y / 256];
+      if (c && !t) ++extra[(3 * y) / H];
       if (!t || c) continue;
-      ++missed[y / 256];
+      ++missed[(3 * y) / H];
       bool h = false;
       for (int dy = -1; dy <= 1 && !h; ++dy)
         for (int dx = -1; dx <= 1 && !h; ++dx)
-          if (x + dx >= 0 && y + dy >= 0 && x + dx < 768 && y + dy < 768) h = hidden[std::size_t(y + dy) * 768 + x + dx];
-      behind[y / 256] += h;
+          if (x + dx >= 0 && y + dy >= 0 && x + dx < W && y + dy < H) h = hidden[std::size_t(y + dy) * W + x + dx];
+      behind[(3 * y) / H] += h;
     }
   std::printf("%s: missed pixels top/middle/bottom %zu/%zu/%zu, of them behind the head %zu/%zu/%zu; extra %zu/%zu/%zu\n",
               scene.label.c_str(), missed[0], missed[1], missed[2], behind[0], behind[1], behind[2],
