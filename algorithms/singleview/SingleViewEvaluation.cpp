@@ -48,7 +48,7 @@ SingleViewScores scoreSingleView(const Hairstyle& result, const Hairstyle& truth
                                  const HeadModel& head, Progress& progress) {
   PhotoRenderOptions ro;
   ro.camera = camera;
-  ro.supersample = 1;
+  ro.supersample = scoringSupersample;
   SubProgress p1(progress, 0.0, 0.3, "render truth");
   const RenderedPhoto t = renderPhoto(truth, head, ro, p1);
   SubProgress rest(progress, 0.3, 1.0, "score");
@@ -61,7 +61,7 @@ SingleViewScores scoreSingleView(const Hairstyle& result, const RenderedPhoto& t
     throw InputError("scoring: the truth render does not match the camera's image size");
   PhotoRenderOptions ro;
   ro.camera = camera;
-  ro.supersample = 1;
+  ro.supersample = scoringSupersample;
   SubProgress p2(progress, 0.0, 0.5, "render result");
   const RenderedPhoto r = renderPhoto(result, head, ro, p2);
   SingleViewScores s;

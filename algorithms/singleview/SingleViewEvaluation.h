@@ -1,10 +1,14 @@
 // SingleViewEvaluation: scores of a single-view result against a synthetic ground truth (the
 // targets of the chapter-5 pipeline; the thesis evaluates visually, sec. 5.5.3):
+// Both renders use renderPhoto at the photo's own sampling (scoringSupersample: 2 x 2 samples per
+// pixel, as `synth photo` renders the photo and writes its true orientation map).
 // - silhouette IoU: the hair masks of renderPhoto for result and truth in the photo's camera;
 // - orientation error: mean sign-free angle (degrees) between the rendered 2-D orientation maps,
-//   over the pixels of the truth mask that the result covers too (per pixel: the front-most
-//   strand's projected tangent of each render; where wavy strands of different phase cross this
-//   is a crosshatch, and even the truth smoothed over 5 x 5 px is 13-14 deg off it);
+//   over the pixels of the truth mask that the result covers too (per pixel: the doubled-angle
+//   mean of the front-most strands' projected tangents at the pixel's samples; where wavy strands
+//   of different phase cross this is a crosshatch, and even the truth smoothed over 5 x 5 px is
+//   13-14 deg off its own map at one sample per pixel. Until session 14 both renders took one
+//   sample per pixel: wavy held-out right / back 16.9 / 17.9 deg then, 13.6 / 14.5 now, seed 501);
 // - filtered orientation error: the same mean, with both renders' orientations first smoothed
 //   identically at the scale of the photo's orientation map (orientationFilterSigmaPx): per render the
 //   structure tensor of the unit tangents t t^T (= the doubled-angle vector (cos 2a, sin 2a)) is
@@ -40,6 +44,9 @@ struct SingleViewScores {
 // = 2.4 px).
 constexpr double orientationFilterSigmaPx = 2.4;
 
+// Samples per pixel per axis of both scoring renders (PhotoRenderOptions' default, the photo's).
+constexpr int scoringSupersample = 2;
+
 // An orientation render smoothed as the filtered error does (angle of the Gaussian-filtered
 // structure tensor inside `mask`; confidence = its coherence in [0, 1], 0 outside the mask).
 OrientationMap smoothOrientation(const OrientationMap& map, const Photo& mask, double sigmaPx);
@@ -47,7 +54,7 @@ OrientationMap smoothOrientation(const OrientationMap& map, const Photo& mask, d
 SingleViewScores scoreSingleView(const Hairstyle& result, const Hairstyle& truth, const Camera& camera,
                                  const HeadModel& head, Progress& progress);
 
-// The same scores against a truth already rendered with renderPhoto in `camera` (supersample 1),
+// The same scores against a truth already rendered with renderPhoto in `camera` (scoringSupersample),
 // so one truth render serves several results.
 SingleViewScores scoreSingleView(const Hairstyle& result, const RenderedPhoto& truthRender, const Hairstyle& truth,
                                  const Camera& camera, const HeadModel& head, Progress& progress);

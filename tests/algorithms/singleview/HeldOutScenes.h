@@ -2,9 +2,10 @@
 // (seeds 501-503, or 501 + HAIRDIG_SV_SEED ... for a second set), each seen from the front, the
 // right and the back, numbered 1-9 in that order; HAIRDIG_SV_SCENES="2 3" keeps only those runs.
 // renderHeldOutScene synthesises a scene's truth and renders its photo (the default
-// supersampling) and its truth render for scoring (supersample 1, as scoreSingleView renders).
+// supersampling) and its truth render for scoring (scoringSupersample, as scoreSingleView renders).
 #pragma once
 
+#include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/synth/CaptureRig.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
@@ -67,7 +68,7 @@ inline HeldOutRender renderHeldOutScene(const HeldOutScene& sc, int size, Progre
   r.photo = renderPhoto(r.truth, defaultHead(), ro, progress);
   PhotoRenderOptions to;
   to.camera = r.photo.camera;
-  to.supersample = 1;
+  to.supersample = scoringSupersample;
   r.truthRender = renderPhoto(r.truth, defaultHead(), to, progress);
   return r;
 }

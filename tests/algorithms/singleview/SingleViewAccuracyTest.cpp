@@ -57,12 +57,12 @@ std::set<int> selectedScenes() {
   return only;
 }
 
-// `h` on the default head through `camera` without supersampling, as scoreSingleView renders it.
+// `h` on the default head through `camera`, as scoreSingleView renders it.
 RenderedPhoto renderForScoring(const Hairstyle& h, const Camera& camera) {
   NullProgress np;
   PhotoRenderOptions ro;
   ro.camera = camera;
-  ro.supersample = 1;
+  ro.supersample = scoringSupersample;
   return renderPhoto(h, defaultHead(), ro, np);
 }
 
@@ -197,7 +197,7 @@ void applyOptionOverrides(SingleViewOptions& o) {
 }
 
 // A held-out scene from one view (size x size): its truth, the photo rendered of it and the truth
-// render at supersample 1 (the reference every probe scores against; HeldOutScenes.h).
+// render at scoringSupersample (the reference every probe scores against; HeldOutScenes.h).
 using RenderedScene = test::HeldOutRender;
 
 RenderedScene renderScene(const Scene& sc, const std::string& view, int size, Progress& np) {
@@ -475,7 +475,7 @@ TEST(SingleViewAccuracy, DISABLED_CombinationProbe) {
 }
 
 // Orientation floor probe (development aid, disabled): per scene (HAIRDIG_SV_SCENES), the mean
-// 2-D orientation error against the truth render (supersample 1, the harness's reference) of the
+// 2-D orientation error against the truth render (scoringSupersample, the harness's reference) of the
 // photo's own orientation (supersample 2), of the photo's Gabor map, and of the truth orientation
 // smoothed in a (2r+1)^2 window (doubled-angle mean): how far from the per-pixel truth even a
 // perfect smooth estimate of the hair flow stays.
@@ -548,7 +548,7 @@ TEST(SingleViewAccuracy, DISABLED_DatabaseExampleProbe) {
     const Hairstyle source = synthesizeHairstyle(defaultHead(), styles[i], np);
     PhotoRenderOptions to;
     to.camera = viewCamera(view, 768, 768);
-    to.supersample = 1;
+    to.supersample = scoringSupersample;
     const RenderedPhoto t = renderPhoto(source, defaultHead(), to, np);
     const SingleViewScores s = scoreSingleView(db.examples[i].strands, t, source, to.camera, defaultHead(), np);
     std::printf("%s: IoU %.3f ori %.1f F1 %.3f P %.3f R %.3f\n", db.examples[i].name.c_str(), s.silhouetteIoU,
