@@ -210,7 +210,10 @@ RenderedScene renderScene(const Scene& sc, const std::string& view, int size, Pr
 // of the combined, cut and final hairstyles and the final per-pixel orientation error image (with its
 // means by band), and prints the retrieved examples. Wavy seed 601 (session 12): the error is spread
 // evenly as a fine crosshatch (right: top / middle / bottom third 17.1 / 15.0 / 15.1 deg; back 16.9 /
-// 18.2 / 16.1; within 4 px of the silhouette 11.7 / 12.7), no region to fix.
+// 18.2 / 16.1; within 4 px of the silhouette 11.7 / 12.7), no region to fix (at one sample per pixel).
+// Session 14 (scores at scoringSupersample, 1024 px; seeds 501-503 / 601-603): final IoU >= 0.890 /
+// 0.916 (wavy front), orientation <= 14.5 / 14.0 deg (wavy back), F1 above the baseline in all 18
+// runs (closest: straight-long right 0.9789 vs 0.9781); at 768 px IoU >= 0.910, orientation <= 13.9.
 TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
