@@ -50,6 +50,10 @@ struct StrokeRetrievalOptions {
   // its spill outside the mask). Held-out scenes at 1024 px, strokes traced with seed 1: a wavy
   // back view went to a curly example for 3 of 5 strokes (spill 0.26 against the wavy one's 0.03),
   // F1 0.856 against the baseline's 0.936; with the term 0.946. 0 = retrieval by strokes alone.
+  // Weight 10 (session 14, 27 held-out runs): the straight-long back view at 1024 px, whose three
+  // strokes all go to a curly example (spill 0.28), is fixed (F1 0.794 -> 0.968), but then the
+  // single best example beats the whole pipeline on three straight-long views (front 0.963 against
+  // 0.978: the fitting and cut stages cost F1 when one example already fits), so 3 stays.
   float coverageWeight = 3.f;
   int coverageCellPx = 8;          // mask cell (pixels)
 };
