@@ -145,6 +145,7 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     SubProgress sp(ctx.progress, 0.3, 0.35, "photo");
     PhotoRenderOptions popt;
     popt.camera = viewCamera("front", 1024, 1024);
+    popt.supersample = scoringSupersample;   // the photo's render doubles as the scoring truth render
     popt.seed = a.seed;
     photo = renderPhoto(truth, head, popt, sp);
     writePhoto(path("photo.png"), photo.image);
@@ -226,7 +227,7 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     char label[64];
     std::snprintf(label, sizeof label, "single-view, %zu strokes", in.strokes.size());
     addRow("single_view", label, evaluateStrands(r.strands, truth, sv, sp));
-    const SingleViewScores ps = scoreSingleView(r.strands, truth, photo.camera, head, sp);
+    const SingleViewScores ps = scoreSingleView(r.strands, photo, truth, photo.camera, head, sp);
     // The demo gives no mask, so the pipeline segments one (r.maskSource); its IoU against the
     // rendered truth mask says how much of the silhouette error the segmentation explains.
     const double automaticMaskIoU = maskIoU(photo.hairMask, r.hairMask);

@@ -1,8 +1,8 @@
 // The held-out single-view scenes of the disabled probes: three styles not in the default database
 // (seeds 501-503, or 501 + HAIRDIG_SV_SEED ... for a second set), each seen from the front, the
 // right and the back, numbered 1-9 in that order; HAIRDIG_SV_SCENES="2 3" keeps only those runs.
-// renderHeldOutScene synthesises a scene's truth and renders its photo (the default
-// supersampling) and its truth render for scoring (scoringSupersample, as scoreSingleView renders).
+// renderHeldOutScene synthesises a scene's truth and renders its photo at scoringSupersample (the
+// default), which is also its truth render for scoring (as scoreSingleView renders).
 #pragma once
 
 #include "algorithms/singleview/SingleViewEvaluation.h"
@@ -65,11 +65,9 @@ inline HeldOutRender renderHeldOutScene(const HeldOutScene& sc, int size, Progre
   r.truth = synthesizeHairstyle(defaultHead(), so, progress);
   PhotoRenderOptions ro;
   ro.camera = viewCamera(sc.view, size, size);
+  ro.supersample = scoringSupersample;
   r.photo = renderPhoto(r.truth, defaultHead(), ro, progress);
-  PhotoRenderOptions to;
-  to.camera = r.photo.camera;
-  to.supersample = scoringSupersample;
-  r.truthRender = renderPhoto(r.truth, defaultHead(), to, progress);
+  r.truthRender = r.photo;
   return r;
 }
 
