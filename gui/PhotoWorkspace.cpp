@@ -422,7 +422,7 @@ void PhotoWorkspace::createPanels() {
   quick->setToolTip("A small database built in seconds from five presets and their mirrors: for trying the workflow");
   connect(quick, &QPushButton::clicked, this, [this] { useQuickDatabase(); });
   auto* full = new QPushButton("Default (124 examples)");
-  full->setToolTip("The built-in database (62 styles + mirrors): loaded from ~/.cache/hairdig/hairstyles, built on first use (minutes)");
+  full->setToolTip("The built-in database (70 styles + mirrors): loaded from ~/.cache/hairdig/hairstyles, built on first use (minutes)");
   connect(full, &QPushButton::clicked, this, [this] { useDefaultDatabase(); });
   auto* dr = new QHBoxLayout;
   dr->addWidget(quick);

@@ -170,6 +170,15 @@ void addSynthCommand(std::vector<CommandDef>& table) {
                      hs->add_option("--samples", h->options.samplesPerStrand, "points per strand")
                          ->check(CLI::Range(2, 65535))->capture_default_str();
                      hs->add_option("--seed", h->options.seed, "random seed")->capture_default_str();
+                     hs->add_option_function<float>("--length", [h](float v) { h->options.length = v; },
+                                                    "strand length (mm; default per preset)")
+                         ->check(CLI::Range(1.0, 3000.0));
+                     hs->add_option_function<float>("--volume", [h](float v) { h->options.volume = v; },
+                                                    "lift of the hair layer above the scalp (mm; default per preset)")
+                         ->check(CLI::Range(0.0, 60.0));
+                     hs->add_option_function<float>("--fringe-sweep", [h](float v) { h->options.fringeSweep = v; },
+                                                    "a side-swept fringe: sideways per forward (+x or -x; default none, bob-bangs straight)")
+                         ->check(CLI::Range(-4.0, 4.0));
                      hs->add_option("--out", h->out, "output strands (.hair .data .obj .usda)")->required();
                      addHeadOptions(*hs, h->head);
                      hs->callback([chosen, h] { *chosen = [h](CommandContext& c) { runHairstyle(*h, c); }; });

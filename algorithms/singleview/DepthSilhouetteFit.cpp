@@ -9,12 +9,15 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 
 namespace hairdig {
 
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 float smoothstep01(float t) {
   t = std::clamp(t, 0.f, 1.f);
@@ -32,7 +35,7 @@ struct Candidate {
 
 Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& maskIn, const Camera& camera, const HeadModel& head,
                                const HeadDepthMap& headDepth, const DepthSilhouetteFitOptions& o,
-                               DepthSilhouetteFitStats* stats) {
+                               DepthSilhouetteFitStats* stats, const OrientationMap* orientation) {
   const Photo mask = normalizeHairMask(maskIn, camera.width, camera.height);
   DepthSilhouetteFitStats st;
   const int W = camera.width, H = camera.height;
@@ -88,6 +91,8 @@ Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& maskIn, const
   const Eigen::Vector3d C = camera.center();
   const int rad = std::max(0, o.lineWidthPx / 2);
 
+  if (orientation && (orientation->width != W || orientation->height != H)) orientation = nullptr;
+  std::atomic<std::size_t> rejectedByOrientation{0};
   std::vector<Candidate> cand(nStrands);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nStrands), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t s = r.begin(); s < r.end(); ++s) {
@@ -113,6 +118,29 @@ Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& maskIn, const
         worst = std::max(worst, req[i - b]);
       }
       if (!targets || worst > o.maxMoveMm) continue;
+      // The photo's orientation where the strand would show (its projection does not change):
+      // the confidence-weighted mean angle between the target segments and the map.
+      if (orientation && o.maxOrientationErrorDeg > 0) {
+        double err = 0, wsum = 0;
+        for (std::size_t k = 0; k + 1 < e - b; ++k) {
+          if (!target[k] || !target[k + 1]) continue;
+          Eigen::Vector2d pa, pb;
+          if (!camera.project(P[b + k].cast<double>(), pa) || !camera.project(P[b + k + 1].cast<double>(), pb)) continue;
+          const Eigen::Vector2d d = pb - pa, m = 0.5 * (pa + pb);
+          const double len = d.norm();
+          const int mx = int(std::lround(m.x())), my = int(std::lround(m.y()));
+          if (len < 1e-6 || mx < 0 || my < 0 || mx >= W || my >= H) continue;
+          const std::size_t idx = orientation->index(mx, my);
+          const double w = double(orientation->confidence[idx]) * len;
+          if (!(w > 0)) continue;
+          err += w * orientationAngleDifference(float(std::atan2(d.y(), d.x())), orientation->angle[idx]);
+          wsum += w;
+        }
+        if (wsum > 0 && err / wsum > double(o.maxOrientationErrorDeg) * kPi / 180.0) {
+          ++rejectedByOrientation;
+          continue;
+        }
+      }
       Candidate& c = cand[s];
       c.meanMove = sum / double(targets);
       // The move per point (see the header), applied along the view rays.
@@ -209,6 +237,7 @@ Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& maskIn, const
   for (std::size_t s = 0; s < nStrands; ++s)
     if (cand[s].valid) order.push_back(s);
   st.candidates = order.size();
+  st.rejectedByOrientation = rejectedByOrientation.load();
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return cand[a].meanMove < cand[b].meanMove; });
   Hairstyle out = hair;

@@ -27,6 +27,10 @@
 //   required move (strands closest to the body surface first, then strand index) are accepted when
 //   they newly cover at least minGainPx uncovered pixels (their target segments rasterised
 //   lineWidthPx wide); accepted strands mark their pixels covered.
+// - With the photo's 2-D orientation map (session 15): a strand whose target segments run across
+//   the photo's strands (confidence-weighted mean angle above maxOrientationErrorDeg) is not a
+//   candidate. Without it, on the NASA portrait hair from behind the head was brought in front of
+//   the temples where the photo shows a fringe sweeping across them, drawn as vertical scribbles.
 // The cut (StrandCutter) then trims what the re-routed strands now show outside the mask.
 // Parallel over strands, no randomness.
 #pragma once
@@ -35,6 +39,7 @@
 #include "model/Camera.h"
 #include "model/Hairstyle.h"
 #include "model/HeadModel.h"
+#include "model/OrientationMap.h"
 #include "model/Photo.h"
 
 #include <cstddef>
@@ -49,21 +54,24 @@ struct DepthSilhouetteFitOptions {
   int coverDilatePx = 1;            // dilation of the visible projection before finding uncovered mask pixels (px)
   int lineWidthPx = 2;              // width of the rasterised strand segments (px)
   int minGainPx = 8;                // a strand is re-routed only if it newly covers this many uncovered pixels (px)
+  float maxOrientationErrorDeg = 30.f;  // with an orientation map: a strand whose target segments run more than this
+                                        // (confidence-weighted mean) across the photo's strands is not re-routed (deg; 0 = off)
 };
 
 struct DepthSilhouetteFitStats {
   std::size_t uncoveredPixels = 0;  // mask pixels the visible projection missed, before
   std::size_t coveredPixels = 0;    // of them covered by re-routed strands
   std::size_t candidates = 0;       // strands with targets whose re-routing is valid
+  std::size_t rejectedByOrientation = 0;  // strands with targets that run across the photo's orientation
   std::size_t strandsMoved = 0;     // re-routed strands
   float meanMoveMm = 0;             // mean forward move of the re-routed strands' moved points (mm)
 };
 
 // mask: 1 channel of the camera's image size, non-zero = hair. headDepth: renderHeadDepth(head,
-// camera). Returns a style with the same strands and point counts. Throws InputError when the
+// camera). orientation: the photo's 2-D orientation map (camera's image size), nullptr = no check. Returns a style with the same strands and point counts. Throws InputError when the
 // mask is empty or of the wrong size.
 Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& mask, const Camera& camera, const HeadModel& head,
                                const HeadDepthMap& headDepth, const DepthSilhouetteFitOptions& options,
-                               DepthSilhouetteFitStats* stats = nullptr);
+                               DepthSilhouetteFitStats* stats = nullptr, const OrientationMap* orientation = nullptr);
 
 }  // namespace hairdig

@@ -187,7 +187,7 @@ std::vector<HairstyleSynthOptions> defaultDatabaseStyles() {
   std::vector<HairstyleSynthOptions> styles;
   auto add = [&](const std::string& preset, std::uint64_t seed, std::optional<float> length,
                  std::optional<float> wave, std::optional<float> curl, std::optional<float> volume,
-                 std::optional<float> gravity) {
+                 std::optional<float> gravity, std::optional<float> fringeSweep = {}) {
     HairstyleSynthOptions s;
     s.preset = preset;
     s.strands = kDefaultSourceStrands;
@@ -198,6 +198,7 @@ std::vector<HairstyleSynthOptions> defaultDatabaseStyles() {
     s.curlRadius = curl;
     s.volume = volume;
     s.gravity = gravity;
+    s.fringeSweep = fringeSweep;
     styles.push_back(s);
   };
   std::uint64_t k = 0;
@@ -215,6 +216,11 @@ std::vector<HairstyleSynthOptions> defaultDatabaseStyles() {
     for (float vol : {1.f, 2.5f}) add("ponytail", k++, len, {}, {}, vol, {});
   for (float len : {90.f, 160.f, 240.f, 330.f})
     for (float amp : {4.f, 8.f}) add("wavy", k++, len, amp, {}, 7.f, 0.6f);
+  // Side-swept fringes (session 15: the NASA portrait's fringe found no example; the mirrored
+  // copies sweep the other way).
+  for (float len : {100.f, 140.f, 180.f})
+    for (float vol : {3.f, 6.f}) add("straight-short", k++, len, {}, {}, vol, {}, 1.2f);
+  for (float len : {250.f, 400.f}) add("bob-bangs", k++, len, {}, {}, 3.f, {}, 1.2f);
   return styles;
 }
 
@@ -232,7 +238,7 @@ std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options) {
     h = mix(h, s.strands);
     h = mix(h, s.samplesPerStrand);
     h = mix(h, s.seed);
-    for (const auto& f : {s.length, s.waveAmplitude, s.curlRadius, s.volume, s.gravity})
+    for (const auto& f : {s.length, s.waveAmplitude, s.curlRadius, s.volume, s.gravity, s.fringeSweep})
       h = f ? mixFloat(h, *f) : mix(h, 0x7FFFFFFFull);
   }
   return h;

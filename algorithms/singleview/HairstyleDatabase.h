@@ -13,7 +13,7 @@
 // is doubled by mirroring every example in the head's symmetry plane (x -> -x).
 //
 // The built-in default database (defaultDatabaseStyles) is generated from the synthetic presets
-// of synth/HairstyleSynthesizer with varied parameters (62 styles, 124 examples with mirrors).
+// of synth/HairstyleSynthesizer with varied parameters (70 styles, 140 examples with mirrors).
 //
 // Cache file (little-endian, written atomically): magic "HDHSDB\r\n", u32 version, u64 build hash,
 // u32 flags (bit 0: mirrored copies are implied), u32 example count, u32 head fingerprint; then per

@@ -278,16 +278,16 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   } else {
     r.fitted = r.combined;
   }
-  if (o.depthFit) {
-    StageTimer t(r, in.stageHook, "depth fit");
-    progress.report(0.375, "bringing hidden hair in front of the body");
-    r.fitted = fitDepthToSilhouette(r.fitted, r.hairMask, r.camera, head, headDepth, o.depth, &r.depthFit);
-  }
   progress.checkCancelled();
   {
     StageTimer t(r, in.stageHook, "orientation map");
-    SubProgress sp(progress, 0.38, 0.45, "orientation map");
+    SubProgress sp(progress, 0.375, 0.44, "orientation map");
     r.orientation = computeOrientationMap(in.photo, &r.hairMask, o.orientation, sp);
+  }
+  if (o.depthFit) {
+    StageTimer t(r, in.stageHook, "depth fit");
+    progress.report(0.44, "bringing hidden hair in front of the body");
+    r.fitted = fitDepthToSilhouette(r.fitted, r.hairMask, r.camera, head, headDepth, o.depth, &r.depthFit, &r.orientation);
   }
   {
     StageTimer t(r, in.stageHook, "cutting");
@@ -335,7 +335,8 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   }
   if (o.depthFit && o.depthFitFinal) {
     StageTimer t(r, in.stageHook, "final depth fit");
-    r.strands = fitDepthToSilhouette(r.strands, r.hairMask, r.camera, head, headDepth, o.depth, &r.depthFitFinal);
+    r.strands = fitDepthToSilhouette(r.strands, r.hairMask, r.camera, head, headDepth, o.depth, &r.depthFitFinal,
+                                     &r.orientation);
   }
   if (o.alignFront) {
     StageTimer t(r, in.stageHook, "front alignment");

@@ -329,16 +329,19 @@ V3 combDirection(const Context& ctx, const Wisp& w) {
   const V3& r = w.root;
   const float lateral = r.x() / (std::abs(r.x()) + 6.f);
   const float front = smoothstep(-40.f, 40.f, r.z());
+  if (w.bangs && ctx.preset.kind != Kind::BobBangs) return V3(*ctx.options.fringeSweep, -0.5f, 1.f).normalized();
   switch (ctx.preset.kind) {
     case Kind::StraightShort:
       return V3(0.35f * lateral, -0.3f, -0.9f).normalized();
     case Kind::BobBangs:
-      if (w.bangs) return V3(0.25f * lateral, -0.5f, 1.f).normalized();
+      if (w.bangs) return V3(ctx.options.fringeSweep.value_or(0.25f * lateral), -0.5f, 1.f).normalized();
       return V3(0.6f * lateral, -0.8f, -0.35f * front).normalized();
     default:
       return V3(lateral * (0.1f + 0.9f * front), -0.6f, -0.7f * front).normalized();
   }
 }
+
+constexpr float kFringeCombMm = 150.f;
 
 // Grows the raw polyline (about 1 mm steps) of one strand with total length `length` (local mm).
 std::vector<V3> growStrand(const Context& ctx, const Wisp& w, const V3& root, const V3& normal, float length,
@@ -365,9 +368,12 @@ std::vector<V3> growStrand(const Context& ctx, const Wisp& w, const V3& root, co
     if (pony) {
       desired = safeNormalized(ctx.band - p, ctx.gravity);
     } else {
-      const float fade = std::exp(-s / pr.combLength);
+      // A side-swept fringe gives way to gravity past the forehead (kFringeCombMm), so it falls at
+      // the side instead of standing out sideways.
+      const bool fringe = w.bangs && pr.kind != Kind::BobBangs;
+      const float fade = std::exp(-s / (fringe ? std::min(pr.combLength, kFringeCombMm) : pr.combLength));
       const V3 c = sd < 25.f ? safeNormalized(tangential(comb, gn), comb) : comb;
-      desired = safeNormalized(c * fade + ctx.gravity * pr.gravity, ctx.gravity);
+      desired = safeNormalized(c * fade + ctx.gravity * (fringe ? std::max(pr.gravity, 0.45f) : pr.gravity), ctx.gravity);
     }
     const float beta = std::min(1.f, step / pr.bendLength);
     d = safeNormalized(d + beta * (desired - d), d);
@@ -387,6 +393,8 @@ std::vector<V3> growStrand(const Context& ctx, const Wisp& w, const V3& root, co
       continue;
     }
     if (s >= length) break;
+    if (w.bangs && pr.kind != Kind::BobBangs && p.y() < ctx.options.bangsCutHeight * ctx.unit + cutJitter && p.z() > 40.f)
+      break;
     if (pr.kind == Kind::BobBangs) {
       const float cut = w.bangs ? ctx.options.bangsCutHeight * ctx.unit + cutJitter
                                 : ctx.options.bobCutHeight * ctx.unit - 0.2f * std::max(0.f, p.z()) + cutJitter;
@@ -639,7 +647,7 @@ Hairstyle synthesizeHairstyle(const HeadModel& head, const HairstyleSynthOptions
     wp.lengthFactor = std::clamp(1.f + gaussian(rng, preset.lengthVariation), 0.5f, 1.6f);
     wp.phase = uniform(rng, 0.f, 2 * kPi);
     wp.amplitude = std::clamp(1.f + gaussian(rng, 0.2f), 0.5f, 1.5f);
-    wp.bangs = preset.kind == Kind::BobBangs && wp.root.z() > 30.f && wp.root.y() > 45.f && std::abs(wp.root.x()) < 50.f;
+    wp.bangs = (preset.kind == Kind::BobBangs || (options.fringeSweep && preset.kind != Kind::Ponytail)) && wp.root.z() > 30.f && wp.root.y() > 45.f && std::abs(wp.root.x()) < 50.f;
   }
   const V3 centre(0.f, 0.f, -10.f);
   std::vector<Guide> guides(clumps);

@@ -54,6 +54,12 @@ struct HairstyleSynthOptions {
   // toward the face) and of the bangs' cut over the forehead.
   float bobCutHeight = -95.f;
   float bangsCutHeight = 20.f;
+  // A side-swept fringe (any preset but ponytail): the wisps rooted at the front hairline (the
+  // bob's bangs region) are combed forward, down and sideways, toward local +x by this much per
+  // unit forward (negative: toward -x), and cut at bangsCutHeight where they fall in front of the
+  // forehead; at the side they run on to their length. Unset: no fringe, except bob-bangs, whose
+  // bangs fall straight (0.25 x the root's side).
+  std::optional<float> fringeSweep;
   // ponytail: the band position in the head's local frame; unset = 12 mm behind the back of the
   // head at local y = 30 (found by a ray along +z). bandRadius: mm radius of the gathered bundle.
   std::optional<Eigen::Vector3f> ponytailBand;

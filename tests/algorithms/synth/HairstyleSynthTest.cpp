@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 
 using namespace hairdig;
 using V3 = Eigen::Vector3f;
@@ -202,6 +203,52 @@ TEST(HairstyleSynth, BobIsCutAtTheJawAndBangsOverTheForehead) {
   }
   EXPECT_EQ(belowShoulders, 0u);
   EXPECT_GT(bangs, kStrands / 40);
+}
+
+// A side-swept fringe: the strands rooted at the front hairline cross the forehead toward the
+// chosen side (and the mirrored sign sweeps the other way); none enters the head, the rest of the
+// style is the same as without the fringe.
+TEST(HairstyleSynth, FringeSweepCombsTheFrontHairAcrossTheForeheadToOneSide) {
+  const MeshDistance& md = headDistance();
+  auto sweep = [&](std::optional<float> s) {
+    HairstyleSynthOptions o;
+    o.preset = "straight-short";
+    o.strands = kStrands;
+    o.length = 140.f;
+    o.fringeSweep = s;
+    NullProgress np;
+    return synthesizeHairstyle(defaultHead(), o, np);
+  };
+  const Hairstyle none = sweep({}), right = sweep(1.2f), left = sweep(-1.2f);
+  // Over the forehead (in front, between the eyebrows' height and the hairline): mean sideways
+  // travel of a strand's points from its root.
+  auto acrossForehead = [&](const Hairstyle& h, std::size_t* count) {
+    double dx = 0;
+    *count = 0;
+    for (std::size_t i = 0; i < h.strandCount(); ++i)
+      for (const V3& p : h.strand(i))
+        if (p.z() > 75.f && p.y() > 20.f && p.y() < 55.f && std::abs(p.x()) < 45.f) {
+          dx += p.x() - h.strand(i)[0].x();
+          ++*count;
+        }
+    return *count ? float(dx / double(*count)) : 0.f;
+  };
+  std::size_t nNone, nRight, nLeft;
+  acrossForehead(none, &nNone);
+  const float dxRight = acrossForehead(right, &nRight), dxLeft = acrossForehead(left, &nLeft);
+  EXPECT_GT(nRight, 20 * std::max<std::size_t>(nNone, 1)) << nNone << " forehead points without a fringe";
+  EXPECT_GT(nLeft, 20 * std::max<std::size_t>(nNone, 1));
+  EXPECT_GT(dxRight, 10.f);
+  EXPECT_LT(dxLeft, -10.f);
+  std::size_t inside = 0, changed = 0;
+  for (std::size_t i = 0; i < right.strandCount(); ++i) {
+    for (std::size_t k = 1; k < right.strand(i).size(); ++k) inside += md.inside(right.strand(i)[k]);
+    changed += (right.tip(i) - none.tip(i)).norm() > 1e-3f;
+  }
+  EXPECT_LE(inside, right.pointCount() / 10000);
+  // Only the fringe's wisps (the front of the hairline) change.
+  EXPECT_GT(changed, kStrands / 50);
+  EXPECT_LT(changed, kStrands / 5);
 }
 
 TEST(HairstyleSynth, PonytailConvergesAtTheBand) {
