@@ -153,6 +153,8 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
       s.set("uncovered_px", d.uncoveredPixels)
           .set("covered_px", d.coveredPixels)
           .set("strands_moved", d.strandsMoved)
+          .set("rejected_by_orientation", d.rejectedByOrientation)
+          .set("dropped_in_sparse_regions", d.strandsInSparseRegions)
           .set("mean_move_mm", d.meanMoveMm);
     }
     stage.reset();

@@ -240,19 +240,51 @@ Hairstyle fitDepthToSilhouette(const Hairstyle& hair, const Photo& maskIn, const
   st.rejectedByOrientation = rejectedByOrientation.load();
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return cand[a].meanMove < cand[b].meanMove; });
-  Hairstyle out = hair;
-  std::vector<Vec3f>& Q = out.points();
-  double moveSum = 0;
-  std::size_t moveN = 0;
+  // The connected regions (8-neighbours) of the uncovered pixels, to judge each region's cover.
+  cv::Mat uncoveredImage(H, W, CV_8UC1, cv::Scalar(0)), region;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) uncoveredImage.at<std::uint8_t>(y, x) = uncovered[std::size_t(y) * W + x];
+  const int regions = cv::connectedComponents(uncoveredImage, region, 8, CV_32S);
+  std::vector<std::size_t> regionSize(std::size_t(regions), 0), regionCovered(std::size_t(regions), 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) ++regionSize[std::size_t(region.at<int>(y, x))];
+
+  // Greedy cover; each accepted strand belongs to the region where it covers most.
+  struct Accepted {
+    std::size_t strand;
+    int region, gain;
+  };
+  std::vector<Accepted> accepted;
+  std::vector<int> gainPerRegion(std::size_t(regions), 0);
   for (std::size_t s : order) {
     const Candidate& c = cand[s];
     int gain = 0;
     for (int idx : c.pixels) gain += uncovered[std::size_t(idx)];
     if (gain < o.minGainPx) continue;
-    for (int idx : c.pixels) uncovered[std::size_t(idx)] = 0;
-    st.coveredPixels += std::size_t(gain);
+    std::fill(gainPerRegion.begin(), gainPerRegion.end(), 0);
+    for (int idx : c.pixels)
+      if (uncovered[std::size_t(idx)]) {
+        const int l = region.at<int>(idx / W, idx % W);
+        ++gainPerRegion[std::size_t(l)];
+        ++regionCovered[std::size_t(l)];
+        uncovered[std::size_t(idx)] = 0;
+      }
+    accepted.push_back({s, int(std::max_element(gainPerRegion.begin(), gainPerRegion.end()) - gainPerRegion.begin()), gain});
+  }
+  Hairstyle out = hair;
+  std::vector<Vec3f>& Q = out.points();
+  double moveSum = 0;
+  std::size_t moveN = 0;
+  for (const Accepted& a : accepted) {
+    const std::size_t l = std::size_t(a.region);
+    if (double(regionCovered[l]) < double(o.minRegionCover) * double(regionSize[l])) {
+      ++st.strandsInSparseRegions;
+      continue;
+    }
+    const Candidate& c = cand[a.strand];
+    st.coveredPixels += std::size_t(a.gain);
     ++st.strandsMoved;
-    const std::size_t b = hair.strandBegin(s);
+    const std::size_t b = hair.strandBegin(a.strand);
     for (std::size_t k = 0; k < c.moved.size(); ++k) {
       const float d = (c.moved[k] - P[b + k]).norm();
       if (d > 0.1f) moveSum += d, ++moveN;

@@ -31,6 +31,11 @@
 //   the photo's strands (confidence-weighted mean angle above maxOrientationErrorDeg) is not a
 //   candidate. Without it, on the NASA portrait hair from behind the head was brought in front of
 //   the temples where the photo shows a fringe sweeping across them, drawn as vertical scribbles.
+// - The uncovered pixels form connected regions (8-neighbours); each accepted strand belongs to
+//   the region where it covers most, and the strands of a region that they cover less than
+//   minRegionCover of together are dropped (session 15: over the NASA portrait's bare forehead
+//   and temples, 1112 px, 16 strands covered 13 % and read as scribbles on the skin; on the
+//   held-out long hair the regions over the shoulders are covered 80-99 %).
 // The cut (StrandCutter) then trims what the re-routed strands now show outside the mask.
 // Parallel over strands, no randomness.
 #pragma once
@@ -54,6 +59,8 @@ struct DepthSilhouetteFitOptions {
   int coverDilatePx = 1;            // dilation of the visible projection before finding uncovered mask pixels (px)
   int lineWidthPx = 2;              // width of the rasterised strand segments (px)
   int minGainPx = 8;                // a strand is re-routed only if it newly covers this many uncovered pixels (px)
+  float minRegionCover = 0.4f;      // strands re-routed into a connected region of uncovered pixels are kept only if
+                                    // together they cover this share of it (stray lines over a bare region are not hair)
   float maxOrientationErrorDeg = 30.f;  // with an orientation map: a strand whose target segments run more than this
                                         // (confidence-weighted mean) across the photo's strands is not re-routed (deg; 0 = off)
 };
@@ -64,6 +71,7 @@ struct DepthSilhouetteFitStats {
   std::size_t candidates = 0;       // strands with targets whose re-routing is valid
   std::size_t rejectedByOrientation = 0;  // strands with targets that run across the photo's orientation
   std::size_t strandsMoved = 0;     // re-routed strands
+  std::size_t strandsInSparseRegions = 0;  // accepted by the greedy cover, dropped: their region stayed mostly bare
   float meanMoveMm = 0;             // mean forward move of the re-routed strands' moved points (mm)
 };
 

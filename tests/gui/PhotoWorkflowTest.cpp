@@ -221,7 +221,7 @@ class PhotoWorkflowTest : public QObject {
   }
 
   // A real photograph (tests/data/photos: the NASA portrait of Eileen Collins, public domain):
-  // imported as a file, aligned automatically from the detected face, five guide strokes drawn
+  // imported as a file, aligned automatically from the detected face, six guide strokes drawn
   // on her hair with the pen; the result lies on her hair, and undo goes back to the import.
   void realPhotoAlignAndStrokes() {
     const QString photo = QStringLiteral(HAIRDIG_TEST_DATA_DIR "/photos/astronaut.jpg");
@@ -268,7 +268,7 @@ class PhotoWorkflowTest : public QObject {
     const double eyeDistance = (right - left).norm() / scale;
     QVERIFY2(eyeDistance > 36 && eyeDistance < 52, qPrintable(QString("projected eye distance %1 px (measured 44)").arg(eyeDistance)));
 
-    // Five strokes drawn with the pen, root to tip; each retrieves an example and updates the
+    // The strokes drawn with the pen, root to tip; each retrieves an example and updates the
     // combined hairstyle.
     ws->setTool(PhotoCanvas::Tool::GuidePen);
     const std::vector<Stroke2D> strokes = readStrokesJson(strokesFile);

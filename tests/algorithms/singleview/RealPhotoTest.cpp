@@ -1,5 +1,5 @@
 // Chapter 5 on real photographs (tests/data/photos/README.md: sources and licences): the NASA
-// portrait of Eileen Collins (frontal, short swept hair) with five hand-drawn guide strokes and a
+// portrait of Eileen Collins (frontal, short swept hair) with six hand-drawn guide strokes and a
 // hand-annotated reference (eye centres, hair/face extents, hair outline polygon), a cat (no human
 // face) and the greyscale "cameraman" (a three-quarter profile). Asserts: automatic alignment puts
 // the standard head's eyes and outline where hers are; the automatic hair mask (no --mask)
