@@ -6,7 +6,9 @@
 // fitted to its own mask hardly changes; the result does not depend on the thread count; a mask of
 // the wrong size is an InputError. With the photo cropped at the chest (the pushed hair runs on
 // below the frame, where the depth map knows nothing of the body), the hair still comes back in
-// front, and its parts below the frame stay out of the body.
+// front, and its parts below the frame stay out of the body. With the photo's orientation map, hair
+// comes forward only where it runs along the photo's strands; strands of a region that stays
+// mostly bare are dropped.
 #include "SingleViewFixture.h"
 #include "algorithms/singleview/DepthSilhouetteFit.h"
 #include "algorithms/singleview/HairMask.h"
@@ -20,6 +22,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 using namespace hairdig;
@@ -149,6 +152,48 @@ TEST(DepthSilhouetteFit, HairRunningOnBelowTheFrameComesBackInFrontAndStaysOutOf
   EXPECT_GT(after, before + 0.06);
   EXPECT_GT(below, 100u);
   EXPECT_EQ(entered, 0u);
+}
+
+// With the photo's orientation map: the true map (the truth style's rendered tangents) lets the
+// pushed hair come back as before; a map whose strands run across the truth's everywhere stops
+// every re-routing. The region rule keeps the hair over the chest (its region is covered well):
+// without it (minRegionCover 0) the same strands move.
+TEST(DepthSilhouetteFit, HiddenHairComesForwardOnlyAlongThePhotosStrands) {
+  const Case& c = behindCase();
+  PhotoRenderOptions ro;
+  ro.camera = c.camera;
+  ro.supersample = 1;
+  NullProgress np;
+  const OrientationMap truthMap = renderPhoto(c.truth, defaultHead(), ro, np).orientation;
+  OrientationMap across = truthMap;
+  for (float& a : across.angle) a = std::fmod(a + 1.5707963f, 3.1415927f);
+  DepthSilhouetteFitStats plain, alongTruth, acrossTruth, noRegionRule;
+  fitDepthToSilhouette(c.behind, c.mask, c.camera, defaultHead(), c.depth, {}, &plain);
+  fitDepthToSilhouette(c.behind, c.mask, c.camera, defaultHead(), c.depth, {}, &alongTruth, &truthMap);
+  fitDepthToSilhouette(c.behind, c.mask, c.camera, defaultHead(), c.depth, {}, &acrossTruth, &across);
+  DepthSilhouetteFitOptions o;
+  o.minRegionCover = 0.f;
+  fitDepthToSilhouette(c.behind, c.mask, c.camera, defaultHead(), c.depth, o, &noRegionRule);
+  std::printf("strands moved: no map %zu, true map %zu (%zu rejected), crossing map %zu (%zu rejected); "
+              "without the region rule %zu (%zu dropped with it)\n",
+              plain.strandsMoved, alongTruth.strandsMoved, alongTruth.rejectedByOrientation, acrossTruth.strandsMoved,
+              acrossTruth.rejectedByOrientation, noRegionRule.strandsMoved, plain.strandsInSparseRegions);
+  ASSERT_GT(plain.strandsMoved, 10u);
+  EXPECT_GE(double(alongTruth.strandsMoved), 0.8 * double(plain.strandsMoved));
+  EXPECT_EQ(acrossTruth.strandsMoved, 0u);
+  EXPECT_GT(acrossTruth.rejectedByOrientation, plain.strandsMoved);
+  EXPECT_GE(double(plain.strandsMoved), 0.9 * double(noRegionRule.strandsMoved));
+  EXPECT_EQ(noRegionRule.strandsInSparseRegions, 0u);
+
+  // A region rule asking for more than the greedy cover reaches (it leaves a few pixels bare):
+  // every accepted strand is dropped, none moves.
+  DepthSilhouetteFitOptions strict;
+  strict.minRegionCover = 1.f;
+  DepthSilhouetteFitStats st;
+  const Hairstyle unchanged = fitDepthToSilhouette(c.behind, c.mask, c.camera, defaultHead(), c.depth, strict, &st);
+  EXPECT_EQ(st.strandsMoved, 0u);
+  EXPECT_EQ(st.strandsInSparseRegions, plain.strandsMoved);
+  EXPECT_EQ(unchanged.points(), c.behind.points());
 }
 
 TEST(DepthSilhouetteFit, StyleFittedToItsOwnMaskHardlyMoves) {
