@@ -310,6 +310,66 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
             for (const auto& [f, v] : fam) std::printf(" %s %.2f", v.second.c_str(), v.first);
             std::printf("\n");
           }
+          // HAIRDIG_SV_FAMILIES="e1 e2 ..." (example indices) with HAIRDIG_SV_DUMP: the photo with the
+          // strokes (white) and each listed example's best strand per stroke (colours in order);
+          // HAIRDIG_SV_ROOTS=1 adds the strands rooted near each stroke's root. Session 15, the
+          // straight-long back view (seed 502, 1024 px): the truth's strands from near the crown
+          // fall in narrow bands, the regrown straight-long examples' strands from there spread
+          // wider, so strokes 0 and 2 cost 39-54 px against them and 22-27 px against curly-37.
+          std::istringstream lst(std::getenv("HAIRDIG_SV_FAMILIES"));
+          std::vector<int> show;
+          for (int e; lst >> e;) show.push_back(e);
+          if (dump && !show.empty()) {
+            Photo img = photo.image;
+            const std::uint8_t colours[4][3] = {{0, 255, 0}, {255, 0, 0}, {0, 128, 255}, {255, 255, 0}};
+            auto dot = [&](const Eigen::Vector2f& q, const std::uint8_t* c) {
+              for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                  const int x = int(q.x()) + dx, y = int(q.y()) + dy;
+                  if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
+                  for (int ch = 0; ch < 3; ++ch) img.row(y)[x * img.channels + ch] = c[ch];
+                }
+            };
+            const Eigen::Vector2f size(float(img.width), float(img.height));
+            for (std::size_t k = 0; k < in.strokes.size(); ++k) {
+              const auto samples = resampleStroke(in.strokes[k], opt.retrieval.strokeSamples);
+              for (std::size_t si = 0; si < show.size() && si < 4; ++si) {
+                const auto& ex = db.examples[std::size_t(show[si])];
+                const auto& pts = pd.points[std::size_t(show[si])];
+                double best = 1e300;
+                std::size_t bs = 0;
+                for (std::size_t st = 0; st < ex.strands.strandCount(); ++st) {
+                  const std::span<const Eigen::Vector2f> sp(pts.data() + ex.strands.strandBegin(st),
+                                                           ex.strands.strandEnd(st) - ex.strands.strandBegin(st));
+                  const double c = strokeMatchCost(samples, sp, opt.retrieval, size);
+                  if (c < best) best = c, bs = st;
+                }
+                std::printf("    stroke %zu: %s strand %zu cost %.2f px\n", k, ex.name.c_str(), bs, best / double(samples.size()));
+                for (std::size_t i = ex.strands.strandBegin(bs); i < ex.strands.strandEnd(bs); ++i) dot(pts[i], colours[si]);
+              }
+              if (std::getenv("HAIRDIG_SV_ROOTS")) {
+                // Every strand of the first listed example and of the truth rooted within 25 px of
+                // the stroke's root (first colour / magenta).
+                const auto& ex = db.examples[std::size_t(show[0])];
+                const auto& pts = pd.points[std::size_t(show[0])];
+                const std::uint8_t magenta[3] = {255, 0, 255};
+                for (std::size_t st = 0; st < ex.strands.strandCount(); ++st)
+                  if ((pts[ex.strands.strandBegin(st)] - samples[0]).norm() < 25.f)
+                    for (std::size_t i = ex.strands.strandBegin(st); i < ex.strands.strandEnd(st); ++i) dot(pts[i], colours[0]);
+                for (std::size_t st = 0; st < truth.strandCount(); st += 4) {
+                  Eigen::Vector2d r0;
+                  if (!photo.camera.project(truth.root(st).cast<double>(), r0) || (r0.cast<float>() - samples[0]).norm() > 25.f) continue;
+                  for (const Vec3f& q : truth.strand(st)) {
+                    Eigen::Vector2d pq;
+                    if (photo.camera.project(q.cast<double>(), pq)) dot(pq.cast<float>(), magenta);
+                  }
+                }
+              }
+              const std::uint8_t white[3] = {255, 255, 255};
+              for (const auto& q : resampleStroke(in.strokes[k], 200)) dot(q, white);
+            }
+            writePhoto(std::string(dump) + "/families.png", img);
+          }
         }
       }
       std::fflush(stdout);
