@@ -111,8 +111,12 @@ StrokeModelResult runStrokeModel(const StrokeModelInputs& in, Progress& progress
     progress.report(0.02, "retrieving examples");
     if (in.projected && in.projected->database == in.database.get() && sameCamera(in.projected->camera, in.camera))
       out.projected = in.projected;
-    else
-      out.projected = std::make_shared<const ProjectedDatabase>(projectDatabase(*in.database, in.camera));
+    else {
+      const StrokeRetrievalOptions ro;
+      const HeadDepthMap depth = ro.visibleStrandsOnly ? renderHeadDepth(head, in.camera) : HeadDepthMap{};
+      out.projected = std::make_shared<const ProjectedDatabase>(
+          projectDatabase(*in.database, in.camera, ro.visibleStrandsOnly ? &depth : nullptr, ro.occlusionMarginMm));
+    }
     progress.checkCancelled();
     out.matches = retrieveExamples(*out.projected, guides, StrokeRetrievalOptions{});
     for (std::size_t k = 0; k < out.matches.size(); ++k)

@@ -421,8 +421,10 @@ void PhotoWorkspace::createPanels() {
   auto* quick = new QPushButton("Quick (10 examples)");
   quick->setToolTip("A small database built in seconds from five presets and their mirrors: for trying the workflow");
   connect(quick, &QPushButton::clicked, this, [this] { useQuickDatabase(); });
-  auto* full = new QPushButton("Default (124 examples)");
-  full->setToolTip("The built-in database (70 styles + mirrors): loaded from ~/.cache/hairdig/hairstyles, built on first use (minutes)");
+  const std::size_t defaultStyles = defaultDatabaseStyles().size();
+  auto* full = new QPushButton(QString("Default (%1 examples)").arg(2 * defaultStyles));
+  full->setToolTip(QString("The built-in database (%1 styles + mirrors): loaded from ~/.cache/hairdig/hairstyles, built on "
+                           "first use (minutes)").arg(defaultStyles));
   connect(full, &QPushButton::clicked, this, [this] { useDefaultDatabase(); });
   auto* dr = new QHBoxLayout;
   dr->addWidget(quick);

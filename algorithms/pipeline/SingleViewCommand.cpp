@@ -41,6 +41,7 @@ struct SingleViewArgs {
   std::uint64_t seed = 1;
   int traceStrokes = 0;
   bool noCut = false, noVolumeFit = false, noDepthFit = false, noDeform = false, noShapes = false, noFrontAlign = false;
+  bool visibleRetrieval = false;
   ImportArgs import;
 };
 
@@ -122,6 +123,7 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
   opt.deform = !a.noDeform;
   opt.refineShapes = !a.noShapes;
   opt.alignFront = !a.noFrontAlign;
+  opt.retrieval.visibleStrandsOnly = a.visibleRetrieval;
   // Every pipeline stage becomes a report stage timed by the report's own clock.
   std::optional<RunReport::Stage> stage;
   in.stageHook = [&stage, &ctx](const std::string& name, bool begin, const SingleViewResult& r) {
@@ -255,6 +257,8 @@ void addSingleViewCommand(std::vector<CommandDef>& table) {
                      sub.add_flag("--no-shapes", a->noShapes, "skip helix fitting, ICP and skinning");
                      sub.add_flag("--no-front-align", a->noFrontAlign,
                                   "skip aligning the strands in view once more to the photo's orientation map");
+                     sub.add_flag("--visible-retrieval", a->visibleRetrieval,
+                                  "strokes match only strand parts in front of the head (hair crossing to the far side does not count)");
                      addImportOptions(sub, a->import);
                      return [a](CommandContext& ctx) { runSingleViewCommand(*a, ctx); };
                    }});

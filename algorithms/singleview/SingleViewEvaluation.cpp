@@ -95,8 +95,10 @@ SingleViewScores scoreSingleView(const Hairstyle& result, const RenderedPhoto& t
 }
 
 std::size_t baselineMatch(const SingleViewResult& result, const HairstyleDatabase& db,
-                          const StrokeRetrievalOptions& retrieval) {
+                          const StrokeRetrievalOptions& retrieval, const HeadModel* head) {
   if (result.matches.empty()) throw InputError("baseline: no retrieved example");
+  std::optional<HeadDepthMap> depth;
+  if (head && retrieval.visibleStrandsOnly) depth = renderHeadDepth(*head, result.camera);
   std::size_t best = 0;
   double bestCost = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < result.matches.size(); ++k) {
@@ -107,7 +109,8 @@ std::size_t baselineMatch(const SingleViewResult& result, const HairstyleDatabas
     if (seen) continue;
     double total = 0;
     for (const auto& stroke : result.guideStrokes)
-      total += exampleStrokeCost(db.examples[std::size_t(e)].strands, result.camera, stroke, retrieval);
+      total += exampleStrokeCost(db.examples[std::size_t(e)].strands, result.camera, stroke, retrieval,
+                                 depth ? &*depth : nullptr);
     if (total < bestCost) bestCost = total, best = k;
   }
   return best;
@@ -115,7 +118,7 @@ std::size_t baselineMatch(const SingleViewResult& result, const HairstyleDatabas
 
 Hairstyle baselineHairstyle(const SingleViewResult& result, const HairstyleDatabase& db, const HeadModel& head,
                             std::size_t strands, Progress& progress, const StrokeRetrievalOptions& retrieval) {
-  const std::size_t best = baselineMatch(result, db, retrieval);
+  const std::size_t best = baselineMatch(result, db, retrieval, &head);
   CombinedGrowthOptions go;
   go.strands = strands;
   return growFromField(result.combination.fields.at(best), &result.combination.volumes.at(best), head, go, progress);

@@ -65,7 +65,9 @@ Hairstyle baselineHairstyle(const SingleViewResult& result, const HairstyleDatab
                             const StrokeRetrievalOptions& retrieval = StrokeRetrievalOptions{});
 
 // The index (into result.matches) of the baseline's example.
+// head: the standard head, for retrieval.visibleStrandsOnly (nullptr = every strand point counts).
 std::size_t baselineMatch(const SingleViewResult& result, const HairstyleDatabase& database,
-                          const StrokeRetrievalOptions& retrieval = StrokeRetrievalOptions{});
+                          const StrokeRetrievalOptions& retrieval = StrokeRetrievalOptions{},
+                          const HeadModel* head = nullptr);
 
 }  // namespace hairdig

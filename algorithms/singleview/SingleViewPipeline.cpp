@@ -208,7 +208,8 @@ SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptio
   {
     StageTimer t(r, in.stageHook, "retrieval");
     progress.report(0.02, "example retrieval");
-    const ProjectedDatabase pd = projectDatabase(*in.database, r.camera);
+    const ProjectedDatabase pd = projectDatabase(*in.database, r.camera, o.retrieval.visibleStrandsOnly ? &headDepth : nullptr,
+                                                 o.retrieval.occlusionMarginMm);
     // The coverage term needs a mask before the hair-mask stage: the user's, else the rough one.
     std::optional<MaskCells> cells;
     const Photo& known = userMask.empty() ? roughMask : userMask;

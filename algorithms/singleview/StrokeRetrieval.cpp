@@ -1,5 +1,7 @@
 #include "algorithms/singleview/StrokeRetrieval.h"
 
+#include "algorithms/singleview/StandardHead.h"
+
 #include "algorithms/singleview/MaskCoverage.h"
 #include "model/Error.h"
 
@@ -30,10 +32,15 @@ inline float boxDistance(const Eigen::Vector2f& p, const Eigen::Vector4f& b) {
   return std::sqrt(dx * dx + dy * dy);
 }
 
+// A projected point that is not there (behind the camera or, with visibleStrandsOnly, hidden
+// behind the head): segments touching it do not count.
+inline bool absent(const Eigen::Vector2f& p) { return p.x() >= 0.5f * kFar; }
+
 inline float minDistance(const Eigen::Vector2f& q, std::span<const Eigen::Vector2f> s, bool seg) {
   float best = std::numeric_limits<float>::infinity();
   if (seg && s.size() >= 2) {
-    for (std::size_t j = 0; j + 1 < s.size(); ++j) best = std::min(best, pointSegmentDistance(q, s[j], s[j + 1]));
+    for (std::size_t j = 0; j + 1 < s.size(); ++j)
+      if (!absent(s[j]) && !absent(s[j + 1])) best = std::min(best, pointSegmentDistance(q, s[j], s[j + 1]));
   } else {
     for (const auto& p : s) best = std::min(best, (q - p).norm());
   }
@@ -49,6 +56,7 @@ inline float orientedDistance(const Eigen::Vector2f& q, const Eigen::Vector2f& t
   std::size_t at = 0;
   if (seg) {
     for (std::size_t j = 0; j + 1 < s.size(); ++j) {
+      if (absent(s[j]) || absent(s[j + 1])) continue;
       const float d = pointSegmentDistance(q, s[j], s[j + 1]);
       if (d < best) best = d, at = j;
     }
@@ -76,6 +84,7 @@ std::vector<Eigen::Vector2f> strokeTangents(std::span<const Eigen::Vector2f> u) 
 // Whether a projected strand vertex enters the reverse sum: every vertex, or (reverseInsideImage)
 // only those inside the photo.
 inline bool countsInReverse(const Eigen::Vector2f& p, const StrokeRetrievalOptions& o, const Eigen::Vector2f& size) {
+  if (absent(p)) return false;
   return !o.reverseInsideImage || (p.x() >= 0 && p.y() >= 0 && p.x() <= size.x() && p.y() <= size.y());
 }
 
@@ -88,7 +97,9 @@ void lowerBound(std::atomic<float>& bound, float v) {
 
 }  // namespace
 
-ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& camera) {
+ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& camera, const HeadDepthMap* headDepth,
+                                  float occlusionMarginMm) {
+  if (headDepth && (headDepth->width != camera.width || headDepth->height != camera.height)) headDepth = nullptr;
   ProjectedDatabase pd;
   pd.database = &db;
   pd.camera = camera;
@@ -106,10 +117,13 @@ ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& cam
       for (std::size_t k = 0; k < h.pointCount(); ++k) {
         const Eigen::Vector3f x = KR * h.points()[k] + Kt;
         pts[k] = x.z() > 1.f ? Eigen::Vector2f(x.x() / x.z(), x.y() / x.z()) : Eigen::Vector2f(kFar, kFar);
+        if (headDepth && !absent(pts[k]) && headDepth->occluded(camera, h.points()[k], occlusionMarginMm))
+          pts[k] = Eigen::Vector2f(kFar, kFar);
       }
       for (std::size_t s = 0; s < h.strandCount(); ++s) {
         Eigen::Vector4f b(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
         for (std::size_t k = h.strandBegin(s); k < h.strandEnd(s); ++k) {
+          if (absent(pts[k])) continue;
           b[0] = std::min(b[0], pts[k].x());
           b[1] = std::min(b[1], pts[k].y());
           b[2] = std::max(b[2], pts[k].x());
@@ -379,7 +393,8 @@ std::vector<double> exampleConsensusCosts(const ProjectedDatabase& pd, std::span
 }
 
 double exampleStrokeCost(const Hairstyle& h, const Camera& camera, const Stroke2D& stroke,
-                         const StrokeRetrievalOptions& o) {
+                         const StrokeRetrievalOptions& o, const HeadDepthMap* headDepth) {
+  if (headDepth && (headDepth->width != camera.width || headDepth->height != camera.height)) headDepth = nullptr;
   const std::vector<Eigen::Vector2f> u = resampleStroke(stroke, o.strokeSamples);
   const Eigen::Matrix3f KR = (camera.K() * camera.R).cast<float>();
   const Eigen::Vector3f Kt = (camera.K() * camera.t).cast<float>();
@@ -387,6 +402,8 @@ double exampleStrokeCost(const Hairstyle& h, const Camera& camera, const Stroke2
   for (std::size_t k = 0; k < h.pointCount(); ++k) {
     const Eigen::Vector3f x = KR * h.points()[k] + Kt;
     pts[k] = x.z() > 1.f ? Eigen::Vector2f(x.x() / x.z(), x.y() / x.z()) : Eigen::Vector2f(kFar, kFar);
+    if (headDepth && !absent(pts[k]) && headDepth->occluded(camera, h.points()[k], o.occlusionMarginMm))
+      pts[k] = Eigen::Vector2f(kFar, kFar);
   }
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t s = 0; s < h.strandCount(); ++s)

@@ -56,6 +56,20 @@ struct StrokeRetrievalOptions {
   // 0.978: the fitting and cut stages cost F1 when one example already fits), so 3 stays.
   float coverageWeight = 3.f;
   int coverageCellPx = 8;          // mask cell (pixels)
+  // Visible strands only (beyond the thesis, whose Eq. 5.1 projects every strand; off by default):
+  // strand points hidden behind the standard head (by occlusionMarginMm, HeadDepthMap) are left out
+  // of the projection, and segments touching them out of the distances, when the caller passes the
+  // head's depth to projectDatabase / exampleStrokeCost. A TD draws on the hair they see: on the
+  // NASA portrait, strokes over the forehead go to strands that cross the top of the head and fall
+  // down the back (hidden from the crown on), and the combined hairstyle leaves the forehead bare;
+  // with this on the fringe covers it. Session 15, 18 held-out runs at 1024 px: with a 2 mm margin
+  // 4 runs fell below the single-example baseline (straight-long front / right 502, wavy back
+  // 601, straight-long front 602); with 40 mm, 3 (wavy back 501 and 601, straight-long front 502)
+  // and wavy back 501's orientation error rose to 15.8 deg; so it stays off until the back views
+  // are understood.
+  bool visibleStrandsOnly = false;
+  float occlusionMarginMm = 40.f;   // only points this far behind the head's surface are hidden (mm): hair crossing
+                                    // to the far side, not hair grazing the head's outline
 };
 
 struct MaskCells;
@@ -70,7 +84,10 @@ struct ProjectedDatabase {
   std::vector<std::vector<Eigen::Vector4f>> boxes;
 };
 
-ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& camera);
+// headDepth (renderHeadDepth(head, camera), nullptr = none): points hidden behind the head get the
+// far-away sentinel too (see visibleStrandsOnly), and per-strand boxes cover the others only.
+ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& camera,
+                                  const HeadDepthMap* headDepth = nullptr, float occlusionMarginMm = 2.f);
 
 struct RetrievalMatch {
   int example = -1;   // index into the database
@@ -115,7 +132,7 @@ std::vector<RetrievalMatch> retrieveExamples(const ProjectedDatabase& projected,
 // D(U, E) for one given example (its strands projected with `camera`): min over its strands of
 // strokeMatchCost, in pixels (infinity when no strand projects).
 double exampleStrokeCost(const Hairstyle& example, const Camera& camera, const Stroke2D& stroke,
-                         const StrokeRetrievalOptions& options);
+                         const StrokeRetrievalOptions& options, const HeadDepthMap* headDepth = nullptr);
 
 // Per given example (index into the database), how well it explains every stroke at once: the
 // mean over the strokes of min(c_k(E) - min_F c_k(F), excessCapPx), c_k(E) = D'(U_k, E) / |U_k|

@@ -2,12 +2,14 @@
 // brute force, and rejects strokes outside the photo.
 #include "SingleViewFixture.h"
 
+#include "algorithms/singleview/StandardHead.h"
 #include "algorithms/singleview/StrokeRetrieval.h"
 #include "model/Error.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 
 using namespace hairdig;
@@ -227,4 +229,55 @@ TEST(Retrieval, ConsensusCostsAreMeanExcessesCappedPerStroke) {
     EXPECT_GE(capped[std::size_t(e)], 0.0);
     EXPECT_LE(capped[std::size_t(e)], cap + 1e-9);
   }
+}
+
+// visibleStrandsOnly: a stroke traced along a strand that crosses the top of the head to the far
+// side matches it (cost ~0) when every point counts, but not once the hidden part is left out; a
+// stroke along a strand in front of the head costs the same either way, and the projected
+// database agrees with exampleStrokeCost.
+TEST(Retrieval, VisibleStrandsOnlyIgnoresHairBehindTheHead) {
+  const HairstyleDatabase& db = test::tinyDatabase();
+  const Camera cam = viewCamera("front", 768, 768);
+  const HeadDepthMap depth = renderHeadDepth(defaultHead(), cam);
+  StrokeRetrievalOptions o;
+  o.visibleStrandsOnly = true;
+  const float margin = o.occlusionMarginMm;
+  const Hairstyle& h = db.examples[0].strands;
+  // The strand with the most points hidden by more than the margin (rooted in view), and one
+  // wholly in front of the head and inside the image.
+  std::size_t crossing = h.strandCount(), inFront = h.strandCount();
+  std::size_t mostHidden = 0;
+  for (std::size_t s = 0; s < h.strandCount(); ++s) {
+    std::size_t hidden = 0;
+    bool inside = true;
+    for (const Vec3f& p : h.strand(s)) {
+      hidden += depth.occluded(cam, p, margin);
+      Eigen::Vector2d px;
+      inside = inside && cam.project(p.cast<double>(), px) && px.x() > 0 && px.y() > 0 && px.x() < 767 && px.y() < 767;
+    }
+    if (!inside) continue;
+    if (!depth.occluded(cam, h.root(s), margin) && hidden > mostHidden) mostHidden = hidden, crossing = s;
+    if (hidden == 0 && inFront == h.strandCount() && h.strandLength(s) > 60.f) inFront = s;
+  }
+  ASSERT_LT(crossing, h.strandCount());
+  ASSERT_LT(inFront, h.strandCount());
+  ASSERT_GT(mostHidden, h.strandSize(crossing) / 3);
+  const Stroke2D over = strokeFromStrand(h.strand(crossing), cam), along = strokeFromStrand(h.strand(inFront), cam);
+  const ProjectedDatabase all = projectDatabase(db, cam), visible = projectDatabase(db, cam, &depth, margin);
+  auto strandCost = [&](const ProjectedDatabase& pd, const Stroke2D& st, std::size_t s) {
+    const auto u = resampleStroke(st, o.strokeSamples);
+    const std::span<const Eigen::Vector2f> sp(pd.points[0].data() + h.strandBegin(s), h.strandSize(s));
+    return strokeMatchCost(u, sp, o, Eigen::Vector2f(768, 768)) / double(u.size());
+  };
+  const double overAll = strandCost(all, over, crossing), overVisible = strandCost(visible, over, crossing);
+  const double alongAll = strandCost(all, along, inFront), alongVisible = strandCost(visible, along, inFront);
+  std::printf("stroke over a strand crossing the head: %.2f px per sample (every point) vs %.2f (visible only); "
+              "along a strand in front: %.2f vs %.2f\n", overAll, overVisible, alongAll, alongVisible);
+  EXPECT_LT(overAll, 2.0);
+  EXPECT_GT(overVisible, overAll + 10.0);
+  EXPECT_NEAR(alongVisible, alongAll, 1e-3);
+  // exampleStrokeCost with the depth map is the best strand's cost of the visible projection.
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < h.strandCount(); ++s) best = std::min(best, strandCost(visible, over, s));
+  EXPECT_NEAR(exampleStrokeCost(h, cam, over, o, &depth) / o.strokeSamples, best, 1e-3);
 }

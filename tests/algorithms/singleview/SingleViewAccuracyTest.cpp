@@ -182,6 +182,8 @@ void applyOptionOverrides(SingleViewOptions& o) {
     else if (k == "depthRamp") o.depth.rampMm = float(v);
     else if (k == "depthGain") o.depth.minGainPx = int(v);
     else if (k == "depthOri") o.depth.maxOrientationErrorDeg = float(v);
+    else if (k == "retrVisible") o.retrieval.visibleStrandsOnly = v != 0;
+    else if (k == "retrMargin") o.retrieval.occlusionMarginMm = float(v);
     else if (k == "depthRegion") o.depth.minRegionCover = float(v);
     else if (k == "depthClearance") o.depth.clearanceMm = float(v);
     else if (k == "volumeFit") o.volumeFit = v != 0;
