@@ -95,11 +95,27 @@ void lowerBound(std::atomic<float>& bound, float v) {
   }
 }
 
+// Every point of h projected into the camera (pixels); points behind the camera, or hidden behind
+// the head by marginMm when headDepth is given (matching the camera's size), get the sentinel.
+std::vector<Eigen::Vector2f> projectPoints(const Hairstyle& h, const Camera& camera, const HeadDepthMap* headDepth,
+                                           float marginMm) {
+  if (headDepth && (headDepth->width != camera.width || headDepth->height != camera.height)) headDepth = nullptr;
+  const Eigen::Matrix3f KR = (camera.K() * camera.R).cast<float>();
+  const Eigen::Vector3f Kt = (camera.K() * camera.t).cast<float>();
+  std::vector<Eigen::Vector2f> pts(h.pointCount());
+  for (std::size_t k = 0; k < h.pointCount(); ++k) {
+    const Eigen::Vector3f x = KR * h.points()[k] + Kt;
+    pts[k] = x.z() > 1.f ? Eigen::Vector2f(x.x() / x.z(), x.y() / x.z()) : Eigen::Vector2f(kFar, kFar);
+    if (headDepth && !absent(pts[k]) && headDepth->occluded(camera, h.points()[k], marginMm))
+      pts[k] = Eigen::Vector2f(kFar, kFar);
+  }
+  return pts;
+}
+
 }  // namespace
 
 ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& camera, const HeadDepthMap* headDepth,
                                   float occlusionMarginMm) {
-  if (headDepth && (headDepth->width != camera.width || headDepth->height != camera.height)) headDepth = nullptr;
   ProjectedDatabase pd;
   pd.database = &db;
   pd.camera = camera;
@@ -110,16 +126,8 @@ ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& cam
       const Hairstyle& h = db.examples[e].strands;
       auto& pts = pd.points[e];
       auto& boxes = pd.boxes[e];
-      pts.resize(h.pointCount());
+      pts = projectPoints(h, camera, headDepth, occlusionMarginMm);
       boxes.resize(h.strandCount());
-      const Eigen::Matrix3f KR = (camera.K() * camera.R).cast<float>();
-      const Eigen::Vector3f Kt = (camera.K() * camera.t).cast<float>();
-      for (std::size_t k = 0; k < h.pointCount(); ++k) {
-        const Eigen::Vector3f x = KR * h.points()[k] + Kt;
-        pts[k] = x.z() > 1.f ? Eigen::Vector2f(x.x() / x.z(), x.y() / x.z()) : Eigen::Vector2f(kFar, kFar);
-        if (headDepth && !absent(pts[k]) && headDepth->occluded(camera, h.points()[k], occlusionMarginMm))
-          pts[k] = Eigen::Vector2f(kFar, kFar);
-      }
       for (std::size_t s = 0; s < h.strandCount(); ++s) {
         Eigen::Vector4f b(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
         for (std::size_t k = h.strandBegin(s); k < h.strandEnd(s); ++k) {
@@ -394,17 +402,8 @@ std::vector<double> exampleConsensusCosts(const ProjectedDatabase& pd, std::span
 
 double exampleStrokeCost(const Hairstyle& h, const Camera& camera, const Stroke2D& stroke,
                          const StrokeRetrievalOptions& o, const HeadDepthMap* headDepth) {
-  if (headDepth && (headDepth->width != camera.width || headDepth->height != camera.height)) headDepth = nullptr;
   const std::vector<Eigen::Vector2f> u = resampleStroke(stroke, o.strokeSamples);
-  const Eigen::Matrix3f KR = (camera.K() * camera.R).cast<float>();
-  const Eigen::Vector3f Kt = (camera.K() * camera.t).cast<float>();
-  std::vector<Eigen::Vector2f> pts(h.pointCount());
-  for (std::size_t k = 0; k < h.pointCount(); ++k) {
-    const Eigen::Vector3f x = KR * h.points()[k] + Kt;
-    pts[k] = x.z() > 1.f ? Eigen::Vector2f(x.x() / x.z(), x.y() / x.z()) : Eigen::Vector2f(kFar, kFar);
-    if (headDepth && !absent(pts[k]) && headDepth->occluded(camera, h.points()[k], o.occlusionMarginMm))
-      pts[k] = Eigen::Vector2f(kFar, kFar);
-  }
+  const std::vector<Eigen::Vector2f> pts = projectPoints(h, camera, headDepth, o.occlusionMarginMm);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t s = 0; s < h.strandCount(); ++s)
     if (h.strandSize(s) > 0)

@@ -329,12 +329,12 @@ V3 combDirection(const Context& ctx, const Wisp& w) {
   const V3& r = w.root;
   const float lateral = r.x() / (std::abs(r.x()) + 6.f);
   const float front = smoothstep(-40.f, 40.f, r.z());
-  if (w.bangs && ctx.preset.kind != Kind::BobBangs) return V3(*ctx.options.fringeSweep, -0.5f, 1.f).normalized();
+  // Bangs (bob-bangs) and side-swept fringes (fringeSweep, any preset).
+  if (w.bangs) return V3(ctx.options.fringeSweep.value_or(0.25f * lateral), -0.5f, 1.f).normalized();
   switch (ctx.preset.kind) {
     case Kind::StraightShort:
       return V3(0.35f * lateral, -0.3f, -0.9f).normalized();
     case Kind::BobBangs:
-      if (w.bangs) return V3(ctx.options.fringeSweep.value_or(0.25f * lateral), -0.5f, 1.f).normalized();
       return V3(0.6f * lateral, -0.8f, -0.35f * front).normalized();
     default:
       return V3(lateral * (0.1f + 0.9f * front), -0.6f, -0.7f * front).normalized();
@@ -393,13 +393,12 @@ std::vector<V3> growStrand(const Context& ctx, const Wisp& w, const V3& root, co
       continue;
     }
     if (s >= length) break;
-    if (w.bangs && pr.kind != Kind::BobBangs && p.y() < ctx.options.bangsCutHeight * ctx.unit + cutJitter && p.z() > 40.f)
+    // Bangs and fringes are cut above the eyes where they fall in front of the forehead; the bob
+    // at the jaw line.
+    if (w.bangs && p.y() < ctx.options.bangsCutHeight * ctx.unit + cutJitter && p.z() > 40.f) break;
+    if (pr.kind == Kind::BobBangs && !w.bangs &&
+        p.y() < ctx.options.bobCutHeight * ctx.unit - 0.2f * std::max(0.f, p.z()) + cutJitter)
       break;
-    if (pr.kind == Kind::BobBangs) {
-      const float cut = w.bangs ? ctx.options.bangsCutHeight * ctx.unit + cutJitter
-                                : ctx.options.bobCutHeight * ctx.unit - 0.2f * std::max(0.f, p.z()) + cutJitter;
-      if (p.y() < cut && (!w.bangs || p.z() > 40.f)) break;
-    }
   }
   if (pony) {
     // Gather into the band: keep the offset across the tail axis, bounded by the band radius.
