@@ -89,6 +89,41 @@ Eigen::Vector3f labelColor(int label) {
   return palette[std::size_t(std::max(0, label)) % palette.size()];
 }
 
+SingleViewInputs singleViewInputs(const Photo& photo, const std::vector<Stroke2D>& guides, const Camera& camera,
+                                  const Photo* mask, const HairstyleDatabase* database, const HeadModel* head) {
+  SingleViewInputs in;
+  in.photo = photo;
+  in.strokes = guides;
+  in.camera = camera;
+  if (mask) in.mask = *mask;
+  in.database = database;
+  in.head = head;
+  in.strokesName = "the strokes of the photo";
+  return in;
+}
+
+Hairstyle colourByLabel(const Hairstyle& combined, const LabelGrid& grid) {
+  Hairstyle grown = combined;
+  // Every point takes the label of its combination cell (the strand's last label outside).
+  std::vector<Vec3f> colors(grown.pointCount());
+  for (std::size_t s = 0; s < grown.strandCount(); ++s) {
+    int last = -1;
+    for (std::size_t p = grown.strandBegin(s); p < grown.strandEnd(s); ++p) {
+      int x, y, z;
+      if (grid.cellOf(grown.points()[p], x, y, z) && grid.at(x, y, z) >= 0) last = grid.at(x, y, z);
+      colors[p] = last < 0 ? Vec3f(0.6f, 0.6f, 0.6f) : labelColor(last);
+    }
+    // Points before the first labelled cell take that label too.
+    for (std::size_t p = grown.strandBegin(s); p < grown.strandEnd(s); ++p) {
+      int x, y, z;
+      if (grid.cellOf(grown.points()[p], x, y, z) && grid.at(x, y, z) >= 0) break;
+      if (last >= 0) colors[p] = colors[grown.strandEnd(s) - 1];
+    }
+  }
+  grown.colors() = std::move(colors);
+  return grown;
+}
+
 StrokeModelResult runStrokeModel(const StrokeModelInputs& in, Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   StrokeModelResult out;
@@ -107,67 +142,16 @@ StrokeModelResult runStrokeModel(const StrokeModelInputs& in, Progress& progress
   }
   if (!guides.empty()) {
     if (!in.database || in.database->empty()) throw InputError("no hairstyle database loaded");
-    auto tr = std::chrono::steady_clock::now();
-    progress.report(0.02, "retrieving examples");
-    if (in.projected && in.projected->database == in.database.get() && sameCamera(in.projected->camera, in.camera))
-      out.projected = in.projected;
-    else {
-      const StrokeRetrievalOptions ro;
-      const HeadDepthMap depth = ro.visibleStrandsOnly ? renderHeadDepth(head, in.camera) : HeadDepthMap{};
-      out.projected = std::make_shared<const ProjectedDatabase>(
-          projectDatabase(*in.database, in.camera, ro.visibleStrandsOnly ? &depth : nullptr, ro.occlusionMarginMm));
+    if (!in.pipeline || !in.photo) throw InputError("no photo for the strokes");
+    in.pipeline->setInputs(singleViewInputs(*in.photo, guides, in.camera, in.mask.get(), in.database.get(), &head));
+    const SingleViewResult& r = in.pipeline->runThrough(SingleViewStageId::Growth, progress);
+    out.matches = r.matches;
+    for (const SingleViewStage& st : r.stages) {
+      if (st.name == singleViewStageName(SingleViewStageId::Retrieval)) out.retrievalSeconds = st.seconds;
+      if (st.name == singleViewStageName(SingleViewStageId::Combination)) out.combinationSeconds = st.seconds;
+      if (st.name == singleViewStageName(SingleViewStageId::Growth)) out.growthSeconds = st.seconds;
     }
-    progress.checkCancelled();
-    out.matches = retrieveExamples(*out.projected, guides, StrokeRetrievalOptions{});
-    for (std::size_t k = 0; k < out.matches.size(); ++k)
-      if (out.matches[k].example < 0)
-        throw InputError("stroke " + std::to_string(k + 1) +
-                         ": no example strand projects into the photo (is the head aligned?)");
-    out.retrievalSeconds = secondsSince(tr);
-
-    auto tc = std::chrono::steady_clock::now();
-    HairstyleCombinationOptions co;
-    std::vector<int> matched;
-    for (const RetrievalMatch& m : out.matches) matched.push_back(m.example);
-    const std::vector<double> consensus =
-        co.consensusWeight > 0
-            ? exampleConsensusCosts(*out.projected, guides, matched, StrokeRetrievalOptions{}, co.consensusExcessCapPx)
-            : std::vector<double>(matched.size(), 0.0);
-    std::vector<CombinationLabel> labels;
-    for (std::size_t k = 0; k < out.matches.size(); ++k)
-      labels.push_back({&in.database->examples[std::size_t(out.matches[k].example)].strands, out.matches[k].strand,
-                        consensus[k]});
-    co.voxelMm = in.options.combinationVoxelMm;
-    SubProgress cp(progress, 0.1, 0.55, "combining examples");
-    const CombinationResult comb = combineExamples(labels, head, co, cp);
-    out.combinationSeconds = secondsSince(tc);
-
-    auto tg = std::chrono::steady_clock::now();
-    CombinedGrowthOptions go;
-    go.strands = in.options.strands;
-    go.seed = in.options.seed;
-    SubProgress gp(progress, 0.55, 0.95, "growing the combined hairstyle");
-    Hairstyle grown = growCombinedHairstyle(comb, head, go, gp);
-    // Colour every point by the label of its combination cell (the strand's last label outside).
-    std::vector<Vec3f> colors(grown.pointCount());
-    const LabelGrid& grid = comb.labels;
-    for (std::size_t s = 0; s < grown.strandCount(); ++s) {
-      int last = -1;
-      for (std::size_t p = grown.strandBegin(s); p < grown.strandEnd(s); ++p) {
-        int x, y, z;
-        if (grid.cellOf(grown.points()[p], x, y, z) && grid.at(x, y, z) >= 0) last = grid.at(x, y, z);
-        colors[p] = last < 0 ? Vec3f(0.6f, 0.6f, 0.6f) : labelColor(last);
-      }
-      // Points before the first labelled cell take that label too.
-      for (std::size_t p = grown.strandBegin(s); p < grown.strandEnd(s); ++p) {
-        int x, y, z;
-        if (grid.cellOf(grown.points()[p], x, y, z) && grid.at(x, y, z) >= 0) break;
-        if (last >= 0) colors[p] = colors[grown.strandEnd(s) - 1];
-      }
-    }
-    grown.colors() = std::move(colors);
-    out.combined = std::make_shared<const Hairstyle>(std::move(grown));
-    out.growthSeconds = secondsSince(tg);
+    out.combined = std::make_shared<const Hairstyle>(colourByLabel(r.combined, r.combination.labels));
   }
   if (!examples.empty()) {
     progress.report(0.96, "re-projecting example strokes");

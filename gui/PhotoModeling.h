@@ -4,15 +4,17 @@
 //   - makeSyntheticPhoto: a synthetic portrait (synth/PhotoRenderer) of a preset hairstyle.
 //   - buildQuickDatabase: a small in-memory hairstyle database (a few presets and their mirrors,
 //     few strands) for trying the workflow without building the default database, and for tests.
-//   - runStrokeModel: retrieval per guide stroke (Eq. 5.1-5.2), combination (Eq. 5.3-5.5) and the
-//     combined hairstyle H_c grown from the scalp, coloured by label; the example strokes
-//     re-projected into 3-D (SketchedExamples, 3.6).
+//   - runStrokeModel: the single-view pipeline's first stages (camera, retrieval per guide stroke,
+//     Eq. 5.1-5.2, combination, Eq. 5.3-5.5, and the combined hairstyle H_c grown from the scalp),
+//     the very stages `hairdig single-view` runs, with its options; H_c coloured by label; the
+//     example strokes re-projected into 3-D (SketchedExamples, 3.6).
 //   - runCut: StrandCutter on a hairstyle with the painted mask (5.3.3).
 //   - headWireframe: contour lines of the standard head (horizontal and vertical sections and the
 //     hairline) for the projected overlay.
 #pragma once
 
 #include "algorithms/singleview/HairstyleDatabase.h"
+#include "algorithms/singleview/SingleViewRun.h"
 #include "algorithms/singleview/StrandCutter.h"
 #include "algorithms/singleview/StrokeRetrieval.h"
 #include "model/Camera.h"
@@ -70,30 +72,34 @@ struct QuickDatabaseOptions {
 
 HairstyleDatabase buildQuickDatabase(const HeadModel& head, const QuickDatabaseOptions& options, Progress& progress);
 
-struct StrokeModelOptions {
-  std::size_t strands = 3000;    // strands of the combined hairstyle H_c
-  std::uint64_t seed = 1;
-  float combinationVoxelMm = 8;  // combination grid cell (mm)
-};
-
 struct StrokeModelInputs {
   std::shared_ptr<const HairstyleDatabase> database;   // required when there are guide strokes
-  std::shared_ptr<const ProjectedDatabase> projected;  // reused when made with the same camera
+  // The photo's single-view pipeline (algorithms/singleview/SingleViewRun): the preview runs its
+  // stages through growth, Finish strands the rest, so both compute what `hairdig single-view`
+  // computes from the same photo, strokes, camera, mask and options. Required with guide strokes.
+  std::shared_ptr<SingleViewRun> pipeline;
   std::shared_ptr<const HeadModel> head;               // the standard head (null = defaultHead())
+  std::shared_ptr<const Photo> photo;                  // required when there are guide strokes
   Camera camera;
+  std::shared_ptr<const Photo> mask;                   // the user's hair mask (null = none)
   std::vector<Stroke2D> strokes;                       // all kinds; Cut strokes are ignored
   std::shared_ptr<const PointCloud> cloud;             // surface for example strokes (null: H_c + head)
-  StrokeModelOptions options;
 };
 
 struct StrokeModelResult {
-  std::shared_ptr<const ProjectedDatabase> projected;
   std::vector<int> guideStrokes;            // document index of each guide stroke
   std::vector<RetrievalMatch> matches;      // per guide stroke
   std::shared_ptr<const Hairstyle> combined;   // H_c, per-point label colours; null without guides
   std::shared_ptr<const Hairstyle> examples;   // re-projected example strokes; null without any
   double retrievalSeconds = 0, combinationSeconds = 0, growthSeconds = 0, totalSeconds = 0;
 };
+
+// The single-view inputs of a photo workflow state (shared by the preview and Finish strands).
+SingleViewInputs singleViewInputs(const Photo& photo, const std::vector<Stroke2D>& guides, const Camera& camera,
+                                  const Photo* mask, const HairstyleDatabase* database, const HeadModel* head);
+
+// H_c coloured by the label of its combination cell (labelColor), for the 3-D view.
+Hairstyle colourByLabel(const Hairstyle& combined, const LabelGrid& labels);
 
 StrokeModelResult runStrokeModel(const StrokeModelInputs& in, Progress& progress);
 

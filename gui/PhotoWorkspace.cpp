@@ -1,4 +1,5 @@
 #include "gui/PhotoWorkspace.h"
+#include "algorithms/pipeline/PipelineStepBuilder.h"
 
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HeadAlignment.h"
@@ -594,6 +595,9 @@ std::uint64_t PhotoWorkspace::resultKey(const std::vector<Stroke2D>& strokes, co
   for (int i = 0; i < 9; ++i) h = mix(h, floatBits(c.R.data()[i]));
   for (int i = 0; i < 3; ++i) h = mix(h, floatBits(c.t[i]));
   h = mix(h, std::uint64_t(reinterpret_cast<std::uintptr_t>(database_.get())));
+  // Retrieval weighs the hair mask (its coverage term), so a result belongs to its mask too.
+  const auto mask = maskData();
+  h = mix(h, std::uint64_t(reinterpret_cast<std::uintptr_t>(mask ? mask->image.get() : nullptr)));
   return h;
 }
 
@@ -646,19 +650,24 @@ void PhotoWorkspace::pushCamera(const Camera& camera, const std::string& text) {
 
 void PhotoWorkspace::pushMask(const Photo& mask, const std::string& text) {
   auto data = std::make_shared<CameraPhoto>(mask);
+  LayerUpdate u;
   if (const LayerId id = maskLayer()) {
-    window_.pushCommand(std::make_unique<SetLayerDataCommand>(id, std::shared_ptr<const CameraPhoto>(data), text));
+    u.layer.id = id;
   } else {
-    Layer l;
-    l.name = kMaskName;
-    l.role = LayerRole::Intermediate;
-    l.data = std::shared_ptr<const CameraPhoto>(data);
-    LayerUpdate u;
-    u.layer = std::move(l);
+    u.layer.name = kMaskName;
+    u.layer.role = LayerRole::Intermediate;
     u.add = true;
-    std::vector<LayerUpdate> ups;
-    ups.push_back(std::move(u));
-    window_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), text));
+  }
+  u.layer.data = std::shared_ptr<const CameraPhoto>(data);
+  std::vector<LayerUpdate> ups;
+  ups.push_back(std::move(u));
+  // With guide strokes the preview is recomputed with the new mask and joins this undo step.
+  const bool remodel = !guideStrokesOfCurrentPhoto().empty();
+  const std::uint64_t token = remodel ? nextToken_++ : 0;
+  window_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), text, token));
+  if (remodel) {
+    strokeClock_.start();
+    requestModel(token);
   }
 }
 
@@ -676,8 +685,14 @@ void PhotoWorkspace::setDatabase(std::shared_ptr<const HairstyleDatabase> db, co
   databaseName_ = name;
   databaseBuiltIn_ = builtIn;
   databaseFile_.clear();
-  projected_.reset();
+  pipeline_.reset();   // a new database: every stage from retrieval on runs again
   scheduleRefresh();
+}
+
+void PhotoWorkspace::setPipelineOptions(const SingleViewOptions& o) {
+  pipelineOptions_ = o;
+  pipeline_.reset();
+  results_.clear();
 }
 
 void PhotoWorkspace::startDatabaseJob(bool quick) {
@@ -786,10 +801,12 @@ void PhotoWorkspace::startModelIfIdle() {
   }
   modelWanted_ = false;
   in.database = database_;
-  in.projected = projected_;
+  if (!pipeline_) pipeline_ = std::make_shared<SingleViewRun>(pipelineOptions_);
+  in.pipeline = pipeline_;
   in.head = standardHead_;
+  in.photo = photo->image;
   in.camera = currentCamera();
-  in.options = modelOptions_;
+  if (auto mask = maskData()) in.mask = mask->image;
   for (const Layer& l : window_.document().layers())
     if (auto c = l.get<PointCloud>(); c && !in.cloud) in.cloud = c;
   const std::uint64_t key = resultKey(window_.document().strokes(), in.camera);
@@ -808,7 +825,7 @@ void PhotoWorkspace::startModelIfIdle() {
         if (cutMask && result->combined && !result->combined->empty()) {
           p.report(0.95, "cutting to the hair mask");
           result->combined = std::make_shared<const Hairstyle>(
-              runCut(*result->combined, cutMask->photo(), in.camera, *in.head, StrandCutterOptions{}, cutStats.get()));
+              runCut(*result->combined, cutMask->photo(), in.camera, *in.head, in.pipeline->options().cutting, cutStats.get()));
         }
       },
       [this, result, key, token, cut = bool(cutMask), cutStats] {
@@ -818,7 +835,6 @@ void PhotoWorkspace::startModelIfIdle() {
           cutInfo_->setText(QString("cut kept after the edit: %1 of %2 strands shortened, %3 removed (undo the cut to lift it)")
                                 .arg(cutStats->strandsCut).arg(cutStats->strandsIn).arg(cutStats->strandsRemoved));
         }
-        if (result->projected) projected_ = result->projected;
         results_[key] = result;
         while (results_.size() > kResultCacheSize) results_.erase(results_.begin());
         // Apply only when the document still shows these strokes with this camera.
@@ -1001,7 +1017,9 @@ bool PhotoWorkspace::applyCut() {
   auto stats = std::make_shared<CutStats>();
   return window_.jobs()->start(
       "cutting the hairstyle to the mask",
-      [hair, mask, cam, head, cut, stats](Progress&) { *cut = runCut(*hair, mask->photo(), cam, *head, StrandCutterOptions{}, stats.get()); },
+      [hair, mask, cam, head, cut, stats, options = pipelineOptions_.cutting](Progress&) {
+        *cut = runCut(*hair, mask->photo(), cam, *head, options, stats.get());
+      },
       [this, id, cut, stats] {
         if (!window_.document().find(id)) return;
         rememberCut(cut);
@@ -1021,6 +1039,17 @@ bool photoFileOnDisk(const CameraPhoto& p) {
   return !p.photo().path.empty() && std::filesystem::is_regular_file(p.photo().path, ec);
 }
 
+// The `hairdig single-view` step that redoes Finish strands from the files writePipelineInputs
+// writes (database: "" = the built-in one), built from the command's own option definitions.
+PipelineStep singleViewStep(const std::string& photo, bool mask, const std::string& database, const SingleViewOptions& o) {
+  PipelineStepBuilder b("single-view");
+  b.set("photo", photo).set("strokes", "strokes.json").set("camera", "camera.json");
+  if (mask) b.set("mask", "mask.png");
+  if (!database.empty()) b.set("db", database);
+  b.set("strands", o.strands).set("seed", o.seed).set("out", "single-view");
+  return b.step();
+}
+
 }  // namespace
 
 bool PhotoWorkspace::finishStrands() {
@@ -1036,30 +1065,24 @@ bool PhotoWorkspace::finishStrands() {
   auto mask = maskData();
   auto db = database_;
   auto head = standardHead_;
-  SingleViewInputs in;
-  in.photo = photo->photo();
-  in.strokes = guides;
-  in.camera = *photo->camera;
-  if (mask) in.mask = mask->photo();
-  in.strokesName = "the strokes of the photo";
-  const SingleViewOptions options;
+  if (!pipeline_) pipeline_ = std::make_shared<SingleViewRun>(pipelineOptions_);
+  auto pipeline = pipeline_;
+  SingleViewInputs in = singleViewInputs(photo->photo(), guides, *photo->camera, mask ? &mask->photo() : nullptr, nullptr, nullptr);
   auto result = std::make_shared<SingleViewResult>();
-  PipelineStep step{"single-view", {"--photo", photoFileOnDisk(*photo) ? std::filesystem::absolute(photo->photo().path).string()
-                                                                   : std::string("photo.png"),
-                                    "--strokes", "strokes.json", "--camera", "camera.json"}};
-  if (mask) step.args.insert(step.args.end(), {"--mask", "mask.png"});
   const bool builtIn = databaseBuiltIn_;
   const std::string dbFile = databaseFile_;
-  if (!dbFile.empty()) step.args.insert(step.args.end(), {"--db", dbFile});
-  else if (!builtIn) step.args.insert(step.args.end(), {"--db", "database.hdb"});
-  step.args.insert(step.args.end(), {"--strands", std::to_string(options.strands), "--seed", std::to_string(options.seed),
-                                     "--out", "single-view"});
+  const PipelineStep step = singleViewStep(photoFileOnDisk(*photo) ? std::filesystem::absolute(photo->photo().path).string()
+                                                                   : std::string("photo.png"),
+                                           bool(mask), !dbFile.empty() ? dbFile : builtIn ? std::string() : "database.hdb",
+                                           pipelineOptions_);
   return window_.jobs()->start(
       QString("finishing strands from %1 stroke%2").arg(guides.size()).arg(guides.size() == 1 ? "" : "s"),
-      [in, options, db, head, result](Progress& p) mutable {
+      [in, pipeline, db, head, result](Progress& p) mutable {
         in.database = db.get();
         in.head = head.get();
-        *result = runSingleView(in, options, p);
+        // The preview's stages are reused while their inputs are the same.
+        pipeline->setInputs(in);
+        *result = pipeline->runThrough(SingleViewStageId::Recut, p);
       },
       [this, result, step, db, builtIn, dbFile] {
         pipelineDatabase_ = builtIn || !dbFile.empty() ? nullptr : db;
@@ -1074,6 +1097,18 @@ bool PhotoWorkspace::finishStrands() {
           l.data = strands;
           macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
         }
+        // The preview shows what Finish combined: when it is stale (the camera moved without Update),
+        // it takes the pipeline's H_c, so the two never disagree about the chosen examples.
+        const StrokeModelResult* shown = currentResult();
+        const bool stale = !shown || shown->matches.size() != result->matches.size() ||
+                           !std::equal(shown->matches.begin(), shown->matches.end(), result->matches.begin(),
+                                       [](const RetrievalMatch& a, const RetrievalMatch& b) {
+                                         return a.example == b.example && a.strand == b.strand;
+                                       });
+        if (const LayerId id = resultLayer(); id && stale && !resultIsCut())
+          macro->add(std::make_unique<SetLayerDataCommand>(
+              id, std::make_shared<const Hairstyle>(colourByLabel(result->combined, result->combination.labels)),
+              "Update combined hairstyle"));
         if (const Layer* c = window_.document().find(resultLayer()); c && c->display.visible) {
           LayerDisplay d = c->display;
           d.visible = false;   // the finished strands replace the combination in view; tick it to compare

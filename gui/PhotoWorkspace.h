@@ -7,7 +7,9 @@
 //     alignment (absent = not aligned: a centred frontal guess is shown). Alignment edits replace
 //     the camera (SetLayerDataCommand), one command per drag or per automatic alignment;
 //   - the hair mask is a 1-channel Photo layer named "hair mask"; brush, lasso and "estimate"
-//     edits replace it (one command per drag);
+//     edits replace it (one command per drag); with guide strokes, the preview is computed again
+//     with the new mask (retrieval weighs it, as `hairdig single-view --mask` does) and merged
+//     into the mask edit's undo step;
 //   - strokes are the document's Stroke2D list (photoIndex = index among the non-mask photo
 //     layers); every draw / move / reverse / delete / erase is a StrokeEditCommand, and the
 //     combined hairstyle computed in the background for those strokes (JobRunner) is merged into
@@ -67,7 +69,10 @@ class PhotoWorkspace : public QObject {
   // any other one is written beside a saved pipeline (database.hdb) and passed with --db.
   void setDatabase(std::shared_ptr<const HairstyleDatabase> db, const QString& name, bool builtIn = false);
   std::shared_ptr<const HairstyleDatabase> database() const { return database_; }
-  void setModelOptions(const StrokeModelOptions& o) { modelOptions_ = o; }
+  // The options of the single-view pipeline the preview and Finish strands run (tests use fewer
+  // strands); a saved pipeline passes them to `hairdig single-view`. Resets the pipeline's stages.
+  void setPipelineOptions(const SingleViewOptions& o);
+  const SingleViewOptions& pipelineOptions() const { return pipelineOptions_; }
   void setSyntheticDefaults(const SyntheticPhotoOptions& o) { synthDefaults_ = o; }
 
   // Menu actions, callable directly (tests). Each returns false when it cannot start.
@@ -170,8 +175,10 @@ class PhotoWorkspace : public QObject {
   // The database of the last Finish strands when it is not the built-in one (Save pipeline writes it).
   std::shared_ptr<const HairstyleDatabase> pipelineDatabase_;
   bool preferQuickDatabase_ = false;
-  std::shared_ptr<const ProjectedDatabase> projected_;
-  StrokeModelOptions modelOptions_;
+  SingleViewOptions pipelineOptions_;
+  // The single-view pipeline of the current photo: its stages stay valid while their inputs do, so
+  // Finish strands continues from the preview's growth (touched only by the job running it).
+  std::shared_ptr<SingleViewRun> pipeline_;
   SyntheticPhotoOptions synthDefaults_;
   std::shared_ptr<const HeadModel> standardHead_;
   // The last automatic alignment and the pixels it was found on: its eyes and face box tell

@@ -1,4 +1,5 @@
 #include "algorithms/singleview/SingleViewPipeline.h"
+#include "algorithms/singleview/SingleViewRun.h"
 
 #include "algorithms/common/Random.h"
 #include "algorithms/singleview/MaskCoverage.h"
@@ -24,24 +25,6 @@ namespace hairdig {
 namespace {
 
 constexpr float kMaxRootDistanceMm = 10.f;   // median root distance from the scalp of an aligned example
-
-class StageTimer {
- public:
-  StageTimer(SingleViewResult& result, const SingleViewStageHook& hook, std::string name)
-      : result_(result), hook_(hook), name_(std::move(name)), start_(std::chrono::steady_clock::now()) {
-    if (hook_) hook_(name_, true, result_);
-  }
-  ~StageTimer() {
-    result_.stages.push_back({name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()});
-    if (hook_ && !std::uncaught_exceptions()) hook_(name_, false, result_);
-  }
-
- private:
-  SingleViewResult& result_;
-  const SingleViewStageHook& hook_;
-  std::string name_;
-  std::chrono::steady_clock::time_point start_;
-};
 
 }  // namespace
 
@@ -179,185 +162,10 @@ std::vector<Stroke2D> traceStrokesFromTruth(const Hairstyle& truth, const Camera
 }
 
 SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptions& o, Progress& progress) {
-  SingleViewResult r;
-  const HeadModel& head = in.head ? *in.head : defaultHead();
-  const std::string photoName = in.photo.path.empty() ? std::string("photo") : in.photo.path;
-  if (in.photo.empty() || in.photo.width <= 0 || in.photo.height <= 0) throwInputError(photoName, "the photo is empty");
-  if (!in.database) throw InputError("single-view: no hairstyle database");
-  checkDatabase(*in.database, head, "hairstyle database");
-  for (const auto& s : in.strokes)
-    if (s.kind == StrokeKind::Guide) r.guideStrokes.push_back(s);
-  if (r.guideStrokes.empty() && !in.strokes.empty())
-    throwInputError(in.strokesName, "no guide stroke (only example or cut strokes)");
-  validateStrokes(r.guideStrokes, in.photo.width, in.photo.height, in.strokesName);
-  if (o.strands == 0) throw InputError("single-view: --strands must be at least 1");
-  // Masks are checked before any long stage (an empty or missized mask is an input error).
-  Photo userMask, roughMask;   // normalised (1 channel, 0 / 255)
-  if (!in.mask.empty()) userMask = normalizeHairMask(in.mask, in.photo.width, in.photo.height);
-  else if (!in.roughMask.empty()) roughMask = normalizeHairMask(in.roughMask, in.photo.width, in.photo.height);
-
-  {
-    StageTimer t(r, in.stageHook, "camera");
-    progress.report(0.0, "head alignment");
-    r.camera = resolveCamera(in, o, &r.alignment);
-  }
-  // The standard head's depth in the camera: occlusion for retrieval's mask coverage, the depth
-  // fits, cutting and the front-most strands.
-  const HeadDepthMap headDepth = renderHeadDepth(head, r.camera);
-  progress.checkCancelled();
-  {
-    StageTimer t(r, in.stageHook, "retrieval");
-    progress.report(0.02, "example retrieval");
-    const ProjectedDatabase pd = projectDatabase(*in.database, r.camera, o.retrieval.visibleStrandsOnly ? &headDepth : nullptr,
-                                                 o.retrieval.occlusionMarginMm);
-    // The coverage term needs a mask before the hair-mask stage: the user's, else the rough one.
-    std::optional<MaskCells> cells;
-    const Photo& known = userMask.empty() ? roughMask : userMask;
-    if (o.retrieval.coverageWeight > 0.f && !known.empty()) cells = maskCells(known, o.retrieval.coverageCellPx);
-    r.matches = retrieveExamples(pd, r.guideStrokes, o.retrieval, cells ? &*cells : nullptr, &headDepth);
-    for (std::size_t k = 0; k < r.matches.size(); ++k)
-      if (r.matches[k].example < 0)
-        throwInputError(in.strokesName, "stroke " + std::to_string(k) + ": no example strand projects into the photo");
-    if (o.combination.consensusWeight > 0) {
-      std::vector<int> examples;
-      for (const auto& m : r.matches) examples.push_back(m.example);
-      r.consensusCosts =
-          exampleConsensusCosts(pd, r.guideStrokes, examples, o.retrieval, o.combination.consensusExcessCapPx);
-    } else {
-      r.consensusCosts.assign(r.matches.size(), 0.0);
-    }
-  }
-  progress.checkCancelled();
-  {
-    StageTimer t(r, in.stageHook, "combination");
-    std::vector<CombinationLabel> labels;
-    for (std::size_t k = 0; k < r.matches.size(); ++k)
-      labels.push_back({&in.database->examples[std::size_t(r.matches[k].example)].strands, r.matches[k].strand,
-                        r.consensusCosts[k]});
-    SubProgress sp(progress, 0.05, 0.2, "combination");
-    r.combination = combineExamples(labels, head, o.combination, sp);
-  }
-  {
-    StageTimer t(r, in.stageHook, "growth");
-    CombinedGrowthOptions go;
-    go.strands = o.strands;
-    go.seed = splitmix64(o.seed ^ 0x6772);
-    go.grower = o.growth;
-    SubProgress sp(progress, 0.2, 0.35, "growing the combined hairstyle");
-    r.combined = growCombinedHairstyle(r.combination, head, go, sp);
-    if (r.combined.empty()) throw InputError("single-view: no strand could be grown from the combined field");
-  }
-  {
-    StageTimer t(r, in.stageHook, "hair mask");
-    progress.report(0.35, "hair mask");
-    if (!in.mask.empty()) {
-      r.hairMask = std::move(userMask);
-      r.maskSource = "user";
-    } else {
-      // GrabCut from everything known: the rough mask or H_c's visible projection (probable hair),
-      // the aligned head's face (background), the strokes (definite hair).
-      HairMaskPriors priors;
-      priors.camera = &r.camera;
-      priors.head = &head;
-      priors.strokes = r.guideStrokes;
-      if (!in.roughMask.empty()) priors.roughMask = &in.roughMask;
-      else priors.hair = &r.combined;
-      if (r.alignment && r.alignment->eyesDetected) {
-        priors.eyes = {r.alignment->leftEye, r.alignment->rightEye};
-        priors.faceBox = r.alignment->face;
-      }
-      r.hairMask = automaticHairMask(in.photo, priors, o.mask, &r.maskTrimap);
-      r.maskSource = in.roughMask.empty() ? "grabcut from the combined hairstyle, head and strokes"
-                                          : "grabcut from the rough mask, head and strokes";
-    }
-  }
-  progress.checkCancelled();
-  if (o.volumeFit) {
-    StageTimer t(r, in.stageHook, "volume fit");
-    progress.report(0.37, "fitting the hair volume to the mask");
-    r.fitted = fitVolumeToSilhouette(r.combined, r.hairMask, r.camera, head, o.volume, &r.volumeFit);
-  } else {
-    r.fitted = r.combined;
-  }
-  progress.checkCancelled();
-  {
-    StageTimer t(r, in.stageHook, "orientation map");
-    SubProgress sp(progress, 0.375, 0.44, "orientation map");
-    r.orientation = computeOrientationMap(in.photo, &r.hairMask, o.orientation, sp);
-  }
-  if (o.depthFit) {
-    StageTimer t(r, in.stageHook, "depth fit");
-    progress.report(0.44, "bringing hidden hair in front of the body");
-    r.fitted = fitDepthToSilhouette(r.fitted, r.hairMask, r.camera, head, headDepth, o.depth, &r.depthFit, &r.orientation);
-  }
-  {
-    StageTimer t(r, in.stageHook, "cutting");
-    progress.report(0.45, "cutting to the mask");
-    if (o.cut) {
-      r.cut = cutStrands(r.fitted, r.hairMask, r.camera, &headDepth, o.cutting, &r.cutStats);
-      if (r.cut.empty()) throwInputError(photoName, "no strand of the combined hairstyle lies inside the hair mask");
-    } else {
-      r.cut = r.fitted;
-    }
-  }
-  r.strands = r.cut;
-  const auto visible = visibleRoots(r.strands, r.camera, &headDepth);
-  if (o.deform) {
-    StageTimer t(r, in.stageHook, "deformation");
-    SubProgress sp(progress, 0.47, 0.75, "deforming visible strands (Eq. 5.6)");
-    const std::vector<std::uint8_t> which =
-        o.deformHiddenRoots ? std::vector<std::uint8_t>(r.strands.strandCount(), 1) : visible;
-    r.deformedStrands = deformStrandsToOrientationMap(r.strands, r.camera, r.orientation, which, o.deformation, sp);
-  }
-  r.deformed = r.strands;
-  if (o.refineShapes) {
-    StageTimer t(r, in.stageHook, "strand shapes");
-    SubProgress sp(progress, 0.75, 1.0, "strand shapes");
-    r.strands = refineStrandShapes(r.strands, r.camera, o.shapes, sp, &r.shapeStats,
-                                   o.keepVisibleProjection ? &visible : nullptr);
-    if (o.shapeMaxMoveMm > 0 && r.strands.offsets() == r.deformed.offsets()) {
-      auto& pts = r.strands.points();
-      const auto& before = r.deformed.points();
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        const Vec3f d = pts[i] - before[i];
-        const float len = d.norm();
-        if (len > o.shapeMaxMoveMm) pts[i] = before[i] + d * (o.shapeMaxMoveMm / len);
-      }
-    }
-    if (!o.refineHiddenRoots && r.strands.offsets() == r.deformed.offsets()) {
-      auto& pts = r.strands.points();
-      const auto& before = r.deformed.points();
-      for (std::size_t s = 0; s < r.strands.strandCount(); ++s)
-        if (!visible[s])
-          std::copy(before.begin() + std::ptrdiff_t(r.strands.strandBegin(s)),
-                    before.begin() + std::ptrdiff_t(r.strands.strandEnd(s)),
-                    pts.begin() + std::ptrdiff_t(r.strands.strandBegin(s)));
-    }
-  }
-  if (o.depthFit && o.depthFitFinal) {
-    StageTimer t(r, in.stageHook, "final depth fit");
-    r.strands = fitDepthToSilhouette(r.strands, r.hairMask, r.camera, head, headDepth, o.depth, &r.depthFitFinal,
-                                     &r.orientation);
-  }
-  if (o.alignFront) {
-    StageTimer t(r, in.stageHook, "front alignment");
-    SubProgress mp(progress, 0.96, 0.97, "orientation map for the front alignment");
-    const OrientationMap fine =
-        o.frontFineMap ? computeOrientationMap(in.photo, &r.hairMask, o.frontOrientation, mp) : OrientationMap{};
-    const auto front = frontStrands(r.strands, r.camera, &headDepth, o.frontMinPixels);
-    SubProgress dp(progress, 0.97, 0.99, "aligning the strands in view to the photo");
-    r.frontAlignedStrands =
-        deformStrandsToOrientationMap(r.strands, r.camera, o.frontFineMap ? fine : r.orientation, front, o.frontAlignment, dp);
-  }
-  if (o.cut && o.recutFinal) {
-    StageTimer t(r, in.stageHook, "re-cut");
-    StrandCutterOptions co = o.cutting;
-    co.lengthVariation = 0;
-    Hairstyle recut = cutStrands(r.strands, r.hairMask, r.camera, &headDepth, co, &r.recutStats);
-    if (!recut.empty()) r.strands = std::move(recut);
-  }
-  progress.report(1.0, "single-view done");
-  return r;
+  SingleViewRun run(o);
+  run.setInputs(in);
+  run.runThrough(SingleViewStageId::Recut, progress);
+  return run.takeResult();
 }
 
 }  // namespace hairdig

@@ -87,9 +87,8 @@ struct SingleViewOptions {
   // stage (the photo does not show them; skinning them from the cluster centres only adds error).
   bool refineHiddenRoots = true;
   // Beyond the thesis: the shape stage moves no point further than this from its place before the
-  // stage (mm, 0 = unlimited; visible strands move along their view rays, so this bounds their depth
-  // change; the skinning's depth swings far from the cluster centres cost precision: straight-long
-  // right 602 final P .978 -> .981 at 3 mm).
+  // stage (mm, 0 = unlimited; visible strands move along their view rays, so this bounds their
+  // depth change; the skinning's depth swings far from the cluster centres cost precision).
   float shapeMaxMoveMm = 3.f;
   // Beyond the thesis (front alignment): after the shape stage and the final depth fit, the strands
   // that show in the view (frontStrands: front-most at >= frontMinPixels pixels, whatever their
@@ -97,26 +96,13 @@ struct SingleViewOptions {
   // map of the photo at frontOrientation's (finer) filter scale. Only image positions change (each
   // sample keeps its camera depth, the root stays): the shape stage's skinning and the depth fit
   // move the projections of strands with a hidden root freely, and at the thesis weights the
-  // visible ones follow the map only partly (their render 11-13 deg off it on wavy hair).
-  // Measured (768 px held-out harness, seeds 501-503 / 601-603): wavy right 17.9 -> 16.9 / 17.4 ->
-  // 15.9 deg, back 18.5 -> 17.6 / 18.1 -> 17.3 deg per pixel, every scene's error lower or equal,
-  // F1 within -.0005 (straight-long back 502 .9248 -> .9243 against a baseline of .9209, 602
-  // .9721 -> .9716 against .9685) or higher, IoU -.006 at most (wavy front 501 .867 -> .861).
-  // Tried and left (wavy, seed 601 = HAIRDIG_SV_SEED=100, right / back, per pixel 15.7 / 17.0, IoU
-  // .935 / .967): the alignment repeated, the front strands found again before each pass: 2 passes
-  // 15.4 / 16.9 (IoU .933 / .962), 3 passes 15.4 / 16.9 (IoU .931 / .955; seed 501 16.5 / 17.3 ->
-  // 16.4 / 17.2, IoU -.008 / -.019); the front strands first resampled to <= 3 px per segment 15.9
-  // / 17.0 (F1 -.004), with 2 passes 15.4 / 16.7, with 3 passes and alpha1 60 14.9 / 16.5 but F1
-  // right .914 below the baseline's .916. None reaches 15 on the back view, where the fine map
-  // itself is 16.1 off the truth.
+  // visible ones follow the map only partly. Measurements: docs/experiments.md.
   bool alignFront = true;
   int frontMinPixels = 4;
   StrandDeformationOptions frontAlignment{.alpha1 = 30};
   bool frontFineMap = true;                     // false: align to `orientation`'s map
-  // The fine map also filters the photo's red-blue chroma (OrientationMap2DOptions::chromaWeight 3,
-  // beyond the thesis): its per-pixel error against the truth render 14.8 -> 14.1 (right) and
-  // 17.0 -> 16.1 deg (back, seed 601); the result wavy right 16.9 -> 16.5 / 15.9 -> 15.7, back
-  // 17.6 -> 17.3 / 17.3 -> 17.0 deg (seeds 501 / 601, tuned on 601).
+  // The fine map also filters the photo's red-blue chroma (OrientationMap2DOptions::chromaWeight,
+  // beyond the thesis), so strands that differ in tint rather than brightness show.
   OrientationMap2DOptions frontOrientation{.sigma = 1.f, .lambda = 2.5f, .refinementIterations = 2, .chromaWeight = 3.f};
   // Beyond the thesis: the cut (5.3.3, without a second length variation) applied once more to the
   // final strands. The shape stage's depth changes move the projections of strands with a hidden

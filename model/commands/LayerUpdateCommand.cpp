@@ -26,6 +26,14 @@ void LayerUpdateCommand::undo(Document& doc) {
   }
 }
 
+bool LayerUpdateCommand::mergeWith(const Command& next) {
+  const auto* u = dynamic_cast<const LayerUpdateCommand*>(&next);
+  if (!u || token_ == 0 || u->token_ != token_) return false;
+  // `next` has been redone: its additions carry their ids and its replacements their previous data.
+  updates_.insert(updates_.end(), u->updates_.begin(), u->updates_.end());
+  return true;
+}
+
 std::vector<LayerId> LayerUpdateCommand::layerIds() const {
   std::vector<LayerId> ids;
   for (const LayerUpdate& u : updates_) ids.push_back(u.layer.id);

@@ -1,8 +1,9 @@
 // Adds layers and / or replaces the data of existing layers as one undoable edit: the derived
 // results of the photo workflow (the combined hairstyle of the strokes, the re-projected sketched
 // examples, the head the result grows on). A token ties the update to the edit that asked for it:
-// a StrokeEditCommand with the same token absorbs the update (UndoStack merge), so one undo step
-// removes a stroke together with the result it produced.
+// a StrokeEditCommand, or a LayerUpdateCommand (a mask edit), with the same token absorbs the
+// update (UndoStack merge), so one undo step removes a stroke or a mask edit together with the
+// result it produced.
 #pragma once
 
 #include "model/Command.h"
@@ -30,6 +31,8 @@ class LayerUpdateCommand final : public Command {
   void undo(Document& doc) override;
   std::string text() const override { return text_; }
   int mergeId() const override { return kMergeId; }
+  // Absorbs a later LayerUpdateCommand with this command's (non-zero) token.
+  bool mergeWith(const Command& next) override;
   std::uint64_t token() const { return token_; }
   // After redo(): the ids of the layers, in the order given (new ids for additions).
   std::vector<LayerId> layerIds() const;

@@ -25,10 +25,15 @@
 #include "io/StrandIO.h"
 #include "io/json/StrokesJson.h"
 #include "model/commands/AddLayerCommand.h"
+#include "model/commands/SetLayerDataCommand.h"
 
 #include <QAbstractScrollArea>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QListWidget>
 #include <QProcess>
 #include <QScrollBar>
@@ -109,18 +114,17 @@ double totalLength(const Hairstyle& h) {
 }
 
 // Shows the window at the size of the screenshots (the photo canvas and viewport baselines depend
-// on it) and gives its photo workspace the small test database and a fast model (a coarser
-// combination grid than the default).
+// on it) and gives its photo workspace the small test database and a fast model (fewer strands
+// than the default).
 PhotoWorkspace* preparePhotoWindow(MainWindow& w, std::size_t strands) {
   w.resize(1500, 990);
   w.show();
   if (!QTest::qWaitForWindowExposed(&w)) return nullptr;
   PhotoWorkspace* ws = w.photoWorkspace();
   ws->setDatabase(testDatabase(), "test database");
-  StrokeModelOptions mo;
-  mo.strands = strands;
-  mo.combinationVoxelMm = 12;
-  ws->setModelOptions(mo);
+  SingleViewOptions o;
+  o.strands = strands;
+  ws->setPipelineOptions(o);
   return ws;
 }
 
@@ -347,6 +351,72 @@ class PhotoWorkflowTest : public QObject {
     QVERIFY(!ws->isAligned());
   }
 
+  // One pipeline: the preview after the strokes and the mask is what `hairdig single-view` computes
+  // in its first stages from the same photo, strokes, camera, mask and database (H_c and the
+  // chosen examples), and Finish strands is what it writes at the end, bit for bit.
+  void previewAndFinishEqualTheCommandLine() {
+    QTemporaryDir recovery;
+    MainWindow w(quietWindowOptions(recovery.path()));
+    PhotoWorkspace* ws = preparePhotoWindow(w, 700);
+    QVERIFY(ws);
+    SyntheticPhotoOptions so;
+    so.preset = "wavy";
+    so.strands = 1500;
+    so.size = 384;
+    so.seed = 11;
+    QVERIFY(ws->newSyntheticPhoto(so));
+    QVERIFY(waitForJob(w));
+    QCoreApplication::processEvents();
+    const Camera truthCamera = viewCamera(so.view, so.size, so.size);
+    {
+      auto aligned = std::make_shared<CameraPhoto>(*w.document().find(ws->photoLayer())->get<CameraPhoto>());
+      aligned->camera = truthCamera;
+      w.pushCommand(std::make_unique<SetLayerDataCommand>(ws->photoLayer(), std::shared_ptr<const CameraPhoto>(aligned), "Align"));
+    }
+    ws->setTool(PhotoCanvas::Tool::GuidePen);
+    const std::vector<Stroke2D> traced =
+        traceStrokesFromTruth(*w.document().layers()[1].get<Hairstyle>(), truthCamera, 3, 2, &defaultHead());
+    QCOMPARE(traced.size(), std::size_t(3));
+    for (const Stroke2D& s : traced) {
+      dragOnCanvas(ws->canvas(), toPoints(s));
+      QVERIFY(waitForModel(w, ws));
+    }
+    ws->setTool(PhotoCanvas::Tool::CutLasso);
+    dragOnCanvas(ws->canvas(), {QPointF(60, 15), QPointF(325, 15), QPointF(325, 300), QPointF(60, 300), QPointF(60, 17)});
+    QVERIFY(waitForModel(w, ws));
+    QVERIFY(ws->maskLayer() != 0);
+    const StrokeModelResult* preview = ws->currentResult();
+    QVERIFY(preview && preview->matches.size() == 3);
+    const std::vector<RetrievalMatch> previewMatches = preview->matches;
+    const Hairstyle previewHair = *w.document().find(ws->resultLayer())->get<Hairstyle>();
+
+    QVERIFY(ws->finishStrands());
+    QVERIFY(waitForJob(w, 300000));
+    QCoreApplication::processEvents();
+    const Hairstyle finished = *w.document().find(ws->finalLayer())->get<Hairstyle>();
+    QTemporaryDir dir;
+    const QString script = dir.filePath("pipeline.json");
+    QVERIFY(w.savePipelineTo(script));
+    QProcess p;
+    p.start(HAIRDIG_BINARY, {"run", script});
+    QVERIFY(p.waitForFinished(300000));
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    const Hairstyle combined = loadHairstyle(dir.filePath("single-view/combined.hair").toStdString());
+    QCOMPARE(combined.offsets(), previewHair.offsets());
+    QVERIFY2(combined.points() == previewHair.points(), "the preview's H_c differs from the command line's");
+    const Hairstyle strands = loadHairstyle(dir.filePath("single-view/strands.hair").toStdString());
+    QCOMPARE(strands.offsets(), finished.offsets());
+    QVERIFY2(strands.points() == finished.points(), "Finish strands differ from the command line's");
+    QFile retrieved(dir.filePath("single-view/retrieved.json"));
+    QVERIFY(retrieved.open(QIODevice::ReadOnly));
+    const QJsonArray matches = QJsonDocument::fromJson(retrieved.readAll()).object()["matches"].toArray();
+    QCOMPARE(matches.size(), 3);
+    for (int k = 0; k < 3; ++k) {
+      QCOMPARE(matches[k].toObject()["example"].toInt(), previewMatches[std::size_t(k)].example);
+      QCOMPARE(matches[k].toObject()["strand"].toInt(), int(previewMatches[std::size_t(k)].strand));
+    }
+  }
+
   void syntheticPhotoStrokesCutAndUndo() {
     QTemporaryDir recovery;
     MainWindow w(quietWindowOptions(recovery.path()));
@@ -499,14 +569,14 @@ class PhotoWorkflowTest : public QObject {
     // across it, then Apply cut.
     ws->setTool(PhotoCanvas::Tool::CutLasso);
     dragOnCanvas(ws->canvas(), {QPointF(90, 20), QPointF(420, 20), QPointF(420, 330), QPointF(90, 330), QPointF(90, 22)});
-    QCoreApplication::processEvents();
+    QVERIFY(waitForModel(w, ws));   // retrieval weighs the new mask: the preview runs again, in the same step
     QCOMPARE(undo->count(), ++steps);
     QVERIFY(ws->maskLayer() != 0);
     ws->setTool(PhotoCanvas::Tool::CutBrush);
     ws->canvas()->setSubtract(true);
     ws->canvas()->setBrushRadius(20);
     dragOnCanvas(ws->canvas(), {QPointF(90, 315), QPointF(250, 315), QPointF(420, 315)});
-    QCoreApplication::processEvents();
+    QVERIFY(waitForModel(w, ws));
     QCOMPARE(undo->count(), ++steps);
     const double lengthBefore = totalLength(*w.document().find(ws->resultLayer())->get<Hairstyle>());
     QVERIFY(ws->applyCut());
@@ -578,20 +648,16 @@ class PhotoWorkflowTest : public QObject {
       QVERIFY2(w.statusMessage().contains("database.hdb"), qPrintable(w.statusMessage()));   // not the built-in one
       qInfo("finish strands: %zu strands; %s", fin->get<Hairstyle>()->strandCount(), qPrintable(w.statusMessage()));
 
-      // The script redoes it headless: the same strands as the layer (same inputs, seed and
-      // database; the .hair file stores floats).
+      // The script redoes it headless: the same strands as the layer, bit for bit (same inputs,
+      // seed, options and database; the .hair file stores the floats).
       QProcess p;
       p.start(HAIRDIG_BINARY, {"run", script});
       QVERIFY(p.waitForFinished(300000));
       QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
       const Hairstyle headless = loadHairstyle(scriptDir.filePath("single-view/strands.hair").toStdString());
       const Hairstyle& gui = *fin->get<Hairstyle>();
-      QCOMPARE(headless.strandCount(), gui.strandCount());
-      QCOMPARE(headless.pointCount(), gui.pointCount());
-      double worst = 0;
-      for (std::size_t i = 0; i < gui.pointCount(); ++i)
-        worst = std::max(worst, double((headless.points()[i] - gui.points()[i]).norm()));
-      QVERIFY2(worst < 1e-3, qPrintable(QString("headless strands differ from the GUI's by %1 mm").arg(worst)));
+      QCOMPARE(headless.offsets(), gui.offsets());
+      QVERIFY2(headless.points() == gui.points(), "headless strands differ from the GUI's");
     }
 
     // Undo every step: the document is the one the synthetic photo started with.
