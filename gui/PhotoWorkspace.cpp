@@ -1082,7 +1082,7 @@ bool PhotoWorkspace::finishStrands() {
         in.head = head.get();
         // The preview's stages are reused while their inputs are the same.
         pipeline->setInputs(in);
-        *result = pipeline->runThrough(SingleViewStageId::Recut, p);
+        *result = pipeline->runThrough(SingleViewStageId::ResultCheck, p);
       },
       [this, result, step, db, builtIn, dbFile] {
         pipelineDatabase_ = builtIn || !dbFile.empty() ? nullptr : db;

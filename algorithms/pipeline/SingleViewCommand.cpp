@@ -5,14 +5,18 @@
 // combined.hair (H_c), retrieved.json + retrieved_<k>.hair (the best example and strand per
 // stroke), labels.json (the combination's label grid), orientation.png (16-bit map) and
 // orientation_preview.png, mask.png (+ mask_trimap.png: GrabCut's trimap, black = background,
-// dark grey = probable background, light grey = probable hair, white = hair), camera.json. With
+// dark grey = probable background, light grey = probable hair, white = hair), camera.json,
+// overlay.png (the strands that show over the photo, the mask's outline, the strokes: red where the
+// result does not follow one, which the log also warns about). With
 // --truth, also scores the result and the single-best-example baseline (silhouette IoU,
 // orientation error, F1 at 4 mm / 40 deg) and prints them as JSON.
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/ImportArgs.h"
 
 #include "algorithms/singleview/SingleViewEvaluation.h"
+#include "algorithms/singleview/ResultOverlay.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
+#include "algorithms/singleview/StandardHead.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/PhotoRenderer.h"
 #include "io/AtomicFile.h"
@@ -22,10 +26,12 @@
 #include "io/json/CameraJson.h"
 #include "io/json/StrokesJson.h"
 #include "model/Error.h"
+#include "model/Log.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -138,7 +144,23 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
           .set("ms_per_stroke", 1000 * r.stages.back().seconds / double(std::max<std::size_t>(1, r.matches.size())));
     if (name == "combination")
       s.set("labels", r.matches.size()).set("energy_before", r.combination.initialEnergy).set("energy", r.combination.energy);
-    if (name == "growth") s.set("strands", r.combined.strandCount());
+    if (name == "growth") {
+      std::size_t followed = 0;
+      for (const StrokeCheck& c : r.strokeChecks) followed += c.followed;
+      s.set("strands", r.combined.strandCount()).set("strokes_followed", followed);
+    }
+    if (name == "result check") {
+      nlohmann::json checks = nlohmann::json::array();
+      std::size_t followed = 0;
+      for (const StrokeCheck& c : r.finalStrokeChecks) {
+        followed += c.followed;
+        checks.push_back({{"followed", c.followed}, {"distance_px", std::isfinite(c.distancePx) ? c.distancePx : -1.0},
+                          {"angle_deg", c.angleDeg}, {"coverage", c.coverage}});
+      }
+      s.set("mask_iou", r.maskIoU).set("strokes_followed", followed).set("strokes_not_followed",
+                                                                          r.finalStrokeChecks.size() - followed)
+          .set("strokes", checks);
+    }
     if (name == "cutting") s.set("cut", r.cutStats.strandsCut).set("removed", r.cutStats.strandsRemoved);
     if (name == "deformation") s.set("deformed", r.deformedStrands);
     if (name == "front alignment") s.set("aligned", r.frontAlignedStrands);
@@ -163,6 +185,10 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
   };
   const SingleViewResult r = runSingleView(in, opt, ctx.progress);
   stage.reset();
+  for (std::size_t k = 0; k < r.finalStrokeChecks.size(); ++k)
+    if (!r.finalStrokeChecks[k].followed)
+      logWarning(in.strokesName + ": " + describeStrokeCheck(k, r.finalStrokeChecks[k]) +
+                 " (draw it where the hair runs, or add strokes around it)");
   {
     RunReport::Stage s(ctx.report, "write");
     namespace fs = std::filesystem;
@@ -200,6 +226,9 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
       writePhoto((out / "mask_trimap.png").string(), view);
     }
     writeCameraJson((out / "camera.json").string(), r.camera);
+    const HeadDepthMap headDepth = renderHeadDepth(defaultHead(), r.camera);
+    writePhoto((out / "overlay.png").string(),
+               renderResultOverlay(in.photo, r.strands, r.camera, &headDepth, r.hairMask, r.guideStrokes, r.finalStrokeChecks));
     s.set("strands", r.strands.strandCount()).set("points", r.strands.pointCount());
   }
   if (!a.truth.empty()) {
@@ -213,6 +242,7 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     j["orientation_error_deg"] = sc.orientationErrorDeg;
     j["orientation_error_filtered_deg"] = sc.orientationErrorFilteredDeg;
     j["f1_4mm_40deg"] = sc.f1;
+    j["mask_iou"] = r.maskIoU;
     j["baseline"] = {{"silhouette_iou", sb.silhouetteIoU}, {"orientation_error_deg", sb.orientationErrorDeg},
                      {"orientation_error_filtered_deg", sb.orientationErrorFilteredDeg}, {"f1_4mm_40deg", sb.f1}};
     s.set("silhouette_iou", sc.silhouetteIoU).set("orientation_error_deg", sc.orientationErrorDeg)
@@ -220,8 +250,10 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
         .set("f1", sc.f1).set("baseline_f1", sb.f1).set("baseline_iou", sb.silhouetteIoU);
     std::printf("%s\n", j.dump().c_str());
   } else {
-    std::printf("%zu strands written to %s (%zu strokes, %zu examples)\n", r.strands.strandCount(), a.out.c_str(),
-                r.matches.size(), db.size());
+    std::size_t followed = 0;
+    for (const StrokeCheck& c : r.finalStrokeChecks) followed += c.followed;
+    std::printf("%zu strands written to %s (%zu strokes, %zu followed; %zu examples; silhouette IoU %.3f against the hair mask)\n",
+                r.strands.strandCount(), a.out.c_str(), r.matches.size(), followed, db.size(), r.maskIoU);
   }
 }
 

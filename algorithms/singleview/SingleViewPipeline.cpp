@@ -164,7 +164,7 @@ std::vector<Stroke2D> traceStrokesFromTruth(const Hairstyle& truth, const Camera
 SingleViewResult runSingleView(const SingleViewInputs& in, const SingleViewOptions& o, Progress& progress) {
   SingleViewRun run(o);
   run.setInputs(in);
-  run.runThrough(SingleViewStageId::Recut, progress);
+  run.runThrough(SingleViewStageId::ResultCheck, progress);
   return run.takeResult();
 }
 

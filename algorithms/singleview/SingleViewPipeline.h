@@ -25,6 +25,7 @@
 #include "algorithms/singleview/StrandCutter.h"
 #include "algorithms/singleview/StrandDeformation2D.h"
 #include "algorithms/singleview/StrandShapeRefinement.h"
+#include "algorithms/singleview/StrokeCheck.h"
 #include "algorithms/singleview/StrokeRetrieval.h"
 #include "model/Camera.h"
 #include "model/Hairstyle.h"
@@ -111,6 +112,9 @@ struct SingleViewOptions {
   // Beyond the thesis: the depth fit applied once more to the final strands, before the re-cut (the
   // shape stage's depth changes can take re-routed strands back behind the body).
   bool depthFitFinal = true;
+  // Beyond the thesis: every guide stroke is checked against H_c after growth and against the
+  // final strands (StrokeCheck); a stroke the result does not follow is reported.
+  StrokeCheckOptions strokeCheck;
 };
 
 struct SingleViewStage {
@@ -143,6 +147,9 @@ struct SingleViewResult {
   StrandShapeStats shapeStats;
   Hairstyle strands;                            // the final result (after the shape stage and the re-cut)
   CutStats recutStats;                          // the re-cut of the final strands (recutFinal)
+  std::vector<StrokeCheck> strokeChecks;        // per guide stroke: H_c after growth
+  std::vector<StrokeCheck> finalStrokeChecks;   // per guide stroke: the final strands
+  double maskIoU = 0;                           // the final strands' visible silhouette vs the hair mask
   std::vector<SingleViewStage> stages;
 };
 

@@ -3,6 +3,8 @@
 #include "algorithms/common/Random.h"
 #include "algorithms/singleview/MaskCoverage.h"
 #include "algorithms/singleview/StandardHead.h"
+#include "algorithms/singleview/HairMask.h"
+#include "algorithms/singleview/VisibleSilhouette.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "model/Error.h"
 
@@ -18,7 +20,7 @@ namespace {
 
 constexpr std::array<const char*, kSingleViewStageCount> kStageNames = {
     "camera",     "retrieval",   "combination",   "growth",          "hair mask",       "volume fit", "orientation map",
-    "depth fit",  "cutting",     "deformation",   "strand shapes",   "final depth fit", "front alignment", "re-cut"};
+    "depth fit",  "cutting",     "deformation",   "strand shapes",   "final depth fit", "front alignment", "re-cut", "result check"};
 
 int index(SingleViewStageId s) { return static_cast<int>(s); }
 
@@ -192,6 +194,7 @@ void SingleViewRun::runStage(SingleViewStageId stage, Progress& progress) {
     case S::FinalDepthFit: finalDepthFit(progress); break;
     case S::FrontAlignment: frontAlignment(progress); break;
     case S::Recut: recut(progress); break;
+    case S::ResultCheck: resultCheck(progress); break;
   }
   result_.stages.push_back({name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
   if (hook) hook(name, false, result_);
@@ -252,6 +255,8 @@ void SingleViewRun::growth(Progress& progress) {
   SubProgress sp(progress, 0.2, 0.35, "growing the combined hairstyle");
   result_.combined = growCombinedHairstyle(result_.combination, *context_->head, go, sp);
   if (result_.combined.empty()) throw InputError("single-view: no strand could be grown from the combined field");
+  result_.strokeChecks =
+      checkStrokes(result_.combined, result_.camera, &context_->headDepth, result_.guideStrokes, options_.strokeCheck);
 }
 
 void SingleViewRun::hairMask(Progress& progress) {
@@ -375,6 +380,17 @@ void SingleViewRun::recut(Progress&) {
   Hairstyle recut = cutStrands(result_.strands, result_.hairMask, result_.camera, &context_->headDepth, co,
                                &result_.recutStats);
   if (!recut.empty()) result_.strands = std::move(recut);
+}
+
+}  // namespace hairdig
+
+namespace hairdig {
+
+void SingleViewRun::resultCheck(Progress& progress) {
+  progress.report(0.995, "checking the result against the strokes and the mask");
+  result_.finalStrokeChecks =
+      checkStrokes(result_.strands, result_.camera, &context_->headDepth, result_.guideStrokes, options_.strokeCheck);
+  result_.maskIoU = maskIoU(visibleSilhouette(result_.strands, result_.camera, &context_->headDepth), result_.hairMask);
 }
 
 }  // namespace hairdig

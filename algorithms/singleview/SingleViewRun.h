@@ -6,7 +6,9 @@
 // The stages, in order (SingleViewStageId):
 //   camera -> retrieval (Eq. 5.1-5.2) -> combination (Eq. 5.3-5.5) -> growth (H_c) -> hair mask ->
 //   volume fit -> orientation map (5.4.1) -> depth fit -> cutting (5.3.3) -> deformation (Eq. 5.6)
-//   -> strand shapes (5.4.2-5.4.3) -> final depth fit -> front alignment -> re-cut.
+//   -> strand shapes (5.4.2-5.4.3) -> final depth fit -> front alignment -> re-cut -> result check
+//   (the strokes against the final strands, StrokeCheck, and the visible silhouette against the
+//   hair mask, VisibleSilhouette; growth checks the strokes against H_c too).
 // A stage reads only the inputs and the outputs of earlier stages. setInputs() compares the new
 // inputs with the previous ones and invalidates the first stage that reads a changed input and
 // every stage after it; runThrough() runs the invalid stages up to the one asked for, in order.
@@ -35,8 +37,9 @@ enum class SingleViewStageId : int {
   FinalDepthFit,
   FrontAlignment,
   Recut,
+  ResultCheck,
 };
-inline constexpr int kSingleViewStageCount = 14;
+inline constexpr int kSingleViewStageCount = 15;
 
 // The stage's name as the report and the log show it ("camera", "retrieval", ..., "re-cut").
 const char* singleViewStageName(SingleViewStageId stage);
@@ -55,7 +58,7 @@ class SingleViewRun {
   void setOptions(const SingleViewOptions& options);
   const SingleViewOptions& options() const { return options_; }
 
-  // Runs every invalid stage up to and including `last` (stages switched off by the options are
+  // Runs every invalid stage up to and including `last` (the last stage: runAll) (stages switched off by the options are
   // skipped). Throws InputError on bad input (as runSingleView); a cancelled or failed stage stays
   // invalid, the earlier ones stay valid.
   const SingleViewResult& runThrough(SingleViewStageId last, Progress& progress);
@@ -83,6 +86,7 @@ class SingleViewRun {
   void finalDepthFit(Progress& progress);
   void frontAlignment(Progress& progress);
   void recut(Progress& progress);
+  void resultCheck(Progress& progress);
   bool enabled(SingleViewStageId stage) const;
   void invalidateFrom(int stage);
 
