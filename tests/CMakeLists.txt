@@ -50,6 +50,7 @@ if(HAIRDIG_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
 endif()
 
 add_subdirectory(fuzz)
+add_subdirectory(blender)
 
 if(HAIRDIG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
