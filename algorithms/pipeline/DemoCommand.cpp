@@ -292,8 +292,8 @@ void addDemoCommand(std::vector<CommandDef>& table) {
                      sub.add_option("--outliers", a->outliers, "outlier fraction of the scan")
                          ->check(CLI::Range(0.0, 0.95))->capture_default_str();
                      sub.add_option("--seed", a->seed, "random seed")->capture_default_str();
-                     sub.add_option("--cases", a->cases, "chapters to run after the synthesis: capture, single-view, braid")
-                         ->delimiter(',')->check(CLI::IsMember({"capture", "single-view", "braid"}))->capture_default_str();
+                     sub.add_option("--cases", a->cases, "chapters to run after the synthesis: capture, single-view, braid (none: the synthesis only)")
+                         ->delimiter(',')->check(CLI::IsMember({"capture", "single-view", "braid", "none"}))->capture_default_str();
                      sub.add_option("--strokes", a->strokes, "strokes traced from the truth for single-view")
                          ->check(CLI::Range(1, 20))->capture_default_str();
                      sub.add_option("--db-cache", a->databaseCache, "folder of the cached default hairstyle database");

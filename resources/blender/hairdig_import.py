@@ -642,23 +642,50 @@ if bpy is not None:
             m = mathutils.Matrix.Identity(4)
         return m @ mathutils.Matrix.Scale(scale, 4)
 
-    def _new_hair_curves(name, counts, points, radii):
-        """A Curves (hair curves) data-block filled from Python, or None where this Blender can't."""
+    def _new_hair_curves(context, name, counts, points, radii):
+        """A hair curves (Curves) object, or None where the running Blender cannot make one.
+
+        Blender 4.0 and later fill one directly (Curves.add_curves). Blender 3.4 has the type but no
+        Python API to add curves, so a poly-spline curve object is built and converted
+        (Object > Convert > Curves), which keeps every point and the radius attribute.
+        """
         if not hasattr(bpy.data, "hair_curves"):
             return None
-        curves = bpy.data.hair_curves.new(name)
-        if hasattr(curves, "add_curves"):  # Blender 4.0 and later
-            curves.add_curves(counts)
-        else:
-            bpy.data.hair_curves.remove(curves)
+        probe = bpy.data.hair_curves.new(name)
+        direct = hasattr(probe, "add_curves")
+        if direct:
+            probe.add_curves(counts)
+            probe.position_data.foreach_set("vector", points)
+            if radii is not None:
+                attr = probe.attributes.get("radius") or probe.attributes.new("radius", "FLOAT", "POINT")
+                attr.data.foreach_set("value", radii)
+            obj = bpy.data.objects.new(name, probe)
+            context.collection.objects.link(obj)
+            return obj
+        bpy.data.hair_curves.remove(probe)
+        targets = bpy.ops.object.convert.get_rna_type().properties["target"].enum_items.keys()
+        if "CURVES" not in targets:
             return None
-        curves.position_data.foreach_set("vector", points)
-        if radii is not None:
-            attr = curves.attributes.get("radius") or curves.attributes.new("radius", "FLOAT", "POINT")
-            attr.data.foreach_set("value", radii)
-        return curves
+        legacy = _new_poly_curves(name, counts, points, radii, bevel=False)
+        obj = bpy.data.objects.new(name, legacy)
+        context.collection.objects.link(obj)
+        for o in context.view_layer.objects:
+            o.select_set(False)
+        obj.select_set(True)
+        context.view_layer.objects.active = obj
+        if context.object is not None and context.object.mode != "OBJECT":
+            bpy.ops.object.mode_set(mode="OBJECT")
+        bpy.ops.object.convert(target="CURVES")
+        if obj.type != "CURVES" or len(obj.data.points) != len(points) // 3:
+            bpy.data.objects.remove(obj, do_unlink=True)
+            if legacy.users == 0:
+                bpy.data.curves.remove(legacy)
+            return None
+        if legacy.users == 0:
+            bpy.data.curves.remove(legacy)
+        return obj
 
-    def _new_poly_curves(name, counts, points, radii):
+    def _new_poly_curves(name, counts, points, radii, bevel=True):
         """A legacy curve data-block with one poly spline per strand and per-point radius."""
         cu = bpy.data.curves.new(name, type="CURVE")
         cu.dimensions = "3D"
@@ -675,31 +702,35 @@ if bpy is not None:
             if radii is not None:
                 sp.points.foreach_set("radius", radii[at:at + n])
             at += n
-        # The radius is absolute: a bevel of 1 m scaled by each point's radius (in metres).
-        cu.bevel_mode = "ROUND"
-        cu.bevel_depth = 1.0 if radii is not None else 0.0
-        cu.bevel_resolution = 0
-        cu.use_fill_caps = False
+        if bevel:
+            # The radius is absolute: a bevel of 1 m scaled by each point's radius (in metres).
+            cu.bevel_mode = "ROUND"
+            cu.bevel_depth = 1.0 if radii is not None else 0.0
+            cu.bevel_resolution = 0
+            cu.use_fill_caps = False
         return cu
 
     def import_strands(context, filepath, units="AUTO", up_axis="AUTO", import_head=True, head_units="MM",
-                       head_up_axis="Y"):
-        """Imports strands (and the head beside them); returns (strands object, head object or None, Strands)."""
+                       head_up_axis="Y", curve_type="HAIR"):
+        """Imports strands (and the head beside them); returns (strands object, head object or None, Strands).
+
+        curve_type: "HAIR" for a hair curves object where this Blender can make one, "POLY" for a
+        poly-spline curve object with a round bevel of the strands' radii.
+        """
         s = read_strands(filepath)
         u = None if units == "AUTO" else units.lower()
         a = None if up_axis == "AUTO" else up_axis.lower()
         pts, radii = to_blender(s, u, a)
         name = os.path.splitext(os.path.basename(filepath))[0]
-        data = _new_hair_curves(name, s.counts, pts, radii)
-        if data is None:
-            data = _new_poly_curves(name, s.counts, pts, radii)
-        obj = bpy.data.objects.new(name, data)
+        obj = _new_hair_curves(context, name, s.counts, pts, radii) if curve_type == "HAIR" else None
+        if obj is None:
+            obj = bpy.data.objects.new(name, _new_poly_curves(name, s.counts, pts, radii))
+            context.collection.objects.link(obj)
         obj["hairdig_source"] = filepath
         obj["hairdig_units"] = u or s.units
         obj["hairdig_strands"] = s.strand_count
         obj["hairdig_points"] = s.point_count
         obj["hairdig_skipped_strands"] = s.skipped
-        context.collection.objects.link(obj)
         head = None
         if import_head:
             head_path = find_head(filepath)
@@ -746,11 +777,16 @@ if bpy is not None:
         head_units: EnumProperty(name="Head units", items=(("MM", "Millimetres", ""), ("CM", "Centimetres", ""),
                                                            ("M", "Metres", "")), default="MM")
         head_up_axis: EnumProperty(name="Head up", items=(("Y", "Y up", ""), ("Z", "Z up", "")), default="Y")
+        curve_type: EnumProperty(
+            name="Curves",
+            items=(("HAIR", "Hair curves", "A hair curves object (sculpt mode, Cycles hair)"),
+                   ("POLY", "Poly splines", "A curve object of poly splines, beveled by each point's radius")),
+            default="HAIR")
 
         def execute(self, context):
             try:
                 obj, head, s = import_strands(context, self.filepath, self.units, self.up_axis, self.import_head,
-                                              self.head_units, self.head_up_axis)
+                                              self.head_units, self.head_up_axis, self.curve_type)
             except StrandFileError as e:
                 self.report({"ERROR"}, str(e))
                 return {"CANCELLED"}

@@ -8,11 +8,12 @@
 #    and bad ones are refused with the byte offset;
 #  - the frame conversion to Blender (metres, z up, face toward -y).
 # Usage: test_readers.py [SOURCE_DIR]
+import sys
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 import array
 import os
 import random
 import struct
-import sys
 import tempfile
 import time
 
