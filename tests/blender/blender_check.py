@@ -150,6 +150,17 @@ for key in ("hair", "data", "abc"):
         check(obj["hairdig_units"] == "mm", "abc: units recorded in the archive honoured")
 results["timings"] = timings
 
+# The poly-spline alternative: a curve object beveled by each point's radius, no head.
+clear_scene()
+res = bpy.ops.import_curves.hairdig(filepath=exp["strands_hair"], curve_type="POLY", import_head=False)
+objs = list(bpy.data.objects)
+check(res == {"FINISHED"} and len(objs) == 1 and objs[0].type == "CURVE", "poly: one curve object, no head")
+if objs and objs[0].type == "CURVE":
+    curves, points, lo, hi, radii = strand_object_stats(objs[0])
+    check(curves == exp["strands"] and points == exp["points"], "poly: %d curves, %d points" % (curves, points))
+    check(near(lo, elo, 2e-6) and near(hi, ehi, 2e-6), "poly: bounds %s..%s m" % (lo, hi))
+    check(all(abs(x - exp["radius_m"]) <= 1e-4 * exp["radius_m"] for x in radii), "poly: beveled by the radii")
+
 # ---- bad input: a Blender error naming the file, no traceback ----
 clear_scene()
 bad = os.path.join(work, "bad.hair")
@@ -310,7 +321,9 @@ _, _, hpts = mesh_box(head)
 
 
 def image_box(points):
-    """(row0, col0, row1, col1) of the points' projection, clamped to the image."""
+    """(row0, col0, row1, col1) of the points' projection, clamped to the image (empty: all 0)."""
+    if not points:
+        return 0, 0, 0, 0
     uv = [world_to_camera_view(scene, cam, mathutils.Vector(p)) for p in points]
     c0 = max(0, min(W, int(min(q.x for q in uv) * W)))
     c1 = max(0, min(W, int(math.ceil(max(q.x for q in uv) * W))))

@@ -100,7 +100,7 @@ abc_writer.write_curves(abc, [len(c) for c in curves], [x for c in curves for i 
                         [0.07] * len(used), {"_ai_Description": "hairdig units=mm"})
 
 expected = {
-    "addon": os.path.join(a.source, "resources", "blender", "hairdig_import.py"),
+    "addon": os.path.join(os.path.abspath(a.source), "resources", "blender", "hairdig_import.py"),
     "strands_hair": hair,
     "strands_data": os.path.join(demo, "truth.data"),
     "strands_abc": abc,
