@@ -732,10 +732,14 @@ if bpy is not None:
         obj["hairdig_points"] = s.point_count
         obj["hairdig_skipped_strands"] = s.skipped
         head = None
+        s.info["head_error"] = None
         if import_head:
             head_path = find_head(filepath)
             if head_path:
-                head = import_head_mesh(context, head_path, UNIT_METRES[head_units.lower()], head_up_axis.lower())
+                try:
+                    head = import_head_mesh(context, head_path, UNIT_METRES[head_units.lower()], head_up_axis.lower())
+                except StrandFileError as e:  # the strands stay; the operator warns about the head
+                    s.info["head_error"] = str(e)
         return obj, head, s
 
     def import_head_mesh(context, path, scale, up):
@@ -804,6 +808,8 @@ if bpy is not None:
             if head is not None:
                 msg += ", head %s" % head.name
             self.report({"INFO"}, msg)
+            if s.info.get("head_error"):
+                self.report({"WARNING"}, "head not imported: %s" % s.info["head_error"])
             return {"FINISHED"}
 
     def _menu(self, context):

@@ -174,6 +174,14 @@ except RuntimeError as e:
     check("bad.hair" in msg and "truncated" in msg and "Traceback" not in msg,
           "a truncated .hair gives an error naming the file: %r" % msg)
 check(not [o for o in bpy.data.objects], "nothing half-imported from a bad file")
+try:
+    r = bpy.ops.import_curves.hairdig(filepath=exp["abc_mesh"])
+    check(False, "an Alembic mesh is refused (returned %s)" % r)
+except RuntimeError as e:
+    msg = str(e)
+    check("cube.abc" in msg and "no AbcGeom_Curve_v2" in msg and "AbcGeom_PolyMesh_v1" in msg,
+          "an Alembic file without curves gives an error naming the file and its schemas: %r" % msg)
+check(not [o for o in bpy.data.objects], "nothing imported from an Alembic mesh")
 
 # ---- polystrips .obj: faces, UVs, bounds ----
 clear_scene()

@@ -112,6 +112,7 @@ expected = {
     "strips": strips, "strips_faces": tf, "strips_vertices": len(tv), "strips_uvs": tvt,
     "strips_lo": tlo, "strips_hi": thi,
     "vdb": os.path.join(work, "hair.vdb"),
+    "abc_mesh": os.path.join(os.path.abspath(a.source), "tests", "data", "alembic", "cube.abc"),
 }
 exp_path = os.path.join(work, "expected.json")
 json.dump(expected, open(exp_path, "w"), indent=1)
