@@ -15,6 +15,24 @@
 
 namespace hairdig {
 
+namespace {
+
+// Distance (mm) from c to the polyline s (Eq. 5.4's min over the best strand's samples, taken over
+// its segments).
+float distanceToStrand(const Vec3f& c, std::span<const Vec3f> s) {
+  if (s.size() == 1) return (c - s[0]).norm();
+  float best = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k + 1 < s.size(); ++k) {
+    const Vec3f ab = s[k + 1] - s[k];
+    const float l2 = ab.squaredNorm();
+    const float t = l2 > 0 ? std::clamp((c - s[k]).dot(ab) / l2, 0.f, 1.f) : 0.f;
+    best = std::min(best, (c - (s[k] + t * ab)).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
+}  // namespace
+
 CombinationResult combineExamples(std::span<const CombinationLabel> labels, const HeadModel& head,
                                   const HairstyleCombinationOptions& o, Progress& progress) {
   if (labels.empty()) throw InputError("combination: no retrieved example to combine");
@@ -85,23 +103,32 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
     }
   }
   std::vector<double> unary(std::size_t(N) * L, 0.0);
+  const double nearMm = std::min(double(o.consensusNearMm), double(o.dataCapMm));
   tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& rz) {
+    std::vector<float> dist(static_cast<std::size_t>(L));
     for (int z = rz.begin(); z < rz.end(); ++z)
       for (int y = 0; y < ny; ++y)
         for (int x = 0; x < nx; ++x) {
           const Vec3f c = ref.cellCenter(x, y, z);
           const std::size_t i = ref.index(x, y, z);
+          float nearest = std::numeric_limits<float>::infinity();
           for (int l = 0; l < L; ++l) {
-            const auto s = labels[l].example->strand(std::size_t(labels[l].bestStrand));
-            float best = std::numeric_limits<float>::infinity();
-            for (std::size_t k = 0; k + 1 < s.size(); ++k) {
-              const Vec3f ab = s[k + 1] - s[k];
-              const float l2 = ab.squaredNorm();
-              const float t = l2 > 0 ? std::clamp((c - s[k]).dot(ab) / l2, 0.f, 1.f) : 0.f;
-              best = std::min(best, (c - (s[k] + t * ab)).squaredNorm());
+            dist[std::size_t(l)] = distanceToStrand(c, labels[l].example->strand(std::size_t(labels[l].bestStrand)));
+            nearest = std::min(nearest, dist[std::size_t(l)]);
+          }
+          // The consensus applies only where no stroke is near.
+          const double far = o.dataCapMm > nearMm ? std::clamp((double(nearest) - nearMm) / (o.dataCapMm - nearMm), 0.0, 1.0)
+                                                  : (nearest >= nearMm ? 1.0 : 0.0);
+          for (int l = 0; l < L; ++l)
+            unary[i * L + l] = o.dataWeight * std::min(dist[std::size_t(l)], o.dataCapMm) + far * prior[std::size_t(l)];
+          if (o.ownershipCost > 0 && nearest <= o.ownershipMm) {
+            for (int l = 0; l < L; ++l) {
+              if (dist[std::size_t(l)] <= o.ownershipMm) continue;   // l owns the cell too
+              bool owned = false;
+              for (int k = 0; k < L && !owned; ++k)
+                owned = dist[std::size_t(k)] <= o.ownershipMm && labels[k].example != labels[l].example;
+              if (owned) unary[i * L + l] += o.ownershipCost;
             }
-            if (s.size() == 1) best = (c - s[0]).squaredNorm();
-            unary[i * L + l] = o.dataWeight * std::min(std::sqrt(best), o.dataCapMm) + prior[std::size_t(l)];
           }
           if (o.volumeWeight > 0) {
             double v = 0;

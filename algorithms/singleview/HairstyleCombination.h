@@ -68,6 +68,16 @@ struct HairstyleCombinationOptions {
   // The consensus cost caps each stroke's excess over the best label's cost here (px per stroke
   // sample; exampleConsensusCosts), so one stroke no example explains cannot pick the consensus.
   float consensusExcessCapPx = 10.f;
+  // Strokes are obeyed (beyond the thesis, which relies on Eq. 5.4 alone): the consensus term is
+  // weighed by how far the cell is from every stroke's best strand, 0 within consensusNearMm,
+  // rising linearly to 1 at dataCapMm, so near the strokes the nearest stroke's example wins by
+  // Eq. 5.4 and a region drawn with several strokes (a fringe drawn with four) goes to their
+  // examples. And a stroke owns the hair it passes through: within ownershipMm of a label's best
+  // strand, every label of another example that does not own the cell too pays ownershipCost
+  // (more than a region boundary of incompatible cells costs, Eq. 5.5).
+  float consensusNearMm = 24.f;   // mm
+  float ownershipMm = 12.f;       // mm
+  double ownershipCost = 1000;    // mm-equivalent data cost
   int occupancyDilation = 1;      // cells added around each example's strands for its hair volume
   int maxCycles = 6;              // alpha-expansion passes
   // The MRF covers the cells within this many cells of some label's hair volume; the others (no

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 using namespace hairdig;
@@ -194,4 +195,66 @@ TEST(Combination, CellsNoStrokeInformsGoToTheConsensusLabel) {
   const auto [farPlain, onPlain] = fractions(run(0.0, std::numeric_limits<float>::infinity()), 40.f);
   EXPECT_LT(farPlain, 0.8);   // Eq. 5.4 alone: the nearer best strand wins
   EXPECT_GT(onPlain, 0.9);
+}
+
+// Strokes are obeyed: a fringe drawn with four strokes (four labels of one bob-with-bangs example,
+// best strands hanging over the forehead) against one stroke on the side whose short example
+// explains the strokes better (the consensus label). The cells along the fringe strokes and the
+// fringe region between them go to the fringe example; with the consensus applied everywhere and
+// no ownership (the earlier defaults) the consensus example takes much of the fringe.
+TEST(Combination, AFringeDrawnWithSeveralStrokesKeepsItsExample) {
+  const HairstyleDatabase& db = test::tinyDatabase();
+  const Hairstyle& side = db.examples[0].strands;   // straight-short
+  static const Hairstyle fringe = test::tinyStyle("bob-bangs", 21, 900);
+  int sc = -1;
+  for (std::size_t s = 0; s < side.strandCount() && sc < 0; ++s)
+    if (side.root(s).x() < -50 && side.root(s).y() > 30) sc = int(s);
+  ASSERT_GE(sc, 0);
+  // Fringe strands: rooted at the front, tip in front of the forehead, spread across x.
+  std::vector<int> fs;
+  for (float x0 : {-36.f, -12.f, 12.f, 36.f}) {
+    int best = -1;
+    float bd = 1e9f;
+    for (std::size_t s = 0; s < fringe.strandCount(); ++s) {
+      const auto p = fringe.strand(s);
+      if (p.size() < 2 || p.back().z() < 60 || p.back().y() > p.front().y()) continue;
+      const float d = std::abs(p.back().x() - x0);
+      if (d < bd) bd = d, best = int(s);
+    }
+    ASSERT_GE(best, 0);
+    fs.push_back(best);
+  }
+  std::vector<CombinationLabel> labels{{&side, sc, 5.0}};
+  for (int s : fs) labels.push_back({&fringe, s, 15.0});
+  auto distanceToFringe = [&](const Vec3f& c) {
+    float best = std::numeric_limits<float>::infinity();
+    for (int s : fs)
+      for (const auto& p : fringe.strand(std::size_t(s))) best = std::min(best, (p - c).norm());
+    return best;
+  };
+  auto fringeShare = [&](const CombinationResult& r, float within) {
+    std::size_t n = 0, own = 0;
+    for (int z = 0; z < r.labels.nz(); ++z)
+      for (int y = 0; y < r.labels.ny(); ++y)
+        for (int x = 0; x < r.labels.nx(); ++x) {
+          const std::size_t i = r.labels.index(x, y, z);
+          if (!(r.volumes[1].data()[i] > 0) || distanceToFringe(r.labels.cellCenter(x, y, z)) > within) continue;
+          ++n;
+          own += r.labels.data()[i] >= 1;
+        }
+    EXPECT_GT(n, 10u);
+    return double(own) / double(std::max<std::size_t>(n, 1));
+  };
+  NullProgress np;
+  const CombinationResult obeyed = combineExamples(labels, defaultHead(), HairstyleCombinationOptions{}, np);
+  EXPECT_GT(fringeShare(obeyed, 12.f), 0.97);
+  EXPECT_GT(fringeShare(obeyed, 30.f), 0.8);
+  HairstyleCombinationOptions before;
+  before.ownershipCost = 0;
+  before.consensusNearMm = 0;
+  const CombinationResult consensusEverywhere = combineExamples(labels, defaultHead(), before, np);
+  EXPECT_LT(fringeShare(consensusEverywhere, 30.f), 0.5);
+  std::printf("fringe cells of the fringe example within 12 / 30 mm of its strokes: %.3f / %.3f (consensus everywhere %.3f / %.3f)\n",
+              fringeShare(obeyed, 12.f), fringeShare(obeyed, 30.f), fringeShare(consensusEverywhere, 12.f),
+              fringeShare(consensusEverywhere, 30.f));
 }
