@@ -1,5 +1,5 @@
 // `hairdig braid --scan scan.ply --scale-lines lines.json --out DIR [--types all|three-strand,...]
-//  [--patches extra.json ...] [--seed S] [--truth truth-centerlines.json]`: chapter 4, braid capture
+//  [--patches extra.json ...] [--seed S] [--truth truth-centerlines.json] [--tune KEY=VALUE ...]`: chapter 4, braid capture
 // with procedural patches (runBraidCapture in algorithms/braid/BraidPipeline.h). Writes to DIR:
 // labels.ply (the scan with a per-point label: the chosen patch, -1 = unbraided), patches.json
 // (database, per-type fitting errors, chosen patches), centerlines.json (BraidCurves.h), tubes.obj,
@@ -9,8 +9,10 @@
 
 #include "algorithms/braid/BraidCurves.h"
 #include "algorithms/braid/BraidEvaluation.h"
+#include "algorithms/braid/BraidOptionRegistry.h"
 #include "algorithms/braid/BraidPipeline.h"
 #include "algorithms/pipeline/HeadArgs.h"
+#include "algorithms/pipeline/TuneArgs.h"
 #include "io/MeshIO.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
@@ -37,6 +39,7 @@ struct BraidArgs {
   float scaleFactor = 1.f;
   bool noStrands = false, noTails = false;
   HeadArgs head;
+  TuneArgs tune;
 };
 
 std::vector<BraidType> parseTypes(const std::string& spec) {
@@ -70,6 +73,7 @@ void runBraidCommand(const BraidArgs& a, CommandContext& ctx) {
   opt.synthesizeStrands = !a.noStrands;
   opt.tailPatches = !a.noTails;
   opt.scaleFactor = a.scaleFactor;
+  applyTunes(a.tune, registerBraidOptions, opt);
   {
     RunReport::Stage s(ctx.report, "read inputs");
     in.scan = readPointCloudPly(a.scan);
@@ -213,6 +217,7 @@ void addBraidCommand(std::vector<CommandDef>& table) {
                      sub.add_option("--truth", a->truth, "ground-truth centerlines (synth braid) to evaluate against")
                          ->check(CLI::ExistingFile);
                      addHeadOptions(sub, a->head);
+                     addTuneOptions(sub, a->tune, registerBraidOptions);
                      return [a](CommandContext& ctx) { runBraidCommand(*a, ctx); };
                    }});
 }

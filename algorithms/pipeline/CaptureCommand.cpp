@@ -1,16 +1,18 @@
 // `hairdig capture --cloud scan.ply --out strands.data [--head head.obj --scalp scalp.png]
 //  [--db auto|all|none|ID,...|sketch:strokes.json] [--camera cams.json] [--votes votes.json]
-//  [--inspect DIR] [--baseline-out B] [--seed S] [--strands N] [--cache DIR]`: chapter 3, robust hair capture with
+//  [--inspect DIR] [--baseline-out B] [--seed S] [--strands N] [--cache DIR] [--tune KEY=VALUE ...]`: chapter 3, robust hair capture with
 // simulated examples (runCapture in algorithms/capture/CapturePipeline.h). The 18 Super-Helices
 // databases come from the simulate-db cache (simulated on first use).
 #include "algorithms/pipeline/CommandTable.h"
 
+#include "algorithms/capture/CaptureOptionRegistry.h"
 #include "algorithms/capture/CapturePipeline.h"
 #include "algorithms/capture/CloudValidation.h"
 #include "algorithms/capture/HeadFitter.h"
 #include "algorithms/capture/ScalpGrowthBaseline.h"
 #include "algorithms/capture/VotesJson.h"
 #include "algorithms/pipeline/HeadArgs.h"
+#include "algorithms/pipeline/TuneArgs.h"
 #include "io/ImageIO.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
@@ -21,9 +23,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <utility>
 
@@ -42,95 +42,9 @@ struct CaptureArgs {
   std::size_t votingCovers = 1200;
   float wispMaxWidth = 12.f;
   int tipExtension = -1;
-  std::vector<std::string> tune;
+  TuneArgs tune;
   std::string dbSet = "thesis";
 };
-
-// --tune KEY=VALUE: overrides one numeric field of CaptureOptions (for parameter studies).
-void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
-  struct Key {
-    const char* name;
-    float* f;
-    int* i;
-  };
-  const Key keys[] = {
-      {"segmentation.minCoherence", &o.segmentation.minCoherence, nullptr},
-      {"segmentation.minAxialCoherence", &o.segmentation.minAxialCoherence, nullptr},
-      {"segmentation.axialConeDeg", &o.segmentation.axialConeDeg, nullptr},
-      {"segmentation.coherenceRadiusMm", &o.segmentation.coherenceRadiusMm, nullptr},
-      {"segmentation.neighbourRadiusMm", &o.segmentation.neighbourRadiusMm, nullptr},
-      {"segmentation.minNeighbours", nullptr, &o.segmentation.minNeighbours},
-      {"segmentation.maxHeadDistanceMm", &o.segmentation.maxHeadDistanceMm, nullptr},
-      {"cover.fieldVoxelMm", &o.cover.fieldVoxelMm, nullptr},
-      {"cover.pointFieldVoxelMm", &o.cover.pointFieldVoxelMm, nullptr},
-      {"cover.pointFieldSigmaMm", &o.cover.pointFieldSigmaMm, nullptr},
-      {"cover.occupancyRadiusMm", &o.cover.occupancyRadiusMm, nullptr},
-      {"cover.seedSpacingMm", &o.cover.seedSpacingMm, nullptr},
-      {"cover.stepMm", &o.cover.stepMm, nullptr},
-      {"cover.maxLengthMm", &o.cover.maxLengthMm, nullptr},
-      {"cover.minLengthMm", &o.cover.minLengthMm, nullptr},
-      {"cover.maxTurnDeg", &o.cover.maxTurnDeg, nullptr},
-      {"cover.maxMeanDistanceMm", &o.cover.maxMeanDistanceMm, nullptr},
-      {"voting.icpIterations", nullptr, &o.voting.icpIterations},
-      {"voting.screenKeep", nullptr, &o.voting.screenKeep},
-      {"voting.bandwidth", &o.voting.bandwidth, nullptr},
-      {"synthesis.fieldVoxelMm", &o.synthesis.fieldVoxelMm, nullptr},
-      {"synthesis.unclusteredFieldWeight", &o.synthesis.unclusteredFieldWeight, nullptr},
-      {"synthesis.pointFieldWeight", &o.synthesis.pointFieldWeight, nullptr},
-      {"synthesis.wispFieldWeight", &o.synthesis.wispFieldWeight, nullptr},
-      {"synthesis.volumeRadiusMm", &o.synthesis.volumeRadiusMm, nullptr},
-      {"synthesis.fillDepthMm", &o.synthesis.fillDepthMm, nullptr},
-      {"synthesis.growStepMm", &o.synthesis.growStepMm, nullptr},
-      {"synthesis.maxTurnDeg", &o.synthesis.maxTurnDeg, nullptr},
-      {"synthesis.outputSpacingMm", &o.synthesis.outputSpacingMm, nullptr},
-      {"synthesis.coverStrandShare", &o.synthesis.coverStrandShare, nullptr},
-      {"synthesis.coverJoinMm", &o.synthesis.coverJoinMm, nullptr},
-      {"synthesis.coverJoinDeg", &o.synthesis.coverJoinDeg, nullptr},
-      {"synthesis.helical.radiusScale", &o.synthesis.helical.radiusScale, nullptr},
-      {"synthesis.helical.periodScale", &o.synthesis.helical.periodScale, nullptr},
-      {"synthesis.helical.observedMm", &o.synthesis.helical.observedMm, nullptr},
-      {"synthesis.helical.rampMm", &o.synthesis.helical.rampMm, nullptr},
-      {"synthesis.helical.junctionFadeTurns", &o.synthesis.helical.junctionFadeTurns, nullptr},
-      {"synthesis.helical.coverPull", &o.synthesis.helical.coverPull, nullptr},
-      {"synthesis.helical.minFittedShare", &o.synthesis.helical.minFittedShare, nullptr},
-      {"synthesis.helical.minHandedness", &o.synthesis.helical.minHandedness, nullptr},
-      {"synthesis.helical.axisVoxelMm", &o.synthesis.helical.axisVoxelMm, nullptr},
-      {"synthesis.helical.axisTurnDeg", &o.synthesis.helical.axisTurnDeg, nullptr},
-      {"synthesis.helical.axisMaxDensity", &o.synthesis.helical.axisMaxDensity, nullptr},
-      {"synthesis.helical.observedMaxDeg", &o.synthesis.helical.observedMaxDeg, nullptr},
-      {"synthesis.helical.minObservedShare", &o.synthesis.helical.minObservedShare, nullptr},
-  };
-  // The booleans: 0 = false, anything else true.
-  const std::pair<const char*, bool*> flags[] = {
-      {"synthesis.coverExtendTips", &o.synthesis.coverExtendTips},
-      {"synthesis.coverExtendUncurledTips", &o.synthesis.coverExtendUncurledTips},
-      {"synthesis.helical.trimUnobservedTips", &o.synthesis.helical.trimUnobservedTips},
-  };
-  for (const auto& item : items) {
-    const auto eq = item.find('=');
-    const std::string k = item.substr(0, eq);
-    bool* flag = nullptr;
-    for (const auto& [name, target] : flags)
-      if (eq != std::string::npos && k == name) flag = target;
-    if (flag) {
-      *flag = std::strtof(item.c_str() + eq + 1, nullptr) != 0.f;
-      continue;
-    }
-    const Key* found = nullptr;
-    for (const auto& key : keys)
-      if (k == key.name) found = &key;
-    char* end = nullptr;
-    const double v = eq == std::string::npos ? 0 : std::strtod(item.c_str() + eq + 1, &end);
-    if (!found || eq == std::string::npos || !end || *end != '\0' || !std::isfinite(v)) {
-      std::string names;
-      for (const auto& key : keys) names += std::string(names.empty() ? "" : ", ") + key.name;
-      for (const auto& f : flags) names += std::string(", ") + f.first + " (0 or 1)";
-      throw InputError("--tune: '" + item + "' is not KEY=NUMBER with KEY one of " + names);
-    }
-    if (found->f) *found->f = static_cast<float>(v);
-    else *found->i = static_cast<int>(v);
-  }
-}
 
 void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   CaptureInputs in;
@@ -146,7 +60,7 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   opt.synthesis.maxWidthMm = a.wispMaxWidth;
   opt.synthesis.minWidthMm = std::min(opt.synthesis.minWidthMm, a.wispMaxWidth);
   opt.synthesis.maxTipExtension = a.tipExtension;
-  applyTune(a.tune, opt);
+  applyTunes(a.tune, registerCaptureOptions, opt);
   {
     RunReport::Stage s(ctx.report, "read cloud");
     in.cloud = readPointCloudPly(a.cloud);
@@ -281,9 +195,7 @@ void addCaptureCommand(std::vector<CommandDef>& table) {
          sub.add_option("--tip-extension", a->tipExtension,
                         "example samples kept beyond the last matched one (-1 = the whole example)")
              ->capture_default_str();
-         sub.add_option("--tune", a->tune,
-                        "KEY=VALUE: override one numeric capture option (parameter studies; e.g. "
-                        "synthesis.fieldVoxelMm=2, cover.maxTurnDeg=40; a wrong key lists them all)");
+         addTuneOptions(sub, a->tune, registerCaptureOptions);
          sub.add_option("--cache", a->cache, "example database cache folder (see simulate-db)")->capture_default_str();
          return [a](CommandContext& ctx) { runCaptureCommand(*a, ctx); };
        }});

@@ -1,11 +1,13 @@
-// `hairdig polystrips --in strands --out strips.obj [--views 8] [--atlas strips.json]`: 6.3:
+// `hairdig polystrips --in strands --out strips.obj [--views 8] [--atlas strips.json] [--tune KEY=VALUE ...]`: 6.3:
 // strands grouped into textured polygonal strips, scalp-coverage patching from multi-view alpha
 // maps, exported as .obj with atlas UVs plus a JSON of per-strip size categories.
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/HeadArgs.h"
 #include "algorithms/pipeline/ImportArgs.h"
+#include "algorithms/pipeline/TuneArgs.h"
 
 #include "algorithms/polystrip/PolystripExport.h"
+#include "algorithms/polystrip/PolystripOptionRegistry.h"
 #include "algorithms/polystrip/PolystripPatching.h"
 #include "algorithms/polystrip/Polystrips.h"
 #include "io/AtomicFile.h"
@@ -28,6 +30,8 @@ void addPolystripsCommand(std::vector<CommandDef>& table) {
                        bool noPatch = false;
                        PolystripOptions strips;
                        PatchOptions patch;
+                       PolystripAtlasOptions atlasOptions;
+                       TuneArgs tune;
                        HeadArgs head;
                        ImportArgs import;
                      };
@@ -47,7 +51,9 @@ void addPolystripsCommand(std::vector<CommandDef>& table) {
                      sub.add_flag("--no-patch", a->noPatch, "skip the scalp-coverage patching");
                      addHeadOptions(sub, a->head);
                      addImportOptions(sub, a->import);
+                     addTuneOptions(sub, a->tune, registerPolystripOptions);
                      return [a](CommandContext& ctx) {
+                       applyTunes(a->tune, registerPolystripOptions, a->strips, a->patch, a->atlasOptions);
                        if (lowercaseExtension(a->out) != ".obj") throw InputError(a->out + ": --out must be an .obj file");
                        const std::string atlas =
                            a->atlas.empty() ? std::filesystem::path(a->out).replace_extension(".json").string() : a->atlas;
@@ -84,7 +90,7 @@ void addPolystripsCommand(std::vector<CommandDef>& table) {
                          s.set("patches", coverage["patches"]);
                        }
                        RunReport::Stage s(ctx.report, "write");
-                       const PolystripAtlasOptions ao;
+                       const PolystripAtlasOptions& ao = a->atlasOptions;
                        nlohmann::ordered_json j = polystripAtlasJson(strips, ao);
                        j["scalp_coverage"] = coverage;
                        s.set("strips", strips.size()).set("triangles", j["triangles"]);

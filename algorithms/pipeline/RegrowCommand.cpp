@@ -1,10 +1,12 @@
-// `hairdig regrow --in hair.vdb --strands N --out strands`: 7.2: strands regrown from the scalp
+// `hairdig regrow --in hair.vdb --strands N --out strands [--tune KEY=VALUE ...]`: 7.2: strands regrown from the scalp
 // through an OpenVDB occupancy + flow volume (as `hairdig volume` writes it).
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/HeadArgs.h"
+#include "algorithms/pipeline/TuneArgs.h"
 
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/volume/Regrow.h"
+#include "algorithms/volume/VolumeOptionRegistry.h"
 #include "algorithms/volume/VolumeVdb.h"
 #include "io/StrandIO.h"
 #include "model/Error.h"
@@ -22,6 +24,7 @@ void addRegrowCommand(std::vector<CommandDef>& table) {
                        std::string in, out;
                        RegrowOptions options;
                        HeadArgs head;
+                       TuneArgs tune;
                      };
                      auto a = std::make_shared<Args>();
                      sub.add_option("--in", a->in, "OpenVDB volume (grids 'occupancy' and 'flow')")
@@ -36,6 +39,7 @@ void addRegrowCommand(std::vector<CommandDef>& table) {
                      sub.add_option("--samples", a->options.grower.resampleTo, "points per output strand")->capture_default_str()
                          ->check(CLI::Range(2, 65535));
                      addHeadOptions(sub, a->head);
+                     addTuneOptions(sub, a->tune, registerRegrowOptions);
                      return [a](CommandContext& ctx) {
                        if (!isStrandFormat(a->out)) throw InputError(a->out + ": unknown strand format for --out");
                        HairVolume vol;
@@ -46,6 +50,7 @@ void addRegrowCommand(std::vector<CommandDef>& table) {
                        }
                        const auto head = resolveHead(a->head);
                        RegrowOptions o = a->options;
+                       applyTunes(a->tune, registerRegrowOptions, o);
                        if (!a->head.given()) o.headSdf = [](const Vec3f& p) { return defaultHeadSdf(p); };
                        Hairstyle grown;
                        {

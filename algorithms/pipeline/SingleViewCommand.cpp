@@ -1,6 +1,6 @@
 // `hairdig single-view --photo p.png --strokes s.json [--camera cam.json | --align auto]
 // [--mask m.png | --rough-mask r.png] [--db db.hdb] [--strands 10000] [--no-cut] [--no-volume-fit]
-// [--no-depth-fit] [--no-deform] [--no-shapes] [--no-front-align] --out DIR [--truth T]`:
+// [--no-depth-fit] [--no-deform] [--no-shapes] [--no-front-align] [--tune KEY=VALUE ...] --out DIR [--truth T]`:
 // chapter 5 (algorithms/singleview/SingleViewPipeline). Writes into DIR: strands.hair (final),
 // combined.hair (H_c), retrieved.json + retrieved_<k>.hair (the best example and strand per
 // stroke), labels.json (the combination's label grid), orientation.png (16-bit map) and
@@ -10,8 +10,10 @@
 // orientation error, F1 at 4 mm / 40 deg) and prints them as JSON.
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/ImportArgs.h"
+#include "algorithms/pipeline/TuneArgs.h"
 
 #include "algorithms/singleview/SingleViewEvaluation.h"
+#include "algorithms/singleview/SingleViewOptionRegistry.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/PhotoRenderer.h"
@@ -43,6 +45,7 @@ struct SingleViewArgs {
   bool noCut = false, noVolumeFit = false, noDepthFit = false, noDeform = false, noShapes = false, noFrontAlign = false;
   bool visibleRetrieval = false;
   ImportArgs import;
+  TuneArgs tune;
 };
 
 nlohmann::ordered_json labelGridJson(const LabelGrid& g) {
@@ -100,6 +103,16 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     s.set("width", in.photo.width).set("height", in.photo.height).set("strokes", in.strokes.size());
   }
   SingleViewOptions opt;
+  opt.strands = a.strands;
+  opt.seed = a.seed;
+  opt.cut = !a.noCut;
+  opt.volumeFit = !a.noVolumeFit;
+  opt.depthFit = !a.noDepthFit;
+  opt.deform = !a.noDeform;
+  opt.refineShapes = !a.noShapes;
+  opt.alignFront = !a.noFrontAlign;
+  opt.retrieval.visibleStrandsOnly = a.visibleRetrieval;
+  applyTunes(a.tune, registerSingleViewOptions, opt);
   if (!in.camera) {
     // Automatic alignment before the database: a photo without a frontal face fails at once.
     RunReport::Stage s(ctx.report, "alignment");
@@ -115,15 +128,6 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     s.set("examples", db.size()).set("built", built);
   }
   in.database = &db;
-  opt.strands = a.strands;
-  opt.seed = a.seed;
-  opt.cut = !a.noCut;
-  opt.volumeFit = !a.noVolumeFit;
-  opt.depthFit = !a.noDepthFit;
-  opt.deform = !a.noDeform;
-  opt.refineShapes = !a.noShapes;
-  opt.alignFront = !a.noFrontAlign;
-  opt.retrieval.visibleStrandsOnly = a.visibleRetrieval;
   // Every pipeline stage becomes a report stage timed by the report's own clock.
   std::optional<RunReport::Stage> stage;
   in.stageHook = [&stage, &ctx](const std::string& name, bool begin, const SingleViewResult& r) {
@@ -260,6 +264,7 @@ void addSingleViewCommand(std::vector<CommandDef>& table) {
                      sub.add_flag("--visible-retrieval", a->visibleRetrieval,
                                   "strokes match only strand parts in front of the head (hair crossing to the far side does not count)");
                      addImportOptions(sub, a->import);
+                     addTuneOptions(sub, a->tune, registerSingleViewOptions);
                      return [a](CommandContext& ctx) { runSingleViewCommand(*a, ctx); };
                    }});
 }

@@ -1,10 +1,12 @@
-// `hairdig volume --in strands --out hair.vdb [--res 128,192,128]`: the volumetric hair
+// `hairdig volume --in strands --out hair.vdb [--res 128,192,128] [--tune KEY=VALUE ...]`: the volumetric hair
 // representation of 1.2.3 / 7.2 (occupancy from the closed outer hair surface, flow field from the
 // strands' tangents diffused into the volume) written as OpenVDB (algorithms/volume/).
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/ImportArgs.h"
+#include "algorithms/pipeline/TuneArgs.h"
 
 #include "algorithms/volume/HairVolume.h"
+#include "algorithms/volume/VolumeOptionRegistry.h"
 #include "algorithms/volume/VolumeVdb.h"
 #include "model/Error.h"
 
@@ -35,6 +37,7 @@ void addVolumeCommand(std::vector<CommandDef>& table) {
                        std::string in, out, res = "128,192,128";
                        HairVolumeOptions options;
                        ImportArgs import;
+                       TuneArgs tune;
                      };
                      auto a = std::make_shared<Args>();
                      sub.add_option("--in", a->in, "strands (.hair .data .obj)")->required()->check(CLI::ExistingFile);
@@ -45,8 +48,10 @@ void addVolumeCommand(std::vector<CommandDef>& table) {
                      sub.add_option("--surface-offset", a->options.surfaceOffsetMm,
                                     "the surface lies this far (mm) outside the outermost strands")->capture_default_str();
                      addImportOptions(sub, a->import);
+                     addTuneOptions(sub, a->tune, registerHairVolumeOptions);
                      return [a](CommandContext& ctx) {
                        a->options.resolution = parseResolution(a->res);
+                       applyTunes(a->tune, registerHairVolumeOptions, a->options);
                        Hairstyle hair;
                        {
                          RunReport::Stage s(ctx.report, "load");

@@ -1,4 +1,6 @@
 #include "algorithms/capture/HeadFitter.h"
+#include "algorithms/capture/CaptureOptionRegistry.h"
+#include "algorithms/common/OptionRegistry.h"
 
 #include "algorithms/common/MeshDistance.h"
 #include "algorithms/synth/DefaultHead.h"
@@ -14,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -197,24 +200,11 @@ TEST(HeadFitter, DISABLED_Table) {
           if (std::getenv("HEADFIT_START_TRUTH")) start.transform = truth;
           HeadFitOptions fo;
           if (const char* e = std::getenv("HEADFIT_OPT")) {
-            std::string all = e;
-            for (std::size_t b = 0; b < all.size();) {
-              std::size_t c = all.find(',', b);
-              if (c == std::string::npos) c = all.size();
-              const std::string kv = all.substr(b, c - b);
-              const std::string k = kv.substr(0, kv.find('='));
-              const float v = std::stof(kv.substr(kv.find('=') + 1));
-              if (k == "coarseIterations") fo.coarseIterations = int(v);
-              if (k == "oneSidedHair") fo.oneSidedHair = v != 0;
-              if (k == "balanceRatio") fo.balanceRatio = v;
-              if (k == "trimFraction") fo.trimFraction = v;
-              if (k == "searchTauMm") fo.searchTauMm = v;
-              if (k == "icpInitialPairDistanceMm") fo.icpInitialPairDistanceMm = v;
-              if (k == "iterations") fo.iterations = int(v);
-              if (k == "insidePenalty") fo.insidePenalty = v;
-              if (k == "refinePoints") fo.refinePoints = std::size_t(v);
-              b = c + 1;
-            }
+            // "key=value,...": HeadFitOptions keys of the capture registry (capture --tune headFit.KEY).
+            OptionRegistry reg("HEADFIT_OPT");
+            registerHeadFitOptions(reg, fo);
+            std::istringstream in(e);
+            for (std::string kv; std::getline(in, kv, ',');) reg.apply(kv);
           }
           r = fitHeadToCloud(cloud, start, fo, np);
         } catch (const std::exception& e) {

@@ -66,10 +66,10 @@ TEST_F(CaptureCli, BadCloudsExitTwoWithAReason) {
   writePointCloudPly((dir_ / "mm.ply").string(), m);
   EXPECT_EQ(run("capture --cloud mm.ply --out o.data --no-head-fit --db nonsense", &err), 2);
   EXPECT_NE(err.find("nonsense"), std::string::npos) << err;
-  // --tune: a wrong key lists the keys (numbers and the 0 / 1 switches); a switch is accepted.
+  // --tune: a wrong key lists the keys of its section (TuneCliTest has more); a bool is accepted.
   EXPECT_EQ(run("capture --cloud mm.ply --out o.data --no-head-fit --tune synthesis.helical.nonsense=1 --db nonsense", &err), 2);
   EXPECT_NE(err.find("synthesis.helical.minObservedShare"), std::string::npos) << err;
-  EXPECT_NE(err.find("synthesis.helical.trimUnobservedTips (0 or 1)"), std::string::npos) << err;
+  EXPECT_NE(err.find("synthesis.helical.trimUnobservedTips"), std::string::npos) << err;
   EXPECT_EQ(run("capture --cloud mm.ply --out o.data --no-head-fit --tune synthesis.helical.trimUnobservedTips=0 --db nonsense", &err), 2);
   EXPECT_NE(err.find("nonsense"), std::string::npos) << err;
   EXPECT_EQ(err.find("--tune"), std::string::npos) << err;

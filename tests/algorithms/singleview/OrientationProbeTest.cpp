@@ -2,10 +2,11 @@
 // single-view result comes from. HAIRDIG_SV_SCENES and HAIRDIG_SV_SEED as in SingleViewAccuracyTest
 // (scenes 1..9, style-major: wavy, straight-long, bob-bangs x front, right, back); 768 px renders.
 // - MapVariants: the photo's orientation map for the option sets of HAIRDIG_OP_VARIANTS
-//   ("name:sigma=1,lambda=2.5,gamma=0.75,n=32,it=3,rs=1.5;name2:..."), its error against the
+//   ("name:sigma=1,lambda=2.5,gamma=0.75,orientations=32,refinementIterations=3;name2:...": the
+//   OrientationMap2DOptions keys of the single-view registry), its error against the
 //   truth render's per-pixel orientation and against the truth smoothed over 5 x 5 pixels, and time.
 // - DeformationTargets: the pipeline up to the cut once, then the Eq. 5.6 deformation towards the
-//   maps of HAIRDIG_OP_DEFORM ("name:map=0|1|2|3..,a1=10,a2=10,it=100,anchor=1,pw=1,all=0;..."; map 0
+//   maps of HAIRDIG_OP_DEFORM ("name:map=0|1|2|3..,alpha1=10,alpha2=10,iterations=100,all=0;..."; map 0
 //   = the photo's Gabor map, 1 = the truth render's own map, 2 = the truth smoothed over 5 x 5,
 //   3.. = the photo's map with the HAIRDIG_OP_VARIANTS options; all=1 deforms hidden-root strands
 //   too), scored as in the harness, plus the error with both renders smoothed over 5 x 5 and the
@@ -19,13 +20,17 @@
 // towards the per-pixel truth 17.8 / 18.5; with both renders smoothed 5 x 5 the Gabor-deformed
 // result is 9.2 / 9.3 off.
 #include "HeldOutScenes.h"
+#include "algorithms/common/OptionRegistry.h"
+#include "algorithms/singleview/OrientationMapOptionRegistry.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
+#include "algorithms/singleview/SingleViewOptionRegistry.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/PhotoRenderer.h"
 #include "io/ImageIO.h"
+#include "model/Error.h"
 
 #include <gtest/gtest.h>
 
@@ -65,7 +70,9 @@ OrientationMap smoothedTruth(const RenderedPhoto& t, int r) {
   return m;
 }
 
-// HAIRDIG_OP_VARIANTS="name:key=value,key=value;name2:..." or a built-in list.
+// HAIRDIG_OP_VARIANTS="name:key=value,key=value;name2:..." (OrientationMap2DOptions keys of the
+// registry: orientations sigma lambda gamma refinementIterations refinementSigma chromaWeight) or a
+// built-in list.
 std::vector<std::pair<std::string, OrientationMap2DOptions>> mapVariants() {
   std::vector<std::pair<std::string, OrientationMap2DOptions>> out;
   const char* env = std::getenv("HAIRDIG_OP_VARIANTS");
@@ -75,19 +82,15 @@ std::vector<std::pair<std::string, OrientationMap2DOptions>> mapVariants() {
     if (item.empty()) continue;
     const auto colon = item.find(':');
     OrientationMap2DOptions o;
+    OptionRegistry r("HAIRDIG_OP_VARIANTS");
+    registerOrientationMapOptions(r, o);
     std::istringstream kvs(item.substr(colon + 1));
     for (std::string kv; std::getline(kvs, kv, ',');) {
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) continue;
-      const std::string k = kv.substr(0, eq);
-      const double v = std::atof(kv.c_str() + eq + 1);
-      if (k == "n") o.orientations = int(v);
-      else if (k == "sigma") o.sigma = float(v);
-      else if (k == "lambda") o.lambda = float(v);
-      else if (k == "gamma") o.gamma = float(v);
-      else if (k == "it") o.refinementIterations = int(v);
-      else if (k == "rs") o.refinementSigma = float(v);
-      else ADD_FAILURE() << "unknown key " << k;
+      try {
+        r.apply(kv);
+      } catch (const InputError& e) {
+        ADD_FAILURE() << e.what();
+      }
     }
     out.emplace_back(item.substr(0, colon), o);
   }
@@ -185,7 +188,8 @@ TEST(OrientationProbe, DISABLED_DeformationTargets) {
       std::printf("  map %zu (%s) vs truth %.1f\n", maps.size() - 1, variants[i].first.c_str(),
                   mapError(variantMaps[i], pr.truthRender.orientation, pr.photo.hairMask, pr.truthRender.hairMask));
     }
-    // HAIRDIG_OP_DEFORM="name:key=value,...;..." deformation variants (keys: a1 a2 it anchor pw all map=0|1|2).
+    // HAIRDIG_OP_DEFORM="name:key=value,...;..." deformation variants: map=0|1|2|3.., all=0|1 and the
+    // StrandDeformationOptions keys of the single-view registry (alpha1 alpha2 iterations anchorToInitial ...).
     const char* denv = std::getenv("HAIRDIG_OP_DEFORM");
     std::istringstream din(denv ? denv : "gabor:map=0;gaborAll:map=0,all=1;truth:map=1;smooth:map=2;smoothAll:map=2,all=1");
     for (std::string item; std::getline(din, item, ';');) {
@@ -195,20 +199,17 @@ TEST(OrientationProbe, DISABLED_DeformationTargets) {
       int mapIndex = 0;
       bool useAll = false;
       std::istringstream kvs(item.substr(colon + 1));
+      OptionRegistry reg("HAIRDIG_OP_DEFORM");
+      registerStrandDeformationOptions(reg, o);
       for (std::string kv; std::getline(kvs, kv, ',');) {
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos) continue;
-        const std::string k = kv.substr(0, eq);
-        const double v = std::atof(kv.c_str() + eq + 1);
-        if (k == "a1") o.alpha1 = v;
-        else if (k == "a2") o.alpha2 = v;
-        else if (k == "it") o.iterations = int(v);
-        else if (k == "anchor") o.anchorToInitial = v != 0;
-        else if (k == "pw") o.positionWeight = v;
-        else if (k == "all") useAll = v != 0;
-
-        else if (k == "map") mapIndex = int(v);
-        else ADD_FAILURE() << "unknown key " << k;
+        if (kv.rfind("map=", 0) == 0) mapIndex = std::atoi(kv.c_str() + 4);
+        else if (kv.rfind("all=", 0) == 0) useAll = std::atoi(kv.c_str() + 4) != 0;
+        else
+          try {
+            reg.apply(kv);
+          } catch (const InputError& e) {
+            ADD_FAILURE() << e.what();
+          }
       }
       Hairstyle d = r.cut;
       const auto t0 = std::chrono::steady_clock::now();

@@ -8,8 +8,10 @@
 // Environment: HAIRDIG_SV_CACHE overrides the database cache folder; HAIRDIG_SV_SCENES="1 5 9"
 // runs only those cases (1..9, style-major); HAIRDIG_SV_STROKES overrides the stroke count;
 // HAIRDIG_SV_SEED adds to the styles' seeds (a second set of held-out styles).
+#include "algorithms/common/OptionRegistry.h"
 #include "algorithms/singleview/MaskCoverage.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
+#include "algorithms/singleview/SingleViewOptionRegistry.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/CaptureRig.h"
 #include "algorithms/synth/DefaultHead.h"
@@ -135,68 +137,20 @@ void dumpOrientationError(const std::string& file, const RenderedPhoto& truth, c
   writePhoto(file, out);
 }
 
-// Development knobs: HAIRDIG_SV_OPT="key=value ..." overrides pipeline options by name.
+// Development knobs: HAIRDIG_SV_OPT="key=value ..." (space-separated) sets pipeline options through
+// the single-view registry, with the keys, types and ranges of `hairdig single-view --tune-list`
+// (e.g. "combination.dataWeight=2 retrieval.coverageWeight=10 frontAlignment.alpha1=20").
 void applyOptionOverrides(SingleViewOptions& o) {
   const char* env = std::getenv("HAIRDIG_SV_OPT");
   if (!env) return;
+  OptionRegistry r("HAIRDIG_SV_OPT");
+  r.setListHint("'hairdig single-view --tune-list'");
+  registerSingleViewOptions(r, o);
   std::istringstream in(env);
-  for (std::string kv; in >> kv;) {
-    const auto eq = kv.find('=');
-    ASSERT_NE(eq, std::string::npos) << kv;
-    const std::string k = kv.substr(0, eq);
-    const double v = std::atof(kv.c_str() + eq + 1);
-    if (k == "dataWeight") o.combination.dataWeight = v;
-    else if (k == "volumeWeight") o.combination.volumeWeight = v;
-    else if (k == "occupancyVote") o.combination.occupancyVote = float(v);
-    else if (k == "tau") o.combination.tau = float(v);
-    else if (k == "compatibleCost") o.combination.compatibleCost = v;
-    else if (k == "incompatibleCost") o.combination.incompatibleCost = v;
-    else if (k == "voxelMm") o.combination.voxelMm = float(v);
-    else if (k == "dataCap") o.combination.dataCapMm = float(v);
-    else if (k == "consensus") o.combination.consensusWeight = v;
-    else if (k == "excessCap") o.combination.consensusExcessCapPx = float(v);
-    else if (k == "reverseWeight") o.retrieval.reverseWeight = float(v);
-    else if (k == "reverseInside") o.retrieval.reverseInsideImage = v != 0;
-    else if (k == "alpha1") o.deformation.alpha1 = v;
-    else if (k == "alpha2") o.deformation.alpha2 = v;
-    else if (k == "iterations") o.deformation.iterations = int(v);
-    else if (k == "anchor") o.deformation.anchorToInitial = v != 0;
-    else if (k == "positionWeight") o.deformation.positionWeight = v;
-    else if (k == "deformHidden") o.deformHiddenRoots = v != 0;
-    else if (k == "orientationPx") o.retrieval.orientationWeightPx = float(v);
-    else if (k == "consistency") o.retrieval.consistencyWeight = float(v);
-    else if (k == "slack") o.retrieval.candidateSlack = float(v);
-    else if (k == "coverage") o.retrieval.coverageWeight = float(v);
-    else if (k == "coverageCell") o.retrieval.coverageCellPx = int(v);
-    else if (k == "shapes") o.refineShapes = v != 0;
-    else if (k == "deform") o.deform = v != 0;
-    else if (k == "recut") o.recutFinal = v != 0;
-    else if (k == "depthFit") o.depthFit = v != 0;
-    else if (k == "shapeMaxMove") o.shapeMaxMoveMm = float(v);
-    else if (k == "helixDepth") o.shapes.helix.depthWeight = v;
-    else if (k == "icpSmooth") o.shapes.icpSmoothness = v;
-    else if (k == "refineHidden") o.refineHiddenRoots = v != 0;
-    else if (k == "keepProjection") o.keepVisibleProjection = v != 0;
-    else if (k == "depthFitFinal") o.depthFitFinal = v != 0;
-    else if (k == "depthMaxMove") o.depth.maxMoveMm = float(v);
-    else if (k == "depthRamp") o.depth.rampMm = float(v);
-    else if (k == "depthGain") o.depth.minGainPx = int(v);
-    else if (k == "depthOri") o.depth.maxOrientationErrorDeg = float(v);
-    else if (k == "retrVisible") o.retrieval.visibleStrandsOnly = v != 0;
-    else if (k == "retrMargin") o.retrieval.occlusionMarginMm = float(v);
-    else if (k == "depthRegion") o.depth.minRegionCover = float(v);
-    else if (k == "depthClearance") o.depth.clearanceMm = float(v);
-    else if (k == "volumeFit") o.volumeFit = v != 0;
-    else if (k == "alignFront") o.alignFront = v != 0;
-    else if (k == "frontMinPixels") o.frontMinPixels = int(v);
-    else if (k == "frontAlpha1") o.frontAlignment.alpha1 = v;
-    else if (k == "frontAlpha2") o.frontAlignment.alpha2 = v;
-    else if (k == "frontIterations") o.frontAlignment.iterations = int(v);
-    else if (k == "frontFineMap") o.frontFineMap = v != 0;
-    else if (k == "frontChroma") o.frontOrientation.chromaWeight = float(v);
-    else if (k == "frontSigma") o.frontOrientation.sigma = float(v);
-    else if (k == "chroma") o.orientation.chromaWeight = float(v);
-    else FAIL() << "unknown option " << k;
+  try {
+    for (std::string kv; in >> kv;) r.apply(kv);
+  } catch (const InputError& e) {
+    FAIL() << e.what();
   }
 }
 
