@@ -312,6 +312,15 @@ void OptionRegistry::applyAll(const std::vector<std::string>& keyValues) {
 
 std::string OptionRegistry::value(const std::string& key) const { return format(indexOf(key)); }
 
+std::vector<std::string> OptionRegistry::changedItems() const {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    const std::string now = format(i);
+    if (now != entries_[i].defaultText) out.push_back(entries_[i].key + "=" + now);
+  }
+  return out;
+}
+
 std::string OptionRegistry::list() const {
   std::vector<std::string> ranges;
   std::size_t wKey = 3, wType = 4, wDefault = 7, wRange = 5;

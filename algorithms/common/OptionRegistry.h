@@ -91,6 +91,10 @@ class OptionRegistry {
 
   bool contains(const std::string& key) const { return find(key) != nullptr; }
   std::string value(const std::string& key) const;   // current value (InputError on an unknown key)
+  // "KEY=VALUE" for every entry whose value differs from its default, in registration order:
+  // applied to a registry over default Options they reproduce these values (a saved pipeline's
+  // --tune arguments).
+  std::vector<std::string> changedItems() const;
   const std::vector<OptionEntry>& entries() const { return entries_; }
   std::size_t size() const { return entries_.size(); }
   // Up to `count` registered keys closest to `key` (same last component first, then edit distance).

@@ -181,6 +181,29 @@ TEST(OptionRegistry, DefaultsAreTheFieldsAtRegistrationAndSectionsPrefixKeys) {
   EXPECT_FALSE(r.contains("enabled"));
 }
 
+TEST(OptionRegistry, ChangedItemsReproduceTheValuesOnDefaults) {
+  Opts o;
+  OptionRegistry r;
+  registerOpts(r, o);
+  EXPECT_TRUE(r.changedItems().empty());
+  o.weight = 0.1f;   // not exactly representable: the text must still read back to the same float
+  o.mode = Mode::Off;
+  o.inner.enabled = false;
+  o.seed = 18446744073709551615ull;
+  const std::vector<std::string> items = r.changedItems();
+  EXPECT_EQ(items, (std::vector<std::string>{"weight=0.1", "seed=18446744073709551615", "mode=off",
+                                             "inner.enabled=false"}));
+  Opts fresh;
+  OptionRegistry f;
+  registerOpts(f, fresh);
+  f.applyAll(items);
+  EXPECT_EQ(fresh.weight, o.weight);
+  EXPECT_EQ(fresh.mode, o.mode);
+  EXPECT_EQ(fresh.inner.enabled, o.inner.enabled);
+  EXPECT_EQ(fresh.seed, o.seed);
+  EXPECT_EQ(fresh.count, o.count);
+}
+
 TEST(OptionRegistry, CheckValidatesWithoutWriting) {
   Opts o;
   OptionRegistry r;
