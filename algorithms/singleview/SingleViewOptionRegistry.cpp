@@ -154,6 +154,15 @@ void registerShapes(OptionRegistry& r, StrandShapeOptions& o) {
   r.add("seed", o.seed, R::any(), "k-means seed");
 }
 
+void registerStrokeCheck(OptionRegistry& r, StrokeCheckOptions& o) {
+  Section s(r, "strokeCheck");
+  r.add("samples", o.samples, R::between(2, 1000), "points per guide stroke checked against the strands");
+  r.add("searchRadiusPx", o.searchRadiusPx, R::positive(), "a strand farther than this from a sample does not count (px)");
+  r.add("maxDistancePx", o.maxDistancePx, R::nonNegative(), "mean distance of a followed stroke at most (px)");
+  r.add("maxAngleDeg", o.maxAngleDeg, R::between(0, 90), "mean angle of a followed stroke at most (degrees)");
+  r.add("minCoverage", o.minCoverage, R::fraction(), "share of the samples with a strand within searchRadiusPx at least");
+}
+
 }  // namespace
 
 void registerStrandDeformationOptions(OptionRegistry& r, StrandDeformationOptions& o) {
@@ -212,6 +221,7 @@ void registerSingleViewOptions(OptionRegistry& r, SingleViewOptions& o) {
   }
   r.add("recutFinal", o.recutFinal, "apply the cut once more to the final strands");
   r.add("depthFitFinal", o.depthFitFinal, "apply the depth fit once more to the final strands, before the re-cut");
+  registerStrokeCheck(r, o.strokeCheck);
 }
 
 }  // namespace hairdig
