@@ -38,9 +38,9 @@ void addTuneOptions(CLI::App& sub, TuneArgs& args, TuneRegistryFactory defaults)
         if (error.compare(0, prefix.size(), prefix) == 0) error.erase(0, prefix.size());
         return error;
       },
-      "KEY=VALUE");
+      "");   // no validator name: --help shows just KEY=VALUE
   sub.add_option("--tune", args.items,
-                 "KEY=VALUE: set one option of the pipeline (repeatable; after the flags above; see --tune-list)")
+                 "set one option of the pipeline (repeatable; applied after the other flags; keys: --tune-list)")
       ->check(check)
       ->type_name("KEY=VALUE");
   sub.add_flag_function(
