@@ -146,6 +146,7 @@ StrokeModelResult runStrokeModel(const StrokeModelInputs& in, Progress& progress
     in.pipeline->setInputs(singleViewInputs(*in.photo, guides, in.camera, in.mask.get(), in.database.get(), &head));
     const SingleViewResult& r = in.pipeline->runThrough(SingleViewStageId::Growth, progress);
     out.matches = r.matches;
+    out.strokeChecks = r.strokeChecks;
     for (const SingleViewStage& st : r.stages) {
       if (st.name == singleViewStageName(SingleViewStageId::Retrieval)) out.retrievalSeconds = st.seconds;
       if (st.name == singleViewStageName(SingleViewStageId::Combination)) out.combinationSeconds = st.seconds;

@@ -89,6 +89,7 @@ struct StrokeModelInputs {
 struct StrokeModelResult {
   std::vector<int> guideStrokes;            // document index of each guide stroke
   std::vector<RetrievalMatch> matches;      // per guide stroke
+  std::vector<StrokeCheck> strokeChecks;    // per guide stroke: H_c against it
   std::shared_ptr<const Hairstyle> combined;   // H_c, per-point label colours; null without guides
   std::shared_ptr<const Hairstyle> examples;   // re-projected example strokes; null without any
   double retrievalSeconds = 0, combinationSeconds = 0, growthSeconds = 0, totalSeconds = 0;

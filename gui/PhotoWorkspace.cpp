@@ -1,5 +1,7 @@
 #include "gui/PhotoWorkspace.h"
+#include "algorithms/common/OptionRegistry.h"
 #include "algorithms/pipeline/PipelineStepBuilder.h"
+#include "algorithms/singleview/SingleViewOptionRegistry.h"
 
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HeadAlignment.h"
@@ -1047,6 +1049,12 @@ PipelineStep singleViewStep(const std::string& photo, bool mask, const std::stri
   if (mask) b.set("mask", "mask.png");
   if (!database.empty()) b.set("db", database);
   b.set("strands", o.strands).set("seed", o.seed).set("out", "single-view");
+  // Every other option that differs from the command's default, through the option registry.
+  SingleViewOptions bound;
+  OptionRegistry registry;
+  registerSingleViewOptions(registry, bound);
+  bound = o;
+  for (const std::string& item : registry.changedItems()) b.set("tune", item);
   return b.step();
 }
 
@@ -1084,7 +1092,7 @@ bool PhotoWorkspace::finishStrands() {
         pipeline->setInputs(in);
         *result = pipeline->runThrough(SingleViewStageId::ResultCheck, p);
       },
-      [this, result, step, db, builtIn, dbFile] {
+      [this, result, step, db, builtIn, dbFile, key = resultKey(window_.document().strokes(), *photo->camera)] {
         pipelineDatabase_ = builtIn || !dbFile.empty() ? nullptr : db;
         auto macro = std::make_unique<MacroCommand>("Finish strands");
         auto strands = std::make_shared<const Hairstyle>(std::move(result->strands));
@@ -1120,9 +1128,16 @@ bool PhotoWorkspace::finishStrands() {
         window_.pushCommand(std::move(macro));
         double total = 0;
         for (const SingleViewStage& st : result->stages) total += st.seconds;
-        window_.showMessage(QString("finished: %1 strands (%2 deformed to the photo, mask from %3) in %4 s")
+        finishKey_ = key;
+        finishChecks_ = result->finalStrokeChecks;
+        finishMaskIoU_ = result->maskIoU;
+        const auto followed = std::count_if(finishChecks_.begin(), finishChecks_.end(), [](const StrokeCheck& c) { return c.followed; });
+        window_.showMessage(QString("finished: %1 strands (%2 deformed to the photo, mask from %3) in %4 s; silhouette IoU %5 "
+                                    "against the hair mask; %6 of %7 strokes followed")
                                 .arg(strands->strandCount()).arg(result->deformedStrands)
-                                .arg(QString::fromStdString(result->maskSource)).arg(total, 0, 'f', 1));
+                                .arg(QString::fromStdString(result->maskSource)).arg(total, 0, 'f', 1)
+                                .arg(result->maskIoU, 0, 'f', 2).arg(followed).arg(finishChecks_.size()));
+        refreshStrokes();
       });
 }
 
@@ -1364,6 +1379,15 @@ void PhotoWorkspace::refreshStrokes() {
         e.title = QString("%1  %2%3").arg(c.label, QString::fromStdString(ex.name), ex.mirrored ? " (mirrored)" : "");
         e.detail = QString("strand %1 · %2 px mean distance").arg(m->strand).arg(m->samples ? m->cost / m->samples : m->cost, 0, 'f', 1);
         e.thumbnail = retrievalThumbnail(ex.strands, m->strand, cam, s, c.color, 96, photoImage_);
+        // The finished strands' check when Finish ran on these strokes, else the preview's.
+        std::size_t g = 0;
+        while (g < result->guideStrokes.size() && result->guideStrokes[g] != int(i)) ++g;
+        const std::vector<StrokeCheck>& checks =
+            finishKey_ == resultKey(all, cam) && !finishChecks_.empty() ? finishChecks_ : result->strokeChecks;
+        if (g < checks.size() && !checks[g].followed) {
+          e.notFollowed = true;
+          e.checkText = QString::fromStdString(describeStrokeCheck(g, checks[g]));
+        }
       } else {
         e.detail = isModelPending() ? "retrieving…" : "not retrieved for this camera (Update)";
         e.thumbnail = retrievalThumbnail(Hairstyle{}, -1, cam, s, c.color, 96, photoImage_);
@@ -1380,10 +1404,19 @@ void PhotoWorkspace::refreshStrokes() {
   if (!photoData()) status = "No photo: Photo > New synthetic photo, or File > Import a portrait.";
   else if (entries.isEmpty()) status = "Draw strokes on the photo with the Pen (P), root to tip.";
   else if (isModelPending()) status = "Updating the combined hairstyle in the background…";
-  else if (result) status = result->combined ? QString("Combined hairstyle: %1 strands from %2 strokes (%3 s).")
-                                                   .arg(result->combined->strandCount()).arg(result->matches.size())
-                                                   .arg(result->totalSeconds, 0, 'f', 2)
-                                             : QString("Ponytail curves re-projected.");
+  else if (result) {
+    status = result->combined ? QString("Combined hairstyle: %1 strands from %2 strokes (%3 s).")
+                                    .arg(result->combined->strandCount()).arg(result->matches.size())
+                                    .arg(result->totalSeconds, 0, 'f', 2)
+                              : QString("Ponytail curves re-projected.");
+    if (finishKey_ == resultKey(all, cam) && !finishChecks_.empty())
+      status += QString(" Finished strands: silhouette IoU %1 against the hair mask.").arg(finishMaskIoU_, 0, 'f', 2);
+    for (const StrokePanelEntry& e : entries)
+      if (e.notFollowed) {
+        status += " Red: the result does not follow that stroke.";
+        break;
+      }
+  }
   else {
     status = "The combined hairstyle is out of date (camera or strokes changed).";
     stale = true;

@@ -196,6 +196,11 @@ class PhotoWorkspace : public QObject {
   QElapsedTimer strokeClock_;
   double lastLatency_ = 0;
   std::map<std::uint64_t, std::shared_ptr<const StrokeModelResult>> results_;
+  // The last Finish strands: for which strokes / camera / mask (resultKey), its stroke checks and
+  // its silhouette IoU against the hair mask.
+  std::uint64_t finishKey_ = 0;
+  std::vector<StrokeCheck> finishChecks_;
+  double finishMaskIoU_ = 0;
   // Hairstyles this workspace cut to the mask: while the result layer shows one of them (the cut
   // was applied and not undone), later stroke edits cut their new combination too.
   std::vector<std::weak_ptr<const Hairstyle>> cutResults_;

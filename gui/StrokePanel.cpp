@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPainter>
+#include <QPen>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -135,9 +136,19 @@ void StrokePanel::setEntries(const QVector<StrokePanelEntry>& entries) {
       QPainter p(&icon);
       p.fillRect(QRect(0, 0, 5, icon.height()), e.color);
     }
-    auto* item = new QListWidgetItem(QIcon(icon), e.title + "\n" + e.detail, list_);
-    item->setToolTip(e.title + "\n" + e.detail);
-    item->setForeground(QColor(222, 225, 229));
+    if (!icon.isNull() && e.notFollowed) {
+      // A red frame and corner mark: the result does not follow this stroke.
+      QPainter p(&icon);
+      p.setPen(QPen(QColor(235, 64, 52), 3));
+      p.drawRect(QRect(1, 1, icon.width() - 3, icon.height() - 3));
+      p.setBrush(QColor(235, 64, 52));
+      p.drawEllipse(QRect(icon.width() - 20, 4, 15, 15));
+    }
+    const QString text = e.title + "\n" + e.detail + (e.notFollowed ? "\n" + e.checkText : QString());
+    auto* item = new QListWidgetItem(QIcon(icon), text, list_);
+    item->setToolTip(text);
+    item->setForeground(e.notFollowed ? QColor(255, 128, 118) : QColor(222, 225, 229));
+    item->setData(Qt::UserRole, e.notFollowed);
   }
   list_->setCurrentRow(std::min(current, int(entries.size()) - 1));
   clear_->setEnabled(!entries.isEmpty());
@@ -160,5 +171,10 @@ void StrokePanel::setStatus(const QString& text, bool stale) {
 }
 
 QString StrokePanel::statusText() const { return status_->text(); }
+
+bool StrokePanel::isMarkedNotFollowed(int index) const {
+  const QListWidgetItem* item = list_->item(index);
+  return item && item->data(Qt::UserRole).toBool();
+}
 
 }  // namespace hairdig

@@ -27,6 +27,9 @@ struct StrokePanelEntry {
   QString title;
   QString detail;
   QColor color;
+  // The result does not follow this stroke (StrokeCheck): the entry is marked red, with why.
+  bool notFollowed = false;
+  QString checkText;
 };
 
 // The Fig. 5.3 thumbnail: the example's strands projected with the camera, cropped to them and
@@ -44,6 +47,8 @@ class StrokePanel : public QWidget {
   void setSelected(int index);
   int selected() const;
   void setStatus(const QString& text, bool stale);
+  // Whether entry `index` carries the red "not followed" mark.
+  bool isMarkedNotFollowed(int index) const;
   QString statusText() const;
   QPushButton* updateButton() const { return update_; }
 

@@ -58,6 +58,11 @@ void registerCombination(OptionRegistry& r, HairstyleCombinationOptions& o) {
         "data cost per px of consensus cost above the best label's (0 = Eq. 5.4 alone)");
   r.add("consensusExcessCapPx", o.consensusExcessCapPx, R::nonNegative(),
         "cap of one stroke's excess over the best label's cost (px per stroke sample)");
+  r.add("consensusNearMm", o.consensusNearMm, R::nonNegative(),
+        "the consensus term is off within this distance of every stroke's best strand (mm)");
+  r.add("ownershipMm", o.ownershipMm, R::nonNegative(), "a stroke owns the cells within this distance of its best strand (mm)");
+  r.add("ownershipCost", o.ownershipCost, R::nonNegative(),
+        "data cost of another example's label in a cell a stroke owns (0 = no ownership)");
   r.add("occupancyDilation", o.occupancyDilation, R::between(0, 64), "cells added around each example's strands");
   r.add("maxCycles", o.maxCycles, R::between(1, 1000), "alpha-expansion passes");
   r.add("activeMarginCells", o.activeMarginCells, R::between(0, 1000),

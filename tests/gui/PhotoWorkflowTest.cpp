@@ -115,7 +115,7 @@ double totalLength(const Hairstyle& h) {
 
 // Shows the window at the size of the screenshots (the photo canvas and viewport baselines depend
 // on it) and gives its photo workspace the small test database and a fast model (fewer strands
-// than the default).
+// and a coarser combination grid than the default).
 PhotoWorkspace* preparePhotoWindow(MainWindow& w, std::size_t strands) {
   w.resize(1500, 990);
   w.show();
@@ -124,6 +124,7 @@ PhotoWorkspace* preparePhotoWindow(MainWindow& w, std::size_t strands) {
   ws->setDatabase(testDatabase(), "test database");
   SingleViewOptions o;
   o.strands = strands;
+  o.combination.voxelMm = 12;   // recorded in a saved pipeline as --tune combination.voxelMm=12
   ws->setPipelineOptions(o);
   return ws;
 }
