@@ -1,6 +1,7 @@
 #include "io/StrandIO.h"
 
 #include "io/FileExtension.h"
+#include "io/AlembicCurves.h"
 #include "io/DataFile.h"
 #include "io/HairFile.h"
 #include "io/ObjPolylines.h"
@@ -24,8 +25,8 @@ std::string extensionList(const std::vector<std::string>& v) {
 
 }  // namespace
 
-std::vector<std::string> strandReadExtensions() { return {".hair", ".data", ".obj"}; }
-std::vector<std::string> strandWriteExtensions() { return {".hair", ".data", ".obj", ".usda"}; }
+std::vector<std::string> strandReadExtensions() { return {".hair", ".data", ".obj", ".abc"}; }
+std::vector<std::string> strandWriteExtensions() { return {".hair", ".data", ".obj", ".usda", ".abc"}; }
 
 bool isStrandFormat(const std::string& path) {
   const auto w = strandWriteExtensions();
@@ -37,7 +38,8 @@ StrandFile readStrandFile(const std::string& path) {
   if (ext == ".hair") return readHairFile(path);
   if (ext == ".data") return readDataFile(path);
   if (ext == ".obj") return readObjPolylines(path);
-  if (ext == ".usda") throwInputError(path, ".usda strands are write-only; read .hair, .data or .obj");
+  if (ext == ".abc") return readAlembicCurves(path);
+  if (ext == ".usda") throwInputError(path, ".usda strands are write-only; read .hair, .data, .obj or .abc");
   throwInputError(path, "unknown strand format \"" + ext + "\" (readable: " + extensionList(strandReadExtensions()) + ")");
 }
 
@@ -59,6 +61,7 @@ void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit un
   if (ext == ".hair") return writeHairFile(path, hs, units);
   if (ext == ".data") return writeDataFile(path, convertUnits(hs, units, LengthUnit::Metre));
   if (ext == ".obj") return writeObjPolylines(path, hs, units);
+  if (ext == ".abc") return writeAlembicCurves(path, hs, units);
   if (ext == ".usda")
     return writeUsdaCurves(path, hs, units, static_cast<float>(0.07 / millimetresPer(units)));
   throwInputError(path, "unknown strand format \"" + ext + "\" (writable: " + extensionList(strandWriteExtensions()) + ")");
@@ -82,7 +85,12 @@ Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options) {
   return mm;
 }
 
-void saveHairstyle(const std::string& path, const Hairstyle& mm) { writeStrandFile(path, mm, LengthUnit::Millimetre); }
+void saveHairstyle(const std::string& path, const Hairstyle& mm) {
+  // Alembic grooms travel in centimetres (Unreal's importer and Maya assume them).
+  if (lowercaseExtension(path) == ".abc")
+    return writeStrandFile(path, convertUnits(mm, LengthUnit::Millimetre, LengthUnit::Centimetre), LengthUnit::Centimetre);
+  writeStrandFile(path, mm, LengthUnit::Millimetre);
+}
 
 void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options) {
   const std::string outExt = lowercaseExtension(out);

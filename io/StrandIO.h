@@ -1,10 +1,11 @@
-// StrandIO: strand files by extension (.hair, .data, .obj polylines read/write; .usda write only),
+// StrandIO: strand files by extension (.hair, .data, .obj polylines, .abc Alembic curves
+// read/write; .usda write only),
 // and the import/export conventions: hairdig works in millimetres with y up; importers take the
 // units from the options, else from what the file records, else the format preset (.data =
-// metres, others mm), and `up = Z` rotates z-up data to y-up ((x, y, z) -> (x, z, -y), a right-
+// metres, .abc = cm, others mm), and `up = Z` rotates z-up data to y-up ((x, y, z) -> (x, z, -y), a right-
 // handed rotation of -90 degrees about x).
 // convertStrands keeps the input's raw float coordinates and units whenever the output format can
-// record units (.hair info field, .usda metersPerUnit, .obj comment); it scales (in double) only
+// record units (.hair info field, .usda metersPerUnit, .obj comment, .abc archive metadata); it scales (in double) only
 // when the output has fixed units (.data = metres) or units/up were given, so .data -> .hair ->
 // .data is bitwise exact.
 #pragma once
@@ -17,9 +18,9 @@
 
 namespace hairdig {
 
-// Reads by extension (.hair .data .obj); raw coordinates as stored.
+// Reads by extension (.hair .data .obj .abc); raw coordinates as stored.
 StrandFile readStrandFile(const std::string& path);
-// Writes raw coordinates (in `units`) by extension (.hair .data .obj .usda), recording the units
+// Writes raw coordinates (in `units`) by extension (.hair .data .obj .usda .abc), recording the units
 // where the format can; .data has fixed metres, so other units are scaled to metres (in double).
 void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit units);
 
@@ -30,7 +31,8 @@ struct ImportOptions {
 
 // Reads and converts to hairdig millimetres, y up (thickness scales with the points).
 Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options = {});
-// Writes a millimetre y-up style in the format's native units (.data metres; others mm, recorded).
+// Writes a millimetre y-up style in the format's native units (.data metres; .abc cm as Unreal
+// and Maya expect; others mm; recorded).
 void saveHairstyle(const std::string& path, const Hairstyle& mm);
 // Any strand format to any other (see the rule above).
 void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options);
@@ -40,7 +42,7 @@ void convertStrands(const std::string& in, const std::string& out, const ImportO
 Hairstyle convertUnits(const Hairstyle& raw, LengthUnit from, LengthUnit to, UpAxis up = UpAxis::Y);
 
 bool isStrandFormat(const std::string& path);
-std::vector<std::string> strandReadExtensions();   // ".hair", ".data", ".obj"
-std::vector<std::string> strandWriteExtensions();  // ".hair", ".data", ".obj", ".usda"
+std::vector<std::string> strandReadExtensions();   // ".hair", ".data", ".obj", ".abc"
+std::vector<std::string> strandWriteExtensions();  // ".hair", ".data", ".obj", ".usda", ".abc"
 
 }  // namespace hairdig
