@@ -1,4 +1,4 @@
-# libFuzzer harnesses for the binary readers (.hair, .data, .ply), built with clang++ directly
+# libFuzzer harnesses for the binary readers (.hair, .data, .ply, .abc), built with clang++ directly
 # (the main build may use g++) with -fsanitize=fuzzer,address,undefined. Each CTest test runs one
 # harness for a bounded time on the committed seed corpus and fails on any crash, sanitizer
 # report, leak, uncaught non-InputError exception or an allocation above the RSS limit.
@@ -35,13 +35,14 @@ endfunction()
 
 set(_fuzz_lib_objs)
 foreach(_src io/HairFile.cpp io/DataFile.cpp io/PointCloudPly.cpp io/StrandFile.cpp io/AtomicFile.cpp
-             model/Hairstyle.cpp model/PointCloud.cpp model/Error.cpp)
+             io/Ogawa.cpp io/AlembicFormat.cpp io/AlembicCurvesReader.cpp io/AlembicCurvesWriter.cpp
+             model/Hairstyle.cpp model/PointCloud.cpp model/Error.cpp model/Log.cpp)
   fuzz_object(_o ${_src} -fsanitize=fuzzer-no-link,address,undefined)
   list(APPEND _fuzz_lib_objs ${_o})
 endforeach()
 
 set(_fuzz_targets)
-foreach(_h hair:FuzzHairFile data:FuzzDataFile ply:FuzzPointCloudPly)
+foreach(_h hair:FuzzHairFile data:FuzzDataFile ply:FuzzPointCloudPly abc:FuzzAlembic)
   string(REPLACE ":" ";" _h ${_h})
   list(GET _h 0 _kind)
   list(GET _h 1 _src)
