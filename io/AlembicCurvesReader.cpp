@@ -366,13 +366,28 @@ void readCurves(Context& c, std::uint64_t propsRef, const std::string& path, Col
   out.objects.push_back(std::move(info));
 }
 
-void walkObject(Context& c, std::uint64_t ref, const std::string& path, int depth, Collected& out);
+struct Walk {
+  std::string path;         // this object's full name
+  int depth = 0;
+  std::string transformed;  // the nearest ancestor Xform with values ("" when all are identity)
+};
+
+void walkObject(Context& c, std::uint64_t ref, const Walk& w, Collected& out);
+
+// True when an Xform object's .xform compound stores values (.vals), i.e. it is not the identity.
+bool xformHasValues(Context& c, const std::vector<std::uint64_t>& objectChildren) {
+  if (objectChildren.empty() || ogawa::Reader::isData(objectChildren[0])) return false;
+  const auto props = readCompound(c, objectChildren[0]);
+  const Property* x = find(props, ".xform");
+  if (!x || x->type != kCompound) return false;
+  return find(readCompound(c, x->ref), ".vals") != nullptr;
+}
 
 // The child objects of an object group already read: [properties, child objects..., child
 // headers + 32 hash bytes]. Curves objects are collected, every other object is walked.
-void walkChildren(Context& c, const std::vector<std::uint64_t>& children, const std::string& path, int depth,
-                  Collected& out) {
-  if (depth > kMaxObjectDepth)
+void walkChildren(Context& c, const std::vector<std::uint64_t>& children, const Walk& w, Collected& out) {
+  const std::string& path = w.path;
+  if (w.depth > kMaxObjectDepth)
     c.r.fail("the object hierarchy is deeper than " + std::to_string(kMaxObjectDepth) + " levels (cyclic?) at " +
                  (path.size() > 60 ? path.substr(0, 60) + "..." : path),
              children.empty() ? 0 : ogawa::Reader::offsetOf(children.back()));
@@ -397,14 +412,21 @@ void walkChildren(Context& c, const std::vector<std::uint64_t>& children, const 
       if (grand.empty() || ogawa::Reader::isData(grand[0]) || grand[0] == ogawa::kEmptyGroup)
         c.r.fail(childPath + ": the curves object has no properties", ogawa::Reader::offsetOf(child));
       readCurves(c, grand[0], childPath, out);
-      walkChildren(c, grand, childPath, depth + 1, out);
+      if (!w.transformed.empty())
+        logWarning(c.r.name(), ": ", childPath, " is read in its own frame; the transform of ", w.transformed,
+                   " is not applied");
+      walkChildren(c, grand, {childPath, w.depth + 1, w.transformed}, out);
       continue;
     }
     if (!schema.empty()) {
       auto& e = out.otherSchemas[schema];
       if (e.second++ == 0) e.first = childPath;
     }
-    walkObject(c, child, childPath, depth + 1, out);
+    const auto grand = c.r.group(child);
+    Walk next{childPath, w.depth + 1, w.transformed};
+    if (next.transformed.empty() && schema.rfind("AbcGeom_Xform_v", 0) == 0 && xformHasValues(c, grand))
+      next.transformed = childPath;
+    walkChildren(c, grand, next, out);
   }
   if (index + 1 != children.size())
     c.r.fail(path + " has " + std::to_string(children.size() - 2) + " child objects but " + std::to_string(index - 1) +
@@ -412,9 +434,9 @@ void walkChildren(Context& c, const std::vector<std::uint64_t>& children, const 
              at);
 }
 
-void walkObject(Context& c, std::uint64_t ref, const std::string& path, int depth, Collected& out) {
-  if (ogawa::Reader::isData(ref)) c.r.fail(path + " is a data node, not an object", ogawa::Reader::offsetOf(ref));
-  walkChildren(c, c.r.group(ref), path, depth, out);
+void walkObject(Context& c, std::uint64_t ref, const Walk& w, Collected& out) {
+  if (ogawa::Reader::isData(ref)) c.r.fail(w.path + " is a data node, not an object", ogawa::Reader::offsetOf(ref));
+  walkChildren(c, c.r.group(ref), w, out);
 }
 
 std::string foundList(const Collected& out) {
@@ -450,7 +472,7 @@ AlembicCurvesFile parseAlembicCurves(std::string_view bytes, const std::string& 
     i += 1 + len;
   }
   Collected out;
-  walkObject(c, root[2], "/", 0, out);
+  walkObject(c, root[2], {"/", 0, ""}, out);
   if (out.objects.empty())
     throwInputError(name, "no curves object (found " + foundList(out) + "); hairdig reads AbcGeom_Curve_v2 strands");
 
