@@ -92,7 +92,7 @@ ImportedFile importFile(const std::string& path, const ImportOptions& options) {
     out.kind = ImportKind::Project;
     return out;
   }
-  if (ext == ".hair" || ext == ".data" || (ext == ".obj" && !objHasFaces(path))) {
+  if (ext == ".hair" || ext == ".data" || ext == ".abc" || (ext == ".obj" && !objHasFaces(path))) {
     out.layer = makeLayer(path, loadHairstyle(path, options));
   } else if (ext == ".ply" && !plyHasFaces(path)) {
     PointCloud c = readPointCloudPly(path);
@@ -125,8 +125,8 @@ ImportedFile importFile(const std::string& path, const ImportOptions& options) {
 }
 
 std::string importFilter() {
-  return "All supported files (*.hairdig *.hair *.data *.obj *.ply *.off *.stl *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.vdb *.json);;"
-         "Strands (*.hair *.data *.obj);;Point clouds (*.ply);;Meshes (*.obj *.ply *.off *.stl);;"
+  return "All supported files (*.hairdig *.hair *.data *.abc *.obj *.ply *.off *.stl *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.vdb *.json);;"
+         "Strands (*.hair *.data *.abc *.obj);;Point clouds (*.ply);;Meshes (*.obj *.ply *.off *.stl);;"
          "Photos (*.png *.jpg *.jpeg *.bmp *.tif *.tiff);;Hair volumes (*.vdb);;Strokes / cameras (*.json);;"
          "hairdig projects (*.hairdig);;"
          "All files (*)";
@@ -135,7 +135,8 @@ std::string importFilter() {
 std::string exportFilter(LayerKind kind) {
   switch (kind) {
     case LayerKind::Hairstyle:
-      return "Cem Yuksel hair (*.hair);;USC-HairSalon data (*.data);;OBJ polylines (*.obj);;USD BasisCurves (*.usda)";
+      return "Cem Yuksel hair (*.hair);;USC-HairSalon data (*.data);;OBJ polylines (*.obj);;USD BasisCurves (*.usda);;"
+             "Alembic curves, Unreal groom (*.abc)";
     case LayerKind::PointCloud: return "Point cloud PLY (*.ply)";
     case LayerKind::Mesh:
     case LayerKind::Head: return "Wavefront OBJ (*.obj);;PLY mesh (*.ply);;OFF (*.off);;STL (*.stl)";
