@@ -119,11 +119,11 @@ TEST(StrandIO, FormatsAndErrors) {
   EXPECT_TRUE(isStrandFormat("a/b.HAIR"));
   EXPECT_TRUE(isStrandFormat("x.usda"));
   EXPECT_FALSE(isStrandFormat("x.ply"));
-  EXPECT_EQ(strandReadExtensions().size(), 3u);
-  EXPECT_EQ(strandWriteExtensions().size(), 4u);
+  EXPECT_EQ(strandReadExtensions().size(), 4u);
+  EXPECT_EQ(strandWriteExtensions().size(), 5u);
   EXPECT_THROW(readStrandFile("x.usda"), InputError);
-  EXPECT_THROW(readStrandFile("x.abc"), InputError);
-  EXPECT_THROW(writeStrandFile("x.abc", Hairstyle{}, LengthUnit::Millimetre), InputError);
+  EXPECT_THROW(readStrandFile("x.fbx"), InputError);
+  EXPECT_THROW(writeStrandFile("x.fbx", Hairstyle{}, LengthUnit::Millimetre), InputError);
   LengthUnit u;
   EXPECT_TRUE(parseLengthUnit("cm", u));
   EXPECT_EQ(u, LengthUnit::Centimetre);
