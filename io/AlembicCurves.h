@@ -28,14 +28,16 @@
 // (readers only report them; the official library does not check them). Written atomically.
 //
 // Reader: walks the whole object hierarchy (curves under Xforms, as Maya/XGen and Houdini export
-// them; Xform values are not applied) and concatenates every AbcGeom_Curve_v2 object's first
-// sample: P -> points, nVertices -> strand sizes, width (vtx/var per vertex, uni per curve,
-// indexed or not) -> thickness, groom_color (per vertex) -> colours; a constant width leaves the
-// thickness empty (that is how the writer stores "no thickness"). Cubic/variable-order curves are
-// read as their control points (no basis evaluation); periodic curves lose their closing segment.
-// Files without a curves object are refused naming what they hold ("no curves object (found
-// AbcGeom_PolyMesh_v1 at /meshy)"). Every size is validated against the file size, recursion is
-// bounded, and errors are InputError "file: what (byte offset N)".
+// them; Xform values are not applied, with a warning when an ancestor Xform stores any) and
+// concatenates every AbcGeom_Curve_v2 object's first sample: P -> points, nVertices -> strand
+// sizes, width (vtx/var per vertex, uni per curve, indexed or not) -> thickness, groom_color (per
+// vertex) -> colours; a constant width leaves the thickness empty (that is how the writer stores
+// "no thickness"). The recorded up axis is not applied on reading (the importer's --up decides).
+// Cubic/variable-order curves are read as their control points (no basis evaluation); periodic
+// curves lose their closing segment. Files without a curves object are refused naming what they
+// hold ("no curves object (found AbcGeom_PolyMesh_v1 at /meshy)"). Every size is validated
+// against the file size, recursion is bounded, and errors are InputError "file: what (byte
+// offset N)".
 #pragma once
 
 #include "io/StrandFile.h"
