@@ -9,6 +9,7 @@
 #include "model/Error.h"
 #include "model/Log.h"
 
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -341,14 +342,19 @@ void readCurves(Context& c, std::uint64_t propsRef, const std::string& path, Col
 
   const std::size_t first = out.points.size();
   out.points.resize(first + vertices);
+  static_assert(sizeof(Vec3f) == 12, "points are packed float triples");
+  if constexpr (std::endian::native == std::endian::little) {
+    if (vertices) std::memcpy(static_cast<void*>(out.points.data() + first), pos.data(), pos.size());
+  } else {
+    for (std::size_t i = 0; i < vertices; ++i)
+      for (int k = 0; k < 3; ++k) out.points[first + i][k] = ByteCursor::decode<float>(pos.data() + 12 * i + 4 * k, false);
+  }
   for (std::size_t i = 0; i < vertices; ++i)
-    for (int k = 0; k < 3; ++k) {
-      const float x = ByteCursor::decode<float>(pos.data() + 12 * i + 4 * k, false);
-      if (!std::isfinite(x))
-        c.r.fail(path + ": position " + std::to_string(i) + " is not finite",
-                 std::uint64_t(pos.data() - c.base) + 12 * i + 4 * k);
-      out.points[first + i][k] = x;
-    }
+    if (!out.points[first + i].allFinite())
+      for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(out.points[first + i][k]))
+          c.r.fail(path + ": position " + std::to_string(i) + " is not finite",
+                   std::uint64_t(pos.data() - c.base) + 12 * i + 4 * k);
   for (auto n : counts) out.offsets.push_back(out.offsets.back() + std::uint32_t(n));
   const auto merge = [&](auto& dst, auto& src, bool& all, std::size_t size) {
     all = all && src.size() == size;

@@ -364,3 +364,54 @@ TEST(Alembic, CommandLineConvertWritesAbcAndExitsTwoOnMeshes) {
   const int rc = std::system((bin + " convert " + mesh + " " + (dir / "y.hair").string() + " 2>/dev/null").c_str());
   EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << rc;
 }
+
+TEST(Alembic, WidthsPerCurveExpandAndConstantWidthsMeanNoThickness) {
+  Hairstyle hs;
+  hs.addStrand(std::vector<Vec3f>{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}});
+  std::string b = serializeAlembicCurves(hs, LengthUnit::Centimetre, "x");
+  AlembicCurvesFile f = parseAlembicCurves(b, "c.abc");
+  EXPECT_FALSE(f.strands.hairstyle.hasThickness());  // one constant width: no per-point thickness
+  EXPECT_EQ(f.objects[0].widthScope, "con");
+  // The same single value declared per curve (geoScope uni) is expanded to the curve's vertices.
+  const std::string con = "geoScope=con;isGeomParam=true;podExtent=1;podName=float32_t";
+  const std::size_t at = b.find(con);
+  ASSERT_NE(at, std::string::npos);
+  b.replace(at, 12, "geoScope=uni");
+  f = parseAlembicCurves(b, "u.abc");
+  EXPECT_EQ(f.objects[0].widthScope, "uni");
+  EXPECT_EQ(f.strands.hairstyle.thickness(), std::vector<float>(3, 0.007f));
+}
+
+TEST(Alembic, CurvesUnderATransformAreReadWithAWarning) {
+  const Hairstyle hs = makeStyle(4, false, false);
+  std::string b = serializeAlembicCurves(hs, LengthUnit::Centimetre, "x");
+  const auto root = groupAt(b, u64At(b, 8));
+  const std::uint64_t curves = groupAt(b, root[2])[1];
+  // An Xform "/rig" whose .xform compound holds a .vals property (a float64 x16 matrix scalar).
+  std::string valsHeader(4, '\0');
+  putLE<std::uint32_t>(valsHeader, 0, 1u | (11u << 4) | 0x800u | 0x400u | (16u << 12));
+  valsHeader += std::string("\x01\x05", 2) + ".vals";
+  const std::uint64_t xformCompound = appendGroup(b, {ogawa::kEmptyGroup, appendData(b, valsHeader)});
+  std::string xformHeader(4, '\0');
+  putLE<std::uint32_t>(xformHeader, 0, 0xffu << 20);  // compound, inline metadata
+  const std::string meta = "schema=AbcGeom_Xform_v3";
+  xformHeader += std::string(1, '\x06') + ".xform" + std::string(1, char(meta.size())) + meta;
+  const std::uint64_t props = appendGroup(b, {xformCompound, appendData(b, xformHeader)});
+  const std::uint64_t rig = appendGroup(b, {props, curves, appendData(b, objectHeaders({{"hair", kCurveMeta}}))});
+  const std::uint64_t top = appendGroup(b, {ogawa::kEmptyGroup, rig, appendData(b, objectHeaders({{"rig", kXformMeta}}))});
+  auto newRoot = root;
+  newRoot[2] = top;
+  putLE<std::uint64_t>(b, 8, appendGroup(b, newRoot));
+  std::vector<std::string> warnings;
+  setLogSink([&](LogLevel level, std::string_view m) {
+    if (level == LogLevel::Warning) warnings.emplace_back(m);
+  });
+  const AlembicCurvesFile f = parseAlembicCurves(b, "rig.abc");
+  setLogSink({});
+  ASSERT_EQ(f.objects.size(), 1u);
+  EXPECT_EQ(f.objects[0].path, "/rig/hair");
+  expectSameStyle(hs, f.strands.hairstyle);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("/rig/hair is read in its own frame; the transform of /rig is not applied"), std::string::npos)
+      << warnings[0];
+}
