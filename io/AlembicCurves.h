@@ -76,8 +76,10 @@ struct AlembicCurvesFile {
   std::string archiveMetadata;           // the archive's serialized metadata string
 };
 
-// The bytes of an .abc archive for hs (raw coordinates recorded as `units`). Throws InputError
-// (prefixed by nameForErrors) for non-finite coordinates or attribute sizes that do not match.
+// The bytes of an .abc archive for hs (raw coordinates recorded as `units`). Throws
+// std::runtime_error (prefixed by nameForErrors) for non-finite coordinates or thickness,
+// std::invalid_argument for groom attributes that are not one per strand, InputError for more
+// strands or points than int32 counts hold.
 std::string serializeAlembicCurves(const Hairstyle& hs, LengthUnit units, const std::string& nameForErrors,
                                    const GroomAttributes& groom = {});
 void writeAlembicCurves(const std::string& path, const Hairstyle& hs, LengthUnit units,

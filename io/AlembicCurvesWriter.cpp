@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 
@@ -115,15 +116,17 @@ void checkInputs(const Hairstyle& hs, const GroomAttributes& g, const std::strin
   hs.checkInvariants();
   if (hs.strandCount() > 0x7fffffffull || hs.pointCount() > 0x7fffffffull)
     throwInputError(name, "too many strands or points for Alembic's int32 vertex counts");
+  // Non-finite data here is a failure of whatever computed it (CLI exit 1), never a file with inf.
   for (std::size_t i = 0; i < hs.pointCount(); ++i)
     if (!hs.points()[i].allFinite())
-      throwInputError(name, "point " + std::to_string(i) + " is not finite; refusing to write it");
+      throw std::runtime_error(name + ": point " + std::to_string(i) + " is not finite; refusing to write it");
   for (float t : hs.thickness())
-    if (!std::isfinite(t) || t < 0) throwInputError(name, "a thickness is negative or not finite; refusing to write it");
+    if (!std::isfinite(t) || t < 0)
+      throw std::runtime_error(name + ": a thickness is negative or not finite; refusing to write it");
   const auto perStrand = [&](std::size_t n, const char* what) {
     if (n != 0 && n != hs.strandCount())
-      throwInputError(name, std::string(what) + " has " + std::to_string(n) + " values for " +
-                                std::to_string(hs.strandCount()) + " strands");
+      throw std::invalid_argument(name + ": " + what + " has " + std::to_string(n) + " values for " +
+                                  std::to_string(hs.strandCount()) + " strands");
   };
   perStrand(g.groupId.size(), "groom_group_id");
   perStrand(g.guide.size(), "groom_guide");

@@ -117,7 +117,7 @@ TEST(Alembic, GroomAttributesRoundTrip) {
   EXPECT_EQ(f.objects[0].selfBounds[5], double(hi.z()));
   GroomAttributes wrong;
   wrong.guide = {1};
-  EXPECT_THROW(serializeAlembicCurves(hs, LengthUnit::Metre, "x", wrong), InputError);
+  EXPECT_THROW(serializeAlembicCurves(hs, LengthUnit::Metre, "x", wrong), std::invalid_argument);
 }
 
 TEST(Alembic, LayoutFollowsAbcCoreOgawa) {
@@ -324,8 +324,9 @@ TEST(Alembic, WriterRefusesNonFiniteAndLeavesNoFile) {
   Hairstyle hs = makeStyle(3, false, false);
   hs.points()[2].y() = std::numeric_limits<float>::infinity();
   const std::string out = (dir / "bad.abc").string();
+  // An internal failure (exit 1), not bad input.
   const std::string msg = inputErrorOf([&] { writeStrandFile(out, hs, LengthUnit::Millimetre); });
-  EXPECT_NE(msg.find("point 2 is not finite"), std::string::npos) << msg;
+  EXPECT_EQ(msg.rfind("<not an InputError> " + out + ": point 2 is not finite", 0), 0u) << msg;
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_TRUE(noTemporaries(dir));
 }
