@@ -21,7 +21,7 @@
 // groom_version_minor = 5 (int32, constant), groom_width (the widths again), groom_group_id
 // (int32, constant 0 or one per curve), groom_guide and groom_root_uv (per curve, when given),
 // groom_color (float32 x3 per vertex, when the style has colours). The length units and the up
-// axis are recorded in the archive metadata as "hairdig_units=mm|cm|m" and "hairdig_up_axis=y"
+// axis are recorded in the archive metadata as "hairdig_units=mm|cm|m" and "hairdig_up=y"
 // (next to _ai_AlembicVersion, _ai_Application and _ai_UserDescription); there is no standard
 // Alembic key for units (Unreal assumes cm, Maya its scene units). No _ai_DateWritten, so the
 // same strands give the same bytes. The 32 object hierarchy hash bytes are written as zeros
@@ -70,7 +70,8 @@ struct AlembicCurveObject {
 };
 
 struct AlembicCurvesFile {
-  StrandFile strands;                    // units: hairdig_units when recorded, else cm (the preset)
+  StrandFile strands;                    // units: hairdig_units (or a "hairdig units=XX" marker in a
+                                         // metadata value) when recorded, else cm (the preset)
   GroomAttributes groom;                 // per strand, filled when every curve object has it
   std::vector<AlembicCurveObject> objects;
   std::string archiveMetadata;           // the archive's serialized metadata string

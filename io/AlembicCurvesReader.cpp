@@ -487,8 +487,10 @@ AlembicCurvesFile parseAlembicCurves(std::string_view bytes, const std::string& 
   if (out.allColors) file.strands.hairstyle.colors() = std::move(out.colors);
   file.groom = std::move(out.groom);
   file.objects = std::move(out.objects);
+  // hairdig_units=cm, else a "hairdig units=cm" marker inside any value (as other tools put it).
   const std::string units = metadataValue(file.archiveMetadata, "hairdig_units");
-  file.strands.unitsKnown = parseLengthUnit(units, file.strands.units);
+  file.strands.unitsKnown = parseLengthUnit(units, file.strands.units) ||
+                            findUnitsMarker(file.archiveMetadata, file.strands.units);
   if (!file.strands.unitsKnown) file.strands.units = LengthUnit::Centimetre;
   return file;
 }

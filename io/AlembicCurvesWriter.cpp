@@ -244,7 +244,7 @@ std::string serializeAlembicCurves(const Hairstyle& hs, LengthUnit units, const 
       {"_ai_Application", "hairdig"},
       {"_ai_UserDescription", std::string("hairdig strands, units ") + lengthUnitName(units) + ", y up"},
       {"hairdig_units", lengthUnitName(units)},
-      {"hairdig_up_axis", "y"},
+      {"hairdig_up", "y"},
   });
   const std::uint64_t metaRef = a.ogawa.addData({archiveMeta});
   const std::uint64_t timeRef = a.ogawa.addData({identityTimeSampling()});

@@ -136,7 +136,7 @@ TEST(Alembic, LayoutFollowsAbcCoreOgawa) {
   EXPECT_NE(f.archiveMetadata.find("_ai_AlembicVersion="), std::string::npos);
   EXPECT_NE(f.archiveMetadata.find("_ai_Application=hairdig"), std::string::npos);
   EXPECT_NE(f.archiveMetadata.find("hairdig_units=cm"), std::string::npos);
-  EXPECT_NE(f.archiveMetadata.find("hairdig_up_axis=y"), std::string::npos);
+  EXPECT_NE(f.archiveMetadata.find("hairdig_up=y"), std::string::npos);
   // Every sample carries its MurmurHash3 key: the P data node is key + the 36 bytes of positions.
   const std::string pts(reinterpret_cast<const char*>(hs.points().data()), 36);
   const std::size_t at = b.find(pts);
@@ -415,4 +415,17 @@ TEST(Alembic, CurvesUnderATransformAreReadWithAWarning) {
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("/rig/hair is read in its own frame; the transform of /rig is not applied"), std::string::npos)
       << warnings[0];
+}
+
+TEST(Alembic, UnitsFromAMarkerInTheArchiveMetadata) {
+  std::string b = serializeAlembicCurves(makeStyle(2, false, false), LengthUnit::Centimetre, "x");
+  auto root = groupAt(b, u64At(b, 8));
+  root[3] = appendData(b, "_ai_Application=some tool;_ai_UserDescription=hairdig units=m");
+  putLE<std::uint64_t>(b, 8, appendGroup(b, root));
+  const AlembicCurvesFile f = parseAlembicCurves(b, "m.abc");
+  EXPECT_TRUE(f.strands.unitsKnown);
+  EXPECT_EQ(f.strands.units, LengthUnit::Metre);
+  root[3] = appendData(b, "_ai_Application=some tool");
+  putLE<std::uint64_t>(b, 8, appendGroup(b, root));
+  EXPECT_FALSE(parseAlembicCurves(b, "n.abc").strands.unitsKnown);
 }
