@@ -184,8 +184,10 @@ TEST(Alembic, Curves1HasTheFactsItsLibraryWrote) {
   EXPECT_FALSE(f.strands.unitsKnown);
   EXPECT_EQ(f.strands.units, LengthUnit::Centimetre);
   // The file's first P sample (data node at byte 40: size, 16-byte key, 12 x 3 float32) and its
-  // first .selfBnds sample (data node at byte 268). See tests/data/alembic/README.md: the PyBind
-  // test stored uninitialised bytes instead of the cube corners its script lists.
+  // first .selfBnds sample (data node at byte 268). The PyBind test that wrote the file stored
+  // uninitialised bytes for P in all five samples instead of the cube corners its script
+  // (curvesData.py) lists, and bounds of those bytes; it wrote no uv property. Its own read test
+  // checks only the counts ("no imath support for pybind11"). The widths are as intended.
   ASSERT_EQ(u64At(b, 40), 160u);
   for (std::size_t i = 0; i < 12; ++i)
     for (int k = 0; k < 3; ++k) {
