@@ -7,6 +7,7 @@
 #include "io/ImageIO.h"
 #include "io/MeshIO.h"
 #include "io/PointCloudPly.h"
+#include "io/StrandPly.h"
 #include "io/json/CameraJson.h"
 #include "io/json/StrokesJson.h"
 #include "model/Error.h"
@@ -94,6 +95,9 @@ ImportedFile importFile(const std::string& path, const ImportOptions& options) {
   }
   if (ext == ".hair" || ext == ".data" || (ext == ".obj" && !objHasFaces(path))) {
     out.layer = makeLayer(path, loadHairstyle(path, options));
+  } else if (ext == ".ply" && !plyHasFaces(path) &&
+             (options.pointsPerStrand > 0 || plyStrandLayout(head(path, 1 << 20), path) != PlyStrandLayout::None)) {
+    out.layer = makeLayer(path, loadHairstyle(path, options));  // peers' strands (io/StrandPly.h)
   } else if (ext == ".ply" && !plyHasFaces(path)) {
     PointCloud c = readPointCloudPly(path);
     out.layer = makeLayer(path, std::move(c));
@@ -126,7 +130,7 @@ ImportedFile importFile(const std::string& path, const ImportOptions& options) {
 
 std::string importFilter() {
   return "All supported files (*.hairdig *.hair *.data *.obj *.ply *.off *.stl *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.vdb *.json);;"
-         "Strands (*.hair *.data *.obj);;Point clouds (*.ply);;Meshes (*.obj *.ply *.off *.stl);;"
+         "Strands (*.hair *.data *.obj *.ply);;Point clouds (*.ply);;Meshes (*.obj *.ply *.off *.stl);;"
          "Photos (*.png *.jpg *.jpeg *.bmp *.tif *.tiff);;Hair volumes (*.vdb);;Strokes / cameras (*.json);;"
          "hairdig projects (*.hairdig);;"
          "All files (*)";

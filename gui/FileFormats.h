@@ -1,7 +1,8 @@
 // FileFormats: what File > Import / Export and drag-and-drop do with a path, by extension (see
 // DESIGN.md "Formats"). Plain functions without Qt widgets, run on a worker thread by MainWindow.
 //   strands  .hair .data .obj(polylines)      -> Hairstyle layer (loadHairstyle: mm, y up)
-//   clouds   .ply without faces               -> PointCloud layer
+//   strands  .ply with a strand index or edges, or any .ply with options.pointsPerStrand -> Hairstyle
+//   clouds   other .ply without faces         -> PointCloud layer
 //   meshes   .obj/.ply with faces, .off .stl  -> Mesh layer
 //   photos   .png .jpg .jpeg .bmp .tif .tiff  -> Photo layer
 //   volumes  .vdb (hairdig volume)             -> occupancy ScalarGrid + flow VectorGrid layers

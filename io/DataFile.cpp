@@ -2,6 +2,7 @@
 
 #include "io/AtomicFile.h"
 #include "io/ByteCursor.h"
+#include "io/WriteCheck.h"
 
 #include <limits>
 
@@ -64,6 +65,9 @@ std::string serializeDataFile(const Hairstyle& hs) {
   return out;
 }
 
-void writeDataFile(const std::string& path, const Hairstyle& hs) { writeFileAtomically(path, serializeDataFile(hs)); }
+void writeDataFile(const std::string& path, const Hairstyle& hs) {
+  checkWritableHairstyle(path, hs, millimetresPer(LengthUnit::Metre));
+  writeFileAtomically(path, serializeDataFile(hs));
+}
 
 }  // namespace hairdig

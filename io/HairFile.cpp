@@ -2,6 +2,7 @@
 
 #include "io/AtomicFile.h"
 #include "io/ByteCursor.h"
+#include "io/WriteCheck.h"
 
 #include <cmath>
 #include <cstring>
@@ -152,6 +153,7 @@ std::string serializeHairFile(const Hairstyle& hs, LengthUnit units, const std::
 }
 
 void writeHairFile(const std::string& path, const Hairstyle& hs, LengthUnit units) {
+  checkWritableHairstyle(path, hs, millimetresPer(units));
   writeFileAtomically(path, serializeHairFile(hs, units, path));
 }
 

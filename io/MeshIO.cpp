@@ -1,6 +1,7 @@
 #include "io/MeshIO.h"
 
 #include "io/FileExtension.h"
+#include "io/WriteCheck.h"
 #include "model/Error.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -124,6 +125,10 @@ void writeMesh(const std::string& path, const TriangleMesh& mesh) {
   mesh.checkInvariants();
   if (!mesh.texcoords.empty() && mesh.texcoords.size() != mesh.vertices.size())
     throw std::logic_error("writeMesh: texcoords size differs from the vertex count");
+  checkWritableCoordinates(path, mesh.vertices, 1.0, "vertex");
+  checkWritableFinite(path, mesh.normals.empty() ? nullptr : mesh.normals[0].data(), mesh.normals.size(), 3, "normal");
+  checkWritableFinite(path, mesh.texcoords.empty() ? nullptr : mesh.texcoords[0].data(), mesh.texcoords.size(), 2,
+                      "texture coordinate");
 
   OMesh m;
   using Opt = OpenMesh::IO::Options;

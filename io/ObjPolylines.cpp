@@ -1,6 +1,7 @@
 #include "io/ObjPolylines.h"
 
 #include "io/AtomicFile.h"
+#include "io/WriteCheck.h"
 #include "model/Error.h"
 
 #include <charconv>
@@ -152,6 +153,7 @@ std::string serializeObjPolylines(const Hairstyle& hs, LengthUnit units) {
 }
 
 void writeObjPolylines(const std::string& path, const Hairstyle& hs, LengthUnit units) {
+  checkWritableHairstyle(path, hs, millimetresPer(units));
   writeFileAtomically(path, serializeObjPolylines(hs, units));
 }
 

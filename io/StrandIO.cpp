@@ -4,6 +4,7 @@
 #include "io/DataFile.h"
 #include "io/HairFile.h"
 #include "io/ObjPolylines.h"
+#include "io/StrandPly.h"
 #include "io/UsdaWriter.h"
 #include "model/Error.h"
 #include "model/Log.h"
@@ -24,7 +25,7 @@ std::string extensionList(const std::vector<std::string>& v) {
 
 }  // namespace
 
-std::vector<std::string> strandReadExtensions() { return {".hair", ".data", ".obj"}; }
+std::vector<std::string> strandReadExtensions() { return {".hair", ".data", ".obj", ".ply"}; }
 std::vector<std::string> strandWriteExtensions() { return {".hair", ".data", ".obj", ".usda"}; }
 
 bool isStrandFormat(const std::string& path) {
@@ -32,12 +33,13 @@ bool isStrandFormat(const std::string& path) {
   return std::find(w.begin(), w.end(), lowercaseExtension(path)) != w.end();
 }
 
-StrandFile readStrandFile(const std::string& path) {
+StrandFile readStrandFile(const std::string& path, std::size_t plyPointsPerStrand) {
   const std::string ext = lowercaseExtension(path);
+  if (ext == ".ply") return readStrandPly(path, {plyPointsPerStrand});
   if (ext == ".hair") return readHairFile(path);
   if (ext == ".data") return readDataFile(path);
   if (ext == ".obj") return readObjPolylines(path);
-  if (ext == ".usda") throwInputError(path, ".usda strands are write-only; read .hair, .data or .obj");
+  if (ext == ".usda") throwInputError(path, ".usda strands are write-only; read .hair, .data, .obj or .ply");
   throwInputError(path, "unknown strand format \"" + ext + "\" (readable: " + extensionList(strandReadExtensions()) + ")");
 }
 
@@ -65,7 +67,7 @@ void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit un
 }
 
 Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options) {
-  StrandFile f = readStrandFile(path);
+  StrandFile f = readStrandFile(path, options.pointsPerStrand);
   const LengthUnit units = options.units ? *options.units : f.units;
   Hairstyle mm = convertUnits(f.hairstyle, units, LengthUnit::Millimetre, options.up);
   const char* why = options.units ? "as asked" : (f.unitsKnown ? "recorded in the file" : "the format's preset");
@@ -84,15 +86,19 @@ Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options) {
 
 void saveHairstyle(const std::string& path, const Hairstyle& mm) { writeStrandFile(path, mm, LengthUnit::Millimetre); }
 
-void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options) {
+void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options,
+                    const std::function<void(Hairstyle&)>& edit) {
   const std::string outExt = lowercaseExtension(out);
   if (!isStrandFormat(out))
     throwInputError(out, "unknown strand format \"" + outExt + "\" (writable: " + extensionList(strandWriteExtensions()) + ")");
   if (options.units || options.up != UpAxis::Y) {
-    saveHairstyle(out, loadHairstyle(in, options));
+    Hairstyle mm = loadHairstyle(in, options);
+    if (edit) edit(mm);
+    saveHairstyle(out, mm);
     return;
   }
-  StrandFile f = readStrandFile(in);
+  StrandFile f = readStrandFile(in, options.pointsPerStrand);
+  if (edit) edit(f.hairstyle);
   // Raw coordinates and units pass through; writeStrandFile scales only for fixed-unit .data.
   writeStrandFile(out, f.hairstyle, f.units);
 }

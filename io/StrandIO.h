@@ -1,4 +1,5 @@
-// StrandIO: strand files by extension (.hair, .data, .obj polylines read/write; .usda write only),
+// StrandIO: strand files by extension (.hair, .data, .obj polylines read/write; .usda write only;
+// .ply strands of the research peers read only, see io/StrandPly.h),
 // and the import/export conventions: hairdig works in millimetres with y up; importers take the
 // units from the options, else from what the file records, else the format preset (.data =
 // metres, others mm), and `up = Z` rotates z-up data to y-up ((x, y, z) -> (x, z, -y), a right-
@@ -11,14 +12,16 @@
 
 #include "io/StrandFile.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace hairdig {
 
-// Reads by extension (.hair .data .obj); raw coordinates as stored.
-StrandFile readStrandFile(const std::string& path);
+// Reads by extension (.hair .data .obj .ply); raw coordinates as stored. plyPointsPerStrand: the
+// fixed strand length of a .ply without strand indices or edges (0: the file must say).
+StrandFile readStrandFile(const std::string& path, std::size_t plyPointsPerStrand = 0);
 // Writes raw coordinates (in `units`) by extension (.hair .data .obj .usda), recording the units
 // where the format can; .data has fixed metres, so other units are scaled to metres (in double).
 void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit units);
@@ -26,21 +29,24 @@ void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit un
 struct ImportOptions {
   std::optional<LengthUnit> units;  // overrides what the file records and the format preset
   UpAxis up = UpAxis::Y;            // Z: the file is z-up and gets rotated to y-up
+  std::size_t pointsPerStrand = 0;  // .ply only: strands of this many points each (0: from the file)
 };
 
 // Reads and converts to hairdig millimetres, y up (thickness scales with the points).
 Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options = {});
 // Writes a millimetre y-up style in the format's native units (.data metres; others mm, recorded).
 void saveHairstyle(const std::string& path, const Hairstyle& mm);
-// Any strand format to any other (see the rule above).
-void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options);
+// Any strand format to any other (see the rule above); `edit`, when given, changes the strands
+// between reading and writing (e.g. resampling, which does not depend on units or axes).
+void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options,
+                    const std::function<void(Hairstyle&)>& edit = {});
 
 // Converts raw coordinates from `from` units / `up` axis to `to` units, y up, in double precision.
 // A no-op (bitwise) when from == to and up == Y.
 Hairstyle convertUnits(const Hairstyle& raw, LengthUnit from, LengthUnit to, UpAxis up = UpAxis::Y);
 
 bool isStrandFormat(const std::string& path);
-std::vector<std::string> strandReadExtensions();   // ".hair", ".data", ".obj"
+std::vector<std::string> strandReadExtensions();   // ".hair", ".data", ".obj", ".ply"
 std::vector<std::string> strandWriteExtensions();  // ".hair", ".data", ".obj", ".usda"
 
 }  // namespace hairdig

@@ -1,6 +1,7 @@
 #include "io/UsdaWriter.h"
 
 #include "io/AtomicFile.h"
+#include "io/WriteCheck.h"
 
 #include <charconv>
 
@@ -98,6 +99,7 @@ std::string serializeUsdaCurves(const Hairstyle& hs, LengthUnit units, float wid
 }
 
 void writeUsdaCurves(const std::string& path, const Hairstyle& hs, LengthUnit units, float width) {
+  checkWritableHairstyle(path, hs, millimetresPer(units));
   writeFileAtomically(path, serializeUsdaCurves(hs, units, width));
 }
 

@@ -35,6 +35,7 @@ const std::vector<CommandDef>& commandTable() {
     addInterpolateCommand(t);
     addEvalCommand(t);
     addConvertCommand(t);
+    addResampleCommand(t);
     addRunCommand(t);
     return t;
   }();

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "algorithms/pipeline/RunReport.h"
+#include "model/Hairstyle.h"
 #include "model/Progress.h"
 
 #include <functional>
@@ -55,6 +56,11 @@ void addVolumeCommand(std::vector<CommandDef>& table);
 void addRegrowCommand(std::vector<CommandDef>& table);
 void addPolystripsCommand(std::vector<CommandDef>& table);
 void addInterpolateCommand(std::vector<CommandDef>& table);
+void addResampleCommand(std::vector<CommandDef>& table);
+// `--points N` of resample and convert, and the edit that applies it (none for 0), recording
+// strands / points_in / points_out in the stage (ResampleCommand.cpp).
+void addResampleOption(CLI::App& sub, std::size_t& points);
+std::function<void(Hairstyle&)> resampleEdit(std::size_t points, RunReport::Stage& stage);
 // A command of a later issue: listed in --help, fails with "not yet available" (exit 2).
 void addPlannedCommand(std::vector<CommandDef>& table, const std::string& name, const std::string& summary);
 

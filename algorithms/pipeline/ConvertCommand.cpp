@@ -1,6 +1,6 @@
-// `hairdig convert IN OUT [--units --up]`: any strand format to any other. Coordinates are
-// copied bit for bit unless a unit or axis change is needed (see io/StrandIO.h), so
-// .data -> .hair -> .data is exact.
+// `hairdig convert IN OUT [--units --up --points N]`: any strand format to any other. Coordinates
+// are copied bit for bit unless a unit or axis change is needed (see io/StrandIO.h), so
+// .data -> .hair -> .data is exact; --points N resamples every strand (as `hairdig resample`).
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/ImportArgs.h"
 
@@ -18,16 +18,18 @@ void addConvertCommand(std::vector<CommandDef>& table) {
                      struct Args {
                        std::string in, out;
                        ImportArgs import;
+                       std::size_t points = 0;
                      };
                      auto a = std::make_shared<Args>();
-                     sub.add_option("IN", a->in, "input strands (.hair .data .obj)")->required()->check(CLI::ExistingFile);
+                     sub.add_option("IN", a->in, "input strands (.hair .data .obj .ply)")->required()->check(CLI::ExistingFile);
                      sub.add_option("OUT", a->out, "output strands (.hair .data .obj .usda)")->required();
                      addImportOptions(sub, a->import);
+                     addResampleOption(sub, a->points);
                      return [a](CommandContext& ctx) {
                        if (!isStrandFormat(a->out)) throw InputError(a->out + ": unknown output strand format");
                        RunReport::Stage stage(ctx.report, "convert");
                        ctx.progress.report(0, "converting " + a->in);
-                       convertStrands(a->in, a->out, resolveImport(a->import));
+                       convertStrands(a->in, a->out, resolveImport(a->import), resampleEdit(a->points, stage));
                        ctx.progress.report(1, "converted");
                      };
                    }});

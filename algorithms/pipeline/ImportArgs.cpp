@@ -12,6 +12,10 @@ void addImportOptions(CLI::App& sub, ImportArgs& args) {
                  ".data metres, others mm)")
       ->check(CLI::IsMember({"mm", "cm", "m"}));
   sub.add_option("--up", args.up, "up axis of the input strands")->check(CLI::IsMember({"y", "z"}))->capture_default_str();
+  sub.add_option("--points-per-strand", args.pointsPerStrand,
+                 "strand .ply without strand indices or edges (GaussianHaircut, HAAR: 100): every N consecutive "
+                 "vertices are one strand")
+      ->check(CLI::Range(std::size_t(2), std::size_t(1) << 20));
 }
 
 ImportOptions resolveImport(const ImportArgs& args) {
@@ -22,6 +26,7 @@ ImportOptions resolveImport(const ImportArgs& args) {
     o.units = u;
   }
   if (!parseUpAxis(args.up, o.up)) throw InputError("--up: unknown axis '" + args.up + "'");
+  o.pointsPerStrand = args.pointsPerStrand;
   return o;
 }
 

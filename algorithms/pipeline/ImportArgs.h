@@ -1,4 +1,5 @@
-// The strand-import options several commands share (--units, --up): addImportOptions declares
+// The strand-import options several commands share (--units, --up, --points-per-strand for the
+// peers' strand .ply files, see io/StrandPly.h): addImportOptions declares
 // them on a subcommand, resolveImport turns them into io's ImportOptions after parsing.
 #pragma once
 
@@ -16,6 +17,7 @@ namespace hairdig {
 struct ImportArgs {
   std::string units;   // "", "mm", "cm", "m"
   std::string up = "y";
+  std::size_t pointsPerStrand = 0;  // .ply strands of a fixed length (0: the file has strand indices or edges)
 };
 void addImportOptions(CLI::App& sub, ImportArgs& args);
 ImportOptions resolveImport(const ImportArgs& args);

@@ -1,6 +1,7 @@
 #include "algorithms/polystrip/PolystripExport.h"
 
 #include "io/AtomicFile.h"
+#include "io/WriteCheck.h"
 
 #include <nlohmann/json.hpp>
 
@@ -73,6 +74,10 @@ nlohmann::ordered_json polystripAtlasJson(const std::vector<Polystrip>& strips, 
 void writePolystripObj(const std::string& path, const std::vector<Polystrip>& strips,
                        const PolystripAtlasOptions& o) {
   const TriangleMesh m = polystripMesh(strips, o);
+  checkWritableCoordinates(path, m.vertices, 1.0, "vertex");
+  checkWritableFinite(path, m.normals.empty() ? nullptr : m.normals[0].data(), m.normals.size(), 3, "normal");
+  checkWritableFinite(path, m.texcoords.empty() ? nullptr : m.texcoords[0].data(), m.texcoords.size(), 2,
+                      "texture coordinate");
   AtomicFile f(path, false);
   auto& out = f.stream();
   out << "# hairdig polystrips (thesis 6.3), units mm, y up; UVs in a 3x3 size-category atlas\n";

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace hairdig {
 
@@ -91,6 +92,29 @@ float distanceToStrip(const Polystrip& s, const Vec3f& p) {
   return best;
 }
 
+// Of the pairs among the k strips closest to p (by vertex distance), the average that passes
+// closest to p; nothing when no pair gives a strip at a finite distance.
+std::optional<Polystrip> bestPairAverage(const std::vector<Polystrip>& strips, const Vec3f& p, const PatchOptions& o) {
+  std::vector<std::pair<float, std::size_t>> dist;
+  for (std::size_t s = 0; s < strips.size(); ++s) {
+    float d = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < strips[s].center.size(); ++i)
+      for (int j = 0; j < 3; ++j) d = std::min(d, (strips[s].vertex(i, j) - p).squaredNorm());
+    dist.emplace_back(d, s);
+  }
+  const std::size_t k = std::min<std::size_t>(std::size_t(o.k), dist.size());
+  std::partial_sort(dist.begin(), dist.begin() + std::ptrdiff_t(k), dist.end());
+  std::optional<Polystrip> best;
+  float bestD = std::numeric_limits<float>::infinity();
+  for (std::size_t a = 0; a < k; ++a)
+    for (std::size_t c = a + 1; c < k; ++c) {
+      Polystrip avg = averagePolystrips(strips[dist[a].second], strips[dist[c].second], o.samples);
+      const float d = distanceToStrip(avg, p);
+      if (d < bestD) bestD = d, best = std::move(avg);
+    }
+  return best;
+}
+
 }  // namespace
 
 std::vector<Camera> patchCameras(const PatchOptions& o) {
@@ -124,6 +148,8 @@ ScalpCoverage scalpCoverage(const std::vector<Polystrip>& strips, const HeadMode
 PatchResult patchPolystrips(std::vector<Polystrip>& strips, const HeadModel& head, const PatchOptions& o,
                             Progress& progress) {
   if (o.k < 2) throw InputError("polystrips: k must be >= 2");
+  if (!(o.maxHalfWidthMm > 0) || !(o.retryWidening >= 1) || o.maxRetries < 1)
+    throw InputError("polystrips: patch width cap must be > 0, retry widening >= 1, retries >= 1");
   PatchResult res;
   res.before = scalpCoverage(strips, head, o);
   if (strips.size() < 2) {
@@ -176,39 +202,27 @@ PatchResult patchPolystrips(std::vector<Polystrip>& strips, const HeadModel& hea
     progress.report(double(it) / o.maxIterations, "patching scalp coverage: " + std::to_string(blobs.size()) + " blobs");
     std::stable_sort(blobs.begin(), blobs.end(), [](const Blob& a, const Blob& b) { return a.area > b.area; });
     std::vector<Vec3f> chosen;
+    std::size_t addedNow = 0;
     for (const Blob& b : blobs) {
       if (int(chosen.size()) >= o.stripsPerIteration) break;
       bool near = false;
       for (const Vec3f& q : chosen) near = near || (q - b.point).norm() < 6.f;
       if (near) continue;
-      chosen.push_back(b.point);
-      // The k closest strips (by vertex distance), then the best pair's average.
-      std::vector<std::pair<float, std::size_t>> dist;
-      for (std::size_t s = 0; s < strips.size(); ++s) {
-        float d = std::numeric_limits<float>::infinity();
-        for (std::size_t i = 0; i < strips[s].center.size(); ++i)
-          for (int j = 0; j < 3; ++j) d = std::min(d, (strips[s].vertex(i, j) - b.point).squaredNorm());
-        dist.emplace_back(d, s);
-      }
-      const std::size_t k = std::min<std::size_t>(std::size_t(o.k), dist.size());
-      std::partial_sort(dist.begin(), dist.begin() + std::ptrdiff_t(k), dist.end());
-      Polystrip best;
-      float bestD = std::numeric_limits<float>::infinity();
-      for (std::size_t a = 0; a < k; ++a)
-        for (std::size_t c = a + 1; c < k; ++c) {
-          Polystrip avg = averagePolystrips(strips[dist[a].second], strips[dist[c].second], o.samples);
-          const float d = distanceToStrip(avg, b.point);
-          if (d < bestD) bestD = d, best = std::move(avg);
-        }
       int retries = 0;
       for (const Vec3f& q : patched) retries += (q - b.point).norm() < 4.f;
+      if (retries >= o.maxRetries) continue;  // given up: the patches here do not cover it
+      chosen.push_back(b.point);
+      std::optional<Polystrip> best = bestPairAverage(strips, b.point, o);
+      if (!best) continue;
       const float widen = std::pow(o.retryWidening, float(retries));
-      best.leftWidthMm *= widen;
-      best.rightWidthMm *= widen;
+      best->leftWidthMm = std::min(best->leftWidthMm * widen, o.maxHalfWidthMm);
+      best->rightWidthMm = std::min(best->rightWidthMm * widen, o.maxHalfWidthMm);
       patched.push_back(b.point);
-      strips.push_back(std::move(best));
+      strips.push_back(std::move(*best));
       ++res.added;
+      ++addedNow;
     }
+    if (addedNow == 0) break;  // every exposed point was given up
   }
   res.after = scalpCoverage(strips, head, o);
   progress.report(1.0, "patching scalp coverage");

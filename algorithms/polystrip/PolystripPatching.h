@@ -6,8 +6,11 @@
 // found, its k closest strips (k = 6) are searched, and of the pairs among them the one whose
 // average (both resampled to the same rows, linear blend) passes closest to the point is added as
 // a new strip, so patches stay inside the convex hull of the hair. This repeats until no scalp is
-// visible or maxIterations; a point that stays exposed gets a wider patch on each retry.
-// Deterministic (rasteriser and blob order are).
+// visible, no blob can be patched any more, or maxIterations. A point that stays exposed gets a
+// wider patch on each retry (retryWidening^retries), but never wider than maxHalfWidthMm per side
+// (the strips' own cap), and after maxRetries patches it is given up: some scalp pixels no patch
+// between neighbouring strips can reach (seen edge-on, or beyond the hair's edge) would otherwise
+// widen without bound, and 1.5^200 overflows to inf. Deterministic (rasteriser and blob order are).
 #pragma once
 
 #include "algorithms/polystrip/Polystrips.h"
@@ -32,6 +35,8 @@ struct PatchOptions {
   int stripsPerIteration = 48;       // blobs patched per round (largest first)
   int minBlobPixels = 1;             // smaller blobs are ignored
   float retryWidening = 1.5f;        // width factor of a patch at a point patched before
+  float maxHalfWidthMm = 15.f;       // cap of each side of a patch (mm), as PolystripOptions::maxHalfWidthMm
+  int maxRetries = 4;                // patches tried at one exposed point (within 4 mm) before it is given up
   std::size_t samples = 16;          // rows of a patch strip
 };
 

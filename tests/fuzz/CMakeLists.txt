@@ -1,4 +1,4 @@
-# libFuzzer harnesses for the binary readers (.hair, .data, .ply), built with clang++ directly
+# libFuzzer harnesses for the binary readers (.hair, .data, .ply point clouds and strands), built with clang++ directly
 # (the main build may use g++) with -fsanitize=fuzzer,address,undefined. Each CTest test runs one
 # harness for a bounded time on the committed seed corpus and fails on any crash, sanitizer
 # report, leak, uncaught non-InputError exception or an allocation above the RSS limit.
@@ -34,14 +34,14 @@ function(fuzz_object out src sanitize)
 endfunction()
 
 set(_fuzz_lib_objs)
-foreach(_src io/HairFile.cpp io/DataFile.cpp io/PointCloudPly.cpp io/StrandFile.cpp io/AtomicFile.cpp
+foreach(_src io/HairFile.cpp io/DataFile.cpp io/PointCloudPly.cpp io/PlyParser.cpp io/StrandPly.cpp io/StrandFile.cpp io/AtomicFile.cpp
              model/Hairstyle.cpp model/PointCloud.cpp model/Error.cpp)
   fuzz_object(_o ${_src} -fsanitize=fuzzer-no-link,address,undefined)
   list(APPEND _fuzz_lib_objs ${_o})
 endforeach()
 
 set(_fuzz_targets)
-foreach(_h hair:FuzzHairFile data:FuzzDataFile ply:FuzzPointCloudPly)
+foreach(_h hair:FuzzHairFile data:FuzzDataFile ply:FuzzPointCloudPly strandply:FuzzStrandPly)
   string(REPLACE ":" ";" _h ${_h})
   list(GET _h 0 _kind)
   list(GET _h 1 _src)

@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+
 using namespace hairdig;
 using namespace hairdig::test;
 
@@ -119,7 +121,8 @@ TEST(StrandIO, FormatsAndErrors) {
   EXPECT_TRUE(isStrandFormat("a/b.HAIR"));
   EXPECT_TRUE(isStrandFormat("x.usda"));
   EXPECT_FALSE(isStrandFormat("x.ply"));
-  EXPECT_EQ(strandReadExtensions().size(), 3u);
+  const std::vector<std::string> readable = strandReadExtensions();
+  EXPECT_NE(std::find(readable.begin(), readable.end(), ".ply"), readable.end());
   EXPECT_EQ(strandWriteExtensions().size(), 4u);
   EXPECT_THROW(readStrandFile("x.usda"), InputError);
   EXPECT_THROW(readStrandFile("x.abc"), InputError);
