@@ -1,8 +1,10 @@
 #include "algorithms/polystrip/PolystripPatching.h"
 
+#include "algorithms/common/MeshDistance.h"
 #include "algorithms/synth/CpuRasterizer.h"
 #include "model/Error.h"
 
+#include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -92,9 +94,42 @@ float distanceToStrip(const Polystrip& s, const Vec3f& p) {
   return best;
 }
 
-// Of the pairs among the k strips closest to p (by vertex distance), the average that passes
-// closest to p; nothing when no pair gives a strip at a finite distance.
-std::optional<Polystrip> bestPairAverage(const std::vector<Polystrip>& strips, const Vec3f& p, const PatchOptions& o) {
+// The head as the patches' lift needs it: nearest faces, and a box outside which (grown by the
+// clearance) a vertex is clear of the head without a query.
+struct HeadClearance {
+  const MeshDistance& mesh;
+  Eigen::AlignedBox3f box;
+  float clearance;
+};
+
+// Moves every row of s whose vertices come closer to the head than the clearance (or lie inside
+// it) outward along the normal of the head's face nearest to its deepest vertex, so that vertex
+// ends at the clearance. Near the smooth head the side of the nearest face tells inside from
+// outside, so no ray-parity test is needed. Only rows within `radius` of `near` when given.
+void liftAboveHead(Polystrip& s, const HeadClearance& head, const Vec3f* near = nullptr, float radius = 0.f) {
+  for (std::size_t i = 0; i < s.center.size(); ++i) {
+    if (near && (s.center[i] - *near).norm() > radius) continue;
+    for (int pass = 0; pass < 2; ++pass) {
+      float deepest = std::numeric_limits<float>::infinity();
+      Vec3f normal = Vec3f::Zero();
+      for (int j = 0; j < 3; ++j) {
+        const Vec3f v = s.vertex(i, j);
+        if (head.box.exteriorDistance(v) > head.clearance) continue;
+        Vec3f n;
+        const Vec3f c = head.mesh.closestPoint(v, &n);
+        const float d = (v - c).dot(n) < 0 ? -(v - c).norm() : (v - c).norm();
+        if (d < deepest) deepest = d, normal = n;
+      }
+      if (!(deepest < head.clearance)) break;
+      s.center[i] += (head.clearance - deepest) * normal;
+    }
+  }
+}
+
+// Of the pairs among the k strips closest to p (by vertex distance), the average (lifted above
+// the head) that passes closest to p; nothing when no pair gives a strip at a finite distance.
+std::optional<Polystrip> bestPairAverage(const std::vector<Polystrip>& strips, const Vec3f& p, const HeadClearance& head,
+                                         const PatchOptions& o) {
   std::vector<std::pair<float, std::size_t>> dist;
   for (std::size_t s = 0; s < strips.size(); ++s) {
     float d = std::numeric_limits<float>::infinity();
@@ -109,6 +144,7 @@ std::optional<Polystrip> bestPairAverage(const std::vector<Polystrip>& strips, c
   for (std::size_t a = 0; a < k; ++a)
     for (std::size_t c = a + 1; c < k; ++c) {
       Polystrip avg = averagePolystrips(strips[dist[a].second], strips[dist[c].second], o.samples);
+      liftAboveHead(avg, head, &p, 2.f * o.maxHalfWidthMm);  // the rows that decide the distance to p
       const float d = distanceToStrip(avg, p);
       if (d < bestD) bestD = d, best = std::move(avg);
     }
@@ -148,8 +184,8 @@ ScalpCoverage scalpCoverage(const std::vector<Polystrip>& strips, const HeadMode
 PatchResult patchPolystrips(std::vector<Polystrip>& strips, const HeadModel& head, const PatchOptions& o,
                             Progress& progress) {
   if (o.k < 2) throw InputError("polystrips: k must be >= 2");
-  if (!(o.maxHalfWidthMm > 0) || !(o.retryWidening >= 1) || o.maxRetries < 1)
-    throw InputError("polystrips: patch width cap must be > 0, retry widening >= 1, retries >= 1");
+  if (!(o.maxHalfWidthMm > 0) || !(o.retryWidening >= 1) || o.maxRetries < 1 || !(o.clearanceMm >= 0))
+    throw InputError("polystrips: patch width cap must be > 0, retry widening >= 1, retries >= 1, clearance >= 0");
   PatchResult res;
   res.before = scalpCoverage(strips, head, o);
   if (strips.size() < 2) {
@@ -157,6 +193,10 @@ PatchResult patchPolystrips(std::vector<Polystrip>& strips, const HeadModel& hea
     return res;
   }
   const HeadScene hs = headScene(head);
+  const MeshDistance headDistance(hs.mesh);
+  Eigen::AlignedBox3f headBox;
+  for (const Vec3f& v : hs.mesh.vertices) headBox.extend(v);
+  const HeadClearance clearance{headDistance, headBox, o.clearanceMm};
   const std::vector<Camera> cams = patchCameras(o);
   CpuRasterizer raster;
   std::vector<RasterBuffer> headBufs;
@@ -212,11 +252,12 @@ PatchResult patchPolystrips(std::vector<Polystrip>& strips, const HeadModel& hea
       for (const Vec3f& q : patched) retries += (q - b.point).norm() < 4.f;
       if (retries >= o.maxRetries) continue;  // given up: the patches here do not cover it
       chosen.push_back(b.point);
-      std::optional<Polystrip> best = bestPairAverage(strips, b.point, o);
+      std::optional<Polystrip> best = bestPairAverage(strips, b.point, clearance, o);
       if (!best) continue;
       const float widen = std::pow(o.retryWidening, float(retries));
       best->leftWidthMm = std::min(best->leftWidthMm * widen, o.maxHalfWidthMm);
       best->rightWidthMm = std::min(best->rightWidthMm * widen, o.maxHalfWidthMm);
+      liftAboveHead(*best, clearance);  // all rows; wider rows sag into the curved scalp
       patched.push_back(b.point);
       strips.push_back(std::move(*best));
       ++res.added;

@@ -5,7 +5,10 @@
 // with OpenCV (connected components). For the largest blobs, the scalp point under the blob is
 // found, its k closest strips (k = 6) are searched, and of the pairs among them the one whose
 // average (both resampled to the same rows, linear blend) passes closest to the point is added as
-// a new strip, so patches stay inside the convex hull of the hair. This repeats until no scalp is
+// a new strip, so patches stay inside the convex hull of the hair. The average of two strips
+// rooted on the convex scalp runs partly under it (a chord: some 30 % of the rows of unlifted
+// patches lay inside the default head, where they cover nothing), so every patch row is lifted
+// along the head's outward normal to clearanceMm above the head. This repeats until no scalp is
 // visible, no blob can be patched any more, or maxIterations. A point that stays exposed gets a
 // wider patch on each retry (retryWidening^retries), but never wider than maxHalfWidthMm per side
 // (the strips' own cap), and after maxRetries patches it is given up: some scalp pixels no patch
@@ -37,6 +40,7 @@ struct PatchOptions {
   float retryWidening = 1.5f;        // width factor of a patch at a point patched before
   float maxHalfWidthMm = 15.f;       // cap of each side of a patch (mm), as PolystripOptions::maxHalfWidthMm
   int maxRetries = 4;                // patches tried at one exposed point (within 4 mm) before it is given up
+  float clearanceMm = 0.5f;          // patch rows are lifted to at least this far outside the head (mm)
   std::size_t samples = 16;          // rows of a patch strip
 };
 

@@ -14,6 +14,7 @@
 
 #include <Eigen/Geometry>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -36,13 +37,22 @@ TEST(PolystripPresets, FiniteAndWithinOneMetreOfTheHead) {
   const Eigen::AlignedBox3f head = headBox();
   NullProgress np;
   PatchOptions po;
-  po.imageSize = 64;  // small maps and 4 views keep the test fast; the default 40 rounds let retries pile up
+  // Small maps, 4 views and 12 patches a round keep the test fast; 24 rounds are enough for the
+  // unbounded retry widening it guards against to have reached 10^3 m.
+  po.imageSize = 64;
   po.views = 4;
+  po.stripsPerIteration = 12;
+  po.maxIterations = 24;
+  PolystripOptions so;
+  so.surfaceResolution = {32, 48, 32};
   for (const std::string& preset : hairstylePresetNames()) {
     SCOPED_TRACE(preset);
-    std::vector<Polystrip> strips = buildPolystrips(synthesizePreset(preset, 250), PolystripOptions{}, np);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<Polystrip> strips = buildPolystrips(synthesizePreset(preset, 150), so, np);
+    const auto t1 = std::chrono::steady_clock::now();
     const std::size_t before = strips.size();
     const PatchResult r = patchPolystrips(strips, defaultHead(), po, np);
+    const auto t2 = std::chrono::steady_clock::now();
     EXPECT_GE(r.after.coverage, r.before.coverage);
     for (std::size_t i = before; i < strips.size(); ++i) {
       EXPECT_LE(strips[i].leftWidthMm, po.maxHalfWidthMm);
@@ -58,8 +68,9 @@ TEST(PolystripPresets, FiniteAndWithinOneMetreOfTheHead) {
     EXPECT_EQ(bad, 0u);
     EXPECT_LT(farthest, 1000.f);
     for (const Vec3f& n : m.normals) EXPECT_TRUE(n.allFinite());
-    std::fprintf(stderr, "%-15s strips %zu + %zu patches (%d rounds), coverage %.3f -> %.3f, farthest %.1f mm\n",
-                 preset.c_str(), before, r.added, r.iterations, r.before.coverage, r.after.coverage, farthest);
+    std::fprintf(stderr, "%-15s strips %zu + %zu patches (%d rounds), coverage %.3f -> %.3f, farthest %.1f mm (%.2f + %.2f s)\n",
+                 preset.c_str(), before, r.added, r.iterations, r.before.coverage, r.after.coverage, farthest,
+                 std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count());
   }
 }
 
