@@ -404,7 +404,8 @@ void MainWindow::createActions() {
   newDoc->setToolTip("Start an empty document");
   file->addAction("New from &example…", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N), this, &MainWindow::onNewFromExample)
       ->setToolTip("Synthesise a hairstyle on the default head and scan it (chapter 3 input)");
-  file->addAction(st->standardIcon(QStyle::SP_DialogOpenButton), "&Open project…", QKeySequence::Open, this, &MainWindow::onOpen);
+  file->addAction(st->standardIcon(QStyle::SP_DialogOpenButton), "&Open…", QKeySequence::Open, this, &MainWindow::onOpen)
+      ->setToolTip("A project, or any readable file: strands, scans, meshes, photos, volumes, strokes / cameras");
   recentMenu_ = file->addMenu("Open &recent");
   rebuildRecentMenu();
   file->addSeparator();
@@ -793,7 +794,7 @@ bool MainWindow::importFiles(const QStringList& paths) {
           progress.checkCancelled();
           results->push_back(importFile(files[i]));
           if (results->back().kind == ImportKind::Project)
-            throw std::runtime_error(files[i] + ": a project; open it with File > Open project");
+            throw std::runtime_error(files[i] + ": a project; open it on its own with File > Open");
         }
       },
       [this, results, paths] {
@@ -1045,9 +1046,10 @@ void MainWindow::addDemoHairstyle(std::shared_ptr<const Hairstyle> style) {
 // Dialog handlers and window events
 
 void MainWindow::onOpen() {
-  if (!maybeDiscard()) return;
-  const QString path = QFileDialog::getOpenFileName(this, "Open project", QString(), "hairdig projects (*.hairdig)");
-  if (!path.isEmpty()) openProject(path);
+  // Every readable format: a single project opens (importFiles asks before discarding changes),
+  // anything else is imported into the document.
+  const QStringList paths = QFileDialog::getOpenFileNames(this, "Open", QString(), QString::fromStdString(importFilter()));
+  if (!paths.isEmpty()) importFiles(paths);
 }
 
 void MainWindow::onSave() {

@@ -138,6 +138,12 @@ int runArguments(std::vector<std::string> args, CommandContext* parent) {
 
 }  // namespace
 
+bool isCommandName(const std::string& name) {
+  for (const auto& def : commandTable())
+    if (def.name == name) return true;
+  return false;
+}
+
 int runCommandStep(const std::vector<std::string>& args, CommandContext& parent) {
   return runArguments(args, &parent);
 }

@@ -3,8 +3,12 @@
 // 1 internal failure. Never constructs a QApplication.
 #pragma once
 
+#include <string>
+
 namespace hairdig {
 
 int runCli(int argc, char** argv);
+// True when name is a subcommand of the command table ("convert", "synth", ...).
+bool isCommandName(const std::string& name);
 
 }  // namespace hairdig

@@ -405,6 +405,22 @@ void WorkflowTest::importExportAndDrop() {
   w.undoAdapter()->qtStack()->undo();
   QCOMPARE(doc.layers().size(), layersBefore);
 
+  // A peer's strand .ply (per-vertex strand index) imports as strands, not as a point cloud.
+  QFile peer(dir + "/peer.ply");
+  QVERIFY(peer.open(QIODevice::WriteOnly));
+  peer.write("ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+             "property int strand_id\nend_header\n0 0 0 4\n9 0 0 1\n0 -50 0 4\n9 -40 0 1\n0 -90 0 4\n");
+  peer.close();
+  QVERIFY(w.importFiles({dir + "/peer.ply"}));
+  QVERIFY(waitForJob(w));
+  QCOMPARE(doc.layers().size(), layersBefore + 1);
+  const auto peerStrands = doc.layers().back().get<Hairstyle>();
+  QVERIFY(peerStrands);
+  QCOMPARE(peerStrands->strandCount(), std::size_t(2));
+  QCOMPARE(peerStrands->strandSize(1), std::size_t(3));
+  w.undoAdapter()->qtStack()->undo();
+  QCOMPARE(doc.layers().size(), layersBefore);
+
   // A bad file: the job fails with the reader's message; nothing is added.
   QFile bad(dir + "/broken.hair");
   QVERIFY(bad.open(QIODevice::WriteOnly));
