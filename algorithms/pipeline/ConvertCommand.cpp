@@ -14,7 +14,7 @@
 namespace hairdig {
 
 void addConvertCommand(std::vector<CommandDef>& table) {
-  table.push_back({"convert", "convert strands between .hair .data .obj .usda", [](CLI::App& sub) -> CommandRunner {
+  table.push_back({"convert", "convert strands between .hair .data .obj .usda (and read peers' strand .ply)", [](CLI::App& sub) -> CommandRunner {
                      struct Args {
                        std::string in, out;
                        ImportArgs import;

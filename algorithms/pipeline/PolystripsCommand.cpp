@@ -32,7 +32,7 @@ void addPolystripsCommand(std::vector<CommandDef>& table) {
                        ImportArgs import;
                      };
                      auto a = std::make_shared<Args>();
-                     sub.add_option("--in", a->in, "strands (.hair .data .obj)")->required()->check(CLI::ExistingFile);
+                     sub.add_option("--in", a->in, "strands (.hair .data .obj .ply)")->required()->check(CLI::ExistingFile);
                      sub.add_option("--out", a->out, "polystrip mesh (.obj with UVs)")->required();
                      sub.add_option("--atlas", a->atlas, "per-strip size categories (.json); default: --out with .json");
                      sub.add_option("--views", a->patch.views, "alpha-map views for scalp coverage")
