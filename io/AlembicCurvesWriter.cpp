@@ -6,6 +6,7 @@
 #include "io/AtomicFile.h"
 #include "io/ByteCursor.h"
 #include "io/Ogawa.h"
+#include "io/WriteCheck.h"
 #include "model/Error.h"
 
 #include <cmath>
@@ -254,6 +255,7 @@ std::string serializeAlembicCurves(const Hairstyle& hs, LengthUnit units, const 
 }
 
 void writeAlembicCurves(const std::string& path, const Hairstyle& hs, LengthUnit units, const GroomAttributes& groom) {
+  checkWritableHairstyle(path, hs, millimetresPer(units));
   writeFileAtomically(path, serializeAlembicCurves(hs, units, path, groom));
 }
 

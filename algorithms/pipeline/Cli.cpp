@@ -35,6 +35,7 @@ const std::vector<CommandDef>& commandTable() {
     addInterpolateCommand(t);
     addEvalCommand(t);
     addConvertCommand(t);
+    addResampleCommand(t);
     addRunCommand(t);
     return t;
   }();
@@ -136,6 +137,12 @@ int runArguments(std::vector<std::string> args, CommandContext* parent) {
 }
 
 }  // namespace
+
+bool isCommandName(const std::string& name) {
+  for (const auto& def : commandTable())
+    if (def.name == name) return true;
+  return false;
+}
 
 int runCommandStep(const std::vector<std::string>& args, CommandContext& parent) {
   return runArguments(args, &parent);
