@@ -48,7 +48,7 @@ struct SingleViewArgs {
   std::size_t strands = 10000;
   std::uint64_t seed = 1;
   int traceStrokes = 0;
-  bool noCut = false, noVolumeFit = false, noDepthFit = false, noDeform = false, noShapes = false, noFrontAlign = false;
+  bool noCut = false, noVolumeFit = false, noDepthFit = false, noDeform = false, noShapes = false, noFrontAlign = false, noTipExtension = false;
   bool visibleRetrieval = false;
   ImportArgs import;
   TuneArgs tune;
@@ -117,6 +117,7 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
   opt.deform = !a.noDeform;
   opt.refineShapes = !a.noShapes;
   opt.alignFront = !a.noFrontAlign;
+  opt.extendTips = !a.noTipExtension;
   opt.retrieval.visibleStrandsOnly = a.visibleRetrieval;
   applyTunes(a.tune, registerSingleViewOptions, opt);
   if (!in.camera) {
@@ -167,6 +168,8 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     }
     if (name == "cutting") s.set("cut", r.cutStats.strandsCut).set("removed", r.cutStats.strandsRemoved);
     if (name == "deformation") s.set("deformed", r.deformedStrands);
+    if (name == "tip extension")
+      s.set("strands_extended", r.tipExtension.strandsExtended).set("mean_extension_mm", r.tipExtension.meanExtensionMm);
     if (name == "front alignment") s.set("aligned", r.frontAlignedStrands);
     if (name == "strand shapes") s.set("clusters", r.shapeStats.clusters).set("helix_rms_px", r.shapeStats.meanHelixRmsPx);
     if (name == "hair mask") s.set("source", r.maskSource);
@@ -291,6 +294,8 @@ void addSingleViewCommand(std::vector<CommandDef>& table) {
                                   "skip bringing hair hidden behind the body forward where the mask shows it");
                      sub.add_flag("--no-deform", a->noDeform, "skip the 2-D orientation deformation (Eq. 5.6)");
                      sub.add_flag("--no-shapes", a->noShapes, "skip helix fitting, ICP and skinning");
+                     sub.add_flag("--no-tip-extension", a->noTipExtension,
+                                  "keep strands that end inside the hair mask as cut (no growing on to its outline)");
                      sub.add_flag("--no-front-align", a->noFrontAlign,
                                   "skip aligning the strands in view once more to the photo's orientation map");
                      sub.add_flag("--visible-retrieval", a->visibleRetrieval,

@@ -201,6 +201,16 @@ void registerSingleViewOptions(OptionRegistry& r, SingleViewOptions& o) {
   registerDepthFit(r, o.depth);
   r.add("cut", o.cut, "5.3.3 cutting to the mask (--no-cut)");
   registerCutting(r, o.cutting);
+  r.add("extendTips", o.extendTips, "grow strands whose tips end inside the mask on to its outline (--no-tip-extension)");
+  {
+    Section s(r, "tipExtension");
+    TipExtensionOptions& t = o.tipExtension;
+    r.add("stepMm", t.stepMm, R::positive(), "length of one added segment (mm)");
+    r.add("maxExtensionMm", t.maxExtensionMm, R::nonNegative(), "most a strand grows (mm)");
+    r.add("marginPx", t.marginPx, R::nonNegative(), "tips closer than this to the mask's outline stay (px)");
+    r.add("minConfidence", t.minConfidence, R::fraction(), "orientation confidence below which a strand keeps its direction");
+    r.add("maxTurnDeg", t.maxTurnDeg, R::between(0, 90), "sharpest turn per step towards the photo's orientation (deg)");
+  }
   r.add("deform", o.deform, "5.4.1 orientation deformation, Eq. 5.6 (--no-deform)");
   r.add("deformHiddenRoots", o.deformHiddenRoots, "also deform strands whose root is hidden");
   {

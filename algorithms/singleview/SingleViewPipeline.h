@@ -27,6 +27,7 @@
 #include "algorithms/singleview/StrandShapeRefinement.h"
 #include "algorithms/singleview/StrokeCheck.h"
 #include "algorithms/singleview/StrokeRetrieval.h"
+#include "algorithms/singleview/TipExtension.h"
 #include "model/Camera.h"
 #include "model/Hairstyle.h"
 #include "model/HeadModel.h"
@@ -78,6 +79,10 @@ struct SingleViewOptions {
   DepthSilhouetteFitOptions depth;
   bool cut = true;                              // 5.3.3 cutting to the mask
   StrandCutterOptions cutting;
+  // Beyond the thesis: after the cut, strands whose tips end well inside the mask grow on along the
+  // photo's orientation map to its outline (TipExtension; the cut only shortens).
+  bool extendTips = true;
+  TipExtensionOptions tipExtension;
   bool deform = true;                           // 5.4.1 Eq. 5.6
   bool deformHiddenRoots = false;               // also deform strands whose root is hidden (default: visible roots only)
   StrandDeformationOptions deformation;
@@ -141,6 +146,7 @@ struct SingleViewResult {
   DepthSilhouetteFitStats depthFitFinal;        // the depth fit of the final strands (depthFitFinal)
   Hairstyle cut;                                // after cutting
   CutStats cutStats;
+  TipExtensionStats tipExtension;               // the tip extension after the cut (extendTips)
   std::size_t deformedStrands = 0;
   std::size_t frontAlignedStrands = 0;          // strands of the front alignment (alignFront)
   Hairstyle deformed;                           // after Eq. 5.6, before the shape stage (= cut when off)

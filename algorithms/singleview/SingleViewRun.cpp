@@ -20,7 +20,7 @@ namespace {
 
 constexpr std::array<const char*, kSingleViewStageCount> kStageNames = {
     "camera",     "retrieval",   "combination",   "growth",          "hair mask",       "volume fit", "orientation map",
-    "depth fit",  "cutting",     "deformation",   "strand shapes",   "final depth fit", "front alignment", "re-cut", "result check"};
+    "depth fit",  "cutting",     "tip extension", "deformation",   "strand shapes",   "final depth fit", "front alignment", "re-cut", "result check"};
 
 int index(SingleViewStageId s) { return static_cast<int>(s); }
 
@@ -140,6 +140,7 @@ bool SingleViewRun::enabled(SingleViewStageId stage) const {
   switch (stage) {
     case SingleViewStageId::VolumeFit: return o.volumeFit;
     case SingleViewStageId::DepthFit: return o.depthFit;
+    case SingleViewStageId::TipExtension: return o.extendTips && o.cut;
     case SingleViewStageId::Deformation: return o.deform;
     case SingleViewStageId::Shapes: return o.refineShapes;
     case SingleViewStageId::FinalDepthFit: return o.depthFit && o.depthFitFinal;
@@ -189,6 +190,7 @@ void SingleViewRun::runStage(SingleViewStageId stage, Progress& progress) {
     case S::OrientationMap: orientationMap(progress); break;
     case S::DepthFit: depthFit(progress); break;
     case S::Cutting: cutting(progress); break;
+    case S::TipExtension: tipExtension(progress); break;
     case S::Deformation: deformation(progress); break;
     case S::Shapes: shapes(progress); break;
     case S::FinalDepthFit: finalDepthFit(progress); break;
@@ -318,6 +320,12 @@ void SingleViewRun::cutting(Progress& progress) {
   }
   result_.strands = result_.cut;
   context_->visible = visibleRoots(result_.strands, result_.camera, &context_->headDepth);
+}
+
+void SingleViewRun::tipExtension(Progress& progress) {
+  progress.report(0.46, "extending tips to the mask");
+  result_.strands = extendTipsToMask(result_.strands, result_.hairMask, result_.orientation, result_.camera,
+                                     *context_->head, &context_->headDepth, options_.tipExtension, &result_.tipExtension);
 }
 
 void SingleViewRun::deformation(Progress& progress) {

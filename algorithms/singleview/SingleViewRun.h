@@ -5,7 +5,8 @@
 //
 // The stages, in order (SingleViewStageId):
 //   camera -> retrieval (Eq. 5.1-5.2) -> combination (Eq. 5.3-5.5) -> growth (H_c) -> hair mask ->
-//   volume fit -> orientation map (5.4.1) -> depth fit -> cutting (5.3.3) -> deformation (Eq. 5.6)
+//   volume fit -> orientation map (5.4.1) -> depth fit -> cutting (5.3.3) -> tip extension ->
+//   deformation (Eq. 5.6)
 //   -> strand shapes (5.4.2-5.4.3) -> final depth fit -> front alignment -> re-cut -> result check
 //   (the strokes against the final strands, StrokeCheck, and the visible silhouette against the
 //   hair mask, VisibleSilhouette; growth checks the strokes against H_c too).
@@ -32,6 +33,7 @@ enum class SingleViewStageId : int {
   OrientationMap,
   DepthFit,
   Cutting,
+  TipExtension,
   Deformation,
   Shapes,
   FinalDepthFit,
@@ -39,7 +41,7 @@ enum class SingleViewStageId : int {
   Recut,
   ResultCheck,
 };
-inline constexpr int kSingleViewStageCount = 15;
+inline constexpr int kSingleViewStageCount = 16;
 
 // The stage's name as the report and the log show it ("camera", "retrieval", ..., "re-cut").
 const char* singleViewStageName(SingleViewStageId stage);
@@ -81,6 +83,7 @@ class SingleViewRun {
   void orientationMap(Progress& progress);
   void depthFit(Progress& progress);
   void cutting(Progress& progress);
+  void tipExtension(Progress& progress);
   void deformation(Progress& progress);
   void shapes(Progress& progress);
   void finalDepthFit(Progress& progress);
