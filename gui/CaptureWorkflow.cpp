@@ -147,6 +147,7 @@ CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progre
 
   CaptureWorkflowResult out;
   out.headTransform = r.head.transform;
+  out.headFit = r.headFit;
   std::vector<std::size_t> hair;
   for (std::size_t i = 0; i < r.isHair.size(); ++i)
     if (r.isHair[i]) hair.push_back(i);
@@ -204,8 +205,9 @@ CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progre
 bool headFitAvailable() { return true; }
 QString headFitUnavailableReason() { return {}; }
 
-SimilarityTransform fitHeadWorkflow(const PointCloud& cloud, const HeadModel& head, Progress& progress) {
-  return fitHeadToCloud(cloud, head, HeadFitOptions{}, progress).transform;
+HeadFitWorkflowResult fitHeadWorkflow(const PointCloud& cloud, const HeadModel& head, Progress& progress) {
+  const HeadFitResult r = fitHeadToCloud(cloud, head, HeadFitOptions{}, progress);
+  return {r.transform, r.quality};
 }
 
 }  // namespace hairdig

@@ -4,6 +4,7 @@
 // only reads its inputs (shared, immutable) and builds new data.
 #pragma once
 
+#include "algorithms/capture/HeadFitter.h"
 #include "gui/CapturePanel.h"
 #include "model/Document.h"
 #include "model/HeadModel.h"
@@ -28,6 +29,7 @@ struct CaptureWorkflowInputs {
 struct CaptureWorkflowResult {
   std::vector<Layer> layers;               // hair points, cover strands, clusters, ribbons, wisps, strands
   std::optional<SimilarityTransform> headTransform;   // the fitted head placement
+  std::optional<HeadFitQuality> headFit;              // its quality (the Head panel shows it)
   std::vector<ExampleVotes> votes;
   QString summary;       // one line (status bar): "12,756 cover strands, ..., 30,000 strands"
   QString panelSummary;  // the Capture panel's form: one row per stage (rich text)
@@ -41,7 +43,10 @@ QString captureUnavailableReason();
 QString headFitUnavailableReason();
 
 CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progress& progress);
-// The head's new placement fitted to the cloud.
-SimilarityTransform fitHeadWorkflow(const PointCloud& cloud, const HeadModel& head, Progress& progress);
+struct HeadFitWorkflowResult {
+  SimilarityTransform transform;   // the head's new placement fitted to the cloud
+  HeadFitQuality quality;          // how well it explains the cloud (HeadFitter's thresholds)
+};
+HeadFitWorkflowResult fitHeadWorkflow(const PointCloud& cloud, const HeadModel& head, Progress& progress);
 
 }  // namespace hairdig

@@ -65,6 +65,12 @@ HeadPanel::HeadPanel(Document& doc, Push push, QWidget* parent) : QWidget(parent
   buttons->addWidget(fit_, 1);
   buttons->addWidget(toggle_);
   layout->addLayout(buttons);
+  quality_ = new QLabel(this);
+  quality_->setObjectName("headFitQuality");
+  quality_->setWordWrap(true);
+  quality_->setTextFormat(Qt::RichText);
+  quality_->hide();
+  layout->addWidget(quality_);
   connect(toggle_, &QToolButton::toggled, this, [this](bool on) {
     setPlacementExpanded(on);
     emit placementToggled(on);
@@ -141,6 +147,7 @@ void HeadPanel::refresh() {
   for (auto* s : spins_) s->setEnabled(head != nullptr);
   reset_->setEnabled(head != nullptr);
   updateInfo();
+  updateQuality();
   if (!head) return;
   const SimilarityTransform& t = head->transform;
   const Eigen::Vector3f ypr = yawPitchRollFromRotation(t.rotation);
@@ -187,6 +194,44 @@ void HeadPanel::updateInfo() {
   if (!l) info_->setText("No head layer. File > New from example adds the default head.");
   else if (!placementExpanded()) info_->setText(placementSummary());
   else info_->setText(QString("Placing <b>%1</b>. Nudges are undoable (Ctrl+Z).").arg(QString::fromStdString(l->name).toHtmlEscaped()));
+}
+
+void HeadPanel::showFitQuality(const HeadFitQuality& quality, const SimilarityTransform& fitted) {
+  fitQuality_ = quality;
+  fitTransform_ = fitted;
+  updateQuality();
+  if (!quality.ok() && !placementExpanded()) {
+    setPlacementExpanded(true);
+    emit placementToggled(true);
+  }
+}
+
+void HeadPanel::updateQuality() {
+  const Layer* l = doc_.firstOfKind(LayerKind::Head);
+  auto head = l ? l->get<HeadModel>() : nullptr;
+  if (!fitQuality_ || !head) {
+    quality_->hide();
+    return;
+  }
+  const HeadFitQuality& q = *fitQuality_;
+  QString text = QString("Fit: %1 % of %2 face/neck points within 3 mm, RMS %3 mm, scale %4 (%5–%6), hair inside %7 %.")
+                     .arg(100.0 * q.inlierShare, 0, 'f', 0).arg(q.facePoints).arg(double(q.rmsMm), 0, 'f', 2)
+                     .arg(double(q.scale), 0, 'f', 3).arg(double(q.minScale), 0, 'f', 2).arg(double(q.maxScale), 0, 'f', 2)
+                     .arg(100.0 * q.insideShare, 0, 'f', 1);
+  if (!q.ok()) {
+    QStringList problems;
+    for (const auto& p : q.problems) problems << QString::fromStdString(p).toHtmlEscaped();
+    text = QString("<span style='color:#e0a040'><b>The fit looks wrong</b>: %1.</span> Place the head by hand with the "
+                   "Placement spin boxes below, or capture with the scanned person's head (hairdig capture --head).<br>%2")
+               .arg(problems.join("; "), text);
+  }
+  const SimilarityTransform& t = head->transform;
+  const bool moved = (t.translation - fitTransform_.translation).norm() > 1e-3f || std::abs(t.scale - fitTransform_.scale) > 1e-5f ||
+                     t.rotation.angularDistance(fitTransform_.rotation) > 1e-5f;
+  if (moved) text += " <i>(placed by hand since the fit)</i>";
+  quality_->setText(text);
+  quality_->setToolTip(QString::fromStdString(q.summary()));
+  quality_->show();
 }
 
 void HeadPanel::pushTransform() {

@@ -6,8 +6,11 @@
 // step. The panel observes the document and shows the current head's transform. The spin boxes
 // fold away behind a "Placement" toggle (workspaces that do not place the head show the panel
 // folded: a one-line summary of the placement and the Fit button, whole rows only).
+// After a fit the panel shows its quality (HeadFitter's measures); a doubtful fit is shown as a
+// warning with its problems and the placement spin boxes are opened for placing the head by hand.
 #pragma once
 
+#include "algorithms/capture/HeadFitter.h"
 #include "model/Command.h"
 #include "model/Document.h"
 #include "model/HeadModel.h"
@@ -17,6 +20,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <optional>
 
 class QDoubleSpinBox;
 class QLabel;
@@ -43,6 +47,12 @@ class HeadPanel : public QWidget {
   QDoubleSpinBox* spinBox(int i) const { return spins_[std::size_t(i)]; }
   QToolButton* placementToggle() const { return toggle_; }
   QLabel* infoLabel() const { return info_; }
+  QLabel* fitQualityLabel() const { return quality_; }
+
+  // Shows the quality of the fit that placed the head at `fitted`; when it is doubtful, a warning
+  // offering manual placement (and the placement spin boxes open). Moving the head afterwards
+  // marks the shown quality as that of the fit, not of the current placement.
+  void showFitQuality(const HeadFitQuality& quality, const SimilarityTransform& fitted);
 
   // Shows (true) or folds away (false) the placement spin boxes; no signal.
   void setPlacementExpanded(bool expanded);
@@ -58,6 +68,7 @@ class HeadPanel : public QWidget {
  private:
   void refresh();
   void updateInfo();
+  void updateQuality();
   void pushTransform();
 
   Document& doc_;
@@ -66,6 +77,9 @@ class HeadPanel : public QWidget {
   QPushButton* fit_ = nullptr;
   QPushButton* reset_ = nullptr;
   QLabel* info_ = nullptr;
+  QLabel* quality_ = nullptr;
+  std::optional<HeadFitQuality> fitQuality_;
+  SimilarityTransform fitTransform_;
   QToolButton* toggle_ = nullptr;
   QWidget* placement_ = nullptr;   // the spin boxes and Reset
   std::array<QDoubleSpinBox*, 7> spins_{};

@@ -882,13 +882,17 @@ bool MainWindow::fitHead() {
   auto cloud = cloudLayer->get<PointCloud>();
   auto head = headLayer->get<HeadModel>();
   const LayerId id = headLayer->id;
-  auto fitted = std::make_shared<SimilarityTransform>();
+  auto fitted = std::make_shared<HeadFitWorkflowResult>();
   return jobs_->start(
       "fitting head", [cloud, head, fitted](Progress& p) { *fitted = fitHeadWorkflow(*cloud, *head, p); },
       [this, id, fitted] {
         if (!doc_->find(id)) return;
-        undo_->push(std::make_unique<SetHeadTransformCommand>(id, *fitted, "Fit head to scan"));
-        setMessage(QString("head fitted: scale %1, translation %2 mm").arg(fitted->scale, 0, 'f', 3).arg(vecText(fitted->translation, 1)));
+        const SimilarityTransform& t = fitted->transform;
+        undo_->push(std::make_unique<SetHeadTransformCommand>(id, t, "Fit head to scan"));
+        headPanel_->showFitQuality(fitted->quality, t);
+        setMessage(QString("head fitted%1: scale %2, translation %3 mm")
+                       .arg(fitted->quality.ok() ? "" : " (doubtful: see the Head panel)")
+                       .arg(t.scale, 0, 'f', 3).arg(vecText(t.translation, 1)));
       });
 }
 
@@ -928,6 +932,7 @@ bool MainWindow::runCapture() {
         macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
         undo_->push(std::move(macro));
         capturePanel_->setInspection(result->votes, result->panelSummary);
+        if (result->headFit && result->headTransform) headPanel_->showFitQuality(*result->headFit, *result->headTransform);
         setMessage("capture done: " + result->summary);
       });
 }

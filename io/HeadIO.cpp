@@ -12,7 +12,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
+#include <unordered_set>
 
 namespace hairdig {
 
@@ -85,12 +88,123 @@ std::vector<float> maskFromTexture(const std::string& path, const std::string& m
   return w;
 }
 
+// Points spread over the faces whose centroid lies above minY, about `spacing` apart (a
+// barycentric grid per face; deterministic).
+std::vector<Eigen::Vector3f> surfacePoints(const TriangleMesh& mesh, float minY, float spacing) {
+  std::vector<Eigen::Vector3f> out;
+  for (const auto& f : mesh.faces) {
+    const Eigen::Vector3f a = mesh.vertices[f[0]], b = mesh.vertices[f[1]], c = mesh.vertices[f[2]];
+    if ((a.y() + b.y() + c.y()) / 3.f < minY) continue;
+    const float longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int k = std::clamp(static_cast<int>(std::ceil(longest / spacing)), 1, 64);
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; i + j < k; ++j) {
+        const float u = (float(i) + 1.f / 3.f) / float(k), v = (float(j) + 1.f / 3.f) / float(k);
+        out.push_back(a + u * (b - a) + v * (c - a));
+      }
+  }
+  return out;
+}
+
+struct VoxelKey {
+  std::int64_t operator()(const Eigen::Vector3f& p, float voxel) const {
+    const auto q = [voxel](float x) { return static_cast<std::int64_t>(std::floor(x / voxel)) + (1 << 20); };
+    return (q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z());
+  }
+};
+
+// Share of the points whose mirror image across the plane {p[axis] = centre} lands in (or next
+// to) an occupied voxel.
+float mirrorShare(const std::vector<Eigen::Vector3f>& pts, int axis, float centre, float voxel) {
+  const VoxelKey key;
+  std::unordered_set<std::int64_t> occupied;
+  for (const auto& p : pts) occupied.insert(key(p, voxel));
+  std::size_t hits = 0;
+  for (const auto& p : pts) {
+    Eigen::Vector3f m = p;
+    m[axis] = 2.f * centre - p[axis];
+    bool hit = false;
+    for (int dx = -1; dx <= 1 && !hit; ++dx)
+      for (int dy = -1; dy <= 1 && !hit; ++dy)
+        for (int dz = -1; dz <= 1 && !hit; ++dz)
+          hit = occupied.count(key(m + voxel * Eigen::Vector3f(float(dx), float(dy), float(dz)), voxel)) > 0;
+    hits += hit;
+  }
+  return pts.empty() ? 0.f : float(hits) / float(pts.size());
+}
+
 }  // namespace
 
-HeadModel readHeadModel(const std::string& meshPath, const std::string& scalpMaskPath) {
+bool parseForward(const std::string& s, Forward& out) {
+  if (s == "+z" || s == "z") out = Forward::PlusZ;
+  else if (s == "-z") out = Forward::MinusZ;
+  else if (s == "+x" || s == "x") out = Forward::PlusX;
+  else if (s == "-x") out = Forward::MinusX;
+  else if (s == "auto") out = Forward::Auto;
+  else return false;
+  return true;
+}
+
+const char* forwardName(Forward f) {
+  switch (f) {
+    case Forward::PlusZ: return "+z";
+    case Forward::MinusZ: return "-z";
+    case Forward::PlusX: return "+x";
+    case Forward::MinusX: return "-x";
+    case Forward::Auto: return "auto";
+  }
+  return "+z";
+}
+
+Forward findForward(const TriangleMesh& mesh, const std::string& what, const ForwardOptions& o) {
+  if (mesh.empty()) throwInputError(what, "the head mesh has no faces");
+  float top = -std::numeric_limits<float>::infinity();
+  for (const auto& v : mesh.vertices) top = std::max(top, v.y());
+  const std::vector<Eigen::Vector3f> pts = surfacePoints(mesh, top - o.headDepthMm, 0.5f * o.voxelMm);
+  if (pts.size() < 100) throwInputError(what, "too few faces in the head region to find the face's axis (pass --forward)");
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  for (const auto& p : pts) centre += p;
+  centre /= float(pts.size());
+  // Left-right is the axis of the better mirror symmetry; forward is the other horizontal axis.
+  const float sx = mirrorShare(pts, 0, centre.x(), o.voxelMm), sz = mirrorShare(pts, 2, centre.z(), o.voxelMm);
+  const int axis = sx >= sz ? 2 : 0;
+  // The nose is the extreme point of the front: the cap of capDepthMm there is small, the back of
+  // the skull's cap is broad.
+  float hi = -std::numeric_limits<float>::infinity(), lo = -hi;
+  for (const auto& p : pts) hi = std::max(hi, p[axis]), lo = std::min(lo, p[axis]);
+  std::size_t capHi = 0, capLo = 0;
+  for (const auto& p : pts) capHi += p[axis] > hi - o.capDepthMm, capLo += p[axis] < lo + o.capDepthMm;
+  const bool plus = capHi <= capLo;
+  if (axis == 2) return plus ? Forward::PlusZ : Forward::MinusZ;
+  return plus ? Forward::PlusX : Forward::MinusX;
+}
+
+Forward convertHeadFrame(TriangleMesh& mesh, const HeadFrame& frame, const std::string& what) {
+  const float s = static_cast<float>(millimetresPer(frame.units));
+  auto up = [&](Eigen::Vector3f& p) {
+    if (frame.up == UpAxis::Z) p = Eigen::Vector3f(p.x(), p.z(), -p.y());
+  };
+  for (auto& v : mesh.vertices) v *= s, up(v);
+  for (auto& n : mesh.normals) up(n);
+  const Forward f = frame.forward == Forward::Auto ? findForward(mesh, what) : frame.forward;
+  // The rotation about y that turns f into +z.
+  auto turn = [f](Eigen::Vector3f& p) {
+    if (f == Forward::MinusZ) p = Eigen::Vector3f(-p.x(), p.y(), -p.z());
+    else if (f == Forward::PlusX) p = Eigen::Vector3f(-p.z(), p.y(), p.x());
+    else if (f == Forward::MinusX) p = Eigen::Vector3f(p.z(), p.y(), -p.x());
+  };
+  for (auto& v : mesh.vertices) turn(v);
+  for (auto& n : mesh.normals) turn(n);
+  return f;
+}
+
+HeadModel readHeadModel(const std::string& meshPath, const std::string& scalpMaskPath, const HeadFrame& frame,
+                        Forward* forwardUsed) {
   HeadModel head;
   head.name = std::filesystem::path(meshPath).stem().string();
   head.mesh = readMesh(meshPath);
+  const Forward f = convertHeadFrame(head.mesh, frame, meshPath);
+  if (forwardUsed) *forwardUsed = f;
   if (!scalpMaskPath.empty()) {
     const std::string ext = lowercaseExtension(scalpMaskPath);
     if (ext == ".txt" || ext == ".json")

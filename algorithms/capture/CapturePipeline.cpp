@@ -111,6 +111,9 @@ CaptureResult runCapture(const CaptureInputs& in, const CaptureOptions& o, Progr
                                    res.warnings));
       }
       res.head = fit.fitted;
+      res.headFit = fit.quality;
+      for (const auto& problem : fit.quality.problems)
+        res.warnings.push_back(formatInputError(in.cloudName, "head fit doubtful: " + problem));
     }
     st.done(res.head.mesh.faces.size());
   }

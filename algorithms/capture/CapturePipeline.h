@@ -75,6 +75,7 @@ struct CaptureStageTime {
 
 struct CaptureResult {
   HeadModel head;                           // fitted head (world)
+  std::optional<HeadFitQuality> headFit;    // the fit's quality (when the pipeline fitted the head)
   std::vector<std::uint8_t> isHair;         // per cloud point
   std::vector<Eigen::Vector3f> orientations;  // per cloud point: the cloud's own, or estimated
                                             // (PointOrientation) when it had none usable

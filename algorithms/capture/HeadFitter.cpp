@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -336,6 +337,77 @@ std::vector<std::uint32_t> keptPairs(const std::vector<float>& distance, float t
   return idx;
 }
 
+// Skin faces: mean scalp weight of the three vertices at most maxScalpWeight (all without a scalp).
+std::vector<std::uint8_t> skinFaces(const HeadModel& head, float maxScalpWeight) {
+  const std::size_t nf = head.mesh.faces.size();
+  std::vector<std::uint8_t> skin(nf, 1);
+  if (head.hasScalp())
+    for (std::size_t f = 0; f < nf; ++f) {
+      const auto& v = head.mesh.faces[f];
+      const float w = (head.scalpWeight[v[0]] + head.scalpWeight[v[1]] + head.scalpWeight[v[2]]) / 3.f;
+      skin[f] = w <= maxScalpWeight;
+    }
+  return skin;
+}
+
+// The quality measures of assessHeadFit on a sampled surface (see the header).
+HeadFitQuality assessOnSurface(const PointCloud& cloud, const HeadModel& head, const SurfaceSamples& surface,
+                               const KdTree3& tree, const HeadFitOptions& o) {
+  const HeadFitQualityOptions& q = o.quality;
+  HeadFitQuality out;
+  out.scale = head.transform.scale;
+  out.minScale = o.minScale;
+  out.maxScale = o.maxScale;
+  const std::vector<Eigen::Vector3f> pts = subsample<float>(cloud, q.points);
+  out.assessedPoints = pts.size();
+  std::vector<Eigen::Vector3f> local(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) local[i] = head.transform.applyInverse(pts[i]);
+  std::vector<int> nearest;
+  tree.nearestBatch(local, nearest);
+  double sum2 = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (nearest[i] < 0) continue;
+    Eigen::Vector3f c;
+    float along = 0;
+    closestOnSurface(surface, nearest[i], local[i], o.surfaceSpacingMm, c, along);
+    const float d = head.transform.scale * (local[i] - c).norm();
+    const float signedD = along < 0 ? -d : d;
+    if (surface.skin[static_cast<std::size_t>(nearest[i])]) {
+      if (d > q.faceBandMm) continue;
+      ++out.facePoints;
+      if (d <= q.inlierMm) ++out.inliers, sum2 += double(d) * d;
+    } else if (d <= q.scalpBandMm) {
+      ++out.scalpPoints;
+      out.insidePoints += signedD < -q.insideDepthMm;
+    }
+  }
+  out.inlierShare = out.facePoints ? float(out.inliers) / float(out.facePoints) : 0.f;
+  out.rmsMm = out.inliers ? static_cast<float>(std::sqrt(sum2 / double(out.inliers))) : 0.f;
+  out.insideShare = out.scalpPoints ? float(out.insidePoints) / float(out.scalpPoints) : 0.f;
+  char buf[200];
+  if (out.inlierShare < q.minInlierShare) {
+    std::snprintf(buf, sizeof buf, "only %.0f %% of the %zu face/neck points lie within %.1f mm of the head's skin (threshold %.0f %%)",
+                  100.0 * out.inlierShare, out.facePoints, double(q.inlierMm), 100.0 * q.minInlierShare);
+    out.problems.emplace_back(buf);
+  }
+  if (out.rmsMm > q.maxRmsMm) {
+    std::snprintf(buf, sizeof buf, "the face/neck inliers' RMS distance is %.2f mm (threshold %.2f mm)", double(out.rmsMm),
+                  double(q.maxRmsMm));
+    out.problems.emplace_back(buf);
+  }
+  if (out.scale <= o.minScale * (1 + q.scaleBoundMargin) || out.scale >= o.maxScale * (1 - q.scaleBoundMargin)) {
+    std::snprintf(buf, sizeof buf, "the scale %.3f is at the fit's bound (%.2f-%.2f)", double(out.scale), double(o.minScale),
+                  double(o.maxScale));
+    out.problems.emplace_back(buf);
+  }
+  if (out.insideShare > q.maxInsideShare) {
+    std::snprintf(buf, sizeof buf, "%.0f %% of the %zu points around the scalp lie more than %.0f mm inside the head (threshold %.0f %%)",
+                  100.0 * out.insideShare, out.scalpPoints, double(q.insideDepthMm), 100.0 * q.maxInsideShare);
+    out.problems.emplace_back(buf);
+  }
+  return out;
+}
+
 struct Candidate {
   Sim sim;
   double score = -std::numeric_limits<double>::infinity();
@@ -365,15 +437,7 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
   head.checkInvariants();
   progress.report(0.0, "fitting the head");
 
-  // Skin faces: mean scalp weight of the three vertices at most skinMaxScalpWeight.
-  const std::size_t nf = head.mesh.faces.size();
-  std::vector<std::uint8_t> skinFace(nf, 1);
-  if (head.hasScalp())
-    for (std::size_t f = 0; f < nf; ++f) {
-      const auto& v = head.mesh.faces[f];
-      const float w = (head.scalpWeight[v[0]] + head.scalpWeight[v[1]] + head.scalpWeight[v[2]]) / 3.f;
-      skinFace[f] = w <= o.skinMaxScalpWeight;
-    }
+  const std::vector<std::uint8_t> skinFace = skinFaces(head, o.skinMaxScalpWeight);
   const SurfaceSamples surface = sampleSurface(head, skinFace, o.surfaceSpacingMm);
   const KdTree3 tree(surface.position);
 
@@ -691,8 +755,26 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
   out.starts = static_cast<int>(gridScore.size());
   out.score = static_cast<float>(best.score);
   out.icpAccepted = icpAccepted;
+  out.quality = assessOnSurface(cloud, out.fitted, surface, tree, o);
   progress.report(1.0, "fitting the head");
   return out;
+}
+
+HeadFitQuality assessHeadFit(const PointCloud& cloud, const HeadModel& head, const HeadFitOptions& o) {
+  if (head.mesh.empty()) throwInputError(kWhat, "the head mesh has no faces");
+  if (!(o.surfaceSpacingMm > 0)) throwInputError(kWhat, "spacing must be > 0");
+  const SurfaceSamples surface = sampleSurface(head, skinFaces(head, o.skinMaxScalpWeight), o.surfaceSpacingMm);
+  const KdTree3 tree(surface.position);
+  return assessOnSurface(cloud, head, surface, tree, o);
+}
+
+std::string HeadFitQuality::summary() const {
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "inliers %.0f %% of %zu face/neck points, RMS %.2f mm, scale %.3f (bounds %.2f-%.2f), hair inside %.1f %% of %zu",
+                100.0 * inlierShare, facePoints, double(rmsMm), double(scale), double(minScale), double(maxScale),
+                100.0 * insideShare, scalpPoints);
+  return buf;
 }
 
 }  // namespace hairdig

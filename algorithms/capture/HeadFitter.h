@@ -34,6 +34,12 @@
 // one spacing), which is the exact closest point on smooth parts of the mesh. The cloud is
 // subsampled with a fixed stride (deterministic); candidates and queries run in parallel with
 // oneTBB, every reduction in a fixed order, so the result does not depend on the thread count.
+//
+// Quality (assessHeadFit, also run at the end of every fit): a fit can converge on a head that is
+// not the scan's (another shape, another person) and still find its minPairs; the quality measures
+// say how well the placed head explains the cloud, and HeadFitQualityOptions' thresholds turn them
+// into problems that callers report (the CLI warns, `capture --strict` refuses, the GUI's Head
+// panel offers manual placement).
 #pragma once
 
 #include "model/HeadModel.h"
@@ -41,8 +47,41 @@
 #include "model/Progress.h"
 
 #include <cstddef>
+#include <string>
+#include <vector>
 
 namespace hairdig {
+
+// Thresholds of a trustworthy head fit. The defaults sit between what the default head scores on
+// scans of itself (every preset, 0-60 % outliers) and what it scores on scans of other head shapes
+// (tests/algorithms/capture/HeadFitterTest.cpp measures both).
+struct HeadFitQualityOptions {
+  float faceBandMm = 10.f;        // cloud points within this of the placed head's skin are its face/neck points
+  float inlierMm = 3.f;           // a face/neck point within this of the skin is an inlier
+  float minInlierShare = 0.6f;    // fewer inliers: the skin does not have the scan's shape (a good fit scores >= 0.75)
+  float maxRmsMm = 1.3f;          // larger inlier RMS: the inliers only graze the skin (good: ~0.6 at 0.5 mm noise)
+  float scaleBoundMargin = 0.02f; // a scale within this relative margin of minScale/maxScale ran into its bounds
+  float scalpBandMm = 25.f;       // points within this of the scalp (inside or out) are the hair the share counts
+  float insideDepthMm = 5.f;      // a hair point deeper than this inside the head is swallowed by it
+  float maxInsideShare = 0.1f;    // more swallowed hair: the head is too big or misplaced (good: < 0.03)
+  std::size_t points = 20000;     // cloud points assessed (deterministic stride subsample; 0 = all)
+};
+
+struct HeadFitQuality {
+  std::size_t assessedPoints = 0;  // cloud points looked at
+  std::size_t facePoints = 0;      // of them within faceBandMm of the skin
+  std::size_t inliers = 0;         // of those within inlierMm
+  float inlierShare = 0.f;         // inliers / facePoints (0 without face points)
+  float rmsMm = 0.f;               // RMS skin distance of the inliers (mm)
+  float scale = 1.f, minScale = 0.f, maxScale = 0.f;  // the head's scale and the fit's bounds
+  std::size_t scalpPoints = 0;     // points within scalpBandMm of the scalp
+  std::size_t insidePoints = 0;    // of them deeper than insideDepthMm inside the head
+  float insideShare = 0.f;         // insidePoints / scalpPoints
+  std::vector<std::string> problems;  // one sentence per threshold missed; empty = trustworthy
+  bool ok() const { return problems.empty(); }
+  // "inliers 92 % of 8412 face/neck points, RMS 0.61 mm, scale 1.000 (bounds 0.60-1.60), hair inside 0.4 %"
+  std::string summary() const;
+};
 
 struct HeadFitOptions {
   float skinMaxScalpWeight = 0.3f;     // faces with a larger mean scalpWeight are scalp (one-sided)
@@ -82,6 +121,7 @@ struct HeadFitOptions {
   float icpScoreTolerance = 0.02f;    // the ICP result is kept unless its fine score is this much lower
   bool oneSidedHair = true;            // scalp pairs inside the head join the ICP
   float convergenceMm = 0.005f;        // stop when no corner of the head's box moves more than this (mm)
+  HeadFitQualityOptions quality;       // thresholds of HeadFitResult::quality
 };
 
 struct HeadFitResult {
@@ -94,6 +134,7 @@ struct HeadFitResult {
   int starts = 0;                  // grid-search candidates scored
   float score = 0.f;               // fine robust score (refineTauMm) of the result
   bool icpAccepted = false;        // the ICP refinement improved the fine score
+  HeadFitQuality quality;          // how well the fitted head explains the cloud (assessHeadFit)
 };
 
 // cloud: world mm (any attributes ignored). head: mesh in local mm with scalpWeight (without a
@@ -102,5 +143,13 @@ struct HeadFitResult {
 // absurd scale (likely cause: cloud in the wrong units or far from the head); CancelledError.
 HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, const HeadFitOptions& options,
                              Progress& progress);
+
+// The quality measures of `head` as placed (its transform) against the cloud (world mm): the
+// share of the face/neck points (within faceBandMm of the skin, i.e. faces with mean scalpWeight
+// <= options.skinMaxScalpWeight; every face without a scalp) that lie within inlierMm, their RMS,
+// the scale against [minScale, maxScale], and the share of the points around the scalp that lie
+// deeper than insideDepthMm inside the head; problems lists every threshold missed. Works for any
+// placement (a fit, a --head taken as placed, a manual placement).
+HeadFitQuality assessHeadFit(const PointCloud& cloud, const HeadModel& head, const HeadFitOptions& options);
 
 }  // namespace hairdig

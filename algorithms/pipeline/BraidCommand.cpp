@@ -81,7 +81,7 @@ void runBraidCommand(const BraidArgs& a, CommandContext& ctx) {
   }
   if (opt.types.empty() && in.extraPatches.empty())
     throw InputError("braid: the patch database is empty (--types none and no --patches)");
-  std::shared_ptr<const HeadModel> head = resolveHead(a.head);
+  std::shared_ptr<const HeadModel> head = resolveHead(a.head, {nullptr, &in.scan, {}});
   in.head = head.get();
   BraidCurveSet truth;
   if (!a.truth.empty()) truth = readBraidCurvesJson(a.truth);

@@ -1,4 +1,4 @@
-// `hairdig capture --cloud scan.ply --out strands.data [--head head.obj --scalp scalp.png]
+// `hairdig capture --cloud scan.ply --out strands.data [--head head.obj --scalp scalp.png] [--strict]
 //  [--db auto|all|none|ID,...|sketch:strokes.json] [--camera cams.json] [--votes votes.json]
 //  [--inspect DIR] [--baseline-out B] [--seed S] [--strands N] [--cache DIR]`: chapter 3, robust hair capture with
 // simulated examples (runCapture in algorithms/capture/CapturePipeline.h). The 18 Super-Helices
@@ -38,6 +38,7 @@ struct CaptureArgs {
   std::size_t strands = 30000;
   bool sketchJoins = false;
   bool noHeadFit = false;
+  bool strict = false;
   float errorThreshold = 10.f, memberThreshold = 6.f;
   std::size_t votingCovers = 1200;
   float wispMaxWidth = 12.f;
@@ -156,22 +157,27 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   // Refuse unusable clouds before the example databases are loaded or simulated (clouds without
   // usable orientations are accepted: runCapture estimates them from --photo or the line structure).
   const CloudCheck check = validateCaptureCloud(in.cloud, a.cloud);
-  in.head = *resolveHead(a.head);
+  in.head = *resolveHead(a.head, {nullptr, &in.cloud, scalpPathBeside(a.out)});
   // The default head is fitted to the cloud (HeadFitter) here, before any database work, so a
-  // cloud without a head fails fast; a --head is taken as placed.
+  // cloud without a head fails fast; a --head is taken as placed. Either way its quality is
+  // reported, and a doubtful one warns (or, with --strict, stops).
   in.headIsFitted = true;
   if (!a.head.given() && !a.noHeadFit) {
     RunReport::Stage s(ctx.report, "head fit");
     SubProgress sp(ctx.progress, 0.0, 0.03, "head fit");
+    HeadFitResult fit;
     try {
-      const HeadFitResult fit = fitHeadToCloud(in.cloud, in.head, opt.headFit, sp);
-      in.head = fit.fitted;
-      s.set("rms_mm", fit.rmsMm).set("inliers", fit.inliers).set("scale", fit.transform.scale);
+      fit = fitHeadToCloud(in.cloud, in.head, opt.headFit, sp);
     } catch (const InputError& e) {
       std::string msg = a.cloud + ": " + e.what() + " (pass a head placed on the cloud with --head)";
       for (const auto& w : check.warnings) msg += "; note: " + w;
       throw InputError(msg);
     }
+    in.head = fit.fitted;
+    reportHeadFitQuality(fit.quality, s, a.cloud, true, a.strict);
+  } else if (a.head.given()) {
+    RunReport::Stage s(ctx.report, "head check");
+    reportHeadFitQuality(assessHeadFit(in.cloud, in.head, opt.headFit), s, a.cloud, false, a.strict);
   }
   std::vector<std::string> sketchFiles;
   const auto params = databaseParametersUpTo(a.dbSet == "extended" ? 0.12 : 0.06);
@@ -248,6 +254,8 @@ void addCaptureCommand(std::vector<CommandDef>& table) {
          addHeadOptions(sub, a->head);
          sub.add_flag("--no-head-fit", a->noHeadFit,
                       "use the default head where it is (default: fit it to the cloud; a --head is never refitted)");
+         sub.add_flag("--strict", a->strict,
+                      "exit 2 when the head fit (or a --head as placed) misses its quality thresholds (default: warn)");
          sub.add_option("--db", a->db,
                         "example databases: auto (select 1-5 by fitting error), all, none, a comma list of indices "
                         "0-17 (0-35 with --db-set extended) or names (c0.03_k1.5), and/or sketch:strokes.json (sketched examples)")

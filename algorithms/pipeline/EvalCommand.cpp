@@ -46,7 +46,7 @@ void addEvalCommand(std::vector<CommandDef>& table) {
                            visible = readPointCloudPly(a->visible);
                            if (visible.empty()) throw InputError(a->visible + ": the visible-truth cloud has no points");
                          }
-                         head = resolveHead(a->head);
+                         head = resolveHead(a->head, {&truth, nullptr, {}});
                          s.set("pred_strands", pred.strandCount()).set("truth_strands", truth.strandCount());
                        }
                        EvalOptions opt;

@@ -57,7 +57,7 @@ void addPolystripsCommand(std::vector<CommandDef>& table) {
                          hair = loadStrandsChecked(a->in, resolveImport(a->import));
                          s.set("strands", hair.strandCount());
                        }
-                       const auto head = resolveHead(a->head);
+                       const auto head = resolveHead(a->head, {&hair, nullptr, scalpPathBeside(a->out)});
                        std::vector<Polystrip> strips;
                        {
                          RunReport::Stage s(ctx.report, "polystrips");

@@ -67,7 +67,7 @@ Hairstyle loadTruth(CommandContext& ctx, const std::string& path, const ImportAr
 }
 
 void runHairstyle(const HairstyleArgs& a, CommandContext& ctx) {
-  auto head = resolveHead(a.head);
+  auto head = resolveHead(a.head, {nullptr, nullptr, scalpPathBeside(a.out)});
   Hairstyle h;
   {
     RunReport::Stage s(ctx.report, "synthesize hairstyle");
@@ -79,8 +79,8 @@ void runHairstyle(const HairstyleArgs& a, CommandContext& ctx) {
 }
 
 void runScan(const ScanArgs& a, CommandContext& ctx) {
-  auto head = resolveHead(a.head);
   const Hairstyle truth = loadTruth(ctx, a.hairstyle, a.import);
+  auto head = resolveHead(a.head, {&truth, nullptr, scalpPathBeside(a.out)});
   VirtualScanOptions opt = a.options;
   opt.bodyPoints = !a.noBody;
   VirtualScan scan;
@@ -97,8 +97,8 @@ void runScan(const ScanArgs& a, CommandContext& ctx) {
 }
 
 void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
-  auto head = resolveHead(a.head);
   const Hairstyle truth = loadTruth(ctx, a.hairstyle, a.import);
+  auto head = resolveHead(a.head, {&truth, nullptr, scalpPathBeside(a.out)});
   PhotoRenderOptions opt = a.options;
   if (!a.cameraIn.empty()) {
     auto cams = readCamerasJson(a.cameraIn);

@@ -5,6 +5,7 @@
 // of the capture with undo and redo. Viewport screenshots are compared with baselines.
 #include "GuiTestSupport.h"
 
+#include "algorithms/synth/DefaultHead.h"
 #include "gui/CapturePanel.h"
 #include "gui/CaptureWorkflow.h"
 #include "gui/DocumentScene.h"
@@ -85,6 +86,7 @@ class WorkflowTest : public QObject {
   void votePlotSelectsModes();
   void votePlotLabelsDoNotOverlap();
   void captureRunUndoRedo();
+  void headPanelShowsTheFitQuality();
 
  private:
   QTemporaryDir tmp_;
@@ -607,6 +609,38 @@ void WorkflowTest::captureRunUndoRedo() {
 int runWorkflowTest(int argc, char** argv) {
   WorkflowTest t;
   return QTest::qExec(&t, argc, argv);
+}
+
+// The Head panel shows a fit's quality; a doubtful one is a warning that opens the placement spin
+// boxes, and moving the head afterwards marks the shown quality as the fit's.
+void WorkflowTest::headPanelShowsTheFitQuality() {
+  Document doc;
+  doc.insertLayer(makeLayer("default head", defaultHead(), LayerRole::Input));
+  HeadPanel panel(doc, [&doc](std::unique_ptr<Command> c) { c->redo(doc); });
+  panel.setPlacementExpanded(false);
+  QVERIFY(panel.fitQualityLabel()->isHidden());
+  HeadFitQuality good;
+  good.facePoints = 4000;
+  good.inliers = 3700;
+  good.inlierShare = 0.925f;
+  good.rmsMm = 0.6f;
+  panel.showFitQuality(good, SimilarityTransform{});
+  QVERIFY(!panel.fitQualityLabel()->isHidden());
+  QVERIFY2(panel.fitQualityLabel()->text().contains("92 %"), qPrintable(panel.fitQualityLabel()->text()));
+  QVERIFY(!panel.fitQualityLabel()->text().contains("looks wrong"));
+  QVERIFY(!panel.placementExpanded());
+  HeadFitQuality bad = good;
+  bad.inlierShare = 0.08f;
+  bad.problems = {"only 8 % of the 9000 face/neck points lie within 3.0 mm of the head's skin"};
+  QSignalSpy toggled(&panel, &HeadPanel::placementToggled);
+  panel.showFitQuality(bad, SimilarityTransform{});
+  QVERIFY(panel.fitQualityLabel()->text().contains("looks wrong"));
+  QVERIFY(panel.fitQualityLabel()->text().contains("only 8 %"));
+  QVERIFY(panel.placementExpanded());
+  QCOMPARE(toggled.count(), 1);
+  QVERIFY(!panel.fitQualityLabel()->text().contains("placed by hand"));
+  panel.spinBox(0)->setValue(12.0);
+  QVERIFY(panel.fitQualityLabel()->text().contains("placed by hand"));
 }
 
 #include "WorkflowTest.moc"

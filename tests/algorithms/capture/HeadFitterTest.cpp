@@ -6,6 +6,7 @@
 #include "algorithms/synth/VirtualScanner.h"
 #include "io/PointCloudPly.h"
 #include "model/Error.h"
+#include "support/EllipsoidHead.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -92,6 +93,10 @@ HeadError fitAndMeasure(const std::string& what, const PointCloud& cloud, const 
               what.c_str(), cloud.size(), e.surfaceMm, e.scalpSurfaceMm, e.vertexMm, e.scalePct, e.rotDeg, r.rmsMm, secs);
   EXPECT_FLOAT_EQ(r.fitted.transform.scale, r.transform.scale);
   EXPECT_EQ(r.fitted.mesh.faces.size(), defaultHead().mesh.faces.size());
+  // A scan of the default head: the fit's quality passes every threshold (no warning).
+  std::printf("[head fit] %s: quality %s\n", what.c_str(), r.quality.summary().c_str());
+  EXPECT_TRUE(r.quality.ok()) << r.quality.problems.front();
+  EXPECT_GT(r.quality.facePoints, 200u);
   if (result) *result = r;
   return e;
 }
@@ -130,6 +135,47 @@ TEST(HeadFitter, FindsAShrunkPitchedHeadUnderSixtyPercentOutliers) {
   EXPECT_LT(e.scalpSurfaceMm, 1.0);
   EXPECT_LT(e.scalePct, 1.0);
   EXPECT_LT(e.rotDeg, 1.0);
+}
+
+PointCloud ellipsoidScan(const std::string& preset) {
+  const HeadModel head = test::ellipsoidHead();
+  NullProgress np;
+  HairstyleSynthOptions ho;
+  ho.preset = preset;
+  ho.strands = 1500;
+  ho.samplesPerStrand = 40;
+  const Hairstyle hair = synthesizeHairstyle(head, ho, np);
+  VirtualScanOptions so;
+  so.imageSize = 400;
+  so.pointSpacingMm = 3.f;
+  return synthesizeScan(hair, head, so, np).cloud;
+}
+
+// The case: the default head fitted to a scan of another head shape must not pass
+// silently: it either finds no placement (InputError) or its quality misses a threshold.
+TEST(HeadFitter, QualityFlagsAFitOfTheDefaultHeadToAnEllipsoidHead) {
+  for (const char* preset : {"straight-short", "straight-long"}) {
+    const PointCloud cloud = ellipsoidScan(preset);
+    NullProgress np;
+    HeadFitResult r;
+    try {
+      r = fitHeadToCloud(cloud, defaultHead(), HeadFitOptions{}, np);
+    } catch (const InputError& e) {
+      std::printf("[head fit] ellipsoid %s: no placement (%s)\n", preset, e.what());
+      continue;
+    }
+    std::printf("[head fit] ellipsoid %s: %zu points, quality %s\n", preset, cloud.size(), r.quality.summary().c_str());
+    for (const auto& p : r.quality.problems) std::printf("  problem: %s\n", p.c_str());
+    EXPECT_FALSE(r.quality.ok()) << preset;
+    // The fitted head does not explain the ellipsoid's face: far fewer inliers than on its own scans.
+    EXPECT_LT(r.quality.inlierShare, HeadFitQualityOptions{}.minInlierShare) << preset;
+  }
+  // The ellipsoid itself, placed where it was scanned, passes (the measures are about the match,
+  // not about the default head).
+  const HeadFitQuality own = assessHeadFit(ellipsoidScan("straight-short"), test::ellipsoidHead(), HeadFitOptions{});
+  std::printf("[head fit] ellipsoid as scanned: quality %s\n", own.summary().c_str());
+  EXPECT_TRUE(own.ok()) << own.problems.front();
+  EXPECT_GT(own.inlierShare, 0.75f);
 }
 
 TEST(HeadFitter, RejectsACloudWithoutAHead) {
