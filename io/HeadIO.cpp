@@ -168,13 +168,27 @@ Forward findForward(const TriangleMesh& mesh, const std::string& what, const For
   // Left-right is the axis of the better mirror symmetry; forward is the other horizontal axis.
   const float sx = mirrorShare(pts, 0, centre.x(), o.voxelMm), sz = mirrorShare(pts, 2, centre.z(), o.voxelMm);
   const int axis = sx >= sz ? 2 : 0;
-  // The nose is the extreme point of the front: the cap of capDepthMm there is small, the back of
-  // the skull's cap is broad.
-  float hi = -std::numeric_limits<float>::infinity(), lo = -hi;
-  for (const auto& p : pts) hi = std::max(hi, p[axis]), lo = std::min(lo, p[axis]);
-  std::size_t capHi = 0, capLo = 0;
-  for (const auto& p : pts) capHi += p[axis] > hi - o.capDepthMm, capLo += p[axis] < lo + o.capDepthMm;
-  const bool plus = capHi <= capLo;
+  // The nose is the extreme point of the front: in the profile along the axis (the extreme per
+  // height band), it stands out from the profile profileReachMm above and below it, while the
+  // back of the skull is a smooth dome.
+  const int bands = static_cast<int>(std::ceil(o.headDepthMm / o.profileBandMm)) + 1;
+  const int reach = std::max(1, static_cast<int>(std::lround(o.profileReachMm / o.profileBandMm)));
+  const float none = -std::numeric_limits<float>::infinity();
+  std::vector<float> front(std::size_t(bands), none), back(std::size_t(bands), none);
+  for (const auto& p : pts) {
+    const auto b = static_cast<std::size_t>(std::clamp(static_cast<int>((top - p.y()) / o.profileBandMm), 0, bands - 1));
+    front[b] = std::max(front[b], p[axis]);
+    back[b] = std::max(back[b], -p[axis]);
+  }
+  auto protrusion = [&](const std::vector<float>& ext) {
+    float best = none;
+    for (int b = reach; b + reach < bands; ++b) {
+      const float around = std::max(ext[std::size_t(b - reach)], ext[std::size_t(b + reach)]);
+      if (ext[std::size_t(b)] > none && around > none) best = std::max(best, ext[std::size_t(b)] - around);
+    }
+    return best;
+  };
+  const bool plus = protrusion(front) >= protrusion(back);
   if (axis == 2) return plus ? Forward::PlusZ : Forward::MinusZ;
   return plus ? Forward::PlusX : Forward::MinusX;
 }

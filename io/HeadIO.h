@@ -31,12 +31,14 @@ struct HeadFrame {
 struct ForwardOptions {
   float headDepthMm = 180.f;   // the head region: vertices this far below the top (crown to below the nose)
   float voxelMm = 4.f;         // occupancy voxel of the left-right mirror test (mm)
-  float capDepthMm = 10.f;     // depth of the front/back caps compared (mm): the nose's cap is the small one
+  float profileBandMm = 10.f;  // height bands of the front and back profiles (mm)
+  float profileReachMm = 30.f; // a band's extreme is compared with the bands this far above and below (about a nose's height)
 };
 
 // The axis a head (mm, y up) looks along: of x and z, the one across the mirror plane of the
-// head region is left-right (a face is mirror symmetric), the other front-back; its sign is that
-// of the smaller cap (the nose is the front's extreme point, the back of the skull a broad dome).
+// head region is left-right (a face is mirror symmetric), the other front-back; its sign is the
+// side whose profile has the larger local protrusion (the nose stands out of the face by ~10 mm
+// against the bridge above and the lip below; the back of the skull is a smooth dome).
 // Returns one of PlusZ, MinusZ, PlusX, MinusX. Throws InputError (named `what`) for an empty mesh.
 Forward findForward(const TriangleMesh& mesh, const std::string& what, const ForwardOptions& options = {});
 // Converts mesh (vertices, normals) from `frame` to hairdig's; returns the forward axis used

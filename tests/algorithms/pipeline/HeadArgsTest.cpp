@@ -95,12 +95,18 @@ TEST(HeadArgs, ForwardRoundTripsARotatedDefaultHead) {
   fs::remove_all(dir);
 }
 
-// A real artist-made bust (not centred, not normalised) in every orientation: auto finds its face.
-TEST(HeadArgs, AutoForwardFindsTheFaceOfARealHead) {
-  const TriangleMesh sintel = readMesh(kSintelHead);
-  EXPECT_EQ(findForward(sintel, "sintel"), Forward::PlusZ);
-  for (Forward f : {Forward::PlusX, Forward::MinusX, Forward::MinusZ})
-    EXPECT_EQ(findForward(turned(sintel, f, false, 1.f), "sintel"), f) << forwardName(f);
+// Real artist-made busts (not centred, not normalised) in every orientation: auto finds the face.
+TEST(HeadArgs, AutoForwardFindsTheFaceOfRealHeads) {
+  for (const std::string& path : {kSintelHead, std::string(HAIRDIG_TEST_DATA_DIR) + "/heads/tressfx_ponytail_head_small.obj"}) {
+    const TriangleMesh mesh = readMesh(path);
+    for (Forward f : {Forward::PlusZ, Forward::PlusX, Forward::MinusX, Forward::MinusZ}) {
+      EXPECT_EQ(findForward(turned(mesh, f, false, 1.f), path), f) << path << " facing " << forwardName(f);
+      // The same in centimetres and z up: converted back to the file's own frame.
+      TriangleMesh file = turned(mesh, f, true, 0.1f);
+      EXPECT_EQ(convertHeadFrame(file, {LengthUnit::Centimetre, UpAxis::Z, Forward::Auto}, path), f);
+      EXPECT_LT(maxVertexError(file, mesh), 1e-3f) << path << " facing " << forwardName(f);
+    }
+  }
 }
 
 TEST(HeadArgs, BadFrameOptionsAreInputErrorsNamingTheFile) {
