@@ -622,11 +622,14 @@ void WorkflowTest::headPanelShowsTheFitQuality() {
   HeadFitQuality good;
   good.facePoints = 4000;
   good.inliers = 3700;
-  good.inlierShare = 0.925f;
+  good.inlierShare = 0.92f;
   good.rmsMm = 0.6f;
+  good.minScale = 0.6f;
+  good.maxScale = 1.6f;
   panel.showFitQuality(good, SimilarityTransform{});
   QVERIFY(!panel.fitQualityLabel()->isHidden());
-  QVERIFY2(panel.fitQualityLabel()->text().contains("92 %"), qPrintable(panel.fitQualityLabel()->text()));
+  QVERIFY2(panel.fitQualityLabel()->text().contains("92 % of 4000 face/neck points"), qPrintable(panel.fitQualityLabel()->text()));
+  QVERIFY(panel.fitQualityLabel()->text().contains("0.60–1.60"));
   QVERIFY(!panel.fitQualityLabel()->text().contains("looks wrong"));
   QVERIFY(!panel.placementExpanded());
   HeadFitQuality bad = good;
