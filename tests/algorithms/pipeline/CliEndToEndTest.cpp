@@ -217,7 +217,11 @@ TEST_F(Cli, AUserHeadWithScalpMaskReplacesTheDefault) {
   const auto j = nlohmann::json::parse(e.out);
   EXPECT_DOUBLE_EQ(j["rooted_fraction"].get<double>(), 1.0);   // against the user head's scalp
   EXPECT_LT(j["inside_head_fraction"].get<double>(), 0.001);
-  EXPECT_EQ(run("synth hairstyle --head user.obj --out x.hair").code, 2);   // a head needs its scalp
+  // Without --scalp a scalp is derived (a hairline from height) and written beside the output.
+  Result d = run("synth hairstyle --preset straight-short --strands 300 --head user.obj --out x.hair");
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_NE(d.err.find("x.scalp.txt"), std::string::npos) << d.err;
+  EXPECT_GT(readHeadModel(path("user.obj").string(), path("x.scalp.txt").string()).scalpWeight.size(), 0u);
 }
 
 TEST_F(Cli, OutputsDoNotDependOnTheThreadCount) {
