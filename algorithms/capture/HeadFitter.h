@@ -58,12 +58,14 @@ namespace hairdig {
 struct HeadFitQualityOptions {
   float faceBandMm = 10.f;        // cloud points within this of the placed head's skin are its face/neck points
   float inlierMm = 3.f;           // a face/neck point within this of the skin is an inlier
-  float minInlierShare = 0.6f;    // fewer inliers: the skin does not have the scan's shape (a good fit scores >= 0.75)
-  float maxRmsMm = 1.3f;          // larger inlier RMS: the inliers only graze the skin (good: ~0.6 at 0.5 mm noise)
+  float minInlierShare = 0.6f;    // fewer inliers: the skin does not have the scan's shape (good fits: 0.79-0.97,
+                                  // the default head on an ellipsoid or a real bust: 0.29-0.58)
+  float maxRmsMm = 1.3f;          // larger inlier RMS: the inliers only graze the skin (good: 0.53-0.83 mm at
+                                  // 0.5 mm noise, wrong heads 1.46-1.73 mm)
   float scaleBoundMargin = 0.02f; // a scale within this relative margin of minScale/maxScale ran into its bounds
   float scalpBandMm = 25.f;       // points within this of the scalp (inside or out) are the hair the share counts
   float insideDepthMm = 5.f;      // a hair point deeper than this inside the head is swallowed by it
-  float maxInsideShare = 0.1f;    // more swallowed hair: the head is too big or misplaced (good: < 0.03)
+  float maxInsideShare = 0.1f;    // more swallowed hair: the head is too big or misplaced (good: 0.003-0.014)
   std::size_t points = 20000;     // cloud points assessed (deterministic stride subsample; 0 = all)
 };
 

@@ -178,6 +178,29 @@ TEST(HeadFitter, QualityFlagsAFitOfTheDefaultHeadToAnEllipsoidHead) {
   EXPECT_GT(own.inlierShare, 0.75f);
 }
 
+// Each measure of assessHeadFit on the default head's own scan: the true placement passes; the
+// head grown by 12 % swallows hair and misses the skin; a scale at a bound is named.
+TEST(HeadFitter, AssessmentFlagsEachMeasure) {
+  const PointCloud cloud = smallScan("straight-short", SimilarityTransform{}, 0.3f);
+  const HeadFitQuality truth = assessHeadFit(cloud, defaultHead(), HeadFitOptions{});
+  EXPECT_TRUE(truth.ok()) << truth.problems.front();
+  EXPECT_GT(truth.inlierShare, 0.75f);
+  EXPECT_LT(truth.rmsMm, 0.9f);
+  EXPECT_LT(truth.insideShare, 0.03f);
+  HeadModel grown = defaultHead();
+  grown.transform.scale = 1.12f;
+  const HeadFitQuality big = assessHeadFit(cloud, grown, HeadFitOptions{});
+  std::printf("[head fit] default head x1.12 on its own scan: %s\n", big.summary().c_str());
+  EXPECT_FALSE(big.ok());
+  EXPECT_GT(big.insideShare, HeadFitQualityOptions{}.maxInsideShare);
+  EXPECT_LT(big.inlierShare, truth.inlierShare - 0.2f);
+  HeadFitOptions tight;
+  tight.maxScale = 1.005f;
+  const HeadFitQuality bound = assessHeadFit(cloud, defaultHead(), tight);
+  ASSERT_EQ(bound.problems.size(), 1u);
+  EXPECT_NE(bound.problems.front().find("bound"), std::string::npos) << bound.problems.front();
+}
+
 TEST(HeadFitter, RejectsACloudWithoutAHead) {
   PointCloud far;
   for (int i = 0; i < 1000; ++i) far.positions.emplace_back(5000.f + float(i % 10), 5000.f + float(i / 10), 0.f);
