@@ -83,11 +83,26 @@ DerivedScalp scalpFromRoots(const HeadModel& head, const Hairstyle& strands, con
     rootTree.nearest(V[i], &d);
     w[i] = d <= radius ? 1.f : 0.f;
   });
-  DerivedScalp out = finish(std::move(w), ScalpEvidence::Roots);
-  // How far the roots are from the head: a large value means strands and head are in other frames.
+  // The faces around each root's nearest vertices are scalp too, so every root lies on scalp
+  // faces however coarse the mesh (a face is scalp when all three of its vertices are).
+  std::vector<std::vector<int>> facesOf(V.size());
+  for (std::size_t f = 0; f < head.mesh.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) facesOf[static_cast<std::size_t>(head.mesh.faces[f][k])].push_back(static_cast<int>(f));
   const KdTree3 vertexTree(V);
   std::vector<float> rd(roots.size());
-  for (std::size_t i = 0; i < roots.size(); ++i) vertexTree.nearest(roots[i], &rd[i]);
+  std::vector<int> idx;
+  std::vector<float> dist;
+  for (std::size_t i = 0; i < roots.size(); ++i) {
+    vertexTree.knn(roots[i], o.rootRingVertices, idx, dist);
+    rd[i] = dist.empty() ? 0.f : dist.front();
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      if (dist[k] > o.rootRingMaxMm / head.transform.scale) break;
+      for (int f : facesOf[static_cast<std::size_t>(idx[k])])
+        for (int c = 0; c < 3; ++c) w[static_cast<std::size_t>(head.mesh.faces[static_cast<std::size_t>(f)][c])] = 1.f;
+    }
+  }
+  DerivedScalp out = finish(std::move(w), ScalpEvidence::Roots);
+  // How far the roots are from the head: a large value means strands and head are in other frames.
   std::nth_element(rd.begin(), rd.begin() + rd.size() / 2, rd.end());
   out.medianRootDistanceMm = rd[rd.size() / 2] * head.transform.scale;
   return out;

@@ -1,7 +1,8 @@
 // DerivedScalp: a scalp mask for a head that came without one (a user's --head with no --scalp),
 // from the best evidence at hand:
 // - strand roots (the hairstyle grown on this head): a vertex is scalp when a root lies within
-//   the root radius of it (rootRadiusMm, or 1.5 x the median root spacing for sparse guide grooms);
+//   the root radius of it (rootRadiusMm, or 1.5 x the median root spacing for sparse guide grooms),
+//   and so are the faces around each root's nearest vertices (every root on scalp faces);
 // - hair points of a scan: a vertex is scalp when scan points lie outside it along its normal, at
 //   hairMinDepthMm..hairMaxDepthMm (skin points lie on the surface, within the scan noise) within
 //   hairRadiusMm of the normal line, and it lies above the generous hairline (the hairline below
@@ -25,6 +26,8 @@ namespace hairdig {
 struct DerivedScalpOptions {
   float rootRadiusMm = 10.f;       // smallest root radius (mm; the default head's roots lie ~3 mm apart)
   float rootSpacingFactor = 1.5f;  // root radius at least this x the median root-to-root spacing
+  int rootRingVertices = 3;        // the faces around a root's this many nearest vertices are scalp
+  float rootRingMaxMm = 30.f;      // ... when within this of the root (roots off the head mark nothing)
   float hairMinDepthMm = 2.f;      // scan points closer to the surface are skin (4 sigma of 0.5 mm noise)
   float hairMaxDepthMm = 25.f;     // hair farther out does not tell which vertex it grows from
   float hairRadiusMm = 6.f;        // lateral radius around a vertex's normal line (mm)
