@@ -1,6 +1,7 @@
 // The shared head loading (HeadArgs + HeadIO): heads in any frame (--head-units, --head-up,
 // --forward, --forward auto) and the scalp derived when no mask is given.
 #include "algorithms/capture/DerivedScalp.h"
+#include "algorithms/common/MeshDistance.h"
 #include "algorithms/pipeline/HeadArgs.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "io/DataFile.h"
@@ -149,6 +150,21 @@ TEST(HeadArgs, DerivesAScalpFromStrandRootsAndWritesItOut) {
     near += best < 15.f;
   }
   EXPECT_GT(double(near), 0.95 * double(roots));
+  // Every root on the head (within 5 mm of it) lies within 5 mm of a scalp face (all three
+  // vertices scalp), however coarse the mesh.
+  TriangleMesh scalpFaces;
+  scalpFaces.vertices = head->mesh.vertices;
+  for (std::size_t f = 0; f < head->mesh.faces.size(); ++f)
+    if (head->isScalpFace(int(f))) scalpFaces.faces.push_back(head->mesh.faces[f]);
+  const MeshDistance toHead(head->mesh), toScalp(scalpFaces);
+  std::size_t onHead = 0, onScalp = 0;
+  for (std::size_t s = 0; s < hair.strandCount(); ++s) {
+    if (hair.strandSize(s) < 2 || toHead.unsignedDistance(hair.strand(s).front()) > 5.f) continue;
+    ++onHead;
+    onScalp += toScalp.unsignedDistance(hair.strand(s).front()) <= 5.f;
+  }
+  EXPECT_GT(onHead, 200u);
+  EXPECT_EQ(onScalp, onHead);
   float top = -1e9f, bottom = 1e9f;
   for (const auto& v : head->mesh.vertices) top = std::max(top, v.y()), bottom = std::min(bottom, v.y());
   int nose = -1;
