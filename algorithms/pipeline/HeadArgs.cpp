@@ -56,7 +56,11 @@ std::shared_ptr<const HeadModel> resolveHead(const HeadArgs& args, const HeadEvi
   DerivedScalp d;
   if (evidence.strands && evidence.strands->strandCount() > 0) d = scalpFromRoots(*head, *evidence.strands);
   else if (evidence.cloud && !evidence.cloud->empty()) d = scalpFromHairPoints(*head, *evidence.cloud);
-  else d = scalpFromHairline(*head);
+  if (d.scalpVertices == 0 && d.evidence != ScalpEvidence::Roots) {
+    if (d.evidence == ScalpEvidence::HairPoints)
+      logWarning(args.mesh, ": no scan hair points lie over the head's scalp region; using a hairline from height");
+    d = scalpFromHairline(*head);
+  }
   if (d.scalpVertices == 0)
     throw InputError(args.mesh + ": no scalp could be derived from " + scalpEvidenceName(d.evidence) +
                      " (the head and the hair do not meet: check --head-units, --head-up, --forward; or pass --scalp)");
