@@ -28,7 +28,7 @@ void addHeadOptions(CLI::App& sub, HeadArgs& args) {
       ->capture_default_str();
   sub.add_option("--forward", args.forward,
                  "the axis the face of --head looks along (after --head-up): +z, -z, +x, -x, or auto (found from the "
-                 "mesh: the nose is the extreme point of the front)")
+                 "mesh: its left-right mirror plane and the nose standing out of the front profile)")
       ->check(CLI::IsMember({"+z", "-z", "+x", "-x", "z", "x", "auto"}))
       ->capture_default_str();
 }
