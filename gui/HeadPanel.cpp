@@ -168,6 +168,7 @@ void HeadPanel::setPlacementExpanded(bool expanded) {
   toggle_->setArrowType(expanded ? Qt::DownArrow : Qt::RightArrow);
   placement_->setVisible(expanded);
   updateInfo();
+  updateQuality();
 }
 
 bool HeadPanel::placementExpanded() const { return toggle_->isChecked(); }
@@ -211,6 +212,7 @@ void HeadPanel::updateQuality() {
   auto head = l ? l->get<HeadModel>() : nullptr;
   if (!fitQuality_ || !head) {
     quality_->hide();
+    info_->setToolTip({});
     return;
   }
   const HeadFitQuality& q = *fitQuality_;
@@ -231,7 +233,10 @@ void HeadPanel::updateQuality() {
   if (moved) text += " <i>(placed by hand since the fit)</i>";
   quality_->setText(text);
   quality_->setToolTip(QString::fromStdString(q.summary()));
-  quality_->show();
+  info_->setToolTip(QString::fromStdString(q.summary()));
+  // A good fit adds no line to the panel (beside the Capture panel it keeps its natural height):
+  // its numbers are the summary's tooltip; a doubtful fit's warning shows.
+  quality_->setVisible(!q.ok());
 }
 
 void HeadPanel::pushTransform() {

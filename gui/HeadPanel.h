@@ -6,8 +6,9 @@
 // step. The panel observes the document and shows the current head's transform. The spin boxes
 // fold away behind a "Placement" toggle (workspaces that do not place the head show the panel
 // folded: a one-line summary of the placement and the Fit button, whole rows only).
-// After a fit the panel shows its quality (HeadFitter's measures); a doubtful fit is shown as a
-// warning with its problems and the placement spin boxes are opened for placing the head by hand.
+// After a fit the panel shows its quality (HeadFitter's measures) as the summary line's tooltip;
+// a doubtful fit is shown as a warning with its problems and the numbers, and the placement spin
+// boxes are opened for placing the head by hand.
 #pragma once
 
 #include "algorithms/capture/HeadFitter.h"

@@ -595,7 +595,7 @@ void WorkflowTest::captureRunUndoRedo() {
     QCOMPARE(w.height(), 900);
     auto* headScroll = qobject_cast<QAbstractScrollArea*>(w.findChild<QDockWidget*>("headDock")->widget());
     QVERIFY(headScroll);
-    QVERIFY(!headScroll->verticalScrollBar()->isVisible());
+    QVERIFY2(!headScroll->verticalScrollBar()->isVisible(), qPrintable(w.headPanel()->fitQualityLabel()->text()));
   }
   w.grab().save(outputPath("gui_capture_window.png"));
   w.undoAdapter()->qtStack()->undo();
@@ -627,11 +627,13 @@ void WorkflowTest::headPanelShowsTheFitQuality() {
   good.minScale = 0.6f;
   good.maxScale = 1.6f;
   panel.showFitQuality(good, SimilarityTransform{});
-  QVERIFY(!panel.fitQualityLabel()->isHidden());
-  QVERIFY2(panel.fitQualityLabel()->text().contains("92 % of 4000 face/neck points"), qPrintable(panel.fitQualityLabel()->text()));
-  QVERIFY(panel.fitQualityLabel()->text().contains("0.60–1.60"));
-  QVERIFY(!panel.fitQualityLabel()->text().contains("looks wrong"));
-  QVERIFY(!panel.placementExpanded());
+  // A good fit adds no line: its numbers are the summary line's tooltip.
+  QVERIFY(panel.fitQualityLabel()->isHidden());
+  QVERIFY2(panel.infoLabel()->toolTip().contains("inliers 92 % of 4000 face/neck points"), qPrintable(panel.infoLabel()->toolTip()));
+  QVERIFY(panel.infoLabel()->toolTip().contains("bounds 0.60-1.60"));
+  panel.setPlacementExpanded(true);
+  QVERIFY(panel.fitQualityLabel()->isHidden());
+  panel.setPlacementExpanded(false);
   HeadFitQuality bad = good;
   bad.inlierShare = 0.08f;
   bad.problems = {"only 8 % of the 9000 face/neck points lie within 3.0 mm of the head's skin"};
@@ -639,6 +641,8 @@ void WorkflowTest::headPanelShowsTheFitQuality() {
   panel.showFitQuality(bad, SimilarityTransform{});
   QVERIFY(panel.fitQualityLabel()->text().contains("looks wrong"));
   QVERIFY(panel.fitQualityLabel()->text().contains("only 8 %"));
+  QVERIFY(panel.fitQualityLabel()->text().contains("Fit: 8 % of 4000 face/neck points"));
+  QVERIFY(!panel.fitQualityLabel()->isHidden());
   QVERIFY(panel.placementExpanded());
   QCOMPARE(toggled.count(), 1);
   QVERIFY(!panel.fitQualityLabel()->text().contains("placed by hand"));
