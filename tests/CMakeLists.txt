@@ -45,6 +45,11 @@ foreach(t test_model test_io test_common test_synth test_pipeline test_capture t
   endif()
 endforeach()
 
+# docs/cli.md is generated from the binary's --help and --tune-list (docs/gen_cli.sh); this fails
+# with a diff when the two disagree: regenerate with  bash docs/gen_cli.sh build/hairdig docs/cli.md
+add_test(NAME docs_cli_matches_help
+         COMMAND bash ${CMAKE_SOURCE_DIR}/docs/gen_cli.sh --check $<TARGET_FILE:hairdig> ${CMAKE_SOURCE_DIR}/docs/cli.md)
+
 if(HAIRDIG_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
 endif()
