@@ -49,6 +49,9 @@ if(HAIRDIG_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
 endif()
 
+# Probes and parameter studies: built, not registered with CTest.
+add_subdirectory(experiments)
+
 add_subdirectory(fuzz)
 add_subdirectory(blender)
 

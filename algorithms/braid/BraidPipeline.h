@@ -51,22 +51,23 @@ struct BraidOptions {
   // fits (type errors, candidates, propagation); when it differs from 1 by more than
   // fit.scaleJitter and the type fits within typeErrorRatio of the best, its patches also get a
   // second round of random starts with the corrected estimate. Every type is so ranked at its own
-  // best scale: one correction from the best type alone (measured at random-start errors) let a
-  // wrong type win at x0.8 (four-strand 22 vs Dutch 34 mm^2 on a Dutch scan; 22 vs 14 calibrated).
+  // best scale: one correction from the best type alone (taken at random-start errors) lets a
+  // wrong type win when the scale lines are off.
   // No-braid test: a candidate must explain the scan's orientations clearly better than straight
   // hair along its axis (BraidPatchFitter::evidence): patch orientation term <= braidEvidenceRatio
-  // x the straight-hair term. Measured: braid fits 0.2-0.46 (the worst at the braid's start),
-  // fits on unbraided scans 5+ (straight), 1.3+ (wavy).
+  // x the straight-hair term (braid fits stay well below 0.75, fits on unbraided straight or wavy
+  // scans well above 1).
   float braidEvidenceRatio = 0.75f;
   // One braid type per scan: the structure analysis (labels, connection, tubes) uses only the
   // patches (regular and tail) of the type with the lowest fitting error (Fig. 4.10). Patches of
-  // different strand counts cannot be connected strand by strand: on a fishtail scan the Dutch
-  // 5-strand patches fit within typeErrorRatio (21 vs 26 mm^2) and, mixed into the labelling, cut
-  // its 7 strands into pieces. false = every type within fit.typeErrorRatio competes in the labelling.
+  // different strand counts cannot be connected strand by strand: a type with another strand count
+  // that fits nearly as well (a fishtail's patches against Dutch 5-strand ones), mixed into the
+  // labelling, cuts the strands into pieces. false = every type within fit.typeErrorRatio competes
+  // in the labelling.
   bool singleType = true;
   // Polish (our addition): every candidate's ICP (rigid + non-rigid) is restarted from its own
   // pose up to polishRounds times while that lowers its Eq. 4.2 error; 30 + 30 iterations from a
-  // random start leave the fits short of convergence (a second round lowers 21-25 to ~19 mm^2).
+  // random start leave the fits short of convergence.
   // Each round also tries the cross-section (x, z) scale times 1 -+ polishScaleStep, so the fits
   // follow a braid that narrows toward its end (the period along y stays).
   int polishRounds = 2;

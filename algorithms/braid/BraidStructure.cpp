@@ -63,8 +63,8 @@ Centerline resampleMm(const Centerline& c, float step) {
 // residual ((q - v) . n) n is a sample of the displacement at c. All centerline vertices then move
 // by half the Gaussian-weighted mean (sigma tubeIcpSmoothingMm, in space) of the samples of *all*
 // tubes nearby, tangential part removed: one displacement field for the whole braid, so the tubes
-// move together and their crossings keep the patch geometry (a per-tube field pulled the thin
-// locks of a fishtail into their neighbours: retention 0.90 -> 0.98 on the same fit without it).
+// move together and their crossings keep the patch geometry (a per-tube field pulls the thin
+// locks of a fishtail into their neighbours).
 void alignTubes(BraidCurves& curves, const std::vector<Eigen::Vector3f>& cpos, const std::vector<Eigen::Vector3f>& cori,
                 const KdTree3& ctree, const BraidStructureOptions& o) {
   if (cpos.empty() || curves.centerlines.empty()) return;

@@ -7,12 +7,10 @@
 //    Laplace-diffused (diffuseField). Option (pointFieldVoxelMm > 0): a finer grid whose cells hold
 //    the Gaussian-weighted (pointFieldSigmaMm), sign-aligned mean orientation of the points within
 //    2.5 sigma, the splatted field's direction where no point reaches (so covers still bridge gaps).
-//    Curly covers come out stretched (curly preset, 30 % outliers, s7: fitted helix period 35 mm,
-//    radius 7.3 mm; truth 26 mm, 6.1 mm) mostly because the scan sees only short pieces of each curl
-//    (visible runs along the truth strands: median 11.5 mm, length-weighted median 19 mm, of a 51 mm
-//    turn), so a cover joins pieces of several turns across the hidden inner half-turns; the 2.5 mm
-//    cells add a little (1.5 mm point field: period 33.5 mm, cover precision 0.92 -> 0.96, but final
-//    precision 0.578 -> 0.577, visible recall 0.821 -> 0.835, with --db-set extended), hence off.
+//    Off by default: curly covers come out stretched (longer period and radius than the truth's)
+//    mostly because the scan sees only short pieces of each curl, so a cover joins pieces of several
+//    turns across the hidden inner half-turns; the finer field makes the covers more precise but
+//    hardly changes the final strands.
 // 2. Occupancy: a grid of the same cells that is 1 within occupancyRadiusMm of a hair point, so
 //    growth follows the captured surface and stops at holes wider than about twice that radius
 //    and at the hair's edge (a diffused field alone would carry strands into empty space).

@@ -49,9 +49,8 @@ struct HairSegmentationOptions {
   float minCoherence = 0.6f;           // mean |cos| to the neighbours' orientations (random: 0.5)
   float axialConeDeg = 30.f;           // or: neighbours within this angle of the point's line ... (degrees)
   int minAxialNeighbours = 2;          // ... at least this many ...
-  float minAxialCoherence = 0.6f;      // ... agree this much (mean |cos|; curly, 30 % outliers:
-                                       // cover-strand visible recall 0.53 -> 0.69 at equal
-                                       // precision, 60 %: 0.49 -> 0.67)
+  float minAxialCoherence = 0.6f;      // ... agree this much (mean |cos|; keeps curly hair, whose
+                                       // neighbours turn away, at equal precision)
   bool scaleToSpacing = true;          // scale the radii with the cloud's point spacing (above)
   float nominalSpacingMm = 0.9f;         // the spacing the radii are meant for: nearest-neighbour
                                        // quantile of a `synth scan` at its default 1.5 mm spacing (mm)

@@ -558,7 +558,7 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   // average by atan(4 r / P), about the outward normal, against the handedness); diffused inwards
   // they would steer the hidden parts ~45 degrees off the axes. The hair points' orientations turned
   // back by that angle about their radial normal and averaged on axisVoxelMm cells estimate the
-  // axes (curly scans: 15 mm neighbourhoods, mean 43 -> 16 degrees off the truth's wisp axes).
+  // axes.
   OrientationField combinedField;
   if (res.helix.curly && o.helical.axisVoxelMm > 0.f && !axisPos.empty()) {
     OrientationFieldOptions ao = fo;

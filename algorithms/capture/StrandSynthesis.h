@@ -37,35 +37,25 @@
 //         Straight and wavy hair extend the tips only when the rooted covers take the whole budget
 //         (coverStrandShare x strandCount): then no strand grows from the scalp through the hidden
 //         hair below the covers' tips, and the extensions are the only recall there; otherwise the
-//         scalp-grown strands cover it more precisely (straight-long s1, 30 % outliers, P / R / F1 at
-//         3 mm: 30 000 strands, 14 642 rooted covers: extended .921 / .916 / .919, not .937 / .916 / .926
-//         (baseline .922); 20 000: .909 / .893 / .901, not .931 / .895 / .913; 10 000 (budget full):
-//         extended .920 / .601 / .727, not .948 / .559 / .703).
+//         scalp-grown strands cover it more precisely.
 //         A gridded field averages curls whose phase differs between neighbouring wisps; the
-//         cover strands keep them (100k-point scans, 30 % outliers, true head: visible recall
-//         from the scalp only -> with them 0.62 -> 0.88 wavy, 0.68 -> 0.89 straight-long; curly
-//         0.44 without -> 0.60 with the joins); the remaining strands grow from scalp roots;
+//         cover strands keep them, which is why they come first; the remaining strands grow from
+//         scalp roots;
 //       - curly hair (HelicalDetail: the covers fit helices of one handedness): every sample
 //         farther than helical.observedMm from a cover sample becomes a helix of the covers' radius /
 //         period about the strand's moving-average axis, in phase with the adjacent observed curl
-//         (the diffused field had averaged the curls into their axes: hidden precision 0.32);
-//         curly 100k-point scans, 30 % outliers: F1 0.43 -> 0.59 (s7), 0.39 -> 0.57 (s11);
+//         (the diffused field averages the curls into their axes);
 //       - curly hair: the cells of the field that no sample reached (density <= helical.axisMaxDensity)
 //         take a second field of the wisp AXES: the hair points' orientations turned back by the curl's
 //         lean (HelicalDetail turnToWispAxes), on helical.axisVoxelMm cells, diffused; the diffused
-//         curl field had led the hidden parts ~30 degrees off the wisp axes (curly s7, 30 % outliers:
-//         precision 0.555 -> 0.659, hidden output points 0.38 -> 0.52, F1 0.588 -> 0.623);
+//         curl field alone leads the hidden parts off the wisp axes;
 //       - curly hair, beyond the thesis: a sample is observed only when it lies near a cover sample AND
 //         runs along it (HelicalDetail CoverObservation, helical.observedMm 2.5, observedMaxDeg 30: a
 //         field-grown path crossing a captured curl is re-curled, not kept); every strand ends at its
 //         last observed sample (helical.trimUnobservedTips: the grown tips beyond the captured hair run
 //         through the hidden interior, precision ~0.5 there); scalp-grown strands with less than
 //         helical.minObservedShare (0.4) of their samples observed are replaced by strands from further
-//         roots (the rounds below), so fewer strands fill the interior where no capture constrains them.
-//         Curly s7, 30 % outliers, P / visible recall / F1 at 3 mm: 0.659 / 0.798 / 0.623 -> tips trimmed
-//         0.670 / 0.793 / 0.622 -> observed 2.5 mm 0.670 / 0.809 / 0.629 -> along the cover 0.670 / 0.817 /
-//         0.638 -> strand selection 0.700 / 0.812 / 0.623 (tables for both seeds and 0 / 30 / 60 %
-//         outliers in HelicalDetail.h);
+//         roots (the rounds below), so fewer strands fill the interior where no capture constrains them;
 //     then pushed out of the head and resampled (FinalStrands::FromScalp, the default).
 //     FinalStrands::AcrossWisps (the earlier variant) spreads strandCount strands over the wisps by
 //     width x matched length instead, each offset across its wisp (u in the ribbon plane, v along
@@ -105,8 +95,8 @@ struct StrandSynthesisOptions {
   float fieldVoxelMm = 3.f;          // FromScalp: flow field / hair volume cell (mm)
   float wispFieldWeight = 0.f;       // FromScalp: weight of wisp samples in the field (member covers: 1) ...
   float wispGapMm = 8.f;             // ... where no captured sample lies this close (the data's gaps).
-                                     // 0 by default: on wavy / 30 % outliers wisp samples lowered F1
-                                     // (0.717 without, 0.639 with gap 8 mm, 0.629 with gap 4 mm)
+                                     // 0 by default: wisp samples replace the data by the examples'
+                                     // less precise shapes
   float unclusteredFieldWeight = 0.5f;  // FromScalp: weight of cover strands of no cluster
   float pointFieldWeight = 1.f;      // FromScalp: weight of a captured hair point (when given)
   float headVoxelMm = 4.f;           // FromScalp: head signed-distance grid cell (mm)
@@ -124,7 +114,6 @@ struct StrandSynthesisOptions {
   float outputSpacingMm = 2.f;       // ... and FromScalp: at most this far apart (mm; 0 = exactly
                                      // samplesPerStrand). Point-wise recall needs a predicted point
                                      // within 3 mm: 100 samples on a 400 mm strand are 4 mm apart
-                                     // (wavy, 30 % outliers: visible recall 0.668 -> 0.691 at 2 mm)
   float coverStrandShare = 1.f;   // FromScalp: up to this fraction of strandCount are cover-anchored
                                   // strands (oriented cover strands joined to the scalp backwards
                                   // through the flow field); the rest grow from scalp roots

@@ -7,10 +7,9 @@
 // generalized coordinates, solved with Ceres' dense BFGS line-search solver. The gradient comes
 // from Ceres automatic differentiation (Jets) of the same templated energy, so energy and gradient
 // never disagree (hand-derived adjoints of the chained closed forms are long and error prone).
-// Tried and dropped: L-BFGS (slower), Levenberg-Marquardt on a sum-of-squares rewrite of E_g and
-// an elastic-diagonal rescaling (both converged worse on long rods).
-// The contact penalty is smoothed (SuperHelixOptions::contactSmoothing); with the exact thesis
-// form, rods of 200-400 mm draped over the boundary do not converge within 1000 iterations.
+// Dense BFGS because it converges best on long rods (the alternatives compared: docs/experiments.md).
+// The contact penalty is smoothed (SuperHelixOptions::contactSmoothing): the exact thesis form is
+// only C1 where contact starts, which stalls the solver on long rods draped over the boundary.
 // Units: millimetres, curvatures in 1/mm, y up.
 #pragma once
 
@@ -35,8 +34,8 @@ struct SuperHelixOptions {
   int collisionSamplesPerElement = 6; // penetration is measured at these points per element
   // E_c uses softplus_delta(depth) = delta log(1 + exp(depth / delta)) instead of max(0, depth)
   // when delta > 0 (mm). The thesis' D dl^2 is only C1 where contact starts, which stalls BFGS on
-  // draped rods (1000 iterations, not converged, for L >= 200 mm); delta = 0.5 mm converges them
-  // in ~250 and keeps rods ~0.3 mm off the surface (like a hair radius). 0: exact thesis form.
+  // draped rods; delta = 0.5 mm converges them and keeps rods a fraction of a millimetre off the
+  // surface (like a hair radius). 0: exact thesis form.
   double contactSmoothing = 0.5;
   int maxIterations = 1000;           // BFGS iterations
   double gradientTolerance = 1e-9;    // Ceres gradient_tolerance (absolute, energy units per 1/mm)

@@ -274,7 +274,7 @@ EvalResult evaluateStrands(const Hairstyle& pred, const Hairstyle& truth, const 
   progress.checkCancelled();
 
   std::unique_ptr<KdTree3> predTree, truthTree;
-  // Leaves of 32 points suit radius walks over tens of neighbours (measured: 1.5x faster than 10).
+  // Leaves of 32 points suit radius walks over tens of neighbours (faster than small leaves).
   tbb::parallel_invoke([&] { predTree = std::make_unique<KdTree3>(P.positions, 32); },
                        [&] { truthTree = std::make_unique<KdTree3>(T.positions, 32); });
   progress.checkCancelled();

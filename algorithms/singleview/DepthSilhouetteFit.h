@@ -20,22 +20,20 @@
 //   head's depth map says nothing, go further forward until they are clearanceMm out of the body
 //   (signed distance), and the points after them at least as far. A re-routed strand that would
 //   enter the head (signed distance below -clearanceMm where the original point was outside) is not
-//   used. (Session 14: B alone failed on most strands of long hair hidden behind the shoulders, the
-//   running maximum taking their tips below the frame into the chest; wavy held-out front view
-//   silhouette IoU 0.825 -> 0.885 at 1024 px, 0.868 -> 0.909 at 768 px.)
+//   used. Why A: with B alone, the running maximum takes the tips of long hair hidden behind the
+//   shoulders below the frame into the chest.
 // - Greedy cover, sequential and deterministic: candidates in ascending order of their mean
 //   required move (strands closest to the body surface first, then strand index) are accepted when
 //   they newly cover at least minGainPx uncovered pixels (their target segments rasterised
 //   lineWidthPx wide); accepted strands mark their pixels covered.
-// - With the photo's 2-D orientation map (session 15): a strand whose target segments run across
-//   the photo's strands (confidence-weighted mean angle above maxOrientationErrorDeg) is not a
-//   candidate. Without it, on the NASA portrait hair from behind the head was brought in front of
-//   the temples where the photo shows a fringe sweeping across them, drawn as vertical scribbles.
+// - With the photo's 2-D orientation map: a strand whose target segments run across the photo's
+//   strands (confidence-weighted mean angle above maxOrientationErrorDeg) is not a candidate, so
+//   hair from behind the head is not drawn as vertical scribbles over a fringe sweeping across.
 // - The uncovered pixels form connected regions (8-neighbours); each accepted strand belongs to
 //   the region where it covers most, and the strands of a region that they cover less than
-//   minRegionCover of together are dropped (session 15: over the NASA portrait's bare forehead
-//   and temples, 1112 px, 16 strands covered 13 % and read as scribbles on the skin; on the
-//   held-out long hair the regions over the shoulders are covered 80-99 %).
+//   minRegionCover of together are dropped: a few strands covering a small part of a region
+//   (bare forehead and temples) read as scribbles on the skin, while regions of real hair over the
+//   shoulders are covered almost completely.
 // The cut (StrandCutter) then trims what the re-routed strands now show outside the mask.
 // Parallel over strands, no randomness.
 #pragma once

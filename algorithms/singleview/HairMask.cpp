@@ -232,8 +232,8 @@ Photo hairTrimap(int width, int height, const HairMaskPriors& p, const HairMaskO
   }
   if (head) {
     // Skin of the standard head: probable background even where H_c projects over it (an H_c
-    // larger than the photo's hair covers shoulders and cheeks; measured on synth photos: mask
-    // IoU 0.924 -> 0.935 on average over ten scenes) unless the rough mask says probable hair.
+    // larger than the photo's hair covers shoulders and cheeks) unless the rough mask says
+    // probable hair.
     cv::Mat skin = head->skin.clone();
     if (p.roughMask) skin &= ~probable;
     gc.setTo(label(TrimapLabel::ProbableBackground), skin);

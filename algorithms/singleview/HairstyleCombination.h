@@ -88,9 +88,8 @@ struct HairstyleCombinationOptions {
   // single long example retrieved among short ones otherwise lends its volume to every cell it
   // wins far from the strokes and the grown hair overflows the photo's silhouette. Off by default
   // since the consensus term gives those cells to the example that explains all strokes: the vote
-  // counts labels, not examples, so four strokes retrieving one example out-voted the consensus
-  // example's own volume where it owned the cells, and H_c lost hair the baseline keeps (wavy
-  // front 501: F1 .925 -> .932 with the vote off, bob back .972 -> .971).
+  // counts labels, not examples, so several strokes retrieving one example out-vote the consensus
+  // example's own volume where it owns the cells, and H_c loses hair the baseline keeps.
   float occupancyVote = 0.f;
   Eigen::AlignedBox3f box;        // empty = hairBox(head)
 };

@@ -216,8 +216,8 @@ std::vector<HairstyleSynthOptions> defaultDatabaseStyles() {
     for (float vol : {1.f, 2.5f}) add("ponytail", k++, len, {}, {}, vol, {});
   for (float len : {90.f, 160.f, 240.f, 330.f})
     for (float amp : {4.f, 8.f}) add("wavy", k++, len, amp, {}, 7.f, 0.6f);
-  // Side-swept fringes (session 15: the NASA portrait's fringe found no example; the mirrored
-  // copies sweep the other way).
+  // Side-swept fringes (a portrait's side-swept fringe needs an example; the mirrored copies
+  // sweep the other way).
   for (float len : {100.f, 140.f, 180.f})
     for (float vol : {3.f, 6.f}) add("straight-short", k++, len, {}, {}, vol, {}, 1.2f);
   for (float len : {250.f, 400.f}) add("bob-bangs", k++, len, {}, {}, 3.f, {}, 1.2f);

@@ -9,11 +9,10 @@
 // axis. How far to trust it: a frontal, upright face (yaw and pitch are NOT estimated and assumed
 // zero, roll only from the eye line); the depth comes from the eye distance (about +-10 % for
 // real faces, whose eye distances vary by that much); a wrong field of view changes perspective,
-// not the overlay of the face. Profiles and backs need a manual camera (io/json/CameraJson).
-// Measured on a real portrait (tests/data/photos/astronaut.jpg, 512 px, eyes 43 px apart): eye
-// centres within 1.6 px of hand-measured ones, roll within 2.5 deg, the standard head's face sides
-// and chin within 8 px of hers; a cat photo and a three-quarter profile (cameraman) give "no
-// frontal face found". Greyscale photos are detected as they are.
+// not the overlay of the face. Profiles and backs need a manual camera (io/json/CameraJson):
+// non-frontal faces and photos without a face give "no frontal face found". Greyscale photos are
+// detected as they are. Accuracy on a real portrait (tests/data/photos/astronaut.jpg):
+// docs/experiments.md.
 #pragma once
 
 #include "model/Camera.h"

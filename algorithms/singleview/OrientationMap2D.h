@@ -14,19 +14,17 @@
 //   w = sqrt( mean_t d(t, t*)^2 (F_t - F_t*)^2 ),  d = sign-free angular distance.
 // Because the Gabor response is a smooth (roughly Gaussian, width ~ lambda / (2 pi sigma_v) rad)
 // function of t, the parabola recovers the peak to a small fraction of a bin, so 32 bins
-// (5.6 deg) suffice where a dense bank needs 180 (1 deg) bins for the same quantisation (measured
-// on a 1024 px synthetic portrait: 13.2 deg mean error for both, at 1/9 of the time).
+// (5.6 deg) suffice where a dense bank needs 180 (1 deg) bins for the same quantisation, at a
+// fraction of the time.
 // Refinement (in the spirit of Chai et al.'s iterations, which re-filter the confidence map; here
-// the confident field itself is diffused, which is cheaper; measured 13.2 -> 9.7 deg mean error):
+// the confident field itself is diffused, which is cheaper and lowers the mean error):
 // `refinementIterations` times, the confidence-weighted doubled-angle field w (cos 2t, sin 2t) is Gaussian-filtered
 // (refinementSigma px) inside the mask; the new angle is its argument / 2 and the new confidence
 // its magnitude (high where the filter bank was confident and neighbours agree).
 // Chroma channel (beyond the thesis, chromaWeight > 0, colour photos): the filter bank also runs on
 // the red-blue opponent channel chromaWeight (R - B) / 255 and F_t is the root of the summed squared
-// energies, so strands that differ in tint but hardly in brightness still show. Measured on the
-// 768 px held-out wavy scenes (seed 601; FineOrientationProbe.MapCandidates), the fine
-// map (sigma 1, lambda 2.5, 2 refinements) per pixel against the truth render: right 14.8 -> 14.1,
-// back 17.0 -> 16.1 deg at weight 3 (1: 14.4 / 16.6, 5: 14.1 / 16.1); the filter bank runs twice.
+// energies, so strands that differ in tint but hardly in brightness still show; the filter bank
+// runs twice (the measurements: docs/experiments.md, probe FineOrientationProbe.MapCandidates).
 // Filtering is done in the Fourier domain on 256 px tiles (tiles without hair are skipped) in
 // parallel with oneTBB; every pixel depends only on the input, so results are thread-count
 // independent.

@@ -6,9 +6,8 @@
 // - orientation error: mean sign-free angle (degrees) between the rendered 2-D orientation maps,
 //   over the pixels of the truth mask that the result covers too (per pixel: the doubled-angle
 //   mean of the front-most strands' projected tangents at the pixel's samples; where wavy strands
-//   of different phase cross this is a crosshatch, and even the truth smoothed over 5 x 5 px is
-//   13-14 deg off its own map at one sample per pixel. Until session 14 both renders took one
-//   sample per pixel: wavy held-out right / back 16.9 / 17.9 deg then, 13.6 / 14.5 now, seed 501);
+//   of different phase cross this is a crosshatch, so even the truth smoothed over a few pixels
+//   is well off its own map; sampling both renders like the photo keeps that floor low);
 // - filtered orientation error: the same mean, with both renders' orientations first smoothed
 //   identically at the scale of the photo's orientation map (orientationFilterSigmaPx): per render the
 //   structure tensor of the unit tangents t t^T (= the doubled-angle vector (cos 2a, sin 2a)) is

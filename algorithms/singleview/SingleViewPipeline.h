@@ -6,7 +6,7 @@
 //   background and the strokes as definite hair) -> fitting H_c's volume to the mask's silhouette
 //   (SilhouetteVolumeFit, beyond the thesis: strands moved outward where the mask extends beyond
 //   them) -> bringing hidden hair forward over the body where the mask shows it (DepthSilhouetteFit,
-//   beyond the thesis) -> cutting to the mask (5.3.3) -> 2-D orientation map
+//   beyond the thesis) -> cutting to the mask (5.3.3) -> the 2-D orientation map
 //   (5.4.1) -> deformation of the visible strands (Eq. 5.6) -> piecewise-helix depth, k-means,
 //   non-rigid ICP and skinning (5.4.2-5.4.3) -> the strands in view aligned to the photo's
 //   orientation once more (alignFront, beyond the thesis) -> the final strands cut to the mask

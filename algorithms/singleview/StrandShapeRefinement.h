@@ -19,7 +19,7 @@
 //    camera ray back onto the ray of its position before this stage, so only its depth changes.
 //    Without this, the skinning's rotations (amplified with the distance from the centre strand)
 //    and the helix fit's reprojection residual undo part of the 2-D match and move strands off
-//    the silhouette (measured: 2-D orientation error +1..1.5 deg, silhouette IoU -0.01..-0.03).
+//    the silhouette.
 #pragma once
 
 #include "algorithms/singleview/PiecewiseHelix.h"
@@ -37,8 +37,8 @@ struct StrandShapeOptions {
   int kmeansIterations = 12;     // Lloyd iterations
   int featurePoints = 8;         // samples per strand in the clustering feature
   // The depth prior 10x the helix default: the photo cannot tell depth, so the helix may bend in
-  // depth only where the 2-D shape asks for it (0.05 px/mm let it swing centimetres away from
-  // the combined hairstyle's depth, measured F1 -0.003..-0.005 against 0.5).
+  // depth only where the 2-D shape asks for it (the helix default lets it swing centimetres away
+  // from the combined hairstyle's depth).
   PiecewiseHelixOptions helix{.depthWeight = 0.5};
   int icpIterations = 40;        // non-rigid ICP iterations (thesis: 40)
   double icpSmoothness = 4;      // weight of the Laplacian detail term in the ICP solve

@@ -47,13 +47,9 @@ struct StrokeRetrievalOptions {
   float consistencyFloorPx = 2.f;  // px per sample added to costs before normalising
   // Mask coverage (retrieveExamples with a mask, beyond the thesis; see MaskCoverage): a candidate's
   // score also adds coverageWeight x (the share of the mask's hair cells its strands leave empty +
-  // its spill outside the mask). Held-out scenes at 1024 px, strokes traced with seed 1: a wavy
-  // back view went to a curly example for 3 of 5 strokes (spill 0.26 against the wavy one's 0.03),
-  // F1 0.856 against the baseline's 0.936; with the term 0.946. 0 = retrieval by strokes alone.
-  // Weight 10 (session 14, 27 held-out runs): the straight-long back view at 1024 px, whose three
-  // strokes all go to a curly example (spill 0.28), is fixed (F1 0.794 -> 0.968), but then the
-  // single best example beats the whole pipeline on three straight-long views (front 0.963 against
-  // 0.978: the fitting and cut stages cost F1 when one example already fits), so 3 stays.
+  // its spill outside the mask): strokes alone can pick an example of another style whose hair
+  // spills far outside the mask. 0 = retrieval by strokes alone. Larger weights fix more such
+  // picks but let the single best example beat the whole pipeline where one example already fits.
   float coverageWeight = 3.f;
   int coverageCellPx = 8;          // mask cell (pixels)
   // Visible strands only (beyond the thesis, whose Eq. 5.1 projects every strand; off by default):
@@ -62,11 +58,8 @@ struct StrokeRetrievalOptions {
   // head's depth to projectDatabase / exampleStrokeCost. A TD draws on the hair they see: on the
   // NASA portrait, strokes over the forehead go to strands that cross the top of the head and fall
   // down the back (hidden from the crown on), and the combined hairstyle leaves the forehead bare;
-  // with this on the fringe covers it. Session 15, 18 held-out runs at 1024 px: with a 2 mm margin
-  // 4 runs fell below the single-example baseline (straight-long front / right 502, wavy back
-  // 601, straight-long front 602); with 40 mm, 3 (wavy back 501 and 601, straight-long front 502)
-  // and wavy back 501's orientation error rose to 15.8 deg; so it stays off until the back views
-  // are understood.
+  // with this on the fringe covers it. Off by default: on synthetic scenes it drops some runs,
+  // back views above all, below the single-example baseline.
   bool visibleStrandsOnly = false;
   float occlusionMarginMm = 40.f;   // only points this far behind the head's surface are hidden (mm): hair crossing
                                     // to the far side, not hair grazing the head's outline

@@ -304,7 +304,7 @@ TriangleMesh marchingTetrahedra(const SampledGrid& g) {
   TriangleMesh out;
   std::unordered_map<std::uint64_t, int> edgeVertex;
   edgeVertex.reserve(1 << 20);
-  // Corner c of a cube (bits x=1, y=2, z=4); the 6 Kuhn tetrahedra are the monotone paths 0 -> 7.
+  // Corner c of a cube (bits x=1, y=2, z=4); the 6 Kuhn tetrahedra are the monotone paths from 0 to 7.
   static const int tets[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7},
                                  {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}};
   auto vertexOn = [&](int i, int j, int k, int ca, int cb, float va, float vb) -> int {

@@ -1,4 +1,4 @@
-// Fine-scale orientation probe (development aid, disabled): the per-pixel error against the truth
+// Fine-scale orientation probe (development aid, experiments program): the per-pixel error against the truth
 // render of photo maps (Gabor at the default and the front alignment's fine scale, with the chroma
 // channel, oriented smoothing, Hessian ridges, the structure tensor, least variation along a line)
 // and of oracles (the truth smoothed at several scales; the photo's own 2 x 2 supersampled
@@ -10,7 +10,7 @@
 //   Gabor default 15.5 / 18.2, fine 14.8 / 17.0, fine + chroma 1 / 3 / 5: 14.4 / 16.6, 14.1 / 16.1,
 //     14.1 / 16.1; raw fine 18.5 / 20.4, oriented smoothing 14.6 / 16.8 (best of 3 passes);
 //   Hessian 15.1 / 17.4, structure tensor 15.7 / 18.3, line homogeneity 18.7 / 20.3.
-#include "HeldOutScenes.h"
+#include "tests/algorithms/singleview/HeldOutScenes.h"
 #include "algorithms/singleview/OrientationMap2D.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/StrandDeformation2D.h"
@@ -171,7 +171,7 @@ OrientationMap orientedSmoothing(const OrientationMap& m, const Photo& mask, dou
 
 }  // namespace
 
-TEST(FineOrientationProbe, DISABLED_MapCandidates) {
+TEST(FineOrientationProbe, MapCandidates) {
   NullProgress np;
   for (const auto& sc : test::heldOutViewScenes()) {
     const test::HeldOutRender r = test::renderHeldOutScene(sc, 768, np);

@@ -3,8 +3,8 @@
 // truth (3, 5 or 8 per style). Every stage's output is scored against the truth (silhouette IoU,
 // mean 2-D orientation error, F1 at 4 mm / 40 deg): the combined hairstyle H_c, after cutting,
 // after the Eq. 5.6 deformation, the final result, and the single-best-example baseline. Slow
-// (loads or builds the default database, renders and scores every stage), so it is disabled by
-// default: run with --gtest_also_run_disabled_tests --gtest_filter=*Accuracy*.
+// (loads or builds the default database, renders and scores every stage), so it lives in the
+// experiments program: build/tests/experiments/hairdig_experiments_singleview --gtest_filter='SingleViewAccuracy.*'.
 // Environment: HAIRDIG_SV_CACHE overrides the database cache folder; HAIRDIG_SV_SCENES="1 5 9"
 // runs only those cases (1..9, style-major); HAIRDIG_SV_STROKES overrides the stroke count;
 // HAIRDIG_SV_SEED adds to the styles' seeds (a second set of held-out styles).
@@ -20,7 +20,7 @@
 #include "io/ImageIO.h"
 #include "model/Error.h"
 
-#include "HeldOutScenes.h"
+#include "tests/algorithms/singleview/HeldOutScenes.h"
 
 #include <gtest/gtest.h>
 
@@ -172,7 +172,7 @@ RenderedScene renderScene(const Scene& sc, const std::string& view, int size, Pr
 // Session 14 (scores at scoringSupersample, 1024 px; seeds 501-503 / 601-603): final IoU >= 0.890 /
 // 0.916 (wavy front), orientation <= 14.5 / 14.0 deg (wavy back), F1 above the baseline in all 18
 // runs (closest: straight-long right 0.9789 vs 0.9781); at 768 px IoU >= 0.910, orientation <= 13.9.
-TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
+TEST(SingleViewAccuracy, SyntheticPhotos) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
@@ -332,7 +332,7 @@ TEST(SingleViewAccuracy, DISABLED_SyntheticPhotos) {
     }
 }
 
-// Stage study (development aid, disabled): the pipeline up to cutting once, then variants of the
+// Stage study (development aid): the pipeline up to cutting once, then variants of the
 // strand-shape stages scored side by side. HAIRDIG_SV_SCENES as above.
 // A held-out scene rendered from one view (size x size) with strokes traced from its truth, as
 // the inputs of the pipeline up to the cut (no deformation, no strand shapes): what the stage
@@ -368,7 +368,7 @@ StageScene probeScene(int fallback, const HairstyleDatabase& db, Progress& np) {
   return stageScene(scenes[std::size_t((which - 1) / 3)], views[std::size_t((which - 1) % 3)], size, db, np);
 }
 
-TEST(SingleViewAccuracy, DISABLED_StageVariants) {
+TEST(SingleViewAccuracy, StageVariants) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
@@ -423,9 +423,9 @@ TEST(SingleViewAccuracy, DISABLED_StageVariants) {
     }
 }
 
-// Automatic head alignment on real photographs (development aid, disabled): HAIRDIG_SV_PHOTOS is a
+// Automatic head alignment on real photographs (development aid): HAIRDIG_SV_PHOTOS is a
 // space-separated list of image files; prints the detected face and eyes, or the error message.
-TEST(SingleViewAccuracy, DISABLED_RealPhotoAlignment) {
+TEST(SingleViewAccuracy, RealPhotoAlignment) {
   const char* env = std::getenv("HAIRDIG_SV_PHOTOS");
   if (!env) GTEST_SKIP() << "HAIRDIG_SV_PHOTOS not set";
   std::istringstream in(env);
@@ -444,12 +444,12 @@ TEST(SingleViewAccuracy, DISABLED_RealPhotoAlignment) {
   }
 }
 
-// Combination probe (development aid, disabled): for the truth strands of one scene
+// Combination probe (development aid): for the truth strands of one scene
 // (HAIRDIG_SV_SCENES, first entry) whose points project into the truth mask but not into the
 // combined hairstyle's render, counts per label how often such a point's cell carries that label,
 // lies inside that label's volume and inside the combined volume, and the mean agreement of the
 // combined field with the truth tangent there.
-TEST(SingleViewAccuracy, DISABLED_CombinationProbe) {
+TEST(SingleViewAccuracy, CombinationProbe) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
@@ -495,12 +495,12 @@ TEST(SingleViewAccuracy, DISABLED_CombinationProbe) {
                 inLabelVolume[l], inCombined[l], label[l] ? agree[l] / double(label[l]) : 0.0);
 }
 
-// Orientation floor probe (development aid, disabled): per scene (HAIRDIG_SV_SCENES), the mean
+// Orientation floor probe (development aid): per scene (HAIRDIG_SV_SCENES), the mean
 // 2-D orientation error against the truth render (scoringSupersample, the harness's reference) of the
 // photo's own orientation (supersample 2), of the photo's Gabor map, and of the truth orientation
 // smoothed in a (2r+1)^2 window (doubled-angle mean): how far from the per-pixel truth even a
 // perfect smooth estimate of the hair flow stays.
-TEST(SingleViewAccuracy, DISABLED_OrientationFloor) {
+TEST(SingleViewAccuracy, OrientationFloor) {
   NullProgress np;
   const std::set<int> only = selectedScenes();
   const std::vector<Scene> scenes = heldOutScenes();
@@ -551,10 +551,10 @@ TEST(SingleViewAccuracy, DISABLED_OrientationFloor) {
     }
 }
 
-// Database example probe (development aid, disabled): for the default-database styles given by
+// Database example probe (development aid): for the default-database styles given by
 // index in HAIRDIG_SV_EXAMPLES, the overlay of the synthesised source (red) and the stored,
 // regrown example (green) from HAIRDIG_SV_VIEW (front), written to HAIRDIG_SV_DUMP, and the IoU.
-TEST(SingleViewAccuracy, DISABLED_DatabaseExampleProbe) {
+TEST(SingleViewAccuracy, DatabaseExampleProbe) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   const char* dump = std::getenv("HAIRDIG_SV_DUMP");
   const char* list = std::getenv("HAIRDIG_SV_EXAMPLES");
@@ -579,10 +579,10 @@ TEST(SingleViewAccuracy, DISABLED_DatabaseExampleProbe) {
   }
 }
 
-// Demo probe (development aid, disabled): the single-view case of `hairdig demo` (wavy seed 1,
+// Demo probe (development aid): the single-view case of `hairdig demo` (wavy seed 1,
 // 10 000 strands, front 1024 x 1024, 5 strokes traced with seed 1, automatic hair mask) with
 // HAIRDIG_SV_OPT overrides; prints the retrieved examples and the stage and baseline scores.
-TEST(SingleViewAccuracy, DISABLED_DemoCase) {
+TEST(SingleViewAccuracy, DemoCase) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
@@ -637,11 +637,11 @@ TEST(SingleViewAccuracy, DISABLED_DemoCase) {
   score("baseline", baselineHairstyle(r, db, defaultHead(), opt.strands, np, opt.retrieval));
 }
 
-// Silhouette probe (development aid, disabled): for the first scene of HAIRDIG_SV_SCENES, the
+// Silhouette probe (development aid): for the first scene of HAIRDIG_SV_SCENES, the
 // truth-mask pixels the cut hairstyle's render misses, and how many of them have a cut strand
 // point projecting onto them that the head hides (hair behind the shoulders where the photo shows
 // it in front) or no point at all; with the image rows split in thirds.
-TEST(SingleViewAccuracy, DISABLED_SilhouetteProbe) {
+TEST(SingleViewAccuracy, SilhouetteProbe) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);

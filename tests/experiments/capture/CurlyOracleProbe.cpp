@@ -1,6 +1,6 @@
 // Oracle bounds for capturing curly hair whose interior is unobserved (issue 3, precision at
-// (3 mm, 30 deg)). Not a regression test: DISABLED_, run by hand with
-//   test_capture --gtest_also_run_disabled_tests --gtest_filter='*CurlyOracle*'
+// (3 mm, 30 deg)). Not a regression test (experiments program, not run by ctest); run by hand with
+//   build/tests/experiments/hairdig_experiments_capture --gtest_filter='CurlyOracleProbe.*'
 // It needs the cached visible-truth clouds of /tmp/c4 (V_curly_0.3_s<seed>.ply, from
 // `hairdig synth scan --visible-out`; override the folder with HAIRDIG_ORACLE_DIR) and skips
 // without them. The truth is re-synthesised in-process (curly preset, 3000 strands, seeds 7 and
@@ -134,7 +134,7 @@ struct OracleData {
 
 }  // namespace
 
-TEST(CurlyOracleProbe, DISABLED_HiddenInteriorBounds) {
+TEST(CurlyOracleProbe, HiddenInteriorBounds) {
   const std::string dir = oracleDir();
   for (const std::uint64_t seed : {7u, 11u}) {
     const std::string visPath = dir + "/V_curly_0.3_s" + std::to_string(seed) + ".ply";
@@ -260,7 +260,7 @@ TEST(CurlyOracleProbe, DISABLED_HiddenInteriorBounds) {
 // How far the scan's hair-point orientations lie off the truth's wisp axes, before and after
 // turning them about the point normal by beta (the outer half of a left-handed curl leans one way
 // off its axis, see StrandSynthesis / HelicalDetail). Prints mean / median angles per beta.
-TEST(CurlyOracleProbe, DISABLED_VisibleAxisCorrection) {
+TEST(CurlyOracleProbe, VisibleAxisCorrection) {
   const std::string dir = oracleDir();
   for (const std::uint64_t seed : {7u, 11u}) {
     const std::string scanPath = dir + "/S_curly_0.3_s" + std::to_string(seed) + ".ply";
@@ -346,7 +346,7 @@ TEST(CurlyOracleProbe, DISABLED_VisibleAxisCorrection) {
 // unobserved .236 at .560; cover-anchored rooted / scalp-grown / joined strands P .715 / .762 /
 // .683 (observed shares .65 / .63 / .57); covers within 1 / 1-2 / 2-3 / 3-5 mm of the scan: share
 // .34 / .51 / .13 / .02 at P .93 / .89 / .72 / .51.
-TEST(CurlyOracleProbe, DISABLED_PredictionAxisErrorByDepth) {
+TEST(CurlyOracleProbe, PredictionAxisErrorByDepth) {
   const std::string dir = oracleDir();
   const char* seedsEnv = std::getenv("HAIRDIG_PROBE_SEEDS");
   std::vector<std::uint64_t> seeds;

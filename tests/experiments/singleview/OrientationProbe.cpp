@@ -1,5 +1,5 @@
-// Orientation probes (development aids, disabled): where the mean 2-D orientation error of the
-// single-view result comes from. HAIRDIG_SV_SCENES and HAIRDIG_SV_SEED as in SingleViewAccuracyTest
+// Orientation probes (development aids, experiments program): where the mean 2-D orientation error of the
+// single-view result comes from. HAIRDIG_SV_SCENES and HAIRDIG_SV_SEED as in SingleViewAccuracy.cpp
 // (scenes 1..9, style-major: wavy, straight-long, bob-bangs x front, right, back); 768 px renders.
 // - MapVariants: the photo's orientation map for the option sets of HAIRDIG_OP_VARIANTS
 //   ("name:sigma=1,lambda=2.5,gamma=0.75,orientations=32,refinementIterations=3;name2:...": the
@@ -19,7 +19,7 @@
 // phase); Eq. 5.6 towards the Gabor map 17.8 / 18.4, towards the smoothed truth 17.2 / 17.9,
 // towards the per-pixel truth 17.8 / 18.5; with both renders smoothed 5 x 5 the Gabor-deformed
 // result is 9.2 / 9.3 off.
-#include "HeldOutScenes.h"
+#include "tests/algorithms/singleview/HeldOutScenes.h"
 #include "algorithms/common/OptionRegistry.h"
 #include "algorithms/singleview/OrientationMapOptionRegistry.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
@@ -99,7 +99,7 @@ std::vector<std::pair<std::string, OrientationMap2DOptions>> mapVariants() {
 
 }  // namespace
 
-TEST(OrientationProbe, DISABLED_MapVariants) {
+TEST(OrientationProbe, MapVariants) {
   NullProgress np;
   const int size = 768;
   const auto variants = mapVariants();
@@ -120,7 +120,7 @@ TEST(OrientationProbe, DISABLED_MapVariants) {
   }
 }
 
-TEST(OrientationProbe, DISABLED_DeformationTargets) {
+TEST(OrientationProbe, DeformationTargets) {
   NullProgress np;
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
@@ -227,7 +227,7 @@ TEST(OrientationProbe, DISABLED_DeformationTargets) {
 
 // HAIRDIG_SV_DUMP=DIR: per scene the photo, the truth orientation, the Gabor map (colour: hue =
 // 2 angle) and the per-pixel error of the Gabor map (grey, 255 = 45 deg or more).
-TEST(OrientationProbe, DISABLED_DumpMaps) {
+TEST(OrientationProbe, DumpMaps) {
   const char* dump = std::getenv("HAIRDIG_SV_DUMP");
   if (!dump) GTEST_SKIP() << "HAIRDIG_SV_DUMP not set";
   NullProgress np;

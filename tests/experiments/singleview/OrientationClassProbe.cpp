@@ -1,4 +1,4 @@
-// Orientation error classes (development aid, disabled): where the per-pixel 2-D orientation error
+// Orientation error classes (development aid, experiments program): where the per-pixel 2-D orientation error
 // of the single-view result comes from. For each scene (HAIRDIG_SV_SCENES 1..9 style-major, wavy /
 // straight-long / bob-bangs x front / right / back; HAIRDIG_SV_SEED adds to the seeds) the default
 // pipeline is run once and the scored pixels (truth mask and result mask) are split by
@@ -21,7 +21,7 @@
 // the truth's own strands are 10.1 / 11.4 deg off the whole truth per pixel. No Gabor setting
 // or mode filter brings the map below 16.1 / 17.1. With the front alignment: result 16.9 / 17.6,
 // 10.2 / 11.6 off the default map.
-#include "HeldOutScenes.h"
+#include "tests/algorithms/singleview/HeldOutScenes.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/singleview/StrandDeformation2D.h"
@@ -70,7 +70,7 @@ struct Acc {
 
 }  // namespace
 
-TEST(OrientationClassProbe, DISABLED_ErrorClasses) {
+TEST(OrientationClassProbe, ErrorClasses) {
   NullProgress np;
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
@@ -216,7 +216,7 @@ OrientationMap modeFiltered(const OrientationMap& m, const Photo& mask, int r, i
 
 }  // namespace
 
-TEST(OrientationClassProbe, DISABLED_ModeFilter) {
+TEST(OrientationClassProbe, ModeFilter) {
   NullProgress np;
   const int size = 768;
   for (const auto& sc : heldOutViewScenes()) {
