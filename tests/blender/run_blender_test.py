@@ -57,10 +57,8 @@ timings["convert"] = run("convert", hair, os.path.join(demo, "truth.obj"))
 run("convert", hair, os.path.join(demo, "truth.data"))
 timings["volume"] = run("volume", "--in", hair, "--out", os.path.join(work, "hair.vdb"))
 strips = os.path.join(work, "strips.obj")
-# --no-patch: on main the scalp-coverage patching still writes inf and far-away vertices (issue
-# 28 item 5, fixed on another branch); once that fix is in, drop it so the patched strips are
-# what Blender is checked on.
-timings["polystrips"] = run("polystrips", "--in", hair, "--out", strips, "--no-patch")
+# With the scalp-coverage patching (the patched strips are what a TD imports).
+timings["polystrips"] = run("polystrips", "--in", hair, "--out", strips)
 
 
 def read_obj(path):
