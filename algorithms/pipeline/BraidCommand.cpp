@@ -10,7 +10,9 @@
 #include "algorithms/braid/BraidCurves.h"
 #include "algorithms/braid/BraidEvaluation.h"
 #include "algorithms/braid/BraidPipeline.h"
+#include "algorithms/pipeline/BraidRunArgs.h"
 #include "algorithms/pipeline/HeadArgs.h"
+#include "algorithms/pipeline/HeadPoseArgs.h"
 #include "io/MeshIO.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
@@ -28,48 +30,18 @@
 namespace hairdig {
 namespace {
 
-struct BraidArgs {
-  std::string scan, lines, out, types = "all", truth;
+// The result-shaping arguments are BraidRunArgs (shared with the desktop application).
+struct BraidArgs : BraidRunArgs {
+  std::string scan, lines, out, truth;
   std::vector<std::string> patches;
-  std::uint64_t seed = 1;
-  int starts = 100;
-  std::size_t strands = 6000;
-  float scaleFactor = 1.f;
-  bool noStrands = false, noTails = false;
   HeadArgs head;
 };
-
-std::vector<BraidType> parseTypes(const std::string& spec) {
-  std::vector<BraidType> out;
-  if (spec == "all")
-    return {BraidType::ThreeStrand, BraidType::FourStrand, BraidType::DutchFiveStrand, BraidType::Fishtail};
-  if (spec == "none") return out;
-  std::stringstream ss(spec);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    BraidType t;
-    if (!parseBraidType(item, t) || t == BraidType::Custom)
-      throw InputError("--types: unknown braid type '" + item +
-                       "' (all, none, or a list of three-strand, four-strand, dutch-five-strand, fishtail)");
-    if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
-  }
-  if (out.empty()) throw InputError("--types: the patch database is empty (give at least one braid type, or 'none' with --patches)");
-  return out;
-}
 
 nlohmann::ordered_json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
 void runBraidCommand(const BraidArgs& a, CommandContext& ctx) {
   BraidInputs in;
-  BraidOptions opt;
-  opt.types = parseTypes(a.types);
-  opt.seed = a.seed;
-  opt.fit.starts = a.starts;
-  opt.strands.strands = a.strands;
-  opt.synthesizeStrands = !a.noStrands;
-  opt.tailPatches = !a.noTails;
-  opt.scaleFactor = a.scaleFactor;
+  BraidOptions opt = braidOptionsFrom(a);
   {
     RunReport::Stage s(ctx.report, "read inputs");
     in.scan = readPointCloudPly(a.scan);
@@ -82,6 +54,11 @@ void runBraidCommand(const BraidArgs& a, CommandContext& ctx) {
   if (opt.types.empty() && in.extraPatches.empty())
     throw InputError("braid: the patch database is empty (--types none and no --patches)");
   std::shared_ptr<const HeadModel> head = resolveHead(a.head);
+  if (a.headPose) {
+    auto placed = std::make_shared<HeadModel>(*head);
+    placed->transform = *a.headPose;
+    head = placed;
+  }
   in.head = head.get();
   BraidCurveSet truth;
   if (!a.truth.empty()) truth = readBraidCurvesJson(a.truth);
@@ -213,6 +190,7 @@ void addBraidCommand(std::vector<CommandDef>& table) {
                      sub.add_option("--truth", a->truth, "ground-truth centerlines (synth braid) to evaluate against")
                          ->check(CLI::ExistingFile);
                      addHeadOptions(sub, a->head);
+                     addHeadPoseOption(sub, a->headPose);
                      return [a](CommandContext& ctx) { runBraidCommand(*a, ctx); };
                    }});
 }

@@ -10,7 +10,9 @@
 #include "algorithms/capture/HeadFitter.h"
 #include "algorithms/capture/ScalpGrowthBaseline.h"
 #include "algorithms/capture/VotesJson.h"
+#include "algorithms/pipeline/CaptureRunArgs.h"
 #include "algorithms/pipeline/HeadArgs.h"
+#include "algorithms/pipeline/HeadPoseArgs.h"
 #include "io/ImageIO.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
@@ -30,20 +32,12 @@
 namespace hairdig {
 namespace {
 
-struct CaptureArgs {
-  std::string cloud, out, db = "auto", cameras, votes, inspect, baselineOut, cache = defaultExampleCacheDir();
+// The result-shaping arguments are CaptureRunArgs (shared with the desktop application).
+struct CaptureArgs : CaptureRunArgs {
+  std::string cloud, out, cameras, votes, inspect, baselineOut, cache = defaultExampleCacheDir();
   std::vector<std::string> photos;
   HeadArgs head;
-  std::uint64_t seed = 1;
-  std::size_t strands = 30000;
-  bool sketchJoins = false;
-  bool noHeadFit = false;
-  float errorThreshold = 10.f, memberThreshold = 6.f;
-  std::size_t votingCovers = 1200;
-  float wispMaxWidth = 12.f;
-  int tipExtension = -1;
   std::vector<std::string> tune;
-  std::string dbSet = "thesis";
 };
 
 // --tune KEY=VALUE: overrides one numeric field of CaptureOptions (for parameter studies).
@@ -134,18 +128,8 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
 
 void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   CaptureInputs in;
-  CaptureOptions opt;
-  opt.seed = a.seed;
-  opt.voting.seed = a.seed;
-  opt.synthesis.seed = a.seed;
-  opt.synthesis.strandCount = a.strands;
-  opt.sketchReplaces = !a.sketchJoins;
-  opt.voting.errorThreshold = a.errorThreshold;
-  opt.voting.memberThreshold = a.memberThreshold;
-  opt.voting.maxVotingCovers = a.votingCovers;
-  opt.synthesis.maxWidthMm = a.wispMaxWidth;
-  opt.synthesis.minWidthMm = std::min(opt.synthesis.minWidthMm, a.wispMaxWidth);
-  opt.synthesis.maxTipExtension = a.tipExtension;
+  std::vector<std::string> sketchFiles;
+  CaptureOptions opt = captureOptionsFrom(a, &sketchFiles);
   applyTune(a.tune, opt);
   {
     RunReport::Stage s(ctx.report, "read cloud");
@@ -157,6 +141,7 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   // usable orientations are accepted: runCapture estimates them from --photo or the line structure).
   const CloudCheck check = validateCaptureCloud(in.cloud, a.cloud);
   in.head = *resolveHead(a.head);
+  if (a.headPose) in.head.transform = *a.headPose;
   // The default head is fitted to the cloud (HeadFitter) here, before any database work, so a
   // cloud without a head fails fast; a --head is taken as placed.
   in.headIsFitted = true;
@@ -173,9 +158,6 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
       throw InputError(msg);
     }
   }
-  std::vector<std::string> sketchFiles;
-  const auto params = databaseParametersUpTo(a.dbSet == "extended" ? 0.12 : 0.06);
-  parseDatabaseSpec(a.db, params, opt, sketchFiles);
   if (!a.cameras.empty()) in.cameras = readCamerasJson(a.cameras);
   for (const auto& p : a.photos) in.photos.push_back(readPhoto(p));
   if (!in.photos.empty() && in.photos.size() != in.cameras.size())
@@ -194,7 +176,7 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
     RunReport::Stage s(ctx.report, "example databases");
     ExampleCacheStats stats;
     SubProgress sp(ctx.progress, 0.0, 0.05, "example databases");
-    dbs = loadOrSimulateExampleDatabases(a.cache, params, opt.databaseOptions, sp, &stats);
+    dbs = loadCaptureDatabases(a.cache, captureDatabaseParameters(a), opt, sp, &stats);
     s.set("databases", dbs.size()).set("loaded", stats.loaded).set("simulated", stats.simulated);
     in.databases = &dbs;
   }
@@ -246,6 +228,7 @@ void addCaptureCommand(std::vector<CommandDef>& table) {
              ->required()->check(CLI::ExistingFile);
          sub.add_option("--out", a->out, "output strands (.hair .data .obj .usda)")->required();
          addHeadOptions(sub, a->head);
+         addHeadPoseOption(sub, a->headPose);
          sub.add_flag("--no-head-fit", a->noHeadFit,
                       "use the default head where it is (default: fit it to the cloud; a --head is never refitted)");
          sub.add_option("--db", a->db,

@@ -8,6 +8,12 @@
 
 namespace hairdig {
 
+namespace {
+// Whether an option takes a value: a flag expects no items (CLI11 keeps a flag's type size at 1
+// and its expected count at 0).
+bool takesValue(const CLI::Option& o) { return o.get_items_expected_max() != 0; }
+}  // namespace
+
 // The command's CLI11 definitions, declared exactly as the command line declares them.
 struct PipelineStepBuilder::Definitions {
   CLI::App app;
@@ -47,7 +53,7 @@ PipelineStepBuilder::~PipelineStepBuilder() = default;
 
 PipelineStepBuilder& PipelineStepBuilder::setRaw(const std::string& name, const std::string& value) {
   const CLI::Option& o = defs_->option(name);
-  if (o.get_type_size_max() == 0)
+  if (!takesValue(o))
     throw std::invalid_argument("pipeline step '" + defs_->label + "': --" + name + " is a flag and takes no value");
   step_.args.push_back("--" + name);
   step_.args.push_back(value);
@@ -62,7 +68,7 @@ PipelineStepBuilder& PipelineStepBuilder::set(const std::string& name, double va
 
 PipelineStepBuilder& PipelineStepBuilder::flag(const std::string& name, bool on) {
   const CLI::Option& o = defs_->option(name);
-  if (o.get_type_size_max() != 0)
+  if (takesValue(o))
     throw std::invalid_argument("pipeline step '" + defs_->label + "': --" + name + " takes a value; use set()");
   if (on) step_.args.push_back("--" + name);
   return *this;
