@@ -1,6 +1,7 @@
 #include "gui/BraidWorkflow.h"
 
 #include "gui/SceneBuilder.h"
+#include "algorithms/pipeline/PipelineStepBuilder.h"
 #include "algorithms/synth/DefaultHead.h"
 
 #include <Eigen/Geometry>
@@ -85,8 +86,9 @@ BraidExample makeBraidExample(const BraidExampleOptions& o, Progress& progress) 
   ex.layers.push_back(std::move(tubes));
   ex.layers.push_back(makeLayer("ground truth strands", std::move(r.hair), LayerRole::Input, false, "solid"));
   const std::string type = braidTypeName(o.type);
-  ex.steps.push_back({"synth", {"braid", "--type", type, "--length", pipelineArgument(o.lengthMm), "--strands",
-                                std::to_string(o.hairStrands), "--seed", std::to_string(o.seed), "--out", "braid"}});
+  PipelineStepBuilder step("synth", "braid");
+  step.set("type", type).set("length", o.lengthMm).set("strands", o.hairStrands).set("seed", o.seed).set("out", "braid");
+  ex.steps.push_back(step.step());
   ex.summary = QString("%1 braid example: %2 scan points; ground truth hidden (tick it in Layers)")
                    .arg(QString::fromStdString(type)).arg(scanPoints);
   return ex;
@@ -94,13 +96,24 @@ BraidExample makeBraidExample(const BraidExampleOptions& o, Progress& progress) 
 
 BraidFitOutput runBraidFitting(const BraidFitRequest& req, Progress& progress) {
   if (!req.scan) throw std::invalid_argument("runBraidFitting: no scan");
+  BraidRunArgs args = req.args;
+  args.headPose.reset();
+  if (req.head) {
+    const SimilarityTransform& t = req.head->transform;
+    if (!(t.scale == 1.f && t.rotation.coeffs() == Eigen::Quaternionf::Identity().coeffs() &&
+          t.translation == Eigen::Vector3f::Zero()))
+      args.headPose = t;
+  }
+  const BraidOptions options = braidOptionsFrom(args);
+  HeadModel head = defaultHead();
+  if (args.headPose) head.transform = *args.headPose;
   BraidInputs in;
   in.scan = *req.scan;
   in.scanName = req.scanName;
   in.scaleLines = req.lines;
   in.scaleLinesName = "scale lines";
-  in.head = req.head ? req.head.get() : nullptr;
-  const BraidResult r = runBraidCapture(in, req.options, progress);
+  in.head = &head;
+  const BraidResult r = runBraidCapture(in, options, progress);
 
   BraidFitOutput out;
   out.curves = r.structure.curves;
@@ -177,7 +190,7 @@ BraidFitOutput runBraidFitting(const BraidFitRequest& req, Progress& progress) {
     t.display.opacity = 0.35f;
     out.layers.push_back(std::move(t));
   }
-  if (req.options.synthesizeStrands && !r.strands.strands.empty())
+  if (options.synthesizeStrands && !r.strands.strands.empty())
     out.layers.push_back(makeLayer(kBraidStrandsLayerName, r.strands.strands, LayerRole::Result, false, "solid"));
 
   out.candidateCount = n;
@@ -186,7 +199,7 @@ BraidFitOutput runBraidFitting(const BraidFitRequest& req, Progress& progress) {
   out.centerlineCount = r.structure.curves.centerlineCount();
   out.braidedPoints = r.structure.braidPoints;
   out.scanPoints = in.scan.size();
-  out.strandsGrown = req.options.synthesizeStrands;
+  out.strandsGrown = options.synthesizeStrands;
   out.strandCount = r.strands.strands.strandCount();
   out.strandsInBraid = r.strands.enteredBraid;
   auto count = [](std::size_t k, const char* one, const char* many) { return QString("%1 %2").arg(k).arg(k == 1 ? one : many); };
@@ -194,6 +207,7 @@ BraidFitOutput runBraidFitting(const BraidFitRequest& req, Progress& progress) {
                     .arg(QString::fromStdString(r.bestType)).arg(selectedCount).arg(n)
                     .arg(count(out.braidCount, "braid", "braids"), count(out.centerlineCount, "centerline", "centerlines"));
   if (out.strandsGrown) out.summary += ", " + count(out.strandCount, "strand", "strands");
+  out.step = braidStep(args, req.scanPath.empty() ? std::string(kBraidScanFile) : req.scanPath, req.scaleLinesPath, req.outPath);
   return out;
 }
 

@@ -12,6 +12,7 @@
 
 #include "algorithms/braid/BraidPipeline.h"
 #include "algorithms/braid/BraidSynthesizer.h"
+#include "algorithms/pipeline/BraidRunArgs.h"
 #include "model/Document.h"
 #include "model/Progress.h"
 
@@ -41,13 +42,22 @@ struct BraidExample {
 
 BraidExample makeBraidExample(const BraidExampleOptions& options, Progress& progress);
 
+// The fit runs as `hairdig braid` would with `args` (braidOptionsFrom): the head is the built-in
+// default head (the only head the application makes) at the head layer's placement (--head-pose
+// when it is not the default one; set by runBraidFitting from `head`).
 struct BraidFitRequest {
   std::shared_ptr<const PointCloud> scan;
   std::string scanName = "scan";
+  std::string scanPath;                    // the scan's file for the pipeline step ("" = kBraidScanFile)
+  std::string scaleLinesPath = "scale-lines.json";   // the step's scale lines, written beside the script
+  std::string outPath = "braid-fit";       // the step's output folder
   BraidScaleLines lines;
-  std::shared_ptr<const HeadModel> head;   // null = the default head
-  BraidOptions options;
+  std::shared_ptr<const HeadModel> head;   // null = the default head where it is defined
+  BraidRunArgs args;
 };
+
+// The file a scan without one is written to beside a saved pipeline.
+inline constexpr const char* kBraidScanFile = "braid-scan.ply";
 
 // One fitted candidate patch as the inspector lists it.
 struct BraidCandidateInfo {
@@ -81,6 +91,7 @@ struct BraidFitOutput {
   std::size_t strandsInBraid = 0;    // of them, strands that entered a tube
   QString summary;                   // one line for the status bar
   std::map<std::string, double> stageSeconds;
+  PipelineStep step;                 // `hairdig braid` with the same arguments (braidStep)
 };
 
 // Throws InputError for bad scale lines / no braid found (runBraidCapture's messages).

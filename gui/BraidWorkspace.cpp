@@ -14,6 +14,8 @@
 #include "model/commands/RemoveLayerCommand.h"
 #include "model/commands/SetLayerDataCommand.h"
 #include "model/commands/SetLayerDisplayCommand.h"
+#include "model/commands/SetPipelineCommand.h"
+#include "io/PointCloudPly.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -40,6 +42,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <stdexcept>
 
 namespace hairdig {
 
@@ -762,15 +766,42 @@ void BraidWorkspace::setFitSize(int starts, int strands) {
   strands_->setValue(strands);
 }
 
-BraidOptions BraidWorkspace::fitOptions() const {
-  BraidOptions o;
-  o.types = patchTypes();
-  o.tailPatches = tails_->isChecked();
-  o.fit.starts = starts_->value();
-  o.synthesizeStrands = strands_->value() > 0;
-  o.strands.strands = std::size_t(std::max(1, strands_->value()));
-  o.seed = 1;
-  return o;
+BraidRunArgs BraidWorkspace::fitArgs() const {
+  BraidRunArgs a;
+  a.types = braidTypesArgument(patchTypes());
+  a.noTails = !tails_->isChecked();
+  a.starts = starts_->value();
+  a.noStrands = strands_->value() == 0;
+  a.strands = std::size_t(std::max(1, strands_->value()));
+  a.seed = 1;
+  return a;
+}
+
+BraidOptions BraidWorkspace::fitOptions() const { return braidOptionsFrom(fitArgs()); }
+
+std::vector<std::string> BraidWorkspace::writePipelineInputs(const std::string& dir) const {
+  const std::filesystem::path d(dir);
+  std::vector<std::string> written;
+  for (const PipelineStep& step : window_.document().pipeline()) {
+    if (step.command != "braid") continue;
+    for (std::size_t i = 0; i + 1 < step.args.size(); ++i) {
+      const std::string& file = step.args[i + 1];
+      if (step.args[i] == "--scale-lines") {
+        const auto it = pipelineLines_.find(file);
+        const ScaleLineSet current = scaleLines();
+        if (it == pipelineLines_.end() && !current.complete())
+          throw std::runtime_error("the pipeline's braid step needs its scale lines (" + file + "); draw all three");
+        writeScaleLinesJson((d / file).string(), it != pipelineLines_.end() ? it->second : current.toBraid());
+        written.push_back(file);
+      } else if (step.args[i] == "--scan" && file == kBraidScanFile) {
+        const auto it = pipelineScans_.find(file);
+        if (it == pipelineScans_.end()) throw std::runtime_error("the pipeline's braid step needs its scan, which came from no file");
+        writePointCloudPly((d / file).string(), *it->second);
+        written.push_back(file);
+      }
+    }
+  }
+  return written;
 }
 
 bool BraidWorkspace::runFitting() {
@@ -786,16 +817,25 @@ bool BraidWorkspace::runFitting() {
   BraidFitRequest req;
   req.scan = scan->get<PointCloud>();
   req.scanName = scan->name;
+  req.scanPath = scan->sourcePath;
   req.lines = lines.toBraid();
   if (const Layer* h = window_.document().firstOfKind(LayerKind::Head)) req.head = h->get<HeadModel>();
-  req.options = fitOptions();
+  req.args = fitArgs();
+  {
+    // Each recorded fit reads its own scale lines and writes its own folder.
+    const auto& steps = window_.document().pipeline();
+    const long n = std::count_if(steps.begin(), steps.end(), [](const PipelineStep& s) { return s.command == "braid"; });
+    const std::string suffix = n == 0 ? "" : "-" + std::to_string(n + 1);
+    req.scaleLinesPath = "scale-lines" + suffix + ".json";
+    req.outPath = "braid-fit" + suffix;
+  }
   auto out = std::make_shared<BraidFitOutput>();
   const LayerId scanId = scan->id;
   resultLabel_->setText("Fitting…");
   resultLabel_->setStyleSheet("");
   return window_.jobs()->start(
       "fitting braid patches", [req, out](Progress& p) { *out = runBraidFitting(req, p); },
-      [this, out, scanId] {
+      [this, out, scanId, req] {
         lastError_.clear();
         auto macro = std::make_unique<MacroCommand>("Fit braid (" + out->bestType + ")");
         for (const Layer& l : window_.document().layers())
@@ -806,6 +846,11 @@ bool BraidWorkspace::runFitting() {
           macro->add(std::make_unique<SetLayerDisplayCommand>(scanId, d));
         }
         for (Layer& l : out->layers) macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
+        std::vector<PipelineStep> steps = window_.document().pipeline();
+        steps.push_back(out->step);
+        macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
+        pipelineLines_[req.scaleLinesPath] = req.lines;
+        if (req.scanPath.empty()) pipelineScans_[kBraidScanFile] = req.scan;
         candidates_ = out->candidates;
         resultText_ = resultHtml(*out);
         labelsLayer_ = 0;

@@ -32,6 +32,7 @@
 #include <QObject>
 #include <QPointer>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -85,11 +86,18 @@ class BraidWorkspace : public QObject, private ViewportTool {
   std::vector<BraidType> patchTypes() const;
   // Random starts per patch, output strands (0 = no strand synthesis).
   void setFitSize(int starts, int strands);
+  // The `hairdig braid` arguments of the panel (types, tails, starts, strands; seed 1) and the
+  // options they give (braidOptionsFrom).
+  BraidRunArgs fitArgs() const;
   BraidOptions fitOptions() const;
   // Starts the background fitting; false (and a status message saying why) when it cannot.
   bool runFitting();
   // The message of the last refused or failed fitting (empty after a success).
   QString lastError() const { return lastError_; }
+  // Writes the files the recorded `braid` steps read beside a saved pipeline (the scale lines of
+  // each fit as hairdig-braid-scale-lines JSON, and a scan that came from no file); returns the
+  // names written. A step of a reopened project takes the current scale lines.
+  std::vector<std::string> writePipelineInputs(const std::string& dir) const;
 
   // 4. Inspection.
   const std::vector<BraidCandidateInfo>& candidates() const { return candidates_; }
@@ -137,6 +145,9 @@ class BraidWorkspace : public QObject, private ViewportTool {
   LayerId labelsLayer_ = 0;     // the labels layer of the fit the candidates belong to
   QString lastError_;
   QString resultText_;
+  // The inputs of the recorded fits, by the file name their step reads.
+  std::map<std::string, BraidScaleLines> pipelineLines_;
+  std::map<std::string, std::shared_ptr<const PointCloud>> pipelineScans_;
 
   // Panel widgets.
   QComboBox* exampleType_ = nullptr;

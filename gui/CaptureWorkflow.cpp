@@ -122,25 +122,45 @@ std::vector<ExampleVotes> inspectVotes(const CaptureResult& r, const StrandVotin
 bool captureAvailable() { return true; }
 QString captureUnavailableReason() { return {}; }
 
+CaptureRunArgs captureRunArgs(const CaptureWorkflowInputs& in) {
+  CaptureRunArgs args = in.args;
+  const std::size_t all = thesisDatabaseParameters().size();
+  args.dbSet = "thesis";
+  args.db = "auto";
+  if (in.databases.size() != all) {
+    args.db.clear();
+    for (int i : in.databases) {
+      if (!args.db.empty()) args.db += ',';
+      args.db += std::to_string(i);
+    }
+  }
+  args.headPose.reset();
+  if (in.head) {
+    const SimilarityTransform& t = in.head->transform;
+    const bool unmoved = t.scale == 1.f && t.rotation.coeffs() == Eigen::Quaternionf::Identity().coeffs() &&
+                         t.translation == Eigen::Vector3f::Zero();
+    if (!unmoved) args.headPose = t;
+  }
+  return args;
+}
+
 CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progress& progress) {
   if (!in.cloud) throw std::invalid_argument("runCaptureWorkflow: no cloud");
-  const std::vector<ExampleDatabaseParams> all = thesisDatabaseParameters();
-  CaptureOptions options;
-  const bool everyDatabase = in.databases.size() == all.size();
-  options.databaseMode = everyDatabase ? DatabaseMode::Auto : DatabaseMode::List;
-  std::vector<ExampleDatabaseParams> params;
-  for (int i : in.databases) {
-    params.push_back(all.at(std::size_t(i)));
-    options.databaseList.push_back(int(params.size()) - 1);
-  }
+  if (in.databases.empty()) throw std::invalid_argument("runCaptureWorkflow: no database");
+  const CaptureRunArgs args = captureRunArgs(in);
+  CaptureOptions options = captureOptionsFrom(args);
   SubProgress dbProgress(progress, 0.0, 0.2, "example databases");
   const std::vector<ExampleDatabase> dbs =
-      loadOrSimulateExampleDatabases(defaultExampleCacheDir(), params, options.databaseOptions, dbProgress);
+      loadCaptureDatabases(defaultExampleCacheDir(), captureDatabaseParameters(args), options, dbProgress);
 
+  // The head as `hairdig capture` takes it: the default head at --head-pose, fitted to the cloud
+  // (inside runCapture, with the same options) unless --no-head-fit.
   CaptureInputs inputs;
   inputs.cloud = *in.cloud;
   inputs.cloudName = in.cloudPath.empty() ? "scan" : in.cloudPath;
-  inputs.head = in.head ? *in.head : defaultHead();
+  inputs.head = defaultHead();
+  if (args.headPose) inputs.head.transform = *args.headPose;
+  inputs.headIsFitted = args.noHeadFit;
   inputs.databases = &dbs;
   SubProgress capProgress(progress, 0.2, 1.0);
   const CaptureResult r = runCapture(inputs, options, capProgress);
@@ -188,16 +208,7 @@ CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progre
     row("Strands", QString("<b>%1</b>").arg(strands));
     out.panelSummary = "<table cellspacing='0' cellpadding='1'>" + rows.join("") + "</table>";
   }
-  std::string db = "auto";
-  if (!everyDatabase) {
-    db.clear();
-    for (int i : in.databases) {
-      if (!db.empty()) db += ',';
-      db += std::to_string(i);
-    }
-  }
-  out.step = {"capture", {"--cloud", in.cloudPath.empty() ? std::string("scan.ply") : in.cloudPath, "--db", db,
-                          "--seed", std::to_string(options.seed), "--out", "capture.hair"}};
+  out.step = captureStep(args, in.cloudPath.empty() ? std::string("scan.ply") : in.cloudPath, "capture.hair");
   return out;
 }
 

@@ -4,6 +4,7 @@
 // only reads its inputs (shared, immutable) and builds new data.
 #pragma once
 
+#include "algorithms/pipeline/CaptureRunArgs.h"
 #include "gui/CapturePanel.h"
 #include "model/Document.h"
 #include "model/HeadModel.h"
@@ -18,12 +19,21 @@
 
 namespace hairdig {
 
+// The capture runs as `hairdig capture` would with `args` (captureOptionsFrom, the same database
+// loading and head): the head layer contributes its placement (--head-pose when it is not the
+// default one; every head the application makes is the built-in default head), which the head
+// fit starts from unless args.noHeadFit. args.db and args.headPose are set from `databases` and
+// `head`; the other arguments keep the command's defaults unless a caller sets them.
 struct CaptureWorkflowInputs {
   std::shared_ptr<const PointCloud> cloud;
-  std::shared_ptr<const HeadModel> head;   // may be null: the capture uses the default head
+  std::shared_ptr<const HeadModel> head;   // may be null: the default head where it is defined
   std::string cloudPath;                   // for the pipeline step; empty = "scan.ply"
-  std::vector<int> databases;              // indices into thesisDatabaseParameters()
+  std::vector<int> databases;              // indices into thesisDatabaseParameters(); all = --db auto
+  CaptureRunArgs args;
 };
+
+// The arguments the capture of `in` runs with (args with --db and --head-pose from the inputs).
+CaptureRunArgs captureRunArgs(const CaptureWorkflowInputs& in);
 
 struct CaptureWorkflowResult {
   std::vector<Layer> layers;               // hair points, cover strands, clusters, ribbons, wisps, strands
@@ -31,7 +41,7 @@ struct CaptureWorkflowResult {
   std::vector<ExampleVotes> votes;
   QString summary;       // one line (status bar): "12,756 cover strands, ..., 30,000 strands"
   QString panelSummary;  // the Capture panel's form: one row per stage (rich text)
-  PipelineStep step;
+  PipelineStep step;       // `hairdig capture` with the same arguments (captureStep)
 };
 
 // Whether this build has the capture pipeline / head fitter; else why not (for a tooltip).

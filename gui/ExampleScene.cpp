@@ -1,5 +1,6 @@
 #include "gui/ExampleScene.h"
 
+#include "algorithms/pipeline/PipelineStepBuilder.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/VirtualScanner.h"
@@ -7,10 +8,6 @@
 #include <algorithm>
 
 namespace hairdig {
-
-namespace {
-
-}  // namespace
 
 ExampleScene makeExampleScene(const ExampleSceneOptions& o, Progress& progress) {
   ExampleScene out;
@@ -39,12 +36,14 @@ ExampleScene makeExampleScene(const ExampleSceneOptions& o, Progress& progress) 
   out.head = head;
   out.truth = truth;
   out.scan = std::make_shared<const PointCloud>(std::move(scan.cloud));
-  out.steps.push_back({"synth", {"hairstyle", "--preset", o.preset, "--strands", std::to_string(hs.strands), "--seed",
-                                 std::to_string(o.seed), "--out", kExampleTruthFile}});
-  out.steps.push_back({"synth", {"scan", "--hairstyle", kExampleTruthFile, "--out", kExampleScanFile, "--cameras",
-                                 std::to_string(o.cameras), "--noise", pipelineArgument(o.noiseMm), "--orientation-noise",
-                                 pipelineArgument(o.orientationNoiseDeg), "--outliers", pipelineArgument(o.outlierFraction), "--holes",
-                                 pipelineArgument(o.holeFraction), "--spacing", pipelineArgument(o.spacingMm), "--seed", std::to_string(o.seed)}});
+  PipelineStepBuilder hairstyle("synth", "hairstyle");
+  hairstyle.set("preset", o.preset).set("strands", hs.strands).set("seed", o.seed).set("out", kExampleTruthFile);
+  out.steps.push_back(hairstyle.step());
+  PipelineStepBuilder scanStep("synth", "scan");
+  scanStep.set("hairstyle", kExampleTruthFile).set("out", kExampleScanFile).set("cameras", o.cameras).set("noise", o.noiseMm);
+  scanStep.set("orientation-noise", o.orientationNoiseDeg).set("outliers", o.outlierFraction).set("holes", o.holeFraction);
+  scanStep.set("spacing", o.spacingMm).set("seed", o.seed);
+  out.steps.push_back(scanStep.step());
   return out;
 }
 

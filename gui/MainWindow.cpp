@@ -751,6 +751,11 @@ bool MainWindow::savePipelineTo(const QString& path) {
     if (singleView)
       for (const std::string& f : photoWorkspace_->writePipelineInputs(QFileInfo(path).absolutePath().toStdString()))
         inputs << QString::fromStdString(f);
+    const bool braid = std::any_of(doc_->pipeline().begin(), doc_->pipeline().end(),
+                                   [](const PipelineStep& s) { return s.command == "braid"; });
+    if (braid)
+      for (const std::string& f : braidWorkspace_->writePipelineInputs(QFileInfo(path).absolutePath().toStdString()))
+        inputs << QString::fromStdString(f);
     writePipelineJson(path.toStdString(), doc_->pipeline());
     const std::size_t n = doc_->pipeline().size();
     setMessage(QString("pipeline of %1 step%2 written to %3%4; run it with: hairdig run %3")
@@ -892,7 +897,7 @@ bool MainWindow::fitHead() {
       });
 }
 
-bool MainWindow::runCapture() {
+bool MainWindow::runCapture(const CaptureRunArgs& args) {
   const Layer* cloudLayer = nullptr;
   for (const Layer& l : doc_->layers())
     if (l.kind() == LayerKind::PointCloud && l.display.visible && !cloudLayer) cloudLayer = &l;
@@ -906,6 +911,7 @@ bool MainWindow::runCapture() {
   if (const Layer* h = doc_->firstOfKind(LayerKind::Head)) in.head = h->get<HeadModel>();
   in.cloudPath = cloudLayer->sourcePath;
   in.databases = capturePanel_->selectedDatabases();
+  in.args = args;
   if (in.databases.empty()) {
     setMessage("tick at least one example database in the Capture panel");
     return false;

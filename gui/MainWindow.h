@@ -12,6 +12,7 @@
 // it was. An Autosaver writes a recovery project; a stale one found at start-up is offered back.
 #pragma once
 
+#include "algorithms/pipeline/CaptureRunArgs.h"
 #include "gui/Autosaver.h"
 #include "gui/DemoScene.h"
 #include "gui/ExampleScene.h"
@@ -111,7 +112,9 @@ class MainWindow : public QMainWindow {
   bool importFiles(const QStringList& paths);
   bool exportLayerTo(LayerId id, const QString& path);
   bool fitHead();
-  bool runCapture();
+  // Runs the capture on the visible scan with the Capture panel's databases and the head layer's
+  // placement; `args` are the other `hairdig capture` arguments (defaults: the command's).
+  bool runCapture(const CaptureRunArgs& args = {});
   // Writes the document's pipeline steps as a `hairdig run` script; false (status message) on error.
   bool savePipelineTo(const QString& path);
   // Selects what pickNearest finds at a viewport position (logical pixels); false when nothing.

@@ -3,6 +3,7 @@
 // baselines (HAIRDIG_UPDATE_BASELINES=1 writes them).
 #include "GuiTestSupport.h"
 
+#include "algorithms/braid/BraidCurves.h"
 #include "algorithms/braid/BraidEvaluation.h"
 #include "algorithms/volume/VolumeVdb.h"
 #include "gui/BraidWorkspace.h"
@@ -12,6 +13,8 @@
 #include "gui/MainWindow.h"
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
+#include "io/PointCloudPly.h"
+#include "io/StrandIO.h"
 #include "model/commands/SetLayerDisplayCommand.h"
 
 #include <QAction>
@@ -24,6 +27,9 @@
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QElapsedTimer>
+#include <QFileInfo>
+#include <QProcess>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -509,6 +515,61 @@ class BraidWorkflowTest : public QObject {
     // Without field layers the panel only says how to get one.
     QVERIFY(!panel->findChild<QWidget*>("fieldLayer")->isVisibleTo(panel));
     QVERIFY(!panel->findChild<QWidget*>("fieldAxis")->isVisibleTo(panel));
+  }
+  // Fit braid from the GUI (a small fit, the head nudged) -> Save pipeline -> `hairdig run`: the
+  // script's braid step (scale lines written beside it) gives the GUI's strands, labels and
+  // centerlines bit for bit.
+  void braidFitEqualsTheCommandLine() {
+    QTemporaryDir recovery;
+    MainWindow w(quietWindowOptions(recovery.path()));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    BraidWorkspace* ws = w.braidWorkspace();
+    BraidExampleOptions ex;
+    ex.lengthMm = 120.f;
+    ex.hairStrands = 800;
+    QVERIFY(ws->newBraidExample(ex));
+    QVERIFY(waitForJob(w, 120000));
+    ws->setScaleLines(scaleLinesFromBraid(*ws->suggestedScaleLines()), "Use suggested scale lines");
+    w.headPanel()->spinBox(2)->setValue(1.5);   // the head 1.5 mm forward: recorded as --head-pose
+    ws->setPatchTypes({BraidType::ThreeStrand});
+    ws->setFitSize(16, 120);
+    QElapsedTimer timer;
+    timer.start();
+    QVERIFY(ws->runFitting());
+    QVERIFY2(waitForJob(w, 240000), qPrintable(ws->lastError()));
+    qInfo("GUI braid fit took %.1f s", timer.elapsed() / 1000.0);
+    const Layer* strandsLayer = w.document().findByName(kBraidStrandsLayerName);
+    const Layer* labelsLayer = w.document().findByName(kBraidLabelsLayerName);
+    const Layer* centerLayer = w.document().findByName(kBraidCenterlinesLayerName);
+    QVERIFY(strandsLayer && labelsLayer && centerLayer);
+    const PipelineStep& step = w.document().pipeline().back();
+    QCOMPARE(step.command, std::string("braid"));
+    QVERIFY(std::find(step.args.begin(), step.args.end(), "--head-pose") != step.args.end());
+
+    QTemporaryDir dir;
+    QVERIFY(w.savePipelineTo(dir.filePath("pipeline.json")));
+    QVERIFY(QFileInfo::exists(dir.filePath("scale-lines.json")));
+    QProcess p;
+    timer.restart();
+    p.start(HAIRDIG_BINARY, {"run", dir.filePath("pipeline.json")});
+    QVERIFY(p.waitForFinished(240000));
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    qInfo("hairdig run took %.1f s", timer.elapsed() / 1000.0);
+    // strands.data (metres, float) written from the GUI's strands is the command's file byte for byte.
+    const std::string mine = dir.filePath("gui-strands.data").toStdString();
+    saveHairstyle(mine, *strandsLayer->get<Hairstyle>());
+    QFile a(QString::fromStdString(mine)), b(dir.filePath("braid-fit/strands.data"));
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    const QByteArray guiBytes = a.readAll(), cliBytes = b.readAll();
+    QVERIFY(guiBytes.size() > 1000);
+    QVERIFY2(guiBytes == cliBytes, "the GUI's braid strands differ from hairdig braid's");
+    const PointCloud labels = readPointCloudPly(dir.filePath("braid-fit/labels.ply").toStdString());
+    QCOMPARE(labels.labels, labelsLayer->get<PointCloud>()->labels);
+    QCOMPARE(labels.positions, labelsLayer->get<PointCloud>()->positions);
+    const Hairstyle centerlines = centerlinesToHairstyle(readBraidCurvesJson(dir.filePath("braid-fit/centerlines.json").toStdString()));
+    QCOMPARE(centerlines.offsets(), centerLayer->get<Hairstyle>()->offsets());
+    QVERIFY2(centerlines.points() == centerLayer->get<Hairstyle>()->points(), "centerlines differ");
   }
 };
 

@@ -28,6 +28,8 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QListWidget>
 #include <QLabel>
 #include <QLocale>
 #include <QMimeData>
@@ -85,6 +87,7 @@ class WorkflowTest : public QObject {
   void votePlotSelectsModes();
   void votePlotLabelsDoNotOverlap();
   void captureRunUndoRedo();
+  void captureEqualsTheCommandLine();
 
  private:
   QTemporaryDir tmp_;
@@ -602,6 +605,58 @@ void WorkflowTest::captureRunUndoRedo() {
   w.undoAdapter()->qtStack()->redo();
   QVERIFY(w.document().layers().size() > before);
   QCOMPARE(int(w.document().pipeline().size()), 3);
+}
+
+// Run capture from the GUI (one database, a moved head, a small strand count) -> Save pipeline ->
+// `hairdig run`: the script's capture.hair holds the GUI's captured strands bit for bit, and the
+// step was built from the command's own options (head placement included).
+void WorkflowTest::captureEqualsTheCommandLine() {
+  MainWindow w(quietWindowOptions(tmp_.path() + "/recovery-g"));
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  QVERIFY(w.newFromExample(smallExample()));
+  QVERIFY(waitForJob(w));
+  // One database ticked (index 7, c0.03_k1.5); the head nudged 2 mm up: the fit starts from there.
+  QListWidget* list = w.capturePanel()->databaseList();
+  for (int i = 0; i < list->count(); ++i) list->item(i)->setCheckState(i == 7 ? Qt::Checked : Qt::Unchecked);
+  QCOMPARE(w.capturePanel()->selectedDatabases(), std::vector<int>{7});
+  w.headPanel()->spinBox(1)->setValue(2.0);
+  QVERIFY(!w.document().firstOfKind(LayerKind::Head)->get<HeadModel>()->transform.isIdentity());
+  CaptureRunArgs args;
+  args.strands = 1500;
+  args.seed = 5;
+  QElapsedTimer timer;
+  timer.start();
+  QVERIFY(w.runCapture(args));
+  QVERIFY(waitForJob(w, 120000));
+  qInfo("GUI capture took %.1f s", timer.elapsed() / 1000.0);
+  const Layer* captured = w.document().findByName("captured strands");
+  QVERIFY(captured);
+  const Hairstyle gui = *captured->get<Hairstyle>();
+  QVERIFY(gui.strandCount() > 100);
+  const PipelineStep& step = w.document().pipeline().back();
+  QCOMPARE(step.command, std::string("capture"));
+  auto argAfter = [&step](const std::string& flag) {
+    const auto it = std::find(step.args.begin(), step.args.end(), flag);
+    return it != step.args.end() && it + 1 != step.args.end() ? *(it + 1) : std::string();
+  };
+  QCOMPARE(argAfter("--db"), std::string("7"));
+  QCOMPARE(argAfter("--seed"), std::string("5"));
+  QCOMPARE(argAfter("--strands"), std::string("1500"));
+  QVERIFY(!argAfter("--head-pose").empty());
+
+  const QString dir = tmp_.path() + "/capture-replay";
+  QDir().mkpath(dir);
+  QVERIFY(w.savePipelineTo(dir + "/pipeline.json"));
+  QProcess p;
+  timer.restart();
+  p.start(HAIRDIG_BINARY, {"run", dir + "/pipeline.json"});
+  QVERIFY(p.waitForFinished(180000));
+  QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+  qInfo("hairdig run took %.1f s", timer.elapsed() / 1000.0);
+  const Hairstyle headless = loadHairstyle((dir + "/capture.hair").toStdString());
+  QCOMPARE(headless.offsets(), gui.offsets());
+  QVERIFY2(headless.points() == gui.points(), "the GUI's captured strands differ from hairdig capture's");
 }
 
 int runWorkflowTest(int argc, char** argv) {
