@@ -129,8 +129,7 @@ void applyTune(const std::vector<std::string>& items, CaptureOptions& o) {
 void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   CaptureInputs in;
   std::vector<std::string> sketchFiles;
-  CaptureOptions opt = captureOptionsFrom(a, &sketchFiles);
-  applyTune(a.tune, opt);
+  CaptureOptions opt = captureOptionsFrom(a, &sketchFiles, [&a](CaptureOptions& o) { applyTune(a.tune, o); });
   {
     RunReport::Stage s(ctx.report, "read cloud");
     in.cloud = readPointCloudPly(a.cloud);

@@ -13,7 +13,8 @@ std::vector<ExampleDatabaseParams> captureDatabaseParameters(const CaptureRunArg
   return databaseParametersUpTo(a.dbSet == "extended" ? 0.12 : 0.06);
 }
 
-CaptureOptions captureOptionsFrom(const CaptureRunArgs& a, std::vector<std::string>* sketchFiles) {
+CaptureOptions captureOptionsFrom(const CaptureRunArgs& a, std::vector<std::string>* sketchFiles,
+                                  const std::function<void(CaptureOptions&)>& adjust) {
   CaptureOptions opt;
   opt.seed = a.seed;
   opt.voting.seed = a.seed;
@@ -26,6 +27,7 @@ CaptureOptions captureOptionsFrom(const CaptureRunArgs& a, std::vector<std::stri
   opt.synthesis.maxWidthMm = a.wispMaxWidth;
   opt.synthesis.minWidthMm = std::min(opt.synthesis.minWidthMm, a.wispMaxWidth);
   opt.synthesis.maxTipExtension = a.tipExtension;
+  if (adjust) adjust(opt);
   std::vector<std::string> sketches;
   parseDatabaseSpec(a.db, captureDatabaseParameters(a), opt, sketches);
   if (sketchFiles) *sketchFiles = std::move(sketches);

@@ -15,6 +15,7 @@
 #include "model/HeadModel.h"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,9 +40,11 @@ struct CaptureRunArgs {
 // The databases --db chooses from (--db-set). Throws InputError for an unknown set.
 std::vector<ExampleDatabaseParams> captureDatabaseParameters(const CaptureRunArgs& args);
 
-// The options `hairdig capture` runs with for these arguments (before --tune). sketchFiles (may be
-// null) receives the sketch:FILE entries of --db. Throws InputError for a bad --db.
-CaptureOptions captureOptionsFrom(const CaptureRunArgs& args, std::vector<std::string>* sketchFiles = nullptr);
+// The options `hairdig capture` runs with for these arguments. sketchFiles (may be null) receives
+// the sketch:FILE entries of --db. `adjust` (the command's --tune) runs on the options before --db
+// is parsed, so a bad key is reported before a bad database. Throws InputError for a bad --db.
+CaptureOptions captureOptionsFrom(const CaptureRunArgs& args, std::vector<std::string>* sketchFiles = nullptr,
+                                  const std::function<void(CaptureOptions&)>& adjust = {});
 
 // The example databases the options read, loaded from `cacheDir` or simulated into it. For
 // DatabaseMode::List only the listed ones are loaded and options.databaseList is renumbered into

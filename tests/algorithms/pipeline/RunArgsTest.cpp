@@ -72,6 +72,16 @@ TEST(CaptureRunArgs, OptionsFollowTheArguments) {
   EXPECT_EQ(o.databaseList, (std::vector<int>{3, 0}));
   a.db = "c9_k9";
   EXPECT_THROW(captureOptionsFrom(a), InputError);
+  // The command's --tune adjusts the options before --db is read: its error comes first.
+  try {
+    captureOptionsFrom(a, nullptr, [](CaptureOptions& o) {
+      EXPECT_EQ(o.seed, 9u);
+      throw InputError("--tune: bad key");
+    });
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--tune: bad key");
+  }
 }
 
 TEST(CaptureRunArgs, TheStepWritesEveryArgument) {
