@@ -54,7 +54,8 @@ void addHeadPoseOption(CLI::App& sub, std::optional<SimilarityTransform>& pose) 
           parseHeadPose(s);
           return std::string();
         } catch (const InputError& e) {
-          return std::string(e.what());
+          const std::string m = e.what(), prefix = "--head-pose: ";   // CLI11 names the option itself
+          return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m;
         }
       });
 }
