@@ -208,7 +208,7 @@ CaptureWorkflowResult runCaptureWorkflow(const CaptureWorkflowInputs& in, Progre
     row("Strands", QString("<b>%1</b>").arg(strands));
     out.panelSummary = "<table cellspacing='0' cellpadding='1'>" + rows.join("") + "</table>";
   }
-  out.step = captureStep(args, in.cloudPath.empty() ? std::string("scan.ply") : in.cloudPath, "capture.hair");
+  out.step = captureStep(args, in.cloudPath.empty() ? std::string(kCaptureCloudFile) : in.cloudPath, "capture.hair");
   return out;
 }
 

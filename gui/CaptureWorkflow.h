@@ -27,10 +27,13 @@ namespace hairdig {
 struct CaptureWorkflowInputs {
   std::shared_ptr<const PointCloud> cloud;
   std::shared_ptr<const HeadModel> head;   // may be null: the default head where it is defined
-  std::string cloudPath;                   // for the pipeline step; empty = "scan.ply"
+  std::string cloudPath;                   // for the pipeline step; empty = kCaptureCloudFile
   std::vector<int> databases;              // indices into thesisDatabaseParameters(); all = --db auto
   CaptureRunArgs args;
 };
+
+// The file a cloud without one is written to beside a saved pipeline (the capture step reads it).
+inline constexpr const char* kCaptureCloudFile = "capture-cloud.ply";
 
 // The arguments the capture of `in` runs with (args with --db and --head-pose from the inputs).
 CaptureRunArgs captureRunArgs(const CaptureWorkflowInputs& in);

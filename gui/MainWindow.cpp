@@ -3,6 +3,7 @@
 #include "gui/BraidWorkspace.h"
 #include "gui/CapturePanel.h"
 #include "gui/CaptureWorkflow.h"
+#include "io/PointCloudPly.h"
 #include "gui/DocumentScene.h"
 #include "gui/ExampleDialog.h"
 #include "gui/FileFormats.h"
@@ -30,6 +31,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -756,6 +758,14 @@ bool MainWindow::savePipelineTo(const QString& path) {
     if (braid)
       for (const std::string& f : braidWorkspace_->writePipelineInputs(QFileInfo(path).absolutePath().toStdString()))
         inputs << QString::fromStdString(f);
+    const bool cloudFile = std::any_of(doc_->pipeline().begin(), doc_->pipeline().end(), [](const PipelineStep& s) {
+      return s.command == "capture" && std::find(s.args.begin(), s.args.end(), kCaptureCloudFile) != s.args.end();
+    });
+    if (cloudFile) {
+      if (!pipelineCloud_) throw std::runtime_error(std::string("the pipeline's capture step needs its cloud (") + kCaptureCloudFile + "), which came from no file");
+      writePointCloudPly((QFileInfo(path).absoluteDir().filePath(kCaptureCloudFile)).toStdString(), *pipelineCloud_);
+      inputs << kCaptureCloudFile;
+    }
     writePipelineJson(path.toStdString(), doc_->pipeline());
     const std::size_t n = doc_->pipeline().size();
     setMessage(QString("pipeline of %1 step%2 written to %3%4; run it with: hairdig run %3")
@@ -919,7 +929,8 @@ bool MainWindow::runCapture(const CaptureRunArgs& args) {
   auto result = std::make_shared<CaptureWorkflowResult>();
   return jobs_->start(
       "capturing", [in, result](Progress& p) { *result = runCaptureWorkflow(in, p); },
-      [this, result, cloudId = cloudLayer->id] {
+      [this, result, cloudId = cloudLayer->id, cloud = in.cloud, fromFile = !in.cloudPath.empty()] {
+        if (!fromFile) pipelineCloud_ = cloud;
         auto macro = std::make_unique<MacroCommand>("Run capture");
         if (const Layer* h = doc_->firstOfKind(LayerKind::Head); h && result->headTransform)
           macro->add(std::make_unique<SetHeadTransformCommand>(h->id, *result->headTransform, "Fit head"));

@@ -179,6 +179,8 @@ class MainWindow : public QMainWindow {
   LayersPanel* layersPanel_ = nullptr;
   HeadPanel* headPanel_ = nullptr;
   CapturePanel* capturePanel_ = nullptr;
+  // The cloud of a recorded capture that came from no file (Save pipeline writes it).
+  std::shared_ptr<const PointCloud> pipelineCloud_;
   QTreeWidget* properties_ = nullptr;
   QUndoView* undoView_ = nullptr;
   QMenu* recentMenu_ = nullptr;
