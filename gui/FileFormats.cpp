@@ -7,6 +7,7 @@
 #include "io/ImageIO.h"
 #include "io/MeshIO.h"
 #include "io/PointCloudPly.h"
+#include "io/StrandPly.h"
 #include "io/json/CameraJson.h"
 #include "io/json/StrokesJson.h"
 #include "model/Error.h"
@@ -92,8 +93,11 @@ ImportedFile importFile(const std::string& path, const ImportOptions& options) {
     out.kind = ImportKind::Project;
     return out;
   }
-  if (ext == ".hair" || ext == ".data" || (ext == ".obj" && !objHasFaces(path))) {
+  if (ext == ".hair" || ext == ".data" || ext == ".abc" || (ext == ".obj" && !objHasFaces(path))) {
     out.layer = makeLayer(path, loadHairstyle(path, options));
+  } else if (ext == ".ply" && !plyHasFaces(path) &&
+             (options.pointsPerStrand > 0 || plyStrandLayout(head(path, 1 << 20), path) != PlyStrandLayout::None)) {
+    out.layer = makeLayer(path, loadHairstyle(path, options));  // peers' strands (io/StrandPly.h)
   } else if (ext == ".ply" && !plyHasFaces(path)) {
     PointCloud c = readPointCloudPly(path);
     out.layer = makeLayer(path, std::move(c));
@@ -125,8 +129,8 @@ ImportedFile importFile(const std::string& path, const ImportOptions& options) {
 }
 
 std::string importFilter() {
-  return "All supported files (*.hairdig *.hair *.data *.obj *.ply *.off *.stl *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.vdb *.json);;"
-         "Strands (*.hair *.data *.obj);;Point clouds (*.ply);;Meshes (*.obj *.ply *.off *.stl);;"
+  return "All supported files (*.hairdig *.hair *.data *.abc *.obj *.ply *.off *.stl *.png *.jpg *.jpeg *.bmp *.tif *.tiff *.vdb *.json);;"
+         "Strands (*.hair *.data *.abc *.obj *.ply);;Point clouds (*.ply);;Meshes (*.obj *.ply *.off *.stl);;"
          "Photos (*.png *.jpg *.jpeg *.bmp *.tif *.tiff);;Hair volumes (*.vdb);;Strokes / cameras (*.json);;"
          "hairdig projects (*.hairdig);;"
          "All files (*)";
@@ -135,7 +139,8 @@ std::string importFilter() {
 std::string exportFilter(LayerKind kind) {
   switch (kind) {
     case LayerKind::Hairstyle:
-      return "Cem Yuksel hair (*.hair);;USC-HairSalon data (*.data);;OBJ polylines (*.obj);;USD BasisCurves (*.usda)";
+      return "Cem Yuksel hair (*.hair);;USC-HairSalon data (*.data);;OBJ polylines (*.obj);;USD BasisCurves (*.usda);;"
+             "Alembic curves, Unreal groom (*.abc)";
     case LayerKind::PointCloud: return "Point cloud PLY (*.ply)";
     case LayerKind::Mesh:
     case LayerKind::Head: return "Wavefront OBJ (*.obj);;PLY mesh (*.ply);;OFF (*.off);;STL (*.stl)";

@@ -1,5 +1,5 @@
 // `hairdig braid --scan scan.ply --scale-lines lines.json --out DIR [--types all|three-strand,...]
-//  [--patches extra.json ...] [--seed S] [--truth truth-centerlines.json]`: chapter 4, braid capture
+//  [--patches extra.json ...] [--seed S] [--truth truth-centerlines.json] [--tune KEY=VALUE ...]`: chapter 4, braid capture
 // with procedural patches (runBraidCapture in algorithms/braid/BraidPipeline.h). Writes to DIR:
 // labels.ply (the scan with a per-point label: the chosen patch, -1 = unbraided), patches.json
 // (database, per-type fitting errors, chosen patches), centerlines.json (BraidCurves.h), tubes.obj,
@@ -9,10 +9,12 @@
 
 #include "algorithms/braid/BraidCurves.h"
 #include "algorithms/braid/BraidEvaluation.h"
+#include "algorithms/braid/BraidOptionRegistry.h"
 #include "algorithms/braid/BraidPipeline.h"
 #include "algorithms/pipeline/BraidRunArgs.h"
 #include "algorithms/pipeline/HeadArgs.h"
 #include "algorithms/pipeline/HeadPoseArgs.h"
+#include "algorithms/pipeline/TuneArgs.h"
 #include "io/MeshIO.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
@@ -35,6 +37,7 @@ struct BraidArgs : BraidRunArgs {
   std::string scan, lines, out, truth;
   std::vector<std::string> patches;
   HeadArgs head;
+  TuneArgs tune;
 };
 
 nlohmann::ordered_json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
@@ -42,6 +45,7 @@ nlohmann::ordered_json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z
 void runBraidCommand(const BraidArgs& a, CommandContext& ctx) {
   BraidInputs in;
   BraidOptions opt = braidOptionsFrom(a);
+  applyTunes(a.tune, registerBraidOptions, opt);
   {
     RunReport::Stage s(ctx.report, "read inputs");
     in.scan = readPointCloudPly(a.scan);
@@ -191,6 +195,7 @@ void addBraidCommand(std::vector<CommandDef>& table) {
                          ->check(CLI::ExistingFile);
                      addHeadOptions(sub, a->head);
                      addHeadPoseOption(sub, a->headPose);
+                     addTuneOptions(sub, a->tune, registerBraidOptions);
                      return [a](CommandContext& ctx) { runBraidCommand(*a, ctx); };
                    }});
 }
