@@ -328,7 +328,8 @@ TEST(Alembic, WriterRefusesNonFiniteAndLeavesNoFile) {
   const std::string out = (dir / "bad.abc").string();
   // An internal failure (exit 1), not bad input.
   const std::string msg = inputErrorOf([&] { writeStrandFile(out, hs, LengthUnit::Millimetre); });
-  EXPECT_EQ(msg.rfind("<not an InputError> " + out + ": point 2 is not finite", 0), 0u) << msg;
+  EXPECT_EQ(msg.rfind("<not an InputError> " + out + ": refusing to write point 2", 0), 0u) << msg;
+  EXPECT_NE(msg.find("not a finite number"), std::string::npos) << msg;
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_TRUE(noTemporaries(dir));
 }

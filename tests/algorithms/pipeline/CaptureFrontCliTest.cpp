@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -49,7 +50,14 @@ TEST(CaptureFrontCli, NoHairAndNanOrientationsExitTwoWithTheCause) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("skin.ply"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("no hair"), std::string::npos) << r.err;
-  writePointCloudPly((dir / "nan.ply").string(), skinOnly(true));
+  {
+    // Written by hand: hairdig's own writer refuses NaN.
+    const PointCloud nan = skinOnly(true);
+    std::ofstream f(dir / "nan.ply");
+    f << "ply\nformat ascii 1.0\nelement vertex " << nan.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty float ox\nproperty float oy\nproperty float oz\nend_header\n";
+    for (const auto& p : nan.positions) f << p.x() << ' ' << p.y() << ' ' << p.z() << " nan nan nan\n";
+  }
   r = test::runHairdigIn(dir, "capture --cloud nan.ply --out o.data --no-head-fit --db none");
   EXPECT_EQ(r.code, 2) << r.err;
   // The PLY reader already refuses them, naming the property and the byte offset.
