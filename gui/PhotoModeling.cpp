@@ -74,11 +74,6 @@ HairstyleDatabase buildQuickDatabase(const HeadModel& head, const QuickDatabaseO
   return db;
 }
 
-bool sameCamera(const Camera& a, const Camera& b) {
-  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx &&
-         a.cy == b.cy && a.R == b.R && a.t == b.t;
-}
-
 Eigen::Vector3f labelColor(int label) {
   // Well separated hues that read on the dark theme and over a photo (Tableau-like).
   static const std::array<Eigen::Vector3f, 10> palette = {

@@ -108,7 +108,6 @@ StrokeModelResult runStrokeModel(const StrokeModelInputs& in, Progress& progress
 // thumbnails and the 3-D result use the same palette.
 Eigen::Vector3f labelColor(int label);
 
-bool sameCamera(const Camera& a, const Camera& b);
 
 // Cut a hairstyle with the mask seen through the camera (occlusion by the standard head).
 Hairstyle runCut(const Hairstyle& hair, const Photo& mask, const Camera& camera, const HeadModel& head,

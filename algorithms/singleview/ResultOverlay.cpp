@@ -1,6 +1,7 @@
 #include "algorithms/singleview/ResultOverlay.h"
 
 #include "algorithms/singleview/StandardHead.h"
+#include "algorithms/singleview/VisibleSilhouette.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -28,20 +29,10 @@ cv::Mat photoToBgr(const Photo& p) {
 // The strands that show, light blue, blended over the image.
 void drawStrands(cv::Mat& img, const Hairstyle& hair, const Camera& camera, const HeadDepthMap* depth, float opacity) {
   cv::Mat layer = img.clone();
-  for (std::size_t s = 0; s < hair.strandCount(); ++s) {
-    const auto pts = hair.strand(s);
-    cv::Point prev;
-    bool prevOk = false;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      Eigen::Vector2d px;
-      const bool ok = camera.project(pts[i].cast<double>(), px) && std::abs(px.x()) < 1e6 && std::abs(px.y()) < 1e6 &&
-                      !(depth && depth->occluded(camera, pts[i], 2.f));
-      const cv::Point p(int(std::lround(px.x())), int(std::lround(px.y())));
-      if (ok && prevOk) cv::line(layer, prev, p, cv::Scalar(255, 215, 120), 1, cv::LINE_AA);
-      prev = p;
-      prevOk = ok;
-    }
-  }
+  forEachVisibleSegment(hair, camera, depth, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    cv::line(layer, cv::Point(int(std::lround(a.x())), int(std::lround(a.y()))),
+             cv::Point(int(std::lround(b.x())), int(std::lround(b.y()))), cv::Scalar(255, 215, 120), 1, cv::LINE_AA);
+  });
   cv::addWeighted(layer, opacity, img, 1.0 - opacity, 0.0, img);
 }
 

@@ -24,19 +24,14 @@ constexpr std::array<const char*, kSingleViewStageCount> kStageNames = {
 
 int index(SingleViewStageId s) { return static_cast<int>(s); }
 
-bool sameCameras(const Camera& a, const Camera& b) {
-  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx &&
-         a.cy == b.cy && a.R == b.R && a.t == b.t;
-}
-
 bool sameOptionalCamera(const std::optional<Camera>& a, const std::optional<Camera>& b) {
-  return a.has_value() == b.has_value() && (!a || sameCameras(*a, *b));
+  return a.has_value() == b.has_value() && (!a || sameCamera(*a, *b));
 }
 
 bool sameAlignment(const std::optional<HeadAlignment>& a, const std::optional<HeadAlignment>& b) {
   if (a.has_value() != b.has_value()) return false;
   if (!a) return true;
-  return sameCameras(a->camera, b->camera) && a->eyesDetected == b->eyesDetected && a->leftEye == b->leftEye &&
+  return sameCamera(a->camera, b->camera) && a->eyesDetected == b->eyesDetected && a->leftEye == b->leftEye &&
          a->rightEye == b->rightEye && a->face == b->face;
 }
 
@@ -60,6 +55,11 @@ bool sameGuides(const std::vector<Stroke2D>& a, const std::vector<Stroke2D>& b) 
 }
 
 }  // namespace
+
+bool sameCamera(const Camera& a, const Camera& b) {
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx &&
+         a.cy == b.cy && a.R == b.R && a.t == b.t;
+}
 
 const char* singleViewStageName(SingleViewStageId stage) { return kStageNames[std::size_t(index(stage))]; }
 
@@ -213,7 +213,7 @@ void SingleViewRun::retrieval(Progress& progress) {
   Context& c = *context_;
   const SingleViewOptions& o = options_;
   progress.report(0.02, "example retrieval");
-  if (!c.projected || c.projected->database != inputs_.database || !sameCameras(c.projected->camera, result_.camera) ||
+  if (!c.projected || c.projected->database != inputs_.database || !sameCamera(c.projected->camera, result_.camera) ||
       c.projectedVisibleOnly != o.retrieval.visibleStrandsOnly || c.projectedMarginMm != o.retrieval.occlusionMarginMm) {
     c.projected = std::make_shared<const ProjectedDatabase>(
         projectDatabase(*inputs_.database, result_.camera, o.retrieval.visibleStrandsOnly ? &c.headDepth : nullptr,

@@ -43,6 +43,9 @@ enum class SingleViewStageId : int {
 };
 inline constexpr int kSingleViewStageCount = 16;
 
+// Whether two cameras are identical (image size, intrinsics, pose), bit for bit.
+bool sameCamera(const Camera& a, const Camera& b);
+
 // The stage's name as the report and the log show it ("camera", "retrieval", ..., "re-cut").
 const char* singleViewStageName(SingleViewStageId stage);
 

@@ -2,6 +2,7 @@
 
 #include "algorithms/singleview/StandardHead.h"
 #include "algorithms/singleview/StrokeRetrieval.h"
+#include "algorithms/singleview/VisibleSilhouette.h"
 
 #include <tbb/parallel_for.h>
 
@@ -24,18 +25,9 @@ class SegmentGrid {
   SegmentGrid(const Hairstyle& hair, const Camera& camera, const HeadDepthMap* depth, float cell)
       : cell_(cell), nx_(std::max(1, int(std::ceil(camera.width / cell)))), ny_(std::max(1, int(std::ceil(camera.height / cell)))),
         buckets_(std::size_t(nx_) * std::size_t(ny_)) {
-    for (std::size_t s = 0; s < hair.strandCount(); ++s) {
-      const auto pts = hair.strand(s);
-      Eigen::Vector2d prev;
-      bool prevOk = false;
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        Eigen::Vector2d px;
-        const bool ok = camera.project(pts[i].cast<double>(), px) && !(depth && depth->occluded(camera, pts[i], 2.f));
-        if (ok && prevOk) add({prev.cast<float>(), px.cast<float>()});
-        prev = px;
-        prevOk = ok;
-      }
-    }
+    forEachVisibleSegment(hair, camera, depth, [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      add({a.cast<float>(), b.cast<float>()});
+    });
   }
 
   // Nearest segment to p within radius: distance and unit direction (false when none).

@@ -9,9 +9,16 @@
 #include "model/Hairstyle.h"
 #include "model/Photo.h"
 
+#include <functional>
+
 namespace hairdig {
 
 struct HeadDepthMap;
+
+// Calls segment(a, b) (pixels) for every projected strand segment whose two end points are in
+// front of the camera and not hidden by the head (headDepth, 2 mm margin; nullptr = none).
+void forEachVisibleSegment(const Hairstyle& hair, const Camera& camera, const HeadDepthMap* headDepth,
+                           const std::function<void(const Eigen::Vector2d& a, const Eigen::Vector2d& b)>& segment);
 
 // 1 channel, 255 where the hairstyle shows (camera.width x camera.height).
 Photo visibleSilhouette(const Hairstyle& hair, const Camera& camera, const HeadDepthMap* headDepth, int lineWidthPx = 2);
