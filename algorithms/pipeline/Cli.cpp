@@ -36,6 +36,7 @@ const std::vector<CommandDef>& commandTable() {
     addEvalCommand(t);
     addConvertCommand(t);
     addResampleCommand(t);
+    addDensifyCommand(t);
     addRunCommand(t);
     return t;
   }();

@@ -57,6 +57,7 @@ void addRegrowCommand(std::vector<CommandDef>& table);
 void addPolystripsCommand(std::vector<CommandDef>& table);
 void addInterpolateCommand(std::vector<CommandDef>& table);
 void addResampleCommand(std::vector<CommandDef>& table);
+void addDensifyCommand(std::vector<CommandDef>& table);
 // `--points N` of resample and convert, and the edit that applies it (none for 0), recording
 // strands / points_in / points_out in the stage (ResampleCommand.cpp).
 void addResampleOption(CLI::App& sub, std::size_t& points);
