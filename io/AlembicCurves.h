@@ -21,9 +21,10 @@
 // groom_version_minor = 5 (int32, constant), groom_width (the widths again), groom_group_id
 // (int32, constant 0 or one per curve), groom_guide and groom_root_uv (per curve, when given),
 // groom_color (float32 x3 per vertex, when the style has colours). The length units and the up
-// axis are recorded in the archive metadata as "hairdig_units=mm|cm|m" and "hairdig_up=y"
+// axis are recorded in the archive metadata as "hairdig_units=mm|cm|m" and "hairdig_up=y|z"
 // (next to _ai_AlembicVersion, _ai_Application and _ai_UserDescription); there is no standard
-// Alembic key for units (Unreal assumes cm, Maya its scene units). No _ai_DateWritten, so the
+// Alembic key for units: Unreal assumes cm, Maya its scene units (cm by default), so a foreign
+// archive without hairdig_units is read as cm (here and in the Blender add-on). No _ai_DateWritten, so the
 // same strands give the same bytes. The 32 object hierarchy hash bytes are written as zeros
 // (readers only report them; the official library does not check them). Written atomically.
 //
@@ -32,7 +33,8 @@
 // concatenates every AbcGeom_Curve_v2 object's first sample: P -> points, nVertices -> strand
 // sizes, width (vtx/var per vertex, uni per curve, indexed or not) -> thickness, groom_color (per
 // vertex) -> colours; a constant width leaves the thickness empty (that is how the writer stores
-// "no thickness"). The recorded up axis is not applied on reading (the importer's --up decides).
+// "no thickness"). The recorded up axis is returned in StrandFile::up (loadHairstyle applies it
+// unless --up is given).
 // Cubic/variable-order curves are read as their control points (no basis evaluation); periodic
 // curves lose their closing segment. Files without a curves object are refused naming what they
 // hold ("no curves object (found AbcGeom_PolyMesh_v1 at /meshy)"). Every size is validated
@@ -77,14 +79,14 @@ struct AlembicCurvesFile {
   std::string archiveMetadata;           // the archive's serialized metadata string
 };
 
-// The bytes of an .abc archive for hs (raw coordinates recorded as `units`). Throws
+// The bytes of an .abc archive for hs (raw coordinates recorded as `units` and `up`). Throws
 // std::runtime_error (prefixed by nameForErrors) for non-finite coordinates or thickness,
 // std::invalid_argument for groom attributes that are not one per strand, InputError for more
 // strands or points than int32 counts hold.
 std::string serializeAlembicCurves(const Hairstyle& hs, LengthUnit units, const std::string& nameForErrors,
-                                   const GroomAttributes& groom = {});
+                                   const GroomAttributes& groom = {}, UpAxis up = UpAxis::Y);
 void writeAlembicCurves(const std::string& path, const Hairstyle& hs, LengthUnit units,
-                        const GroomAttributes& groom = {});
+                        const GroomAttributes& groom = {}, UpAxis up = UpAxis::Y);
 
 // Parses a whole .abc file held in memory; nameForErrors prefixes every InputError.
 AlembicCurvesFile parseAlembicCurves(std::string_view bytes, const std::string& nameForErrors);

@@ -492,6 +492,7 @@ AlembicCurvesFile parseAlembicCurves(std::string_view bytes, const std::string& 
   file.strands.unitsKnown = parseLengthUnit(units, file.strands.units) ||
                             findUnitsMarker(file.archiveMetadata, file.strands.units);
   if (!file.strands.unitsKnown) file.strands.units = LengthUnit::Centimetre;
+  file.strands.upKnown = parseUpAxis(metadataValue(file.archiveMetadata, "hairdig_up"), file.strands.up);
   return file;
 }
 

@@ -222,7 +222,7 @@ std::array<std::uint64_t, 2> alembicSampleKey(std::string_view bytes) {
 }
 
 std::string serializeAlembicCurves(const Hairstyle& hs, LengthUnit units, const std::string& name,
-                                   const GroomAttributes& groom) {
+                                   const GroomAttributes& groom, UpAxis up) {
   checkInputs(hs, groom, name);
   Archive a;
   a.ogawa.reserve(1024 + hs.pointCount() * (hs.hasThickness() ? 20 : 12) + hs.colors().size() * 12 +
@@ -243,9 +243,10 @@ std::string serializeAlembicCurves(const Hairstyle& hs, LengthUnit units, const 
   const std::string archiveMeta = serializeMetadata({
       {"_ai_AlembicVersion", "Alembic 1.8.1 (layout written by hairdig)"},
       {"_ai_Application", "hairdig"},
-      {"_ai_UserDescription", std::string("hairdig strands, units ") + lengthUnitName(units) + ", y up"},
+      {"_ai_UserDescription",
+       std::string("hairdig strands, units ") + lengthUnitName(units) + ", " + upAxisName(up) + " up"},
       {"hairdig_units", lengthUnitName(units)},
-      {"hairdig_up", "y"},
+      {"hairdig_up", upAxisName(up)},
   });
   const std::uint64_t metaRef = a.ogawa.addData({archiveMeta});
   const std::uint64_t timeRef = a.ogawa.addData({identityTimeSampling()});
@@ -254,9 +255,10 @@ std::string serializeAlembicCurves(const Hairstyle& hs, LengthUnit units, const 
   return a.ogawa.finish(a.ogawa.addGroup({versionRef, libraryRef, top, metaRef, timeRef, tableRef}));
 }
 
-void writeAlembicCurves(const std::string& path, const Hairstyle& hs, LengthUnit units, const GroomAttributes& groom) {
+void writeAlembicCurves(const std::string& path, const Hairstyle& hs, LengthUnit units, const GroomAttributes& groom,
+                        UpAxis up) {
   checkWritableHairstyle(path, hs, millimetresPer(units));
-  writeFileAtomically(path, serializeAlembicCurves(hs, units, path, groom));
+  writeFileAtomically(path, serializeAlembicCurves(hs, units, path, groom, up));
 }
 
 }  // namespace hairdig

@@ -37,6 +37,8 @@ bool parseUpAxis(const std::string& s, UpAxis& out) {
   return true;
 }
 
+const char* upAxisName(UpAxis a) { return a == UpAxis::Z ? "z" : "y"; }
+
 std::string unitsMarker(LengthUnit u) { return std::string("hairdig units=") + lengthUnitName(u); }
 
 bool findUnitsMarker(std::string_view text, LengthUnit& out) {

@@ -20,11 +20,15 @@ const char* lengthUnitName(LengthUnit u);
 enum class UpAxis { Y, Z };
 // Accepts "y", "z" (either case); returns false otherwise.
 bool parseUpAxis(const std::string& s, UpAxis& out);
+// "y", "z".
+const char* upAxisName(UpAxis a);
 
 struct StrandFile {
   Hairstyle hairstyle;                          // raw coordinates as stored
   LengthUnit units = LengthUnit::Millimetre;    // recorded units, else the format's preset
   bool unitsKnown = false;                      // true when the file itself records its units
+  UpAxis up = UpAxis::Y;                        // recorded up axis (.abc hairdig_up), else y
+  bool upKnown = false;                         // true when the file itself records its up axis
 };
 
 // The marker hairdig writes into text fields / comments to record units: "hairdig units=m".

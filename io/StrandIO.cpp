@@ -58,24 +58,52 @@ Hairstyle convertUnits(const Hairstyle& raw, LengthUnit from, LengthUnit to, UpA
   return out;
 }
 
-void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit units) {
+namespace {
+
+void writeStrandFileWith(const std::string& path, const Hairstyle& hs, LengthUnit units, UpAxis up,
+                         const GroomAttributes& groom) {
   const std::string ext = lowercaseExtension(path);
+  if (up == UpAxis::Z && ext != ".abc" && ext != ".usda")
+    throwInputError(path, "cannot record a z up axis in " + ext + " (only .abc and .usda record one); write it y up");
   if (ext == ".hair") return writeHairFile(path, hs, units);
   if (ext == ".data") return writeDataFile(path, convertUnits(hs, units, LengthUnit::Metre));
   if (ext == ".obj") return writeObjPolylines(path, hs, units);
-  if (ext == ".abc") return writeAlembicCurves(path, hs, units);
+  if (ext == ".abc") return writeAlembicCurves(path, hs, units, groom, up);
   if (ext == ".usda")
-    return writeUsdaCurves(path, hs, units, static_cast<float>(0.07 / millimetresPer(units)));
+    return writeUsdaCurves(path, hs, units, static_cast<float>(0.07 / millimetresPer(units)), up);
   throwInputError(path, "unknown strand format \"" + ext + "\" (writable: " + extensionList(strandWriteExtensions()) + ")");
 }
 
-Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options) {
-  StrandFile f = readStrandFile(path, options.pointsPerStrand);
+}  // namespace
+
+void writeStrandFile(const std::string& path, const Hairstyle& hs, LengthUnit units, UpAxis up) {
+  writeStrandFileWith(path, hs, units, up, {});
+}
+
+Hairstyle toFileFrame(const Hairstyle& mm, LengthUnit to, UpAxis up) {
+  if (to == LengthUnit::Millimetre && up == UpAxis::Y) return mm;
+  const double s = 1.0 / millimetresPer(to);
+  Hairstyle out = mm;
+  for (auto& p : out.points()) {
+    const double x = s * double(p.x()), y = s * double(p.y()), z = s * double(p.z());
+    p = up == UpAxis::Z ? Vec3f(float(x), float(-z), float(y)) : Vec3f(float(x), float(y), float(z));
+  }
+  if (to != LengthUnit::Millimetre)
+    for (auto& t : out.thickness()) t = float(s * double(t));
+  return out;
+}
+
+namespace {
+
+// A file's raw strands in hairdig millimetres, y up: the options, else what the file records,
+// else the format's preset.
+Hairstyle toMillimetres(const StrandFile& f, const std::string& path, const ImportOptions& options) {
   const LengthUnit units = options.units ? *options.units : f.units;
-  Hairstyle mm = convertUnits(f.hairstyle, units, LengthUnit::Millimetre, options.up);
+  const UpAxis up = options.up ? *options.up : f.up;
+  Hairstyle mm = convertUnits(f.hairstyle, units, LengthUnit::Millimetre, up);
   const char* why = options.units ? "as asked" : (f.unitsKnown ? "recorded in the file" : "the format's preset");
   logDebug(path, ": ", mm.strandCount(), " strands, ", mm.pointCount(), " points, read as ", lengthUnitName(units),
-           " (", why, ")");
+           " (", why, "), ", upAxisName(up), " up");
   // A hairstyle is some 50-1500 mm across; far outside that the units are most likely wrong.
   Vec3f lo, hi;
   if (mm.bounds(lo, hi)) {
@@ -87,25 +115,50 @@ Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options) {
   return mm;
 }
 
-void saveHairstyle(const std::string& path, const Hairstyle& mm) {
-  // Alembic grooms travel in centimetres (Unreal's importer and Maya assume them).
-  if (lowercaseExtension(path) == ".abc")
-    return writeStrandFile(path, convertUnits(mm, LengthUnit::Millimetre, LengthUnit::Centimetre), LengthUnit::Centimetre);
-  writeStrandFile(path, mm, LengthUnit::Millimetre);
+}  // namespace
+
+Hairstyle loadHairstyle(const std::string& path, const ImportOptions& options) {
+  return toMillimetres(readStrandFile(path, options.pointsPerStrand), path, options);
+}
+
+LengthUnit nativeUnits(const std::string& path) {
+  // Alembic grooms travel in centimetres (Unreal's importer and Maya assume them); .data is metres.
+  const std::string ext = lowercaseExtension(path);
+  if (ext == ".abc") return LengthUnit::Centimetre;
+  if (ext == ".data") return LengthUnit::Metre;
+  return LengthUnit::Millimetre;
+}
+
+void saveHairstyle(const std::string& path, const Hairstyle& mm, const ExportOptions& options) {
+  const LengthUnit units = options.units.value_or(nativeUnits(path));
+  if (lowercaseExtension(path) == ".data") {
+    if (units != LengthUnit::Metre)
+      throwInputError(path, std::string("a .data file is metres by definition; cannot write it in ") +
+                                lengthUnitName(units));
+    if (options.up == UpAxis::Z) throwInputError(path, "a .data file is y up by definition; cannot write it z up");
+    return writeStrandFile(path, mm, LengthUnit::Millimetre);  // scaled to metres by the writer
+  }
+  writeStrandFileWith(path, toFileFrame(mm, units, options.up), units, options.up, options.groom);
 }
 
 void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options,
                     const std::function<void(Hairstyle&)>& edit) {
+  convertStrands(in, out, options, ExportOptions{}, edit);
+}
+
+void convertStrands(const std::string& in, const std::string& out, const ImportOptions& options,
+                    const ExportOptions& exportOptions, const std::function<void(Hairstyle&)>& edit) {
   const std::string outExt = lowercaseExtension(out);
   if (!isStrandFormat(out))
     throwInputError(out, "unknown strand format \"" + outExt + "\" (writable: " + extensionList(strandWriteExtensions()) + ")");
-  if (options.units || options.up != UpAxis::Y) {
-    Hairstyle mm = loadHairstyle(in, options);
+  StrandFile f = readStrandFile(in, options.pointsPerStrand);
+  const bool exportAsked = exportOptions.units || exportOptions.up != UpAxis::Y;
+  if (options.units || options.up || f.up != UpAxis::Y || exportAsked) {
+    Hairstyle mm = toMillimetres(f, in, options);
     if (edit) edit(mm);
-    saveHairstyle(out, mm);
+    saveHairstyle(out, mm, exportOptions);
     return;
   }
-  StrandFile f = readStrandFile(in, options.pointsPerStrand);
   if (edit) edit(f.hairstyle);
   // Raw coordinates and units pass through; writeStrandFile scales only for fixed-unit .data.
   writeStrandFile(out, f.hairstyle, f.units);

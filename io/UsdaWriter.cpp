@@ -27,7 +27,7 @@ void vec(std::string& out, const Vec3f& p) {
 
 }  // namespace
 
-std::string serializeUsdaCurves(const Hairstyle& hs, LengthUnit units, float width) {
+std::string serializeUsdaCurves(const Hairstyle& hs, LengthUnit units, float width, UpAxis up) {
   hs.checkInvariants();
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < hs.strandCount(); ++i)
@@ -38,7 +38,8 @@ std::string serializeUsdaCurves(const Hairstyle& hs, LengthUnit units, float wid
   out.reserve(512 + hs.pointCount() * (hs.hasColors() ? 64 : 36));
   out += "#usda 1.0\n(\n    defaultPrim = \"hair\"\n    metersPerUnit = ";
   out += mpu;
-  out += "\n    upAxis = \"Y\"\n    doc = \"hairdig strands\"\n)\n\n";
+  out += up == UpAxis::Z ? "\n    upAxis = \"Z\"" : "\n    upAxis = \"Y\"";
+  out += "\n    doc = \"hairdig strands\"\n)\n\n";
   out += "def BasisCurves \"hair\"\n{\n";
   out += "    uniform token type = \"linear\"\n";
   out += "    uniform token wrap = \"nonperiodic\"\n";
@@ -98,9 +99,9 @@ std::string serializeUsdaCurves(const Hairstyle& hs, LengthUnit units, float wid
   return out;
 }
 
-void writeUsdaCurves(const std::string& path, const Hairstyle& hs, LengthUnit units, float width) {
+void writeUsdaCurves(const std::string& path, const Hairstyle& hs, LengthUnit units, float width, UpAxis up) {
   checkWritableHairstyle(path, hs, millimetresPer(units));
-  writeFileAtomically(path, serializeUsdaCurves(hs, units, width));
+  writeFileAtomically(path, serializeUsdaCurves(hs, units, width, up));
 }
 
 void writeUsdaCurves(const std::string& path, const Hairstyle& mm, float widthMm) {

@@ -2,7 +2,7 @@
 // type = "linear", int[] curveVertexCounts, point3f[] points, float[] widths (interpolation
 // "vertex" from the per-point thickness when present, else one "constant" width), float3[] extent,
 // and color3f[] primvars:displayColor ("vertex") when the style has colours. Stage metadata
-// metersPerUnit and upAxis = "Y". Opens in usdview, Blender and Houdini. USD linear curves need
+// metersPerUnit and upAxis ("Y", or "Z" for strands already rotated to z up). Opens in usdview, Blender and Houdini. USD linear curves need
 // at least two vertices, so strands with fewer points are left out.
 #pragma once
 
@@ -17,8 +17,9 @@ namespace hairdig {
 void writeUsdaCurves(const std::string& path, const Hairstyle& mm, float widthMm = 0.07f);
 
 // The same for raw coordinates in the given units (metersPerUnit 0.001, 0.01 or 1); width in
-// those units.
-std::string serializeUsdaCurves(const Hairstyle& hs, LengthUnit units, float width);
-void writeUsdaCurves(const std::string& path, const Hairstyle& hs, LengthUnit units, float width);
+// those units; `up` is the axis the coordinates have up (recorded as upAxis).
+std::string serializeUsdaCurves(const Hairstyle& hs, LengthUnit units, float width, UpAxis up = UpAxis::Y);
+void writeUsdaCurves(const std::string& path, const Hairstyle& hs, LengthUnit units, float width,
+                     UpAxis up = UpAxis::Y);
 
 }  // namespace hairdig

@@ -14,6 +14,7 @@
 #include "algorithms/pipeline/CaptureRunArgs.h"
 #include "algorithms/pipeline/HeadArgs.h"
 #include "algorithms/pipeline/HeadPoseArgs.h"
+#include "algorithms/pipeline/StrandExport.h"
 #include "algorithms/pipeline/TuneArgs.h"
 #include "io/ImageIO.h"
 #include "io/PointCloudPly.h"
@@ -39,7 +40,21 @@ struct CaptureArgs : CaptureRunArgs {
   HeadArgs head;
   bool strict = false;
   TuneArgs tune;
+  ExportArgs exportArgs;
 };
+
+// Simulation guides for an .abc groom: one per wisp, its scalp root followed by its centreline
+// from the first sample its strands use (Sec. 3.5: the strands of a wisp follow its centreline).
+Hairstyle wispGuides(const SynthesisResult& s) {
+  Hairstyle g;
+  for (const Wisp& w : s.wisps) {
+    if (w.rootIndex < 0 || std::size_t(w.rootIndex) >= w.centreline.size()) continue;
+    std::vector<Vec3f> pts{w.root};
+    pts.insert(pts.end(), w.centreline.begin() + w.rootIndex, w.centreline.end());
+    g.addStrand(pts);
+  }
+  return g;
+}
 
 void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   CaptureInputs in;
@@ -114,7 +129,8 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
   }
   {
     RunReport::Stage s(ctx.report, "write");
-    saveHairstyle(a.out, r.strands());
+    const Hairstyle guides = wispGuides(r.synthesis);
+    writeStrandsOut(a.out, r.strands(), a.exportArgs, &r.head, &guides);
     if (!a.votes.empty()) writeVotesJson(a.votes, r);
     if (!a.inspect.empty()) writeCaptureInspection(a.inspect, r);
     s.set("strands", r.strands().strandCount());
@@ -126,7 +142,7 @@ void runCaptureCommand(const CaptureArgs& a, CommandContext& ctx) {
     bo.strands = r.strands().strandCount();
     bo.seed = a.seed;
     const Hairstyle baseline = growBaselineFromScalp(in.cloud, r.isHair, r.head, bo, ctx.progress);
-    saveHairstyle(a.baselineOut, baseline);
+    writeStrandsOut(a.baselineOut, baseline, a.exportArgs, &r.head);
     s.set("strands", baseline.strandCount());
   }
   std::string dbNames;
@@ -146,7 +162,8 @@ void addCaptureCommand(std::vector<CommandDef>& table) {
          auto a = std::make_shared<CaptureArgs>();
          sub.add_option("--cloud", a->cloud, "captured point cloud (.ply, mm; orientations ox oy oz optional: estimated from --photo or the points)")
              ->required()->check(CLI::ExistingFile);
-         sub.add_option("--out", a->out, "output strands (.hair .data .obj .usda)")->required();
+         sub.add_option("--out", a->out, "output strands (.hair .data .obj .usda .abc)")->required();
+         addExportOptions(sub, a->exportArgs);
          addHeadOptions(sub, a->head);
          addHeadPoseOption(sub, a->headPose);
          sub.add_flag("--no-head-fit", a->noHeadFit,

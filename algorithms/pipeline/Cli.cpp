@@ -120,7 +120,8 @@ int runArguments(std::vector<std::string> args, CommandContext* parent) {
     code = 130;
   } catch (const std::exception& e) {
     finishBar();
-    std::fprintf(stderr, "hairdig %s: internal error: %s\n", chosenName.c_str(), e.what());
+    const std::string where = report.failedStage().empty() ? "" : " in " + report.failedStage();
+    std::fprintf(stderr, "hairdig %s: internal error%s: %s\n", chosenName.c_str(), where.c_str(), e.what());
     code = 1;
   }
   finishBar();

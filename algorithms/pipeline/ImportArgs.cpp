@@ -9,9 +9,10 @@ namespace hairdig {
 void addImportOptions(CLI::App& sub, ImportArgs& args) {
   sub.add_option("--units", args.units,
                  "units of the input strands (default: what the file records, else the format preset: "
-                 ".data metres, others mm)")
+                 ".data metres, .abc cm, others mm)")
       ->check(CLI::IsMember({"mm", "cm", "m"}));
-  sub.add_option("--up", args.up, "up axis of the input strands")->check(CLI::IsMember({"y", "z"}))->capture_default_str();
+  sub.add_option("--up", args.up, "up axis of the input strands (default: what the file records, else y)")
+      ->check(CLI::IsMember({"y", "z"}));
   sub.add_option("--points-per-strand", args.pointsPerStrand,
                  "strand .ply without strand indices or edges (GaussianHaircut, HAAR: 100): every N consecutive "
                  "vertices are one strand")
@@ -25,8 +26,33 @@ ImportOptions resolveImport(const ImportArgs& args) {
     if (!parseLengthUnit(args.units, u)) throw InputError("--units: unknown unit '" + args.units + "'");
     o.units = u;
   }
-  if (!parseUpAxis(args.up, o.up)) throw InputError("--up: unknown axis '" + args.up + "'");
+  if (!args.up.empty()) {
+    UpAxis up;
+    if (!parseUpAxis(args.up, up)) throw InputError("--up: unknown axis '" + args.up + "'");
+    o.up = up;
+  }
   o.pointsPerStrand = args.pointsPerStrand;
+  return o;
+}
+
+void addExportOptions(CLI::App& sub, ExportArgs& args) {
+  sub.add_option("--out-units", args.units,
+                 "units of the written strands, recorded in the file (default: .abc cm as Unreal and Maya expect, "
+                 ".data m, others mm)")
+      ->check(CLI::IsMember({"mm", "cm", "m"}));
+  sub.add_option("--out-up", args.up, "up axis of the written strands (z: .abc and .usda only, recorded)")
+      ->check(CLI::IsMember({"y", "z"}))
+      ->capture_default_str();
+}
+
+ExportOptions resolveExport(const ExportArgs& args) {
+  ExportOptions o;
+  if (!args.units.empty()) {
+    LengthUnit u;
+    if (!parseLengthUnit(args.units, u)) throw InputError("--out-units: unknown unit '" + args.units + "'");
+    o.units = u;
+  }
+  if (!parseUpAxis(args.up, o.up)) throw InputError("--out-up: unknown axis '" + args.up + "'");
   return o;
 }
 

@@ -6,6 +6,7 @@
 // B, the strand files of --styles and the synthetic presets (--synthetic-seeds seeds each).
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/ImportArgs.h"
+#include "algorithms/pipeline/StrandExport.h"
 
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
@@ -42,6 +43,7 @@ void addInterpolateCommand(std::vector<CommandDef>& table) {
                        int syntheticSeeds = 2, components = -1;
                        std::string res = "32,48,32";
                        ImportArgs import;
+                       ExportArgs exportArgs;
                      };
                      auto a = std::make_shared<Args>();
                      sub.add_option("A", a->a, "hairstyle A (t = 0)")->required()->check(CLI::ExistingFile);
@@ -63,6 +65,7 @@ void addInterpolateCommand(std::vector<CommandDef>& table) {
                          ->capture_default_str()
                          ->check(CLI::Range(0, 20));
                      addImportOptions(sub, a->import);
+                     addExportOptions(sub, a->exportArgs);
                      return [a](CommandContext& ctx) {
                        if (!isStrandFormat(a->out)) throw InputError(a->out + ": unknown strand format for --out");
                        const ImportOptions io = resolveImport(a->import);
@@ -81,7 +84,7 @@ void addInterpolateCommand(std::vector<CommandDef>& table) {
                        }
                        if (a->method == "strands") {
                          RunReport::Stage s(ctx.report, "write");
-                         saveHairstyle(a->out, direct);
+                         writeStrandsOut(a->out, direct, a->exportArgs);
                          return;
                        }
                        HairstyleSpace space;
@@ -138,7 +141,7 @@ void addInterpolateCommand(std::vector<CommandDef>& table) {
                        }
                        if (grown.empty()) throw InputError("interpolate: no strand could be regrown from the interpolated volume");
                        RunReport::Stage s(ctx.report, "write");
-                       saveHairstyle(a->out, grown);
+                       writeStrandsOut(a->out, grown, a->exportArgs);
                      };
                    }});
 }

@@ -2,6 +2,7 @@
 // through an OpenVDB occupancy + flow volume (as `hairdig volume` writes it).
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/HeadArgs.h"
+#include "algorithms/pipeline/StrandExport.h"
 #include "algorithms/pipeline/TuneArgs.h"
 
 #include "algorithms/synth/DefaultHead.h"
@@ -25,12 +26,14 @@ void addRegrowCommand(std::vector<CommandDef>& table) {
                        RegrowOptions options;
                        HeadArgs head;
                        TuneArgs tune;
+                       ExportArgs exportArgs;
                      };
                      auto a = std::make_shared<Args>();
                      sub.add_option("--in", a->in, "OpenVDB volume (grids 'occupancy' and 'flow')")
                          ->required()
                          ->check(CLI::ExistingFile);
-                     sub.add_option("--out", a->out, "strands (.hair .data .obj .usda)")->required();
+                     sub.add_option("--out", a->out, "strands (.hair .data .obj .usda .abc)")->required();
+                     addExportOptions(sub, a->exportArgs);
                      sub.add_option("--strands", a->options.strands, "roots sampled on the scalp")->capture_default_str()
                          ->check(CLI::Range(1, 2000000));
                      sub.add_option("--seed", a->options.seed, "scalp sampling seed")->capture_default_str();
@@ -60,7 +63,7 @@ void addRegrowCommand(std::vector<CommandDef>& table) {
                        }
                        if (grown.empty()) throw InputError(a->in + ": no strand could be grown (is the scalp inside the occupancy?)");
                        RunReport::Stage s(ctx.report, "write");
-                       saveHairstyle(a->out, grown);
+                       writeStrandsOut(a->out, grown, a->exportArgs, head.get());
                      };
                    }});
 }

@@ -36,18 +36,21 @@ void addResampleCommand(std::vector<CommandDef>& table) {
                        std::string in, out;
                        std::size_t points = 0;
                        ImportArgs import;
+                       ExportArgs exportArgs;
                      };
                      auto a = std::make_shared<Args>();
-                     sub.add_option("--in", a->in, "input strands (.hair .data .obj .ply)")->required()->check(CLI::ExistingFile);
-                     sub.add_option("--out", a->out, "output strands (.hair .data .obj .usda)")->required();
+                     sub.add_option("--in", a->in, "input strands (.hair .data .obj .abc .ply)")->required()->check(CLI::ExistingFile);
+                     sub.add_option("--out", a->out, "output strands (.hair .data .obj .usda .abc)")->required();
                      addResampleOption(sub, a->points);
                      sub.get_option("--points")->required();
                      addImportOptions(sub, a->import);
+                     addExportOptions(sub, a->exportArgs);
                      return [a](CommandContext& ctx) {
                        if (!isStrandFormat(a->out)) throw InputError(a->out + ": unknown output strand format");
                        RunReport::Stage stage(ctx.report, "resample");
                        ctx.progress.report(0, "resampling " + a->in);
-                       convertStrands(a->in, a->out, resolveImport(a->import), resampleEdit(a->points, stage));
+                       convertStrands(a->in, a->out, resolveImport(a->import), resolveExport(a->exportArgs),
+                                      resampleEdit(a->points, stage));
                        ctx.progress.report(1, "resampled");
                      };
                    }});

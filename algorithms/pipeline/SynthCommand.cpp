@@ -3,6 +3,7 @@
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/HeadArgs.h"
 #include "algorithms/pipeline/ImportArgs.h"
+#include "algorithms/pipeline/StrandExport.h"
 
 #include "algorithms/braid/BraidCurves.h"
 #include "algorithms/braid/BraidScaleLines.h"
@@ -33,6 +34,7 @@ struct HairstyleArgs {
   HairstyleSynthOptions options;
   std::string out;
   HeadArgs head;
+  ExportArgs exportArgs;
 };
 
 struct ScanArgs {
@@ -75,7 +77,7 @@ void runHairstyle(const HairstyleArgs& a, CommandContext& ctx) {
     s.set("preset", a.options.preset).set("strands", h.strandCount()).set("points", h.pointCount());
   }
   RunReport::Stage s(ctx.report, "write");
-  saveHairstyle(a.out, h);
+  writeStrandsOut(a.out, h, a.exportArgs, head.get());
 }
 
 void runScan(const ScanArgs& a, CommandContext& ctx) {
@@ -179,7 +181,8 @@ void addSynthCommand(std::vector<CommandDef>& table) {
                      hs->add_option_function<float>("--fringe-sweep", [h](float v) { h->options.fringeSweep = v; },
                                                     "a side-swept fringe: sideways per forward (+x or -x; default none, bob-bangs straight)")
                          ->check(CLI::Range(-4.0, 4.0));
-                     hs->add_option("--out", h->out, "output strands (.hair .data .obj .usda)")->required();
+                     hs->add_option("--out", h->out, "output strands (.hair .data .obj .usda .abc)")->required();
+                     addExportOptions(*hs, h->exportArgs);
                      addHeadOptions(*hs, h->head);
                      hs->callback([chosen, h] { *chosen = [h](CommandContext& c) { runHairstyle(*h, c); }; });
 

@@ -163,7 +163,7 @@ HairstyleDatabase buildDatabaseFromFolder(const std::string& folder, const Impor
   HairstyleDatabase db;
   db.headFingerprint = headFingerprint(head);
   std::uint64_t h = optionsHash(options);
-  h = mix(h, std::uint64_t(import.up));
+  h = mix(h, import.up ? std::uint64_t(*import.up) : std::uint64_t(0));
   h = mix(h, import.units ? std::uint64_t(*import.units) + 1 : 0);
   for (std::size_t i = 0; i < files.size(); ++i) {
     progress.checkCancelled();

@@ -2,6 +2,7 @@
 #
 # Reads Cem Yuksel .hair (units from hairdig's "hairdig units=XX" info marker, else mm),
 # USC-HairSalon .data (metres, y up) and Alembic .abc curves (Ogawa container, AbcGeom Curve_v2;
+# units and up axis from hairdig_units / hairdig_up in the archive metadata, else cm and y up;
 # read by the small reader below, because Debian's Blender has no Alembic support) into a hair
 # curves object (or, where the running Blender cannot fill one from Python, a poly-spline curve
 # object with per-point radius), plus the head mesh found beside the strands (head.obj). hairdig's
@@ -569,7 +570,9 @@ def parse_abc(data, path="<memory>"):
         info.setdefault("widths", list(widths or []))
     units, up = _recorded_frame(r.archive_meta)
     units_known = units in UNIT_METRES
-    return _drop_short(Strands(counts, pts, radii, units if units_known else "m", units_known,
+    # No recorded units: centimetres, as Unreal's groom importer and Maya (scene default) assume
+    # and as hairdig's own reader does (docs/formats.md).
+    return _drop_short(Strands(counts, pts, radii, units if units_known else "cm", units_known,
                                up if up in ("y", "z") else "y", info=info))
 
 

@@ -68,7 +68,8 @@ def write_curves(path, counts, points, widths, archive_metadata, name="hairdig_s
     obj_header = struct.pack("<I", len(name)) + name.encode() + b"\xff" + struct.pack("<I", len(schema)) + schema.encode()
     top = o.group([0, obj, o.data(obj_header + b"\0" * 32)])
     meta = ";".join("%s=%s" % kv for kv in archive_metadata.items())
-    root = o.group([o.data(struct.pack("<i", 1)), o.data(struct.pack("<i", 10801)), top, o.data(meta.encode()),
+    # AbcCoreOgawa file version 0 and library version 10801, as the official library writes them.
+    root = o.group([o.data(struct.pack("<i", 0)), o.data(struct.pack("<i", 10801)), top, o.data(meta.encode()),
                     o.data(struct.pack("<IdI", 1, 1.0, 1) + struct.pack("<d", 0.0)), o.data(b"")])
     with open(path, "wb") as f:
         f.write(o.finish(root))

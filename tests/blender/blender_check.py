@@ -104,7 +104,7 @@ def mesh_box(obj):
 # ---- strands: .hair (with head.obj beside it), .data, .abc ----
 elo, ehi = to_blender_box(exp["strands_lo_mm"], exp["strands_hi_mm"], 0.001)
 timings = {}
-for key in ("hair", "data", "abc"):
+for key in ("hair", "data", "abc", "abc_cm", "abc_mz", "abc_foreign"):
     clear_scene()
     path = exp["strands_" + key]
     t0 = time.time()
@@ -148,6 +148,11 @@ for key in ("hair", "data", "abc"):
         check(obj["hairdig_units"] == "m", "data: read as metres")
     if key == "abc":
         check(obj["hairdig_units"] == "mm", "abc: units recorded in the archive honoured")
+    if key in ("abc_cm", "abc_mz", "abc_foreign"):
+        # hairdig's cm / m-z-up archives (recorded) and a foreign one without units (cm): all at
+        # the .hair's size and place (the bounds check above), with the recorded frame reported.
+        want = {"abc_cm": "cm", "abc_mz": "m", "abc_foreign": "cm"}[key]
+        check(obj["hairdig_units"] == want, "%s: read as %s (%s)" % (key, want, obj["hairdig_units"]))
 results["timings"] = timings
 
 # The poly-spline alternative: a curve object beveled by each point's radius, no head.

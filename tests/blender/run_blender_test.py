@@ -96,12 +96,38 @@ abc = os.path.join(work, "abc", "truth.abc")
 os.makedirs(os.path.dirname(abc))
 abc_writer.write_curves(abc, [len(c) for c in curves], [x for c in curves for i in c for x in sv[i - 1]],
                         [0.07] * len(used), {"_ai_Description": "hairdig units=mm"})
+# The same strands as a foreign archive without recorded units, in centimetres (Maya's default):
+# both readers take such files as cm, so it must land at the same size.
+abc_foreign = os.path.join(work, "abc_foreign", "truth.abc")
+os.makedirs(os.path.dirname(abc_foreign))
+abc_writer.write_curves(abc_foreign, [len(c) for c in curves],
+                        [x / 10.0 for c in curves for i in c for x in sv[i - 1]], [0.007] * len(used),
+                        {"_ai_Application": "Maya"})
+# hairdig's own Alembic writer: centimetres y up (Unreal, Maya) and metres z up (Blender's frame).
+abc_cm = os.path.join(work, "abc_cm", "truth.abc")
+abc_mz = os.path.join(work, "abc_mz", "truth.abc")
+for path, extra in ((abc_cm, ["--out-units", "cm"]), (abc_mz, ["--out-units", "m", "--out-up", "z"])):
+    os.makedirs(os.path.dirname(path))
+    timings["convert_" + os.path.basename(os.path.dirname(path))] = run("convert", hair, path, *extra)
+# The C++ reader reads the tests' writer's archives (AbcCoreOgawa version 0, as the official
+# files) and the foreign one as cm: back to the .hair's millimetres.
+run("convert", abc, os.path.join(work, "abc", "back.obj"))
+run("convert", abc_foreign, os.path.join(work, "abc_foreign", "back.obj"), "--out-units", "mm")
+for back in (os.path.join(work, "abc", "back.obj"), os.path.join(work, "abc_foreign", "back.obj")):
+    bv, _, _, bl = read_obj(back)
+    blo, bhi = box([bv[i - 1] for c in bl if len(c) >= 2 for i in c])
+    if max(abs(x - y) for x, y in zip(blo + bhi, slo + shi)) > 1e-3:
+        print("FAIL: %s: bounds %s..%s mm, expected %s..%s" % (back, blo, bhi, slo, shi))
+        sys.exit(1)
 
 expected = {
     "addon": os.path.join(os.path.abspath(a.source), "resources", "blender", "hairdig_import.py"),
     "strands_hair": hair,
     "strands_data": os.path.join(demo, "truth.data"),
     "strands_abc": abc,
+    "strands_abc_cm": abc_cm,
+    "strands_abc_mz": abc_mz,
+    "strands_abc_foreign": abc_foreign,
     "strands": len(curves),
     "points": len(used),
     "strands_lo_mm": slo, "strands_hi_mm": shi,

@@ -64,7 +64,7 @@ check(s.info["widths_scope"] == "vtx", "curves1: per-vertex widths")
 widths = [0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 0.25, 0.5, 0.75, 1.0]
 check(close(s.info["widths"], widths), "curves1: widths %r" % s.info["widths"])
 check(close(list(s.radii), [w / 2 for w in widths]), "curves1: radii are half the widths")
-check(s.units == "m" and not s.units_known, "curves1: no recorded units -> metres")
+check(s.units == "cm" and not s.units_known, "curves1: no recorded units -> centimetres (as the C++ reader)")
 check(s.info["archive_metadata"].get("_ai_AlembicVersion", "").startswith("Alembic 1.8.1"), "curves1: archive metadata")
 # The stored P and .selfBnds samples are not the script's (-1,-1,-1)..(1,1,1): each sample's
 # MurmurHash3 digest matches the stored bytes, so the writer was handed other memory (see
@@ -147,6 +147,26 @@ with tempfile.TemporaryDirectory() as tmp:
     check(close(list(s.points), keep), "writer abc: positions")
     check(s.units == "mm" and s.units_known and s.up == "y", "writer abc: recorded units %s %s" % (s.units, s.up))
     check(s.info["curve_type"] == "linear", "writer abc: linear")
+    # The root group's first two children are the AbcCoreOgawa file version (int32 0) and the
+    # library version, as in the official files.
+    def root_versions(b):
+        root = struct.unpack_from("<Q", b, 8)[0]
+        kids = struct.unpack_from("<2Q", b, root + 8)
+        return [struct.unpack_from("<i", b, (k & ~(1 << 63)) + 8)[0] for k in kids]
+    mine = open(f, "rb").read()
+    check(root_versions(mine) == [0, 10801], "writer abc: versions %r" % root_versions(mine))
+    check(root_versions(data) == [0, 10801], "curves1: versions %r" % root_versions(data))
+    # The add-on reads the version-1 files the old writer made, too (it never checked the version).
+    old = bytearray(mine)
+    root = struct.unpack_from("<Q", mine, 8)[0]
+    struct.pack_into("<i", old, (struct.unpack_from("<Q", mine, root + 8)[0] & ~(1 << 63)) + 8, 1)
+    check(H.parse_abc(bytes(old), "v1.abc").counts == [3, 2, 4], "version-1 archive still reads")
+    # Without recorded units a foreign archive is centimetres: 1 stored unit = 10 mm.
+    abc_writer.write_curves(f, [2], [0, 0, 0, 0, 17, 0], [0.01, 0.01], {"_ai_Application": "Maya"})
+    s = H.read_strands(f)
+    check(s.units == "cm" and not s.units_known, "foreign abc: cm (%s)" % s.units)
+    out, _ = H.to_blender(s)
+    check(close(list(out), [0, 0, 0, 0, 0, 0.17]), "foreign abc: 17 cm up is 0.17 m in Blender: %r" % list(out))
     abc_writer.write_curves(f, [2], [0, 0, 0, 1, float("nan"), 0], [0.1, 0.1], {})
     expect_error(lambda: H.read_strands(f), "NaN position", "not finite")
 

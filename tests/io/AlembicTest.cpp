@@ -328,8 +328,11 @@ TEST(Alembic, WriterRefusesNonFiniteAndLeavesNoFile) {
   const std::string out = (dir / "bad.abc").string();
   // An internal failure (exit 1), not bad input.
   const std::string msg = inputErrorOf([&] { writeStrandFile(out, hs, LengthUnit::Millimetre); });
-  EXPECT_EQ(msg.rfind("<not an InputError> " + out + ": refusing to write point 2", 0), 0u) << msg;
-  EXPECT_NE(msg.find("not a finite number"), std::string::npos) << msg;
+  std::size_t strand = 0;
+  while (hs.strandEnd(strand) <= 2) ++strand;
+  const std::string where = "strand " + std::to_string(strand) + " point " + std::to_string(2 - hs.strandBegin(strand));
+  EXPECT_EQ(msg.rfind("<not an InputError> writing " + out + ": " + where + " (", 0), 0u) << msg;
+  EXPECT_NE(msg.find("is not finite; nothing was written"), std::string::npos) << msg;
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_TRUE(noTemporaries(dir));
 }
@@ -430,5 +433,11 @@ TEST(Alembic, UnitsFromAMarkerInTheArchiveMetadata) {
   EXPECT_EQ(f.strands.units, LengthUnit::Metre);
   root[3] = appendData(b, "_ai_Application=some tool");
   putLE<std::uint64_t>(b, 8, appendGroup(b, root));
-  EXPECT_FALSE(parseAlembicCurves(b, "n.abc").strands.unitsKnown);
+  // One policy for foreign archives without recorded units (the Blender add-on follows it too):
+  // centimetres, y up, as Unreal and Maya assume.
+  const AlembicCurvesFile n = parseAlembicCurves(b, "n.abc");
+  EXPECT_FALSE(n.strands.unitsKnown);
+  EXPECT_EQ(n.strands.units, LengthUnit::Centimetre);
+  EXPECT_FALSE(n.strands.upKnown);
+  EXPECT_EQ(n.strands.up, UpAxis::Y);
 }

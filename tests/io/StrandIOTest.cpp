@@ -138,3 +138,63 @@ TEST(StrandIO, FormatsAndErrors) {
   EXPECT_EQ(a, UpAxis::Z);
   EXPECT_FALSE(parseUpAxis("x", a));
 }
+
+// --out-units / --out-up (ExportOptions): a cm or m-z-up .abc records its frame and reads back to
+// the same millimetre y-up strands without any import option; formats that cannot record an up
+// axis refuse z, .data refuses anything but metres.
+TEST(StrandIO, ExportUnitsAndUpAreRecordedAndReadBack) {
+  const auto dir = tempDir();
+  RemoveAll cleanup{dir};
+  const Hairstyle mm = makeStyle(7, true, false, 150.f);
+  struct Case {
+    LengthUnit units;
+    UpAxis up;
+    const char* file;
+  };
+  for (const Case c : {Case{LengthUnit::Centimetre, UpAxis::Y, "cm.abc"}, Case{LengthUnit::Metre, UpAxis::Z, "mz.abc"},
+                       Case{LengthUnit::Millimetre, UpAxis::Z, "mmz.usda"}}) {
+    const std::string path = (dir / c.file).string();
+    ExportOptions o;
+    o.units = c.units;
+    o.up = c.up;
+    saveHairstyle(path, mm, o);
+    if (std::string(c.file).ends_with(".usda")) {
+      EXPECT_NE(readBytes(path).find("upAxis = \"Z\""), std::string::npos);
+      continue;
+    }
+    const StrandFile raw = readStrandFile(path);
+    EXPECT_EQ(raw.units, c.units) << c.file;
+    EXPECT_TRUE(raw.unitsKnown && raw.upKnown) << c.file;
+    EXPECT_EQ(raw.up, c.up) << c.file;
+    // The stored coordinates are in the asked frame: y up (x, y, z) mm is z up (x, -z, y).
+    const double s = 1.0 / millimetresPer(c.units);
+    const Vec3f p = mm.points()[3], q = raw.hairstyle.points()[3];
+    const Vec3f want = c.up == UpAxis::Z ? Vec3f(float(s * p.x()), float(-s * p.z()), float(s * p.y()))
+                                         : Vec3f(float(s * p.x()), float(s * p.y()), float(s * p.z()));
+    EXPECT_EQ(q, want) << c.file;
+    const Hairstyle back = loadHairstyle(path);
+    ASSERT_EQ(back.offsets(), mm.offsets());
+    for (std::size_t i = 0; i < mm.pointCount(); ++i)
+      EXPECT_LT((back.points()[i] - mm.points()[i]).norm(), 1e-4f) << c.file << " point " << i;
+    ASSERT_EQ(back.thickness().size(), mm.thickness().size());
+    for (std::size_t i = 0; i < mm.thickness().size(); ++i) EXPECT_NEAR(back.thickness()[i], mm.thickness()[i], 1e-6f);
+  }
+  // The default .abc units stay cm (what Unreal and Maya expect); convert passes raw mm through.
+  saveHairstyle((dir / "default.abc").string(), mm);
+  EXPECT_EQ(readStrandFile((dir / "default.abc").string()).units, LengthUnit::Centimetre);
+  const std::string hair = (dir / "in.hair").string();
+  saveHairstyle(hair, mm);
+  ExportOptions cm;
+  cm.units = LengthUnit::Centimetre;
+  convertStrands(hair, (dir / "conv.abc").string(), {}, cm);
+  EXPECT_EQ(readStrandFile((dir / "conv.abc").string()).units, LengthUnit::Centimetre);
+  convertStrands(hair, (dir / "raw.abc").string(), {});
+  EXPECT_EQ(readStrandFile((dir / "raw.abc").string()).units, LengthUnit::Millimetre);
+  ExportOptions z;
+  z.up = UpAxis::Z;
+  for (const char* f : {"z.hair", "z.obj", "z.data"})
+    EXPECT_NE(inputErrorOf([&] { saveHairstyle((dir / f).string(), mm, z); }).find("z up"), std::string::npos) << f;
+  EXPECT_NE(inputErrorOf([&] { saveHairstyle((dir / "cm.data").string(), mm, cm); }).find("metres by definition"),
+            std::string::npos);
+  EXPECT_TRUE(noTemporaries(dir));
+}

@@ -40,13 +40,21 @@ TEST(WriteCheck, StrandWritersRefuseInfNanAndFarPoints) {
   const auto dir = tempDir();
   RemoveAll cleanup{dir};
   const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
-  for (const char* ext : {".hair", ".data", ".obj", ".usda"}) {
+  for (const char* ext : {".hair", ".data", ".obj", ".usda", ".abc"}) {
     const std::string path = (dir / (std::string("s") + ext)).string();
-    // The point is named in the file's units (.data: metres).
-    const std::string xyz = std::string(ext) == ".data" ? "0.001000, inf, 0.002000" : "1.000000, inf, 2.000000";
+    // The point is named by strand and point, in the file's units (.data: metres, .abc: cm).
+    const std::string e = ext;
+    const std::string xyz = e == ".data"  ? "0.001000, inf, 0.002000"
+                            : e == ".abc" ? "0.100000, inf, 0.200000"
+                                          : "1.000000, inf, 2.000000";
+    const Hairstyle ref = styleWith(Vec3f::Zero());
+    std::size_t strand = 0;
+    while (ref.strandEnd(strand) <= 7) ++strand;
+    const std::string where = "strand " + std::to_string(strand) + " point " + std::to_string(7 - ref.strandBegin(strand));
     EXPECT_EQ(refusalOf([&] { saveHairstyle(path, styleWith(Vec3f(1, inf, 2))); }),
-              path + ": refusing to write point 7 (" + xyz + "): not a finite number");
-    EXPECT_NE(refusalOf([&] { saveHairstyle(path, styleWith(Vec3f(nan, 0, 0))); }).find("point 7 (nan"), std::string::npos);
+              "writing " + path + ": " + where + " (" + xyz + ") is not finite; nothing was written");
+    EXPECT_NE(refusalOf([&] { saveHairstyle(path, styleWith(Vec3f(nan, 0, 0))); }).find(where + " (nan"),
+              std::string::npos);
     // 20 km is refused, 9 km is written (the limit is 10 km whatever the file's units).
     EXPECT_NE(refusalOf([&] { saveHairstyle(path, styleWith(Vec3f(0, 0, -2e7f))); }).find("more than 10 km"),
               std::string::npos);
@@ -57,7 +65,8 @@ TEST(WriteCheck, StrandWritersRefuseInfNanAndFarPoints) {
   // Non-finite thickness or colour is refused too.
   Hairstyle h = makeStyle(3, true, true);
   h.thickness()[2] = nan;
-  EXPECT_NE(refusalOf([&] { saveHairstyle((dir / "t.hair").string(), h); }).find("thickness 2"), std::string::npos);
+  EXPECT_NE(refusalOf([&] { saveHairstyle((dir / "t.hair").string(), h); }).find(" thickness (nan) is not finite"),
+            std::string::npos);
   EXPECT_TRUE(noTemporaries(dir));
 }
 
@@ -68,13 +77,14 @@ TEST(WriteCheck, CloudAndMeshWritersRefuse) {
   c.positions = {Vec3f(0, 0, 0), Vec3f(0, std::numeric_limits<float>::infinity(), 0)};
   const std::string ply = (dir / "c.ply").string();
   EXPECT_EQ(refusalOf([&] { writePointCloudPly(ply, c); }),
-            ply + ": refusing to write point 1 (0.000000, inf, 0.000000): not a finite number");
+            "writing " + ply + ": point 1 (0.000000, inf, 0.000000) is not finite; nothing was written");
   TriangleMesh m;
   m.vertices = {Vec3f(0, 0, 0), Vec3f(1, 0, 0), Vec3f(0, 3e7f, 0)};
   m.faces = {Eigen::Vector3i(0, 1, 2)};
   for (const char* ext : {".obj", ".ply", ".off", ".stl"}) {
     const std::string path = (dir / (std::string("m") + ext)).string();
-    EXPECT_NE(refusalOf([&] { writeMesh(path, m); }).find(path + ": refusing to write vertex 2"), std::string::npos);
+    EXPECT_NE(refusalOf([&] { writeMesh(path, m); }).find("writing " + path + ": vertex 2 (0.000000, 30000000.000000"),
+              std::string::npos);
   }
   m.vertices[2] = Vec3f(0, 1, 0);
   m.normals.assign(3, Vec3f(0, 0, 1));

@@ -2,6 +2,7 @@
 // database work; a sketched-example capture (thesis 3.6, no simulation needed) writes strands,
 // the votes file, the inspection folder and the report.
 #include "algorithms/synth/CaptureRig.h"
+#include "io/AlembicCurves.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
 #include "io/json/CameraJson.h"
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -97,17 +99,27 @@ TEST_F(CaptureCli, SketchedExamplesCaptureWritesStrandsVotesAndInspection) {
   ASSERT_GE(strokes.size(), 3u);
   writeStrokesJson((dir_ / "strokes.json").string(), strokes);
   std::string err;
-  ASSERT_EQ(run("--report rep.json capture --cloud scan.ply --out out.hair --db sketch:strokes.json --camera cams.json "
+  // Written as an Unreal groom: the strands, then one simulation guide per wisp (groom_guide = 1).
+  ASSERT_EQ(run("--report rep.json capture --cloud scan.ply --out out.abc --db sketch:strokes.json --camera cams.json "
                 "--votes votes.json --inspect insp --strands 2000",
                 &err),
             0)
       << err;
-  const Hairstyle out = loadHairstyle((dir_ / "out.hair").string());
+  const AlembicCurvesFile abc = parseAlembicCurves(test::slurp(dir_ / "out.abc"), "out.abc");
+  const Hairstyle out = loadHairstyle((dir_ / "insp" / "strands.data").string());
   EXPECT_GT(out.strandCount(), 1000u);
+  ASSERT_EQ(abc.groom.guide.size(), abc.strands.hairstyle.strandCount());
+  const std::size_t guides = std::size_t(std::count(abc.groom.guide.begin(), abc.groom.guide.end(), 1));
+  EXPECT_EQ(abc.strands.hairstyle.strandCount(), out.strandCount() + guides);
+  EXPECT_TRUE(std::all_of(abc.groom.guide.begin(), abc.groom.guide.begin() + std::ptrdiff_t(out.strandCount()),
+                          [](std::int32_t g) { return g == 0; }));
+  EXPECT_EQ(abc.strands.units, LengthUnit::Centimetre);
   const auto votes = nlohmann::json::parse(test::slurp(dir_ / "votes.json"));
   EXPECT_EQ(votes["format"], "hairdig-capture-votes");
   EXPECT_FALSE(votes["examples"].empty());
   const auto index = nlohmann::json::parse(test::slurp(dir_ / "insp" / "index.json"));
+  EXPECT_GT(guides, 0u);
+  EXPECT_EQ(guides, index["wisps"].size());
   for (const auto& [k, f] : index["files"].items()) EXPECT_TRUE(fs::exists(dir_ / "insp" / f.get<std::string>())) << k;
   const auto rep = nlohmann::json::parse(test::slurp(dir_ / "rep.json"));
   bool voting = false;

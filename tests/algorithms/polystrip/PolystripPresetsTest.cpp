@@ -84,7 +84,7 @@ TEST(PolystripPresets, ObjWriterRefusesNonFiniteStrips) {
     writePolystripObj(path.string(), strips, PolystripAtlasOptions{});
     ADD_FAILURE() << "wrote a strip of infinite width";
   } catch (const WriteRefused& e) {
-    EXPECT_NE(std::string(e.what()).find(path.string() + ": refusing to write vertex "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("writing " + path.string() + ": vertex "), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(path));
   strips[1].rightWidthMm = 1.f;
