@@ -62,24 +62,31 @@ hairdig_add_library(hairdig_model DIR model LIBS Eigen3::Eigen Threads::Threads)
 # io/: readers and writers; OpenMesh for meshes, nlohmann-json for JSON.
 hairdig_add_library(hairdig_io DIR io LIBS hairdig_model nlohmann_json::nlohmann_json OpenMeshCore ${OpenCV_LIBS})
 target_compile_definitions(hairdig_io PRIVATE _USE_MATH_DEFINES)
-# algorithms/common: KD-trees, metrics, RNG, shared numerics.
-hairdig_add_library(hairdig_common DIR algorithms/common LIBS hairdig_model flann::flann_cpp TBB::tbb nlohmann_json::nlohmann_json)
+# algorithms/common: what the chapters share (KD-trees, metrics, RNG, alpha-expansion, orientation
+# fields and 2-D orientation maps, mean-shift, rigid fits, the hair volume, head distances).
+hairdig_add_library(hairdig_common DIR algorithms/common LIBS hairdig_model flann::flann_cpp TBB::tbb nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # CGAL and maxflow stay behind .cpp boundaries (pimpl) so their headers never reach widely included headers.
 target_link_libraries(hairdig_common PRIVATE CGAL::CGAL PkgConfig::MAXFLOW)
-# algorithms/synth: the default head, synthetic hairstyles, virtual scans and photos.
-hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_common hairdig_io TBB::tbb OpenMeshTools ${OpenCV_LIBS})
-# algorithms/capture (chapter 3) and algorithms/braid (chapter 4).
+# algorithms/scene: what production and the generators both need: the default head, camera
+# placements, the CPU rasterizer, hair shading and the photo renderer used for scoring.
+hairdig_add_library(hairdig_scene DIR algorithms/scene LIBS hairdig_common hairdig_io TBB::tbb OpenMeshTools ${OpenCV_LIBS})
 find_package(Ceres REQUIRED)
-# algorithms/singleview (chapter 5); capture uses its 2-D orientation maps.
-hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres)
-hairdig_add_library(hairdig_capture DIR algorithms/capture LIBS hairdig_singleview hairdig_common hairdig_io TBB::tbb Ceres::ceres)
-# braid synthesis (synth braid) builds on the default head and the virtual scanner.
-hairdig_add_library(hairdig_braid DIR algorithms/braid LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb)
+# The chapters: each links only common/ and scene/ (tests/check_layers.sh keeps it so).
+# algorithms/capture (chapter 3) and algorithms/braid (chapter 4).
+hairdig_add_library(hairdig_capture DIR algorithms/capture LIBS hairdig_scene hairdig_common hairdig_io TBB::tbb Ceres::ceres)
+hairdig_add_library(hairdig_braid DIR algorithms/braid LIBS hairdig_scene hairdig_common hairdig_io TBB::tbb)
 # algorithms/volume (7.2: occupancy and flow volumes, OpenVDB) and algorithms/polystrip (6.3).
 hairdig_add_library(hairdig_volume DIR algorithms/volume LIBS hairdig_common hairdig_io TBB::tbb openvdb Imath)
-hairdig_add_library(hairdig_polystrip DIR algorithms/polystrip LIBS hairdig_volume hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS})
+hairdig_add_library(hairdig_polystrip DIR algorithms/polystrip LIBS hairdig_scene hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS})
+# algorithms/synth: the ground-truth generators (synthetic hairstyles, virtual scans, photo scenes,
+# braids); the braid generator builds on the braid model.
+hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_scene hairdig_braid hairdig_common hairdig_io TBB::tbb)
+# algorithms/singleview (chapter 5). It still links synth for one thing: the default hairstyle
+# database is synthesised from synth's presets (HairstyleDatabase.h, the one exception that
+# tests/check_layers.sh allows).
+hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_scene hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres)
 # algorithms/pipeline: the headless command table (CLI11).
-hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_capture hairdig_synth hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_capture hairdig_synth hairdig_scene hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(_chapter hairdig_braid hairdig_singleview hairdig_volume hairdig_polystrip)
   if(TARGET ${_chapter})
     target_link_libraries(hairdig_pipeline PUBLIC ${_chapter})

@@ -2,7 +2,7 @@
 
 #include "gui/SceneBuilder.h"
 #include "algorithms/pipeline/PipelineStepBuilder.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 
 #include <Eigen/Geometry>
 

@@ -11,7 +11,7 @@
 #pragma once
 
 #include "algorithms/braid/BraidPipeline.h"
-#include "algorithms/braid/BraidSynthesizer.h"
+#include "algorithms/synth/BraidSynthesizer.h"
 #include "algorithms/pipeline/BraidRunArgs.h"
 #include "model/Document.h"
 #include "model/Progress.h"

@@ -2,7 +2,7 @@
 
 #include "algorithms/capture/CapturePipeline.h"
 #include "algorithms/capture/HeadFitter.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 
 #include <Eigen/Eigenvalues>
 

@@ -1,6 +1,6 @@
 #include "gui/DemoScene.h"
 
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #include "gui/ExampleScene.h"
 
 #include "algorithms/pipeline/PipelineStepBuilder.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/VirtualScanner.h"
 

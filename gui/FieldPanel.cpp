@@ -1,7 +1,7 @@
 #include "gui/FieldPanel.h"
 
 #include "algorithms/common/OrientationField.h"
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 #include "gui/DocumentScene.h"
 #include "gui/FileFormats.h"
 #include "gui/JobRunner.h"

@@ -1,7 +1,7 @@
 // PhotoModeling: the computations behind the photo workflow of the desktop app (chapter 5, and the
 // user-sketched examples of 3.6), run on JobRunner's worker thread. They only read their inputs
 // (shared, immutable) and return new data; the PhotoWorkspace applies the results as commands.
-//   - makeSyntheticPhoto: a synthetic portrait (synth/PhotoRenderer) of a preset hairstyle.
+//   - makeSyntheticPhoto: a synthetic portrait (scene/PhotoRenderer) of a preset hairstyle.
 //   - buildQuickDatabase: a small in-memory hairstyle database (a few presets and their mirrors,
 //     few strands) for trying the workflow without building the default database, and for tests.
 //   - runStrokeModel: the single-view pipeline's first stages (camera, retrieval per guide stroke,

@@ -5,10 +5,10 @@
 
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HeadAlignment.h"
-#include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/common/OrientationMap2D.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/singleview/StandardHead.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "gui/JobRunner.h"
 #include "gui/MainWindow.h"

@@ -21,6 +21,7 @@ endfunction()
 hairdig_add_test(test_model DIR model LIBS hairdig_model)
 hairdig_add_test(test_io DIR io LIBS hairdig_io)
 hairdig_add_test(test_common DIR algorithms/common LIBS hairdig_common hairdig_synth)
+hairdig_add_test(test_scene DIR algorithms/scene LIBS hairdig_scene hairdig_synth)
 hairdig_add_test(test_synth DIR algorithms/synth LIBS hairdig_synth)
 hairdig_add_test(test_pipeline DIR algorithms/pipeline LIBS hairdig_pipeline)
 if(TARGET hairdig_capture)
@@ -38,7 +39,7 @@ endif()
 if(TARGET hairdig_polystrip)
   hairdig_add_test(test_polystrip DIR algorithms/polystrip LIBS hairdig_polystrip hairdig_synth)
 endif()
-foreach(t test_model test_io test_common test_synth test_pipeline test_capture test_braid test_singleview
+foreach(t test_model test_io test_common test_scene test_synth test_pipeline test_capture test_braid test_singleview
           test_volume test_polystrip)
   if(TARGET ${t})
     add_dependencies(${t} hairdig)
@@ -49,6 +50,11 @@ endforeach()
 # with a diff when the two disagree: regenerate with  bash docs/gen_cli.sh build/hairdig docs/cli.md
 add_test(NAME docs_cli_matches_help
          COMMAND bash ${CMAKE_SOURCE_DIR}/docs/gen_cli.sh --check $<TARGET_FILE:hairdig> ${CMAKE_SOURCE_DIR}/docs/cli.md)
+
+# No chapter (braid, capture, singleview, volume, polystrip) includes another chapter or the
+# ground-truth generators (synth); common/ and scene/ include no chapter.
+add_test(NAME layering_chapters_share_only_common COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME layering_check_catches_violations COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh --self-test)
 
 if(HAIRDIG_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)

@@ -1,7 +1,7 @@
 #include "algorithms/braid/BraidPipeline.h"
 
 #include "algorithms/common/KdTree.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "model/Error.h"
 
 #include <tbb/parallel_for.h>

@@ -6,7 +6,7 @@
 #include "algorithms/common/OrientationField.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 
 #include <Eigen/Geometry>
 #include <tbb/parallel_for.h>

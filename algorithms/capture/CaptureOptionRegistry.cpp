@@ -2,7 +2,7 @@
 
 #include "algorithms/capture/CapturePipeline.h"
 #include "algorithms/common/OptionRegistry.h"
-#include "algorithms/singleview/OrientationMapOptionRegistry.h"
+#include "algorithms/common/OrientationMapOptionRegistry.h"
 
 namespace hairdig {
 namespace {

@@ -38,7 +38,7 @@ struct CaptureInputs {
   PointCloud cloud;                         // world mm, orientations optional
   std::string cloudName = "cloud";          // prefixes validation messages
   HeadModel head;                           // initial head, world placement (callers pass defaultHead()
-                                            // of algorithms/synth/DefaultHead.h when none is given)
+                                            // of algorithms/scene/DefaultHead.h when none is given)
   bool headIsFitted = false;                // true: use `head` as it is (no head fit)
   std::vector<Photo> photos;                // optional, with cameras (orientation estimation)
   std::vector<Camera> cameras;              // one per photo / per sketch photo index

@@ -28,7 +28,7 @@
 // smoothingRadiusMm. Parallel (oneTBB), per-point results, independent of the thread count.
 #pragma once
 
-#include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/common/OrientationMap2D.h"
 #include "model/Camera.h"
 #include "model/HeadModel.h"
 #include "model/Photo.h"

@@ -1,6 +1,6 @@
 #include "algorithms/capture/StrandVoting.h"
 
-#include "algorithms/capture/MeanShift.h"
+#include "algorithms/common/MeanShift.h"
 #include "algorithms/common/KdTree.h"
 #include "algorithms/common/Random.h"
 

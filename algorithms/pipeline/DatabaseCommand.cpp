@@ -4,7 +4,7 @@
 #include "algorithms/pipeline/ImportArgs.h"
 
 #include "algorithms/singleview/HairstyleDatabase.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "io/StrandIO.h"
 #include "model/Error.h"
 

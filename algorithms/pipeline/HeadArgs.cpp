@@ -1,7 +1,7 @@
 #include "algorithms/pipeline/HeadArgs.h"
 
 #include "algorithms/capture/DerivedScalp.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "io/HeadIO.h"
 #include "model/Error.h"
 #include "model/Log.h"

@@ -7,7 +7,7 @@
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/ImportArgs.h"
 
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/volume/HairstyleSpace.h"
 #include "algorithms/volume/Regrow.h"

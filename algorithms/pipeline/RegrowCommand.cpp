@@ -4,7 +4,7 @@
 #include "algorithms/pipeline/HeadArgs.h"
 #include "algorithms/pipeline/TuneArgs.h"
 
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/volume/Regrow.h"
 #include "algorithms/volume/VolumeOptionRegistry.h"
 #include "algorithms/volume/VolumeVdb.h"

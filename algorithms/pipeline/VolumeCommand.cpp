@@ -5,7 +5,7 @@
 #include "algorithms/pipeline/ImportArgs.h"
 #include "algorithms/pipeline/TuneArgs.h"
 
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 #include "algorithms/volume/VolumeOptionRegistry.h"
 #include "algorithms/volume/VolumeVdb.h"
 #include "model/Error.h"

@@ -1,7 +1,7 @@
 #include "algorithms/polystrip/PolystripPatching.h"
 
 #include "algorithms/common/MeshDistance.h"
-#include "algorithms/synth/CpuRasterizer.h"
+#include "algorithms/scene/CpuRasterizer.h"
 #include "model/Error.h"
 
 #include <Eigen/Geometry>

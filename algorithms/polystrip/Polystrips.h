@@ -13,7 +13,7 @@
 // Deterministic (serial greedy order, ties by strand index).
 #pragma once
 
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 #include "model/Hairstyle.h"
 #include "model/Progress.h"
 

@@ -1,6 +1,6 @@
 #include "algorithms/singleview/HairMask.h"
 
-#include "algorithms/synth/CpuRasterizer.h"
+#include "algorithms/scene/CpuRasterizer.h"
 #include "model/Error.h"
 
 #include <opencv2/core.hpp>

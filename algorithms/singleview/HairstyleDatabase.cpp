@@ -6,7 +6,7 @@
 #include "algorithms/common/StrandGrower.h"
 #include "algorithms/common/StrandOccupancy.h"
 #include "algorithms/singleview/StandardHead.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "io/AtomicFile.h"
 #include "io/ByteCursor.h"
 #include "model/Error.h"

@@ -21,7 +21,7 @@
 #pragma once
 
 #include "algorithms/singleview/SingleViewPipeline.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 #include "model/Camera.h"
 #include "model/Hairstyle.h"
 #include "model/HeadModel.h"

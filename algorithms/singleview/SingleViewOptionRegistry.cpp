@@ -2,7 +2,7 @@
 
 #include "algorithms/common/OptionRegistry.h"
 #include "algorithms/common/StrandGrowerOptionRegistry.h"
-#include "algorithms/singleview/OrientationMapOptionRegistry.h"
+#include "algorithms/common/OrientationMapOptionRegistry.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 
 namespace hairdig {

@@ -4,7 +4,7 @@
 #include "algorithms/common/Random.h"
 #include "algorithms/singleview/MaskCoverage.h"
 #include "algorithms/singleview/StandardHead.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "io/json/CameraJson.h"
 #include "model/Error.h"
 

@@ -20,7 +20,7 @@
 #include "algorithms/singleview/HairstyleCombination.h"
 #include "algorithms/singleview/HairstyleDatabase.h"
 #include "algorithms/singleview/HeadAlignment.h"
-#include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/common/OrientationMap2D.h"
 #include "algorithms/singleview/SilhouetteVolumeFit.h"
 #include "algorithms/singleview/StrandCutter.h"
 #include "algorithms/singleview/StrandDeformation2D.h"

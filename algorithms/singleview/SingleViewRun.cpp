@@ -5,7 +5,7 @@
 #include "algorithms/singleview/StandardHead.h"
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/VisibleSilhouette.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "model/Error.h"
 
 #include <algorithm>

@@ -2,8 +2,8 @@
 
 #include "algorithms/common/MeshDistance.h"
 #include "algorithms/common/StrandGrower.h"
-#include "algorithms/synth/CpuRasterizer.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CpuRasterizer.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/singleview/HairstyleDatabase.h"
 
 #include <tbb/blocked_range.h>

@@ -1,7 +1,7 @@
 #include "algorithms/synth/HairstyleSynthesizer.h"
 
 #include "algorithms/common/MeshDistance.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
 #include "model/Error.h"

@@ -1,8 +1,8 @@
 #include "algorithms/synth/VirtualScanner.h"
 
 #include "algorithms/common/Random.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/CpuRasterizer.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/CpuRasterizer.h"
 #include "model/Error.h"
 
 #include <tbb/parallel_for.h>

@@ -9,7 +9,7 @@
 // compared with (strands paired by nearest root, points blended), after Weng et al. [101].
 #pragma once
 
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 #include "model/Hairstyle.h"
 #include "model/Progress.h"
 

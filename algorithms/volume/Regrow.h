@@ -8,7 +8,7 @@
 #pragma once
 
 #include "algorithms/common/StrandGrower.h"
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 #include "model/HeadModel.h"
 
 #include <cstddef>

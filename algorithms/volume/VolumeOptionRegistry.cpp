@@ -2,7 +2,7 @@
 
 #include "algorithms/common/OptionRegistry.h"
 #include "algorithms/common/StrandGrowerOptionRegistry.h"
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 #include "algorithms/volume/Regrow.h"
 
 namespace hairdig {

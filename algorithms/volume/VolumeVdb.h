@@ -7,7 +7,7 @@
 // .cpp.
 #pragma once
 
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 
 #include <cstddef>
 #include <string>

@@ -8,9 +8,9 @@
 //   build/tests/bench/bench_braid --benchmark_filter=Fit
 #include "algorithms/braid/BraidEvaluation.h"
 #include "algorithms/braid/BraidPipeline.h"
-#include "algorithms/braid/BraidSynthesizer.h"
+#include "algorithms/synth/BraidSynthesizer.h"
 #include "algorithms/common/OrientationField.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 
 #include <benchmark/benchmark.h>
 

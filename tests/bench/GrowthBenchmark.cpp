@@ -8,7 +8,7 @@
 #include "algorithms/common/ScalpSampler.h"
 #include "algorithms/common/StrandGrower.h"
 #include "algorithms/common/StrandMetrics.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "model/Progress.h"
 

@@ -5,7 +5,7 @@
 #include "algorithms/common/KdTree.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/StrandMetrics.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 
 #include "tests/support/SphereHead.h"
 

@@ -5,13 +5,13 @@
 // portrait (target <= 1.5 s, error no worse than a dense 180-orientation bank).
 #include "algorithms/singleview/HairstyleCombination.h"
 #include "algorithms/singleview/HairstyleDatabase.h"
-#include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/common/OrientationMap2D.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/singleview/StrokeRetrieval.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 
 #include <benchmark/benchmark.h>
 

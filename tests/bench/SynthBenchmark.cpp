@@ -1,10 +1,10 @@
 // Benchmarks of the embedded ground truth: the default head, hairstyle synthesis per preset,
 // the virtual multi-view scan and the photo render, at the sizes `hairdig demo` uses.
 //   build/tests/bench/bench_synth --benchmark_min_time=1
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "model/Progress.h"
 

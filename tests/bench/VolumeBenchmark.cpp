@@ -4,9 +4,9 @@
 // at (4 mm, 40 deg) against the source style.
 //   build/tests/bench/bench_volume
 #include "algorithms/common/StrandMetrics.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 #include "algorithms/volume/Regrow.h"
 #include "algorithms/volume/VolumeVdb.h"
 #include "model/Progress.h"

@@ -7,7 +7,7 @@
 
 #include "GuiTestSupport.h"
 
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "gui/DocumentScene.h"
 #include "gui/MainWindow.h"
 #include "gui/Viewport3D.h"

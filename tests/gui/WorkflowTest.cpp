@@ -5,7 +5,7 @@
 // of the capture with undo and redo. Viewport screenshots are compared with baselines.
 #include "GuiTestSupport.h"
 
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "gui/CapturePanel.h"
 #include "gui/CaptureWorkflow.h"
 #include "gui/DocumentScene.h"

@@ -7,10 +7,10 @@
 #include "algorithms/braid/BraidPipeline.h"
 #include "algorithms/braid/BraidScaleLines.h"
 #include "algorithms/braid/BraidStructure.h"
-#include "algorithms/braid/BraidSynthesizer.h"
+#include "algorithms/synth/BraidSynthesizer.h"
 #include "algorithms/common/KdTree.h"
 #include "algorithms/common/Random.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "model/Error.h"
 
 #include <Eigen/Geometry>

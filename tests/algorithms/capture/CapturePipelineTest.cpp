@@ -3,7 +3,7 @@
 
 #include "algorithms/common/Random.h"
 #include "algorithms/common/StrandMetrics.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "model/Error.h"

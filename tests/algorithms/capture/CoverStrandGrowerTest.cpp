@@ -2,7 +2,7 @@
 #include "algorithms/capture/HelicalDetail.h"
 
 #include "algorithms/common/Random.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "algorithms/capture/HairSegmentation.h"
 
 #include "algorithms/common/Random.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 
 #include <gtest/gtest.h>
 

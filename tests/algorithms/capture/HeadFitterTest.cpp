@@ -2,7 +2,7 @@
 
 #include "HeadFitError.h"
 #include "algorithms/common/MeshDistance.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "io/PointCloudPly.h"

@@ -1,7 +1,7 @@
 #include "algorithms/capture/ScalpGrowthBaseline.h"
 
 #include "algorithms/common/StrandMetrics.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "model/Error.h"

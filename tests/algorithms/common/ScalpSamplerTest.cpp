@@ -1,5 +1,5 @@
 #include "algorithms/common/ScalpSampler.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "model/Error.h"
 
 #include <gtest/gtest.h>

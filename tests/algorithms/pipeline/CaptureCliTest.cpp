@@ -1,7 +1,7 @@
 // End-to-end checks of `hairdig capture`: bad input exits 2 with a clear message before any
 // database work; a sketched-example capture (thesis 3.6, no simulation needed) writes strands,
 // the votes file, the inspection folder and the report.
-#include "algorithms/synth/CaptureRig.h"
+#include "algorithms/scene/CaptureRig.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"
 #include "io/json/CameraJson.h"

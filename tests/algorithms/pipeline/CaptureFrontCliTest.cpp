@@ -2,7 +2,7 @@
 // a cloud whose orientations are all NaN exit 2 with the cause, before any database work
 // (the head fit runs first).
 #include "algorithms/common/Random.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "io/PointCloudPly.h"
 
 #include "CliTestUtil.h"

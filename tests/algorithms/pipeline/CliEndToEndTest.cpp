@@ -1,6 +1,6 @@
 // End-to-end checks of the `hairdig` executable: the commands a TD or a regression script runs,
 // their exit codes, messages and JSON outputs.
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "io/HeadIO.h"
 #include "io/ImageIO.h"
 #include "io/MeshIO.h"

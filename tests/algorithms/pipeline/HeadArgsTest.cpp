@@ -3,7 +3,7 @@
 #include "algorithms/capture/DerivedScalp.h"
 #include "algorithms/common/MeshDistance.h"
 #include "algorithms/pipeline/HeadArgs.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "io/DataFile.h"
 #include "io/HeadIO.h"
 #include "io/MeshIO.h"

@@ -3,7 +3,7 @@
 // and clear exit-2 messages for bad input (no face, strokes outside the photo, empty mask,
 // incompatible database).
 #include "algorithms/singleview/SingleViewPipeline.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "io/ImageIO.h"
 #include "io/StrandIO.h"
 #include "io/json/CameraJson.h"

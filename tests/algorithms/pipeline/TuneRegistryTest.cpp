@@ -13,7 +13,7 @@
 #include "algorithms/polystrip/Polystrips.h"
 #include "algorithms/singleview/SingleViewOptionRegistry.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 #include "algorithms/volume/Regrow.h"
 #include "algorithms/volume/VolumeOptionRegistry.h"
 #include "model/Error.h"

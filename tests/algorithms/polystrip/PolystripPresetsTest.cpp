@@ -5,7 +5,7 @@
 #include "algorithms/polystrip/PolystripExport.h"
 #include "algorithms/polystrip/PolystripPatching.h"
 #include "algorithms/polystrip/Polystrips.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "io/WriteCheck.h"
 #include "model/Error.h"

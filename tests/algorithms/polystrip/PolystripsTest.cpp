@@ -2,7 +2,7 @@
 #include "algorithms/polystrip/PolystripExport.h"
 #include "algorithms/polystrip/PolystripPatching.h"
 #include "algorithms/polystrip/Polystrips.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "model/Error.h"
 

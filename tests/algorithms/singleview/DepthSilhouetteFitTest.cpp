@@ -12,10 +12,10 @@
 #include "SingleViewFixture.h"
 #include "algorithms/singleview/DepthSilhouetteFit.h"
 #include "algorithms/singleview/HairMask.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 #include "model/Error.h"
 
 #include <gtest/gtest.h>

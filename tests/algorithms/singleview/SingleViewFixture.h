@@ -4,10 +4,10 @@
 #pragma once
 
 #include "algorithms/singleview/HairstyleDatabase.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 
 #include <mutex>
 

@@ -2,7 +2,7 @@
 // what is wrong, before any long stage: a photo without a face under automatic alignment, strokes
 // outside the photo, an empty mask, a database built for another head or not aligned to it.
 #include "algorithms/singleview/SingleViewPipeline.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "model/Error.h"
 
 #include "SingleViewFixture.h"

@@ -7,8 +7,8 @@
 #include "algorithms/singleview/StandardHead.h"
 #include "algorithms/singleview/StrokeCheck.h"
 #include "algorithms/singleview/VisibleSilhouette.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // and does not turn through a map that runs across it.
 #include "algorithms/singleview/StandardHead.h"
 #include "algorithms/singleview/TipExtension.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 
 #include <gtest/gtest.h>
 

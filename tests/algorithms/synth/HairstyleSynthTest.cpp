@@ -1,5 +1,5 @@
 #include "algorithms/common/MeshDistance.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "model/Error.h"
 

@@ -1,7 +1,7 @@
 // Tests of the capture rig, the CPU rasteriser and the virtual MVS scanner.
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/CpuRasterizer.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/CpuRasterizer.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "model/Error.h"

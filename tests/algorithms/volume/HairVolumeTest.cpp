@@ -1,9 +1,9 @@
 // Volumetric representation (7.2): occupancy/flow construction, OpenVDB round trip, regrowing.
 #include "algorithms/common/StrandMetrics.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/volume/DistanceTransform.h"
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/DistanceTransform.h"
+#include "algorithms/common/HairVolume.h"
 #include "algorithms/volume/Regrow.h"
 #include "algorithms/volume/VolumeVdb.h"
 #include "model/Error.h"

@@ -1,5 +1,5 @@
 // The PCA hairstyle space over volumes (7.4 / 7.7): reconstruction, codes, files, interpolation.
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/volume/HairstyleSpace.h"
 #include "algorithms/volume/Regrow.h"

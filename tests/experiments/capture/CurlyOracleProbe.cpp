@@ -20,7 +20,7 @@
 #include "algorithms/common/KdTree.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/StrandMetrics.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "io/PointCloudPly.h"
 #include "io/StrandIO.h"

@@ -2,7 +2,7 @@
 #include "algorithms/capture/CaptureOptionRegistry.h"
 #include "algorithms/capture/HeadFitter.h"
 #include "algorithms/common/OptionRegistry.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "io/PointCloudPly.h"
 #include "tests/algorithms/capture/HeadFitError.h"
 

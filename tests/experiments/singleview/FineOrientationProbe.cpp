@@ -11,7 +11,7 @@
 //     14.1 / 16.1; raw fine 18.5 / 20.4, oriented smoothing 14.6 / 16.8 (best of 3 passes);
 //   Hessian 15.1 / 17.4, structure tensor 15.7 / 18.3, line homogeneity 18.7 / 20.3.
 #include "tests/algorithms/singleview/HeldOutScenes.h"
-#include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/common/OrientationMap2D.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/StrandDeformation2D.h"
 

@@ -25,10 +25,10 @@
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/singleview/StrandDeformation2D.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 
 #include <gtest/gtest.h>
 

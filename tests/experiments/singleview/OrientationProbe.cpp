@@ -21,14 +21,14 @@
 // result is 9.2 / 9.3 off.
 #include "tests/algorithms/singleview/HeldOutScenes.h"
 #include "algorithms/common/OptionRegistry.h"
-#include "algorithms/singleview/OrientationMapOptionRegistry.h"
+#include "algorithms/common/OrientationMapOptionRegistry.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewOptionRegistry.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 #include "io/ImageIO.h"
 #include "model/Error.h"
 

@@ -1,4 +1,4 @@
-#include "algorithms/capture/MeanShift.h"
+#include "algorithms/common/MeanShift.h"
 #include "algorithms/common/Random.h"
 
 #include <gtest/gtest.h>

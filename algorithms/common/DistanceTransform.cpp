@@ -1,4 +1,4 @@
-#include "algorithms/volume/DistanceTransform.h"
+#include "algorithms/common/DistanceTransform.h"
 
 #include <tbb/parallel_for.h>
 

@@ -1,4 +1,4 @@
-#include "algorithms/synth/HairShading.h"
+#include "algorithms/scene/HairShading.h"
 
 #include <tbb/parallel_for.h>
 

@@ -1,4 +1,4 @@
-#include "algorithms/synth/CaptureRig.h"
+#include "algorithms/scene/CaptureRig.h"
 
 #include "model/Error.h"
 

@@ -1,4 +1,4 @@
-#include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/common/OrientationMap2D.h"
 
 #include "model/Error.h"
 

@@ -1,7 +1,7 @@
-#include "algorithms/singleview/OrientationMapOptionRegistry.h"
+#include "algorithms/common/OrientationMapOptionRegistry.h"
 
 #include "algorithms/common/OptionRegistry.h"
-#include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/common/OrientationMap2D.h"
 
 namespace hairdig {
 

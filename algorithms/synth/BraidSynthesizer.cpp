@@ -1,10 +1,10 @@
-#include "algorithms/braid/BraidSynthesizer.h"
+#include "algorithms/synth/BraidSynthesizer.h"
 
 #include "algorithms/braid/BraidPatch.h"
 #include "algorithms/braid/BraidTubes.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "model/Error.h"
 
 #include <Eigen/Geometry>

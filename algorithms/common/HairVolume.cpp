@@ -1,7 +1,7 @@
-#include "algorithms/volume/HairVolume.h"
+#include "algorithms/common/HairVolume.h"
 
 #include "algorithms/common/OrientationField.h"
-#include "algorithms/volume/DistanceTransform.h"
+#include "algorithms/common/DistanceTransform.h"
 #include "model/Error.h"
 
 #include <tbb/parallel_for.h>

@@ -1,10 +1,10 @@
 // Tests of the 2-D orientation map: known stripe angles, confidence, mask, a rendered hairstyle
 // against its true orientation map, determinism and bad input.
-#include "algorithms/singleview/OrientationMap2D.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/common/OrientationMap2D.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 #include "algorithms/common/Random.h"
 #include "model/Error.h"
 

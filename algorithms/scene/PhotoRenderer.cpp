@@ -1,9 +1,9 @@
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 
 #include "algorithms/common/Random.h"
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/CpuRasterizer.h"
-#include "algorithms/synth/HairShading.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/CpuRasterizer.h"
+#include "algorithms/scene/HairShading.h"
 #include "model/Error.h"
 
 #include <opencv2/imgproc.hpp>

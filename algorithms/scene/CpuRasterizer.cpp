@@ -1,4 +1,4 @@
-#include "algorithms/synth/CpuRasterizer.h"
+#include "algorithms/scene/CpuRasterizer.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -1,4 +1,4 @@
-#include "algorithms/capture/MeanShift.h"
+#include "algorithms/common/MeanShift.h"
 
 #include <algorithm>
 #include <cmath>

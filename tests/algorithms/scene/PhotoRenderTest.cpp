@@ -1,10 +1,10 @@
 // Tests of the photo renderer: mask, orientation ground truth, determinism.
-#include "algorithms/synth/CaptureRig.h"
-#include "algorithms/synth/DefaultHead.h"
+#include "algorithms/scene/CaptureRig.h"
+#include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/PhotoRenderer.h"
 #include "model/Error.h"
-#include "SynthTestScene.h"
+#include "algorithms/synth/SynthTestScene.h"
 
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
