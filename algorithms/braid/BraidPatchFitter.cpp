@@ -1,6 +1,7 @@
 #include "algorithms/braid/BraidPatchFitter.h"
 
 #include "algorithms/common/KdTree.h"
+#include "algorithms/common/RigidFit.h"
 #include "algorithms/common/Random.h"
 #include "model/Error.h"
 
@@ -193,8 +194,6 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
   // Rigid ICP.
   for (int it = 0; it < o.rigidIterations; ++it) {
     const float tr = it < o.rigidIterations / 3 ? 2.f * trim : trim;
-    double wsum = 0;
-    Eigen::Vector3d mx = Eigen::Vector3d::Zero(), mc = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < n; ++i) {
       x[i] = f.rotation * sp[i] + f.translation;
       float d = 0;
@@ -204,21 +203,11 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
       c[i] = scan_.positions[std::size_t(k)];
       const float cs = scan_.orientations[std::size_t(k)].dot(f.rotation * so[i]);
       w[i] = 0.05f + cs * cs;
-      wsum += w[i];
-      mx += double(w[i]) * x[i].cast<double>();
-      mc += double(w[i]) * c[i].cast<double>();
     }
-    if (wsum < 1e-6) break;
-    mx /= wsum;
-    mc /= wsum;
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    for (std::size_t i = 0; i < n; ++i)
-      if (w[i] > 0.f) H += double(w[i]) * (x[i].cast<double>() - mx) * (c[i].cast<double>() - mc).transpose();
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
-    const Eigen::Matrix3d dR = svd.matrixV() * D * svd.matrixU().transpose();
-    const Eigen::Vector3d dt = mc - dR * mx;
+    const RigidFit step = fitRigid(x, c, w);
+    if (step.weight < 1e-6) break;
+    const Eigen::Matrix3d& dR = step.R;
+    const Eigen::Vector3d& dt = step.t;
     f.rotation = (dR.cast<float>() * f.rotation);
     // Re-orthonormalise against drift.
     const Eigen::JacobiSVD<Eigen::Matrix3f> rs(f.rotation, Eigen::ComputeFullU | Eigen::ComputeFullV);

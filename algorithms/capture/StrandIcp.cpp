@@ -1,7 +1,8 @@
 #include "algorithms/capture/StrandIcp.h"
 
+#include "algorithms/common/RigidFit.h"
+
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -15,29 +16,14 @@ ExampleIndex::ExampleIndex(const ExampleSet& set) : set_(&set) {
 
 namespace {
 
-// Weighted Kabsch: R, u minimising sum w |q - (R p + u)|^2.
+// The rigid fit of Eq. 3.3's ICP step (common/RigidFit), as a RigidTransform.
 RigidTransform kabsch(const std::vector<Eigen::Vector3f>& P, const std::vector<Eigen::Vector3f>& Q,
                       const std::vector<float>& W) {
-  double ws = 0;
-  Eigen::Vector3d pc = Eigen::Vector3d::Zero(), qc = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    ws += W[i];
-    pc += W[i] * P[i].cast<double>();
-    qc += W[i] * Q[i].cast<double>();
-  }
+  const RigidFit fit = fitRigid(P, Q, W);
   RigidTransform T;
-  if (ws <= 0) return T;
-  pc /= ws;
-  qc /= ws;
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < P.size(); ++i)
-    H += W[i] * (P[i].cast<double>() - pc) * (Q[i].cast<double>() - qc).transpose();
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
-  const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
-  T.R = R.cast<float>();
-  T.u = (qc - R * pc).cast<float>();
+  if (fit.weight <= 0) return T;
+  T.R = fit.R.cast<float>();
+  T.u = fit.t.cast<float>();
   return T;
 }
 
