@@ -1,9 +1,9 @@
 #include "algorithms/capture/ScalpGrowthBaseline.h"
 
-#include "algorithms/common/MeshDistance.h"
 #include "algorithms/common/OrientationField.h"
 #include "algorithms/common/ScalpSampler.h"
 #include "algorithms/common/StrandGrower.h"
+#include "algorithms/scene/HeadDistanceField.h"
 #include "model/Error.h"
 
 namespace hairdig {
@@ -34,8 +34,7 @@ Hairstyle growBaselineFromScalp(const PointCloud& cloud, const std::vector<std::
   const OrientationField field = buildOrientationField(pos, dir, {}, box, fo, fieldProgress);
 
   SubProgress headProgress(progress, 0.3, 0.6, "baseline head distance");
-  const MeshDistance headDistance(head.worldMesh());
-  const ScalarGrid headSdf = signedDistanceGrid(headDistance, box, o.headVoxelMm, headProgress);
+  const ScalarGrid headSdf = headDistanceGrid(head, box, o.headVoxelMm, HeadDistanceSource::Mesh, headProgress);
 
   std::vector<GrowSeed> seeds;
   seeds.reserve(roots.size());

@@ -1,13 +1,9 @@
 #include "algorithms/singleview/StandardHead.h"
 
-#include "algorithms/common/MeshDistance.h"
-#include "algorithms/common/StrandGrower.h"
 #include "algorithms/scene/CpuRasterizer.h"
 #include "algorithms/scene/DefaultHead.h"
+#include "algorithms/scene/HeadDistanceField.h"
 #include "algorithms/singleview/HairstyleDatabase.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <mutex>
@@ -45,23 +41,12 @@ std::shared_ptr<const ScalarGrid> headSignedDistance(const HeadModel& head) {
   }
   const Eigen::AlignedBox3f box = hairBox(head);
   const float voxel = 4.f * head.transform.scale;
-  std::shared_ptr<const ScalarGrid> grid;
+  NullProgress np;
+  std::shared_ptr<const ScalarGrid> grid = std::make_shared<ScalarGrid>(headDistanceGrid(
+      head, box, voxel, isDefault ? HeadDistanceSource::DefaultHeadAnalytic : HeadDistanceSource::Mesh, np));
   if (isDefault) {
-    const Eigen::Vector3f ext = box.sizes();
-    auto g = std::make_shared<ScalarGrid>(int(std::ceil(ext.x() / voxel)) + 1, int(std::ceil(ext.y() / voxel)) + 1,
-                                          int(std::ceil(ext.z() / voxel)) + 1, box.min(), voxel, 0.f);
-    tbb::parallel_for(tbb::blocked_range<int>(0, g->nz()), [&](const tbb::blocked_range<int>& r) {
-      for (int z = r.begin(); z < r.end(); ++z)
-        for (int y = 0; y < g->ny(); ++y)
-          for (int x = 0; x < g->nx(); ++x) g->at(x, y, z) = defaultHeadSdf(g->cellCenter(x, y, z));
-    });
-    grid = g;
     std::lock_guard<std::mutex> lock(mutex);
     cached = grid;
-  } else {
-    NullProgress np;
-    MeshDistance md(head.worldMesh());
-    grid = std::make_shared<ScalarGrid>(signedDistanceGrid(md, box, voxel, np));
   }
   return grid;
 }

@@ -1,7 +1,8 @@
 // StandardHead: head helpers shared by the chapter-5 stages (the database, strand growth, cutting
 // and visibility all work against the standard head the database is aligned to).
-// - headSignedDistance: signed distance grid of the head (mm, negative inside) for growth; for the
-//   built-in default head it is sampled from the analytic defaultHeadSdf and cached per process.
+// - headSignedDistance: signed distance grid of the head (mm, negative inside) for growth over
+//   hairBox at 4 mm (scene/HeadDistanceField); for the built-in default head it is sampled from the
+//   analytic defaultHeadSdf and cached per process.
 // - HeadDepthMap: camera-space depth (mm) of the front-most head triangle per pixel (CPU z-buffer),
 //   used to tell a hair point hidden behind the head from one that is in view, and to decide the
 //   visibility of strand roots (thesis 5.4.1: a strand is visible iff its root is).
