@@ -14,28 +14,31 @@ set -euo pipefail
 exceptions=("algorithms/singleview/HairstyleDatabase.h synth")
 
 check_tree() {
-  local root="$1" status=0
-  check_dir() {  # check_dir DIR ALLOWED...
-    local dir="$1"; shift
-    local allowed=" $* "
-    [ -d "$root/algorithms/$dir" ] || return 0
-    while IFS= read -r line; do
-      local file="${line%%:*}" target
-      target="$(sed -n 's/.*#[[:space:]]*include[[:space:]]*[<"]algorithms\/\([a-z_]*\)\/.*/\1/p' <<<"$line")"
-      [ -n "$target" ] || continue
-      [[ "$allowed" == *" $target "* ]] && continue
-      local excused=0
-      for e in "${exceptions[@]}"; do [ "$e" = "$file $target" ] && excused=1; done
-      [ $excused -eq 1 ] && continue
-      echo "layering: $file includes algorithms/$target/ (algorithms/$dir may include only:$allowed)" >&2
-      status=1
-    done < <(cd "$root" && grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]algorithms/' \
-                 "algorithms/$dir" --include='*.h' --include='*.cpp' --include='*.hpp' || true)
-  }
-  for c in braid capture singleview volume polystrip; do check_dir "$c" "$c" common scene; done
-  check_dir common common
-  check_dir scene scene common
-  return $status
+  local root="$1"
+  # One grep over the algorithms folders, one awk for the rule: file, line and the included folder.
+  (cd "$root" && grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]algorithms/[a-z_]+/' \
+       algorithms --include='*.h' --include='*.cpp' --include='*.hpp' || true) |
+    awk -v exceptions="$(printf '%s\n' "${exceptions[@]}")" '
+      BEGIN {
+        n = split("braid capture singleview volume polystrip", ch, " ")
+        for (i = 1; i <= n; ++i) allowed[ch[i]] = ch[i] " common scene"
+        allowed["common"] = "common"
+        allowed["scene"] = "scene common"
+        m = split(exceptions, ex, "\n")
+        for (i = 1; i <= m; ++i) if (ex[i] != "") excused[ex[i]] = 1
+        bad = 0
+      }
+      {
+        file = $0; sub(/:.*/, "", file)
+        split(file, parts, "/"); dir = parts[2]
+        if (!(dir in allowed)) next
+        target = $0; sub(/.*include[[:space:]]*[<"]algorithms\//, "", target); sub(/\/.*/, "", target)
+        if ((" " allowed[dir] " ") ~ (" " target " ")) next
+        if ((file " " target) in excused) next
+        printf "layering: %s includes algorithms/%s/ (algorithms/%s may include only: %s)\n", file, target, dir, allowed[dir] > "/dev/stderr"
+        bad = 1
+      }
+      END { exit bad }'
 }
 
 if [ "${1:-}" = "--self-test" ]; then
