@@ -87,7 +87,13 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
       throw InputError(a.strokes + ": the strokes were drawn on a " + std::to_string(*doc.imageWidth) + "x" +
                        std::to_string(*doc.imageHeight) + " image but the photo is " + std::to_string(in.photo.width) +
                        "x" + std::to_string(in.photo.height));
-    if (!a.camera.empty()) in.camera = readCameraJson(a.camera);
+    if (!a.camera.empty()) {
+      in.camera = readCameraJson(a.camera);
+      if (in.camera->width != in.photo.width || in.camera->height != in.photo.height)
+        throw InputError(a.camera + ": the camera's image is " + std::to_string(in.camera->width) + "x" +
+                         std::to_string(in.camera->height) + " but the photo is " + std::to_string(in.photo.width) +
+                         "x" + std::to_string(in.photo.height));
+    }
     if (a.traceStrokes > 0) {
       if (a.truth.empty() || !in.camera) throw InputError("--trace-strokes needs --truth and --camera");
       const Hairstyle truth = loadStrandsChecked(a.truth, resolveImport(a.import));

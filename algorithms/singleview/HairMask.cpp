@@ -141,6 +141,41 @@ void drawStrokes(cv::Mat& gc, const std::vector<Stroke2D>& strokes, float widthP
   }
 }
 
+// Probable hair (GC_PR_FGD) whose Lab colour is in none of the (dilated) colour bins seen under
+// the guide strokes becomes probable background (HairMaskOptions::strokeColourBinSize).
+void demoteColoursNoStrokeShows(const cv::Mat& bgr, cv::Mat& gc, const std::vector<Stroke2D>& strokes,
+                                const HairMaskOptions& o) {
+  if (o.strokeColourBinSize <= 0) return;
+  cv::Mat under = cv::Mat::zeros(gc.size(), CV_8UC1);
+  drawStrokes(under, strokes, o.strokeWidthPx, 255);
+  if (cv::countNonZero(under) < std::max(1, o.minStrokeColourPixels)) return;
+  cv::Mat lab;
+  cv::cvtColor(bgr, lab, cv::COLOR_BGR2Lab);
+  const int size = o.strokeColourBinSize, n = (255 + size) / size, r = std::max(0, o.strokeColourBinRadius);
+  auto bin = [&](const cv::Vec3b& c) { return (c[0] / size * n + c[1] / size) * n + c[2] / size; };
+  std::vector<int> count(std::size_t(n) * n * n, 0);
+  std::vector<std::uint8_t> near(count.size(), 0);
+  int total = 0;
+  for (int y = 0; y < gc.rows; ++y)
+    for (int x = 0; x < gc.cols; ++x)
+      if (under.at<std::uint8_t>(y, x)) ++count[std::size_t(bin(lab.at<cv::Vec3b>(y, x)))], ++total;
+  const double minCount = std::max(1.0, double(o.strokeColourMinShare) * total);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c) {
+        if (count[std::size_t((a * n + b) * n + c)] < minCount) continue;
+        for (int da = std::max(0, a - r); da <= std::min(n - 1, a + r); ++da)
+          for (int db = std::max(0, b - r); db <= std::min(n - 1, b + r); ++db)
+            for (int dc = std::max(0, c - r); dc <= std::min(n - 1, c + r); ++dc) near[std::size_t((da * n + db) * n + dc)] = 1;
+      }
+  for (int y = 0; y < gc.rows; ++y)
+    for (int x = 0; x < gc.cols; ++x) {
+      std::uint8_t& g = gc.at<std::uint8_t>(y, x);
+      if (g == label(TrimapLabel::ProbableHair) && !near[std::size_t(bin(lab.at<cv::Vec3b>(y, x)))])
+        g = label(TrimapLabel::ProbableBackground);
+    }
+}
+
 }  // namespace
 
 double maskCoverage(const Photo& mask) {
@@ -263,7 +298,9 @@ Photo automaticHairMask(const Photo& photo, const HairMaskPriors& p, const HairM
   const std::string name = photo.path.empty() ? std::string("photo") : photo.path;
   if (photo.empty() || photo.width <= 0 || photo.height <= 0) throwInputError(name, "the photo is empty");
   Photo trimap = hairTrimap(photo.width, photo.height, p, o);
-  cv::Mat gc = cv::Mat(photo.height, photo.width, CV_8UC1, trimap.pixels.data()).clone();
+  cv::Mat gc(photo.height, photo.width, CV_8UC1, trimap.pixels.data());
+  if (!p.roughMask) demoteColoursNoStrokeShows(photoToBgr(photo), gc, p.strokes, o);
+  gc = gc.clone();
   if (cv::countNonZero((gc == label(TrimapLabel::Hair)) | (gc == label(TrimapLabel::ProbableHair))) == 0)
     throwInputError(name, "no probable hair for the automatic hair mask: neither the hairstyle nor the head's scalp "
                           "projects into the photo (check the camera) and no stroke marks hair");

@@ -15,6 +15,8 @@
 //   faceCoreHalfWidthMm of the midline, head-local mm, and facing the camera: not in profiles,
 //   where hair may hang in front of the cheek) and the detected face box below the eyes and
 //   the eyes definite background; the guide strokes definite hair (last: the user's word wins).
+//   Without a rough mask, probable hair in colours no stroke shows becomes probable background
+//   (a hat over the scalp is not hair; HairMaskOptions::strokeColourBinSize).
 //   After GrabCut only the connected hair regions that touch a stroke are kept (all regions of at
 //   least 2 % of the largest without strokes).
 #pragma once
@@ -44,6 +46,17 @@ struct HairMaskOptions {
   float faceCoreFrontMm = 30.f;      // ... in front of this head-local z (mm; the face is at z ~ 90)
   float faceCoreMinFacing = 0.5f;    // ... and facing the camera: cos(normal, direction to the camera) above this
   float eyeRadiusFraction = 0.3f;    // detected eyes: definite background disc, radius x eye distance
+  // Hair colours from the strokes (automatic mask from H_c and the head, beyond the thesis): the
+  // prior puts probable hair wherever H_c or the scalp projects, a hat or a hood included, and
+  // GrabCut then learns the hat's colours as hair. Probable-hair pixels whose CIE Lab colour lies
+  // in no bin (cubes of binSize levels of 8-bit Lab) within binRadius bins of a stroke colour
+  // become probable background; a stroke colour is a bin holding at least minShare of the pixels
+  // under the guide strokes (a stroke that grazes the hat or the backdrop at its ends does not make
+  // their colours hair). 0 = off; needs at least minStrokeColourPixels under the strokes.
+  int strokeColourBinSize = 16;
+  int strokeColourBinRadius = 1;
+  float strokeColourMinShare = 0.03f;
+  int minStrokeColourPixels = 40;
 };
 
 // Trimap labels (the values of OpenCV's GrabCut mask).

@@ -85,6 +85,13 @@ void registerMask(OptionRegistry& r, HairMaskOptions& o) {
         "face core: cos(normal, direction to the camera) above this");
   r.add("eyeRadiusFraction", o.eyeRadiusFraction, R::nonNegative(),
         "detected eyes: background disc radius x eye distance");
+  r.add("strokeColourBinSize", o.strokeColourBinSize, R::between(0, 256),
+        "probable hair in Lab colours no stroke shows becomes probable background: bin size (0 = off)");
+  r.add("strokeColourBinRadius", o.strokeColourBinRadius, R::between(0, 256), "... colour bins around each stroke colour kept");
+  r.add("strokeColourMinShare", o.strokeColourMinShare, R::fraction(),
+        "... a stroke colour is a bin with at least this share of the pixels under the strokes");
+  r.add("minStrokeColourPixels", o.minStrokeColourPixels, R::between(0, 100000),
+        "... applied only with at least this many pixels under the strokes");
 }
 
 void registerVolumeFit(OptionRegistry& r, SilhouetteVolumeFitOptions& o) {

@@ -146,6 +146,15 @@ TEST_F(SingleViewCli, BadInputExitsTwoWithAClearMessage) {
     Result r = run("single-view --photo photo.png --strokes far.json --camera cam.json --db db.hdb --out o2");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("outside"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("far.json"), std::string::npos) << r.err;
+  }
+  // A mask of another size than the photo.
+  {
+    writePhoto((dir() / "small_mask.png").string(), Photo::blank(128, 100, 1, 255));
+    Result r = run("single-view --photo photo.png --strokes strokes.json --camera cam.json --mask small_mask.png --db db.hdb --out o6");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("small_mask.png"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("128x100"), std::string::npos) << r.err;
   }
   // An empty mask.
   {
@@ -169,6 +178,7 @@ TEST_F(SingleViewCli, BadInputExitsTwoWithAClearMessage) {
     Result r = run("single-view --photo photo.png --strokes strokes.json --camera cam512.json --db db.hdb --out o5");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("512"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("cam512.json"), std::string::npos) << r.err;
   }
   // database without a source.
   EXPECT_EQ(run("database --out x.hdb").code, 2);

@@ -149,12 +149,14 @@ TEST(RealPortrait, GraceHopperUnderHerCap) {
   const PortraitRun r = runPortrait("grace_hopper");
   ASSERT_TRUE(r.result.alignment.has_value());
   ASSERT_FALSE(r.result.strands.empty());
-  // Measured (tiny database, 3000 strands): mask IoU 0.109, result IoU 0.124; the mask covers 0.788
-  // of the cap, the result 0.442 (the cap is taken for hair: the standard head's scalp lies under it).
-  EXPECT_GT(r.maskIoU, 0.10);
-  EXPECT_GT(r.resultIoU, 0.11);
-  EXPECT_LT(r.capMask, 0.80);
-  EXPECT_LT(r.capResult, 0.46);
+  // Measured (tiny database, 3000 strands): mask IoU 0.578, result IoU 0.355; the mask covers 0.001
+  // of the cap, the result 0.002. Without the stroke colours (mask.strokeColourBinSize=0) the cap
+  // was taken for hair, as the standard head's scalp lies under it: mask IoU 0.090, result 0.092,
+  // cap covered 0.789 by the mask, 0.442 by the result.
+  EXPECT_GT(r.maskIoU, 0.56);
+  EXPECT_GT(r.resultIoU, 0.34);
+  EXPECT_LT(r.capMask, 0.02);
+  EXPECT_LT(r.capResult, 0.02);
 }
 
 TEST(RealPortrait, CameramanWithAGivenCamera) {
