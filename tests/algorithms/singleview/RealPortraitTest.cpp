@@ -7,7 +7,8 @@
 // covers the cap. Thresholds sit just below what the tiny test database reaches (measured values in
 // the comments; docs/experiments.md has the default database's). HAIRDIG_PHOTO_DEBUG_DIR=<dir> writes
 // overlays of the mask and the result; HAIRDIG_PHOTO_DEFAULT_DB=<cache dir> measures with the default
-// database and 10 000 strands instead (as RealPhotoTest.cpp).
+// database and 10 000 strands instead (as RealPhotoTest.cpp; the thresholds are the tiny database's,
+// docs/experiments.md "real portraits" has both).
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/synth/DefaultHead.h"
