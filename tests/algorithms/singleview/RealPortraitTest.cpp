@@ -140,6 +140,13 @@ PortraitRun runPortrait(const std::string& name) {
               name.c_str(), run.seconds, run.result.strands.strandCount(), run.maskIoU, run.resultIoU, run.result.maskIoU);
   if (!run.cap.empty()) std::printf("; cap covered by the mask %.3f, by the result %.3f", run.capMask, run.capResult);
   std::printf("\n");
+  if (std::getenv("HAIRDIG_PHOTO_DEBUG_DIR"))
+    for (const auto& [stage, hair] : {std::pair{"combined", &run.result.combined}, std::pair{"fitted", &run.result.fitted},
+                                      std::pair{"cut", &run.result.cut}, std::pair{"deformed", &run.result.deformed}}) {
+      const Photo sil = renderPhoto(*hair, defaultHead(), ro, np).hairMask;
+      std::printf("  %s: silhouette IoU %.3f, covering %.3f of the outline\n", stage, maskIoU(sil, run.outline),
+                  coveredFraction(sil, run.outline));
+    }
   writeDebug(name, run);
   return run;
 }
