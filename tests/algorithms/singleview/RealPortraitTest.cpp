@@ -11,8 +11,8 @@
 // docs/experiments.md "real portraits" has both).
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
-#include "algorithms/synth/DefaultHead.h"
-#include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/scene/DefaultHead.h"
+#include "algorithms/scene/PhotoRenderer.h"
 #include "io/ImageIO.h"
 #include "io/json/CameraJson.h"
 #include "io/json/StrokesJson.h"
