@@ -4,7 +4,21 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
+
 namespace hairdig {
+
+namespace {
+
+// "" -> nullopt; else the unit, or InputError naming the option.
+std::optional<LengthUnit> optionalUnit(const std::string& value, const char* option) {
+  if (value.empty()) return std::nullopt;
+  LengthUnit u;
+  if (!parseLengthUnit(value, u)) throw InputError(std::string(option) + ": unknown unit '" + value + "'");
+  return u;
+}
+
+}  // namespace
 
 void addImportOptions(CLI::App& sub, ImportArgs& args) {
   sub.add_option("--units", args.units,
@@ -21,11 +35,7 @@ void addImportOptions(CLI::App& sub, ImportArgs& args) {
 
 ImportOptions resolveImport(const ImportArgs& args) {
   ImportOptions o;
-  if (!args.units.empty()) {
-    LengthUnit u;
-    if (!parseLengthUnit(args.units, u)) throw InputError("--units: unknown unit '" + args.units + "'");
-    o.units = u;
-  }
+  o.units = optionalUnit(args.units, "--units");
   if (!args.up.empty()) {
     UpAxis up;
     if (!parseUpAxis(args.up, up)) throw InputError("--up: unknown axis '" + args.up + "'");
@@ -47,11 +57,7 @@ void addExportOptions(CLI::App& sub, ExportArgs& args) {
 
 ExportOptions resolveExport(const ExportArgs& args) {
   ExportOptions o;
-  if (!args.units.empty()) {
-    LengthUnit u;
-    if (!parseLengthUnit(args.units, u)) throw InputError("--out-units: unknown unit '" + args.units + "'");
-    o.units = u;
-  }
+  o.units = optionalUnit(args.units, "--out-units");
   if (!parseUpAxis(args.up, o.up)) throw InputError("--out-up: unknown axis '" + args.up + "'");
   return o;
 }
