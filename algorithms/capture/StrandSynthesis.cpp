@@ -425,175 +425,189 @@ std::vector<std::vector<Vec3f>> joinToRooted(const std::vector<std::vector<Vec3f
   return kept;
 }
 
-// Step 6 (FromScalp): see the header.
-Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const ScalpSurface& scalp,
-                           const HeadProximity& head, const StrandSynthesisOptions& o, std::span<const Vec3f> hairPos,
-                           std::span<const Vec3f> hairDir, Progress& progress) {
+// The directed samples of the flow field (position, unit direction, weight), and the turned hair
+// point orientations the wisp-axis field of curly hair is built from.
+struct FieldSamples {
   std::vector<Vec3f> pos, dir;
   std::vector<float> wt;
-  res.helix = estimateHelixShape(cover, o.helical);
-  logDebug("synthesis: helix fits ", res.helix.fitted, " of ", res.helix.tried, " covers, radius ", res.helix.radiusMm,
-           " mm, period ", res.helix.periodMm, " mm, handedness ", res.helix.handedness, " (share ",
-           res.helix.handednessShare, ")", res.helix.curly ? " (curly)" : "");
   std::vector<Vec3f> axisPos, axisDir;
-  for (std::size_t c = 0; c < cover.strandCount(); ++c)
-    if (res.coverDirection[c] != 0) addTangents(cover.strand(c), float(res.coverDirection[c]), 1.f, pos, dir, wt);
-  // Cover strands of no cluster: the sign the oriented samples near them agree on (else: the end
-  // nearer the scalp is the root).
+};
+
+// Cover strands of no cluster: the sign the oriented samples near them agree on (else: the end
+// nearer the scalp is the root); 0 for clustered covers and single-point strands.
+std::vector<std::int8_t> unclusteredCoverSigns(const Hairstyle& cover, const SynthesisResult& res,
+                                               const ScalpSurface& scalp, const FieldSamples& f,
+                                               const KdTree3* tree, const StrandSynthesisOptions& o) {
   const std::size_t nc = cover.strandCount();
-  std::vector<std::int8_t> coverSign(res.coverDirection.begin(), res.coverDirection.end());
-  {
-    const std::size_t oriented = pos.size();
-    std::unique_ptr<KdTree3> tree;
-    if (oriented > 0) tree = std::make_unique<KdTree3>(std::span<const Vec3f>(pos.data(), oriented), 16);
-    std::vector<std::int8_t> sign(nc, 0);
-    tbb::parallel_for(std::size_t(0), nc, [&](std::size_t c) {
-      if (res.coverDirection[c] != 0 || cover.strandSize(c) < 2) return;
-      const auto s = cover.strand(c);
-      double vote = 0;
-      if (tree) {
-        for (std::size_t i = 0; i < s.size(); i += 2) {
-          float d = 0;
-          const int j = tree->nearest(s[i], &d);
-          if (j < 0 || d > o.orientReachMm) continue;
-          const Vec3f t = s[std::min(i + 1, s.size() - 1)] - s[i == 0 ? 0 : i - 1];
-          vote += double(wt[static_cast<std::size_t>(j)]) * t.dot(dir[static_cast<std::size_t>(j)]);
-        }
-      }
-      if (vote == 0) {
-        float d0 = 0, d1 = 0;
-        scalp.nearest(s.front(), &d0);
-        scalp.nearest(s.back(), &d1);
-        vote = d1 >= d0 ? 1 : -1;
-      }
-      sign[c] = vote > 0 ? 1 : -1;
-    });
-    // Hair points (sign-ambiguous orientations): the sign of the nearest oriented sample, else
-    // "away from the scalp and down" as hair grows.
-    const std::size_t np = std::min(hairPos.size(), hairDir.size());
-    std::vector<Vec3f> pointDir(np, Vec3f::Zero());
-    if (o.pointFieldWeight > 0)
-      tbb::parallel_for(std::size_t(0), np, [&](std::size_t i) {
-        const Vec3f& d = hairDir[i];
-        if (!d.allFinite() || d.norm() < 0.5f || !hairPos[i].allFinite()) return;
-        float dist = 0;
-        const int j = tree ? tree->nearest(hairPos[i], &dist) : -1;
-        Vec3f ref;
-        if (j >= 0 && dist <= o.orientReachMm) {
-          ref = dir[static_cast<std::size_t>(j)];
-        } else {
-          const int sj = scalp.nearest(hairPos[i]);
-          ref = scalp.normals()[static_cast<std::size_t>(sj)] - scalp.up();
-        }
-        pointDir[i] = d.normalized() * (d.dot(ref) >= 0.f ? 1.f : -1.f);
-      });
-    if (res.helix.curly && o.helical.axisVoxelMm > 0.f) {
-      std::vector<Vec3f> normals;
-      for (std::size_t i = 0; i < np; ++i) {
-        if (pointDir[i].squaredNorm() == 0.f) continue;
-        Vec3f n = hairPos[i] - scalp.headCentre();
-        if (o.fillTowardsAxis && n.dot(scalp.up()) < 0.f) n -= n.dot(scalp.up()) * scalp.up();
-        axisPos.push_back(hairPos[i]);
-        axisDir.push_back(pointDir[i]);
-        normals.push_back(n);
-      }
-      axisDir = turnToWispAxes(axisDir, normals, res.helix, o.helical.axisTurnDeg);
-    }
-    for (std::size_t c = 0; c < nc; ++c)
-      if (sign[c] != 0) {
-        addTangents(cover.strand(c), float(sign[c]), o.unclusteredFieldWeight, pos, dir, wt);
-        coverSign[c] = sign[c];
-      }
-    for (std::size_t i = 0; i < np; ++i)
-      if (pointDir[i].squaredNorm() > 0.f) {
-        pos.push_back(hairPos[i]);
-        dir.push_back(pointDir[i]);
-        wt.push_back(o.pointFieldWeight);
-      }
-  }
-  // Wisps fill the gaps of the captured data only: their samples farther than wispGapMm from any
-  // captured sample (where the example's structure connects ribbons and leads to the scalp).
-  if (o.wispFieldWeight > 0 && !res.wisps.empty()) {
-    std::vector<Vec3f> wp, wd;
-    std::vector<float> ww;
-    for (const Wisp& w : res.wisps) {
-      std::vector<Vec3f> line{w.root};
-      line.insert(line.end(), w.centreline.begin() + w.rootIndex, w.centreline.end());
-      addTangents(line, 1.f, o.wispFieldWeight, wp, wd, ww);
-    }
-    std::vector<std::uint8_t> gap(wp.size(), 1);
-    if (!pos.empty()) {
-      const KdTree3 captured(pos, 16);
-      tbb::parallel_for(std::size_t(0), wp.size(), [&](std::size_t i) {
+  std::vector<std::int8_t> sign(nc, 0);
+  tbb::parallel_for(std::size_t(0), nc, [&](std::size_t c) {
+    if (res.coverDirection[c] != 0 || cover.strandSize(c) < 2) return;
+    const auto s = cover.strand(c);
+    double vote = 0;
+    if (tree) {
+      for (std::size_t i = 0; i < s.size(); i += 2) {
         float d = 0;
-        captured.nearest(wp[i], &d);
-        gap[i] = d > o.wispGapMm ? 1 : 0;
-      });
-    }
-    for (std::size_t i = 0; i < wp.size(); ++i)
-      if (gap[i]) {
-        pos.push_back(wp[i]);
-        dir.push_back(wd[i]);
-        wt.push_back(ww[i]);
+        const int j = tree->nearest(s[i], &d);
+        if (j < 0 || d > o.orientReachMm) continue;
+        const Vec3f t = s[std::min(i + 1, s.size() - 1)] - s[i == 0 ? 0 : i - 1];
+        vote += double(f.wt[static_cast<std::size_t>(j)]) * t.dot(f.dir[static_cast<std::size_t>(j)]);
       }
-  }
-  if (pos.empty()) return {};
-  progress.report(0.1, "flow field");
-  // Grid box: the samples and the scalp, padded.
-  Eigen::AlignedBox3f box;
-  for (const auto& p : pos) box.extend(p);
-  for (const auto& p : scalp.positions()) box.extend(p);
-  const float pad = o.volumeRadiusMm + 2.f * o.fieldVoxelMm;
-  box.min().array() -= pad;
-  box.max().array() += pad;
-  OrientationFieldOptions fo;
-  fo.voxelMm = o.fieldVoxelMm;
-  fo.directed = true;
-  fo.diffuse = true;
-  NullProgress quiet;
-  const OrientationField curlField = buildOrientationField(pos, dir, wt, box, fo, quiet);
-  progress.checkCancelled();
-  // Curly hair (HelicalDetail): the cells no captured sample reached take a field of the wisp AXES.
-  // The scan sees the outer half of each curl, whose tangents all lean one way off the axis (on
-  // average by atan(4 r / P), about the outward normal, against the handedness); diffused inwards
-  // they would steer the hidden parts ~45 degrees off the axes. The hair points' orientations turned
-  // back by that angle about their radial normal and averaged on axisVoxelMm cells estimate the
-  // axes.
-  OrientationField combinedField;
-  if (res.helix.curly && o.helical.axisVoxelMm > 0.f && !axisPos.empty()) {
-    OrientationFieldOptions ao = fo;
-    ao.voxelMm = o.helical.axisVoxelMm;
-    const OrientationField axisField = buildOrientationField(axisPos, axisDir, {}, box, ao, quiet);
-    combinedField = curlField;
-    const VectorGrid& cg = combinedField.direction;
-    auto& cd = combinedField.direction.data();
-    const auto& dens = curlField.density.data();
-    tbb::parallel_for(0, cg.nz(), [&](int z) {
-      for (int y = 0; y < cg.ny(); ++y)
-        for (int x = 0; x < cg.nx(); ++x) {
-          const std::size_t c = cg.index(x, y, z);
-          if (dens[c] > o.helical.axisMaxDensity) continue;
-          const Vec3f d = axisField.sample(cg.cellCenter(x, y, z));
-          if (d.squaredNorm() > 0.f) cd[c] = d;
-        }
+    }
+    if (vote == 0) {
+      float d0 = 0, d1 = 0;
+      scalp.nearest(s.front(), &d0);
+      scalp.nearest(s.back(), &d1);
+      vote = d1 >= d0 ? 1 : -1;
+    }
+    sign[c] = vote > 0 ? 1 : -1;
+  });
+  return sign;
+}
+
+// Hair points (sign-ambiguous orientations): the sign of the nearest oriented sample, else "away
+// from the scalp and down" as hair grows; zero for invalid points (or all, without point weight).
+std::vector<Vec3f> directedHairPoints(std::span<const Vec3f> hairPos, std::span<const Vec3f> hairDir,
+                                      const ScalpSurface& scalp, const FieldSamples& f, const KdTree3* tree,
+                                      const StrandSynthesisOptions& o) {
+  const std::size_t np = std::min(hairPos.size(), hairDir.size());
+  std::vector<Vec3f> pointDir(np, Vec3f::Zero());
+  if (o.pointFieldWeight > 0)
+    tbb::parallel_for(std::size_t(0), np, [&](std::size_t i) {
+      const Vec3f& d = hairDir[i];
+      if (!d.allFinite() || d.norm() < 0.5f || !hairPos[i].allFinite()) return;
+      float dist = 0;
+      const int j = tree ? tree->nearest(hairPos[i], &dist) : -1;
+      Vec3f ref;
+      if (j >= 0 && dist <= o.orientReachMm) {
+        ref = f.dir[static_cast<std::size_t>(j)];
+      } else {
+        const int sj = scalp.nearest(hairPos[i]);
+        ref = scalp.normals()[static_cast<std::size_t>(sj)] - scalp.up();
+      }
+      pointDir[i] = d.normalized() * (d.dot(ref) >= 0.f ? 1.f : -1.f);
     });
-    logDebug("synthesis: axis field from ", axisPos.size(), " turned hair points (",
-             wispAxisTurnDeg(res.helix, o.helical.axisTurnDeg), " degrees)");
-    progress.checkCancelled();
+  return pointDir;
+}
+
+// Curly hair (HelicalDetail): the directed hair points turned back onto their wisp axes.
+void addWispAxisSamples(std::span<const Vec3f> hairPos, const std::vector<Vec3f>& pointDir, const ScalpSurface& scalp,
+                        const SynthesisResult& res, const StrandSynthesisOptions& o, FieldSamples& f) {
+  std::vector<Vec3f> normals;
+  for (std::size_t i = 0; i < pointDir.size(); ++i) {
+    if (pointDir[i].squaredNorm() == 0.f) continue;
+    Vec3f n = hairPos[i] - scalp.headCentre();
+    if (o.fillTowardsAxis && n.dot(scalp.up()) < 0.f) n -= n.dot(scalp.up()) * scalp.up();
+    f.axisPos.push_back(hairPos[i]);
+    f.axisDir.push_back(pointDir[i]);
+    normals.push_back(n);
   }
-  const OrientationField& field = combinedField.empty() ? curlField : combinedField;
-  // Head signed distance over the head's bounds (outside that grid = outside the head).
-  progress.report(0.4, "head distance");
+  f.axisDir = turnToWispAxes(f.axisDir, normals, res.helix, o.helical.axisTurnDeg);
+}
+
+// The captured samples of the field: the clustered covers, then the unclustered covers with the
+// signs found for them (written into coverSign), then the directed hair points.
+FieldSamples capturedSamples(const Hairstyle& cover, const SynthesisResult& res, const ScalpSurface& scalp,
+                             const StrandSynthesisOptions& o, std::span<const Vec3f> hairPos,
+                             std::span<const Vec3f> hairDir, std::vector<std::int8_t>& coverSign) {
+  FieldSamples f;
+  for (std::size_t c = 0; c < cover.strandCount(); ++c)
+    if (res.coverDirection[c] != 0) addTangents(cover.strand(c), float(res.coverDirection[c]), 1.f, f.pos, f.dir, f.wt);
+  const std::size_t nc = cover.strandCount();
+  coverSign.assign(res.coverDirection.begin(), res.coverDirection.end());
+  const std::size_t oriented = f.pos.size();
+  std::unique_ptr<KdTree3> tree;
+  if (oriented > 0) tree = std::make_unique<KdTree3>(std::span<const Vec3f>(f.pos.data(), oriented), 16);
+  const std::vector<std::int8_t> sign = unclusteredCoverSigns(cover, res, scalp, f, tree.get(), o);
+  const std::vector<Vec3f> pointDir = directedHairPoints(hairPos, hairDir, scalp, f, tree.get(), o);
+  if (res.helix.curly && o.helical.axisVoxelMm > 0.f) addWispAxisSamples(hairPos, pointDir, scalp, res, o, f);
+  for (std::size_t c = 0; c < nc; ++c)
+    if (sign[c] != 0) {
+      addTangents(cover.strand(c), float(sign[c]), o.unclusteredFieldWeight, f.pos, f.dir, f.wt);
+      coverSign[c] = sign[c];
+    }
+  for (std::size_t i = 0; i < pointDir.size(); ++i)
+    if (pointDir[i].squaredNorm() > 0.f) {
+      f.pos.push_back(hairPos[i]);
+      f.dir.push_back(pointDir[i]);
+      f.wt.push_back(o.pointFieldWeight);
+    }
+  return f;
+}
+
+// Wisps fill the gaps of the captured data only: their samples farther than wispGapMm from any
+// captured sample (where the example's structure connects ribbons and leads to the scalp).
+void addWispGapSamples(const std::vector<Wisp>& wisps, const StrandSynthesisOptions& o, FieldSamples& f) {
+  std::vector<Vec3f> wp, wd;
+  std::vector<float> ww;
+  for (const Wisp& w : wisps) {
+    std::vector<Vec3f> line{w.root};
+    line.insert(line.end(), w.centreline.begin() + w.rootIndex, w.centreline.end());
+    addTangents(line, 1.f, o.wispFieldWeight, wp, wd, ww);
+  }
+  std::vector<std::uint8_t> gap(wp.size(), 1);
+  if (!f.pos.empty()) {
+    const KdTree3 captured(f.pos, 16);
+    tbb::parallel_for(std::size_t(0), wp.size(), [&](std::size_t i) {
+      float d = 0;
+      captured.nearest(wp[i], &d);
+      gap[i] = d > o.wispGapMm ? 1 : 0;
+    });
+  }
+  for (std::size_t i = 0; i < wp.size(); ++i)
+    if (gap[i]) {
+      f.pos.push_back(wp[i]);
+      f.dir.push_back(wd[i]);
+      f.wt.push_back(ww[i]);
+    }
+}
+
+// Curly hair (HelicalDetail): the cells no captured sample reached take a field of the wisp AXES.
+// The scan sees the outer half of each curl, whose tangents all lean one way off the axis (on
+// average by atan(4 r / P), about the outward normal, against the handedness); diffused inwards
+// they would steer the hidden parts ~45 degrees off the axes. The hair points' orientations turned
+// back by that angle about their radial normal and averaged on axisVoxelMm cells estimate the
+// axes.
+OrientationField withWispAxisField(const OrientationField& curlField, const FieldSamples& f,
+                                   const Eigen::AlignedBox3f& box, const OrientationFieldOptions& fo,
+                                   const SynthesisResult& res, const StrandSynthesisOptions& o) {
+  NullProgress quiet;
+  OrientationFieldOptions ao = fo;
+  ao.voxelMm = o.helical.axisVoxelMm;
+  const OrientationField axisField = buildOrientationField(f.axisPos, f.axisDir, {}, box, ao, quiet);
+  OrientationField combinedField = curlField;
+  const VectorGrid& cg = combinedField.direction;
+  auto& cd = combinedField.direction.data();
+  const auto& dens = curlField.density.data();
+  tbb::parallel_for(0, cg.nz(), [&](int z) {
+    for (int y = 0; y < cg.ny(); ++y)
+      for (int x = 0; x < cg.nx(); ++x) {
+        const std::size_t c = cg.index(x, y, z);
+        if (dens[c] > o.helical.axisMaxDensity) continue;
+        const Vec3f d = axisField.sample(cg.cellCenter(x, y, z));
+        if (d.squaredNorm() > 0.f) cd[c] = d;
+      }
+  });
+  logDebug("synthesis: axis field from ", f.axisPos.size(), " turned hair points (",
+           wispAxisTurnDeg(res.helix, o.helical.axisTurnDeg), " degrees)");
+  return combinedField;
+}
+
+// Head signed distance over the head's bounds padded by three voxels (outside that grid = outside
+// the head).
+ScalarGrid headSdfGrid(const HeadProximity& head, const StrandSynthesisOptions& o) {
   const TriangleMesh mesh = head.head().worldMesh();
   Eigen::AlignedBox3f headBox;
   for (const auto& v : mesh.vertices) headBox.extend(v);
   headBox.min().array() -= 3.f * o.headVoxelMm;
   headBox.max().array() += 3.f * o.headVoxelMm;
-  const ScalarGrid headSdf = headDistanceGrid(head, headBox, o.headVoxelMm);
-  progress.checkCancelled();
-  // Hair volume: sample cells, dilated by volumeRadiusMm, and filled towards the head centre.
-  progress.report(0.6, "hair volume");
-  const VectorGrid& g = field.direction;
+  return headDistanceGrid(head, headBox, o.headVoxelMm);
+}
+
+// The cells holding a sample, each filled towards the head centre (towards the vertical axis below
+// it: the hidden layers of hanging hair) up to fillDepthMm or into the head.
+std::vector<std::uint8_t> filledSampleCells(const VectorGrid& g, const std::vector<Vec3f>& pos,
+                                            const ScalpSurface& scalp, const ScalarGrid& headSdf,
+                                            const StrandSynthesisOptions& o) {
   const int nx = g.nx(), ny = g.ny(), nz = g.nz();
   std::vector<std::uint8_t> seed(g.size(), 0);
   const Vec3f centre = scalp.headCentre();
@@ -610,7 +624,6 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
         if (!seed[g.index(x, y, z)]) continue;
         const Vec3f c = g.cellCenter(x, y, z);
         Vec3f toCentre = centre - c;
-        // Below the head centre the hair hangs: its hidden layers lie towards the vertical axis.
         if (o.fillTowardsAxis && toCentre.dot(up) > 0.f) toCentre -= toCentre.dot(up) * up;
         const float dist = toCentre.norm();
         if (dist < 1e-3f) continue;
@@ -623,6 +636,12 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
           if (sampleOrOutside(headSdf, q) < 0.f) break;
         }
       }
+  return filled;
+}
+
+// Hair volume: the filled sample cells dilated by a ball of volumeRadiusMm.
+ScalarGrid hairVolume(const VectorGrid& g, const std::vector<std::uint8_t>& filled, const StrandSynthesisOptions& o) {
+  const int nx = g.nx(), ny = g.ny(), nz = g.nz();
   ScalarGrid occupancy(nx, ny, nz, g.origin(), g.voxelSize(), 0.f);
   const int k = static_cast<int>(std::ceil(o.volumeRadiusMm / o.fieldVoxelMm));
   std::vector<std::array<int, 3>> offsets;
@@ -643,55 +662,37 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
         if (in) occupancy.at(x, y, z) = 1.f;
       }
   });
-  progress.checkCancelled();
-  // Growth from scalp roots, in rounds until strandCount strands survive (or roots stop helping).
-  progress.report(0.7, "growth");
-  GrowInputs gi;
-  gi.field = &field;
-  gi.occupancy = o.useHairVolume ? &occupancy : nullptr;
-  gi.headSignedDistance = &headSdf;
-  StrandGrowerOptions go;
-  go.stepMm = o.growStepMm;
-  go.maxLengthMm = o.maxStrandLengthMm;
-  go.minLengthMm = o.minStrandLengthMm;
-  go.maxTurnDeg = o.maxTurnDeg;
-  go.headClearanceMm = o.headClearanceMm;
-  go.resampleTo = 0;
-  std::vector<std::vector<Vec3f>> kept;
-  AnchoredCovers anchored;
-  const std::size_t cap = static_cast<std::size_t>(std::floor(double(o.coverStrandShare) * double(o.strandCount)));
-  auto thin = [](std::vector<std::vector<Vec3f>>& v, std::size_t n) {
-    if (v.size() <= n) return;
-    std::vector<std::vector<Vec3f>> sub;
-    sub.reserve(n);
-    for (std::size_t k = 0; k < n; ++k) sub.push_back(std::move(v[k * v.size() / n]));
-    v = std::move(sub);
-  };
-  if (cap > 0) {
-    progress.report(0.65, "cover-anchored strands");
-    // Tips extended: curly hair always (cut at the last observed sample below); straight and wavy
-    // hair only when the rooted covers take the whole budget (see coverExtendUncurledTips).
-    const std::size_t never = std::numeric_limits<std::size_t>::max();
-    const std::size_t extendAt = !o.coverExtendTips                                ? never
-                                 : res.helix.curly || o.coverExtendUncurledTips ? 0
-                                                                                : cap;
-    anchored = coverAnchoredStrands(cover, coverSign, field, gi, go, scalp, o, extendAt);
-    thin(anchored.rooted, cap);
-    kept = anchored.rooted;
-    res.coverAnchored = kept.size();
-  }
-  const std::size_t rootedCovers = res.coverAnchored;
-  // Curly hair: which strand samples the capture saw (HelicalDetail CoverObservation).
-  std::unique_ptr<CoverObservation> observation;
-  if (res.helix.curly) observation = std::make_unique<CoverObservation>(cover);
-  auto observedShare = [](const std::vector<std::uint8_t>& obs) {
-    return double(std::count(obs.begin(), obs.end(), std::uint8_t(1))) / double(std::max<std::size_t>(1, obs.size()));
-  };
-  // The observation flags of kept[s] when the selection computed them (scalp-grown strands), else empty.
-  std::vector<std::vector<std::uint8_t>> keptObserved(kept.size());
-  const bool selectObserved = observation && !observation->empty() && o.helical.minObservedShare > 0.f;
-  std::size_t want = o.strandCount - kept.size();
-  for (int round = 0; round < 4 && kept.size() < o.strandCount && want > 0; ++round) {
+  return occupancy;
+}
+
+// Keeps n evenly spaced elements of v (all when there are no more).
+void thinTo(std::vector<std::vector<Vec3f>>& v, std::size_t n) {
+  if (v.size() <= n) return;
+  std::vector<std::vector<Vec3f>> sub;
+  sub.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) sub.push_back(std::move(v[k * v.size() / n]));
+  v = std::move(sub);
+}
+
+double observedShare(const std::vector<std::uint8_t>& obs) {
+  return double(std::count(obs.begin(), obs.end(), std::uint8_t(1))) / double(std::max<std::size_t>(1, obs.size()));
+}
+
+// The strands kept so far (root first) with, for scalp-grown ones, the observation flags the
+// selection computed (else empty).
+struct KeptStrands {
+  std::vector<std::vector<Vec3f>> pts;
+  std::vector<std::vector<std::uint8_t>> observed;
+};
+
+// Growth from scalp roots, in up to 4 rounds until strandCount strands survive (or roots stop
+// helping); with `observation`, only strands the capture saw enough of are accepted (curly hair).
+void growFromScalp(const HeadProximity& head, const OrientationField& field, const GrowInputs& gi,
+                   const StrandGrowerOptions& go, const CoverObservation* observation,
+                   const StrandSynthesisOptions& o, SynthesisResult& res, KeptStrands& kept, Progress& progress) {
+  NullProgress quiet;
+  std::size_t want = o.strandCount - kept.pts.size();
+  for (int round = 0; round < 4 && kept.pts.size() < o.strandCount && want > 0; ++round) {
     const std::vector<ScalpSample> roots =
         sampleScalp(head.head(), want, o.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(round));
     std::vector<GrowSeed> seeds;
@@ -712,72 +713,158 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
       std::vector<Vec3f> pts{roots[from[s]].position};
       const auto st = grown.strand(s);
       pts.insert(pts.end(), st.begin(), st.end());
-      if (selectObserved) {
+      if (observation) {
         candidateObserved[s] = observation->observed(pts, o.helical);
         accept[s] = observedShare(candidateObserved[s]) >= double(o.helical.minObservedShare);
       }
       candidates[s] = std::move(pts);
     });
     std::size_t added = 0;
-    for (std::size_t s = 0; s < candidates.size() && kept.size() < o.strandCount; ++s) {
+    for (std::size_t s = 0; s < candidates.size() && kept.pts.size() < o.strandCount; ++s) {
       if (!accept[s]) continue;
-      kept.push_back(std::move(candidates[s]));
-      keptObserved.push_back(std::move(candidateObserved[s]));
+      kept.pts.push_back(std::move(candidates[s]));
+      kept.observed.push_back(std::move(candidateObserved[s]));
       ++added;
     }
     res.droppedStrands += seeds.size() - added;
     if (added == 0) break;
     const double survival = double(added) / double(seeds.size());
-    want = static_cast<std::size_t>(std::ceil(double(o.strandCount - std::min(o.strandCount, kept.size())) / survival * 1.1)) + 16;
+    want = static_cast<std::size_t>(std::ceil(double(o.strandCount - std::min(o.strandCount, kept.pts.size())) / survival * 1.1)) + 16;
     progress.checkCancelled();
   }
+}
+
+// One output strand: curls continued into the unobserved parts (HelicalDetail: observed = near and
+// along a cover sample; unobserved tips cut with trimUnobservedTips, observed samples pulled
+// towards the covers, the rest re-curled), pushed out of the head, resampled.
+std::vector<Vec3f> finishedStrand(std::vector<Vec3f>& pts, std::vector<std::uint8_t>& keptObserved, std::size_t s,
+                                  const CoverObservation* observation, const ScalarGrid& headSdf,
+                                  const HeadProximity& head, const SynthesisResult& res,
+                                  const StrandSynthesisOptions& o) {
+  if (observation) {
+    std::vector<std::uint8_t> observed =
+        keptObserved.empty() ? observation->observed(pts, o.helical) : std::move(keptObserved);
+    if (o.helical.trimUnobservedTips) {
+      const std::size_t end = observedEnd(observed);
+      if (end > 0 && end < pts.size()) {
+        pts.resize(std::max<std::size_t>(end, 2));
+        observed.resize(pts.size());
+      }
+    }
+    Rng rng = itemRng(o.seed ^ 0x4E11C0ull, s);
+    observation->pullTowardsCovers(pts, observed, o.helical.coverPull);
+    recurlStrand(pts, observed, res.helix, o.helical, uniform(rng, 0.f, 6.2831853f));
+  }
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    // The grid bounds the distance within about a voxel: only points near the head are tested.
+    if (sampleOrOutside(headSdf, pts[i]) > o.headClearanceMm + 2.f * o.headVoxelMm) continue;
+    Vec3f hn;
+    const float sd = head.signedDistance(pts[i], &hn);
+    if (sd < o.headClearanceMm) pts[i] += (o.headClearanceMm - sd) * hn;
+  }
+  std::size_t samples = std::max<std::size_t>(o.samplesPerStrand, 2);
+  if (o.outputSpacingMm > 0.f) {
+    float len = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i) len += (pts[i] - pts[i - 1]).norm();
+    samples = std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(len / o.outputSpacingMm)) + 1, samples, 65535);
+  }
+  return resamplePolyline(pts, samples);
+}
+
+// The flow field of the samples over their box and the scalp's, padded; with the wisp-axis field
+// in the unreached cells for curly hair.
+OrientationField flowField(const FieldSamples& f, const ScalpSurface& scalp, const SynthesisResult& res,
+                           const StrandSynthesisOptions& o, Progress& progress) {
+  Eigen::AlignedBox3f box;
+  for (const auto& p : f.pos) box.extend(p);
+  for (const auto& p : scalp.positions()) box.extend(p);
+  const float pad = o.volumeRadiusMm + 2.f * o.fieldVoxelMm;
+  box.min().array() -= pad;
+  box.max().array() += pad;
+  OrientationFieldOptions fo;
+  fo.voxelMm = o.fieldVoxelMm;
+  fo.directed = true;
+  fo.diffuse = true;
+  NullProgress quiet;
+  OrientationField curlField = buildOrientationField(f.pos, f.dir, f.wt, box, fo, quiet);
+  progress.checkCancelled();
+  if (!(res.helix.curly && o.helical.axisVoxelMm > 0.f && !f.axisPos.empty())) return curlField;
+  OrientationField combined = withWispAxisField(curlField, f, box, fo, res, o);
+  progress.checkCancelled();
+  return combined;
+}
+
+// Step 6 (FromScalp): see the header.
+Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const ScalpSurface& scalp,
+                           const HeadProximity& head, const StrandSynthesisOptions& o, std::span<const Vec3f> hairPos,
+                           std::span<const Vec3f> hairDir, Progress& progress) {
+  res.helix = estimateHelixShape(cover, o.helical);
+  logDebug("synthesis: helix fits ", res.helix.fitted, " of ", res.helix.tried, " covers, radius ", res.helix.radiusMm,
+           " mm, period ", res.helix.periodMm, " mm, handedness ", res.helix.handedness, " (share ",
+           res.helix.handednessShare, ")", res.helix.curly ? " (curly)" : "");
+  std::vector<std::int8_t> coverSign;
+  FieldSamples samples = capturedSamples(cover, res, scalp, o, hairPos, hairDir, coverSign);
+  if (o.wispFieldWeight > 0 && !res.wisps.empty()) addWispGapSamples(res.wisps, o, samples);
+  if (samples.pos.empty()) return {};
+  progress.report(0.1, "flow field");
+  const OrientationField field = flowField(samples, scalp, res, o, progress);
+  progress.report(0.4, "head distance");
+  const ScalarGrid headSdf = headSdfGrid(head, o);
+  progress.checkCancelled();
+  progress.report(0.6, "hair volume");
+  const ScalarGrid occupancy = hairVolume(field.direction, filledSampleCells(field.direction, samples.pos, scalp, headSdf, o), o);
+  progress.checkCancelled();
+  progress.report(0.7, "growth");
+  GrowInputs gi;
+  gi.field = &field;
+  gi.occupancy = o.useHairVolume ? &occupancy : nullptr;
+  gi.headSignedDistance = &headSdf;
+  StrandGrowerOptions go;
+  go.stepMm = o.growStepMm;
+  go.maxLengthMm = o.maxStrandLengthMm;
+  go.minLengthMm = o.minStrandLengthMm;
+  go.maxTurnDeg = o.maxTurnDeg;
+  go.headClearanceMm = o.headClearanceMm;
+  go.resampleTo = 0;
+  KeptStrands kept;
+  AnchoredCovers anchored;
+  const std::size_t cap = static_cast<std::size_t>(std::floor(double(o.coverStrandShare) * double(o.strandCount)));
+  if (cap > 0) {
+    progress.report(0.65, "cover-anchored strands");
+    // Tips extended: curly hair always (cut at the last observed sample below); straight and wavy
+    // hair only when the rooted covers take the whole budget (see coverExtendUncurledTips).
+    const std::size_t never = std::numeric_limits<std::size_t>::max();
+    const std::size_t extendAt = !o.coverExtendTips                                ? never
+                                 : res.helix.curly || o.coverExtendUncurledTips ? 0
+                                                                                : cap;
+    anchored = coverAnchoredStrands(cover, coverSign, field, gi, go, scalp, o, extendAt);
+    thinTo(anchored.rooted, cap);
+    kept.pts = anchored.rooted;
+    res.coverAnchored = kept.pts.size();
+  }
+  kept.observed.resize(kept.pts.size());
+  const std::size_t rootedCovers = res.coverAnchored;
+  // Curly hair: which strand samples the capture saw (HelicalDetail CoverObservation).
+  std::unique_ptr<CoverObservation> observation;
+  if (res.helix.curly) observation = std::make_unique<CoverObservation>(cover);
+  const bool selectObserved = observation && !observation->empty() && o.helical.minObservedShare > 0.f;
+  growFromScalp(head, field, gi, go, selectObserved ? observation.get() : nullptr, o, res, kept, progress);
   if (cap > res.coverAnchored && !anchored.unrooted.empty() && o.coverJoinMm > 0.f) {
     // Join the unrooted ones onto the rooted strands; they replace scalp-grown strands (the last ones).
-    std::vector<std::vector<Vec3f>> joined = joinToRooted(anchored.unrooted, kept, o);
-    thin(joined, cap - res.coverAnchored);
+    std::vector<std::vector<Vec3f>> joined = joinToRooted(anchored.unrooted, kept.pts, o);
+    thinTo(joined, cap - res.coverAnchored);
     const std::size_t room = o.strandCount > joined.size() ? o.strandCount - joined.size() : 0;
-    if (kept.size() > room) kept.resize(std::max(room, res.coverAnchored));
-    keptObserved.resize(kept.size());
+    if (kept.pts.size() > room) kept.pts.resize(std::max(room, res.coverAnchored));
+    kept.observed.resize(kept.pts.size());
     res.coverAnchored += joined.size();
-    for (auto& j : joined) kept.push_back(std::move(j));
-    keptObserved.resize(kept.size());
+    for (auto& j : joined) kept.pts.push_back(std::move(j));
+    kept.observed.resize(kept.pts.size());
   }
-  logDebug("synthesis: ", kept.size(), " strands: ", rootedCovers, " cover-anchored rooted, then ",
-           kept.size() - res.coverAnchored, " grown from the scalp, then ", res.coverAnchored - rootedCovers, " joined");
-  // Curls continued into the unobserved parts (HelicalDetail): observed = near and along a cover
-  // sample; the unobserved tips are cut (trimUnobservedTips); the observed samples are pulled
-  // towards the covers (coverPull), the rest re-curled.
-  std::vector<std::vector<Vec3f>> out(kept.size());
-  tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t s) {
-    std::vector<Vec3f>& pts = kept[s];
-    if (observation) {
-      std::vector<std::uint8_t> observed =
-          keptObserved[s].empty() ? observation->observed(pts, o.helical) : std::move(keptObserved[s]);
-      if (o.helical.trimUnobservedTips) {
-        const std::size_t end = observedEnd(observed);
-        if (end > 0 && end < pts.size()) {
-          pts.resize(std::max<std::size_t>(end, 2));
-          observed.resize(pts.size());
-        }
-      }
-      Rng rng = itemRng(o.seed ^ 0x4E11C0ull, s);
-      observation->pullTowardsCovers(pts, observed, o.helical.coverPull);
-      recurlStrand(pts, observed, res.helix, o.helical, uniform(rng, 0.f, 6.2831853f));
-    }
-    for (std::size_t i = 1; i < pts.size(); ++i) {
-      // The grid bounds the distance within about a voxel: only points near the head are tested.
-      if (sampleOrOutside(headSdf, pts[i]) > o.headClearanceMm + 2.f * o.headVoxelMm) continue;
-      Vec3f hn;
-      const float sd = head.signedDistance(pts[i], &hn);
-      if (sd < o.headClearanceMm) pts[i] += (o.headClearanceMm - sd) * hn;
-    }
-    std::size_t samples = std::max<std::size_t>(o.samplesPerStrand, 2);
-    if (o.outputSpacingMm > 0.f) {
-      float len = 0;
-      for (std::size_t i = 1; i < pts.size(); ++i) len += (pts[i] - pts[i - 1]).norm();
-      samples = std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(len / o.outputSpacingMm)) + 1, samples, 65535);
-    }
-    out[s] = resamplePolyline(pts, samples);
+  logDebug("synthesis: ", kept.pts.size(), " strands: ", rootedCovers, " cover-anchored rooted, then ",
+           kept.pts.size() - res.coverAnchored, " grown from the scalp, then ", res.coverAnchored - rootedCovers, " joined");
+  std::vector<std::vector<Vec3f>> out(kept.pts.size());
+  tbb::parallel_for(std::size_t(0), kept.pts.size(), [&](std::size_t s) {
+    out[s] = finishedStrand(kept.pts[s], kept.observed[s], s, observation.get(), headSdf, head, res, o);
   });
   Hairstyle h;
   std::size_t total = 0;
