@@ -420,12 +420,7 @@ struct IcpResult {
   double rms = 0;
 };
 
-}  // namespace
-
-HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, const HeadFitOptions& o,
-                             Progress& progress) {
-  if (cloud.empty()) throwInputError(kWhat, "the point cloud is empty");
-  if (head.mesh.empty()) throwInputError(kWhat, "the head mesh has no faces");
+void checkHeadFitOptions(const HeadFitOptions& o) {
   if (!(o.trimFraction >= 0 && o.trimFraction < 1)) throwInputError(kWhat, "trimFraction must be in [0, 1)");
   if (!(o.finalPairDistanceMm > 0) || !(o.icpInitialPairDistanceMm >= o.finalPairDistanceMm))
     throwInputError(kWhat, "pair distances must satisfy 0 < final <= initial");
@@ -434,72 +429,78 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
   if (o.searchAngles < 0 || o.searchScales < 0 || !(o.searchTranslationMm >= 0) || !(o.searchStepMm > 0))
     throwInputError(kWhat, "search ranges must be >= 0 and the step > 0");
   if (o.iterations < 0) throwInputError(kWhat, "iterations must be >= 0");
-  head.checkInvariants();
-  progress.report(0.0, "fitting the head");
+}
 
-  const std::vector<std::uint8_t> skinFace = skinFaces(head, o.skinMaxScalpWeight);
-  const SurfaceSamples surface = sampleSurface(head, skinFace, o.surfaceSpacingMm);
-  const KdTree3 tree(surface.position);
-
-  Eigen::Vector3f blo = head.mesh.vertices.front(), bhi = blo;
-  for (const auto& v : head.mesh.vertices) blo = blo.cwiseMin(v), bhi = bhi.cwiseMax(v);
-  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(o.sdfMarginMm);
-  // The table reads distances up to the search truncation at the smallest searched scale.
-  const double smallest = std::max(0.3, 1.0 - (o.estimateScale ? o.searchScales * o.searchScaleStep : 0.0));
-  const std::shared_ptr<const LocalField> fieldPtr =
-      cachedField(head, skinFace, blo - margin, bhi + margin, o.sdfVoxelMm,
-                  static_cast<float>(o.searchTauMm / (smallest * head.transform.scale)), progress);
-  const LocalField& field = *fieldPtr;
-  progress.report(0.1, "fitting the head");
-
-  // Pivot of the rotations and scalings (local): the centre of the scalp vertices' box (the
-  // cranium), else of the whole mesh.
+// Pivot of the rotations and scalings (local): the centre of the scalp vertices' box (the
+// cranium), else of the whole mesh (blo, bhi).
+Eigen::Vector3d craniumPivot(const HeadModel& head, const Eigen::Vector3f& blo, const Eigen::Vector3f& bhi) {
   Eigen::Vector3f plo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), phi = -plo;
   for (std::size_t v = 0; v < head.mesh.vertices.size(); ++v)
     if (!head.hasScalp() || head.isScalpVertex(static_cast<int>(v)))
       plo = plo.cwiseMin(head.mesh.vertices[v]), phi = phi.cwiseMax(head.mesh.vertices[v]);
   if (!(plo.x() <= phi.x())) plo = blo, phi = bhi;
-  const Eigen::Vector3d pivot = (0.5f * (plo + phi)).cast<double>();
+  return (0.5f * (plo + phi)).cast<double>();
+}
 
-  const std::vector<Eigen::Vector3f> searchPts = subsample<float>(cloud, o.searchPoints);
-  const std::vector<Eigen::Vector3f> refinePts = subsample<float>(cloud, o.refinePoints);
-  const std::vector<Eigen::Vector3d> refinePtsD = subsample<double>(cloud, o.refinePoints);
-  const std::vector<Eigen::Vector3d> icpPts = subsample<double>(cloud, o.samplePoints);
-  if (icpPts.empty()) throwInputError(kWhat, "the point cloud has no finite point");
-
-  // Base placements: the head's own transform and (when different) one aligned to the cloud's top.
+// Base placements: the head's own transform and (when different) one aligned to the cloud's top:
+// the cloud's cranium region (points within 120 mm below its robust top, the 99th percentile of y)
+// over the head's top 110 mm, hairAboveCrownMm below the cloud's top.
+std::vector<Sim> basePlacements(const HeadModel& head, const std::vector<Eigen::Vector3f>& refinePts,
+                                const HeadFitOptions& o) {
   const Sim s0 = fromTransform(head.transform);
   std::vector<Sim> bases{s0};
-  {
-    // Robust top: the 99th percentile of y; the cranium region: cloud points within 120 mm below it.
-    std::vector<float> ys(refinePts.size());
-    for (std::size_t i = 0; i < refinePts.size(); ++i) ys[i] = refinePts[i].y();
-    const std::size_t k = static_cast<std::size_t>(0.99 * static_cast<double>(ys.size() - 1));
-    std::nth_element(ys.begin(), ys.begin() + static_cast<std::ptrdiff_t>(k), ys.end());
-    const double cloudTop = ys[k];
-    Eigen::Vector3d cloudCentre = Eigen::Vector3d::Zero();
-    std::size_t cnt = 0;
-    for (const auto& p : refinePts)
-      if (p.y() > cloudTop - 120 && p.y() <= cloudTop) cloudCentre += p.cast<double>(), ++cnt;
-    double headTop = -1e30;
-    for (const auto& v : head.mesh.vertices) headTop = std::max(headTop, s0.apply(v.cast<double>()).y());
-    Eigen::Vector3d headCentre = Eigen::Vector3d::Zero();
-    std::size_t hc = 0;
-    for (const auto& v : head.mesh.vertices) {
-      const Eigen::Vector3d w = s0.apply(v.cast<double>());
-      if (w.y() > headTop - 110) headCentre += w, ++hc;
-    }
-    if (cnt > 0 && hc > 0) {
-      Eigen::Vector3d shift = cloudCentre / static_cast<double>(cnt) - headCentre / static_cast<double>(hc);
-      shift.y() = (cloudTop - o.hairAboveCrownMm) - headTop;
-      Sim s = s0;
-      s.t += shift;
-      if (shift.norm() > 0.5 * o.searchStepMm) bases.push_back(s);
-    }
+  std::vector<float> ys(refinePts.size());
+  for (std::size_t i = 0; i < refinePts.size(); ++i) ys[i] = refinePts[i].y();
+  const std::size_t k = static_cast<std::size_t>(0.99 * static_cast<double>(ys.size() - 1));
+  std::nth_element(ys.begin(), ys.begin() + static_cast<std::ptrdiff_t>(k), ys.end());
+  const double cloudTop = ys[k];
+  Eigen::Vector3d cloudCentre = Eigen::Vector3d::Zero();
+  std::size_t cnt = 0;
+  for (const auto& p : refinePts)
+    if (p.y() > cloudTop - 120 && p.y() <= cloudTop) cloudCentre += p.cast<double>(), ++cnt;
+  double headTop = -1e30;
+  for (const auto& v : head.mesh.vertices) headTop = std::max(headTop, s0.apply(v.cast<double>()).y());
+  Eigen::Vector3d headCentre = Eigen::Vector3d::Zero();
+  std::size_t hc = 0;
+  for (const auto& v : head.mesh.vertices) {
+    const Eigen::Vector3d w = s0.apply(v.cast<double>());
+    if (w.y() > headTop - 110) headCentre += w, ++hc;
   }
+  if (cnt > 0 && hc > 0) {
+    Eigen::Vector3d shift = cloudCentre / static_cast<double>(cnt) - headCentre / static_cast<double>(hc);
+    shift.y() = (cloudTop - o.hairAboveCrownMm) - headTop;
+    Sim s = s0;
+    s.t += shift;
+    if (shift.norm() > 0.5 * o.searchStepMm) bases.push_back(s);
+  }
+  return bases;
+}
 
-  // 1. Grid search: bases x rotations x scales x translations (translations in the base's local
-  // frame, so a candidate's local coordinates are the base's minus a constant).
+// 1. Grid search: bases x rotations x scales x translations (translations in the base's local
+// frame, so a candidate's local coordinates are the base's minus a constant), each scored by the
+// truncated score with searchTauMm.
+struct GridSearch {
+  std::vector<Sim> frames;  // base composed with rotation and scale about the pivot
+  int nt = 0, side = 1;
+  std::size_t nTrans = 1;
+  std::vector<double> score;  // frames x translations
+  double stepMm = 1;
+
+  // The placement of grid cell c.
+  Sim sim(std::size_t c) const {
+    const std::size_t fi = c / nTrans, ti = c % nTrans;
+    const int ix = static_cast<int>(ti % side) - nt, iy = static_cast<int>((ti / side) % side) - nt,
+              iz = static_cast<int>(ti / (side * side)) - nt;
+    const Sim& m = frames[fi];
+    const Eigen::Vector3d u = (stepMm / m.s) * Eigen::Vector3d(ix, iy, iz);
+    Sim out = m;
+    out.t += m.s * (m.R * u);
+    return out;
+  }
+};
+
+GridSearch gridSearch(const std::vector<Sim>& bases, const Eigen::Vector3d& pivot, const LocalField& field,
+                      const std::vector<Eigen::Vector3f>& searchPts, const HeadFitOptions& o, Progress& progress) {
   std::vector<Eigen::Matrix3d> rotations;
   for (int a = -o.searchAngles; a <= o.searchAngles; ++a)
     for (int b = -o.searchAngles; b <= o.searchAngles; ++b)
@@ -507,21 +508,21 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
   std::vector<double> scales;
   for (int k = -(o.estimateScale ? o.searchScales : 0); k <= (o.estimateScale ? o.searchScales : 0); ++k)
     scales.push_back(1.0 + k * o.searchScaleStep);
-  const int nt = static_cast<int>(std::floor(o.searchTranslationMm / o.searchStepMm + 1e-6));
-  const int side = 2 * nt + 1;
-  const std::size_t nTrans = static_cast<std::size_t>(side) * side * side;
-  struct Frame {
-    Sim sim;  // base composed with rotation and scale about the pivot
-  };
-  std::vector<Frame> frames;
+  GridSearch g;
+  g.stepMm = o.searchStepMm;
+  g.nt = static_cast<int>(std::floor(o.searchTranslationMm / o.searchStepMm + 1e-6));
+  g.side = 2 * g.nt + 1;
+  g.nTrans = static_cast<std::size_t>(g.side) * g.side * g.side;
   for (const Sim& base : bases)
     for (const auto& Rd : rotations)
-      for (double k : scales) frames.push_back({composeLocal(base, pivot, k, Rd, Eigen::Vector3d::Zero())});
-  std::vector<double> gridScore(frames.size() * nTrans);
+      for (double k : scales) g.frames.push_back(composeLocal(base, pivot, k, Rd, Eigen::Vector3d::Zero()));
+  g.score.resize(g.frames.size() * g.nTrans);
   const float tauS = o.searchTauMm, invTau2 = 1.f / (tauS * tauS);
-  tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t fi) {
+  const int nt = g.nt, side = g.side;
+  const std::size_t nTrans = g.nTrans;
+  tbb::parallel_for(std::size_t(0), g.frames.size(), [&](std::size_t fi) {
     progress.checkCancelled();
-    const Sim& m = frames[fi].sim;
+    const Sim& m = g.frames[fi];
     const float s = static_cast<float>(m.s);
     std::vector<Eigen::Vector3f> z(searchPts.size());
     for (std::size_t i = 0; i < searchPts.size(); ++i) z[i] = m.applyInverse(searchPts[i].cast<double>()).cast<float>();
@@ -541,22 +542,16 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
         else if (skin && d < tauS)
           sum += 1.f - d * d * invTau2;
       }
-      gridScore[fi * nTrans + ti] = sum;
+      g.score[fi * nTrans + ti] = sum;
     }
   });
-  auto gridSim = [&](std::size_t c) {
-    const std::size_t fi = c / nTrans, ti = c % nTrans;
-    const int ix = static_cast<int>(ti % side) - nt, iy = static_cast<int>((ti / side) % side) - nt,
-              iz = static_cast<int>(ti / (side * side)) - nt;
-    const Sim& m = frames[fi].sim;
-    const Eigen::Vector3d u = (o.searchStepMm / m.s) * Eigen::Vector3d(ix, iy, iz);
-    Sim out = m;
-    out.t += m.s * (m.R * u);
-    return out;
-  };
-  progress.report(0.3, "fitting the head");
+  return g;
+}
 
-  // Distinct best candidates (non-maximum suppression on the pivot position, rotation and scale).
+// Distinct best grid candidates (non-maximum suppression on the pivot position, rotation and
+// scale), at most searchKeep of the best 2000.
+std::vector<Candidate> distinctCandidates(const GridSearch& g, const Eigen::Vector3d& pivot, const HeadFitOptions& o) {
+  const std::vector<double>& gridScore = g.score;
   std::vector<std::size_t> order(gridScore.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   const std::size_t pre = std::min<std::size_t>(order.size(), 2000);
@@ -564,7 +559,7 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
                     [&](std::size_t a, std::size_t b) { return gridScore[a] > gridScore[b] || (gridScore[a] == gridScore[b] && a < b); });
   std::vector<Candidate> cands;
   for (std::size_t k = 0; k < pre && static_cast<int>(cands.size()) < std::max(1, o.searchKeep); ++k) {
-    const Sim m = gridSim(order[k]);
+    const Sim m = g.sim(order[k]);
     bool distinct = true;
     for (const auto& c : cands) {
       const double dp = (m.apply(pivot) - c.sim.apply(pivot)).norm();
@@ -574,19 +569,31 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
     }
     if (distinct) cands.push_back({m, gridScore[order[k]]});
   }
+  return cands;
+}
 
-  // Trimmed similarity ICP with the balanced skin term and the one-sided hair term.
-  auto motion = [&](const Sim& a, const Sim& b) {
+// Trimmed similarity ICP (Umeyama on the kept pairs) with the balanced skin term and the one-sided
+// hair term; the pair cap shrinks geometrically from capBegin to capEnd over capShrinkIterations.
+struct SimilarityIcp {
+  const SurfaceSamples& surface;
+  const KdTree3& tree;
+  const HeadFitOptions& o;
+  Eigen::Vector3f blo, bhi;  // the head mesh's local box
+  Progress& progress;
+
+  // The largest displacement of the box corners between placements a and b.
+  double motion(const Sim& a, const Sim& b) const {
     double mx = 0;
     for (int c = 0; c < 8; ++c) {
       const Eigen::Vector3d p((c & 1) ? bhi.x() : blo.x(), (c & 2) ? bhi.y() : blo.y(), (c & 4) ? bhi.z() : blo.z());
       mx = std::max(mx, (a.apply(p) - b.apply(p)).norm());
     }
     return mx;
-  };
+  }
+
   // Balanced trimming of the skin pairs: every skin pair inside the surface, and as many of the
   // outside ones (the closest) as there are inside ones, times balanceRatio.
-  auto balance = [&](Matcher& m) {
+  void balance(Matcher& m) const {
     if (!(o.balanceRatio > 0)) return;
     std::vector<Pair> outside;
     std::size_t inside = 0;
@@ -600,9 +607,10 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
     auto less = [](const Pair& x, const Pair& y) { return x.distance < y.distance || (x.distance == y.distance && x.index < y.index); };
     std::nth_element(outside.begin(), outside.begin() + static_cast<std::ptrdiff_t>(keep), outside.end(), less);
     for (std::size_t k = keep; k < outside.size(); ++k) m.distance[outside[k].index] = std::numeric_limits<float>::infinity();
-  };
-  auto runIcp = [&](Sim sim, const std::vector<Eigen::Vector3d>& pts, float capBegin, float capEnd, int iterations,
-                    double progressBegin, double progressEnd) {
+  }
+
+  IcpResult run(Sim sim, const std::vector<Eigen::Vector3d>& pts, float capBegin, float capEnd, int iterations,
+                double progressBegin, double progressEnd) const {
     Matcher matcher{surface, tree, o.surfaceSpacingMm, o.oneSidedHair, pts, {}, {}, {}, {}, {}, {}};
     const float ratio = std::pow(capEnd / capBegin, 1.f / static_cast<float>(std::max(1, o.capShrinkIterations)));
     float cap = capBegin;
@@ -643,9 +651,10 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
     res.sim = sim;
     res.iterations = it;
     return res;
-  };
+  }
+
   // Skin inliers and their RMS within finalPairDistanceMm (balanced), for the result and the check.
-  auto inlierStats = [&](const Sim& sim, std::size_t& inliers, double& rms) {
+  void inlierStats(const Sim& sim, const std::vector<Eigen::Vector3d>& icpPts, std::size_t& inliers, double& rms) const {
     Matcher matcher{surface, tree, o.surfaceSpacingMm, false, icpPts, {}, {}, {}, {}, {}, {}};
     matcher.match(sim, o.finalPairDistanceMm);
     balance(matcher);
@@ -654,71 +663,127 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
     for (float d : matcher.distance)
       if (std::isfinite(d)) sum += double(d) * d, ++inliers;
     rms = inliers ? std::sqrt(sum / static_cast<double>(inliers)) : 0;
-  };
-
-
-  // 2. A short ICP on refinePoints points from each candidate (the cap shrinking from the search
-  // truncation), ranked by the fine score.
-  for (std::size_t ci = 0; ci < cands.size(); ++ci) {
-    const double p0 = 0.3 + 0.2 * static_cast<double>(ci) / cands.size(), p1 = 0.3 + 0.2 * static_cast<double>(ci + 1) / cands.size();
-    const IcpResult r = runIcp(cands[ci].sim, refinePtsD, o.searchTauMm, o.finalPairDistanceMm, o.coarseIterations, p0, p1);
-    if (r.sim.s >= o.minScale && r.sim.s <= o.maxScale) cands[ci].sim = r.sim;
-    cands[ci].score = robustScore(field, refinePts, cands[ci].sim, o.refineTauMm, o.insidePenalty);
   }
-  // Then a compass (pattern) search on the fine score over (translation, yaw, pitch, roll, scale):
-  // it settles the weakly constrained directions (sliding along the face and neck) that the
-  // point-to-point ICP approaches only slowly.
+};
+
+// The centroid (local) of the skin inliers of placement cur within tau, else `pivot`: rotations
+// and scalings about it keep the constrained region (face, neck) in place instead of swinging it
+// about the cranium.
+Eigen::Vector3d skinInlierPivot(const LocalField& field, const std::vector<Eigen::Vector3f>& refinePts, const Sim& cur,
+                                float tau, const Eigen::Vector3d& pivot) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (const auto& p : refinePts) {
+    const Eigen::Vector3d q = cur.applyInverse(p.cast<double>());
+    float d;
+    bool skin;
+    if (field.sample(q.cast<float>(), d, skin) && skin && std::abs(d) * cur.s < tau) sum += q, ++n;
+  }
+  return n >= 10 ? Eigen::Vector3d(sum / static_cast<double>(n)) : pivot;
+}
+
+// A compass (pattern) search on the fine score over (translation, yaw, pitch, roll, scale), tau
+// halving from compassTauMm to refineTauMm: it settles the weakly constrained directions (sliding
+// along the face and neck) that the point-to-point ICP approaches only slowly.
+void compassSearch(Candidate& cand, const LocalField& field, const std::vector<Eigen::Vector3f>& refinePts,
+                   const Eigen::Vector3d& pivot, const HeadFitOptions& o, Progress& progress) {
   const double angleOfStep = o.searchAngleStepDeg / o.searchStepMm;  // degrees per mm of step
   const double scaleOfStep = o.searchScaleStep / o.searchStepMm;      // scale per mm of step
-  tbb::parallel_for(std::size_t(0), cands.size(), [&](std::size_t ci) {
-    Sim cur = cands[ci].sim;
-    std::vector<float> taus;
-    for (float t = o.compassTauMm; t > o.refineTauMm; t *= 0.5f) taus.push_back(t);
-    taus.push_back(o.refineTauMm);
-    for (float tau : taus) {
-      progress.checkCancelled();
-      double best = robustScore(field, refinePts, cur, tau, o.insidePenalty);
-      // Rotations and scalings about the centroid of the skin inliers, so that they keep the
-      // constrained region (face, neck) in place instead of swinging it about the cranium.
-      Eigen::Vector3d inlierPivot = pivot;
-      {
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        std::size_t n = 0;
-        for (const auto& p : refinePts) {
-          const Eigen::Vector3d q = cur.applyInverse(p.cast<double>());
-          float d;
-          bool skin;
-          if (field.sample(q.cast<float>(), d, skin) && skin && std::abs(d) * cur.s < tau) sum += q, ++n;
+  Sim cur = cand.sim;
+  std::vector<float> taus;
+  for (float t = o.compassTauMm; t > o.refineTauMm; t *= 0.5f) taus.push_back(t);
+  taus.push_back(o.refineTauMm);
+  for (float tau : taus) {
+    progress.checkCancelled();
+    double best = robustScore(field, refinePts, cur, tau, o.insidePenalty);
+    const Eigen::Vector3d inlierPivot = skinInlierPivot(field, refinePts, cur, tau, pivot);
+    for (double step = 0.5 * tau; step >= o.refineMinStepMm;) {
+      bool improved = false;
+      for (int dim = 0; dim < 7; ++dim) {
+        if (dim == 6 && !o.estimateScale) continue;
+        for (double sign : {-1.0, 1.0}) {
+          Eigen::Vector3d u = Eigen::Vector3d::Zero();
+          Eigen::Matrix3d Rd = Eigen::Matrix3d::Identity();
+          double k = 1;
+          const double a = sign * step * angleOfStep;
+          if (dim < 3) u[dim] = sign * step / cur.s;
+          else if (dim == 3) Rd = yawPitchRoll(a, 0, 0);
+          else if (dim == 4) Rd = yawPitchRoll(0, a, 0);
+          else if (dim == 5) Rd = yawPitchRoll(0, 0, a);
+          else k = 1 + sign * step * scaleOfStep;
+          const Sim next = composeLocal(cur, inlierPivot, k, Rd, u);
+          if (!(next.s >= o.minScale && next.s <= o.maxScale)) continue;
+          const double sc = robustScore(field, refinePts, next, tau, o.insidePenalty);
+          if (sc > best) best = sc, cur = next, improved = true;
         }
-        if (n >= 10) inlierPivot = sum / static_cast<double>(n);
       }
-      for (double step = 0.5 * tau; step >= o.refineMinStepMm;) {
-        bool improved = false;
-        for (int dim = 0; dim < 7; ++dim) {
-          if (dim == 6 && !o.estimateScale) continue;
-          for (double sign : {-1.0, 1.0}) {
-            Eigen::Vector3d u = Eigen::Vector3d::Zero();
-            Eigen::Matrix3d Rd = Eigen::Matrix3d::Identity();
-            double k = 1;
-            const double a = sign * step * angleOfStep;
-            if (dim < 3) u[dim] = sign * step / cur.s;
-            else if (dim == 3) Rd = yawPitchRoll(a, 0, 0);
-            else if (dim == 4) Rd = yawPitchRoll(0, a, 0);
-            else if (dim == 5) Rd = yawPitchRoll(0, 0, a);
-            else k = 1 + sign * step * scaleOfStep;
-            const Sim next = composeLocal(cur, inlierPivot, k, Rd, u);
-            if (!(next.s >= o.minScale && next.s <= o.maxScale)) continue;
-            const double sc = robustScore(field, refinePts, next, tau, o.insidePenalty);
-            if (sc > best) best = sc, cur = next, improved = true;
-          }
-        }
-        if (!improved) step *= 0.5;
-      }
-      cands[ci].score = best;
+      if (!improved) step *= 0.5;
     }
-    cands[ci].sim = cur;
-  });
+    cand.score = best;
+  }
+  cand.sim = cur;
+}
+
+// The cloud subsets the stages work on (deterministic stride subsamples).
+struct FitPoints {
+  std::vector<Eigen::Vector3f> search, refine;
+  std::vector<Eigen::Vector3d> refineD, icp;
+};
+
+// 2. A short ICP on refinePoints points from each candidate (the cap shrinking from the search
+// truncation), then the compass search; ranked by the fine score.
+void refineCandidates(std::vector<Candidate>& cands, const SimilarityIcp& icp, const LocalField& field,
+                      const FitPoints& pts, const Eigen::Vector3d& pivot, const HeadFitOptions& o, Progress& progress) {
+  for (std::size_t ci = 0; ci < cands.size(); ++ci) {
+    const double p0 = 0.3 + 0.2 * static_cast<double>(ci) / cands.size(), p1 = 0.3 + 0.2 * static_cast<double>(ci + 1) / cands.size();
+    const IcpResult r = icp.run(cands[ci].sim, pts.refineD, o.searchTauMm, o.finalPairDistanceMm, o.coarseIterations, p0, p1);
+    if (r.sim.s >= o.minScale && r.sim.s <= o.maxScale) cands[ci].sim = r.sim;
+    cands[ci].score = robustScore(field, pts.refine, cands[ci].sim, o.refineTauMm, o.insidePenalty);
+  }
+  tbb::parallel_for(std::size_t(0), cands.size(),
+                    [&](std::size_t ci) { compassSearch(cands[ci], field, pts.refine, pivot, o, progress); });
   std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+}
+
+}  // namespace
+
+HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, const HeadFitOptions& o,
+                             Progress& progress) {
+  if (cloud.empty()) throwInputError(kWhat, "the point cloud is empty");
+  if (head.mesh.empty()) throwInputError(kWhat, "the head mesh has no faces");
+  checkHeadFitOptions(o);
+  head.checkInvariants();
+  progress.report(0.0, "fitting the head");
+
+  const std::vector<std::uint8_t> skinFace = skinFaces(head, o.skinMaxScalpWeight);
+  const SurfaceSamples surface = sampleSurface(head, skinFace, o.surfaceSpacingMm);
+  const KdTree3 tree(surface.position);
+
+  Eigen::Vector3f blo = head.mesh.vertices.front(), bhi = blo;
+  for (const auto& v : head.mesh.vertices) blo = blo.cwiseMin(v), bhi = bhi.cwiseMax(v);
+  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(o.sdfMarginMm);
+  // The table reads distances up to the search truncation at the smallest searched scale.
+  const double smallest = std::max(0.3, 1.0 - (o.estimateScale ? o.searchScales * o.searchScaleStep : 0.0));
+  const std::shared_ptr<const LocalField> fieldPtr =
+      cachedField(head, skinFace, blo - margin, bhi + margin, o.sdfVoxelMm,
+                  static_cast<float>(o.searchTauMm / (smallest * head.transform.scale)), progress);
+  const LocalField& field = *fieldPtr;
+  progress.report(0.1, "fitting the head");
+  const Eigen::Vector3d pivot = craniumPivot(head, blo, bhi);
+
+  FitPoints pts;
+  pts.search = subsample<float>(cloud, o.searchPoints);
+  pts.refine = subsample<float>(cloud, o.refinePoints);
+  pts.refineD = subsample<double>(cloud, o.refinePoints);
+  pts.icp = subsample<double>(cloud, o.samplePoints);
+  const std::vector<Eigen::Vector3d>& icpPts = pts.icp;
+  if (icpPts.empty()) throwInputError(kWhat, "the point cloud has no finite point");
+
+  const GridSearch grid = gridSearch(basePlacements(head, pts.refine, o), pivot, field, pts.search, o, progress);
+  progress.report(0.3, "fitting the head");
+  std::vector<Candidate> cands = distinctCandidates(grid, pivot, o);
+  const SimilarityIcp icp{surface, tree, o, blo, bhi, progress};
+  refineCandidates(cands, icp, field, pts, pivot, o, progress);
   progress.report(0.5, "fitting the head");
 
   // 3. The best refinedStarts candidates refined by ICP on samplePoints points.
@@ -730,15 +795,15 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
   const int refine = o.iterations > 0 ? std::min<int>(static_cast<int>(cands.size()), std::max(1, o.refinedStarts)) : 0;
   Candidate bestIcp;
   for (int k = 0; k < refine; ++k) {
-    const IcpResult r = runIcp(cands[k].sim, icpPts, o.icpInitialPairDistanceMm, o.finalPairDistanceMm, o.iterations,
-                               0.5 + 0.45 * k / refine, 0.5 + 0.45 * (k + 1) / refine);
-    const double sc = robustScore(field, refinePts, r.sim, o.refineTauMm, o.insidePenalty);
+    const IcpResult r = icp.run(cands[k].sim, icpPts, o.icpInitialPairDistanceMm, o.finalPairDistanceMm, o.iterations,
+                                0.5 + 0.45 * k / refine, 0.5 + 0.45 * (k + 1) / refine);
+    const double sc = robustScore(field, pts.refine, r.sim, o.refineTauMm, o.insidePenalty);
     if (sc > bestIcp.score) bestIcp = {r.sim, sc}, iterations = r.iterations;
   }
   if (refine > 0 && bestIcp.score >= (1.0 - o.icpScoreTolerance) * best.score) best = bestIcp, icpAccepted = true;
   std::size_t inliers = 0;
   double rms = 0;
-  inlierStats(best.sim, inliers, rms);
+  icp.inlierStats(best.sim, icpPts, inliers, rms);
   if (inliers < std::min<std::size_t>(o.minPairs, icpPts.size()) || !(best.sim.s >= o.minScale && best.sim.s <= o.maxScale))
     throwInputError(kWhat, "no placement of the head matches the cloud (fewer than " + std::to_string(o.minPairs) +
                                " face/neck points within " + std::to_string(o.finalPairDistanceMm) +
@@ -752,7 +817,7 @@ HeadFitResult fitHeadToCloud(const PointCloud& cloud, const HeadModel& head, con
   out.inliers = inliers;
   out.inlierFraction = static_cast<float>(inliers) / static_cast<float>(icpPts.size());
   out.iterations = iterations;
-  out.starts = static_cast<int>(gridScore.size());
+  out.starts = static_cast<int>(grid.score.size());
   out.score = static_cast<float>(best.score);
   out.icpAccepted = icpAccepted;
   out.quality = assessOnSurface(cloud, out.fitted, surface, tree, o);
