@@ -161,22 +161,11 @@ std::vector<Sample> sampleSkin(const TriangleMesh& mesh, float step, std::uint64
   return out;
 }
 
-}  // namespace
-
-VirtualScan synthesizeScan(const Hairstyle& truth, const HeadModel& head, const VirtualScanOptions& o,
-                           Progress& progress) {
-  validate(o);
-  checkFinite(truth.points(), "hairstyle");
-  const TriangleMesh mesh = head.worldMesh();
-  checkFinite(mesh.vertices, "head mesh");
-  mesh.checkInvariants();
-  progress.report(0.0, "placing cameras");
-
-  // ---- cameras framing the hair (or the head when there is no hair)
-  VirtualScan scan;
+// Cameras on a ring framing the hair (or the head when there is no hair); false without either.
+bool placeCameras(const Hairstyle& truth, const TriangleMesh& mesh, const VirtualScanOptions& o, VirtualScan& scan) {
   Eigen::Vector3f lo, hi;
   if (!truth.bounds(lo, hi)) {
-    if (mesh.vertices.empty()) return scan;
+    if (mesh.vertices.empty()) return false;
     lo = hi = mesh.vertices.front();
     for (const auto& v : mesh.vertices) {
       lo = lo.cwiseMin(v);
@@ -188,24 +177,229 @@ VirtualScan synthesizeScan(const Hairstyle& truth, const HeadModel& head, const 
   const double distance = std::max(o.cameraDistanceMm, 1.25 * radius);
   const double fov = 2.0 * std::asin(std::min(0.98, 1.05 * radius / distance)) * 180.0 / kPi;
   scan.cameras = captureRing(o.cameras, distance, target.y(), target, o.imageSize, o.imageSize, fov);
-  const int K = static_cast<int>(scan.cameras.size());
+  return true;
+}
 
-  // ---- z-buffers of head + strands, one per camera
+// The z-buffers of head + strands, one per camera.
+std::vector<std::vector<float>> cameraDepths(const std::vector<Camera>& cameras, const TriangleMesh& mesh,
+                                             const Hairstyle& truth, const VirtualScanOptions& o, Progress& progress) {
+  const int K = static_cast<int>(cameras.size());
   std::vector<std::vector<float>> zbuf(K);
-  {
-    const TriangleBatch tri{mesh.vertices, mesh.faces, 0};
-    const SegmentBatch seg{truth.points(), truth.offsets(), o.strandThicknessMm, 1.f, 0x80000000u};
-    RasterOptions ro;
-    ro.attributes = false;
-    CpuRasterizer raster;
-    for (int c = 0; c < K; ++c) {
-      progress.checkCancelled();
-      progress.report(0.05 + 0.35 * c / K, "rendering camera z-buffers");
-      RasterBuffer rb = raster.render(scan.cameras[c], std::span(&tri, 1),
-                                  truth.pointCount() > 1 ? std::span(&seg, 1) : std::span<const SegmentBatch>(), ro);
-      zbuf[c] = std::move(rb.depth);
+  const TriangleBatch tri{mesh.vertices, mesh.faces, 0};
+  const SegmentBatch seg{truth.points(), truth.offsets(), o.strandThicknessMm, 1.f, 0x80000000u};
+  RasterOptions ro;
+  ro.attributes = false;
+  CpuRasterizer raster;
+  for (int c = 0; c < K; ++c) {
+    progress.checkCancelled();
+    progress.report(0.05 + 0.35 * c / K, "rendering camera z-buffers");
+    RasterBuffer rb = raster.render(cameras[c], std::span(&tri, 1),
+                                    truth.pointCount() > 1 ? std::span(&seg, 1) : std::span<const SegmentBatch>(), ro);
+    zbuf[c] = std::move(rb.depth);
+  }
+  return zbuf;
+}
+
+// Per sample, the cameras that see it: in the image, not behind the z-buffer by more than
+// visibilityEpsilonMm, and (skin) facing the camera.
+std::vector<Seen> sampleVisibility(const std::vector<Sample>& samples, const std::vector<Camera>& cameras,
+                                   const std::vector<std::vector<float>>& zbuf, const VirtualScanOptions& o) {
+  struct CamF {
+    Eigen::Matrix3f R;
+    Eigen::Vector3f t, centre;
+    float fx, fy, cx, cy;
+    int w, h;
+  };
+  const int K = static_cast<int>(cameras.size());
+  std::vector<CamF> cams(K);
+  for (int c = 0; c < K; ++c) {
+    const Camera& cam = cameras[c];
+    cams[c] = {cam.R.cast<float>(), cam.t.cast<float>(), cam.center().cast<float>(), float(cam.fx), float(cam.fy),
+               float(cam.cx), float(cam.cy), cam.width, cam.height};
+  }
+  std::vector<Seen> seen(samples.size());
+  const float eps = o.visibilityEpsilonMm;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 4096), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const Eigen::Vector3f& p = samples[i].position;
+      Seen s;
+      for (int c = 0; c < K; ++c) {
+        const CamF& cam = cams[c];
+        const Eigen::Vector3f q = cam.R * p + cam.t;
+        if (q.z() <= 1.f) continue;
+        const float iz = 1.f / q.z();
+        const float u = cam.fx * q.x() * iz + cam.cx + 0.5f, v = cam.fy * q.y() * iz + cam.cy + 0.5f;
+        if (!(u >= 0.f && v >= 0.f && u < float(cam.w) && v < float(cam.h))) continue;
+        const int x = static_cast<int>(u), y = static_cast<int>(v);
+        if (q.z() > zbuf[c][static_cast<std::size_t>(y) * cam.w + x] + eps) continue;
+        // Skin facing away from the camera is not reconstructed (it is seen edge-on at best).
+        if (!samples[i].hair && samples[i].direction.dot(cam.centre - p) <= 0) continue;
+        ++s.views;
+        s.viewSum += (cam.centre - p).normalized();
+      }
+      seen[i] = s;
+    }
+  });
+  return seen;
+}
+
+// Thinning: one random sample per voxel of pointSpacingMm; sorted sample indices.
+std::vector<std::uint32_t> thinToSpacing(const std::vector<Sample>& samples, const std::vector<std::uint32_t>& visible,
+                                         const VirtualScanOptions& o) {
+  std::vector<std::uint32_t> kept;
+  std::vector<std::tuple<std::uint64_t, std::uint64_t, std::uint32_t>> keyed(visible.size());
+  tbb::parallel_for(std::size_t(0), visible.size(), [&](std::size_t k) {
+    const std::uint32_t i = visible[k];
+    keyed[k] = {voxelKey(samples[i].position, o.pointSpacingMm), splitmix64(o.seed ^ splitmix64(kSaltThin + i)), i};
+  });
+  tbb::parallel_sort(keyed.begin(), keyed.end());
+  for (std::size_t k = 0; k < keyed.size(); ++k)
+    if (k == 0 || std::get<0>(keyed[k]) != std::get<0>(keyed[k - 1])) kept.push_back(std::get<2>(keyed[k]));
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+// Holes: random blobs (radius holeRadiusMm x U(0.5, 1.5)) removed until holeFraction of the kept
+// points are gone.
+void cutHoles(const std::vector<Sample>& samples, std::vector<std::uint32_t>& kept, const VirtualScanOptions& o) {
+  const std::size_t target = static_cast<std::size_t>(std::llround(o.holeFraction * kept.size()));
+  if (target == 0) return;
+  const float cell = 1.5f * o.holeRadiusMm;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
+  for (std::uint32_t k = 0; k < kept.size(); ++k) grid[voxelKey(samples[kept[k]].position, cell)].push_back(k);
+  std::vector<char> removed(kept.size(), 0);
+  std::size_t removedCount = 0;
+  Rng rng = itemRng(o.seed, kSaltHoles);
+  for (std::size_t attempt = 0; removedCount < target && attempt < 100 * kept.size(); ++attempt) {
+    const std::uint32_t c = static_cast<std::uint32_t>(rng() % kept.size());
+    if (removed[c]) continue;
+    const float rad = o.holeRadiusMm * uniform(rng, 0.5f, 1.5f);
+    const Eigen::Vector3f centre = samples[kept[c]].position;
+    const int reach = static_cast<int>(std::ceil(rad / cell));
+    const Eigen::Vector3i base = (centre / cell).array().floor().cast<int>();
+    for (int dz = -reach; dz <= reach && removedCount < target; ++dz)
+      for (int dy = -reach; dy <= reach && removedCount < target; ++dy)
+        for (int dx = -reach; dx <= reach && removedCount < target; ++dx) {
+          const Eigen::Vector3f probe = (base + Eigen::Vector3i(dx, dy, dz)).cast<float>() * cell +
+                                        Eigen::Vector3f::Constant(0.5f * cell);
+          const auto it = grid.find(voxelKey(probe, cell));
+          if (it == grid.end()) continue;
+          for (std::uint32_t k : it->second) {
+            if (removed[k] || (samples[kept[k]].position - centre).norm() > rad) continue;
+            removed[k] = 1;
+            if (++removedCount >= target) break;
+          }
+        }
+  }
+  std::vector<std::uint32_t> survivors;
+  survivors.reserve(kept.size() - removedCount);
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    if (!removed[k]) survivors.push_back(kept[k]);
+  kept.swap(survivors);
+}
+
+// The noisy surface points 0..kept.size() of the cloud: positions with Gaussian noise, hair
+// orientations perturbed and sign-flipped, normals from the seeing cameras (hair) or the surface
+// (skin), confidence from the view count; outward receives the noise-free normals.
+void noisySurfacePoints(const std::vector<Sample>& samples, const std::vector<Seen>& seen,
+                        const std::vector<std::uint32_t>& kept, const std::vector<std::int32_t>& truthIdOfSample,
+                        const VirtualScanOptions& o, PointCloud& cloud, std::vector<std::int32_t>& truthIndex,
+                        std::vector<Eigen::Vector3f>& outward) {
+  const std::size_t nSurface = kept.size();
+  const float sigmaRad = static_cast<float>(o.orientationNoiseDeg * kPi / 180.0);
+  outward.resize(nSurface);
+  // One generator per fixed block of points (seeding per point would dominate the run time).
+  constexpr std::size_t kBlock = 256;
+  tbb::parallel_for(std::size_t(0), (nSurface + kBlock - 1) / kBlock, [&](std::size_t blk) {
+    Rng rng = itemRng(o.seed ^ kSaltNoise, blk);
+    for (std::size_t k = blk * kBlock; k < std::min(nSurface, (blk + 1) * kBlock); ++k) {
+      const std::uint32_t i = kept[k];
+      const Sample& s = samples[i];
+      cloud.positions[k] = s.position + Eigen::Vector3f(gaussian(rng, o.positionNoiseMm), gaussian(rng, o.positionNoiseMm),
+                                                        gaussian(rng, o.positionNoiseMm));
+      Eigen::Vector3f normal;
+      if (s.hair) {
+        const Eigen::Vector3f& t = s.direction;
+        Eigen::Vector3f n = seen[i].viewSum - seen[i].viewSum.dot(t) * t;
+        normal = n.norm() > 1e-6f ? n.normalized() : anyPerpendicular(t);
+        Eigen::Vector3f d = perturbDirection(t, sigmaRad, rng);
+        cloud.orientations[k] = uniform01(rng) < 0.5f ? d : Eigen::Vector3f(-d);
+        cloud.labels[k] = 0;
+        truthIndex[k] = truthIdOfSample[i];
+      } else {
+        normal = s.direction;
+        const Eigen::Vector3f b1 = anyPerpendicular(normal), b2 = normal.cross(b1);
+        const float phi = uniform(rng, 0.f, static_cast<float>(2 * kPi));
+        cloud.orientations[k] = std::cos(phi) * b1 + std::sin(phi) * b2;
+        cloud.labels[k] = 1;
+      }
+      outward[k] = normal;
+      cloud.normals[k] = perturbDirection(normal, 0.5f * sigmaRad, rng);
+      cloud.confidence[k] = std::clamp(0.25f + 0.08f * seen[i].views + gaussian(rng, 0.08f), 0.05f, 1.f);
+    }
+  });
+}
+
+// Outliers nSurface..size(): floater clusters (floaterShare of them) off the hair along the outward
+// normal, the rest uniform in the bounding box of the surface points inflated by 10 % (>= 10 mm).
+void addOutliers(const std::vector<Sample>& samples, const std::vector<std::uint32_t>& kept,
+                 const std::vector<Eigen::Vector3f>& outward, std::size_t nOutliers, const VirtualScanOptions& o,
+                 PointCloud& cloud) {
+  const std::size_t nSurface = kept.size(), total = cloud.positions.size();
+  Eigen::Vector3f blo = cloud.positions.front(), bhi = blo;
+  for (std::size_t k = 0; k < nSurface; ++k) {
+    blo = blo.cwiseMin(cloud.positions[k]);
+    bhi = bhi.cwiseMax(cloud.positions[k]);
+  }
+  const Eigen::Vector3f margin = (0.1f * (bhi - blo)).cwiseMax(Eigen::Vector3f::Constant(10.f));
+  blo -= margin;
+  bhi += margin;
+  std::vector<std::uint32_t> hairKept;
+  for (std::size_t k = 0; k < nSurface; ++k)
+    if (cloud.labels[k] == 0) hairKept.push_back(static_cast<std::uint32_t>(k));
+  if (hairKept.empty())
+    for (std::size_t k = 0; k < nSurface; ++k) hairKept.push_back(static_cast<std::uint32_t>(k));
+  const std::size_t nFloat = static_cast<std::size_t>(std::llround(o.floaterShare * nOutliers));
+  Rng rng = itemRng(o.seed, kSaltOutliers);
+  std::size_t k = nSurface;
+  while (k < nSurface + nFloat) {
+    const std::uint32_t anchor = hairKept[rng() % hairKept.size()];
+    const std::size_t size = std::min<std::size_t>(nSurface + nFloat - k, 8 + rng() % 33);
+    const Eigen::Vector3f centre = samples[kept[anchor]].position + outward[anchor] * uniform(rng, 1.f, o.floaterOffsetMm);
+    const Eigen::Vector3f dir = randomUnit(rng);
+    for (std::size_t j = 0; j < size; ++j, ++k) {
+      cloud.positions[k] = centre + Eigen::Vector3f(gaussian(rng, o.floaterSpreadMm), gaussian(rng, o.floaterSpreadMm),
+                                                    gaussian(rng, o.floaterSpreadMm));
+      const Eigen::Vector3f d = perturbDirection(dir, 0.5f, rng);
+      cloud.orientations[k] = uniform01(rng) < 0.5f ? d : Eigen::Vector3f(-d);
+      cloud.normals[k] = randomUnit(rng);
+      cloud.confidence[k] = uniform(rng, 0.05f, 0.7f);
+      cloud.labels[k] = 2;
     }
   }
+  for (; k < total; ++k) {
+    cloud.positions[k] = Eigen::Vector3f(uniform(rng, blo.x(), bhi.x()), uniform(rng, blo.y(), bhi.y()),
+                                         uniform(rng, blo.z(), bhi.z()));
+    cloud.orientations[k] = randomUnit(rng);
+    cloud.normals[k] = randomUnit(rng);
+    cloud.confidence[k] = uniform(rng, 0.05f, 0.7f);
+    cloud.labels[k] = 2;
+  }
+}
+
+}  // namespace
+
+VirtualScan synthesizeScan(const Hairstyle& truth, const HeadModel& head, const VirtualScanOptions& o,
+                           Progress& progress) {
+  validate(o);
+  checkFinite(truth.points(), "hairstyle");
+  const TriangleMesh mesh = head.worldMesh();
+  checkFinite(mesh.vertices, "head mesh");
+  mesh.checkInvariants();
+  progress.report(0.0, "placing cameras");
+  VirtualScan scan;
+  if (!placeCameras(truth, mesh, o, scan)) return scan;
+  std::vector<std::vector<float>> zbuf = cameraDepths(scan.cameras, mesh, truth, o, progress);
 
   // ---- samples and their visibility
   progress.checkCancelled();
@@ -216,43 +410,7 @@ VirtualScan synthesizeScan(const Hairstyle& truth, const HeadModel& head, const 
     std::vector<Sample> skin = sampleSkin(mesh, o.truthSampleStepMm, o.seed);
     samples.insert(samples.end(), skin.begin(), skin.end());
   }
-  std::vector<Seen> seen(samples.size());
-  {
-    struct CamF {
-      Eigen::Matrix3f R;
-      Eigen::Vector3f t, centre;
-      float fx, fy, cx, cy;
-      int w, h;
-    };
-    std::vector<CamF> cams(K);
-    for (int c = 0; c < K; ++c) {
-      const Camera& cam = scan.cameras[c];
-      cams[c] = {cam.R.cast<float>(), cam.t.cast<float>(), cam.center().cast<float>(), float(cam.fx), float(cam.fy),
-                 float(cam.cx), float(cam.cy), cam.width, cam.height};
-    }
-    const float eps = o.visibilityEpsilonMm;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 4096), [&](const auto& r) {
-      for (std::size_t i = r.begin(); i < r.end(); ++i) {
-        const Eigen::Vector3f& p = samples[i].position;
-        Seen s;
-        for (int c = 0; c < K; ++c) {
-          const CamF& cam = cams[c];
-          const Eigen::Vector3f q = cam.R * p + cam.t;
-          if (q.z() <= 1.f) continue;
-          const float iz = 1.f / q.z();
-          const float u = cam.fx * q.x() * iz + cam.cx + 0.5f, v = cam.fy * q.y() * iz + cam.cy + 0.5f;
-          if (!(u >= 0.f && v >= 0.f && u < float(cam.w) && v < float(cam.h))) continue;
-          const int x = static_cast<int>(u), y = static_cast<int>(v);
-          if (q.z() > zbuf[c][static_cast<std::size_t>(y) * cam.w + x] + eps) continue;
-          // Skin facing away from the camera is not reconstructed (it is seen edge-on at best).
-          if (!samples[i].hair && samples[i].direction.dot(cam.centre - p) <= 0) continue;
-          ++s.views;
-          s.viewSum += (cam.centre - p).normalized();
-        }
-        seen[i] = s;
-      }
-    });
-  }
+  const std::vector<Seen> seen = sampleVisibility(samples, scan.cameras, zbuf, o);
   zbuf.clear();
   std::vector<std::uint32_t> visible;   // sample indices seen by >= minViews cameras
   for (std::size_t i = 0; i < samples.size(); ++i)
@@ -265,63 +423,13 @@ VirtualScan synthesizeScan(const Hairstyle& truth, const HeadModel& head, const 
     scan.visibleTruth.orientations.push_back(samples[i].direction);
   }
 
-  // ---- thinning: one random sample per voxel of pointSpacingMm
   progress.checkCancelled();
   progress.report(0.6, "thinning to the point spacing");
-  std::vector<std::uint32_t> kept;
-  {
-    std::vector<std::tuple<std::uint64_t, std::uint64_t, std::uint32_t>> keyed(visible.size());
-    tbb::parallel_for(std::size_t(0), visible.size(), [&](std::size_t k) {
-      const std::uint32_t i = visible[k];
-      keyed[k] = {voxelKey(samples[i].position, o.pointSpacingMm), splitmix64(o.seed ^ splitmix64(kSaltThin + i)), i};
-    });
-    tbb::parallel_sort(keyed.begin(), keyed.end());
-    for (std::size_t k = 0; k < keyed.size(); ++k)
-      if (k == 0 || std::get<0>(keyed[k]) != std::get<0>(keyed[k - 1])) kept.push_back(std::get<2>(keyed[k]));
-    std::sort(kept.begin(), kept.end());
-  }
-
-  // ---- holes: random blobs removed until holeFraction of the points are gone
+  std::vector<std::uint32_t> kept = thinToSpacing(samples, visible, o);
   progress.report(0.7, "cutting holes");
-  {
-    const std::size_t target = static_cast<std::size_t>(std::llround(o.holeFraction * kept.size()));
-    if (target > 0) {
-      const float cell = 1.5f * o.holeRadiusMm;
-      std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-      for (std::uint32_t k = 0; k < kept.size(); ++k) grid[voxelKey(samples[kept[k]].position, cell)].push_back(k);
-      std::vector<char> removed(kept.size(), 0);
-      std::size_t removedCount = 0;
-      Rng rng = itemRng(o.seed, kSaltHoles);
-      for (std::size_t attempt = 0; removedCount < target && attempt < 100 * kept.size(); ++attempt) {
-        const std::uint32_t c = static_cast<std::uint32_t>(rng() % kept.size());
-        if (removed[c]) continue;
-        const float rad = o.holeRadiusMm * uniform(rng, 0.5f, 1.5f);
-        const Eigen::Vector3f centre = samples[kept[c]].position;
-        const int reach = static_cast<int>(std::ceil(rad / cell));
-        const Eigen::Vector3i base = (centre / cell).array().floor().cast<int>();
-        for (int dz = -reach; dz <= reach && removedCount < target; ++dz)
-          for (int dy = -reach; dy <= reach && removedCount < target; ++dy)
-            for (int dx = -reach; dx <= reach && removedCount < target; ++dx) {
-              const Eigen::Vector3f probe = (base + Eigen::Vector3i(dx, dy, dz)).cast<float>() * cell +
-                                            Eigen::Vector3f::Constant(0.5f * cell);
-              const auto it = grid.find(voxelKey(probe, cell));
-              if (it == grid.end()) continue;
-              for (std::uint32_t k : it->second) {
-                if (removed[k] || (samples[kept[k]].position - centre).norm() > rad) continue;
-                removed[k] = 1;
-                if (++removedCount >= target) break;
-              }
-            }
-      }
-      std::vector<std::uint32_t> survivors;
-      survivors.reserve(kept.size() - removedCount);
-      for (std::size_t k = 0; k < kept.size(); ++k)
-        if (!removed[k]) survivors.push_back(kept[k]);
-      kept.swap(survivors);
-    }
-  }
+  cutHoles(samples, kept, o);
 
-  // ---- noisy surface points
+  // ---- noisy surface points, then outliers
   progress.checkCancelled();
   progress.report(0.8, "adding noise and outliers");
   const std::size_t nSurface = kept.size();
@@ -337,81 +445,9 @@ VirtualScan synthesizeScan(const Hairstyle& truth, const HeadModel& head, const 
   cloud.confidence.resize(total);
   cloud.labels.resize(total);
   std::vector<std::int32_t> truthIndex(total, -1);
-  const float sigmaRad = static_cast<float>(o.orientationNoiseDeg * kPi / 180.0);
-  std::vector<Eigen::Vector3f> outward(nSurface);   // noise-free outward normal (floater placement)
-  // One generator per fixed block of points (seeding per point would dominate the run time).
-  constexpr std::size_t kBlock = 256;
-  tbb::parallel_for(std::size_t(0), (nSurface + kBlock - 1) / kBlock, [&](std::size_t blk) {
-   Rng rng = itemRng(o.seed ^ kSaltNoise, blk);
-   for (std::size_t k = blk * kBlock; k < std::min(nSurface, (blk + 1) * kBlock); ++k) {
-    const std::uint32_t i = kept[k];
-    const Sample& s = samples[i];
-    cloud.positions[k] = s.position + Eigen::Vector3f(gaussian(rng, o.positionNoiseMm), gaussian(rng, o.positionNoiseMm),
-                                                      gaussian(rng, o.positionNoiseMm));
-    Eigen::Vector3f normal;
-    if (s.hair) {
-      const Eigen::Vector3f& t = s.direction;
-      Eigen::Vector3f n = seen[i].viewSum - seen[i].viewSum.dot(t) * t;
-      normal = n.norm() > 1e-6f ? n.normalized() : anyPerpendicular(t);
-      Eigen::Vector3f d = perturbDirection(t, sigmaRad, rng);
-      cloud.orientations[k] = uniform01(rng) < 0.5f ? d : Eigen::Vector3f(-d);
-      cloud.labels[k] = 0;
-      truthIndex[k] = truthIdOfSample[i];
-    } else {
-      normal = s.direction;
-      const Eigen::Vector3f b1 = anyPerpendicular(normal), b2 = normal.cross(b1);
-      const float phi = uniform(rng, 0.f, static_cast<float>(2 * kPi));
-      cloud.orientations[k] = std::cos(phi) * b1 + std::sin(phi) * b2;
-      cloud.labels[k] = 1;
-    }
-    outward[k] = normal;
-    cloud.normals[k] = perturbDirection(normal, 0.5f * sigmaRad, rng);
-    cloud.confidence[k] = std::clamp(0.25f + 0.08f * seen[i].views + gaussian(rng, 0.08f), 0.05f, 1.f);
-   }
-  });
-
-  // ---- outliers: uniform in the inflated bounding box + floater clusters outside the hair
-  if (nOutliers > 0) {
-    Eigen::Vector3f blo = cloud.positions.front(), bhi = blo;
-    for (std::size_t k = 0; k < nSurface; ++k) {
-      blo = blo.cwiseMin(cloud.positions[k]);
-      bhi = bhi.cwiseMax(cloud.positions[k]);
-    }
-    const Eigen::Vector3f margin = (0.1f * (bhi - blo)).cwiseMax(Eigen::Vector3f::Constant(10.f));
-    blo -= margin;
-    bhi += margin;
-    std::vector<std::uint32_t> hairKept;
-    for (std::size_t k = 0; k < nSurface; ++k)
-      if (cloud.labels[k] == 0) hairKept.push_back(static_cast<std::uint32_t>(k));
-    if (hairKept.empty())
-      for (std::size_t k = 0; k < nSurface; ++k) hairKept.push_back(static_cast<std::uint32_t>(k));
-    const std::size_t nFloat = static_cast<std::size_t>(std::llround(o.floaterShare * nOutliers));
-    Rng rng = itemRng(o.seed, kSaltOutliers);
-    std::size_t k = nSurface;
-    while (k < nSurface + nFloat) {
-      const std::uint32_t anchor = hairKept[rng() % hairKept.size()];
-      const std::size_t size = std::min<std::size_t>(nSurface + nFloat - k, 8 + rng() % 33);
-      const Eigen::Vector3f centre = samples[kept[anchor]].position + outward[anchor] * uniform(rng, 1.f, o.floaterOffsetMm);
-      const Eigen::Vector3f dir = randomUnit(rng);
-      for (std::size_t j = 0; j < size; ++j, ++k) {
-        cloud.positions[k] = centre + Eigen::Vector3f(gaussian(rng, o.floaterSpreadMm), gaussian(rng, o.floaterSpreadMm),
-                                                      gaussian(rng, o.floaterSpreadMm));
-        const Eigen::Vector3f d = perturbDirection(dir, 0.5f, rng);
-        cloud.orientations[k] = uniform01(rng) < 0.5f ? d : Eigen::Vector3f(-d);
-        cloud.normals[k] = randomUnit(rng);
-        cloud.confidence[k] = uniform(rng, 0.05f, 0.7f);
-        cloud.labels[k] = 2;
-      }
-    }
-    for (; k < total; ++k) {
-      cloud.positions[k] = Eigen::Vector3f(uniform(rng, blo.x(), bhi.x()), uniform(rng, blo.y(), bhi.y()),
-                                           uniform(rng, blo.z(), bhi.z()));
-      cloud.orientations[k] = randomUnit(rng);
-      cloud.normals[k] = randomUnit(rng);
-      cloud.confidence[k] = uniform(rng, 0.05f, 0.7f);
-      cloud.labels[k] = 2;
-    }
-  }
+  std::vector<Eigen::Vector3f> outward;   // noise-free outward normal (floater placement)
+  noisySurfacePoints(samples, seen, kept, truthIdOfSample, o, cloud, truthIndex, outward);
+  if (nOutliers > 0) addOutliers(samples, kept, outward, nOutliers, o, cloud);
 
   // ---- seeded shuffle so that labels cannot be read off the order
   progress.report(0.95, "assembling the cloud");
