@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <unordered_set>
 
@@ -134,30 +135,65 @@ std::vector<Vec3f> rootCandidates(std::span<const Vec3f> samples, const ScalpSur
   return out;
 }
 
-VotingResult voteAndCluster(const Hairstyle& cover, const ExampleIndex& index, const ScalpSurface& scalp,
-                            const StrandVotingOptions& o, Progress& progress) {
-  VotingResult res;
+namespace {
+
+// The votes of one cover strand (steps 1-3, Eq. 3.4): every example screened by a short ICP from
+// the nearest root, the screenKeep best aligned from every root candidate; a vote per example
+// whose best alignment is within errorThreshold. runs counts the ICP runs.
+std::vector<Vote> coverVotes(const ExampleIndex& index, int c, const std::vector<Vec3f>& S,
+                             const std::vector<Vec3f>& roots, const Eigen::Vector3f& up, const StrandVotingOptions& o,
+                             std::size_t& runs) {
   const ExampleSet& set = index.set();
   const int ne = static_cast<int>(set.size());
-  res.coverCluster.assign(cover.strandCount(), -1);
-  if (ne == 0 || cover.empty()) return res;
-  const auto t0 = std::chrono::steady_clock::now();
-  const Eigen::Vector3f up = scalp.up();
+  std::vector<Vote> votes;
+  std::vector<std::pair<float, int>> screen;
+  screen.reserve(static_cast<std::size_t>(ne));
+  for (int e = 0; e < ne; ++e) {
+    const RigidTransform T0 = initialExampleTransform(set, e, S, up);
+    const IcpResult r = alignExample(index, e, S, &roots[0], T0, o.screenIterations);
+    ++runs;
+    screen.push_back({r.error / std::max(1, r.samples), e});
+  }
+  const std::size_t keep = std::min<std::size_t>(screen.size(), static_cast<std::size_t>(std::max(1, o.screenKeep)));
+  std::partial_sort(screen.begin(), screen.begin() + static_cast<std::ptrdiff_t>(keep), screen.end());
+  for (std::size_t q = 0; q < keep; ++q) {
+    const int e = screen[q].second;
+    const RigidTransform T0 = initialExampleTransform(set, e, S, up);
+    IcpResult best;
+    bool have = false;
+    for (const auto& root : roots) {
+      const IcpResult r = alignExample(index, e, S, &root, T0, o.icpIterations);
+      ++runs;
+      if (!have || r.error < best.error) {
+        best = r;
+        have = true;
+      }
+    }
+    if (!have || best.meanDistance > o.errorThreshold) continue;
+    Vote v;
+    v.cover = c;
+    v.example = e;
+    v.T = best.T;
+    v.coords = voteCoordinates(best.T, set.pivot, e, o);
+    v.error = best.error;
+    v.samples = best.samples;
+    v.matched = best.matchedExample;
+    v.firstMatched = best.firstMatched;
+    v.lastMatched = best.lastMatched;
+    v.rootMatch = best.rootMatch;
+    votes.push_back(v);
+  }
+  return votes;
+}
 
-  // Fitting samples of every cover strand.
-  std::vector<std::vector<Vec3f>> samples(cover.strandCount());
-  tbb::parallel_for(std::size_t(0), cover.strandCount(), [&](std::size_t i) {
-    if (cover.strandSize(i) >= 2 && cover.strandLength(i) >= o.minCoverLengthMm)
-      samples[i] = fittingSamples(cover.strand(i), o.coverSpacingMm, o.coverMinSamples, o.coverMaxSamples);
-  });
-
-  // 1-3: votes.
-  res.votingCovers = chooseVotingCovers(cover, o);
+// Steps 1-3 over the voting covers (parallel, in cover order): res.votes and res.icpRuns.
+void castVotes(const ExampleIndex& index, const std::vector<std::vector<Vec3f>>& samples, const ScalpSurface& scalp,
+               const StrandVotingOptions& o, Progress& progress, VotingResult& res) {
   const std::size_t nv = res.votingCovers.size();
+  const Eigen::Vector3f up = scalp.up();
   std::vector<std::vector<Vote>> perCover(nv);
   std::atomic<std::size_t> done{0}, icpRuns{0};
   std::atomic<bool> cancelled{false};
-  progress.report(0.0, "voting");
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 4), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t k = range.begin(); k != range.end(); ++k) {
       if (cancelled.load(std::memory_order_relaxed)) return;
@@ -167,44 +203,7 @@ VotingResult voteAndCluster(const Hairstyle& cover, const ExampleIndex& index, c
           rootCandidates(S, scalp, o.rootCandidates, o.rootRadiusMm, o.seed, static_cast<std::uint64_t>(c));
       if (roots.empty()) continue;
       std::size_t runs = 0;
-      // Screening from the nearest root.
-      std::vector<std::pair<float, int>> screen;
-      screen.reserve(static_cast<std::size_t>(ne));
-      for (int e = 0; e < ne; ++e) {
-        const RigidTransform T0 = initialExampleTransform(set, e, S, up);
-        const IcpResult r = alignExample(index, e, S, &roots[0], T0, o.screenIterations);
-        ++runs;
-        screen.push_back({r.error / std::max(1, r.samples), e});
-      }
-      const std::size_t keep = std::min<std::size_t>(screen.size(), static_cast<std::size_t>(std::max(1, o.screenKeep)));
-      std::partial_sort(screen.begin(), screen.begin() + static_cast<std::ptrdiff_t>(keep), screen.end());
-      for (std::size_t q = 0; q < keep; ++q) {
-        const int e = screen[q].second;
-        const RigidTransform T0 = initialExampleTransform(set, e, S, up);
-        IcpResult best;
-        bool have = false;
-        for (const auto& root : roots) {
-          const IcpResult r = alignExample(index, e, S, &root, T0, o.icpIterations);
-          ++runs;
-          if (!have || r.error < best.error) {
-            best = r;
-            have = true;
-          }
-        }
-        if (!have || best.meanDistance > o.errorThreshold) continue;
-        Vote v;
-        v.cover = c;
-        v.example = e;
-        v.T = best.T;
-        v.coords = voteCoordinates(best.T, set.pivot, e, o);
-        v.error = best.error;
-        v.samples = best.samples;
-        v.matched = best.matchedExample;
-        v.firstMatched = best.firstMatched;
-        v.lastMatched = best.lastMatched;
-        v.rootMatch = best.rootMatch;
-        perCover[k].push_back(v);
-      }
+      perCover[k] = coverVotes(index, c, S, roots, up, o, runs);
       icpRuns += runs;
       const std::size_t d = ++done;
       if (d % 16 == 0) {
@@ -215,81 +214,134 @@ VotingResult voteAndCluster(const Hairstyle& cover, const ExampleIndex& index, c
   progress.checkCancelled();
   for (auto& v : perCover) res.votes.insert(res.votes.end(), v.begin(), v.end());
   res.icpRuns = icpRuns.load();
-  res.votingSeconds = secondsSince(t0);
-  progress.report(0.6, "mean shift");
+}
 
-  // 4: mean shift per example.
-  const auto t1 = std::chrono::steady_clock::now();
+// Step 4 for example e: the mean shift over its votes' 6-D coordinates (weight: matched samples)
+// and its distinct modes, sought from at most maxSeedsPerExample of the votes.
+std::unique_ptr<MeanShift> exampleModes(int e, const std::vector<int>& ids, const std::vector<Vote>& votes,
+                                        const StrandVotingOptions& o, std::vector<VoteMode>& found) {
+  MeanShiftOptions mso;
+  mso.bandwidth = o.bandwidth;
+  std::vector<float> pts, w;
+  pts.reserve(ids.size() * 6);
+  for (int id : ids) {
+    const Vote& v = votes[static_cast<std::size_t>(id)];
+    for (int k = 0; k < 6; ++k) pts.push_back(v.coords[static_cast<std::size_t>(k)]);
+    w.push_back(static_cast<float>(std::max(1, v.matched)));
+  }
+  auto ms = std::make_unique<MeanShift>(6, std::move(pts), std::move(w), mso);
+  const int n = ms->size();
+  const int stride = std::max(1, (n + o.maxSeedsPerExample - 1) / std::max(1, o.maxSeedsPerExample));
+  for (int s = 0; s < n; s += stride) {
+    float x[6];
+    std::copy(ms->point(s), ms->point(s) + 6, x);
+    const double rho = ms->seek(x);
+    bool dup = false;
+    for (auto& m : found) {
+      double d2 = 0;
+      for (int k = 0; k < 6; ++k) d2 += double(m.coords[static_cast<std::size_t>(k)] - x[k]) * (m.coords[static_cast<std::size_t>(k)] - x[k]);
+      if (d2 < 0.25 * o.bandwidth * o.bandwidth) {
+        dup = true;
+        break;
+      }
+    }
+    if (dup) continue;
+    VoteMode m;
+    m.example = e;
+    for (int k = 0; k < 6; ++k) m.coords[static_cast<std::size_t>(k)] = x[k];
+    m.coords[6] = o.indexScale * static_cast<float>(e);
+    m.density = rho;
+    found.push_back(m);
+  }
+  return ms;
+}
+
+// The cover samples in one tree, each knowing its cover strand (membership tests).
+struct CoverSampleIndex {
+  std::vector<Vec3f> pts;
+  std::vector<int> coverOf;
+  std::unique_ptr<KdTree3> tree;
+
+  explicit CoverSampleIndex(const std::vector<std::vector<Vec3f>>& samples) {
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      for (const auto& p : samples[i]) {
+        pts.push_back(p);
+        coverOf.push_back(static_cast<int>(i));
+      }
+    tree = std::make_unique<KdTree3>(pts, 16);
+  }
+};
+
+// The mean shifts and modes of every example, and for every vote its slot in its example's shift.
+struct VoteModes {
+  std::vector<std::unique_ptr<MeanShift>> shifts;
+  std::vector<int> slot;
+};
+
+VoteModes findModes(int ne, const StrandVotingOptions& o, VotingResult& res) {
   std::vector<std::vector<int>> byExample(static_cast<std::size_t>(ne));
   for (std::size_t i = 0; i < res.votes.size(); ++i)
     byExample[static_cast<std::size_t>(res.votes[i].example)].push_back(static_cast<int>(i));
-  MeanShiftOptions mso;
-  mso.bandwidth = o.bandwidth;
-  std::vector<std::unique_ptr<MeanShift>> shifts(static_cast<std::size_t>(ne));
+  VoteModes vm;
+  vm.shifts.resize(static_cast<std::size_t>(ne));
   std::vector<std::vector<VoteMode>> modesOf(static_cast<std::size_t>(ne));
   tbb::parallel_for(0, ne, [&](int e) {
     const auto& ids = byExample[static_cast<std::size_t>(e)];
     if (ids.empty()) return;
-    std::vector<float> pts, w;
-    pts.reserve(ids.size() * 6);
-    for (int id : ids) {
-      const Vote& v = res.votes[static_cast<std::size_t>(id)];
-      for (int k = 0; k < 6; ++k) pts.push_back(v.coords[static_cast<std::size_t>(k)]);
-      w.push_back(static_cast<float>(std::max(1, v.matched)));
-    }
-    auto ms = std::make_unique<MeanShift>(6, std::move(pts), std::move(w), mso);
-    const int n = ms->size();
-    const int stride = std::max(1, (n + o.maxSeedsPerExample - 1) / std::max(1, o.maxSeedsPerExample));
-    std::vector<VoteMode> found;
-    for (int s = 0; s < n; s += stride) {
-      float x[6];
-      std::copy(ms->point(s), ms->point(s) + 6, x);
-      const double rho = ms->seek(x);
-      bool dup = false;
-      for (auto& m : found) {
-        double d2 = 0;
-        for (int k = 0; k < 6; ++k) d2 += double(m.coords[static_cast<std::size_t>(k)] - x[k]) * (m.coords[static_cast<std::size_t>(k)] - x[k]);
-        if (d2 < 0.25 * o.bandwidth * o.bandwidth) {
-          dup = true;
-          break;
-        }
-      }
-      if (dup) continue;
-      VoteMode m;
-      m.example = e;
-      for (int k = 0; k < 6; ++k) m.coords[static_cast<std::size_t>(k)] = x[k];
-      m.coords[6] = o.indexScale * static_cast<float>(e);
-      m.density = rho;
-      found.push_back(m);
-    }
-    modesOf[static_cast<std::size_t>(e)] = std::move(found);
-    shifts[static_cast<std::size_t>(e)] = std::move(ms);
+    vm.shifts[static_cast<std::size_t>(e)] = exampleModes(e, ids, res.votes, o, modesOf[static_cast<std::size_t>(e)]);
   });
-  progress.checkCancelled();
   for (auto& m : modesOf) res.modes.insert(res.modes.end(), m.begin(), m.end());
-
-  // Cover-sample index for membership tests.
-  std::vector<Vec3f> coverPts;
-  std::vector<int> coverOf;
-  for (std::size_t i = 0; i < samples.size(); ++i)
-    for (const auto& p : samples[i]) {
-      coverPts.push_back(p);
-      coverOf.push_back(static_cast<int>(i));
-    }
-  const KdTree3 coverTree(coverPts, 16);
-  std::vector<std::vector<int>> votesOfCover(cover.strandCount());
-  for (std::size_t i = 0; i < res.votes.size(); ++i)
-    votesOfCover[static_cast<std::size_t>(res.votes[i].cover)].push_back(static_cast<int>(i));
-  // Position of each vote inside its example's MeanShift.
-  std::vector<int> slot(res.votes.size(), 0);
+  vm.slot.assign(res.votes.size(), 0);
   for (int e = 0; e < ne; ++e) {
     const auto& ids = byExample[static_cast<std::size_t>(e)];
-    for (std::size_t j = 0; j < ids.size(); ++j) slot[static_cast<std::size_t>(ids[j])] = static_cast<int>(j);
+    for (std::size_t j = 0; j < ids.size(); ++j) vm.slot[static_cast<std::size_t>(ids[j])] = static_cast<int>(j);
   }
+  return vm;
+}
 
+// Reveals the cover strands of an accepted mode (Eq. 3.4 with the fixed T): the unclustered covers
+// near the transformed example whose matching error is within memberThreshold.
+StrandCluster revealCluster(const ExampleIndex& index, const VoteMode& mode, int best, const CoverSampleIndex& covers,
+                            const std::vector<std::vector<Vec3f>>& samples, const VotingResult& res,
+                            const StrandVotingOptions& o) {
+  const ExampleSet& set = index.set();
+  const int e = mode.example;
+  StrandCluster cl;
+  cl.example = e;
+  cl.mode = best;
+  cl.T = transformFromCoordinates(mode.coords, set.pivot, o);
+  cl.density = mode.density;
+  const auto ex = set.strands.strand(static_cast<std::size_t>(e));
+  for (const auto& p : ex) cl.examplePoints.push_back(cl.T.apply(p));
+  std::vector<int> cand, idx;
+  for (const auto& p : cl.examplePoints) {
+    covers.tree->radius(p, o.memberSearchMm, idx);
+    for (int j : idx) cand.push_back(covers.coverOf[static_cast<std::size_t>(j)]);
+  }
+  std::sort(cand.begin(), cand.end());
+  cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+  for (int c : cand) {
+    if (res.coverCluster[static_cast<std::size_t>(c)] >= 0) continue;
+    const auto& S = samples[static_cast<std::size_t>(c)];
+    if (S.empty()) continue;
+    const IcpResult r = matchingError(index, e, S, cl.T);
+    if (r.meanDistance <= o.memberThreshold) cl.covers.push_back(c);
+  }
+  return cl;
+}
+
+// Greedy clustering: the densest live mode (re-sought when its example's votes changed) is
+// accepted when it reveals at least minClusterCovers covers, whose votes then leave every mean
+// shift; a mode revealing none drops its own votes.
+void clusterModes(const ExampleIndex& index, const std::vector<std::vector<Vec3f>>& samples, VoteModes& vm,
+                  const StrandVotingOptions& o, Progress& progress, VotingResult& res) {
+  const int ne = static_cast<int>(index.set().size());
+  const CoverSampleIndex covers(samples);
+  std::vector<std::vector<int>> votesOfCover(samples.size());
+  for (std::size_t i = 0; i < res.votes.size(); ++i)
+    votesOfCover[static_cast<std::size_t>(res.votes[i].cover)].push_back(static_cast<int>(i));
   std::vector<int> version(static_cast<std::size_t>(ne), 0), modeVersion(res.modes.size(), 0);
   std::vector<std::uint8_t> dead(res.modes.size(), 0);
-  std::vector<int> idx;
   while (static_cast<int>(res.clusters.size()) < o.maxClusters) {
     int best = -1;
     for (std::size_t m = 0; m < res.modes.size(); ++m) {
@@ -299,35 +351,14 @@ VotingResult voteAndCluster(const Hairstyle& cover, const ExampleIndex& index, c
     if (best < 0 || res.modes[static_cast<std::size_t>(best)].density <= 0) break;
     VoteMode& mode = res.modes[static_cast<std::size_t>(best)];
     const int e = mode.example;
-    MeanShift& ms = *shifts[static_cast<std::size_t>(e)];
+    MeanShift& ms = *vm.shifts[static_cast<std::size_t>(e)];
     if (modeVersion[static_cast<std::size_t>(best)] != version[static_cast<std::size_t>(e)]) {
       mode.density = ms.seek(mode.coords.data());
       modeVersion[static_cast<std::size_t>(best)] = version[static_cast<std::size_t>(e)];
       if (mode.density <= 0) dead[static_cast<std::size_t>(best)] = 1;
       continue;
     }
-    // Accept the mode: reveal its cover strands (Eq. 3.4 with the fixed T).
-    StrandCluster cl;
-    cl.example = e;
-    cl.mode = best;
-    cl.T = transformFromCoordinates(mode.coords, set.pivot, o);
-    cl.density = mode.density;
-    const auto ex = set.strands.strand(static_cast<std::size_t>(e));
-    for (const auto& p : ex) cl.examplePoints.push_back(cl.T.apply(p));
-    std::vector<int> cand;
-    for (const auto& p : cl.examplePoints) {
-      coverTree.radius(p, o.memberSearchMm, idx);
-      for (int j : idx) cand.push_back(coverOf[static_cast<std::size_t>(j)]);
-    }
-    std::sort(cand.begin(), cand.end());
-    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
-    for (int c : cand) {
-      if (res.coverCluster[static_cast<std::size_t>(c)] >= 0) continue;
-      const auto& S = samples[static_cast<std::size_t>(c)];
-      if (S.empty()) continue;
-      const IcpResult r = matchingError(index, e, S, cl.T);
-      if (r.meanDistance <= o.memberThreshold) cl.covers.push_back(c);
-    }
+    StrandCluster cl = revealCluster(index, mode, best, covers, samples, res, o);
     dead[static_cast<std::size_t>(best)] = 1;
     if (static_cast<int>(cl.covers.size()) < std::max(1, o.minClusterCovers)) {
       // Nothing revealed: drop the votes of this mode so that it is not found again.
@@ -341,9 +372,9 @@ VotingResult voteAndCluster(const Hairstyle& cover, const ExampleIndex& index, c
       res.coverCluster[static_cast<std::size_t>(c)] = ci;
       for (int vi : votesOfCover[static_cast<std::size_t>(c)]) {
         const int ve = res.votes[static_cast<std::size_t>(vi)].example;
-        MeanShift& vs = *shifts[static_cast<std::size_t>(ve)];
-        if (vs.active(slot[static_cast<std::size_t>(vi)])) {
-          vs.setActive(slot[static_cast<std::size_t>(vi)], false);
+        MeanShift& vs = *vm.shifts[static_cast<std::size_t>(ve)];
+        if (vs.active(vm.slot[static_cast<std::size_t>(vi)])) {
+          vs.setActive(vm.slot[static_cast<std::size_t>(vi)], false);
           ++version[static_cast<std::size_t>(ve)];
         }
       }
@@ -351,6 +382,38 @@ VotingResult voteAndCluster(const Hairstyle& cover, const ExampleIndex& index, c
     res.clusters.push_back(std::move(cl));
     if (res.clusters.size() % 64 == 0) progress.checkCancelled();
   }
+}
+
+}  // namespace
+
+VotingResult voteAndCluster(const Hairstyle& cover, const ExampleIndex& index, const ScalpSurface& scalp,
+                            const StrandVotingOptions& o, Progress& progress) {
+  VotingResult res;
+  const ExampleSet& set = index.set();
+  const int ne = static_cast<int>(set.size());
+  res.coverCluster.assign(cover.strandCount(), -1);
+  if (ne == 0 || cover.empty()) return res;
+  const auto t0 = std::chrono::steady_clock::now();
+
+  // Fitting samples of every cover strand.
+  std::vector<std::vector<Vec3f>> samples(cover.strandCount());
+  tbb::parallel_for(std::size_t(0), cover.strandCount(), [&](std::size_t i) {
+    if (cover.strandSize(i) >= 2 && cover.strandLength(i) >= o.minCoverLengthMm)
+      samples[i] = fittingSamples(cover.strand(i), o.coverSpacingMm, o.coverMinSamples, o.coverMaxSamples);
+  });
+
+  // 1-3: votes.
+  res.votingCovers = chooseVotingCovers(cover, o);
+  progress.report(0.0, "voting");
+  castVotes(index, samples, scalp, o, progress, res);
+  res.votingSeconds = secondsSince(t0);
+  progress.report(0.6, "mean shift");
+
+  // 4: mean shift per example, then greedy clusters.
+  const auto t1 = std::chrono::steady_clock::now();
+  VoteModes vm = findModes(ne, o, res);
+  progress.checkCancelled();
+  clusterModes(index, samples, vm, o, progress, res);
   res.clusteringSeconds = secondsSince(t1);
   progress.report(1.0, "clusters");
   return res;
