@@ -65,49 +65,49 @@ nlohmann::ordered_json labelGridJson(const LabelGrid& g) {
   return j;
 }
 
-void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
-  if (!a.camera.empty() && !a.align.empty()) throw InputError("single-view: give either --camera or --align auto, not both");
-  if (!a.align.empty() && a.align != "auto") throw InputError("--align: only 'auto' is supported (got '" + a.align + "')");
-  if (!a.mask.empty() && !a.roughMask.empty()) throw InputError("single-view: give either --mask or --rough-mask, not both");
+// The "load" stage: photo, strokes (given or traced from --truth), camera, masks.
+SingleViewInputs loadSingleViewInputs(const SingleViewArgs& a, CommandContext& ctx) {
   SingleViewInputs in;
-  HairstyleDatabase db;
-  {
-    RunReport::Stage s(ctx.report, "load");
-    in.photo = readPhoto(a.photo);
-    in.photo.path = a.photo;
-    if (a.strokes.empty() == (a.traceStrokes == 0))
-      throw InputError("single-view: give --strokes, or --trace-strokes N with --truth and --camera");
-    StrokesDocument doc;
-    if (!a.strokes.empty()) {
-      doc = readStrokesDocument(a.strokes);
-      in.strokesName = a.strokes;
-    }
-    in.strokes = doc.strokes;
-    if (doc.imageWidth && (*doc.imageWidth != in.photo.width || *doc.imageHeight != in.photo.height))
-      throw InputError(a.strokes + ": the strokes were drawn on a " + std::to_string(*doc.imageWidth) + "x" +
-                       std::to_string(*doc.imageHeight) + " image but the photo is " + std::to_string(in.photo.width) +
-                       "x" + std::to_string(in.photo.height));
-    if (!a.camera.empty()) in.camera = readCameraJson(a.camera);
-    if (a.traceStrokes > 0) {
-      if (a.truth.empty() || !in.camera) throw InputError("--trace-strokes needs --truth and --camera");
-      const Hairstyle truth = loadStrandsChecked(a.truth, resolveImport(a.import));
-      in.strokes = traceStrokesFromTruth(truth, *in.camera, a.traceStrokes, a.seed, &defaultHead());
-      in.strokesName = "strokes traced from " + a.truth;
-      if (in.strokes.empty()) throw InputError(a.truth + ": no visible strand to trace a stroke from");
-      std::filesystem::create_directories(a.out);
-      writeStrokesJson((std::filesystem::path(a.out) / "strokes.json").string(), in.strokes, in.photo.width,
-                       in.photo.height);
-    }
-    if (!a.mask.empty()) {
-      in.mask = readImageAnyChannels(a.mask);
-      in.mask.path = a.mask;
-    }
-    if (!a.roughMask.empty()) {
-      in.roughMask = readImageAnyChannels(a.roughMask);
-      in.roughMask.path = a.roughMask;
-    }
-    s.set("width", in.photo.width).set("height", in.photo.height).set("strokes", in.strokes.size());
+  RunReport::Stage s(ctx.report, "load");
+  in.photo = readPhoto(a.photo);
+  in.photo.path = a.photo;
+  if (a.strokes.empty() == (a.traceStrokes == 0))
+    throw InputError("single-view: give --strokes, or --trace-strokes N with --truth and --camera");
+  StrokesDocument doc;
+  if (!a.strokes.empty()) {
+    doc = readStrokesDocument(a.strokes);
+    in.strokesName = a.strokes;
   }
+  in.strokes = doc.strokes;
+  if (doc.imageWidth && (*doc.imageWidth != in.photo.width || *doc.imageHeight != in.photo.height))
+    throw InputError(a.strokes + ": the strokes were drawn on a " + std::to_string(*doc.imageWidth) + "x" +
+                     std::to_string(*doc.imageHeight) + " image but the photo is " + std::to_string(in.photo.width) +
+                     "x" + std::to_string(in.photo.height));
+  if (!a.camera.empty()) in.camera = readCameraJson(a.camera);
+  if (a.traceStrokes > 0) {
+    if (a.truth.empty() || !in.camera) throw InputError("--trace-strokes needs --truth and --camera");
+    const Hairstyle truth = loadStrandsChecked(a.truth, resolveImport(a.import));
+    in.strokes = traceStrokesFromTruth(truth, *in.camera, a.traceStrokes, a.seed, &defaultHead());
+    in.strokesName = "strokes traced from " + a.truth;
+    if (in.strokes.empty()) throw InputError(a.truth + ": no visible strand to trace a stroke from");
+    std::filesystem::create_directories(a.out);
+    writeStrokesJson((std::filesystem::path(a.out) / "strokes.json").string(), in.strokes, in.photo.width,
+                     in.photo.height);
+  }
+  if (!a.mask.empty()) {
+    in.mask = readImageAnyChannels(a.mask);
+    in.mask.path = a.mask;
+  }
+  if (!a.roughMask.empty()) {
+    in.roughMask = readImageAnyChannels(a.roughMask);
+    in.roughMask.path = a.roughMask;
+  }
+  s.set("width", in.photo.width).set("height", in.photo.height).set("strokes", in.strokes.size());
+  return in;
+}
+
+// The options from the flags, then the --tune values.
+SingleViewOptions singleViewOptions(const SingleViewArgs& a) {
   SingleViewOptions opt;
   opt.strands = a.strands;
   opt.seed = a.seed;
@@ -120,6 +120,136 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
   opt.extendTips = !a.noTipExtension;
   opt.retrieval.visibleStrandsOnly = a.visibleRetrieval;
   applyTunes(a.tune, registerSingleViewOptions, opt);
+  return opt;
+}
+
+// The counts of a finished pipeline stage in its report stage.
+void reportStageCounts(const std::string& name, const SingleViewResult& r, RunReport::Stage& s) {
+  if (name == "retrieval")
+    s.set("strokes", r.matches.size())
+        .set("ms_per_stroke", 1000 * r.stages.back().seconds / double(std::max<std::size_t>(1, r.matches.size())));
+  if (name == "combination")
+    s.set("labels", r.matches.size()).set("energy_before", r.combination.initialEnergy).set("energy", r.combination.energy);
+  if (name == "growth") {
+    std::size_t followed = 0;
+    for (const StrokeCheck& c : r.strokeChecks) followed += c.followed;
+    s.set("strands", r.combined.strandCount()).set("strokes_followed", followed);
+  }
+  if (name == "result check") {
+    nlohmann::json checks = nlohmann::json::array();
+    std::size_t followed = 0;
+    for (const StrokeCheck& c : r.finalStrokeChecks) {
+      followed += c.followed;
+      checks.push_back({{"followed", c.followed}, {"distance_px", std::isfinite(c.distancePx) ? c.distancePx : -1.0},
+                        {"angle_deg", c.angleDeg}, {"coverage", c.coverage}});
+    }
+    s.set("mask_iou", r.maskIoU).set("strokes_followed", followed).set("strokes_not_followed",
+                                                                        r.finalStrokeChecks.size() - followed)
+        .set("strokes", checks);
+  }
+  if (name == "cutting") s.set("cut", r.cutStats.strandsCut).set("removed", r.cutStats.strandsRemoved);
+  if (name == "deformation") s.set("deformed", r.deformedStrands);
+  if (name == "tip extension")
+    s.set("strands_extended", r.tipExtension.strandsExtended).set("mean_extension_mm", r.tipExtension.meanExtensionMm);
+  if (name == "front alignment") s.set("aligned", r.frontAlignedStrands);
+  if (name == "strand shapes") s.set("clusters", r.shapeStats.clusters).set("helix_rms_px", r.shapeStats.meanHelixRmsPx);
+  if (name == "hair mask") s.set("source", r.maskSource);
+  if (name == "volume fit")
+    s.set("sectors_expanded", r.volumeFit.sectorsExpanded)
+        .set("mean_offset_mm", r.volumeFit.meanOffsetMm)
+        .set("max_offset_mm", r.volumeFit.maxOffsetMm)
+        .set("silhouette_iou_before", r.volumeFit.silhouetteIoUBefore)
+        .set("silhouette_iou_after", r.volumeFit.silhouetteIoUAfter);
+  if (name == "depth fit" || name == "final depth fit") {
+    const DepthSilhouetteFitStats& d = name == "depth fit" ? r.depthFit : r.depthFitFinal;
+    s.set("uncovered_px", d.uncoveredPixels)
+        .set("covered_px", d.coveredPixels)
+        .set("strands_moved", d.strandsMoved)
+        .set("rejected_by_orientation", d.rejectedByOrientation)
+        .set("dropped_in_sparse_regions", d.strandsInSparseRegions)
+        .set("mean_move_mm", d.meanMoveMm);
+  }
+}
+
+// retrieved.json: the best example and strand per stroke, each example written beside it.
+void writeRetrieved(const std::filesystem::path& out, const SingleViewResult& r, const HairstyleDatabase& db) {
+  nlohmann::ordered_json retrieved = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < r.matches.size(); ++k) {
+    const auto& m = r.matches[k];
+    const auto& ex = db.examples[std::size_t(m.example)];
+    const std::string file = "retrieved_" + std::to_string(k) + ".hair";
+    saveHairstyle((out / file).string(), ex.strands);
+    retrieved.push_back({{"stroke", k}, {"example", m.example}, {"name", ex.name}, {"mirrored", ex.mirrored},
+                         {"strand", m.strand}, {"cost_px", m.cost},
+                         {"mean_distance_px", m.samples ? m.cost / m.samples : 0.0},
+                         {"cells", r.combination.cellsPerLabel[k]}, {"strands_file", file}});
+  }
+  nlohmann::ordered_json doc;
+  doc["format"] = "hairdig-retrieval";
+  doc["version"] = 1;
+  doc["matches"] = retrieved;
+  writeFileAtomically((out / "retrieved.json").string(), doc.dump(2) + "\n");
+}
+
+// The "write" stage: every output file of the folder (see the top of this file).
+void writeSingleViewOutputs(const SingleViewArgs& a, const SingleViewInputs& in, const SingleViewResult& r,
+                            const HairstyleDatabase& db, CommandContext& ctx) {
+  RunReport::Stage s(ctx.report, "write");
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec) throw InputError(a.out + ": cannot create the output folder (" + ec.message() + ")");
+  const fs::path out(a.out);
+  saveHairstyle((out / "strands.hair").string(), r.strands);
+  saveHairstyle((out / "combined.hair").string(), r.combined);
+  writeRetrieved(out, r, db);
+  writeFileAtomically((out / "labels.json").string(), labelGridJson(r.combination.labels).dump() + "\n");
+  writeOrientationMap((out / "orientation.png").string(), r.orientation);
+  writePhoto((out / "orientation_preview.png").string(), orientationMapToColor(r.orientation));
+  writePhoto((out / "mask.png").string(), r.hairMask);
+  if (!r.maskTrimap.empty()) {
+    // Viewable trimap: black background, dark grey probable background, light grey probable hair, white hair.
+    Photo view = r.maskTrimap;
+    static constexpr std::uint8_t kShade[4] = {0, 255, 80, 170};
+    for (auto& v : view.pixels) v = kShade[v & 3];
+    writePhoto((out / "mask_trimap.png").string(), view);
+  }
+  writeCameraJson((out / "camera.json").string(), r.camera);
+  const HeadDepthMap headDepth = renderHeadDepth(defaultHead(), r.camera);
+  writePhoto((out / "overlay.png").string(),
+             renderResultOverlay(in.photo, r.strands, r.camera, &headDepth, r.hairMask, r.guideStrokes, r.finalStrokeChecks));
+  s.set("strands", r.strands.strandCount()).set("points", r.strands.pointCount());
+}
+
+// The "score" stage (--truth): the result and the single-best-example baseline, printed as JSON.
+void scoreAgainstTruth(const SingleViewArgs& a, const SingleViewResult& r, const HairstyleDatabase& db,
+                       CommandContext& ctx) {
+  RunReport::Stage s(ctx.report, "score");
+  const Hairstyle truth = loadStrandsChecked(a.truth, resolveImport(a.import));
+  const SingleViewScores sc = scoreSingleView(r.strands, truth, r.camera, defaultHead(), ctx.progress);
+  const Hairstyle base = baselineHairstyle(r, db, defaultHead(), a.strands, ctx.progress);
+  const SingleViewScores sb = scoreSingleView(base, truth, r.camera, defaultHead(), ctx.progress);
+  nlohmann::ordered_json j;
+  j["silhouette_iou"] = sc.silhouetteIoU;
+  j["orientation_error_deg"] = sc.orientationErrorDeg;
+  j["orientation_error_filtered_deg"] = sc.orientationErrorFilteredDeg;
+  j["f1_4mm_40deg"] = sc.f1;
+  j["mask_iou"] = r.maskIoU;
+  j["baseline"] = {{"silhouette_iou", sb.silhouetteIoU}, {"orientation_error_deg", sb.orientationErrorDeg},
+                   {"orientation_error_filtered_deg", sb.orientationErrorFilteredDeg}, {"f1_4mm_40deg", sb.f1}};
+  s.set("silhouette_iou", sc.silhouetteIoU).set("orientation_error_deg", sc.orientationErrorDeg)
+      .set("orientation_error_filtered_deg", sc.orientationErrorFilteredDeg)
+      .set("f1", sc.f1).set("baseline_f1", sb.f1).set("baseline_iou", sb.silhouetteIoU);
+  std::printf("%s\n", j.dump().c_str());
+}
+
+void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
+  if (!a.camera.empty() && !a.align.empty()) throw InputError("single-view: give either --camera or --align auto, not both");
+  if (!a.align.empty() && a.align != "auto") throw InputError("--align: only 'auto' is supported (got '" + a.align + "')");
+  if (!a.mask.empty() && !a.roughMask.empty()) throw InputError("single-view: give either --mask or --rough-mask, not both");
+  SingleViewInputs in = loadSingleViewInputs(a, ctx);
+  HairstyleDatabase db;
+  const SingleViewOptions opt = singleViewOptions(a);
   if (!in.camera) {
     // Automatic alignment before the database: a photo without a frontal face fails at once.
     RunReport::Stage s(ctx.report, "alignment");
@@ -143,51 +273,7 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
       return;
     }
     if (!stage) return;
-    RunReport::Stage& s = *stage;
-    if (name == "retrieval")
-      s.set("strokes", r.matches.size())
-          .set("ms_per_stroke", 1000 * r.stages.back().seconds / double(std::max<std::size_t>(1, r.matches.size())));
-    if (name == "combination")
-      s.set("labels", r.matches.size()).set("energy_before", r.combination.initialEnergy).set("energy", r.combination.energy);
-    if (name == "growth") {
-      std::size_t followed = 0;
-      for (const StrokeCheck& c : r.strokeChecks) followed += c.followed;
-      s.set("strands", r.combined.strandCount()).set("strokes_followed", followed);
-    }
-    if (name == "result check") {
-      nlohmann::json checks = nlohmann::json::array();
-      std::size_t followed = 0;
-      for (const StrokeCheck& c : r.finalStrokeChecks) {
-        followed += c.followed;
-        checks.push_back({{"followed", c.followed}, {"distance_px", std::isfinite(c.distancePx) ? c.distancePx : -1.0},
-                          {"angle_deg", c.angleDeg}, {"coverage", c.coverage}});
-      }
-      s.set("mask_iou", r.maskIoU).set("strokes_followed", followed).set("strokes_not_followed",
-                                                                          r.finalStrokeChecks.size() - followed)
-          .set("strokes", checks);
-    }
-    if (name == "cutting") s.set("cut", r.cutStats.strandsCut).set("removed", r.cutStats.strandsRemoved);
-    if (name == "deformation") s.set("deformed", r.deformedStrands);
-    if (name == "tip extension")
-      s.set("strands_extended", r.tipExtension.strandsExtended).set("mean_extension_mm", r.tipExtension.meanExtensionMm);
-    if (name == "front alignment") s.set("aligned", r.frontAlignedStrands);
-    if (name == "strand shapes") s.set("clusters", r.shapeStats.clusters).set("helix_rms_px", r.shapeStats.meanHelixRmsPx);
-    if (name == "hair mask") s.set("source", r.maskSource);
-    if (name == "volume fit")
-      s.set("sectors_expanded", r.volumeFit.sectorsExpanded)
-          .set("mean_offset_mm", r.volumeFit.meanOffsetMm)
-          .set("max_offset_mm", r.volumeFit.maxOffsetMm)
-          .set("silhouette_iou_before", r.volumeFit.silhouetteIoUBefore)
-          .set("silhouette_iou_after", r.volumeFit.silhouetteIoUAfter);
-    if (name == "depth fit" || name == "final depth fit") {
-      const DepthSilhouetteFitStats& d = name == "depth fit" ? r.depthFit : r.depthFitFinal;
-      s.set("uncovered_px", d.uncoveredPixels)
-          .set("covered_px", d.coveredPixels)
-          .set("strands_moved", d.strandsMoved)
-          .set("rejected_by_orientation", d.rejectedByOrientation)
-          .set("dropped_in_sparse_regions", d.strandsInSparseRegions)
-          .set("mean_move_mm", d.meanMoveMm);
-    }
+    reportStageCounts(name, r, *stage);
     stage.reset();
   };
   const SingleViewResult r = runSingleView(in, opt, ctx.progress);
@@ -196,66 +282,9 @@ void runSingleViewCommand(const SingleViewArgs& a, CommandContext& ctx) {
     if (!r.finalStrokeChecks[k].followed)
       logWarning(in.strokesName + ": " + describeStrokeCheck(k, r.finalStrokeChecks[k]) +
                  " (draw it where the hair runs, or add strokes around it)");
-  {
-    RunReport::Stage s(ctx.report, "write");
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::create_directories(a.out, ec);
-    if (ec) throw InputError(a.out + ": cannot create the output folder (" + ec.message() + ")");
-    const fs::path out(a.out);
-    saveHairstyle((out / "strands.hair").string(), r.strands);
-    saveHairstyle((out / "combined.hair").string(), r.combined);
-    nlohmann::ordered_json retrieved = nlohmann::ordered_json::array();
-    for (std::size_t k = 0; k < r.matches.size(); ++k) {
-      const auto& m = r.matches[k];
-      const auto& ex = db.examples[std::size_t(m.example)];
-      const std::string file = "retrieved_" + std::to_string(k) + ".hair";
-      saveHairstyle((out / file).string(), ex.strands);
-      retrieved.push_back({{"stroke", k}, {"example", m.example}, {"name", ex.name}, {"mirrored", ex.mirrored},
-                           {"strand", m.strand}, {"cost_px", m.cost},
-                           {"mean_distance_px", m.samples ? m.cost / m.samples : 0.0},
-                           {"cells", r.combination.cellsPerLabel[k]}, {"strands_file", file}});
-    }
-    nlohmann::ordered_json doc;
-    doc["format"] = "hairdig-retrieval";
-    doc["version"] = 1;
-    doc["matches"] = retrieved;
-    writeFileAtomically((out / "retrieved.json").string(), doc.dump(2) + "\n");
-    writeFileAtomically((out / "labels.json").string(), labelGridJson(r.combination.labels).dump() + "\n");
-    writeOrientationMap((out / "orientation.png").string(), r.orientation);
-    writePhoto((out / "orientation_preview.png").string(), orientationMapToColor(r.orientation));
-    writePhoto((out / "mask.png").string(), r.hairMask);
-    if (!r.maskTrimap.empty()) {
-      // Viewable trimap: black background, dark grey probable background, light grey probable hair, white hair.
-      Photo view = r.maskTrimap;
-      static constexpr std::uint8_t kShade[4] = {0, 255, 80, 170};
-      for (auto& v : view.pixels) v = kShade[v & 3];
-      writePhoto((out / "mask_trimap.png").string(), view);
-    }
-    writeCameraJson((out / "camera.json").string(), r.camera);
-    const HeadDepthMap headDepth = renderHeadDepth(defaultHead(), r.camera);
-    writePhoto((out / "overlay.png").string(),
-               renderResultOverlay(in.photo, r.strands, r.camera, &headDepth, r.hairMask, r.guideStrokes, r.finalStrokeChecks));
-    s.set("strands", r.strands.strandCount()).set("points", r.strands.pointCount());
-  }
+  writeSingleViewOutputs(a, in, r, db, ctx);
   if (!a.truth.empty()) {
-    RunReport::Stage s(ctx.report, "score");
-    const Hairstyle truth = loadStrandsChecked(a.truth, resolveImport(a.import));
-    const SingleViewScores sc = scoreSingleView(r.strands, truth, r.camera, defaultHead(), ctx.progress);
-    const Hairstyle base = baselineHairstyle(r, db, defaultHead(), a.strands, ctx.progress);
-    const SingleViewScores sb = scoreSingleView(base, truth, r.camera, defaultHead(), ctx.progress);
-    nlohmann::ordered_json j;
-    j["silhouette_iou"] = sc.silhouetteIoU;
-    j["orientation_error_deg"] = sc.orientationErrorDeg;
-    j["orientation_error_filtered_deg"] = sc.orientationErrorFilteredDeg;
-    j["f1_4mm_40deg"] = sc.f1;
-    j["mask_iou"] = r.maskIoU;
-    j["baseline"] = {{"silhouette_iou", sb.silhouetteIoU}, {"orientation_error_deg", sb.orientationErrorDeg},
-                     {"orientation_error_filtered_deg", sb.orientationErrorFilteredDeg}, {"f1_4mm_40deg", sb.f1}};
-    s.set("silhouette_iou", sc.silhouetteIoU).set("orientation_error_deg", sc.orientationErrorDeg)
-        .set("orientation_error_filtered_deg", sc.orientationErrorFilteredDeg)
-        .set("f1", sc.f1).set("baseline_f1", sb.f1).set("baseline_iou", sb.silhouetteIoU);
-    std::printf("%s\n", j.dump().c_str());
+    scoreAgainstTruth(a, r, db, ctx);
   } else {
     std::size_t followed = 0;
     for (const StrokeCheck& c : r.finalStrokeChecks) followed += c.followed;
