@@ -31,10 +31,7 @@ float distanceToStrand(const Vec3f& c, std::span<const Vec3f> s) {
   return std::sqrt(best);
 }
 
-}  // namespace
-
-CombinationResult combineExamples(std::span<const CombinationLabel> labels, const HeadModel& head,
-                                  const HairstyleCombinationOptions& o, Progress& progress) {
+void checkCombinationInputs(std::span<const CombinationLabel> labels, const HairstyleCombinationOptions& o) {
   if (labels.empty()) throw InputError("combination: no retrieved example to combine");
   for (std::size_t l = 0; l < labels.size(); ++l) {
     const auto& L = labels[l];
@@ -42,17 +39,19 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
       throw InputError("combination: label " + std::to_string(l) + " has no valid example strand");
   }
   if (!(o.voxelMm > 0) || !(o.tau >= -1 && o.tau <= 1) || !(o.dataCapMm > 0) || !(o.consensusWeight >= 0)) throw InputError("combination: invalid options");
-  const Eigen::AlignedBox3f box = o.box.isEmpty() ? hairBox(head) : o.box;
-  const int L = int(labels.size());
-  CombinationResult r;
+}
 
-  // Fields F_l on one common grid.
+// Fields F_l and hair volumes of every label's example on one common grid over box.
+void exampleFields(std::span<const CombinationLabel> labels, const Eigen::AlignedBox3f& box,
+                   const HairstyleCombinationOptions& o, Progress& progress, CombinationResult& r,
+                   std::vector<ScalarGrid>& volumes) {
+  const int L = int(labels.size());
   OrientationFieldOptions fo;
   fo.voxelMm = o.voxelMm;
   fo.directed = true;
   fo.paddingMm = 0;
   r.fields.resize(L);
-  std::vector<ScalarGrid> volumes(L);
+  volumes.resize(L);
   for (int l = 0; l < L; ++l) {
     SubProgress sp(progress, 0.4 * l / L, 0.4 * (l + 1) / L, "field of example " + std::to_string(l + 1));
     r.fields[l] = buildOrientationFieldFromStrands(*labels[l].example, box, fo, sp);
@@ -65,14 +64,16 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
     if (r.fields[l].direction.nx() != ref.nx() || r.fields[l].direction.ny() != ref.ny() ||
         r.fields[l].direction.nz() != ref.nz())
       throw std::logic_error("combination: fields on different grids");
-  const int nx = ref.nx(), ny = ref.ny(), nz = ref.nz();
-  const int N = nx * ny * nz;
-  const float voxel = ref.voxelSize();
+}
 
-  // The MRF runs over the active cells: those inside some label's hair volume, dilated by
-  // activeMarginCells (elsewhere the combined volume is empty and a cell's label cannot matter; it
-  // keeps its data arg-min). Node n is active cell cells[n].
-  std::vector<int> node(std::size_t(N), -1), cells;
+// The MRF runs over the active cells: those inside some label's hair volume, dilated by
+// activeMarginCells (elsewhere the combined volume is empty and a cell's label cannot matter; it
+// keeps its data arg-min). Node n is active cell cells[n]; node[cell] = n or -1.
+std::vector<int> activeCells(const VectorGrid& ref, const std::vector<ScalarGrid>& volumes,
+                             const HairstyleCombinationOptions& o, std::vector<int>& node) {
+  const int nx = ref.nx(), ny = ref.ny(), nz = ref.nz(), L = int(volumes.size());
+  node.assign(std::size_t(nx) * ny * nz, -1);
+  std::vector<int> cells;
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x) {
@@ -90,19 +91,30 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
           cells.push_back(int(ref.index(x, y, z)));
         }
       }
+  return cells;
+}
 
-  // Data term (Eq. 5.4): distance from each cell centre to the best strand S_l (mm), capped, plus
-  // the label's consensus prior (options).
+// The labels' consensus priors: consensusWeight x (their consensus cost - the least one).
+std::vector<double> consensusPriors(std::span<const CombinationLabel> labels, const HairstyleCombinationOptions& o) {
+  const int L = int(labels.size());
   std::vector<double> prior(std::size_t(L), 0.0);
-  {
-    double lo = std::numeric_limits<double>::infinity();
-    for (const auto& lab : labels) lo = std::min(lo, lab.consensusCostPx);
-    for (int l = 0; l < L; ++l) {
-      const double d = labels[std::size_t(l)].consensusCostPx - lo;
-      prior[std::size_t(l)] = o.consensusWeight > 0 ? o.consensusWeight * (std::isfinite(d) ? d : 1e6) : 0.0;
-    }
+  double lo = std::numeric_limits<double>::infinity();
+  for (const auto& lab : labels) lo = std::min(lo, lab.consensusCostPx);
+  for (int l = 0; l < L; ++l) {
+    const double d = labels[std::size_t(l)].consensusCostPx - lo;
+    prior[std::size_t(l)] = o.consensusWeight > 0 ? o.consensusWeight * (std::isfinite(d) ? d : 1e6) : 0.0;
   }
-  std::vector<double> unary(std::size_t(N) * L, 0.0);
+  return prior;
+}
+
+// Data term (Eq. 5.4) of every cell and label (cell-major): distance from the cell centre to the
+// best strand S_l (mm), capped, plus the consensus prior where no stroke is near, the ownership
+// cost and the volume-agreement term (options).
+std::vector<double> dataTerm(std::span<const CombinationLabel> labels, const VectorGrid& ref,
+                             const std::vector<ScalarGrid>& volumes, const std::vector<double>& prior,
+                             const HairstyleCombinationOptions& o) {
+  const int nx = ref.nx(), ny = ref.ny(), nz = ref.nz(), L = int(labels.size());
+  std::vector<double> unary(std::size_t(nx) * ny * nz * L, 0.0);
   const double nearMm = std::min(double(o.consensusNearMm), double(o.dataCapMm));
   tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& rz) {
     std::vector<float> dist(static_cast<std::size_t>(L));
@@ -139,17 +151,14 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
           }
         }
   });
-  progress.report(0.5, "combination data term");
+  return unary;
+}
 
-  MrfProblem mrf;
-  mrf.nodes = int(cells.size());
-  mrf.labels = L;
-  mrf.unary.resize(cells.size() * std::size_t(L));
-  for (std::size_t n = 0; n < cells.size(); ++n)
-    std::copy_n(unary.begin() + std::ptrdiff_t(std::size_t(cells[n]) * L), L, mrf.unary.begin() + std::ptrdiff_t(n * L));
-  // Smoothness (Eq. 5.5) over the 6-neighbourhood of the active cells; cellEdges keeps the grid
-  // indices of each edge for the fields.
-  std::vector<std::pair<int, int>> cellEdges;
+// Smoothness (Eq. 5.5) edges over the 6-neighbourhood of the active cells; cellEdges keeps the grid
+// indices of each edge for the fields.
+void smoothnessEdges(const VectorGrid& ref, const std::vector<int>& node, MrfProblem& mrf,
+                     std::vector<std::pair<int, int>>& cellEdges) {
+  const int nx = ref.nx(), ny = ref.ny(), nz = ref.nz();
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x) {
@@ -164,29 +173,16 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
         if (y + 1 < ny) add(int(ref.index(x, y + 1, z)));
         if (z + 1 < nz) add(int(ref.index(x, y, z + 1)));
       }
-  const double tau = o.tau, c5 = o.compatibleCost, c100 = o.incompatibleCost;
-  std::vector<const std::vector<Vec3f>*> dirs(L);
-  for (int l = 0; l < L; ++l) dirs[l] = &r.fields[l].direction.data();
-  mrf.pairwise = [&cellEdges, &dirs, tau, c5, c100](int e, int li, int lj) -> double {
-    if (li == lj) return 0.0;
-    const auto [i, j] = cellEdges[std::size_t(e)];
-    const float dot = (*dirs[li])[std::size_t(i)].dot((*dirs[lj])[std::size_t(j)]);
-    return dot > tau ? c5 : c100;
-  };
-  MrfExpansionOptions ao;
-  ao.maxCycles = o.maxCycles;
-  SubProgress ap(progress, 0.5, 0.95, "alpha-expansion");
-  const MrfExpansionResult ar = mrf.nodes > 0 ? alphaExpansion(mrf, {}, ao, ap) : MrfExpansionResult{};
-  r.initialEnergy = ar.initialEnergy;
-  r.energy = ar.energy;
-  r.cycles = ar.cycles;
-  std::vector<int> cellLabel(std::size_t(N), 0);
-  for (int i = 0; i < N; ++i)
-    cellLabel[std::size_t(i)] = int(std::min_element(unary.begin() + std::ptrdiff_t(std::size_t(i) * L),
-                                                     unary.begin() + std::ptrdiff_t(std::size_t(i + 1) * L)) -
-                                    (unary.begin() + std::ptrdiff_t(std::size_t(i) * L)));
-  for (std::size_t n = 0; n < cells.size(); ++n) cellLabel[std::size_t(cells[n])] = ar.labels[n];
+}
 
+// The combined field, occupancy (a cell's label's volume, kept where at least occupancyVote of the
+// labels agree), label grid, per-label cell counts, example groups and vote grid from the cell labels.
+void assembleCombination(std::span<const CombinationLabel> labels, const std::vector<int>& cellLabel,
+                         std::vector<ScalarGrid>& volumes, const HairstyleCombinationOptions& o, CombinationResult& r) {
+  const VectorGrid& ref = r.fields[0].direction;
+  const int nx = ref.nx(), ny = ref.ny(), nz = ref.nz(), L = int(labels.size());
+  const int N = nx * ny * nz;
+  const float voxel = ref.voxelSize();
   r.labels = LabelGrid(nx, ny, nz, ref.origin(), voxel, 0);
   r.combined.direction = VectorGrid(nx, ny, nz, ref.origin(), voxel, Vec3f::Zero());
   r.combined.density = ScalarGrid(nx, ny, nz, ref.origin(), voxel, 0.f);
@@ -223,6 +219,57 @@ CombinationResult combineExamples(std::span<const CombinationLabel> labels, cons
     r.vote.data()[std::size_t(i)] = votes > 0 && float(votes) >= o.occupancyVote * float(L) ? 1.f : 0.f;
   }
   r.volumes = std::move(volumes);
+}
+
+}  // namespace
+
+CombinationResult combineExamples(std::span<const CombinationLabel> labels, const HeadModel& head,
+                                  const HairstyleCombinationOptions& o, Progress& progress) {
+  checkCombinationInputs(labels, o);
+  const Eigen::AlignedBox3f box = o.box.isEmpty() ? hairBox(head) : o.box;
+  const int L = int(labels.size());
+  CombinationResult r;
+  std::vector<ScalarGrid> volumes;
+  exampleFields(labels, box, o, progress, r, volumes);
+  const VectorGrid& ref = r.fields[0].direction;
+  const int N = ref.nx() * ref.ny() * ref.nz();
+  std::vector<int> node;
+  const std::vector<int> cells = activeCells(ref, volumes, o, node);
+  const std::vector<double> unary = dataTerm(labels, ref, volumes, consensusPriors(labels, o), o);
+  progress.report(0.5, "combination data term");
+
+  MrfProblem mrf;
+  mrf.nodes = int(cells.size());
+  mrf.labels = L;
+  mrf.unary.resize(cells.size() * std::size_t(L));
+  for (std::size_t n = 0; n < cells.size(); ++n)
+    std::copy_n(unary.begin() + std::ptrdiff_t(std::size_t(cells[n]) * L), L, mrf.unary.begin() + std::ptrdiff_t(n * L));
+  std::vector<std::pair<int, int>> cellEdges;
+  smoothnessEdges(ref, node, mrf, cellEdges);
+  const double tau = o.tau, c5 = o.compatibleCost, c100 = o.incompatibleCost;
+  std::vector<const std::vector<Vec3f>*> dirs(L);
+  for (int l = 0; l < L; ++l) dirs[l] = &r.fields[l].direction.data();
+  mrf.pairwise = [&cellEdges, &dirs, tau, c5, c100](int e, int li, int lj) -> double {
+    if (li == lj) return 0.0;
+    const auto [i, j] = cellEdges[std::size_t(e)];
+    const float dot = (*dirs[li])[std::size_t(i)].dot((*dirs[lj])[std::size_t(j)]);
+    return dot > tau ? c5 : c100;
+  };
+  MrfExpansionOptions ao;
+  ao.maxCycles = o.maxCycles;
+  SubProgress ap(progress, 0.5, 0.95, "alpha-expansion");
+  const MrfExpansionResult ar = mrf.nodes > 0 ? alphaExpansion(mrf, {}, ao, ap) : MrfExpansionResult{};
+  r.initialEnergy = ar.initialEnergy;
+  r.energy = ar.energy;
+  r.cycles = ar.cycles;
+  // Inactive cells keep their data arg-min, active ones take the expansion's label.
+  std::vector<int> cellLabel(std::size_t(N), 0);
+  for (int i = 0; i < N; ++i)
+    cellLabel[std::size_t(i)] = int(std::min_element(unary.begin() + std::ptrdiff_t(std::size_t(i) * L),
+                                                     unary.begin() + std::ptrdiff_t(std::size_t(i + 1) * L)) -
+                                    (unary.begin() + std::ptrdiff_t(std::size_t(i) * L)));
+  for (std::size_t n = 0; n < cells.size(); ++n) cellLabel[std::size_t(cells[n])] = ar.labels[n];
+  assembleCombination(labels, cellLabel, volumes, o, r);
   progress.report(1.0, "combination");
   return r;
 }
