@@ -139,6 +139,168 @@ float smoothstep01(float t) {
   return t * t * (3 - 2 * t);
 }
 
+// Per point of the original style: its sector coordinate (from the original projection, -1 =
+// unprojectable), its arc-length ramp (faded beyond maxRadiusMm from the head centre), its pixel
+// radius, its head distance and its outward direction from the head centre.
+struct PointFrames {
+  std::vector<float> secCoord, ramp, radius, sdf0;
+  std::vector<Vec3f> dir;
+};
+
+PointFrames pointFrames(const Hairstyle& hair, const Camera& camera, const SectorGeometry& geo, const Eigen::Vector2d& c2,
+                        const Eigen::Vector3f& c3, const std::function<float(const Vec3f&)>& sdf,
+                        const SilhouetteVolumeFitOptions& o) {
+  const std::size_t nPts = hair.pointCount();
+  PointFrames f{std::vector<float>(nPts, -1.f), std::vector<float>(nPts, 0.f), std::vector<float>(nPts, 0.f),
+                std::vector<float>(nPts, 0.f), std::vector<Vec3f>(nPts, Vec3f::Zero())};
+  const auto& P = hair.points();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, hair.strandCount()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t s = r.begin(); s < r.end(); ++s) {
+      float arc = 0;
+      for (std::size_t i = hair.strandBegin(s); i < hair.strandEnd(s); ++i) {
+        if (i > hair.strandBegin(s)) arc += (P[i] - P[i - 1]).norm();
+        f.ramp[i] = o.rampMm > 0 ? smoothstep01(arc / o.rampMm) : (i > hair.strandBegin(s) ? 1.f : 0.f);
+        f.sdf0[i] = sdf(P[i]);
+        const Vec3f d = P[i] - c3;
+        const float far = d.norm() - o.maxRadiusMm;
+        if (far > 0) f.ramp[i] *= o.falloffMm > 0 ? 1 - smoothstep01(far / o.falloffMm) : 0.f;
+        f.dir[i] = d.norm() > 1e-6f ? Vec3f(d.normalized()) : Vec3f(0, 1, 0);
+        Eigen::Vector2d px;
+        if (camera.project(P[i].cast<double>(), px)) {
+          f.secCoord[i] = float(geo.sectorCoordinate(std::atan2(px.y() - c2.y(), px.x() - c2.x())));
+          f.radius[i] = float((px - c2).norm());
+        }
+      }
+    }
+  });
+  return f;
+}
+
+// Sectors without a measured radius take the nearest sector's that has one (the larger of the two
+// at equal distance).
+std::vector<float> filledSectorRadii(const std::vector<float>& measured) {
+  const int nSec = int(measured.size());
+  std::vector<float> outer = measured;
+  for (int k = 0; k < nSec; ++k) {
+    if (measured[std::size_t(k)] > 0) continue;
+    for (int d = 1; d <= nSec / 2; ++d) {
+      const float a = measured[std::size_t((k + d) % nSec)], b = measured[std::size_t(((k - d) % nSec + nSec) % nSec)];
+      if (a > 0 || b > 0) {
+        outer[std::size_t(k)] = std::max(a, b);
+        break;
+      }
+    }
+  }
+  return outer;
+}
+
+// Moves the original points by the sector offsets (see the header): outward from the head centre
+// by the offset interpolated between sector centres, weighted by the ramp and (radius / the
+// sector's original outer radius)^radialPower, kept out of the head, and (preserveLength) cut back
+// to the original arc length.
+struct OffsetMover {
+  const Hairstyle& hair;
+  const PointFrames& f;
+  const std::vector<float>& outer0;
+  const std::function<float(const Vec3f&)>& sdf;
+  const SilhouetteVolumeFitOptions& o;
+
+  Vec3f normalAt(const Vec3f& p) const {
+    const float e = 1.f;
+    Vec3f n(sdf(p + Vec3f(e, 0, 0)) - sdf(p - Vec3f(e, 0, 0)), sdf(p + Vec3f(0, e, 0)) - sdf(p - Vec3f(0, e, 0)),
+            sdf(p + Vec3f(0, 0, e)) - sdf(p - Vec3f(0, 0, e)));
+    const float len = n.norm();
+    return len > 1e-6f ? Vec3f(n / len) : Vec3f(0, 1, 0);
+  }
+
+  // Pushes q out to min(clearanceMm, the original point's head distance) along the head's normal
+  // (4 steps), else back to the original point idx; counts the pushes.
+  void guard(Vec3f& q, std::size_t idx, std::size_t& pushes) const {
+    const Vec3f& original = hair.points()[idx];
+    const float limit = std::min(o.clearanceMm, f.sdf0[idx]);
+    float d = sdf(q);
+    if (d >= limit) return;
+    for (int it = 0; it < 4 && d < limit; ++it) {
+      q += (limit - d + 0.05f) * normalAt(q);
+      d = sdf(q);
+    }
+    if (d < limit) q = original;
+    ++pushes;
+  }
+
+  // Keeps the original arc length L0: the moved polyline cut there and re-sampled to the point
+  // count; the re-sampled points interpolate moved points, so they are guarded again against the
+  // original point of the same index.
+  void preserveLength(std::size_t s, std::vector<Vec3f>& pts, std::size_t& pushes) const {
+    const std::size_t b = hair.strandBegin(s);
+    const float L0 = hair.strandLength(s);
+    std::vector<float> cum(pts.size(), 0.f);
+    for (std::size_t i = 1; i < pts.size(); ++i) cum[i] = cum[i - 1] + (pts[i] - pts[i - 1]).norm();
+    if (!(cum.back() > L0 * 1.001f && L0 > 0)) return;
+    std::size_t j = 1;
+    while (j + 1 < pts.size() && cum[j] < L0) ++j;
+    std::vector<Vec3f> trunc(pts.begin(), pts.begin() + std::ptrdiff_t(j));
+    const float seg = cum[j] - cum[j - 1];
+    const float t = seg > 0 ? std::clamp((L0 - cum[j - 1]) / seg, 0.f, 1.f) : 0.f;
+    trunc.push_back(pts[j - 1] + t * (pts[j] - pts[j - 1]));
+    if (trunc.size() < 2) return;
+    std::vector<Vec3f> rs = resamplePolyline(trunc, pts.size());
+    rs.front() = hair.points()[b];
+    for (std::size_t i = 1; i < rs.size(); ++i) guard(rs[i], b + i, pushes);
+    pts = std::move(rs);
+  }
+
+  void apply(const std::vector<float>& offset, Hairstyle& out, std::vector<std::size_t>& pushedCount) const {
+    const auto& P = hair.points();
+    const int nSec = int(offset.size());
+    std::vector<Vec3f>& Q = out.points();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, hair.strandCount()), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t s = r.begin(); s < r.end(); ++s) {
+        const std::size_t b = hair.strandBegin(s), e = hair.strandEnd(s);
+        std::size_t pushes = 0;
+        bool moved = false;
+        std::vector<Vec3f> pts(P.begin() + std::ptrdiff_t(b), P.begin() + std::ptrdiff_t(e));
+        for (std::size_t i = b; i < e; ++i) {
+          if (f.secCoord[i] < 0 || f.ramp[i] <= 0) continue;
+          // Linear interpolation between sector centres (circular).
+          const float c = f.secCoord[i] - 0.5f;
+          const int k0 = int(std::floor(c));
+          const float fr = c - float(k0);
+          const float off = (1 - fr) * offset[std::size_t((k0 % nSec + nSec) % nSec)] +
+                            fr * offset[std::size_t(((k0 + 1) % nSec + nSec) % nSec)];
+          if (off <= 0) continue;
+          const float R0 = (1 - fr) * outer0[std::size_t((k0 % nSec + nSec) % nSec)] +
+                           fr * outer0[std::size_t(((k0 + 1) % nSec + nSec) % nSec)];
+          const float wr = R0 > 0 ? std::pow(std::clamp(f.radius[i] / R0, 0.f, 1.f), o.radialPower) : 1.f;
+          if (wr * f.ramp[i] <= 0) continue;
+          pts[i - b] = P[i] + f.ramp[i] * wr * off * f.dir[i];
+          guard(pts[i - b], i, pushes);
+          moved = true;
+        }
+        if (moved && o.preserveLength && pts.size() >= 2) preserveLength(s, pts, pushes);
+        std::copy(pts.begin(), pts.end(), Q.begin() + std::ptrdiff_t(b));
+        pushedCount[s] = pushes;
+      }
+    });
+  }
+};
+
+// The offset increments (mm) of one iteration: per sector the mask's outer radius (less marginPx)
+// minus the hair's, where both are measured away from the image border (the first iteration only
+// beyond minShortfallPx), smoothed circularly over smoothingDeg.
+std::vector<float> offsetIncrements(const SectorRadii& maskR, const SectorRadii& hairR, bool first, double mmPerPx,
+                                    const SilhouetteVolumeFitOptions& o) {
+  const int nSec = int(maskR.radius.size());
+  std::vector<float> inc(std::size_t(nSec), 0.f);
+  for (int k = 0; k < nSec; ++k) {
+    const std::size_t ks = std::size_t(k);
+    if (maskR.radius[ks] < 0 || hairR.radius[ks] < 0 || maskR.border[ks] || hairR.border[ks]) continue;
+    const float shortfall = maskR.radius[ks] - o.marginPx - hairR.radius[ks];
+    if (shortfall > (first ? o.minShortfallPx : 0.f)) inc[ks] = float(shortfall * mmPerPx);
+  }
+  return smoothCircular(inc, o.smoothingDeg / (360.f / float(nSec)));
+}
+
 }  // namespace
 
 Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, const Camera& camera, const HeadModel& head,
@@ -166,141 +328,21 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
   const double mmPerPx = depth / camera.fx;
   const SectorGeometry geo(camera.width, camera.height, c2, nSec);
   const float limitPx = float(o.maxRadiusMm / mmPerPx);
-
   const std::function<float(const Vec3f&)> sdf = headDistanceFunction(head);
-  auto normalAt = [&sdf](const Vec3f& p) {
-    const float e = 1.f;
-    Vec3f n(sdf(p + Vec3f(e, 0, 0)) - sdf(p - Vec3f(e, 0, 0)), sdf(p + Vec3f(0, e, 0)) - sdf(p - Vec3f(0, e, 0)),
-            sdf(p + Vec3f(0, 0, e)) - sdf(p - Vec3f(0, 0, e)));
-    const float len = n.norm();
-    return len > 1e-6f ? Vec3f(n / len) : Vec3f(0, 1, 0);
-  };
-
-  // Per point: its sector coordinate (from the original projection, -1 = unprojectable), its
-  // arc-length ramp and its outward direction.
-  const std::size_t nPts = hair.pointCount();
-  std::vector<float> secCoord(nPts, -1.f), ramp(nPts, 0.f), radius(nPts, 0.f), sdf0(nPts, 0.f);
-  std::vector<Vec3f> dir(nPts, Vec3f::Zero());
-  const auto& P = hair.points();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, hair.strandCount()), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t s = r.begin(); s < r.end(); ++s) {
-      float arc = 0;
-      for (std::size_t i = hair.strandBegin(s); i < hair.strandEnd(s); ++i) {
-        if (i > hair.strandBegin(s)) arc += (P[i] - P[i - 1]).norm();
-        ramp[i] = o.rampMm > 0 ? smoothstep01(arc / o.rampMm) : (i > hair.strandBegin(s) ? 1.f : 0.f);
-        sdf0[i] = sdf(P[i]);
-        const Vec3f d = P[i] - c3;
-        const float far = d.norm() - o.maxRadiusMm;
-        if (far > 0) ramp[i] *= o.falloffMm > 0 ? 1 - smoothstep01(far / o.falloffMm) : 0.f;
-        dir[i] = d.norm() > 1e-6f ? Vec3f(d.normalized()) : Vec3f(0, 1, 0);
-        Eigen::Vector2d px;
-        if (camera.project(P[i].cast<double>(), px)) {
-          secCoord[i] = float(geo.sectorCoordinate(std::atan2(px.y() - c2.y(), px.x() - c2.x())));
-          radius[i] = float((px - c2).norm());
-        }
-      }
-    }
-  });
-
+  const PointFrames frames = pointFrames(hair, camera, geo, c2, c3, sdf, o);
   const SectorRadii maskR = geo.measure(maskMat, o.quantile, o.minPixels, o.borderPx, limitPx);
-  // The original outer radius per sector (for the radial weight); sectors without one take the
-  // nearest sector's that has one.
-  std::vector<float> outer0 = geo.measure(rasterise(hair, camera, o.lineWidthPx), o.quantile, 1, o.borderPx, limitPx).radius;
-  {
-    const std::vector<float> measured = outer0;
-    for (int k = 0; k < nSec; ++k) {
-      if (measured[std::size_t(k)] > 0) continue;
-      for (int d = 1; d <= nSec / 2; ++d) {
-        const float a = measured[std::size_t((k + d) % nSec)], b = measured[std::size_t(((k - d) % nSec + nSec) % nSec)];
-        if (a > 0 || b > 0) {
-          outer0[std::size_t(k)] = std::max(a, b);
-          break;
-        }
-      }
-    }
-  }
+  // The original outer radius per sector (for the radial weight).
+  const std::vector<float> outer0 =
+      filledSectorRadii(geo.measure(rasterise(hair, camera, o.lineWidthPx), o.quantile, 1, o.borderPx, limitPx).radius);
   std::vector<float> offset(std::size_t(nSec), 0.f);
   Hairstyle out = hair;
   std::vector<std::size_t> pushedCount(hair.strandCount(), 0);
-
-  // Moves the original points by the current offsets (see the header).
-  auto apply = [&]() {
-    std::vector<Vec3f>& Q = out.points();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, hair.strandCount()), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t s = r.begin(); s < r.end(); ++s) {
-        const std::size_t b = hair.strandBegin(s), e = hair.strandEnd(s);
-        std::size_t pushes = 0;
-        bool moved = false;
-        std::vector<Vec3f> pts(P.begin() + std::ptrdiff_t(b), P.begin() + std::ptrdiff_t(e));
-        auto guard = [&](Vec3f& q, std::size_t idx) {
-          const Vec3f& original = P[idx];
-          const float limit = std::min(o.clearanceMm, sdf0[idx]);
-          float d = sdf(q);
-          if (d >= limit) return;
-          for (int it = 0; it < 4 && d < limit; ++it) {
-            q += (limit - d + 0.05f) * normalAt(q);
-            d = sdf(q);
-          }
-          if (d < limit) q = original;
-          ++pushes;
-        };
-        for (std::size_t i = b; i < e; ++i) {
-          if (secCoord[i] < 0 || ramp[i] <= 0) continue;
-          // Linear interpolation between sector centres (circular).
-          const float c = secCoord[i] - 0.5f;
-          const int k0 = int(std::floor(c));
-          const float f = c - float(k0);
-          const float off = (1 - f) * offset[std::size_t((k0 % nSec + nSec) % nSec)] +
-                            f * offset[std::size_t(((k0 + 1) % nSec + nSec) % nSec)];
-          if (off <= 0) continue;
-          const float R0 = (1 - f) * outer0[std::size_t((k0 % nSec + nSec) % nSec)] +
-                           f * outer0[std::size_t(((k0 + 1) % nSec + nSec) % nSec)];
-          const float wr = R0 > 0 ? std::pow(std::clamp(radius[i] / R0, 0.f, 1.f), o.radialPower) : 1.f;
-          if (wr * ramp[i] <= 0) continue;
-          pts[i - b] = P[i] + ramp[i] * wr * off * dir[i];
-          guard(pts[i - b], i);
-          moved = true;
-        }
-        if (moved && o.preserveLength && pts.size() >= 2) {
-          // Keep the original arc length: cut the moved polyline there and re-sample to the point count.
-          const float L0 = hair.strandLength(s);
-          std::vector<float> cum(pts.size(), 0.f);
-          for (std::size_t i = 1; i < pts.size(); ++i) cum[i] = cum[i - 1] + (pts[i] - pts[i - 1]).norm();
-          if (cum.back() > L0 * 1.001f && L0 > 0) {
-            std::size_t j = 1;
-            while (j + 1 < pts.size() && cum[j] < L0) ++j;
-            std::vector<Vec3f> trunc(pts.begin(), pts.begin() + std::ptrdiff_t(j));
-            const float seg = cum[j] - cum[j - 1];
-            const float t = seg > 0 ? std::clamp((L0 - cum[j - 1]) / seg, 0.f, 1.f) : 0.f;
-            trunc.push_back(pts[j - 1] + t * (pts[j] - pts[j - 1]));
-            if (trunc.size() >= 2) {
-              std::vector<Vec3f> rs = resamplePolyline(trunc, pts.size());
-              rs.front() = P[b];
-              // The re-sampled points interpolate moved points: guard them again against the
-              // original point of the same index.
-              for (std::size_t i = 1; i < rs.size(); ++i) guard(rs[i], b + i);
-              pts = std::move(rs);
-            }
-          }
-        }
-        std::copy(pts.begin(), pts.end(), Q.begin() + std::ptrdiff_t(b));
-        pushedCount[s] = pushes;
-      }
-    });
-  };
-
+  const OffsetMover mover{hair, frames, outer0, sdf, o};
   for (int it = 0; it < std::max(1, o.iterations); ++it) {
     const cv::Mat proj = rasterise(out, camera, o.lineWidthPx);
     if (it == 0) st.silhouetteIoUBefore = iou(proj, maskMat);
     const SectorRadii hairR = geo.measure(proj, o.quantile, o.minPixels, o.borderPx, limitPx);
-    std::vector<float> inc(std::size_t(nSec), 0.f);
-    for (int k = 0; k < nSec; ++k) {
-      const std::size_t ks = std::size_t(k);
-      if (maskR.radius[ks] < 0 || hairR.radius[ks] < 0 || maskR.border[ks] || hairR.border[ks]) continue;
-      const float shortfall = maskR.radius[ks] - o.marginPx - hairR.radius[ks];
-      if (shortfall > (it == 0 ? o.minShortfallPx : 0.f)) inc[ks] = float(shortfall * mmPerPx);
-    }
-    const std::vector<float> sm = smoothCircular(inc, o.smoothingDeg / (360.f / float(nSec)));
+    const std::vector<float> sm = offsetIncrements(maskR, hairR, it == 0, mmPerPx, o);
     bool any = false;
     for (int k = 0; k < nSec; ++k) {
       const float before = offset[std::size_t(k)];
@@ -308,12 +350,9 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
       any = any || offset[std::size_t(k)] > before + 1e-3f;
     }
     if (!any) break;
-    apply();
+    mover.apply(offset, out, pushedCount);
   }
-  {
-    const cv::Mat proj = rasterise(out, camera, o.lineWidthPx);
-    st.silhouetteIoUAfter = iou(proj, maskMat);
-  }
+  st.silhouetteIoUAfter = iou(rasterise(out, camera, o.lineWidthPx), maskMat);
   double sum = 0;
   for (int k = 0; k < nSec; ++k) {
     const float v = offset[std::size_t(k)];
@@ -322,7 +361,7 @@ Hairstyle fitVolumeToSilhouette(const Hairstyle& hair, const Photo& maskIn, cons
     st.maxOffsetMm = std::max(st.maxOffsetMm, v);
   }
   st.meanOffsetMm = st.sectorsExpanded ? float(sum / double(st.sectorsExpanded)) : 0.f;
-  for (std::size_t i = 0; i < nPts; ++i) st.movedPoints += (out.points()[i] - P[i]).norm() > 0.1f;
+  for (std::size_t i = 0; i < hair.pointCount(); ++i) st.movedPoints += (out.points()[i] - hair.points()[i]).norm() > 0.1f;
   for (std::size_t c : pushedCount) st.pushedOut += c;
   if (stats) *stats = std::move(st);
   return out;
