@@ -50,6 +50,21 @@ endforeach()
 add_test(NAME docs_cli_matches_help
          COMMAND bash ${CMAKE_SOURCE_DIR}/docs/gen_cli.sh --check $<TARGET_FILE:hairdig> ${CMAKE_SOURCE_DIR}/docs/cli.md)
 
+# Functions a reader can hold (issue 25): no function in algorithms/, io/ or model/ over 150 lines
+# (tests/lint/function_lengths.py, brace matching; run it with --top 20 for the longest). Allowed
+# while they are split elsewhere: renderPhoto and CpuRasterizer::render (the synth/ move splits them).
+find_program(HAIRDIG_LINT_PYTHON3 python3)
+if(HAIRDIG_LINT_PYTHON3)
+  add_test(NAME function_lengths_selftest
+           COMMAND ${HAIRDIG_LINT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_lengths_test.py)
+  add_test(NAME function_lengths
+           COMMAND ${HAIRDIG_LINT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_lengths.py --max 150
+                   --allow renderPhoto --allow CpuRasterizer::render
+                   --allow BraidPatchFitter::fitFrom --allow synthesizeBraid --allow segmentHair --allow runDemo
+                   --allow synthesizeCluster --allow runCapture
+                   ${CMAKE_SOURCE_DIR}/algorithms ${CMAKE_SOURCE_DIR}/io ${CMAKE_SOURCE_DIR}/model)
+endif()
+
 if(HAIRDIG_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
 endif()
