@@ -151,35 +151,25 @@ float BraidPatchFitter::error(const BraidPatch& patch, const FittedPatch& fit, c
   return float(sum / double(std::max<std::size_t>(1, s.p.size())));
 }
 
-FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, const Eigen::Vector3f& scale,
-                                      const Eigen::Matrix3f& rotation, const Eigen::Vector3f& translation,
-                                      const PatchFitOptions& o) const {
-  const Samples s = patchSamples(patch, o.samplePoints);
-  const std::size_t n = s.p.size();
-  FittedPatch f;
-  f.patch = patchIndex;
-  f.scale = scale;
-  f.rotation = rotation;
-  f.translation = translation;
-  std::vector<Eigen::Vector3f> sp(n), so(n);   // scaled natural samples / directions
-  for (std::size_t i = 0; i < n; ++i) {
-    sp[i] = scale.cwiseProduct(s.p[i]);
-    so[i] = scale.cwiseProduct(s.o[i]).normalized();
-  }
-  std::vector<Eigen::Vector3f> x(n), c(n);
-  std::vector<float> w(n);
-  const float trim = o.trimDistanceMm;
-  // Correspondence: among the matchNeighbors closest scan points, the one of least Eq. 4.2 distance.
+namespace {
+
+// Correspondence (Eq. 4.2): among the matchNeighbors closest scan points within maxDist, the one
+// of least d^2 + alpha (1 - |cos|) distance; -1 (dist = inf) without one.
+struct PatchMatcher {
+  const KdTree3& tree;
+  const PointCloud& scan;   // unit orientations
+  const PatchFitOptions& o;
   std::vector<int> knnIdx;
   std::vector<float> knnDist;
-  const auto match = [&](const Eigen::Vector3f& q, const Eigen::Vector3f& dir, float maxDist, float& dist) {
-    if (o.matchNeighbors <= 1) return tree_->nearest(q, &dist);
-    tree_->knn(q, o.matchNeighbors, knnIdx, knnDist);
+
+  int match(const Eigen::Vector3f& q, const Eigen::Vector3f& dir, float maxDist, float& dist) {
+    if (o.matchNeighbors <= 1) return tree.nearest(q, &dist);
+    tree.knn(q, o.matchNeighbors, knnIdx, knnDist);
     int best = -1;
     float bestCost = std::numeric_limits<float>::infinity();
     for (std::size_t j = 0; j < knnIdx.size(); ++j) {
       if (knnDist[j] > maxDist) break;
-      const float cost = knnDist[j] * knnDist[j] + o.alpha * orientTerm(scan_.orientations[std::size_t(knnIdx[j])], dir);
+      const float cost = knnDist[j] * knnDist[j] + o.alpha * orientTerm(scan.orientations[std::size_t(knnIdx[j])], dir);
       if (cost < bestCost) {
         bestCost = cost;
         best = knnIdx[j];
@@ -188,9 +178,18 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
     }
     if (best < 0) dist = std::numeric_limits<float>::infinity();
     return best;
-  };
+  }
+};
 
-  // Rigid ICP.
+// Rigid ICP of the scaled samples sp (directions so): weighted Kabsch (weights 0.05 + cos^2 of the
+// orientations), the trim doubled for the first third of the iterations.
+void rigidIcp(FittedPatch& f, const std::vector<Eigen::Vector3f>& sp, const std::vector<Eigen::Vector3f>& so,
+              PatchMatcher& m) {
+  const PatchFitOptions& o = m.o;
+  const std::size_t n = sp.size();
+  std::vector<Eigen::Vector3f> x(n), c(n);
+  std::vector<float> w(n);
+  const float trim = o.trimDistanceMm;
   for (int it = 0; it < o.rigidIterations; ++it) {
     const float tr = it < o.rigidIterations / 3 ? 2.f * trim : trim;
     double wsum = 0;
@@ -198,11 +197,11 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
     for (std::size_t i = 0; i < n; ++i) {
       x[i] = f.rotation * sp[i] + f.translation;
       float d = 0;
-      const int k = match(x[i], f.rotation * so[i], tr, d);
+      const int k = m.match(x[i], f.rotation * so[i], tr, d);
       w[i] = 0.f;
       if (k < 0 || d > tr) continue;
-      c[i] = scan_.positions[std::size_t(k)];
-      const float cs = scan_.orientations[std::size_t(k)].dot(f.rotation * so[i]);
+      c[i] = m.scan.positions[std::size_t(k)];
+      const float cs = m.scan.orientations[std::size_t(k)].dot(f.rotation * so[i]);
       w[i] = 0.05f + cs * cs;
       wsum += w[i];
       mx += double(w[i]) * x[i].cast<double>();
@@ -225,13 +224,101 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
     f.rotation = rs.matrixU() * rs.matrixV().transpose();
     f.translation = dR.cast<float>() * f.translation + dt.cast<float>();
   }
+}
 
-  // Non-rigid ICP (embedded deformation along y).
+// The data rows of the embedded deformation's normal equations: every matched sample's deformed
+// position (hat weights over its two nodes) towards its scan point; returns the sum of weights.
+double addDataRows(const FittedPatch& f, const Samples& s, const std::vector<Eigen::Vector3f>& x,
+                   const std::vector<int>& k0, const std::vector<float>& w1, PatchMatcher& m, Eigen::MatrixXd& A,
+                   Eigen::VectorXd& b) {
+  const float trim = m.o.trimDistanceMm;
+  double wsum = 0;
+  for (std::size_t i = 0; i < s.p.size(); ++i) {
+    const Eigen::Vector3f xd = f.apply(s.p[i]);
+    const Eigen::Vector3f od = f.applyDirection(s.p[i], s.o[i]);
+    float d = 0;
+    const int k = m.match(xd, od, trim, d);
+    if (k < 0 || d > trim) continue;
+    const Eigen::Vector3f ci = m.scan.positions[std::size_t(k)];
+    const float cs = m.scan.orientations[std::size_t(k)].dot(od);
+    const double wi = 0.05 + double(cs) * cs;
+    wsum += wi;
+    const int ks[2] = {k0[i], k0[i] + 1};
+    const float ws[2] = {1.f - w1[i], w1[i]};
+    for (int r = 0; r < 3; ++r) {
+      // Row: sum_k ws_k (sum_c A_k[r][c] d_k[c] + b_k[r]) = c_r - sum_k ws_k g_k[r]
+      int idx[8];
+      double val[8];
+      double rhs = ci[r];
+      for (int q = 0; q < 2; ++q) {
+        const Eigen::Vector3f dk = x[i] - f.nodeG[ks[q]];
+        for (int cc = 0; cc < 3; ++cc) {
+          idx[q * 4 + cc] = 12 * ks[q] + 3 * r + cc;
+          val[q * 4 + cc] = ws[q] * dk[cc];
+        }
+        idx[q * 4 + 3] = 12 * ks[q] + 9 + r;
+        val[q * 4 + 3] = ws[q];
+        rhs -= ws[q] * f.nodeG[ks[q]][r];
+      }
+      for (int p = 0; p < 8; ++p) {
+        b[idx[p]] += wi * val[p] * rhs;
+        for (int q = 0; q < 8; ++q) A(idx[p], idx[q]) += wi * val[p] * val[q];
+      }
+    }
+  }
+  return wsum;
+}
+
+// The regularisation rows: neighbouring nodes agree on each other's positions (smoothWeight), the
+// affine parts stay near the identity (rigidityWeight), the translations are damped.
+void addRegularizationRows(const FittedPatch& f, double perNode, const PatchFitOptions& o, Eigen::MatrixXd& A,
+                           Eigen::VectorXd& b) {
+  const int K = int(f.nodeY.size());
+  const double lreg = 0.3 * o.smoothWeight * perNode;
+  const double lrot = 40.0 * o.rigidityWeight * perNode;
+  for (int kk = 0; kk < K; ++kk) {
+    for (int j : {kk - 1, kk + 1}) {
+      if (j < 0 || j >= K) continue;
+      const Eigen::Vector3f e = f.nodeG[j] - f.nodeG[kk];
+      for (int r = 0; r < 3; ++r) {
+        int idx[5];
+        double val[5];
+        for (int cc = 0; cc < 3; ++cc) {
+          idx[cc] = 12 * kk + 3 * r + cc;
+          val[cc] = e[cc];
+        }
+        idx[3] = 12 * kk + 9 + r;
+        val[3] = 1;
+        idx[4] = 12 * j + 9 + r;
+        val[4] = -1;
+        const double rhs = e[r];
+        for (int p = 0; p < 5; ++p) {
+          b[idx[p]] += lreg * val[p] * rhs;
+          for (int q = 0; q < 5; ++q) A(idx[p], idx[q]) += lreg * val[p] * val[q];
+        }
+      }
+    }
+    for (int r = 0; r < 3; ++r)
+      for (int cc = 0; cc < 3; ++cc) {
+        const int id = 12 * kk + 3 * r + cc;
+        A(id, id) += lrot;
+        b[id] += lrot * (r == cc ? 1.0 : 0.0);
+      }
+    for (int r = 0; r < 3; ++r) A(12 * kk + 9 + r, 12 * kk + 9 + r) += 1e-6 * perNode;
+  }
+}
+
+// Non-rigid ICP: embedded deformation along y (deformationNodes nodes, an affine map and a
+// translation each), one linear least-squares solve per iteration.
+void nonRigidIcp(FittedPatch& f, const Samples& s, const std::vector<Eigen::Vector3f>& sp, PatchMatcher& m) {
+  const PatchFitOptions& o = m.o;
+  const std::size_t n = sp.size();
   initNodes(f, s, o.deformationNodes);
   const int K = int(f.nodeY.size());
   const int U = 12 * K;
   std::vector<int> k0(n);
   std::vector<float> w1(n);
+  std::vector<Eigen::Vector3f> x(n);
   for (std::size_t i = 0; i < n; ++i) {
     hat(f.nodeY, s.p[i].y(), k0[i], w1[i]);
     x[i] = f.rotation * sp[i] + f.translation;
@@ -239,74 +326,9 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
   for (int it = 0; it < o.nonRigidIterations; ++it) {
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(U, U);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(U);
-    double wsum = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3f xd = f.apply(s.p[i]);
-      const Eigen::Vector3f od = f.applyDirection(s.p[i], s.o[i]);
-      float d = 0;
-      const int k = match(xd, od, trim, d);
-      if (k < 0 || d > trim) continue;
-      const Eigen::Vector3f ci = scan_.positions[std::size_t(k)];
-      const float cs = scan_.orientations[std::size_t(k)].dot(od);
-      const double wi = 0.05 + double(cs) * cs;
-      wsum += wi;
-      const int ks[2] = {k0[i], k0[i] + 1};
-      const float ws[2] = {1.f - w1[i], w1[i]};
-      for (int r = 0; r < 3; ++r) {
-        // Row: sum_k ws_k (sum_c A_k[r][c] d_k[c] + b_k[r]) = c_r - sum_k ws_k g_k[r]
-        int idx[8];
-        double val[8];
-        double rhs = ci[r];
-        for (int q = 0; q < 2; ++q) {
-          const Eigen::Vector3f dk = x[i] - f.nodeG[ks[q]];
-          for (int cc = 0; cc < 3; ++cc) {
-            idx[q * 4 + cc] = 12 * ks[q] + 3 * r + cc;
-            val[q * 4 + cc] = ws[q] * dk[cc];
-          }
-          idx[q * 4 + 3] = 12 * ks[q] + 9 + r;
-          val[q * 4 + 3] = ws[q];
-          rhs -= ws[q] * f.nodeG[ks[q]][r];
-        }
-        for (int p = 0; p < 8; ++p) {
-          b[idx[p]] += wi * val[p] * rhs;
-          for (int q = 0; q < 8; ++q) A(idx[p], idx[q]) += wi * val[p] * val[q];
-        }
-      }
-    }
+    const double wsum = addDataRows(f, s, x, k0, w1, m, A, b);
     if (wsum < 1e-6) break;
-    const double perNode = wsum / K;
-    const double lreg = 0.3 * o.smoothWeight * perNode;
-    const double lrot = 40.0 * o.rigidityWeight * perNode;
-    for (int kk = 0; kk < K; ++kk) {
-      for (int j : {kk - 1, kk + 1}) {
-        if (j < 0 || j >= K) continue;
-        const Eigen::Vector3f e = f.nodeG[j] - f.nodeG[kk];
-        for (int r = 0; r < 3; ++r) {
-          int idx[5];
-          double val[5];
-          for (int cc = 0; cc < 3; ++cc) {
-            idx[cc] = 12 * kk + 3 * r + cc;
-            val[cc] = e[cc];
-          }
-          idx[3] = 12 * kk + 9 + r;
-          val[3] = 1;
-          idx[4] = 12 * j + 9 + r;
-          val[4] = -1;
-          const double rhs = e[r];
-          for (int p = 0; p < 5; ++p) {
-            b[idx[p]] += lreg * val[p] * rhs;
-            for (int q = 0; q < 5; ++q) A(idx[p], idx[q]) += lreg * val[p] * val[q];
-          }
-        }
-      }
-      for (int r = 0; r < 3; ++r)
-        for (int cc = 0; cc < 3; ++cc) {
-          const int id = 12 * kk + 3 * r + cc;
-          A(id, id) += lrot;
-          b[id] += lrot * (r == cc ? 1.0 : 0.0);
-        }
-      for (int r = 0; r < 3; ++r) A(12 * kk + 9 + r, 12 * kk + 9 + r) += 1e-6 * perNode;
-    }
+    addRegularizationRows(f, wsum / K, o, A, b);
     const Eigen::VectorXd sol = A.ldlt().solve(b);
     if (!sol.allFinite()) break;
     for (int kk = 0; kk < K; ++kk) {
@@ -315,8 +337,31 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
       for (int r = 0; r < 3; ++r) f.nodeB[kk][r] = float(sol[12 * kk + 9 + r]);
     }
   }
+}
+
+}  // namespace
+
+FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, const Eigen::Vector3f& scale,
+                                      const Eigen::Matrix3f& rotation, const Eigen::Vector3f& translation,
+                                      const PatchFitOptions& o) const {
+  const Samples s = patchSamples(patch, o.samplePoints);
+  const std::size_t n = s.p.size();
+  FittedPatch f;
+  f.patch = patchIndex;
+  f.scale = scale;
+  f.rotation = rotation;
+  f.translation = translation;
+  std::vector<Eigen::Vector3f> sp(n), so(n);   // scaled natural samples / directions
+  for (std::size_t i = 0; i < n; ++i) {
+    sp[i] = scale.cwiseProduct(s.p[i]);
+    so[i] = scale.cwiseProduct(s.o[i]).normalized();
+  }
+  PatchMatcher matcher{*tree_, scan_, o, {}, {}};
+  rigidIcp(f, sp, so, matcher);
+  nonRigidIcp(f, s, sp, matcher);
 
   // Error (Eq. 4.2) and centre.
+  const float trim = o.trimDistanceMm;
   const float trim2 = trim * trim;
   double sum = 0;
   std::size_t inl = 0;

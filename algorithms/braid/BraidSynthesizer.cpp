@@ -98,9 +98,7 @@ Spine buildSpine(const BodySdf& sdf, const Eigen::Vector3f& anchor, const Eigen:
   return s;
 }
 
-}  // namespace
-
-BraidSynthResult synthesizeBraid(const HeadModel& head, const BraidSynthOptions& o, Progress& progress) {
+void checkBraidSynthOptions(const BraidSynthOptions& o) {
   if (o.type == BraidType::Custom) throw InputError("synth braid: --type must be a built-in braid type");
   if (!(o.lengthMm > 10.f && o.lengthMm < 2000.f)) throw InputError("synth braid: --length must be in (10, 2000) mm");
   if (!(o.widthTaper >= 0.f && o.widthTaper <= 0.9f)) throw InputError("synth braid: --width-taper must be in [0, 0.9]");
@@ -110,82 +108,97 @@ BraidSynthResult synthesizeBraid(const HeadModel& head, const BraidSynthOptions&
   if (!std::isfinite(o.bend) || !std::isfinite(o.twist) || std::abs(o.bend) > 3.f || std::abs(o.twist) > 12.f)
     throw InputError("synth braid: --bend must be in [-3, 3] rad, --twist in [-12, 12] rad");
   if (!(o.hairStepMm > 0.2f)) throw InputError("synth braid: hair step must be > 0.2 mm");
+}
 
-  progress.report(0.0, "braid centerlines");
-  BraidModelOptions model = defaultBraidModel(o.type);
-  model.a *= o.sizeScale;
-  model.b *= o.sizeScale;
-  model.period *= o.sizeScale;
-  const BraidPatch unit = buildBraidPatch(model, false);
-  const float r0 = unit.tubeRadius;
-  const float halfThick0 = 0.5f * unit.scale.z();
-  const float L = o.lengthMm;
-  const auto taper = [&](float u) { return 1.f - o.widthTaper * std::clamp(u / L, 0.f, 1.f); };
-  const BodySdf sdf{head};
+// The braid model scaled by sizeScale, its unit patch and the width taper along the braid.
+struct BraidShape {
+  BraidModelOptions model;
+  BraidPatch unit;
+  float r0 = 0, halfThick0 = 0, L = 0, widthTaper = 0;
+  float taper(float u) const { return 1.f - widthTaper * std::clamp(u / L, 0.f, 1.f); }
+};
 
-  BraidSynthResult res;
-  res.period = model.period;
-  res.truth.type = braidTypeName(o.type);
-  const int n = model.strands;
-  const int samples = int(std::ceil(L)) + 1;   // 1 mm steps
-  std::vector<Spine> spines;
-  for (int bi = 0; bi < o.braids; ++bi) {
-    const float side = o.braids == 1 ? 0.f : (bi == 0 ? -1.f : 1.f);
-    Eigen::Vector3f anchorLocal(35.f * side, -30.f, -60.f);
-    // Move the anchor out along -z until it clears the back of the head.
-    while (defaultHeadSdf(anchorLocal) < halfThick0 + 1.f && anchorLocal.z() > -300.f) anchorLocal.z() -= 0.5f;
-    const Eigen::Vector3f anchor = head.transform.apply(anchorLocal);
-    const Eigen::Vector3f dir0 = head.transform.applyToDirection(Eigen::Vector3f(0.12f * side, -1.f, 0.12f).normalized());
-    const float bendSigned = o.braids == 2 ? o.bend * side : o.bend;
-    spines.push_back(buildSpine(sdf, anchor, dir0, L, bendSigned, o.twist,
-                                [&](float u) { return halfThick0 * taper(u) + 0.5f; }));
-    const Spine& sp = spines.back();
-    BraidCurves curves;
-    for (int i = 0; i < n; ++i) {
-      Centerline c;
-      std::vector<float> r;
-      for (int k = 0; k < samples; ++k) {
-        const float u = std::min(L, float(k));
-        const double t = 2.0 * std::numbers::pi * double(u) / double(model.period);
-        const Eigen::Vector3f m = braidModelPoint(model, i, t);
-        const float fu = taper(u);
-        const float fk = u / kSpineStep;
-        const int k0 = std::min(int(fk), int(sp.p.size()) - 2);
-        const float w = std::clamp(fk - float(k0), 0.f, 1.f);
-        const Eigen::Vector3f P = (1 - w) * sp.p[k0] + w * sp.p[k0 + 1];
-        const Eigen::Vector3f B = ((1 - w) * sp.b[k0] + w * sp.b[k0 + 1]).normalized();
-        const Eigen::Vector3f N = ((1 - w) * sp.n[k0] + w * sp.n[k0 + 1]).normalized();
-        c.push_back(P + fu * (m.x() * B + m.z() * N));
-        r.push_back(r0 * fu);
-      }
-      curves.centerlines.push_back(std::move(c));
-      curves.radius.push_back(std::move(r));
+BraidShape braidShape(const BraidSynthOptions& o) {
+  BraidShape b;
+  b.model = defaultBraidModel(o.type);
+  b.model.a *= o.sizeScale;
+  b.model.b *= o.sizeScale;
+  b.model.period *= o.sizeScale;
+  b.unit = buildBraidPatch(b.model, false);
+  b.r0 = b.unit.tubeRadius;
+  b.halfThick0 = 0.5f * b.unit.scale.z();
+  b.L = o.lengthMm;
+  b.widthTaper = o.widthTaper;
+  return b;
+}
+
+// The spine of braid bi: anchored behind the head (centre back, or left and right of it for two
+// braids), out of the back of the head, hanging down and slightly back.
+Spine braidSpine(const HeadModel& head, const BodySdf& sdf, int bi, const BraidShape& b, const BraidSynthOptions& o) {
+  const float side = o.braids == 1 ? 0.f : (bi == 0 ? -1.f : 1.f);
+  Eigen::Vector3f anchorLocal(35.f * side, -30.f, -60.f);
+  // Move the anchor out along -z until it clears the back of the head.
+  while (defaultHeadSdf(anchorLocal) < b.halfThick0 + 1.f && anchorLocal.z() > -300.f) anchorLocal.z() -= 0.5f;
+  const Eigen::Vector3f anchor = head.transform.apply(anchorLocal);
+  const Eigen::Vector3f dir0 = head.transform.applyToDirection(Eigen::Vector3f(0.12f * side, -1.f, 0.12f).normalized());
+  const float bendSigned = o.braids == 2 ? o.bend * side : o.bend;
+  return buildSpine(sdf, anchor, dir0, b.L, bendSigned, o.twist,
+                    [&](float u) { return b.halfThick0 * b.taper(u) + 0.5f; });
+}
+
+// The true centerlines and radii of one braid: the model's strands (1 mm steps) in the spine's
+// frame, tapered.
+BraidCurves braidCenterlines(const Spine& sp, const BraidShape& b) {
+  const int n = b.model.strands;
+  const int samples = int(std::ceil(b.L)) + 1;   // 1 mm steps
+  BraidCurves curves;
+  for (int i = 0; i < n; ++i) {
+    Centerline c;
+    std::vector<float> r;
+    for (int k = 0; k < samples; ++k) {
+      const float u = std::min(b.L, float(k));
+      const double t = 2.0 * std::numbers::pi * double(u) / double(b.model.period);
+      const Eigen::Vector3f m = braidModelPoint(b.model, i, t);
+      const float fu = b.taper(u);
+      const float fk = u / kSpineStep;
+      const int k0 = std::min(int(fk), int(sp.p.size()) - 2);
+      const float w = std::clamp(fk - float(k0), 0.f, 1.f);
+      const Eigen::Vector3f P = (1 - w) * sp.p[k0] + w * sp.p[k0 + 1];
+      const Eigen::Vector3f B = ((1 - w) * sp.b[k0] + w * sp.b[k0 + 1]).normalized();
+      const Eigen::Vector3f N = ((1 - w) * sp.n[k0] + w * sp.n[k0 + 1]).normalized();
+      c.push_back(P + fu * (m.x() * B + m.z() * N));
+      r.push_back(b.r0 * fu);
     }
-    res.truth.braids.push_back(std::move(curves));
+    curves.centerlines.push_back(std::move(c));
+    curves.radius.push_back(std::move(r));
   }
-  progress.checkCancelled();
+  return curves;
+}
 
-  // Scale lines at one third of braid 0: width across (B), one period along (T), thickness (N).
-  {
-    const Spine& sp = spines[0];
-    const float u0 = std::min(L / 3.f, L - 0.5f * model.period);
-    const float u1 = std::max(0.f, u0 - 0.5f * model.period), u2 = std::min(L, u0 + 0.5f * model.period);
-    const auto at = [&](float u) { return std::min(int(sp.p.size()) - 1, int(std::lround(u / kSpineStep))); };
-    const int k0 = at(u0);
-    const float f = taper(u0);
-    const float halfW = 0.5f * unit.scale.x() * f, halfT = 0.5f * unit.scale.z() * f;
-    res.scaleLines.x = {sp.p[k0] - halfW * sp.b[k0], sp.p[k0] + halfW * sp.b[k0]};
-    res.scaleLines.z = {sp.p[k0] + halfT * sp.n[k0], sp.p[k0] - halfT * sp.n[k0]};
-    const Eigen::Vector3f ya = sp.p[at(u1)] + 0.6f * halfT * sp.n[at(u1)], yb = sp.p[at(u2)] + 0.6f * halfT * sp.n[at(u2)];
-    // The chord of a bent spine is shorter than the period; stretch it to the arc length.
-    const float arc = u2 - u1, chord = (yb - ya).norm();
-    const Eigen::Vector3f mid = 0.5f * (ya + yb), dir = (yb - ya) / std::max(chord, 1e-3f);
-    res.scaleLines.y = {mid - 0.5f * arc * dir, mid + 0.5f * arc * dir};
-  }
+// Scale lines at one third of braid 0: width across (B), one period along (T), thickness (N).
+BraidScaleLines scaleLinesAtThird(const Spine& sp, const BraidShape& b) {
+  BraidScaleLines lines;
+  const float L = b.L, period = b.model.period;
+  const float u0 = std::min(L / 3.f, L - 0.5f * period);
+  const float u1 = std::max(0.f, u0 - 0.5f * period), u2 = std::min(L, u0 + 0.5f * period);
+  const auto at = [&](float u) { return std::min(int(sp.p.size()) - 1, int(std::lround(u / kSpineStep))); };
+  const int k0 = at(u0);
+  const float f = b.taper(u0);
+  const float halfW = 0.5f * b.unit.scale.x() * f, halfT = 0.5f * b.unit.scale.z() * f;
+  lines.x = {sp.p[k0] - halfW * sp.b[k0], sp.p[k0] + halfW * sp.b[k0]};
+  lines.z = {sp.p[k0] + halfT * sp.n[k0], sp.p[k0] - halfT * sp.n[k0]};
+  const Eigen::Vector3f ya = sp.p[at(u1)] + 0.6f * halfT * sp.n[at(u1)], yb = sp.p[at(u2)] + 0.6f * halfT * sp.n[at(u2)];
+  // The chord of a bent spine is shorter than the period; stretch it to the arc length.
+  const float arc = u2 - u1, chord = (yb - ya).norm();
+  const Eigen::Vector3f mid = 0.5f * (ya + yb), dir = (yb - ya) / std::max(chord, 1e-3f);
+  lines.y = {mid - 0.5f * arc * dir, mid + 0.5f * arc * dir};
+  return lines;
+}
 
-  // Hair strands.
-  progress.report(0.1, "hair strands");
-  const std::vector<ScalpSample> roots = sampleScalp(head, o.hairStrands, o.seed);
+// Every root's braid (by the side of the head) and tube (roots and tubes both ordered across the
+// braid, so neighbouring roots go to neighbouring tubes): res.strandBraid, res.strandTube.
+void assignRootsToTubes(const HeadModel& head, const std::vector<ScalpSample>& roots, const std::vector<Spine>& spines,
+                        int n, const BraidSynthOptions& o, BraidSynthResult& res) {
   std::vector<std::vector<std::size_t>> perBraid(std::size_t(o.braids));
   for (std::size_t s = 0; s < roots.size(); ++s) {
     const float x = head.transform.applyInverse(roots[s].position).x();
@@ -210,63 +223,91 @@ BraidSynthResult synthesizeBraid(const HeadModel& head, const BraidSynthOptions&
       res.strandTube[ids[q]] = tubes[std::min<std::size_t>(std::size_t(n) - 1, q * std::size_t(n) / ids.size())];
     }
   }
+}
+
+// One hair strand: from its root over the scalp (lifted by scalpLiftMm) to a point 20 mm before
+// its tube's entry, into the tube at a random offset, then along the tube; repeated points dropped.
+std::vector<Eigen::Vector3f> hairStrand(std::size_t s, const ScalpSample& root, const BraidSynthResult& res,
+                                        const std::vector<std::vector<TubeFrames>>& frames, const BodySdf& sdf,
+                                        const BraidSynthOptions& o) {
+  Rng rng = itemRng(o.seed ^ 0xB4A1D5ull, s);
+  const int bi = res.strandBraid[s], ti = res.strandTube[s];
+  const Centerline& c = res.truth.braids[std::size_t(bi)].centerlines[std::size_t(ti)];
+  const std::vector<float>& rad = res.truth.braids[std::size_t(bi)].radius[std::size_t(ti)];
+  const TubeFrames& fr = frames[std::size_t(bi)][std::size_t(ti)];
+  const float rho = uniform01(rng) < 0.45f ? uniform(rng, 0.8f, 0.93f) : 0.9f * std::sqrt(uniform01(rng));
+  const float theta = uniform(rng, 0.f, float(2.0 * std::numbers::pi));
+  const auto inTube = [&](std::size_t k) {
+    return Eigen::Vector3f(c[k] + rad[k] * rho * (std::cos(theta) * fr.normal[k] + std::sin(theta) * fr.binormal[k]));
+  };
+  const float lift = o.scalpLiftMm + uniform(rng, 0.f, 3.f);
+  std::vector<Eigen::Vector3f> pts;
+  Eigen::Vector3f p = pushOut(sdf, root.position, 0.2f);
+  pts.push_back(p);
+  Eigen::Vector3f dir = root.normal.normalized();
+  const Eigen::Vector3f entry = inTube(0);
+  const Eigen::Vector3f pre = pushOut(sdf, entry - 20.f * fr.tangent[0], o.scalpLiftMm + 1.f);
+  const float step = o.hairStepMm;
+  bool reached = false, nearEntry = false;
+  for (int it = 0; it < 600; ++it) {
+    if (!nearEntry && ((p - pre).norm() < 8.f || (p - entry).norm() < 25.f)) nearEntry = true;
+    const Eigen::Vector3f goal = nearEntry ? entry : pre;
+    const Eigen::Vector3f toGoal = goal - p;
+    const float dist = toGoal.norm();
+    if (nearEntry && dist <= step) {
+      reached = true;
+      break;
+    }
+    dir = (0.6f * dir + 0.4f * toGoal / std::max(dist, 1e-6f)).normalized();
+    const float ramp = std::min(1.f, float(pts.size()) * step / 10.f);
+    Eigen::Vector3f q = pushOut(sdf, p + step * dir, 0.2f + ramp * lift);
+    if (nearEntry && (q - entry).norm() > dist) q = p + step * toGoal / dist;
+    dir = (q - p).normalized();
+    p = q;
+    pts.push_back(p);
+  }
+  if (!reached) {
+    // Guarantee continuity into the braid: a straight bridge to the entry.
+    const float d = (entry - p).norm();
+    const int steps = int(std::ceil(d / step));
+    for (int k = 1; k < steps; ++k) pts.push_back(p + (entry - p) * (float(k) / float(steps)));
+  }
+  for (std::size_t k = 0; k < c.size(); k += std::max<std::size_t>(1, std::size_t(std::lround(step)))) pts.push_back(inTube(k));
+  if ((pts.back() - inTube(c.size() - 1)).norm() > 1e-4f) pts.push_back(inTube(c.size() - 1));
+  std::vector<Eigen::Vector3f> clean;
+  for (const auto& q : pts)
+    if (clean.empty() || (q - clean.back()).norm() > 1e-3f) clean.push_back(q);
+  return clean;
+}
+
+}  // namespace
+
+BraidSynthResult synthesizeBraid(const HeadModel& head, const BraidSynthOptions& o, Progress& progress) {
+  checkBraidSynthOptions(o);
+  progress.report(0.0, "braid centerlines");
+  const BraidShape shape = braidShape(o);
+  const BodySdf sdf{head};
+  BraidSynthResult res;
+  res.period = shape.model.period;
+  res.truth.type = braidTypeName(o.type);
+  std::vector<Spine> spines;
+  for (int bi = 0; bi < o.braids; ++bi) {
+    spines.push_back(braidSpine(head, sdf, bi, shape, o));
+    res.truth.braids.push_back(braidCenterlines(spines.back(), shape));
+  }
+  progress.checkCancelled();
+  res.scaleLines = scaleLinesAtThird(spines[0], shape);
+
+  progress.report(0.1, "hair strands");
+  const std::vector<ScalpSample> roots = sampleScalp(head, o.hairStrands, o.seed);
+  assignRootsToTubes(head, roots, spines, shape.model.strands, o, res);
   // Frames of every tube (braid-major).
   std::vector<std::vector<TubeFrames>> frames(std::size_t(o.braids));
   for (int bi = 0; bi < o.braids; ++bi)
     for (const auto& c : res.truth.braids[std::size_t(bi)].centerlines) frames[std::size_t(bi)].push_back(parallelTransportFrames(c));
-
   std::vector<std::vector<Eigen::Vector3f>> strands(roots.size());
-  tbb::parallel_for(std::size_t(0), roots.size(), [&](std::size_t s) {
-    Rng rng = itemRng(o.seed ^ 0xB4A1D5ull, s);
-    const int bi = res.strandBraid[s], ti = res.strandTube[s];
-    const Centerline& c = res.truth.braids[std::size_t(bi)].centerlines[std::size_t(ti)];
-    const std::vector<float>& rad = res.truth.braids[std::size_t(bi)].radius[std::size_t(ti)];
-    const TubeFrames& fr = frames[std::size_t(bi)][std::size_t(ti)];
-    const float rho = uniform01(rng) < 0.45f ? uniform(rng, 0.8f, 0.93f) : 0.9f * std::sqrt(uniform01(rng));
-    const float theta = uniform(rng, 0.f, float(2.0 * std::numbers::pi));
-    const auto inTube = [&](std::size_t k) {
-      return Eigen::Vector3f(c[k] + rad[k] * rho * (std::cos(theta) * fr.normal[k] + std::sin(theta) * fr.binormal[k]));
-    };
-    const float lift = o.scalpLiftMm + uniform(rng, 0.f, 3.f);
-    std::vector<Eigen::Vector3f> pts;
-    Eigen::Vector3f p = pushOut(sdf, roots[s].position, 0.2f);
-    pts.push_back(p);
-    Eigen::Vector3f dir = roots[s].normal.normalized();
-    const Eigen::Vector3f entry = inTube(0);
-    const Eigen::Vector3f pre = pushOut(sdf, entry - 20.f * fr.tangent[0], o.scalpLiftMm + 1.f);
-    const float step = o.hairStepMm;
-    bool reached = false, nearEntry = false;
-    for (int it = 0; it < 600; ++it) {
-      if (!nearEntry && ((p - pre).norm() < 8.f || (p - entry).norm() < 25.f)) nearEntry = true;
-      const Eigen::Vector3f goal = nearEntry ? entry : pre;
-      const Eigen::Vector3f toGoal = goal - p;
-      const float dist = toGoal.norm();
-      if (nearEntry && dist <= step) {
-        reached = true;
-        break;
-      }
-      dir = (0.6f * dir + 0.4f * toGoal / std::max(dist, 1e-6f)).normalized();
-      const float ramp = std::min(1.f, float(pts.size()) * step / 10.f);
-      Eigen::Vector3f q = pushOut(sdf, p + step * dir, 0.2f + ramp * lift);
-      if (nearEntry && (q - entry).norm() > dist) q = p + step * toGoal / dist;
-      dir = (q - p).normalized();
-      p = q;
-      pts.push_back(p);
-    }
-    if (!reached) {
-      // Guarantee continuity into the braid: a straight bridge to the entry.
-      const float d = (entry - p).norm();
-      const int steps = int(std::ceil(d / step));
-      for (int k = 1; k < steps; ++k) pts.push_back(p + (entry - p) * (float(k) / float(steps)));
-    }
-    for (std::size_t k = 0; k < c.size(); k += std::max<std::size_t>(1, std::size_t(std::lround(step)))) pts.push_back(inTube(k));
-    if ((pts.back() - inTube(c.size() - 1)).norm() > 1e-4f) pts.push_back(inTube(c.size() - 1));
-    // Drop repeated points.
-    std::vector<Eigen::Vector3f> clean;
-    for (const auto& q : pts)
-      if (clean.empty() || (q - clean.back()).norm() > 1e-3f) clean.push_back(q);
-    strands[s] = std::move(clean);
-  });
+  tbb::parallel_for(std::size_t(0), roots.size(),
+                    [&](std::size_t s) { strands[s] = hairStrand(s, roots[s], res, frames, sdf, o); });
   for (const auto& s : strands) res.hair.addStrand(s);
   progress.checkCancelled();
 
