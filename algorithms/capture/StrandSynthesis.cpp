@@ -106,13 +106,11 @@ struct ClusterOut {
   std::size_t dropped = 0;
 };
 
-ClusterOut synthesizeCluster(int ci, const Hairstyle& cover, const StrandCluster& cl, const ScalpSurface& scalp,
-                             const StrandSynthesisOptions& o) {
-  ClusterOut out;
+// 1. The cluster's member covers mapped onto the example E (resampled about every 2 mm, each
+// sample's nearest example index, oriented along the example); orientation receives the signs.
+std::vector<Member> mappedMembers(const Hairstyle& cover, const StrandCluster& cl,
+                                  std::vector<std::pair<int, std::int8_t>>& orientation) {
   const std::vector<Vec3f>& E = cl.examplePoints;
-  const int n = static_cast<int>(E.size());
-  if (n < 2) return out;
-  // 1. members mapped onto the example.
   std::vector<Member> mem;
   for (int c : cl.covers) {
     const auto s = cover.strand(static_cast<std::size_t>(c));
@@ -128,17 +126,24 @@ ClusterOut synthesizeCluster(int ci, const Hairstyle& cover, const StrandCluster
       std::reverse(m.pts.begin(), m.pts.end());
       std::reverse(m.idx.begin(), m.idx.end());
     }
-    out.orientation.push_back({c, static_cast<std::int8_t>(reversed ? -1 : 1)});
+    orientation.push_back({c, static_cast<std::int8_t>(reversed ? -1 : 1)});
     m.iMin = *std::min_element(m.idx.begin(), m.idx.end());
     m.iMax = *std::max_element(m.idx.begin(), m.idx.end());
     m.dir = (m.pts.back() - m.pts.front());
     m.dir = m.dir.norm() > 0 ? Vec3f(m.dir.normalized()) : Vec3f::UnitY();
     mem.push_back(std::move(m));
   }
+  return mem;
+}
+
+// 2. Ribbons: longest member first, joined by the unused members overlapping its example interval,
+// within ribbonAngleDeg of its direction and ribbonDistanceMm of it on average.
+std::vector<Ribbon> memberRibbons(int ci, const std::vector<Member>& mem, const ScalpSurface& scalp,
+                                  const StrandSynthesisOptions& o) {
+  std::vector<Ribbon> ribbons;
   std::vector<int> order(mem.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return mem[a].length > mem[b].length; });
-  // 2. ribbons.
   std::vector<std::uint8_t> used(mem.size(), 0);
   const float cosA = std::cos(o.ribbonAngleDeg * 3.14159265f / 180.f);
   for (int a : order) {
@@ -172,14 +177,19 @@ ClusterOut synthesizeCluster(int ci, const Hairstyle& cover, const StrandCluster
     r.centre = r.iMax > r.iMin ? resamplePolyline(cm.pts, static_cast<std::size_t>(r.iMax - r.iMin + 1))
                                : std::vector<Vec3f>{cm.pts[cm.pts.size() / 2]};
     r.span = spanDirection(cm.dir, radialNormal(r.centre[r.centre.size() / 2], scalp.headCentre()));
-    out.ribbons.push_back(std::move(r));
+    ribbons.push_back(std::move(r));
   }
-  // 3. subsets by weighted interval scheduling.
-  const int nr = static_cast<int>(out.ribbons.size());
+  return ribbons;
+}
+
+// 3. Subsets of non-overlapping ribbons by weighted interval scheduling (weight: the interval
+// length, plus 1e4 for a ribbon in no subset yet), until every ribbon is in one.
+std::vector<std::vector<int>> ribbonSubsets(const std::vector<Ribbon>& ribbons) {
+  const int nr = static_cast<int>(ribbons.size());
   std::vector<int> byEnd(static_cast<std::size_t>(nr));
   std::iota(byEnd.begin(), byEnd.end(), 0);
   std::stable_sort(byEnd.begin(), byEnd.end(), [&](int a, int b) {
-    return out.ribbons[static_cast<std::size_t>(a)].iMax < out.ribbons[static_cast<std::size_t>(b)].iMax;
+    return ribbons[static_cast<std::size_t>(a)].iMax < ribbons[static_cast<std::size_t>(b)].iMax;
   });
   std::vector<std::uint8_t> inSubset(static_cast<std::size_t>(nr), 0);
   std::vector<std::vector<int>> subsets;
@@ -191,9 +201,9 @@ ClusterOut synthesizeCluster(int ci, const Hairstyle& cover, const StrandCluster
     std::vector<int> prev(static_cast<std::size_t>(nr), 0);
     std::vector<std::uint8_t> take(static_cast<std::size_t>(nr) + 1, 0);
     for (int j = 0; j < nr; ++j) {
-      const Ribbon& rj = out.ribbons[static_cast<std::size_t>(byEnd[j])];
+      const Ribbon& rj = ribbons[static_cast<std::size_t>(byEnd[j])];
       int p = j;  // number of ribbons (in byEnd order) ending before rj starts
-      while (p > 0 && out.ribbons[static_cast<std::size_t>(byEnd[p - 1])].iMax >= rj.iMin) --p;
+      while (p > 0 && ribbons[static_cast<std::size_t>(byEnd[p - 1])].iMax >= rj.iMin) --p;
       prev[static_cast<std::size_t>(j)] = p;
       const double w = (rj.iMax - rj.iMin + 1) + (inSubset[static_cast<std::size_t>(byEnd[j])] ? 0.0 : 1e4);
       const double withJ = w + best[static_cast<std::size_t>(p)];
@@ -222,68 +232,85 @@ ClusterOut synthesizeCluster(int ci, const Hairstyle& cover, const StrandCluster
     if (!fresh) break;
     subsets.push_back(std::move(sub));
   }
-  // 4-5. wisps.
-  for (const auto& sub : subsets) {
+  return subsets;
+}
+
+// 4-5. The wisp of one ribbon subset: the example connected through the ribbons' centres
+// (WispConnection), cut maxTipExtension samples after the last matched one, rooted at the last
+// sample before the first match within rootSnapMm of the scalp (else the closest); false when the
+// root is farther than maxRootGapMm from the scalp or fewer than two samples follow it.
+bool subsetWisp(int ci, const std::vector<int>& sub, const std::vector<Ribbon>& ribbons, const std::vector<Vec3f>& E,
+                const ScalpSurface& scalp, const StrandSynthesisOptions& o, Wisp& w) {
+  const int n = static_cast<int>(E.size());
+  w.cluster = ci;
+  w.ribbons = sub;
+  std::vector<Vec3f> target(E.size(), Vec3f::Zero());
+  std::vector<std::uint8_t> fixed(E.size(), 0);
+  for (int ri : sub) {
+    const Ribbon& r = ribbons[static_cast<std::size_t>(ri)];
+    w.width = std::max(w.width, r.width);
+    for (int i = r.iMin; i <= r.iMax; ++i) {
+      target[static_cast<std::size_t>(i)] = r.centre[static_cast<std::size_t>(std::min<int>(i - r.iMin, static_cast<int>(r.centre.size()) - 1))];
+      fixed[static_cast<std::size_t>(i)] = 1;
+    }
+  }
+  w.centreline = connectWisp(E, target, fixed, o.connection);
+  w.matched = fixed;
+  int first = n, last = -1;
+  for (int i = 0; i < n; ++i)
+    if (fixed[static_cast<std::size_t>(i)]) {
+      first = std::min(first, i);
+      last = std::max(last, i);
+      ++w.matchedSamples;
+    }
+  if (o.maxTipExtension >= 0 && last + 1 + o.maxTipExtension < n) {
+    const std::size_t keep = static_cast<std::size_t>(last + 1 + o.maxTipExtension);
+    w.centreline.resize(keep);
+    w.matched.resize(keep);
+  }
+  const int nk = static_cast<int>(w.centreline.size());
+  w.span.resize(w.centreline.size());
+  for (int i = 0; i < nk; ++i) {
+    const Vec3f t = (w.centreline[static_cast<std::size_t>(std::min(i + 1, nk - 1))] -
+                     w.centreline[static_cast<std::size_t>(std::max(i - 1, 0))]);
+    w.span[static_cast<std::size_t>(i)] =
+        spanDirection(t.norm() > 0 ? Vec3f(t.normalized()) : Vec3f::UnitY(),
+                      radialNormal(w.centreline[static_cast<std::size_t>(i)], scalp.headCentre()));
+  }
+  int rootIdx = -1, closest = 0;
+  float closestD = std::numeric_limits<float>::infinity();
+  for (int i = std::min(first, n - 1); i >= 0; --i) {
+    float d = 0;
+    scalp.nearest(w.centreline[static_cast<std::size_t>(i)], &d);
+    if (d <= o.rootSnapMm) {
+      rootIdx = i;
+      break;
+    }
+    if (d < closestD) {
+      closestD = d;
+      closest = i;
+    }
+  }
+  if (rootIdx < 0) rootIdx = closest;
+  float gap = 0;
+  const int si = scalp.nearest(w.centreline[static_cast<std::size_t>(rootIdx)], &gap);
+  if (gap > o.maxRootGapMm || nk - rootIdx < 2) return false;
+  w.rootIndex = rootIdx;
+  w.root = scalp.positions()[static_cast<std::size_t>(si)];
+  return true;
+}
+
+ClusterOut synthesizeCluster(int ci, const Hairstyle& cover, const StrandCluster& cl, const ScalpSurface& scalp,
+                             const StrandSynthesisOptions& o) {
+  ClusterOut out;
+  const std::vector<Vec3f>& E = cl.examplePoints;
+  if (E.size() < 2) return out;
+  const std::vector<Member> mem = mappedMembers(cover, cl, out.orientation);
+  out.ribbons = memberRibbons(ci, mem, scalp, o);
+  for (const auto& sub : ribbonSubsets(out.ribbons)) {
     Wisp w;
-    w.cluster = ci;
-    w.ribbons = sub;
-    std::vector<Vec3f> target(E.size(), Vec3f::Zero());
-    std::vector<std::uint8_t> fixed(E.size(), 0);
-    for (int ri : sub) {
-      const Ribbon& r = out.ribbons[static_cast<std::size_t>(ri)];
-      w.width = std::max(w.width, r.width);
-      for (int i = r.iMin; i <= r.iMax; ++i) {
-        target[static_cast<std::size_t>(i)] = r.centre[static_cast<std::size_t>(std::min<int>(i - r.iMin, static_cast<int>(r.centre.size()) - 1))];
-        fixed[static_cast<std::size_t>(i)] = 1;
-      }
-    }
-    w.centreline = connectWisp(E, target, fixed, o.connection);
-    w.matched = fixed;
-    int first = n, last = -1;
-    for (int i = 0; i < n; ++i)
-      if (fixed[static_cast<std::size_t>(i)]) {
-        first = std::min(first, i);
-        last = std::max(last, i);
-        ++w.matchedSamples;
-      }
-    if (o.maxTipExtension >= 0 && last + 1 + o.maxTipExtension < n) {
-      const std::size_t keep = static_cast<std::size_t>(last + 1 + o.maxTipExtension);
-      w.centreline.resize(keep);
-      w.matched.resize(keep);
-    }
-    const int nk = static_cast<int>(w.centreline.size());
-    w.span.resize(w.centreline.size());
-    for (int i = 0; i < nk; ++i) {
-      const Vec3f t = (w.centreline[static_cast<std::size_t>(std::min(i + 1, nk - 1))] -
-                       w.centreline[static_cast<std::size_t>(std::max(i - 1, 0))]);
-      w.span[static_cast<std::size_t>(i)] =
-          spanDirection(t.norm() > 0 ? Vec3f(t.normalized()) : Vec3f::UnitY(),
-                        radialNormal(w.centreline[static_cast<std::size_t>(i)], scalp.headCentre()));
-    }
-    int rootIdx = -1, closest = 0;
-    float closestD = std::numeric_limits<float>::infinity();
-    for (int i = std::min(first, n - 1); i >= 0; --i) {
-      float d = 0;
-      scalp.nearest(w.centreline[static_cast<std::size_t>(i)], &d);
-      if (d <= o.rootSnapMm) {
-        rootIdx = i;
-        break;
-      }
-      if (d < closestD) {
-        closestD = d;
-        closest = i;
-      }
-    }
-    if (rootIdx < 0) rootIdx = closest;
-    float gap = 0;
-    const int si = scalp.nearest(w.centreline[static_cast<std::size_t>(rootIdx)], &gap);
-    if (gap > o.maxRootGapMm || nk - rootIdx < 2) {
-      ++out.dropped;
-      continue;
-    }
-    w.rootIndex = rootIdx;
-    w.root = scalp.positions()[static_cast<std::size_t>(si)];
-    out.wisps.push_back(std::move(w));
+    if (subsetWisp(ci, sub, out.ribbons, E, scalp, o, w)) out.wisps.push_back(std::move(w));
+    else ++out.dropped;
   }
   return out;
 }
