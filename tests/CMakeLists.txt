@@ -60,7 +60,6 @@ if(HAIRDIG_LINT_PYTHON3)
   add_test(NAME function_lengths
            COMMAND ${HAIRDIG_LINT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_lengths.py --max 150
                    --allow renderPhoto --allow CpuRasterizer::render
-                   --allow runDemo
                    ${CMAKE_SOURCE_DIR}/algorithms ${CMAKE_SOURCE_DIR}/io ${CMAKE_SOURCE_DIR}/model)
 endif()
 

@@ -96,51 +96,63 @@ void printHeader(const EvalResult& r) {
   std::printf(" | rooted inside\n");
 }
 
-void runDemo(const DemoArgs& a, CommandContext& ctx) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(a.out, ec);
-  if (ec) throw InputError(a.out + ": cannot create the output folder (" + ec.message() + ")");
-  const fs::path dir(a.out);
-  auto path = [&dir](const char* name) { return (dir / name).string(); };
+// One demo run: the output folder, the synthesised scene and the evaluation table its cases fill.
+struct DemoRun {
+  DemoRun(const DemoArgs& args, CommandContext& context) : a(args), ctx(context), dir(args.out) {}
 
+  const DemoArgs& a;
+  CommandContext& ctx;
+  std::filesystem::path dir;
   const HeadModel& head = defaultHead();
-  {
-    RunReport::Stage s(ctx.report, "write head");
-    writeMesh(path("head.obj"), head.worldMesh());
-    writeScalpVertexList(path("head_scalp.txt"), head);
-  }
-
-  HairstyleSynthOptions hopt;
-  hopt.preset = a.preset;
-  hopt.strands = a.strands;
-  hopt.seed = a.seed;
   Hairstyle truth;
-  {
-    RunReport::Stage s(ctx.report, "synthesize hairstyle");
-    SubProgress sp(ctx.progress, 0.0, 0.1, "hairstyle");
-    truth = synthesizeHairstyle(head, hopt, sp);
-    s.set("strands", truth.strandCount()).set("points", truth.pointCount());
-    saveHairstyle(path("truth.hair"), truth);
-    writeUsdaCurves(path("truth.usda"), truth);
-  }
-
-  VirtualScanOptions sopt;
-  sopt.outlierFraction = a.outliers;
-  sopt.seed = a.seed;
   VirtualScan scan;
-  {
-    RunReport::Stage s(ctx.report, "virtual scan");
-    SubProgress sp(ctx.progress, 0.1, 0.3, "scan");
-    scan = synthesizeScan(truth, head, sopt, sp);
-    s.set("points", scan.cloud.size()).set("visible_truth_points", scan.visibleTruth.size());
-    writePointCloudPly(path("scan.ply"), scan.cloud);
-    writePointCloudPly(path("visible.ply"), scan.visibleTruth);
-    writeCamerasJson(path("scan_cameras.json"), scan.cameras);
+  RenderedPhoto photo;
+  nlohmann::ordered_json table;
+  EvalOptions eopt;
+  bool headerPrinted = false;
+
+  std::string path(const char* name) const { return (dir / name).string(); }
+
+  // One row of the table and of the printed table (with the header before the first row).
+  void addRow(const char* key, const char* label, const EvalResult& r) {
+    table[key] = evalResultToJson(r);
+    if (!headerPrinted) printHeader(r);
+    headerPrinted = true;
+    printRow(label, r);
+    std::fflush(stdout);
   }
 
-  RenderedPhoto photo;
-  {
+  // The scene: the default head, the preset hairstyle, its virtual scan and its front photo.
+  void synthesizeScene() {
+    {
+      RunReport::Stage s(ctx.report, "write head");
+      writeMesh(path("head.obj"), head.worldMesh());
+      writeScalpVertexList(path("head_scalp.txt"), head);
+    }
+    HairstyleSynthOptions hopt;
+    hopt.preset = a.preset;
+    hopt.strands = a.strands;
+    hopt.seed = a.seed;
+    {
+      RunReport::Stage s(ctx.report, "synthesize hairstyle");
+      SubProgress sp(ctx.progress, 0.0, 0.1, "hairstyle");
+      truth = synthesizeHairstyle(head, hopt, sp);
+      s.set("strands", truth.strandCount()).set("points", truth.pointCount());
+      saveHairstyle(path("truth.hair"), truth);
+      writeUsdaCurves(path("truth.usda"), truth);
+    }
+    VirtualScanOptions sopt;
+    sopt.outlierFraction = a.outliers;
+    sopt.seed = a.seed;
+    {
+      RunReport::Stage s(ctx.report, "virtual scan");
+      SubProgress sp(ctx.progress, 0.1, 0.3, "scan");
+      scan = synthesizeScan(truth, head, sopt, sp);
+      s.set("points", scan.cloud.size()).set("visible_truth_points", scan.visibleTruth.size());
+      writePointCloudPly(path("scan.ply"), scan.cloud);
+      writePointCloudPly(path("visible.ply"), scan.visibleTruth);
+      writeCamerasJson(path("scan_cameras.json"), scan.cameras);
+    }
     RunReport::Stage s(ctx.report, "render photo");
     SubProgress sp(ctx.progress, 0.3, 0.35, "photo");
     PhotoRenderOptions popt;
@@ -155,27 +167,8 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     writeCamerasJson(path("photo_camera.json"), {photo.camera});
   }
 
-  nlohmann::ordered_json table;
-  EvalOptions eopt;
-  eopt.visible = &scan.visibleTruth;
-  eopt.head = &head;
-  std::printf("hairdig demo: %s, %zu strands, scan of %zu points (%.0f %% outliers), photo 1024x1024\n",
-              a.preset.c_str(), truth.strandCount(), scan.cloud.size(), 100.0 * a.outliers);
-  bool headerPrinted = false;
-  auto addRow = [&](const char* key, const char* label, const EvalResult& r) {
-    table[key] = evalResultToJson(r);
-    if (!headerPrinted) printHeader(r);
-    headerPrinted = true;
-    printRow(label, r);
-    std::fflush(stdout);
-  };
-  {
-    RunReport::Stage s(ctx.report, "evaluate scan as segments");
-    SubProgress sp(ctx.progress, 0.35, 0.4, "evaluate");
-    addRow("scan_as_segments", "scan as 2 mm segments", evaluateStrands(scanAsSegments(scan.cloud), truth, eopt, sp));
-  }
-
-  if (a.runs("capture")) {
+  // Chapter 3 on the scan, against the scalp-growth baseline with as many strands.
+  void captureCase() {
     RunReport::Stage s(ctx.report, "capture (chapter 3)");
     SubProgress dbp(ctx.progress, 0.4, 0.45, "example databases");
     const std::vector<ExampleDatabase> dbs = loadOrSimulateExampleDatabases(
@@ -201,7 +194,8 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     addRow("capture_scalp_growth_baseline", "baseline: scalp growth", evaluateStrands(baseline, truth, eopt, sp));
   }
 
-  if (a.runs("single-view")) {
+  // Chapter 5 on the photo with strokes traced from the truth, scored in 3-D and in the photo.
+  void singleViewCase() {
     RunReport::Stage s(ctx.report, "single-view (chapter 5)");
     SubProgress dbp(ctx.progress, 0.55, 0.6, "hairstyle database");
     const std::string cache = a.databaseCache.empty() ? defaultDatabaseCacheDir() : a.databaseCache;
@@ -241,9 +235,9 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
                                   {"orientation_error_filtered_deg", ps.orientationErrorFilteredDeg}};
     s.set("silhouette_iou", ps.silhouetteIoU).set("orientation_error_deg", ps.orientationErrorDeg);
   }
-  writeFileAtomically(path("eval.json"), table.dump(2) + "\n");
 
-  if (a.runs("braid")) {
+  // Chapter 4 on a synthesised braid of the default type.
+  void braidCase() {
     RunReport::Stage s(ctx.report, "braid (chapter 4)");
     SubProgress synp(ctx.progress, 0.75, 0.8, "braid scan");
     BraidSynthOptions bo;
@@ -276,6 +270,29 @@ void runDemo(const DemoArgs& a, CommandContext& ctx) {
     table["braid"] = bj;
     writeFileAtomically(path("eval.json"), table.dump(2) + "\n");
   }
+};
+
+void runDemo(const DemoArgs& a, CommandContext& ctx) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec) throw InputError(a.out + ": cannot create the output folder (" + ec.message() + ")");
+  DemoRun run(a, ctx);
+  run.synthesizeScene();
+  run.eopt.visible = &run.scan.visibleTruth;
+  run.eopt.head = &run.head;
+  std::printf("hairdig demo: %s, %zu strands, scan of %zu points (%.0f %% outliers), photo 1024x1024\n",
+              a.preset.c_str(), run.truth.strandCount(), run.scan.cloud.size(), 100.0 * a.outliers);
+  {
+    RunReport::Stage s(ctx.report, "evaluate scan as segments");
+    SubProgress sp(ctx.progress, 0.35, 0.4, "evaluate");
+    run.addRow("scan_as_segments", "scan as 2 mm segments",
+               evaluateStrands(scanAsSegments(run.scan.cloud), run.truth, run.eopt, sp));
+  }
+  if (a.runs("capture")) run.captureCase();
+  if (a.runs("single-view")) run.singleViewCase();
+  writeFileAtomically(run.path("eval.json"), run.table.dump(2) + "\n");
+  if (a.runs("braid")) run.braidCase();
   std::printf("wrote %s (truth.hair, truth.usda, head.obj, scan.ply, photo.png, eval.json, ...)\n", a.out.c_str());
 }
 
