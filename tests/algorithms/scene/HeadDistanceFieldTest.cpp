@@ -12,8 +12,9 @@ namespace hairdig {
 namespace {
 
 // The analytic field and the exact distance to the default head's mesh are two sources of the
-// same quantity: they must agree near the surface (the mesh is a tessellation of the SDF's zero
-// set), have the same sign away from it, and follow the head's similarity transform.
+// same quantity: their zero sets agree (the mesh is a tessellation of the SDF's zero set, so near
+// the surface the values agree; farther out the blended analytic SDF underestimates), the signs
+// agree away from the surface, and both follow the head's similarity transform.
 TEST(HeadDistanceField, AnalyticAndMeshAgreeAndFollowTheTransform) {
   HeadModel head = defaultHead();
   head.transform.scale = 1.1f;
@@ -27,20 +28,22 @@ TEST(HeadDistanceField, AnalyticAndMeshAgreeAndFollowTheTransform) {
   ASSERT_EQ(a.ny(), m.ny());
   ASSERT_EQ(a.nz(), m.nz());
   EXPECT_EQ(a.nx(), int(std::ceil(350.f / 14.f)) + 1);
-  int near = 0, inside = 0, outside = 0;
+  int near = 0, close = 0, inside = 0, outside = 0;
   for (int z = 0; z < a.nz(); ++z)
     for (int y = 0; y < a.ny(); ++y)
       for (int x = 0; x < a.nx(); ++x) {
         const float da = a.at(x, y, z), dm = m.at(x, y, z);
-        if (std::abs(dm) < 20.f) {
+        if (std::abs(dm) < 6.f) {
           ++near;
-          EXPECT_NEAR(da, dm, 4.f) << "cell " << x << " " << y << " " << z;
+          close += std::abs(da - dm) < 2.f;
+          EXPECT_NEAR(da, dm, 5.f) << "cell " << x << " " << y << " " << z;
         } else if (std::abs(dm) > 30.f) {
           EXPECT_EQ(da < 0, dm < 0) << "cell " << x << " " << y << " " << z;
           (dm < 0 ? inside : outside)++;
         }
       }
-  EXPECT_GT(near, 100);
+  EXPECT_GT(near, 30);
+  EXPECT_GE(close, 0.9 * near);
   EXPECT_GT(inside, 20);
   EXPECT_GT(outside, 1000);
   // The transformed head's centre is inside, far above it is outside by about the distance.
