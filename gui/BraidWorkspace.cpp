@@ -1,10 +1,11 @@
 #include "gui/BraidWorkspace.h"
 
+#include "gui/BraidPanel.h"
 #include "gui/DocumentScene.h"
 #include "gui/FieldPanel.h"
 #include "gui/HighlightOverlay.h"
 #include "gui/JobRunner.h"
-#include "gui/MainWindow.h"
+#include "gui/WorkspaceHost.h"
 #include "gui/PanelScrollArea.h"
 #include "gui/Picking.h"
 #include "gui/SceneBuilder.h"
@@ -51,10 +52,6 @@ namespace {
 
 constexpr float kHandlePixels = 9.f;      // an endpoint handle takes presses this close (pixels)
 constexpr float kMinLineMm = 1.f;         // shorter lines are "zero length" (BraidScaleLines' check)
-const BraidType kTypes[4] = {BraidType::ThreeStrand, BraidType::FourStrand, BraidType::DutchFiveStrand,
-                             BraidType::Fishtail};
-const char* kTypeLabels[4] = {"3-strand", "4-strand", "Dutch 5-strand", "fishtail"};
-
 bool isScaleLinesLayer(const Layer& l) { return l.kind() == LayerKind::Hairstyle && l.name == kScaleLinesLayerName; }
 
 bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
@@ -67,46 +64,11 @@ bool isFitResultLayer(const Layer& l) {
   return false;
 }
 
-QString swatch(const Eigen::Vector3f& c) {
-  return QString("rgb(%1,%2,%3)").arg(int(c.x() * 255)).arg(int(c.y() * 255)).arg(int(c.z() * 255));
-}
-
 QString mm(float v) { return QString("%1 mm").arg(v, 0, 'f', 1); }
-
-QString counted(std::size_t k, const char* one, const char* many) {
-  return QString("%1 %2").arg(QLocale().toString(qulonglong(k)), QString::fromUtf8(k == 1 ? one : many));
-}
-
-// The fitting result as a two-column form (what / how much), one short row per count.
-QString resultHtml(const BraidFitOutput& out) {
-  const QLocale loc;
-  QStringList rows;
-  auto row = [&rows](const QString& what, const QString& value) {
-    rows << QString("<tr><td style='padding-right:10px; color:#a0a4ab'>%1</td><td>%2</td></tr>").arg(what, value);
-  };
-  row("Best type", QString("<b>%1</b>").arg(QString::fromStdString(out.bestType).toHtmlEscaped()));
-  row("Patches", QString("%1 selected of %2").arg(out.selectedCount).arg(counted(out.candidateCount, "candidate", "candidates")));
-  row("Braids", QString("%1, %2").arg(counted(out.braidCount, "braid", "braids"),
-                                      counted(out.centerlineCount, "centerline", "centerlines")));
-  const double share = out.scanPoints ? 100.0 * double(out.braidedPoints) / double(out.scanPoints) : 0.0;
-  row("Points", QString("%1 of %2 braided (%3 %)")
-                    .arg(loc.toString(qulonglong(out.braidedPoints)), loc.toString(qulonglong(out.scanPoints)))
-                    .arg(share, 0, 'f', 0));
-  if (out.strandsGrown)
-    row("Strands", QString("%1 (%2 through the braid)").arg(loc.toString(qulonglong(out.strandCount)),
-                                                              loc.toString(qulonglong(out.strandsInBraid))));
-  row("Scale used", QString("x %1 · y %2 · z %3 mm")
-                      .arg(out.measuredScale.x(), 0, 'f', 1).arg(out.measuredScale.y(), 0, 'f', 1).arg(out.measuredScale.z(), 0, 'f', 1));
-  QStringList errors;
-  for (const auto& t : out.typeErrors)
-    errors << QString("%1 %2").arg(QString::fromStdString(t.type).toHtmlEscaped()).arg(t.error, 0, 'f', 1);
-  if (!errors.isEmpty()) row(out.typeErrors.size() == 1 ? "Type error" : "Type errors", errors.join(", ") + " mm²");
-  return "<table cellspacing='0' cellpadding='1'>" + rows.join("") + "</table>";
-}
 
 }  // namespace
 
-BraidWorkspace::BraidWorkspace(MainWindow& window) : QObject(&window), window_(window) {
+BraidWorkspace::BraidWorkspace(WorkspaceHost& window) : QObject(window.hostWidget()), window_(window) {
   setObjectName("braidWorkspace");
   overlay_ = std::make_unique<ScaleLineOverlay>(window_.viewport()->renderer());
   window_.documentScene()->setDrawnElsewhere(isScaleLinesLayer);
@@ -119,7 +81,7 @@ BraidWorkspace::BraidWorkspace(MainWindow& window) : QObject(&window), window_(w
     const Layer* l = window_.document().find(c.layer);
     const bool field = l && (l->kind() == LayerKind::VectorField || l->kind() == LayerKind::ScalarField ||
                              l->kind() == LayerKind::LabelField);
-    if (auto* fields = window_.findChild<QDockWidget*>("fieldsDock"); field && fields) fields->raise();
+    if (auto* fields = window_.panel("fieldsDock"); field && fields) fields->raise();
   });
   connect(window_.jobs(), &JobRunner::started, this, [this] { updateFitAvailability(); });
   connect(window_.jobs(), &JobRunner::finished, this, [this] { updateFitAvailability(); });
@@ -134,188 +96,49 @@ BraidWorkspace::~BraidWorkspace() { window_.document().removeObserver(docObserve
 // Panel and menu
 
 void BraidWorkspace::createPanel() {
-  auto* panel = new QWidget;
-  panel->setObjectName("braidPanel");
-  auto* layout = new QVBoxLayout(panel);
-  layout->setContentsMargins(6, 6, 6, 6);
-  layout->setSpacing(6);
-
-  auto* exampleRow = new QHBoxLayout;
-  exampleType_ = new QComboBox;
-  exampleType_->setObjectName("braidExampleType");
-  exampleType_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  exampleType_->setMinimumContentsLength(8);
-  for (const char* t : kTypeLabels) exampleType_->addItem(t);
-  auto* exampleButton = new QPushButton("New example");
-  exampleButton->setObjectName("braidNewExample");
-  exampleButton->setToolTip("Replace the document with a synthetic braid on the default head, scanned like a depth camera");
-  connect(exampleButton, &QPushButton::clicked, this, [this] {
+  panel_ = new BraidPanel;
+  connect(panel_, &BraidPanel::newExampleRequested, this, [this](int type) {
     BraidExampleOptions o;
-    o.type = kTypes[std::clamp(exampleType_->currentIndex(), 0, 3)];
+    o.type = braidPanelType(type);
     newBraidExample(o);
   });
-  exampleRow->addWidget(new QLabel("Example"));
-  exampleRow->addWidget(exampleType_, 1);
-  exampleRow->addWidget(exampleButton);
-  layout->addLayout(exampleRow);
-
-  auto* scanRow = new QHBoxLayout;
-  scanCombo_ = new QComboBox;
-  scanCombo_->setObjectName("braidScan");
-  scanCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);   // long layer names never widen the panel
-  scanCombo_->setMinimumContentsLength(12);
-  scanCombo_->setToolTip("The point cloud the scale lines are drawn on and the fitting reads (needs orientations)");
-  scanRow->addWidget(new QLabel("Scan"));
-  scanRow->addWidget(scanCombo_, 1);
-  layout->addLayout(scanRow);
-
-  auto* lines = new QGroupBox("Scale lines (drag on the scan)");
-  auto* grid = new QGridLayout(lines);
-  grid->setContentsMargins(6, 6, 6, 6);
-  grid->setHorizontalSpacing(6);
-  const char* tips[3] = {"x: across the braid, from one side to the other (its full width)",
-                         "y: along the braid over one full pattern period (a strand returns to the same side)",
-                         "z: through the braid, front to back (its thickness); easiest in the side view (key 3)"};
-  for (int k = 0; k < 3; ++k) {
-    auto* b = new QToolButton;
-    b->setObjectName(QString("braidDraw%1").arg(scaleAxisName(k)));
-    b->setCheckable(true);
-    b->setText(QString("%1  %2").arg(scaleAxisName(k), scaleAxisMeaning(k)));
-    b->setToolTip(QString("Draw line %1").arg(tips[k]));
-    b->setMinimumWidth(110);
-    b->setStyleSheet(QString("QToolButton { border-left: 4px solid %1; padding: 3px 6px; text-align: left; }"
-                             "QToolButton:checked { background: #3d4f66; }").arg(swatch(scaleAxisColor(k))));
-    connect(b, &QToolButton::clicked, this, [this, k](bool on) { setActiveScaleLine(on ? k : -1); });
-    auto* len = new QLabel("not drawn");
-    len->setObjectName(QString("braidLength%1").arg(scaleAxisName(k)));
-    len->setMinimumWidth(80);
-    auto* clear = new QToolButton;
-    clear->setText("Clear");
-    clear->setToolTip(QString("Remove line %1 (undoable)").arg(scaleAxisName(k)));
-    connect(clear, &QToolButton::clicked, this, [this, k] {
-      ScaleLineSet s = scaleLines();
-      if (!s.lines[std::size_t(k)]) return;
-      s.lines[std::size_t(k)].reset();
-      setScaleLines(s, std::string("Clear scale line ") + scaleAxisName(k));
-    });
-    grid->addWidget(b, k, 0);
-    grid->addWidget(len, k, 1);
-    grid->addWidget(clear, k, 2);
-    drawButtons_[std::size_t(k)] = b;
-    lengthLabels_[std::size_t(k)] = len;
-    clearButtons_[std::size_t(k)] = clear;
-  }
-  auto* hint = new QLabel("Drag on the braid to draw, or an endpoint to move it; Alt, middle and right drags (and "
-                          "drags off the scan) move the camera.");
-  hint->setObjectName("braidLinesHint");
-  hint->setWordWrap(true);
-  hint->setStyleSheet("color: #9aa3ad;");
-  grid->addWidget(hint, 3, 0, 1, 3);
-  layout->addWidget(lines);
-
-  auto* types = new QGroupBox("Patch types to fit");
-  auto* tl = new QGridLayout(types);
-  tl->setContentsMargins(6, 6, 6, 6);
-  for (int k = 0; k < 4; ++k) {
-    auto* c = new QCheckBox(kTypeLabels[k]);
-    c->setObjectName(QString("braidType%1").arg(k));
-    c->setChecked(true);
-    connect(c, &QCheckBox::toggled, this, [this] { updateFitAvailability(); });
-    tl->addWidget(c, k / 2, k % 2);
-    typeBoxes_[std::size_t(k)] = c;
-  }
-  tails_ = new QCheckBox("tail patches (tapered ends)");
-  tails_->setChecked(true);
-  tl->addWidget(tails_, 2, 0, 1, 2);
-  layout->addWidget(types);
-
-  auto* fit = new QGroupBox("Fitting");
-  auto* fl = new QGridLayout(fit);
-  fl->setContentsMargins(6, 6, 6, 6);
-  starts_ = new QSpinBox;
-  starts_->setRange(4, 1000);
-  starts_->setValue(100);
-  starts_->setToolTip("Random starts per patch (thesis: 100); fewer is faster but may miss parts of the braid");
-  strands_ = new QSpinBox;
-  strands_->setRange(0, 100000);
-  strands_->setSingleStep(500);
-  strands_->setValue(3000);
-  strands_->setToolTip("Output strands grown through the tubes (section 4.6); 0 = stop after the structure analysis");
-  strands_->setSpecialValueText("none");
-  auto* startsLabel = new QLabel("Starts");
-  startsLabel->setToolTip(starts_->toolTip());
-  auto* strandsLabel = new QLabel("Strands");
-  strandsLabel->setToolTip(strands_->toolTip());
-  fl->addWidget(startsLabel, 0, 0);
-  fl->addWidget(starts_, 0, 1);
-  fl->addWidget(strandsLabel, 0, 2);
-  fl->addWidget(strands_, 0, 3);
-  fl->setColumnStretch(1, 1);
-  fl->setColumnStretch(3, 1);
-  fitButton_ = new QPushButton("Fit braid");
-  fitButton_->setObjectName("braidFit");
-  connect(fitButton_, &QPushButton::clicked, this, [this] { runFitting(); });
-  fl->addWidget(fitButton_, 1, 0, 1, 4);
-  layout->addWidget(fit);
-
-  resultLabel_ = new QLabel("No fitting yet.");
-  resultLabel_->setObjectName("braidResult");
-  resultLabel_->setWordWrap(true);
-  resultLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  layout->addWidget(resultLabel_);
-
-  candidateTree_ = new QTreeWidget;
-  candidateTree_->setObjectName("braidCandidates");
-  candidateTree_->setColumnCount(5);
-  candidateTree_->setHeaderLabels({"Label", "Patch", "Error mm²", "Points", "Used"});
-  candidateTree_->headerItem()->setToolTip(2, "Fitting error: mean squared distance of the patch's points to its strands (mm²)");
-  candidateTree_->headerItem()->setToolTip(4, "Selected for the braid (which connected braid it belongs to)");
-  candidateTree_->setRootIsDecorated(false);
-  candidateTree_->setAlternatingRowColors(true);
-  // As wide as the panel: the patch name gives way (elided, full name in its tooltip) rather than
-  // a horizontal scroll bar hiding the last columns.
-  candidateTree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  candidateTree_->setTextElideMode(Qt::ElideRight);
-  candidateTree_->header()->setStretchLastSection(false);
-  candidateTree_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  candidateTree_->header()->setSectionResizeMode(1, QHeaderView::Stretch);
-  candidateTree_->setMinimumHeight(candidateTree_->fontMetrics().height() * 8);
-  candidateTree_->setToolTip("Every candidate patch of the fitting; the colour is its label colour in the labels layer. "
-                             "Click one to highlight its centerlines.");
-  connect(candidateTree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
-    if (item) inspectCandidate(item->data(0, Qt::UserRole).toInt());
+  connect(panel_, &BraidPanel::drawToggled, this, [this](int k, bool on) { setActiveScaleLine(on ? k : -1); });
+  connect(panel_, &BraidPanel::clearLineRequested, this, [this](int k) {
+    ScaleLineSet s = scaleLines();
+    if (!s.lines[std::size_t(k)]) return;
+    s.lines[std::size_t(k)].reset();
+    setScaleLines(s, std::string("Clear scale line ") + scaleAxisName(k));
   });
-  layout->addWidget(candidateTree_, 1);
-  // Every row keeps its natural height (the panel scrolls when the dock is shorter); only the
-  // candidate table grows and shrinks.
-  for (QWidget* w : {static_cast<QWidget*>(lines), static_cast<QWidget*>(types), static_cast<QWidget*>(fit),
-                     static_cast<QWidget*>(resultLabel_)})
-    w->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  connect(panel_, &BraidPanel::patchTypesChanged, this, [this] { updateFitAvailability(); });
+  connect(panel_, &BraidPanel::fitRequested, this, [this] { runFitting(); });
+  connect(panel_, &BraidPanel::candidateChosen, this, [this](int label) { inspectCandidate(label); });
 
-  panelScroll_ = new PanelScrollArea(panel);
+  panelScroll_ = new PanelScrollArea(panel_);
   panelScroll_->setObjectName("braidPanelScroll");
   dock_ = window_.addPanel("Braid", "braidDock", panelScroll_, Qt::RightDockWidgetArea);
   fieldPanel_ = new FieldPanel(window_);
   QDockWidget* fields = window_.addPanel("Fields", "fieldsDock", fieldPanel_, Qt::RightDockWidgetArea);
-  if (auto* capture = window_.findChild<QDockWidget*>("captureDock")) {
-    window_.tabifyDockWidget(capture, dock_);
-    window_.tabifyDockWidget(dock_, fields);
+  if (auto* capture = window_.panel("captureDock")) {
+    window_.tabifyPanels(capture, dock_);
+    window_.tabifyPanels(dock_, fields);
     capture->raise();
   }
-  if (auto* head = window_.findChild<QDockWidget*>("headDock"))
+  if (auto* head = window_.panel("headDock"))
     connect(dock_, &QDockWidget::visibilityChanged, head, [head](bool shown) {
       if (shown) head->raise();
     });
 }
 
+QTreeWidget* BraidWorkspace::candidateTree() const { return panel_->candidateTree(); }
+
 void BraidWorkspace::createMenu() {
-  QMenu* menu = window_.menuBar()->addMenu("&Braid");
+  QMenu* menu = window_.addMenu("&Braid");
   QMenu* examples = menu->addMenu("New braid &example");
-  for (int k = 0; k < 4; ++k)
-    examples->addAction(kTypeLabels[k], this, [this, k] {
+  for (int k = 0; k < kBraidPanelTypes; ++k)
+    examples->addAction(braidPanelTypeLabel(k), this, [this, k] {
       BraidExampleOptions o;
-      o.type = kTypes[k];
-      exampleType_->setCurrentIndex(k);
+      o.type = braidPanelType(k);
+      panel_->setExampleTypeIndex(k);
       newBraidExample(o);
     });
   QAction* back = menu->addAction("View the braid from the &back", this, [this] { viewBraid(ViewPreset::Back); });
@@ -341,7 +164,7 @@ void BraidWorkspace::createMenu() {
     setScaleLines(scaleLinesFromBraid(*suggested_), "Use suggested scale lines");
   });
   menu->addAction("&Load scale lines…", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(&window_, "Load scale lines", QString(), "Scale lines (*.json)");
+    const QString path = QFileDialog::getOpenFileName(window_.hostWidget(), "Load scale lines", QString(), "Scale lines (*.json)");
     if (path.isEmpty()) return;
     try {
       setScaleLines(scaleLinesFromBraid(readScaleLinesJson(path.toStdString())), "Load scale lines");
@@ -355,7 +178,7 @@ void BraidWorkspace::createMenu() {
       window_.showMessage("draw all three scale lines before saving them");
       return;
     }
-    QString path = QFileDialog::getSaveFileName(&window_, "Save scale lines", "lines.json", "Scale lines (*.json)");
+    QString path = QFileDialog::getSaveFileName(window_.hostWidget(), "Save scale lines", "lines.json", "Scale lines (*.json)");
     if (path.isEmpty()) return;
     try {
       writeScaleLinesJson(path.toStdString(), s.toBraid());
@@ -369,7 +192,7 @@ void BraidWorkspace::createMenu() {
   menu->addSeparator();
   QMenu* fields = menu->addMenu("F&ields");
   fields->addAction("&Import volume (.vdb)…", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(&window_, "Import volume", QString(), "OpenVDB volumes (*.vdb)");
+    const QString path = QFileDialog::getOpenFileName(window_.hostWidget(), "Import volume", QString(), "OpenVDB volumes (*.vdb)");
     if (!path.isEmpty()) fieldPanel_->importVolume(path);
   });
   fields->addAction("&Orientation field of the scan", this, [this] {
@@ -411,7 +234,8 @@ ScaleLineSet BraidWorkspace::scaleLines() const {
 
 const Layer* BraidWorkspace::scanLayer() const {
   const Document& doc = window_.document();
-  const LayerId chosen = scanCombo_ && scanCombo_->currentIndex() >= 0 ? scanCombo_->currentData().toULongLong() : 0;
+  const QComboBox* combo = panel_ ? panel_->scanCombo() : nullptr;
+  const LayerId chosen = combo && combo->currentIndex() >= 0 ? combo->currentData().toULongLong() : 0;
   if (const Layer* l = doc.find(chosen); l && l->kind() == LayerKind::PointCloud) return l;
   for (const Layer& l : doc.layers())
     if (l.name == kBraidScanLayerName && l.kind() == LayerKind::PointCloud) return &l;
@@ -429,18 +253,19 @@ void BraidWorkspace::onDocumentChanged() {
 }
 
 void BraidWorkspace::refreshScanChoices() {
-  const LayerId keep = scanCombo_->currentIndex() >= 0 ? scanCombo_->currentData().toULongLong() : 0;
-  QSignalBlocker block(scanCombo_);
-  scanCombo_->clear();
+  QComboBox* combo = panel_->scanCombo();
+  const LayerId keep = combo->currentIndex() >= 0 ? combo->currentData().toULongLong() : 0;
+  QSignalBlocker block(combo);
+  combo->clear();
   int index = -1, preferred = -1;
   for (const Layer& l : window_.document().layers()) {
     if (l.kind() != LayerKind::PointCloud || isFitResultLayer(l)) continue;
-    scanCombo_->addItem(QString::fromStdString(l.name), QVariant::fromValue<qulonglong>(l.id));
-    if (l.id == keep) index = scanCombo_->count() - 1;
-    if (l.name == kBraidScanLayerName && preferred < 0) preferred = scanCombo_->count() - 1;
+    combo->addItem(QString::fromStdString(l.name), QVariant::fromValue<qulonglong>(l.id));
+    if (l.id == keep) index = combo->count() - 1;
+    if (l.name == kBraidScanLayerName && preferred < 0) preferred = combo->count() - 1;
   }
-  if (scanCombo_->count() == 0) scanCombo_->addItem("(no point cloud: New example or File > Import)", QVariant::fromValue<qulonglong>(0));
-  scanCombo_->setCurrentIndex(index >= 0 ? index : std::max(preferred, 0));
+  if (combo->count() == 0) combo->addItem("(no point cloud: New example or File > Import)", QVariant::fromValue<qulonglong>(0));
+  combo->setCurrentIndex(index >= 0 ? index : std::max(preferred, 0));
 }
 
 void BraidWorkspace::refreshLines() {
@@ -450,8 +275,7 @@ void BraidWorkspace::refreshLines() {
   overlay_->setLines(s, !layer || layer->display.visible, drag_.axis >= 0 ? drag_.axis : active_);
   for (int k = 0; k < 3; ++k) {
     const auto& l = s.lines[std::size_t(k)];
-    lengthLabels_[std::size_t(k)]->setText(l ? mm(l->length()) : QString("not drawn"));
-    clearButtons_[std::size_t(k)]->setEnabled(bool(l));
+    panel_->setLineLength(k, l ? l->length() : -1.f);
   }
   window_.viewport()->requestRender();
 }
@@ -459,31 +283,15 @@ void BraidWorkspace::refreshLines() {
 void BraidWorkspace::refreshCandidates() {
   const bool alive = labelsLayer_ != 0 && window_.document().find(labelsLayer_) != nullptr;
   const int want = alive ? int(candidates_.size()) : 0;
-  if (candidateTree_->topLevelItemCount() == want) return;
-  QSignalBlocker block(candidateTree_);
-  candidateTree_->clear();
+  if (panel_->candidateRows() == want) return;
   window_.highlightOverlay()->clear("braidCandidate");
   if (!alive) {
-    resultLabel_->setText(labelsLayer_ ? "Fitting undone." : "No fitting yet.");
+    panel_->setCandidates({});
+    panel_->setResultText(labelsLayer_ ? "Fitting undone." : "No fitting yet.");
     return;
   }
-  resultLabel_->setText(resultText_);
-  for (const BraidCandidateInfo& c : candidates_) {
-    auto* item = new QTreeWidgetItem(candidateTree_);
-    item->setData(0, Qt::UserRole, c.label);
-    item->setText(0, QString::number(c.label));
-    const Eigen::Vector3f col = c.color;
-    item->setIcon(0, [&] {
-      QPixmap p(12, 12);
-      p.fill(QColor::fromRgbF(col.x(), col.y(), col.z()));
-      return QIcon(p);
-    }());
-    item->setText(1, QString::fromStdString(c.name));
-    item->setToolTip(1, QString::fromStdString(c.name));
-    item->setText(2, QString::number(c.error, 'f', 1));
-    item->setText(3, QString::number(c.points));
-    item->setText(4, c.selected ? (c.braid >= 0 ? QString("braid %1").arg(c.braid + 1) : QString("yes")) : QString());
-  }
+  panel_->setResultText(resultText_);
+  panel_->setCandidates(candidates_);
 }
 
 void BraidWorkspace::updateFitAvailability() {
@@ -497,11 +305,8 @@ void BraidWorkspace::updateFitAvailability() {
     why = "Draw the scale lines first: " + missing.join(", ") + ".";
   } else if (patchTypes().empty()) why = "Tick at least one patch type.";
   else if (window_.isBusy()) why = "A job is running.";
-  fitButton_->setEnabled(why.isEmpty());
-  fitButton_->setToolTip(why.isEmpty() ? "Fit the ticked patch types to the scan (background job; Cancel in the status bar)" : why);
-  if (fitAction_) {
-    fitAction_->setToolTip(fitButton_->toolTip());
-  }
+  panel_->setFitAvailable(why);
+  if (fitAction_) fitAction_->setToolTip(panel_->fitToolTip());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -553,7 +358,7 @@ bool BraidWorkspace::newBraidExample(const BraidExampleOptions& options) {
         truth_ = ex->truth;
         candidates_.clear();
         labelsLayer_ = 0;
-        window_.undoAdapter()->setClean();
+        window_.markDocumentClean();
         dock_->raise();
         viewBraid(ViewPreset::Back);
         window_.showMessage(ex->summary + ". Next: draw the three scale lines (Braid panel: x, y, z).");
@@ -573,9 +378,8 @@ void BraidWorkspace::setActiveScaleLine(int axis) {
   active_ = axis;
   drag_ = Drag{};
   overlay_->setRubberBand(0, std::nullopt);
+  panel_->setDrawChecked(axis);
   for (int k = 0; k < 3; ++k) {
-    QSignalBlocker b(drawButtons_[std::size_t(k)]);
-    drawButtons_[std::size_t(k)]->setChecked(k == axis);
     QSignalBlocker a(drawActions_[std::size_t(k)]);
     drawActions_[std::size_t(k)]->setChecked(k == axis);
   }
@@ -749,30 +553,19 @@ void BraidWorkspace::commitLine(int axis, const ScaleSegment& segment, const std
 // ---------------------------------------------------------------------------------------------
 // Fitting
 
-void BraidWorkspace::setPatchTypes(const std::vector<BraidType>& types) {
-  for (int k = 0; k < 4; ++k)
-    typeBoxes_[std::size_t(k)]->setChecked(std::find(types.begin(), types.end(), kTypes[k]) != types.end());
-}
+void BraidWorkspace::setPatchTypes(const std::vector<BraidType>& types) { panel_->setPatchTypes(types); }
 
-std::vector<BraidType> BraidWorkspace::patchTypes() const {
-  std::vector<BraidType> out;
-  for (int k = 0; k < 4; ++k)
-    if (typeBoxes_[std::size_t(k)]->isChecked()) out.push_back(kTypes[k]);
-  return out;
-}
+std::vector<BraidType> BraidWorkspace::patchTypes() const { return panel_->patchTypes(); }
 
-void BraidWorkspace::setFitSize(int starts, int strands) {
-  starts_->setValue(starts);
-  strands_->setValue(strands);
-}
+void BraidWorkspace::setFitSize(int starts, int strands) { panel_->setFitSize(starts, strands); }
 
 BraidRunArgs BraidWorkspace::fitArgs() const {
   BraidRunArgs a;
   a.types = braidTypesArgument(patchTypes());
-  a.noTails = !tails_->isChecked();
-  a.starts = starts_->value();
-  a.noStrands = strands_->value() == 0;
-  a.strands = std::size_t(std::max(1, strands_->value()));
+  a.noTails = !panel_->tailPatches();
+  a.starts = panel_->starts();
+  a.noStrands = panel_->strands() == 0;
+  a.strands = std::size_t(std::max(1, panel_->strands()));
   a.seed = 1;
   return a;
 }
@@ -808,8 +601,8 @@ bool BraidWorkspace::runFitting() {
   updateFitAvailability();
   const Layer* scan = scanLayer();
   const ScaleLineSet lines = scaleLines();
-  if (!fitButton_->isEnabled()) {
-    lastError_ = fitButton_->toolTip();
+  if (!panel_->fitAvailable()) {
+    lastError_ = panel_->fitToolTip();
     window_.showMessage(lastError_);
     return false;
   }
@@ -831,8 +624,7 @@ bool BraidWorkspace::runFitting() {
   }
   auto out = std::make_shared<BraidFitOutput>();
   const LayerId scanId = scan->id;
-  resultLabel_->setText("Fitting…");
-  resultLabel_->setStyleSheet("");
+  panel_->setResultText("Fitting…");
   return window_.jobs()->start(
       "fitting braid patches", [req, out](Progress& p) { *out = runBraidFitting(req, p); },
       [this, out, scanId, req] {
@@ -852,15 +644,15 @@ bool BraidWorkspace::runFitting() {
         pipelineLines_[req.scaleLinesPath] = req.lines;
         if (req.scanPath.empty()) pipelineScans_[kBraidScanFile] = req.scan;
         candidates_ = out->candidates;
-        resultText_ = resultHtml(*out);
+        resultText_ = braidResultHtml(*out);
         labelsLayer_ = 0;
         window_.pushCommand(std::move(macro));
         for (const Layer& l : window_.document().layers())
           if (l.name == kBraidLabelsLayerName) labelsLayer_ = l.id;
-        candidateTree_->clear();
+        panel_->setCandidates({});
         refreshCandidates();
         // The result and the candidates in view once the panel has laid out the new text.
-        QTimer::singleShot(0, panelScroll_, [this] { panelScroll_->ensureWidgetVisible(candidateTree_, 0, 0); });
+        QTimer::singleShot(0, panelScroll_, [this] { panelScroll_->ensureWidgetVisible(panel_->candidateTree(), 0, 0); });
         window_.showMessage("braid fitted: " + out->summary + ". Tick layers to compare; click a candidate to highlight it.");
       },
       [this](const QString& message) {
@@ -872,8 +664,7 @@ bool BraidWorkspace::runFitting() {
         else if (message.contains("scale lines"))
           text = "Bad scale lines: " + message + "\nRedraw the line named above on the braid's surface.";
         lastError_ = text;
-        resultLabel_->setText(text);
-        resultLabel_->setStyleSheet("color: #ff8a80;");
+        panel_->setResultText(text, true);
         window_.showMessage(text.section('\n', 0, 0));
       });
 }

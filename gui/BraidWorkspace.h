@@ -1,6 +1,8 @@
 // BraidWorkspace: the braid workflow of chapter 4 and the field views (issue 6): scale lines drawn on the scan in 3-D, patch types, fitting, label colouring, patches, centerlines and tubes; orientation / label / occupancy fields on slices.
-// It lives beside the MainWindow (created by it, parented to it) and talks to the document only
-// through MainWindow::pushCommand / pushLayers, so every edit is undoable.
+// It lives beside the window (created by it, parented to it) and sees it only as a WorkspaceHost:
+// edits go through WorkspaceHost::pushCommand / pushLayers, so every edit is undoable. The Braid
+// dock's widgets are a BraidPanel; this class is the workflow's controller and the 3-D scale-line
+// tool.
 //
 // What a user does (Braid menu or the Braid panel):
 //   1. Braid > New braid example (or the panel's "New example"): a synthetic braided hairstyle
@@ -38,29 +40,24 @@
 #include <vector>
 
 class QAction;
-class QCheckBox;
-class QComboBox;
 class QDockWidget;
-class QLabel;
-class QPushButton;
-class QSpinBox;
-class QToolButton;
 class QTreeWidget;
 
 namespace hairdig {
 
+class BraidPanel;
 class FieldPanel;
 class PanelScrollArea;
-class MainWindow;
+class WorkspaceHost;
 
 class BraidWorkspace : public QObject, private ViewportTool {
   Q_OBJECT
 
  public:
-  explicit BraidWorkspace(MainWindow& window);
+  explicit BraidWorkspace(WorkspaceHost& window);
   ~BraidWorkspace() override;
 
-  MainWindow& window() const { return window_; }
+  WorkspaceHost& window() const { return window_; }
 
   // 1. Example: replaces the document (like File > New from example); false while a job runs.
   bool newBraidExample(const BraidExampleOptions& options);
@@ -104,7 +101,7 @@ class BraidWorkspace : public QObject, private ViewportTool {
   void inspectCandidate(int label);
   const ScaleLineOverlay& overlay() const { return *overlay_; }
   FieldPanel* fieldPanel() const { return fieldPanel_; }
-  QTreeWidget* candidateTree() const { return candidateTree_; }
+  QTreeWidget* candidateTree() const;
   PanelScrollArea* panelScrollArea() const { return panelScroll_; }
 
  private:
@@ -126,7 +123,7 @@ class BraidWorkspace : public QObject, private ViewportTool {
   ScaleSegment inViewPlane(const ScaleSegment& s) const;
   void commitLine(int axis, const ScaleSegment& segment, const std::string& text);
 
-  MainWindow& window_;
+  WorkspaceHost& window_;
   std::unique_ptr<ScaleLineOverlay> overlay_;
   int docObserver_ = 0;
   int active_ = -1;
@@ -149,19 +146,7 @@ class BraidWorkspace : public QObject, private ViewportTool {
   std::map<std::string, BraidScaleLines> pipelineLines_;
   std::map<std::string, std::shared_ptr<const PointCloud>> pipelineScans_;
 
-  // Panel widgets.
-  QComboBox* exampleType_ = nullptr;
-  QComboBox* scanCombo_ = nullptr;
-  std::array<QToolButton*, 3> drawButtons_{};
-  std::array<QLabel*, 3> lengthLabels_{};
-  std::array<QToolButton*, 3> clearButtons_{};
-  std::array<QCheckBox*, 4> typeBoxes_{};
-  QCheckBox* tails_ = nullptr;
-  QSpinBox* starts_ = nullptr;
-  QSpinBox* strands_ = nullptr;
-  QPushButton* fitButton_ = nullptr;
-  QLabel* resultLabel_ = nullptr;
-  QTreeWidget* candidateTree_ = nullptr;
+  BraidPanel* panel_ = nullptr;
   QAction* fitAction_ = nullptr;
   std::array<QAction*, 3> drawActions_{};
   QDockWidget* dock_ = nullptr;

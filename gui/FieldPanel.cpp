@@ -5,7 +5,7 @@
 #include "gui/DocumentScene.h"
 #include "gui/FileFormats.h"
 #include "gui/JobRunner.h"
-#include "gui/MainWindow.h"
+#include "gui/WorkspaceHost.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -68,7 +68,7 @@ void maskNearSamples(VectorGrid& dir, const ScalarGrid& density, int cells) {
 
 }  // namespace
 
-FieldPanel::FieldPanel(MainWindow& window, QWidget* parent) : QWidget(parent), window_(window) {
+FieldPanel::FieldPanel(WorkspaceHost& window, QWidget* parent) : QWidget(parent), window_(window) {
   setObjectName("fieldPanel");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);

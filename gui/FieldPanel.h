@@ -29,13 +29,13 @@ class QSpinBox;
 
 namespace hairdig {
 
-class MainWindow;
+class WorkspaceHost;
 
 class FieldPanel : public QWidget {
   Q_OBJECT
 
  public:
-  explicit FieldPanel(MainWindow& window, QWidget* parent = nullptr);
+  explicit FieldPanel(WorkspaceHost& window, QWidget* parent = nullptr);
   ~FieldPanel() override;
 
   LayerId currentField() const;
@@ -59,7 +59,7 @@ class FieldPanel : public QWidget {
   void loadSettings();
   void apply();
 
-  MainWindow& window_;
+  WorkspaceHost& window_;
   bool loading_ = false;
   QFormLayout* form_ = nullptr;
   QLayout* positionRow_ = nullptr;

@@ -249,6 +249,30 @@ QDockWidget* MainWindow::addPanel(const QString& title, const char* objectName, 
   return d;
 }
 
+QDockWidget* MainWindow::panel(const char* objectName) const { return findChild<QDockWidget*>(objectName); }
+
+QMenu* MainWindow::addMenu(const QString& title) { return menuBar()->addMenu(title); }
+
+void MainWindow::markDocumentClean() { undo_->setClean(); }
+
+void MainWindow::addCentralView(QWidget* view) {
+  centralSplitter_->insertWidget(0, view);
+  for (int i = 0; i < centralSplitter_->count(); ++i) centralSplitter_->setStretchFactor(i, 1);
+}
+
+void MainWindow::setCentralViewShare(QWidget* view, double share) {
+  QList<int> sizes = centralSplitter_->sizes();
+  const int index = centralSplitter_->indexOf(view);
+  if (index < 0) return;
+  int total = 0;
+  for (int v : sizes) total += v;
+  if (total <= 0) total = centralSplitter_->width();
+  const int others = std::max(1, int(sizes.size()) - 1);
+  for (int i = 0; i < sizes.size(); ++i)
+    sizes[i] = i == index ? int(total * share) : int(total * (1 - share)) / others;
+  centralSplitter_->setSizes(sizes);
+}
+
 void MainWindow::createDocks() {
   auto push = [this](std::unique_ptr<Command> c) { undo_->push(std::move(c)); };
   auto dock = [this](const QString& title, const char* name, QWidget* w, Qt::DockWidgetArea area) {

@@ -16,6 +16,7 @@
 #include "gui/Autosaver.h"
 #include "gui/DemoScene.h"
 #include "gui/ExampleScene.h"
+#include "gui/WorkspaceHost.h"
 #include "model/Document.h"
 
 #include <QList>
@@ -64,41 +65,46 @@ struct MainWindowOptions {
   bool confirmDiscard = true;         // ask before discarding unsaved edits (false in tests)
 };
 
-class MainWindow : public QMainWindow {
+class MainWindow : public QMainWindow, public WorkspaceHost {
   Q_OBJECT
 
  public:
   explicit MainWindow(MainWindowOptions options = {}, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  Document& document() { return *doc_; }
-  Viewport3D* viewport() const { return viewport_; }
+  Document& document() override { return *doc_; }
+  Viewport3D* viewport() const override { return viewport_; }
   UndoAdapter* undoAdapter() const { return undo_.get(); }
-  JobRunner* jobs() const { return jobs_; }
+  JobRunner* jobs() const override { return jobs_; }
   LayersPanel* layersPanel() const { return layersPanel_; }
   HeadPanel* headPanel() const { return headPanel_; }
   CapturePanel* capturePanel() const { return capturePanel_; }
   QTreeWidget* propertiesTree() const { return properties_; }
   Autosaver* autosaver() const { return autosaver_; }
   QAction* captureAction() const { return captureAction_; }
-  DocumentScene* documentScene() const { return scene_.get(); }
-  HighlightOverlay* highlightOverlay() const { return overlay_.get(); }
+  DocumentScene* documentScene() const override { return scene_.get(); }
+  HighlightOverlay* highlightOverlay() const override { return overlay_.get(); }
   // The central area: a horizontal splitter holding the 3-D viewport; workspaces may add views
   // (the photo canvas) beside it.
   QSplitter* centralSplitter() const { return centralSplitter_; }
   PhotoWorkspace* photoWorkspace() const { return photoWorkspace_; }
   BraidWorkspace* braidWorkspace() const { return braidWorkspace_; }
 
-  // For workspaces (gui/PhotoWorkspace, gui/BraidWorkspace): an edit through the undo stack; a
-  // set of new layers (and pipeline steps) as one undoable edit; the status-bar message; a dock
-  // panel listed in View > Panels.
-  void pushCommand(std::unique_ptr<Command> command);
-  void pushLayers(std::vector<Layer> layers, const std::string& text, const std::vector<PipelineStep>& newSteps = {});
-  void showMessage(const QString& text) { setMessage(text); }
-  QDockWidget* addPanel(const QString& title, const char* objectName, QWidget* widget, Qt::DockWidgetArea area);
+  // WorkspaceHost: what the workspaces (gui/PhotoWorkspace, gui/BraidWorkspace) may use.
+  void pushCommand(std::unique_ptr<Command> command) override;
+  void pushLayers(std::vector<Layer> layers, const std::string& text, const std::vector<PipelineStep>& newSteps = {}) override;
+  void showMessage(const QString& text) override { setMessage(text); }
+  void markDocumentClean() override;
+  QDockWidget* addPanel(const QString& title, const char* objectName, QWidget* widget, Qt::DockWidgetArea area) override;
+  QDockWidget* panel(const char* objectName) const override;
+  void tabifyPanels(QDockWidget* first, QDockWidget* second) override { tabifyDockWidget(first, second); }
+  QMenu* addMenu(const QString& title) override;
+  void addCentralView(QWidget* view) override;
+  void setCentralViewShare(QWidget* view, double share) override;
+  QWidget* hostWidget() override { return this; }
   QAction* fitHeadAction() const { return fitAction_; }
   // True while a background job runs.
-  bool isBusy() const;
+  bool isBusy() const override;
   // The status-bar texts (message of the running job; layer counts).
   QString statusMessage() const;
   QString countsText() const;
@@ -119,7 +125,7 @@ class MainWindow : public QMainWindow {
   bool savePipelineTo(const QString& path);
   // Selects what pickNearest finds at a viewport position (logical pixels); false when nothing.
   bool pickAt(QPointF position);
-  void clearDocument();
+  void clearDocument() override;
 
  signals:
   // The start-up hairstyle was added to the document (or failed; then the message says why).

@@ -109,6 +109,11 @@ void PhotoCanvas::setTool(Tool t) {
   emit toolChanged(t);
 }
 
+void PhotoCanvas::setResultImage(const QImage& rgb) {
+  result_ = rgb;
+  update();
+}
+
 void PhotoCanvas::setOverlays(int mask) {
   overlays_ = mask;
   update();
@@ -195,14 +200,18 @@ void PhotoCanvas::paintEvent(QPaintEvent*) {
   const QTransform toView = QTransform::fromTranslate(offset_.x(), offset_.y()).scale(zoom_, zoom_);
   p.setTransform(toView);
   const QRectF imageRect(0, 0, photo_.width(), photo_.height());
-  if (overlays_ & OverlayPhoto) p.drawImage(imageRect, photo_);
+  // The result check replaces the photo and the overlays drawn on it (it has its own strands,
+  // mask outline and strokes); stroke labels, handles and tools stay.
+  const bool result = (overlays_ & OverlayResult) && result_.size() == photo_.size();
+  if (result) p.drawImage(imageRect, result_);
+  else if (overlays_ & OverlayPhoto) p.drawImage(imageRect, photo_);
   else p.fillRect(imageRect, QColor(40, 42, 46));
-  if ((overlays_ & OverlayOrientation) && !orientation_.isNull()) {
+  if (!result && (overlays_ & OverlayOrientation) && !orientation_.isNull()) {
     p.setOpacity(0.9);
     p.drawImage(imageRect, orientation_);
     p.setOpacity(1);
   }
-  if ((overlays_ & OverlayMask) && !mask_.isNull()) {
+  if (!result && (overlays_ & OverlayMask) && !mask_.isNull()) {
     if (maskDirty_ || maskTint_.size() != mask_.size()) {
       maskTint_ = QImage(mask_.size(), QImage::Format_ARGB32_Premultiplied);
       const int a = 64;
@@ -224,7 +233,7 @@ void PhotoCanvas::paintEvent(QPaintEvent*) {
     q.setCosmetic(true);
     return q;
   };
-  if ((overlays_ & OverlayStrands) && !strandPaths_.isEmpty()) {
+  if (!result && (overlays_ & OverlayStrands) && !strandPaths_.isEmpty()) {
     for (int i = 0; i < strandPaths_.size(); ++i) {
       QColor c = i < strandColors_.size() ? strandColors_[i] : QColor(220, 220, 220);
       c.setAlpha(120);
@@ -232,7 +241,7 @@ void PhotoCanvas::paintEvent(QPaintEvent*) {
       p.drawPolyline(strandPaths_[i]);
     }
   }
-  if (overlays_ & OverlayHead) {
+  if (!result && (overlays_ & OverlayHead)) {
     p.setPen(pen(kHeadLine, 1.0));
     p.drawLines(contours_);
     p.setPen(pen(kHairline, 1.6));
@@ -261,7 +270,7 @@ void PhotoCanvas::paintEvent(QPaintEvent*) {
     p.drawLine(c - QPointF(0, r), c + QPointF(0, r));
     p.setBrush(Qt::NoBrush);
   }
-  if (overlays_ & OverlayStrokes) {
+  if (!result && (overlays_ & OverlayStrokes)) {
     for (int s = 0; s < strokes_.size(); ++s) {
       const CanvasStroke& st = strokes_[s];
       if (st.points.size() < 1) continue;

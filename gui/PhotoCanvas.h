@@ -1,6 +1,7 @@
 // PhotoCanvas: the 2-D photo view of the photo workflow, beside the 3-D viewport. It paints the
 // photo and its overlays (the 2-D orientation map colour-coded with confidence, the hair mask,
-// the projected head wireframe with the alignment handles, the projected strands, the strokes)
+// the projected head wireframe with the alignment handles, the projected strands, the strokes;
+// after Finish strands, the result check image instead)
 // and turns mouse input into edits it reports by signal; it never edits the document itself.
 // View: wheel zooms about the cursor, middle drag or space + drag pans, F (or double-click with
 // the middle button) fits the photo, H frames the projected head (with room for long hair). Tools (setTool):
@@ -39,6 +40,7 @@ class PhotoCanvas : public QWidget {
     OverlayHead = 8,
     OverlayStrands = 16,
     OverlayStrokes = 32,
+    OverlayResult = 64,   // the result check image (ResultOverlay) in place of the photo and its overlays
   };
   struct CanvasStroke {
     QPolygonF points;   // root -> tip
@@ -61,6 +63,10 @@ class PhotoCanvas : public QWidget {
   const QVector<CanvasStroke>& strokes() const { return strokes_; }
   void setHandles(const AlignmentHandleGeometry& g, bool valid);
   void setHint(const QString& text);   // one line drawn at the top of the canvas
+  // The single-view result check of the photo's size (renderResultOverlay: what `hairdig
+  // single-view` writes as overlay.png), shown with OverlayResult; null clears it.
+  void setResultImage(const QImage& rgb);
+  const QImage& resultImage() const { return result_; }
 
   void setTool(Tool t);
   Tool tool() const { return tool_; }
@@ -115,7 +121,7 @@ class PhotoCanvas : public QWidget {
   void updateCursor();
   double imageTolerance(double widgetPx) const { return widgetPx / zoom_; }
 
-  QImage photo_, orientation_, mask_, maskTint_;
+  QImage photo_, orientation_, mask_, maskTint_, result_;
   QVector<QLineF> contours_, hairline_;
   QVector<QPolygonF> strandPaths_;
   QVector<QColor> strandColors_;

@@ -1,7 +1,4 @@
 #include "gui/PhotoWorkspace.h"
-#include "algorithms/common/OptionRegistry.h"
-#include "algorithms/pipeline/PipelineStepBuilder.h"
-#include "algorithms/singleview/SingleViewOptionRegistry.h"
 
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HeadAlignment.h"
@@ -11,14 +8,19 @@
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "gui/JobRunner.h"
-#include "gui/MainWindow.h"
+#include "gui/WorkspaceHost.h"
 #include "gui/PanelScrollArea.h"
+#include "gui/PhotoImages.h"
+#include "gui/PhotoLayers.h"
+#include "gui/PhotoPanel.h"
+#include "gui/PhotoProjection.h"
+#include "gui/PhotoView.h"
+#include "gui/SingleViewRecording.h"
+#include "gui/SyntheticPhotoDialog.h"
 #include "gui/StrokePanel.h"
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
-#include "io/ImageIO.h"
-#include "io/json/CameraJson.h"
-#include "io/json/StrokesJson.h"
+#include "algorithms/singleview/ResultOverlay.h"
 #include "model/commands/AddLayerCommand.h"
 #include "model/commands/LayerUpdateCommand.h"
 #include "model/commands/MacroCommand.h"
@@ -60,69 +62,8 @@ namespace hairdig {
 
 namespace {
 
-const char* kMaskName = "hair mask";
-const char* kResultName = "combined hairstyle";
-const char* kExamplesName = "sketched examples";
-const char* kFinalName = "single-view strands";
 constexpr std::size_t kCanvasStrandLimit = 1500;   // strands projected onto the photo view
 constexpr std::size_t kResultCacheSize = 64;
-
-// The hair mask layer; a grey-scale portrait is a photo like any other.
-bool isMask(const Layer& l) {
-  auto p = l.get<CameraPhoto>();
-  return p && p->photo().channels == 1 && l.name == kMaskName;
-}
-
-QImage photoToImage(const Photo& p) {
-  if (p.empty()) return {};
-  QImage::Format f = p.channels == 1 ? QImage::Format_Grayscale8
-                     : p.channels == 4 ? QImage::Format_RGBA8888
-                                       : QImage::Format_RGB888;
-  QImage view(p.pixels.data(), p.width, p.height, p.width * p.channels, f);
-  return view.copy();
-}
-
-Photo maskFromImage(const QImage& image) {
-  const QImage g = image.convertToFormat(QImage::Format_Grayscale8);
-  Photo m = Photo::blank(g.width(), g.height(), 1);
-  for (int y = 0; y < g.height(); ++y) {
-    const uchar* src = g.constScanLine(y);
-    std::uint8_t* dst = m.row(y);
-    for (int x = 0; x < g.width(); ++x) dst[x] = src[x] > 127 ? 255 : 0;
-  }
-  return m;
-}
-
-// Hue = 2 x angle (sign-free orientation), alpha = confidence relative to its 95th percentile.
-QImage orientationToImage(const OrientationMap& m) {
-  QImage img(m.width, m.height, QImage::Format_ARGB32_Premultiplied);
-  img.fill(0);
-  std::vector<float> conf;
-  for (float c : m.confidence)
-    if (c > 0) conf.push_back(c);
-  if (conf.empty()) return img;
-  const std::size_t k = std::min(conf.size() - 1, std::size_t(0.95 * double(conf.size())));
-  std::nth_element(conf.begin(), conf.begin() + std::ptrdiff_t(k), conf.end());
-  const float ref = std::max(conf[k], 1e-6f);
-  for (int y = 0; y < m.height; ++y) {
-    auto* row = reinterpret_cast<QRgb*>(img.scanLine(y));
-    for (int x = 0; x < m.width; ++x) {
-      const std::size_t i = m.index(x, y);
-      const float c = std::min(1.f, m.confidence[i] / ref);
-      if (c <= 0) continue;
-      const float hue = std::fmod(m.angle[i] * float(360.0 / M_PI), 360.f);
-      QColor col = QColor::fromHsvF(hue / 360.f, 0.85f, 1.f);
-      const int a = int(std::lround(40 + 215 * c));
-      row[x] = qPremultiply(qRgba(col.red(), col.green(), col.blue(), a));
-    }
-  }
-  return img;
-}
-
-QColor toQColor(const Eigen::Vector3f& c, int alpha = 255) {
-  return QColor::fromRgbF(std::clamp(c.x(), 0.f, 1.f), std::clamp(c.y(), 0.f, 1.f), std::clamp(c.z(), 0.f, 1.f),
-                          alpha / 255.f);
-}
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
   h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
@@ -137,7 +78,7 @@ std::uint64_t floatBits(double d) {
 
 }  // namespace
 
-PhotoWorkspace::PhotoWorkspace(MainWindow& window) : QObject(&window), window_(window) {
+PhotoWorkspace::PhotoWorkspace(WorkspaceHost& window) : QObject(window.hostWidget()), window_(window) {
   standardHead_ = std::make_shared<const HeadModel>(defaultHead());
   createView();
   createPanels();
@@ -159,98 +100,20 @@ PhotoWorkspace::PhotoWorkspace(MainWindow& window) : QObject(&window), window_(w
 
 PhotoWorkspace::~PhotoWorkspace() { window_.document().removeObserver(observer_); }
 
+QWidget* PhotoWorkspace::view() const { return view_; }
+QToolBar* PhotoWorkspace::toolBar() const { return view_->toolBar(); }
+
 // ---------------------------------------------------------------------------------------------
 // Layout
 
 void PhotoWorkspace::createView() {
-  view_ = new QWidget;
-  view_->setObjectName("photoView");
-  auto* layout = new QVBoxLayout(view_);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(0);
-  toolBar_ = new QToolBar("Photo tools", view_);
-  toolBar_->setObjectName("photoToolBar");
-  toolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
-  toolBar_->setStyleSheet(
-      "QToolBar { background: #2f3135; border-bottom: 1px solid #44474d; spacing: 2px; padding: 2px; }"
-      "QToolButton { padding: 3px 7px; border-radius: 3px; color: #dee1e5; }"
-      "QToolButton:hover { background: #44474d; }"
-      "QToolButton:checked { background: #e88c30; color: #141414; }");
-  canvas_ = new PhotoCanvas(view_);
-  layout->addWidget(toolBar_);
-  layout->addWidget(canvas_, 1);
-
-  tools_ = new QActionGroup(this);
-  tools_->setExclusive(true);
-  struct ToolDef {
-    PhotoCanvas::Tool tool;
-    const char* text;
-    const char* key;
-    const char* tip;
-  };
-  const ToolDef defs[] = {
-      {PhotoCanvas::Tool::Navigate, "Pan", "V", "Pan and zoom the photo (wheel zooms; middle drag or Space + drag pans in every tool)"},
-      {PhotoCanvas::Tool::Align, "Align", "A", "Place the standard head: drag inside the ring to move, the orange knob to rotate, a white square to scale"},
-      {PhotoCanvas::Tool::GuidePen, "Pen", "P", "Draw a guide stroke from root to tip; the best matching database example is retrieved"},
-      {PhotoCanvas::Tool::ExamplePen, "Ponytail pen", "Shift+P", "Draw a user-sketched example strand (ponytail curve, thesis 3.6), root to tip"},
-      {PhotoCanvas::Tool::Edit, "Edit", "E", "Select a stroke; drag its points; Del deletes, R reverses (right click for both)"},
-      {PhotoCanvas::Tool::Erase, "Erase", "X", "Drag over strokes to delete them"},
-      {PhotoCanvas::Tool::CutBrush, "Mask brush", "B", "Paint the hair mask (Subtract in the Photo panel paints it away); Apply cut trims the hair to it"},
-      {PhotoCanvas::Tool::CutLasso, "Mask lasso", "L", "Draw a closed outline added to (or, in Subtract mode, removed from) the hair mask"},
-  };
-  for (const ToolDef& d : defs) {
-    QAction* a = toolBar_->addAction(d.text);
-    a->setCheckable(true);
-    a->setShortcut(QKeySequence(d.key));
-    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    a->setToolTip(QString("%1 (%2)").arg(d.tip, d.key));
-    a->setObjectName(QString("photoTool%1").arg(int(d.tool)));
-    view_->addAction(a);
-    tools_->addAction(a);
-    toolActions_[d.tool] = a;
-    connect(a, &QAction::triggered, this, [this, t = d.tool] { setTool(t); });
-    if (d.tool == PhotoCanvas::Tool::Align || d.tool == PhotoCanvas::Tool::Erase) toolBar_->addSeparator();
-  }
-  toolActions_[PhotoCanvas::Tool::Navigate]->setChecked(true);
-  toolBar_->addSeparator();
-  struct OverlayDef {
-    PhotoCanvas::Overlay overlay;
-    const char* text;
-    const char* tip;
-  };
-  const OverlayDef overlays[] = {
-      {PhotoCanvas::OverlayPhoto, "Photo", "Show the photo"},
-      {PhotoCanvas::OverlayOrientation, "Orientation", "2-D orientation map inside the hair mask: hue = direction, opacity = confidence"},
-      {PhotoCanvas::OverlayMask, "Mask", "The hair mask (cyan)"},
-      {PhotoCanvas::OverlayHead, "Head", "The standard head projected with the current alignment (sections blue, hairline amber)"},
-      {PhotoCanvas::OverlayStrands, "Strands", "The combined hairstyle projected into the photo, in label colours"},
-      {PhotoCanvas::OverlayStrokes, "Strokes", "The strokes (guides solid, ponytail curves dashed; dot = root, arrow = tip)"},
-  };
-  auto* show = new QToolButton(toolBar_);
-  show->setText("Show ▾");
-  show->setPopupMode(QToolButton::InstantPopup);
-  show->setToolTip("Overlays of the photo view");
-  auto* menu = new QMenu(show);
-  for (const OverlayDef& o : overlays) {
-    QAction* a = menu->addAction(o.text);
-    a->setCheckable(true);
-    a->setChecked(canvas_->overlays() & o.overlay);
-    a->setToolTip(o.tip);
-    overlayActions_[o.overlay] = a;
-    connect(a, &QAction::toggled, this, [this, ov = o.overlay](bool on) {
-      canvas_->setOverlay(ov, on);
-      if (ov == PhotoCanvas::OverlayOrientation && on) refreshOrientation();
-    });
-  }
-  show->setMenu(menu);
-  toolBar_->addWidget(show);
-  QAction* fit = toolBar_->addAction("Fit");
-  fit->setToolTip("Fit the photo to the view (F)");
-  connect(fit, &QAction::triggered, canvas_, &PhotoCanvas::fitToView);
-
-  window_.centralSplitter()->insertWidget(0, view_);
-  window_.centralSplitter()->setStretchFactor(0, 1);
-  window_.centralSplitter()->setStretchFactor(1, 1);
+  view_ = new PhotoView;
+  canvas_ = view_->canvas();
+  connect(view_, &PhotoView::toolChosen, this, [this](PhotoCanvas::Tool t) { setTool(t); });
+  connect(view_, &PhotoView::overlayToggled, this, [this](PhotoCanvas::Overlay ov, bool on) {
+    if (ov == PhotoCanvas::OverlayOrientation && on) refreshOrientation();
+  });
+  window_.addCentralView(view_);
   view_->hide();
 
   connect(canvas_, &PhotoCanvas::strokeDrawn, this, [this](const QPolygonF& pts, bool example) {
@@ -331,111 +194,19 @@ void PhotoWorkspace::createView() {
 }
 
 void PhotoWorkspace::createPanels() {
-  auto* panel = new QWidget;
-  panel->setObjectName("photoPanel");
-  auto* layout = new QVBoxLayout(panel);
-  layout->setContentsMargins(6, 6, 6, 6);
-  layout->setSpacing(8);
-
-  auto* photoBox = new QGroupBox("Photo");
-  auto* pl = new QVBoxLayout(photoBox);
-  photoInfo_ = new QLabel;
-  photoInfo_->setWordWrap(true);
-  photoInfo_->setObjectName("photoInfo");
-  auto* newPhoto = new QPushButton("New synthetic photo…");
-  newPhoto->setToolTip("Render a synthetic portrait of a preset hairstyle on the default head");
-  connect(newPhoto, &QPushButton::clicked, this, &PhotoWorkspace::onNewSyntheticPhoto);
-  pl->addWidget(photoInfo_);
-  pl->addWidget(newPhoto);
-  layout->addWidget(photoBox);
-
-  auto* alignBox = new QGroupBox("Head alignment");
-  auto* al = new QVBoxLayout(alignBox);
-  alignInfo_ = new QLabel;
-  alignInfo_->setWordWrap(true);
-  alignInfo_->setObjectName("alignInfo");
-  alignButton_ = new QPushButton("Align automatically");
-  alignButton_->setObjectName("alignAutomatically");
-  alignButton_->setToolTip("Detect a frontal face and its eyes (OpenCV) and place the standard head; other views: Align tool (A)");
-  connect(alignButton_, &QPushButton::clicked, this, [this] { alignAutomatically(); });
-  auto* handles = new QPushButton("Align by hand (A)");
-  handles->setToolTip("Handles on the photo: drag inside the ring to move, the orange knob to rotate, a square to scale");
-  connect(handles, &QPushButton::clicked, this, [this] { setTool(PhotoCanvas::Tool::Align); });
-  al->addWidget(alignInfo_);
-  auto* ar = new QHBoxLayout;
-  ar->addWidget(alignButton_);
-  ar->addWidget(handles);
-  al->addLayout(ar);
-  layout->addWidget(alignBox);
-
-  auto* cutBox = new QGroupBox("Hair mask and cut");
-  auto* cl = new QVBoxLayout(cutBox);
-  cutInfo_ = new QLabel;
-  cutInfo_->setWordWrap(true);
-  cutInfo_->setObjectName("cutInfo");
-  auto* brushRow = new QHBoxLayout;
-  brushRow->addWidget(new QLabel("Brush"));
-  brushSize_ = new QSpinBox;
-  brushSize_->setRange(2, 200);
-  brushSize_->setValue(int(canvas_->brushRadius()));
-  brushSize_->setSuffix(" px");
-  brushSize_->setToolTip("Brush and eraser radius in photo pixels");
-  connect(brushSize_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int v) { canvas_->setBrushRadius(v); });
-  addMode_ = new QRadioButton("Add");
-  subtractMode_ = new QRadioButton("Subtract");
-  addMode_->setChecked(true);
-  addMode_->setToolTip("Brush and lasso add to the mask");
-  subtractMode_->setToolTip("Brush and lasso remove from the mask (where the hair will be cut)");
-  connect(subtractMode_, &QRadioButton::toggled, this, [this](bool on) { canvas_->setSubtract(on); });
-  brushRow->addWidget(brushSize_);
-  brushRow->addWidget(addMode_);
-  brushRow->addWidget(subtractMode_);
-  brushRow->addStretch(1);
-  estimateButton_ = new QPushButton("Estimate mask");
-  estimateButton_->setObjectName("estimateMask");
-  estimateButton_->setToolTip("GrabCut on the photo, started from the projection of the combined hairstyle");
-  connect(estimateButton_, &QPushButton::clicked, this, [this] { estimateMask(); });
-  auto* clear = new QPushButton("Clear mask");
-  connect(clear, &QPushButton::clicked, this, [this] { clearMask(); });
-  cutButton_ = new QPushButton("Apply cut");
-  cutButton_->setObjectName("applyCut");
-  cutButton_->setToolTip("Trim the combined hairstyle where it leaves the mask in this view (thesis 5.3.3)");
-  connect(cutButton_, &QPushButton::clicked, this, [this] { applyCut(); });
-  auto* cr = new QHBoxLayout;
-  cr->addWidget(estimateButton_);
-  cr->addWidget(clear);
-  cr->addWidget(cutButton_);
-  cl->addLayout(brushRow);
-  cl->addLayout(cr);
-  cl->addWidget(cutInfo_);
-  layout->addWidget(cutBox);
-  finishButton_ = new QPushButton("Finish strands (Ctrl+Return)");
-  finishButton_->setObjectName("finishStrands");
-  finishButton_->setToolTip("Run the whole single-view pipeline on this photo, its strokes, camera and mask: combination at "
-                            "10 000 strands, cut, deformation to the photo's orientation map (Eq. 5.6) and strand shapes (5.4)");
-  connect(finishButton_, &QPushButton::clicked, this, [this] { finishStrands(); });
-  layout->addWidget(finishButton_);
-
-  auto* dbBox = new QGroupBox("Hairstyle database");
-  auto* dl = new QVBoxLayout(dbBox);
-  databaseInfo_ = new QLabel;
-  databaseInfo_->setWordWrap(true);
-  databaseInfo_->setObjectName("databaseInfo");
-  auto* quick = new QPushButton("Quick (10 examples)");
-  quick->setToolTip("A small database built in seconds from five presets and their mirrors: for trying the workflow");
-  connect(quick, &QPushButton::clicked, this, [this] { useQuickDatabase(); });
-  const std::size_t defaultStyles = defaultDatabaseStyles().size();
-  auto* full = new QPushButton(QString("Default (%1 examples)").arg(2 * defaultStyles));
-  full->setToolTip(QString("The built-in database (%1 styles + mirrors): loaded from ~/.cache/hairdig/hairstyles, built on "
-                           "first use (minutes)").arg(defaultStyles));
-  connect(full, &QPushButton::clicked, this, [this] { useDefaultDatabase(); });
-  auto* dr = new QHBoxLayout;
-  dr->addWidget(quick);
-  dr->addWidget(full);
-  dl->addWidget(databaseInfo_);
-  dl->addLayout(dr);
-  layout->addWidget(dbBox);
-  layout->addStretch(1);
+  panel_ = new PhotoPanel(canvas_->brushRadius(), defaultDatabaseStyles().size());
+  connect(panel_, &PhotoPanel::newPhotoRequested, this, &PhotoWorkspace::onNewSyntheticPhoto);
+  connect(panel_, &PhotoPanel::alignRequested, this, [this] { alignAutomatically(); });
+  connect(panel_, &PhotoPanel::alignByHandRequested, this, [this] { setTool(PhotoCanvas::Tool::Align); });
+  connect(panel_, &PhotoPanel::brushRadiusChanged, this, [this](int v) { canvas_->setBrushRadius(v); });
+  connect(panel_, &PhotoPanel::subtractToggled, this, [this](bool on) { canvas_->setSubtract(on); });
+  connect(panel_, &PhotoPanel::estimateMaskRequested, this, [this] { estimateMask(); });
+  connect(panel_, &PhotoPanel::clearMaskRequested, this, [this] { clearMask(); });
+  connect(panel_, &PhotoPanel::cutRequested, this, [this] { applyCut(); });
+  connect(panel_, &PhotoPanel::finishRequested, this, [this] { finishStrands(); });
+  connect(panel_, &PhotoPanel::quickDatabaseRequested, this, [this] { useQuickDatabase(); });
+  connect(panel_, &PhotoPanel::defaultDatabaseRequested, this, [this] { useDefaultDatabase(); });
+  QWidget* panel = panel_;
   photoDock_ = window_.addPanel("Photo", "photoDock", panel, Qt::RightDockWidgetArea);
   strokePanel_ = new StrokePanel;
   // Scrolls when short, so the upper right column can give way to the Braid and Fields panels.
@@ -443,14 +214,14 @@ void PhotoWorkspace::createPanels() {
                                   Qt::RightDockWidgetArea);
   // Share the right column with the chapter-3 panels: Photo with Capture, Strokes with Head; both
   // are raised when a photo arrives.
-  if (auto* capture = window_.findChild<QDockWidget*>("captureDock")) window_.tabifyDockWidget(capture, photoDock_);
-  if (auto* head = window_.findChild<QDockWidget*>("headDock")) {
-    window_.tabifyDockWidget(head, strokesDock_);
+  if (auto* capture = window_.panel("captureDock")) window_.tabifyPanels(capture, photoDock_);
+  if (auto* head = window_.panel("headDock")) {
+    window_.tabifyPanels(head, strokesDock_);
     // The upper tab follows the lower one: Strokes with Photo, Head with the scan workflows.
     connect(photoDock_, &QDockWidget::visibilityChanged, strokesDock_, [this](bool shown) {
       if (shown) strokesDock_->raise();
     });
-    if (auto* capture = window_.findChild<QDockWidget*>("captureDock"))
+    if (auto* capture = window_.panel("captureDock"))
       connect(capture, &QDockWidget::visibilityChanged, head, [head](bool shown) {
         if (shown) head->raise();
       });
@@ -469,14 +240,14 @@ void PhotoWorkspace::createPanels() {
 }
 
 void PhotoWorkspace::createMenu() {
-  QMenu* menu = window_.menuBar()->addMenu("&Photo");
+  QMenu* menu = window_.addMenu("&Photo");
   menu->setObjectName("photoMenu");
   menu->addAction("New &synthetic photo…", this, &PhotoWorkspace::onNewSyntheticPhoto)
       ->setToolTip("Render a synthetic portrait (chapter 5 input); File > Import opens a real photo");
   menu->addSeparator();
   menu->addAction("&Align head automatically", this, [this] { alignAutomatically(); });
   QMenu* tools = menu->addMenu("&Tool");
-  for (auto& [tool, action] : toolActions_) tools->addAction(action);
+  for (const auto& [tool, action] : view_->toolActions()) tools->addAction(action);
   menu->addSeparator();
   menu->addAction("&Update combined hairstyle", this, [this] { updateResult(); });
   menu->addAction("&Estimate hair mask", this, [this] { estimateMask(); });
@@ -489,7 +260,7 @@ void PhotoWorkspace::createMenu() {
   db->addAction("&Quick (10 examples)", this, [this] { useQuickDatabase(); });
   db->addAction("&Default (built in)", this, [this] { useDefaultDatabase(); });
   db->addAction("&Open file…", this, [this] {
-       const QString path = QFileDialog::getOpenFileName(&window_, "Open hairstyle database", QString(),
+       const QString path = QFileDialog::getOpenFileName(window_.hostWidget(), "Open hairstyle database", QString(),
                                                          "Hairstyle databases (*.hdb)");
        if (!path.isEmpty()) openDatabase(path);
      })->setToolTip("A database built from your own strand files with `hairdig database --from DIR --out db.hdb`");
@@ -499,13 +270,7 @@ void PhotoWorkspace::createMenu() {
   connect(showViewAction_, &QAction::toggled, this, [this](bool on) {
     view_->setVisible(on);
     if (!on) return;
-    QSplitter* split = window_.centralSplitter();
-    QList<int> sizes = split->sizes();
-    int total = 0;
-    for (int v : sizes) total += v;
-    if (total <= 0) total = split->width();
-    for (int i = 0; i < sizes.size(); ++i) sizes[i] = i == 0 ? total * 11 / 20 : (total * 9 / 20) / std::max(1, int(sizes.size()) - 1);
-    split->setSizes(sizes);
+    window_.setCentralViewShare(view_, 0.55);
     photoDock_->raise();
     strokesDock_->raise();
   });
@@ -513,7 +278,7 @@ void PhotoWorkspace::createMenu() {
 
 void PhotoWorkspace::setTool(PhotoCanvas::Tool tool) {
   canvas_->setTool(tool);
-  if (auto it = toolActions_.find(tool); it != toolActions_.end()) it->second->setChecked(true);
+  view_->setToolChecked(tool);
   if (photoLayer() && !showViewAction_->isChecked()) showViewAction_->setChecked(true);
   scheduleRefresh();
 }
@@ -521,56 +286,22 @@ void PhotoWorkspace::setTool(PhotoCanvas::Tool tool) {
 // ---------------------------------------------------------------------------------------------
 // Document state
 
-LayerId PhotoWorkspace::photoLayer() const {
-  for (const Layer& l : window_.document().layers())
-    if (l.kind() == LayerKind::Photo && !isMask(l)) return l.id;
-  return 0;
-}
+LayerId PhotoWorkspace::photoLayer() const { return photoLayerOf(window_.document()); }
+LayerId PhotoWorkspace::maskLayer() const { return hairMaskLayerOf(window_.document()); }
+LayerId PhotoWorkspace::resultLayer() const { return hairstyleLayerNamed(window_.document(), kCombinedLayerName); }
+LayerId PhotoWorkspace::finalLayer() const { return hairstyleLayerNamed(window_.document(), kSingleViewLayerName); }
+LayerId PhotoWorkspace::examplesLayer() const { return hairstyleLayerNamed(window_.document(), kSketchedExamplesLayerName); }
 
-LayerId PhotoWorkspace::maskLayer() const {
-  for (const Layer& l : window_.document().layers())
-    if (isMask(l)) return l.id;
-  return 0;
-}
-
-LayerId PhotoWorkspace::resultLayer() const {
-  const Layer* l = window_.document().findByName(kResultName);
-  return l && l->kind() == LayerKind::Hairstyle ? l->id : 0;
-}
-
-LayerId PhotoWorkspace::finalLayer() const {
-  const Layer* l = window_.document().findByName(kFinalName);
-  return l && l->kind() == LayerKind::Hairstyle ? l->id : 0;
-}
-
-LayerId PhotoWorkspace::examplesLayer() const {
-  const Layer* l = window_.document().findByName(kExamplesName);
-  return l && l->kind() == LayerKind::Hairstyle ? l->id : 0;
-}
-
-std::shared_ptr<const CameraPhoto> PhotoWorkspace::photoData() const {
-  const Layer* l = window_.document().find(photoLayer());
-  return l ? l->get<CameraPhoto>() : nullptr;
-}
+std::shared_ptr<const CameraPhoto> PhotoWorkspace::photoData() const { return cameraPhotoOf(window_.document(), photoLayer()); }
 
 std::shared_ptr<const CameraPhoto> PhotoWorkspace::maskData() const {
-  const Layer* l = window_.document().find(maskLayer());
-  auto m = l ? l->get<CameraPhoto>() : nullptr;
+  auto m = cameraPhotoOf(window_.document(), maskLayer());
   auto p = photoData();
   if (!m || !p || m->photo().width != p->photo().width || m->photo().height != p->photo().height) return nullptr;
   return m;
 }
 
-int PhotoWorkspace::currentPhotoIndex() const {
-  int k = 0;
-  const LayerId id = photoLayer();
-  for (const Layer& l : window_.document().layers()) {
-    if (l.kind() != LayerKind::Photo || isMask(l)) continue;
-    if (l.id == id) return k;
-    ++k;
-  }
-  return 0;
-}
+int PhotoWorkspace::currentPhotoIndex() const { return photoIndexOf(window_.document(), photoLayer()); }
 
 Camera PhotoWorkspace::currentCamera() const {
   if (previewCamera_) return *previewCamera_;
@@ -604,11 +335,7 @@ std::uint64_t PhotoWorkspace::resultKey(const std::vector<Stroke2D>& strokes, co
 }
 
 std::vector<Stroke2D> PhotoWorkspace::guideStrokesOfCurrentPhoto() const {
-  const int index = currentPhotoIndex();
-  std::vector<Stroke2D> guides;
-  for (const Stroke2D& s : window_.document().strokes())
-    if (s.photoIndex == index && s.kind == StrokeKind::Guide) guides.push_back(s);
-  return guides;
+  return guideStrokesOf(window_.document(), currentPhotoIndex());
 }
 
 void PhotoWorkspace::rememberCut(std::shared_ptr<const Hairstyle> cut) {
@@ -656,7 +383,7 @@ void PhotoWorkspace::pushMask(const Photo& mask, const std::string& text) {
   if (const LayerId id = maskLayer()) {
     u.layer.id = id;
   } else {
-    u.layer.name = kMaskName;
+    u.layer.name = kHairMaskLayerName;
     u.layer.role = LayerRole::Intermediate;
     u.add = true;
   }
@@ -834,7 +561,7 @@ void PhotoWorkspace::startModelIfIdle() {
         modelRunning_ = false;
         if (cut && result->combined) {
           rememberCut(result->combined);
-          cutInfo_->setText(QString("cut kept after the edit: %1 of %2 strands shortened, %3 removed (undo the cut to lift it)")
+          panel_->setCutInfo(QString("cut kept after the edit: %1 of %2 strands shortened, %3 removed (undo the cut to lift it)")
                                 .arg(cutStats->strandsCut).arg(cutStats->strandsIn).arg(cutStats->strandsRemoved));
         }
         results_[key] = result;
@@ -869,8 +596,8 @@ void PhotoWorkspace::startModelIfIdle() {
           u.layer.data = std::move(data);
           ups.push_back(std::move(u));
         };
-        layerUpdate(resultLayer(), kResultName, result->combined, false);
-        layerUpdate(examplesLayer(), kExamplesName, result->examples, true);
+        layerUpdate(resultLayer(), kCombinedLayerName, result->combined, false);
+        layerUpdate(examplesLayer(), kSketchedExamplesLayerName, result->examples, true);
         if (!ups.empty()) window_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), "Update combined hairstyle", token));
         lastLatency_ = strokeClock_.isValid() ? strokeClock_.elapsed() / 1000.0 : result->totalSeconds;
         QString msg;
@@ -918,7 +645,7 @@ bool PhotoWorkspace::newSyntheticPhoto(const SyntheticPhotoOptions& options) {
         doc.insertLayer(std::move(photo));
         doc.title = "synthetic photo " + options.preset;
         results_.clear();
-        window_.undoAdapter()->setClean();
+        window_.markDocumentClean();
         window_.viewport()->resetCamera();
         showViewAction_->setChecked(true);
         window_.showMessage("synthetic photo ready: align the head (Align automatically, or the Align tool), then draw strokes root to tip with the Pen (P)");
@@ -1028,37 +755,10 @@ bool PhotoWorkspace::applyCut() {
         window_.pushCommand(std::make_unique<SetLayerDataCommand>(id, std::shared_ptr<const Hairstyle>(cut), "Cut hairstyle to mask"));
         const QString msg = QString("cut: %1 of %2 strands shortened, %3 removed, %4 kept")
                                 .arg(stats->strandsCut).arg(stats->strandsIn).arg(stats->strandsRemoved).arg(stats->strandsOut);
-        cutInfo_->setText(msg);
+        panel_->setCutInfo(msg);
         window_.showMessage(msg);
       });
 }
-
-namespace {
-
-// A photo imported from a file the pipeline can read (a synthetic photo only has a name).
-bool photoFileOnDisk(const CameraPhoto& p) {
-  std::error_code ec;
-  return !p.photo().path.empty() && std::filesystem::is_regular_file(p.photo().path, ec);
-}
-
-// The `hairdig single-view` step that redoes Finish strands from the files writePipelineInputs
-// writes (database: "" = the built-in one), built from the command's own option definitions.
-PipelineStep singleViewStep(const std::string& photo, bool mask, const std::string& database, const SingleViewOptions& o) {
-  PipelineStepBuilder b("single-view");
-  b.set("photo", photo).set("strokes", "strokes.json").set("camera", "camera.json");
-  if (mask) b.set("mask", "mask.png");
-  if (!database.empty()) b.set("db", database);
-  b.set("strands", o.strands).set("seed", o.seed).set("out", "single-view");
-  // Every other option that differs from the command's default, through the option registry.
-  SingleViewOptions bound;
-  OptionRegistry registry;
-  registerSingleViewOptions(registry, bound);
-  bound = o;
-  for (const std::string& item : registry.changedItems()) b.set("tune", item);
-  return b.step();
-}
-
-}  // namespace
 
 bool PhotoWorkspace::finishStrands() {
   auto photo = photoData();
@@ -1100,7 +800,7 @@ bool PhotoWorkspace::finishStrands() {
           macro->add(std::make_unique<SetLayerDataCommand>(id, strands, "Finish strands"));
         } else {
           Layer l;
-          l.name = kFinalName;
+          l.name = kSingleViewLayerName;
           l.role = LayerRole::Result;
           l.data = strands;
           macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
@@ -1144,26 +844,8 @@ bool PhotoWorkspace::finishStrands() {
 std::vector<std::string> PhotoWorkspace::writePipelineInputs(const std::string& dir) const {
   auto photo = photoData();
   if (!photo) throw std::runtime_error("the pipeline's single-view step needs the photo, which is no longer in the document");
-  const std::filesystem::path d(dir);
-  std::vector<Stroke2D> guides = guideStrokesOfCurrentPhoto();
-  for (Stroke2D& s : guides) s.photoIndex = 0;   // the script's single photo
-  if (guides.empty()) throw std::runtime_error("the pipeline's single-view step needs guide strokes; the photo has none now");
-  std::vector<std::string> written{"strokes.json", "camera.json"};
-  writeStrokesJson((d / "strokes.json").string(), guides, photo->photo().width, photo->photo().height);
-  writeCameraJson((d / "camera.json").string(), currentCamera());
-  if (auto mask = maskData()) {
-    writePhoto((d / "mask.png").string(), mask->photo());
-    written.push_back("mask.png");
-  }
-  if (!photoFileOnDisk(*photo)) {
-    writePhoto((d / "photo.png").string(), photo->photo());
-    written.push_back("photo.png");
-  }
-  if (pipelineDatabase_) {
-    writeHairstyleDatabase((d / "database.hdb").string(), *pipelineDatabase_);
-    written.push_back("database.hdb");
-  }
-  return written;
+  auto mask = maskData();
+  return writeSingleViewInputs(dir, *photo, guideStrokesOfCurrentPhoto(), currentCamera(), mask.get(), pipelineDatabase_.get());
 }
 
 void PhotoWorkspace::refreshOrientation() {
@@ -1195,45 +877,10 @@ void PhotoWorkspace::refreshOrientation() {
 }
 
 void PhotoWorkspace::onNewSyntheticPhoto() {
-  QDialog dialog(&window_);
-  dialog.setWindowTitle("New synthetic photo");
-  auto* form = new QFormLayout(&dialog);
-  auto* preset = new QComboBox;
-  for (const std::string& n : hairstylePresetNames()) preset->addItem(QString::fromStdString(n));
-  preset->setCurrentText(QString::fromStdString(synthDefaults_.preset));
-  auto* strands = new QSpinBox;
-  strands->setRange(200, 50000);
-  strands->setSingleStep(500);
-  strands->setValue(synthDefaults_.strands);
-  auto* size = new QSpinBox;
-  size->setRange(128, 2048);
-  size->setSingleStep(128);
-  size->setValue(synthDefaults_.size);
-  size->setSuffix(" px");
-  auto* seed = new QSpinBox;
-  seed->setRange(1, 1000000);
-  seed->setValue(int(synthDefaults_.seed));
-  auto* view = new QComboBox;
-  for (const char* v : {"front", "three-quarter", "right", "left", "back"}) view->addItem(v);
-  form->addRow("Hairstyle", preset);
-  form->addRow("Strands", strands);
-  form->addRow("Photo size", size);
-  form->addRow("Seed", seed);
-  form->addRow("View", view);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-  buttons->button(QDialogButtonBox::Ok)->setText("Render");
-  form->addRow(buttons);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  SyntheticPhotoDialog dialog(synthDefaults_, window_.hostWidget());
   if (dialog.exec() != QDialog::Accepted) return;
-  SyntheticPhotoOptions o;
-  o.preset = preset->currentText().toStdString();
-  o.strands = strands->value();
-  o.size = size->value();
-  o.seed = std::uint64_t(seed->value());
-  o.view = view->currentText().toStdString();
-  synthDefaults_ = o;
-  if (!newSyntheticPhoto(o)) window_.showMessage("busy: wait for the running job, then try again");
+  synthDefaults_ = dialog.options();
+  if (!newSyntheticPhoto(synthDefaults_)) window_.showMessage("busy: wait for the running job, then try again");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1286,62 +933,30 @@ void PhotoWorkspace::refreshHead() {
     wireframeHead_ = standardHead_.get();
   }
   const Camera cam = currentCamera();
-  const Eigen::Vector3d centre = cam.center();
-  QVector<QLineF> contours, hairline;
-  for (std::size_t i = 0; i < wireframe_.from.size(); ++i) {
-    const Eigen::Vector3d a = wireframe_.from[i].cast<double>(), b = wireframe_.to[i].cast<double>();
-    if (wireframe_.normal[i].cast<double>().dot(0.5 * (a + b) - centre) >= 0) continue;   // back-facing
-    Eigen::Vector2d pa, pb;
-    if (!cam.project(a, pa) || !cam.project(b, pb)) continue;
-    (wireframe_.hairline[i] ? hairline : contours).push_back(QLineF(pa.x(), pa.y(), pb.x(), pb.y()));
-  }
-  canvas_->setHeadLines(contours, hairline);
+  const ProjectedHead head = projectHeadWireframe(wireframe_, cam);
+  canvas_->setHeadLines(head.contours, head.hairline);
   canvas_->setHandles(alignmentHandles(cam, headPivot(*standardHead_)), true);
 }
 
 void PhotoWorkspace::refreshStrands() {
   const Layer* r = window_.document().find(resultLayer());
   auto hair = r && r->display.visible ? r->get<Hairstyle>() : nullptr;
-  QVector<QPolygonF> paths;
-  QVector<QColor> colors;
-  if (hair && photoData()) {
-    const Camera cam = currentCamera();
-    // Points hidden behind the head are not drawn (the depth map is cached per camera; while a
-    // handle is dragged the last one is reused).
-    if (!previewCamera_) {
-      const std::uint64_t key = resultKey({}, cam);
-      if (key != depthKey_ || !headDepth_) {
-        headDepth_ = std::make_shared<const HeadDepthMap>(renderHeadDepth(*standardHead_, cam));
-        depthKey_ = key;
-      }
-    }
-    const HeadDepthMap* depth = previewCamera_ ? nullptr : headDepth_.get();
-    const std::size_t n = hair->strandCount();
-    const std::size_t step = std::max<std::size_t>(1, n / kCanvasStrandLimit);
-    for (std::size_t s = 0; s < n; s += step) {
-      const auto pts = hair->strand(s);
-      const QColor color = hair->hasColors() ? toQColor(hair->colors()[hair->strandBegin(s) + pts.size() / 2])
-                                             : QColor(225, 200, 170);
-      QPolygonF poly;
-      auto flush = [&] {
-        if (poly.size() >= 2) {
-          paths.push_back(poly);
-          colors.push_back(color);
-        }
-        poly.clear();
-      };
-      for (std::size_t i = 0; i < pts.size(); i += 2) {
-        Eigen::Vector2d px;
-        if (!cam.project(pts[i].cast<double>(), px) || (depth && depth->occluded(cam, pts[i], 2.f))) {
-          flush();
-          continue;
-        }
-        poly << QPointF(px.x(), px.y());
-      }
-      flush();
+  if (!hair || !photoData()) {
+    canvas_->setStrandPaths({}, {});
+    return;
+  }
+  const Camera cam = currentCamera();
+  // Points hidden behind the head are not drawn (the depth map is cached per camera; while a
+  // handle is dragged the last one is reused).
+  if (!previewCamera_) {
+    const std::uint64_t key = resultKey({}, cam);
+    if (key != depthKey_ || !headDepth_) {
+      headDepth_ = std::make_shared<const HeadDepthMap>(renderHeadDepth(*standardHead_, cam));
+      depthKey_ = key;
     }
   }
-  canvas_->setStrandPaths(paths, colors);
+  const ProjectedStrands shown = projectStrands(*hair, cam, previewCamera_ ? nullptr : headDepth_.get(), kCanvasStrandLimit);
+  canvas_->setStrandPaths(shown.paths, shown.colors);
 }
 
 void PhotoWorkspace::refreshStrokes() {
@@ -1430,34 +1045,30 @@ void PhotoWorkspace::updateActions() {
   if (p) {
     // The file's name (its folder in the tooltip): a long path would wrap the row.
     const QString path = QString::fromStdString(p->photo().path);
-    photoInfo_->setText(QString("%1 × %2 px%3").arg(p->photo().width).arg(p->photo().height)
-                            .arg(path.isEmpty() ? QString() : " · " + QFileInfo(path).fileName()));
-    photoInfo_->setToolTip(path);
+    panel_->setPhotoInfo(QString("%1 × %2 px%3").arg(p->photo().width).arg(p->photo().height)
+                             .arg(path.isEmpty() ? QString() : " · " + QFileInfo(path).fileName()),
+                         path);
   } else {
-    photoInfo_->setText("No photo. Render a synthetic one, or File > Import a .png / .jpg portrait.");
-    photoInfo_->setToolTip(QString());
+    panel_->setPhotoInfo("No photo. Render a synthetic one, or File > Import a .png / .jpg portrait.", QString());
   }
-  if (!p) alignInfo_->setText("—");
+  if (!p) panel_->setAlignInfo("—");
   else if (p->camera) {
-    alignInfo_->setText(QString("Aligned: focal %1 px, head %2 mm from the camera.")
+    panel_->setAlignInfo(QString("Aligned: focal %1 px, head %2 mm from the camera.")
                             .arg(p->camera->fx, 0, 'f', 0).arg(p->camera->toCamera(headPivot(*standardHead_)).z(), 0, 'f', 0));
   } else {
-    alignInfo_->setText("Not aligned yet: the head is a centred guess.");
+    panel_->setAlignInfo("Not aligned yet: the head is a centred guess.");
   }
-  alignButton_->setEnabled(p && !busy);
   const Layer* r = window_.document().find(resultLayer());
   const bool hasHair = r && r->get<Hairstyle>() && !r->get<Hairstyle>()->empty();
-  cutButton_->setEnabled(!busy && hasHair && maskData());
-  finishButton_->setEnabled(!busy && hasHair && isAligned());
-  estimateButton_->setEnabled(!busy && hasHair);
+  panel_->setAvailable(p && !busy, !busy && hasHair, !busy && hasHair && maskData(), !busy && hasHair && isAligned());
   // The hint follows the state; a job's own report (cut applied, cut kept) stays until the next hint.
   static const QString kNoHairHint = "Draw strokes first; then paint or estimate the mask and apply the cut.";
   static const QString kMaskHint = "Estimate the mask or paint it (Add / Subtract), then Apply cut.";
   static const QString kCutHint = "Paint with Subtract where the hair should end, then Apply cut.";
   const QString hint = !hasHair ? kNoHairHint : maskData() ? kCutHint : kMaskHint;
-  const QString now = cutInfo_->text();
-  if (now.isEmpty() || !hasHair || now == kNoHairHint || now == kMaskHint || now == kCutHint) cutInfo_->setText(hint);
-  databaseInfo_->setText(database_ ? QString("Using: %1").arg(databaseName_)
+  const QString now = panel_->cutInfo();
+  if (now.isEmpty() || !hasHair || now == kNoHairHint || now == kMaskHint || now == kCutHint) panel_->setCutInfo(hint);
+  panel_->setDatabaseInfo(database_ ? QString("Using: %1").arg(databaseName_)
                                    : QString("None loaded yet: the %1 one is loaded on the first stroke.")
                                          .arg(preferQuickDatabase_ ? "quick" : "default"));
   if (p && !canvas_->photo().isNull() && canvas_->tool() != PhotoCanvas::Tool::Align && !isAligned())

@@ -1,6 +1,8 @@
 // PhotoWorkspace: the photo workflow of chapters 5 and 3.6 (issue 6): photo canvas with overlays, head alignment, strokes, ponytail (example) curves, cutting; its panels, menu and tools.
-// It lives beside the MainWindow (created by it, parented to it) and talks to the document only
-// through MainWindow::pushCommand, so every edit is undoable:
+// It lives beside the window (created by it, parented to it) and sees it only as a WorkspaceHost:
+// it talks to the document through WorkspaceHost::pushCommand, so every edit is undoable. Its
+// widgets are a PhotoView (tool bar + canvas), a PhotoPanel and a StrokePanel; this class is the
+// workflow's controller:
 //   - the photo view (PhotoCanvas + its tool bar) sits left of the 3-D viewport in the central
 //     splitter and is shown while the document has a photo;
 //   - the photo is the first Photo layer with 3 or 4 channels; its CameraPhoto::camera is the head
@@ -35,19 +37,15 @@
 #include <optional>
 
 class QAction;
-class QActionGroup;
-class QCheckBox;
 class QDockWidget;
-class QLabel;
-class QPushButton;
-class QRadioButton;
-class QSpinBox;
 class QToolBar;
 
 namespace hairdig {
 
-class MainWindow;
+class WorkspaceHost;
 struct HeadAlignment;
+class PhotoPanel;
+class PhotoView;
 class StrokePanel;
 struct HeadDepthMap;
 
@@ -55,14 +53,14 @@ class PhotoWorkspace : public QObject {
   Q_OBJECT
 
  public:
-  explicit PhotoWorkspace(MainWindow& window);
+  explicit PhotoWorkspace(WorkspaceHost& window);
   ~PhotoWorkspace() override;
 
-  MainWindow& window() const { return window_; }
+  WorkspaceHost& window() const { return window_; }
   PhotoCanvas* canvas() const { return canvas_; }
-  QWidget* view() const { return view_; }
+  QWidget* view() const;
   StrokePanel* strokePanel() const { return strokePanel_; }
-  QToolBar* toolBar() const { return toolBar_; }
+  QToolBar* toolBar() const;
 
   // The database the strokes retrieve from (null: the default one is loaded on the first stroke).
   // builtIn: it is the built-in default database, which `hairdig single-view` loads by itself;
@@ -140,29 +138,15 @@ class PhotoWorkspace : public QObject {
   std::vector<Stroke2D> guideStrokesOfCurrentPhoto() const;
   void onNewSyntheticPhoto();
 
-  MainWindow& window_;
-  QWidget* view_ = nullptr;
+  WorkspaceHost& window_;
+  PhotoView* view_ = nullptr;
   PhotoCanvas* canvas_ = nullptr;
-  QToolBar* toolBar_ = nullptr;
+  PhotoPanel* panel_ = nullptr;
   QDockWidget* photoDock_ = nullptr;
   QDockWidget* strokesDock_ = nullptr;
   std::uint64_t depthKey_ = 0;
   std::shared_ptr<const HeadDepthMap> headDepth_;
   StrokePanel* strokePanel_ = nullptr;
-  QLabel* photoInfo_ = nullptr;
-  QLabel* alignInfo_ = nullptr;
-  QLabel* databaseInfo_ = nullptr;
-  QLabel* cutInfo_ = nullptr;
-  QSpinBox* brushSize_ = nullptr;
-  QRadioButton* addMode_ = nullptr;
-  QRadioButton* subtractMode_ = nullptr;
-  QPushButton* alignButton_ = nullptr;
-  QPushButton* cutButton_ = nullptr;
-  QPushButton* finishButton_ = nullptr;
-  QPushButton* estimateButton_ = nullptr;
-  QActionGroup* tools_ = nullptr;
-  std::map<PhotoCanvas::Tool, QAction*> toolActions_;
-  std::map<int, QAction*> overlayActions_;
   QAction* showViewAction_ = nullptr;
   int observer_ = 0;
   bool refreshQueued_ = false;
