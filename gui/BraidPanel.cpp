@@ -1,4 +1,5 @@
 #include "gui/BraidPanel.h"
+#include "gui/Icons.h"
 
 #include "gui/BraidWorkflow.h"
 #include "gui/ScaleLines.h"
@@ -81,7 +82,7 @@ BraidPanel::BraidPanel(QWidget* parent) : QWidget(parent) {
   exampleType_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   exampleType_->setMinimumContentsLength(8);
   for (const char* t : kTypeLabels) exampleType_->addItem(t);
-  auto* exampleButton = new QPushButton(QIcon(":/icons/new-example.svg"), "New example");
+  auto* exampleButton = new QPushButton(appIcon("new-example"), "New example");
   exampleButton->setObjectName("braidNewExample");
   exampleButton->setToolTip("Replace the document with a synthetic braid on the default head, scanned like a depth camera");
   connect(exampleButton, &QPushButton::clicked, this, [this] { emit newExampleRequested(exampleType_->currentIndex()); });
@@ -132,7 +133,7 @@ QWidget* BraidPanel::createLines() {
     auto* b = new QToolButton;
     b->setObjectName(QString("braidDraw%1").arg(scaleAxisName(k)));
     b->setCheckable(true);
-    b->setIcon(QIcon(":/icons/scale-line.svg"));
+    b->setIcon(appIcon("scale-line"));
     b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     b->setText(QString("%1  %2").arg(scaleAxisName(k), scaleAxisMeaning(k)));
     b->setToolTip(QString("Draw line %1").arg(tips[k]));
@@ -205,7 +206,7 @@ QWidget* BraidPanel::createFitting() {
   fl->addWidget(strands_, 0, 3);
   fl->setColumnStretch(1, 1);
   fl->setColumnStretch(3, 1);
-  fitButton_ = new QPushButton(QIcon(":/icons/run.svg"), "Fit braid");
+  fitButton_ = new QPushButton(appIcon("run"), "Fit braid");
   fitButton_->setObjectName("braidFit");
   connect(fitButton_, &QPushButton::clicked, this, [this] { emit fitRequested(); });
   fl->addWidget(fitButton_, 1, 0, 1, 4);

@@ -12,7 +12,8 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore Re
 file(GLOB _gui_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 file(GLOB _gui_hdrs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*/*.h)
 list(REMOVE_ITEM _gui_srcs ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(hairdig_gui STATIC ${_gui_srcs} ${_gui_hdrs})
+# The toolbar and panel icons (SVG, rendered by Qt's SVG icon engine: Debian package libqt6svg6).
+add_library(hairdig_gui STATIC ${_gui_srcs} ${_gui_hdrs} ${CMAKE_SOURCE_DIR}/resources/icons.qrc)
 target_include_directories(hairdig_gui PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(hairdig_gui PUBLIC hairdig_pipeline hairdig_synth hairdig_io Qt6::Widgets Qt6::OpenGL
                       Qt6::OpenGLWidgets ${VTK_LIBRARIES} PRIVATE Qt6::Concurrent hairdig_warnings)

@@ -3,25 +3,32 @@
 #include "gui/BraidWorkspace.h"
 #include "gui/CapturePanel.h"
 #include "gui/CaptureWorkflow.h"
+#include "gui/CaptureWorkspace.h"
 #include "io/PointCloudPly.h"
 #include "gui/DocumentScene.h"
 #include "gui/ExampleDialog.h"
 #include "gui/FileFormats.h"
 #include "gui/HeadPanel.h"
 #include "gui/HighlightOverlay.h"
+#include "gui/Icons.h"
 #include "gui/JobRunner.h"
 #include "gui/LayersPanel.h"
 #include "gui/PanelScrollArea.h"
 #include "gui/PhotoWorkspace.h"
 #include "gui/Picking.h"
+#include "gui/PropertiesPanel.h"
+#include "gui/RecentFiles.h"
+#include "gui/RightDockColumn.h"
+#include "gui/StatusReadouts.h"
+#include "gui/ViewFocus.h"
 #include "gui/UndoAdapter.h"
+#include "gui/ViewActions.h"
 #include "gui/Viewport3D.h"
 #include "io/ProjectIO.h"
 #include "io/json/PipelineJson.h"
 #include "model/UndoStack.h"
 #include "model/commands/AddLayerCommand.h"
 #include "model/commands/MacroCommand.h"
-#include "model/commands/SetHeadTransformCommand.h"
 #include "model/commands/SetLayerDataCommand.h"
 #include "model/commands/SetLayerDisplayCommand.h"
 #include "model/commands/SetPipelineCommand.h"
@@ -29,7 +36,6 @@
 
 #include <QAction>
 #include <QActionGroup>
-#include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
@@ -37,62 +43,33 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHeaderView>
-#include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPointer>
-#include <QProgressBar>
-#include <QPushButton>
-#include <QSettings>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
-#include <QTabBar>
 #include <QTimer>
-#include <QToolButton>
-#include <QTreeWidget>
 #include <QUndoStack>
 #include <QUndoView>
 
-#include <Eigen/Geometry>
 
 #include <algorithm>
-#include <limits>
 
 namespace hairdig {
 
 namespace {
 
-// Height (mm, from the crown down) of the part of a head that camera framing aims at: head and
-// neck, so a bust's torso does not shrink the hair in view.
-constexpr float kHeadFocusHeight = 280.f;
 // Hair segments drawn while the camera moves on a software renderer (Mesa llvmpipe draws about
 // 1.5 M line segments per second on one core).
 constexpr std::size_t kSoftwareSegmentBudget = 60000;
-// At most this many points of one layer enter the framing sample.
-constexpr std::size_t kFocusSamplesPerLayer = 20000;
-constexpr int kMaxRecentFiles = 8;
-const char* kRecentKey = "recentFiles";
 
 QString demoLayerName(const DemoSceneOptions& o) {
   return QString("synthetic hairstyle (%1, seed %2)").arg(QString::fromStdString(o.preset)).arg(o.seed);
-}
-
-// The status-bar readout of the viewport: the last frame's time, and while the camera moves with
-// a strand subset drawn, which share of the strands it shows.
-QString frameTimeText(double ms, std::size_t stride, bool software) {
-  const QString time = ms >= 1000 ? QString("%1 s").arg(ms / 1000, 0, 'f', 1) : QString("%1 ms").arg(qRound(ms));
-  if (stride > 1) return QString("moving: 1 in %1 strands drawn, %2").arg(stride).arg(time);
-  return QString("last frame %1%2").arg(time, software ? " (software OpenGL)" : "");
-}
-
-QString vecText(const Eigen::Vector3f& v, int decimals = 2) {
-  return QString("%1, %2, %3").arg(v.x(), 0, 'f', decimals).arg(v.y(), 0, 'f', decimals).arg(v.z(), 0, 'f', decimals);
 }
 
 }  // namespace
@@ -134,17 +111,18 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
 
   createStatusBar();
   createDocks();
+  capture_ = new CaptureWorkspace(*this, headPanel_, capturePanel_);
   createActions();
   photoWorkspace_ = new PhotoWorkspace(*this);
   braidWorkspace_ = new BraidWorkspace(*this);
-  fitUpperRightDock();
+  rightColumn_ = new RightDockColumn(*this, headPanel_);
   updateCounts();
   updateTitle();
   updateActions();
 
   connect(viewport_, &Viewport3D::frameRendered, this, [this](double ms) {
     if (viewport_->isSoftwareRenderer()) scene_->setInteractiveSegmentBudget(kSoftwareSegmentBudget);
-    frameLabel_->setText(frameTimeText(ms, scene_->interactiveStrandStride(), viewport_->isSoftwareRenderer()));
+    status_->setFrameTime(ms, scene_->interactiveStrandStride(), viewport_->isSoftwareRenderer());
   });
   connect(viewport_, &Viewport3D::interactionStarted, this, [this] { scene_->setInteractive(true); });
   connect(viewport_, &Viewport3D::interactionFinished, this, [this] { scene_->setInteractive(false); });
@@ -152,18 +130,15 @@ MainWindow::MainWindow(MainWindowOptions options, QWidget* parent)
 
   connect(jobs_, &JobRunner::started, this, [this](const QString& title) {
     setMessage(title + "…");
-    progressBar_->setValue(0);
-    progressBar_->show();
-    cancelButton_->show();
+    status_->setJobRunning(true);
     updateActions();
   });
   connect(jobs_, &JobRunner::progressed, this, [this](const QString& stage, int percent) {
-    progressBar_->setValue(percent);
+    status_->setProgress(percent);
     setMessage(stage.isEmpty() ? jobs_->title() + "…" : QString("%1: %2").arg(jobs_->title(), stage));
   });
   connect(jobs_, &JobRunner::finished, this, [this](bool ok, const QString& message) {
-    progressBar_->hide();
-    cancelButton_->hide();
+    status_->setJobRunning(false);
     if (!ok) setMessage(message == "cancelled" ? jobs_->title() + " cancelled; nothing changed"
                                                : QString("%1 failed: %2").arg(jobs_->title(), message));
     updateActions();
@@ -185,6 +160,8 @@ MainWindow::~MainWindow() {
   photoWorkspace_ = nullptr;
   delete braidWorkspace_;
   braidWorkspace_ = nullptr;
+  delete capture_;
+  capture_ = nullptr;
   for (QDockWidget* d : findChildren<QDockWidget*>()) delete d;
   layersPanel_ = nullptr;
   headPanel_ = nullptr;
@@ -197,44 +174,21 @@ MainWindow::~MainWindow() {
 }
 
 bool MainWindow::isBusy() const { return jobs_->isBusy(); }
-QString MainWindow::statusMessage() const { return messageLabel_->text(); }
-QString MainWindow::countsText() const { return countsLabel_->text(); }
+QTreeWidget* MainWindow::propertiesTree() const { return properties_; }
+QString MainWindow::statusMessage() const { return status_->message(); }
+QString MainWindow::countsText() const { return status_->counts(); }
 
-void MainWindow::setMessage(const QString& text) { messageLabel_->setText(text); }
+void MainWindow::setMessage(const QString& text) { status_->setMessage(text); }
 
 // ---------------------------------------------------------------------------------------------
 // Layout
 
 void MainWindow::createStatusBar() {
-  messageLabel_ = new QLabel(this);
-  messageLabel_->setObjectName("statusMessage");
-  progressBar_ = new QProgressBar(this);
-  progressBar_->setRange(0, 100);
-  progressBar_->setMaximumWidth(200);
-  progressBar_->setTextVisible(true);
-  progressBar_->hide();
-  cancelButton_ = new QToolButton(this);
-  cancelButton_->setObjectName("cancelButton");
-  cancelButton_->setText("Cancel");
-  cancelButton_->setToolTip("Stop the running job; the document stays as it was");
-  cancelButton_->hide();
-  connect(cancelButton_, &QToolButton::clicked, this, [this] {
+  status_ = new StatusReadouts(statusBar());
+  connect(status_, &StatusReadouts::cancelRequested, this, [this] {
     jobs_->cancel();
     setMessage(jobs_->title() + ": cancelling…");
   });
-  countsLabel_ = new QLabel(this);
-  frameLabel_ = new QLabel(this);
-  frameLabel_->setObjectName("frameTime");
-  frameLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  frameLabel_->setMinimumWidth(frameLabel_->fontMetrics().horizontalAdvance(frameTimeText(9999, 1, true)) + 8);
-  frameLabel_->setToolTip("How long the 3-D view took to draw its last frame (VTK render and copy to the window). "
-                          "While the camera moves, large hairstyles draw a strand subset so that navigation stays "
-                          "fluid; the full style is drawn when the camera stops.");
-  statusBar()->addWidget(messageLabel_, 1);
-  statusBar()->addWidget(progressBar_);
-  statusBar()->addWidget(cancelButton_);
-  statusBar()->addPermanentWidget(countsLabel_);
-  statusBar()->addPermanentWidget(frameLabel_);
 }
 
 void MainWindow::pushCommand(std::unique_ptr<Command> command) { undo_->push(std::move(command)); }
@@ -253,7 +207,11 @@ QDockWidget* MainWindow::panel(const char* objectName) const { return findChild<
 
 QMenu* MainWindow::addMenu(const QString& title) { return menuBar()->addMenu(title); }
 
-void MainWindow::markDocumentClean() { undo_->setClean(); }
+void MainWindow::markDocumentClean() {
+  undo_->setClean();
+  updateTitle();
+  updateActions();
+}
 
 void MainWindow::addCentralView(QWidget* view) {
   centralSplitter_->insertWidget(0, view);
@@ -287,12 +245,7 @@ void MainWindow::createDocks() {
   QDockWidget* layers = dock("Layers", "layersDock", layersPanel_, Qt::LeftDockWidgetArea);
   connect(layersPanel_, &LayersPanel::exportRequested, this, &MainWindow::onExport);
 
-  properties_ = new QTreeWidget(this);
-  properties_->setObjectName("propertiesTree");
-  properties_->setColumnCount(2);
-  properties_->setHeaderLabels({"Property", "Value"});
-  properties_->setRootIsDecorated(false);
-  properties_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  properties_ = new PropertiesPanel(this);
   QDockWidget* props = dock("Properties", "propertiesDock", properties_, Qt::LeftDockWidgetArea);
   splitDockWidget(layers, props, Qt::Vertical);
   clearPick();
@@ -305,111 +258,12 @@ void MainWindow::createDocks() {
 
   headPanel_ = new HeadPanel(*doc_, push, this);
   QDockWidget* head = dock("Head", "headDock", new PanelScrollArea(headPanel_, 2 * fontMetrics().height()), Qt::RightDockWidgetArea);
-  connect(headPanel_, &HeadPanel::fitRequested, this, [this] { fitHead(); });
 
   capturePanel_ = new CapturePanel(this);
   QDockWidget* capture = dock("Capture", "captureDock", capturePanel_, Qt::RightDockWidgetArea);
   splitDockWidget(head, capture, Qt::Vertical);
-  connect(capturePanel_, &CapturePanel::runRequested, this, [this] { runCapture(); });
-  connect(capturePanel_, &CapturePanel::modeSelected, this, [this](int example, int mode) {
-    overlay_->clear("modeCover");
-    overlay_->clear("modeExample");
-    const auto& ex = capturePanel_->inspection();
-    if (example >= 0 && std::size_t(example) < ex.size() && mode >= 0) {
-      const ExampleVotes& e = ex[std::size_t(example)];
-      const Eigen::Vector3f c = modeColor(mode);
-      if (std::size_t(mode) < e.modeCoverStrands.size()) overlay_->setStrands("modeCover", e.modeCoverStrands[std::size_t(mode)], c, 2.f);
-      if (std::size_t(mode) < e.modeExample.size()) overlay_->setStrands("modeExample", e.modeExample[std::size_t(mode)], {1.f, 1.f, 1.f}, 4.f);
-      const std::size_t covers =
-          std::size_t(mode) < e.modeCoverStrands.size() ? e.modeCoverStrands[std::size_t(mode)].strandCount() : 0;
-      setMessage(QString("%1, mode %2: %3 cover strand%4 (colour), transformed example (white)")
-                     .arg(e.name).arg(mode + 1).arg(covers).arg(covers == 1 ? "" : "s"));
-    }
-    viewport_->requestRender();
-  });
   resizeDocks({layers, head}, {400, 340}, Qt::Horizontal);
   resizeDocks({layers, props, history}, {330, 200, 170}, Qt::Vertical);
-}
-
-// The upper right dock group (Head tabbed with Strokes) serves the Capture and Photo panels below
-// it: beside them it takes its natural height with the head's placement spin boxes open (beside
-// Capture the Head tab comes to the front). Beside the Braid panel the Head panel is folded to its
-// summary line and Fit button (whole rows, no scroll bar); beside the Fields panel, which uses
-// neither the head nor strokes, the group is hidden and comes back with the next other panel
-// (only what this hid; View > Panels still shows or hides it by hand). The Placement toggle's
-// state is kept per kind of panel.
-void MainWindow::fitUpperRightDock() {
-  for (const char* name : {"captureDock", "photoDock", "braidDock", "fieldsDock"}) {
-    QDockWidget* lower = findChild<QDockWidget*>(name);
-    if (!lower) continue;
-    if (!frontLowerDock_) frontLowerDock_ = lower;
-    connect(lower, &QDockWidget::visibilityChanged, this, [this, lower](bool shown) {
-      if (!shown) return;
-      frontLowerDock_ = lower;
-      applyUpperRightWorkspace(lower);
-    });
-  }
-  for (const char* name : {"headDock", "strokesDock"})
-    if (QDockWidget* d = findChild<QDockWidget*>(name))
-      connect(d->toggleViewAction(), &QAction::triggered, this, [this, d] { hiddenForFields_.removeAll(d); });
-  connect(headPanel_, &HeadPanel::placementToggled, this, [this](bool expanded) {
-    const bool beside = frontLowerDock_ && frontLowerDock_->objectName() == "braidDock";
-    (beside ? placementOpenBesideBraid_ : placementOpenBesideCapture_) = expanded;
-    QTimer::singleShot(0, this, [this] { fitUpperRightDockTo(frontLowerDock_); });
-  });
-  if (frontLowerDock_) headPanel_->setPlacementExpanded(frontLowerDock_->objectName() == "braidDock" ? placementOpenBesideBraid_ : placementOpenBesideCapture_);
-}
-
-void MainWindow::applyUpperRightWorkspace(QDockWidget* lower) {
-  QDockWidget* head = findChild<QDockWidget*>("headDock");
-  if (!head || !lower) return;
-  const QString kind = lower->objectName();
-  if (kind == "fieldsDock") {
-    if (lower->isFloating()) return;
-    for (const char* name : {"headDock", "strokesDock"}) {
-      QDockWidget* d = findChild<QDockWidget*>(name);
-      if (!d || d->isHidden() || d->isFloating() || dockWidgetArea(d) != dockWidgetArea(lower)) continue;
-      hiddenForFields_.push_back(d);
-      d->hide();
-    }
-    return;
-  }
-  const bool restored = !hiddenForFields_.isEmpty();
-  for (const QPointer<QDockWidget>& d : hiddenForFields_)
-    if (d) d->show();
-  hiddenForFields_.clear();
-  if (kind == "captureDock" || (restored && kind == "braidDock")) head->raise();
-  else if (restored && kind == "photoDock")
-    if (QDockWidget* strokes = findChild<QDockWidget*>("strokesDock")) strokes->raise();
-  headPanel_->setPlacementExpanded(kind == "braidDock" ? placementOpenBesideBraid_ : placementOpenBesideCapture_);
-  fitUpperRightDockTo(lower);
-  // Once the folded or opened panel has laid out its rows.
-  QTimer::singleShot(0, this, [this, lower] {
-    if (frontLowerDock_ == lower) fitUpperRightDockTo(lower);
-  });
-}
-
-void MainWindow::fitUpperRightDockTo(QDockWidget* lower) {
-  // Resizing the Head dock resizes its tab group (Head, Strokes).
-  QDockWidget* head = findChild<QDockWidget*>("headDock");
-  if (!head || !lower || head->isHidden() || head->isFloating() || lower->isFloating() ||
-      dockWidgetArea(head) != dockWidgetArea(lower))
-    return;
-  int height = head->sizeHint().height();
-  // A tab group's size includes its tab bar.
-  for (QTabBar* bar : findChildren<QTabBar*>())
-    for (int i = 0; i < bar->count(); ++i)
-      if (bar->isVisible() && bar->tabText(i) == head->windowTitle()) height += bar->sizeHint().height();
-  // The tab behind in the group keeps a stale geometry: measure the group by the tab in front.
-  int upperHeight = head->height();
-  if (QDockWidget* strokes = findChild<QDockWidget*>("strokesDock");
-      strokes && !strokes->isHidden() && !strokes->isFloating() && !strokes->visibleRegion().isEmpty())
-    upperHeight = strokes->height();
-  const int total = std::max(upperHeight, head->minimumSizeHint().height()) + lower->height();
-  // Beside Photo the upper group shows the Strokes list, which grows with every stroke: the Photo
-  // panel keeps its natural height and the list takes the rest of the column.
-  if (lower->objectName() == "photoDock") height = std::max(height, total - lower->sizeHint().height());
-  resizeDocks({head, lower}, {height, std::max(total - height, lower->minimumSizeHint().height())}, Qt::Vertical);
 }
 
 void MainWindow::showEvent(QShowEvent* e) {
@@ -417,32 +271,31 @@ void MainWindow::showEvent(QShowEvent* e) {
   if (shownOnce_) return;
   shownOnce_ = true;
   // The docks have their real sizes only once the window is laid out.
-  QTimer::singleShot(0, this, [this] { fitUpperRightDockTo(frontLowerDock_); });
+  QTimer::singleShot(0, this, [this] { rightColumn_->fit(); });
 }
 
 void MainWindow::createActions() {
   QStyle* st = style();
   // File
   QMenu* file = menuBar()->addMenu("&File");
-  QAction* newDoc = file->addAction(st->standardIcon(QStyle::SP_FileIcon), "&New", QKeySequence::New, this, [this] {
+  QAction* newDoc = file->addAction(appIcon("new"), "&New", QKeySequence::New, this, [this] {
     if (maybeDiscard()) clearDocument();
   });
   newDoc->setToolTip("Start an empty document");
-  file->addAction("New from &example…", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N), this, &MainWindow::onNewFromExample)
+  file->addAction(appIcon("new-example"), "New from &example…", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N), this, &MainWindow::onNewFromExample)
       ->setToolTip("Synthesise a hairstyle on the default head and scan it (chapter 3 input)");
-  file->addAction(st->standardIcon(QStyle::SP_DialogOpenButton), "&Open…", QKeySequence::Open, this, &MainWindow::onOpen)
+  file->addAction(appIcon("open"), "&Open…", QKeySequence::Open, this, &MainWindow::onOpen)
       ->setToolTip("A project, or any readable file: strands, scans, meshes, photos, volumes, strokes / cameras");
-  recentMenu_ = file->addMenu("Open &recent");
-  rebuildRecentMenu();
+  recent_ = new RecentFiles(file->addMenu("Open &recent"), [this](const QString& f) { importFiles({f}); }, this);
   file->addSeparator();
-  saveAction_ = file->addAction(st->standardIcon(QStyle::SP_DialogSaveButton), "&Save project", QKeySequence::Save, this, &MainWindow::onSave);
+  saveAction_ = file->addAction(appIcon("save"), "&Save project", QKeySequence::Save, this, &MainWindow::onSave);
   file->addAction("Save project &as…", QKeySequence::SaveAs, this, &MainWindow::onSaveAs);
   file->addAction("Save &pipeline…", this, &MainWindow::onSavePipeline)
       ->setToolTip("Write the steps done so far as a `hairdig run` script that reproduces the result headless");
   file->addSeparator();
-  file->addAction("&Import…", QKeySequence(Qt::CTRL | Qt::Key_I), this, &MainWindow::onImport)
+  file->addAction(appIcon("import"), "&Import…", QKeySequence(Qt::CTRL | Qt::Key_I), this, &MainWindow::onImport)
       ->setToolTip("Strands (.hair .data .obj), point clouds (.ply), meshes (.obj .ply .off .stl), photos, strokes / cameras (.json)");
-  file->addAction("&Export selected layer…", QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
+  file->addAction(appIcon("export"), "&Export selected layer…", QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
     if (LayerId id = layersPanel_->currentLayer()) onExport(id);
     else setMessage("select a layer in the Layers panel to export it");
   });
@@ -454,10 +307,10 @@ void MainWindow::createActions() {
   QMenu* edit = menuBar()->addMenu("&Edit");
   QAction* undo = undo_->qtStack()->createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
-  undo->setIcon(st->standardIcon(QStyle::SP_ArrowBack));
+  undo->setIcon(appIcon("undo"));
   QAction* redo = undo_->qtStack()->createRedoAction(this, "&Redo");
   redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
-  redo->setIcon(st->standardIcon(QStyle::SP_ArrowForward));
+  redo->setIcon(appIcon("redo"));
   edit->addAction(undo);
   edit->addAction(redo);
 
@@ -466,48 +319,11 @@ void MainWindow::createActions() {
   QToolBar* bar = addToolBar("View");
   bar->setObjectName("viewToolBar");
   bar->setMovable(false);
-  bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  bar->setToolButtonStyle(Qt::ToolButtonIconOnly);
   bar->addAction(undo);
   bar->addAction(redo);
   bar->addSeparator();
-  struct Preset {
-    ViewPreset preset;
-    const char* text;
-    QKeySequence key;
-    bool onToolbar;
-  };
-  const Preset presets[] = {
-      {ViewPreset::ThreeQuarter, "&Three-quarter", QKeySequence(Qt::Key_0), true},
-      {ViewPreset::Front, "&Front", QKeySequence(Qt::Key_1), true},
-      {ViewPreset::Back, "&Back", QKeySequence(Qt::CTRL | Qt::Key_1), true},
-      {ViewPreset::Right, "&Right side", QKeySequence(Qt::Key_3), true},
-      {ViewPreset::Left, "&Left side", QKeySequence(Qt::CTRL | Qt::Key_3), true},
-      {ViewPreset::Top, "T&op", QKeySequence(Qt::Key_7), true},
-      {ViewPreset::Bottom, "Bo&ttom", QKeySequence(Qt::CTRL | Qt::Key_7), false},
-  };
-  for (const Preset& p : presets) {
-    QAction* a = view->addAction(p.text);
-    a->setShortcut(p.key);
-    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    viewport_->addAction(a);
-    a->setToolTip(QString("%1 view (%2)").arg(viewPresetName(p.preset), p.key.toString(QKeySequence::NativeText)));
-    connect(a, &QAction::triggered, this, [this, preset = p.preset] { viewport_->setViewPreset(preset); });
-    if (p.onToolbar) bar->addAction(a);
-  }
-  view->addSeparator();
-  QAction* frame = view->addAction("Frame &all");
-  frame->setShortcut(QKeySequence(Qt::Key_F));
-  frame->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-  viewport_->addAction(frame);
-  connect(frame, &QAction::triggered, viewport_, &Viewport3D::frameAll);
-  QAction* reset = view->addAction(st->standardIcon(QStyle::SP_BrowserReload), "&Reset camera");
-  reset->setShortcut(QKeySequence(Qt::Key_Home));
-  reset->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-  viewport_->addAction(reset);
-  connect(reset, &QAction::triggered, viewport_, &Viewport3D::resetCamera);
-  bar->addSeparator();
-  bar->addAction(reset);
-
+  addViewActions(view, bar, viewport_);
   view->addSeparator();
   QMenu* colour = view->addMenu("Hair &colour (all hairstyles)");
   auto* group = new QActionGroup(this);
@@ -540,12 +356,12 @@ void MainWindow::createActions() {
   QToolBar* cbar = addToolBar("Capture");
   cbar->setObjectName("captureToolBar");
   cbar->setMovable(false);
-  cbar->setToolButtonStyle(Qt::ToolButtonTextOnly);
-  QAction* example = capture->addAction("New from &example…", this, &MainWindow::onNewFromExample);
-  QAction* scan = capture->addAction("&Load scan…", this, &MainWindow::onLoadScan);
+  cbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  QAction* example = capture->addAction(appIcon("new-example"), "New from &example…", this, &MainWindow::onNewFromExample);
+  QAction* scan = capture->addAction(appIcon("load-scan"), "&Load scan…", this, &MainWindow::onLoadScan);
   scan->setToolTip("Import a point-cloud scan (.ply) to capture");
-  fitAction_ = capture->addAction("&Fit head", this, [this] { fitHead(); });
-  captureAction_ = capture->addAction("&Run capture", QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] { runCapture(); });
+  fitAction_ = capture->addAction(appIcon("fit-head"), "&Fit head", this, [this] { fitHead(); });
+  captureAction_ = capture->addAction(appIcon("run"), "&Run capture", QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] { runCapture(); });
   for (QAction* a : {example, scan, fitAction_, captureAction_}) cbar->addAction(a);
 }
 
@@ -558,27 +374,7 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::updateActions() {
-  const bool busy = jobs_->isBusy();
-  const Layer* cloud = doc_->firstOfKind(LayerKind::PointCloud);
-  const Layer* head = doc_->firstOfKind(LayerKind::Head);
-  QString why;
-  if (!captureAvailable()) why = captureUnavailableReason();
-  else if (!cloud) why = "Run capture needs a point-cloud scan: File > New from example, or Capture > Load scan.";
-  else if (busy) why = "Run capture waits for the running job to finish.";
-  captureAction_->setEnabled(why.isEmpty());
-  captureAction_->setToolTip(why.isEmpty() ? "Run the chapter 3 capture on the scan (background job)" : why);
-  capturePanel_->setRunAvailable(why.isEmpty(), why);
-  QString fitWhy;
-  if (!headFitAvailable()) fitWhy = headFitUnavailableReason();
-  else if (!cloud && !head)
-    fitWhy = "Fit head needs a head and a point-cloud scan: File > New from example adds both (the default head and a scan).";
-  else if (!head) fitWhy = "Fit head needs a head layer: File > Import a head mesh, or File > New from example.";
-  else if (!cloud) fitWhy = "Fit head needs a point-cloud scan to fit to: Capture > Load scan, or File > New from example.";
-  else if (busy) fitWhy = "Fit head waits for the running job to finish.";
-  fitAction_->setEnabled(fitWhy.isEmpty());
-  fitAction_->setToolTip(fitWhy.isEmpty() ? "Fit the head to the scan's body points (background job)" : fitWhy);
-  headPanel_->fitButton()->setEnabled(fitWhy.isEmpty());
-  headPanel_->fitButton()->setToolTip(fitAction_->toolTip());
+  if (capture_) capture_->updateAvailability(fitAction_, captureAction_);
 }
 
 void MainWindow::updateCounts() {
@@ -595,42 +391,10 @@ void MainWindow::updateCounts() {
   const QLocale loc;
   QString text = QString("%1 strands, %2 strand points").arg(loc.toString(qulonglong(strands)), loc.toString(qulonglong(hairPoints)));
   if (cloudPoints) text += QString(", %1 cloud points").arg(loc.toString(qulonglong(cloudPoints)));
-  countsLabel_->setText(text);
+  status_->setCounts(text);
 }
 
-void MainWindow::updateFocus() {
-  std::vector<Eigen::Vector3f> focus;
-  auto sample = [&focus](const std::vector<Eigen::Vector3f>& pts, auto&& transform, auto&& keep) {
-    const std::size_t step = std::max<std::size_t>(1, pts.size() / kFocusSamplesPerLayer);
-    for (std::size_t i = 0; i < pts.size(); i += step) {
-      const Eigen::Vector3f p = transform(pts[i]);
-      if (keep(p)) focus.push_back(p);
-    }
-  };
-  const auto identity = [](const Eigen::Vector3f& p) { return p; };
-  const auto all = [](const Eigen::Vector3f&) { return true; };
-  float floor = -std::numeric_limits<float>::max();
-  for (const Layer& l : doc_->layers()) {
-    auto head = l.get<HeadModel>();
-    if (!head || !l.display.visible) continue;
-    float top = -std::numeric_limits<float>::max();
-    for (const auto& v : head->mesh.vertices) top = std::max(top, head->transform.apply(v).y());
-    floor = std::max(floor, top - kHeadFocusHeight * head->transform.scale);
-  }
-  const auto aboveShoulders = [floor](const Eigen::Vector3f& p) { return p.y() >= floor; };
-  for (const Layer& l : doc_->layers()) {
-    if (!l.display.visible) continue;
-    if (auto h = l.get<Hairstyle>()) {
-      sample(h->points(), identity, all);
-    } else if (auto c = l.get<PointCloud>()) {
-      // A scan's body points reach down to the torso: frame the part above the shoulders.
-      sample(c->positions, identity, aboveShoulders);
-    } else if (auto head = l.get<HeadModel>()) {
-      sample(head->mesh.vertices, [&](const Eigen::Vector3f& v) { return head->transform.apply(v); }, aboveShoulders);
-    }
-  }
-  viewport_->setFocusPoints(std::move(focus));
-}
+void MainWindow::updateFocus() { viewport_->setFocusPoints(cameraFocusPoints(*doc_)); }
 
 // ---------------------------------------------------------------------------------------------
 // Picking
@@ -650,44 +414,21 @@ bool MainWindow::pickAt(QPointF position) {
 
 void MainWindow::clearPick() {
   if (overlay_) overlay_->clear("pick");
-  if (!properties_) return;
-  properties_->clear();
-  auto* hint = new QTreeWidgetItem(properties_, {"(nothing picked)", "click a strand or point in the viewport"});
-  hint->setDisabled(true);
+  if (properties_) properties_->showNothing();
 }
 
 void MainWindow::showPick(const PickHit& hit) {
   const Layer* l = doc_->find(hit.layer);
   if (!l) return;
-  properties_->clear();
-  auto row = [this](const QString& k, const QString& v) { new QTreeWidgetItem(properties_, {k, v}); };
-  row("layer", QString::fromStdString(l->name));
-  const QLocale loc;
+  properties_->showPick(*l, hit);
   if (auto h = l->get<Hairstyle>()) {
     const std::size_t s = hit.element;
-    row("strand", QString("%1 of %2").arg(loc.toString(qulonglong(s))).arg(loc.toString(qulonglong(h->strandCount()))));
-    row("points", QString::number(h->strandSize(s)));
-    row("length", QString("%1 mm").arg(h->strandLength(s), 0, 'f', 1));
-    row("root (mm)", vecText(h->root(s)));
-    row("tip (mm)", vecText(h->tip(s)));
-    row("picked point", QString("%1 at %2").arg(hit.point - h->strandBegin(s)).arg(vecText(hit.position)));
-    if (h->hasThickness()) row("thickness", QString("%1 mm").arg(h->thickness()[hit.point], 0, 'f', 3));
     Hairstyle one = h->subset(std::vector<std::size_t>{s});
     overlay_->setStrands("pick", one, {1.0f, 0.85f, 0.2f}, 3.f);
     layersPanel_->setCurrentLayer(l->id);
     setMessage(QString("picked strand %1 of %2 (%3 mm)").arg(s).arg(QString::fromStdString(l->name)).arg(h->strandLength(s), 0, 'f', 1));
   } else if (auto c = l->get<PointCloud>()) {
     const std::size_t i = hit.element;
-    row("point", QString("%1 of %2").arg(loc.toString(qulonglong(i))).arg(loc.toString(qulonglong(c->size()))));
-    row("position (mm)", vecText(c->positions[i]));
-    if (c->hasOrientations()) row("orientation", vecText(c->orientations[i], 3));
-    if (c->hasNormals()) row("normal", vecText(c->normals[i], 3));
-    if (c->hasConfidence()) row("confidence", QString::number(c->confidence[i], 'f', 3));
-    if (c->hasLabels()) {
-      const int lab = c->labels[i];
-      row("label", QString("%1%2").arg(lab).arg(lab == 0 ? " (hair)" : lab == 1 ? " (body)" : lab == 2 ? " (outlier)" : ""));
-    }
-    if (c->hasColors()) row("colour", vecText(c->colors[i], 3));
     overlay_->setPoints("pick", {c->positions[i]}, {1.0f, 0.85f, 0.2f}, 10.f);
     layersPanel_->setCurrentLayer(l->id);
     setMessage(QString("picked point %1 of %2").arg(i).arg(QString::fromStdString(l->name)));
@@ -741,7 +482,7 @@ bool MainWindow::openProject(const QString& path) {
       "opening " + QFileInfo(path).fileName(), [loaded, p](Progress&) { loadProject(p, *loaded); },
       [this, loaded, path] {
         replaceDocument(*loaded, path);
-        addRecentFile(path);
+        recent_->add(path);
         setMessage(QString("opened %1 (%2 layers)").arg(path).arg(doc_->layers().size()));
       });
 }
@@ -762,7 +503,7 @@ bool MainWindow::saveProjectTo(const QString& path) {
         projectPath_ = path;
         if (undo_->qtStack()->index() == index) undo_->setClean();
         autosaver_->discard();
-        addRecentFile(path);
+        recent_->add(path);
         updateTitle();
         setMessage("saved " + path);
       });
@@ -787,8 +528,9 @@ bool MainWindow::savePipelineTo(const QString& path) {
       return s.command == "capture" && std::find(s.args.begin(), s.args.end(), kCaptureCloudFile) != s.args.end();
     });
     if (cloudFile) {
-      if (!pipelineCloud_) throw std::runtime_error(std::string("the pipeline's capture step needs its cloud (") + kCaptureCloudFile + "), which came from no file");
-      writePointCloudPly((QFileInfo(path).absoluteDir().filePath(kCaptureCloudFile)).toStdString(), *pipelineCloud_);
+      const auto pipelineCloud = capture_->pipelineCloud();
+      if (!pipelineCloud) throw std::runtime_error(std::string("the pipeline's capture step needs its cloud (") + kCaptureCloudFile + "), which came from no file");
+      writePointCloudPly((QFileInfo(path).absoluteDir().filePath(kCaptureCloudFile)).toStdString(), *pipelineCloud);
       inputs << kCaptureCloudFile;
     }
     writePipelineJson(path.toStdString(), doc_->pipeline());
@@ -865,7 +607,7 @@ bool MainWindow::importFiles(const QStringList& paths) {
         }
         if (strokesChanged) macro->add(std::make_unique<SetStrokesCommand>(strokes, "Import strokes"));
         if (!macro->empty()) undo_->push(std::move(macro));
-        for (const QString& p : paths) addRecentFile(p);
+        for (const QString& p : paths) recent_->add(p);
         setMessage(paths.size() == 1 ? "imported " + paths.front() : QString("imported %1 files").arg(paths.size()));
         if (!viewport_->userMovedCamera()) viewport_->resetCamera();
       });
@@ -880,134 +622,9 @@ bool MainWindow::exportLayerTo(LayerId id, const QString& path) {
                       [this, path] { setMessage("exported " + path); });
 }
 
-bool MainWindow::newFromExample(const ExampleSceneOptions& options) {
-  auto scene = std::make_shared<ExampleScene>();
-  return jobs_->start(
-      QString("generating example (%1, %2 strands)").arg(QString::fromStdString(options.preset)).arg(options.strands),
-      [scene, options](Progress& progress) { *scene = makeExampleScene(options, progress); },
-      [this, scene, options] {
-        clearDocument();
-        Layer head;
-        head.name = scene->head->name;
-        head.data = scene->head;
-        doc_->insertLayer(std::move(head));
-        Layer truth;
-        truth.name = "ground truth (" + options.preset + ", seed " + std::to_string(options.seed) + ")";
-        truth.data = scene->truth;
-        truth.display.visible = false;
-        truth.sourcePath = kExampleTruthFile;
-        doc_->insertLayer(std::move(truth));
-        Layer scan;
-        scan.name = "scan (" + std::to_string(options.cameras) + " cameras)";
-        scan.data = scene->scan;
-        scan.sourcePath = kExampleScanFile;
-        doc_->insertLayer(std::move(scan));
-        doc_->setPipeline(scene->steps);
-        doc_->title = "example " + options.preset;
-        undo_->setClean();
-        updateTitle();
-        updateActions();
-        viewport_->resetCamera();
-        setMessage(QString("example ready: %1 scan points; ground truth hidden (tick it in Layers)").arg(scene->scan->size()));
-      });
-}
-
-bool MainWindow::fitHead() {
-  const Layer* cloudLayer = doc_->firstOfKind(LayerKind::PointCloud);
-  const Layer* headLayer = doc_->firstOfKind(LayerKind::Head);
-  if (!headFitAvailable() || !cloudLayer || !headLayer) {
-    setMessage(!headFitAvailable() ? headFitUnavailableReason() : "Fit head needs a head and a point-cloud scan");
-    return false;
-  }
-  auto cloud = cloudLayer->get<PointCloud>();
-  auto head = headLayer->get<HeadModel>();
-  const LayerId id = headLayer->id;
-  auto fitted = std::make_shared<HeadFitWorkflowResult>();
-  return jobs_->start(
-      "fitting head", [cloud, head, fitted](Progress& p) { *fitted = fitHeadWorkflow(*cloud, *head, p); },
-      [this, id, fitted] {
-        if (!doc_->find(id)) return;
-        const SimilarityTransform& t = fitted->transform;
-        undo_->push(std::make_unique<SetHeadTransformCommand>(id, t, "Fit head to scan"));
-        headPanel_->showFitQuality(fitted->quality, t);
-        setMessage(QString("head fitted%1: scale %2, translation %3 mm")
-                       .arg(fitted->quality.ok() ? "" : " (doubtful: see the Head panel)")
-                       .arg(t.scale, 0, 'f', 3).arg(vecText(t.translation, 1)));
-      });
-}
-
-bool MainWindow::runCapture(const CaptureRunArgs& args) {
-  const Layer* cloudLayer = nullptr;
-  for (const Layer& l : doc_->layers())
-    if (l.kind() == LayerKind::PointCloud && l.display.visible && !cloudLayer) cloudLayer = &l;
-  if (!cloudLayer) cloudLayer = doc_->firstOfKind(LayerKind::PointCloud);
-  if (!captureAvailable() || !cloudLayer) {
-    setMessage(!captureAvailable() ? captureUnavailableReason() : "Run capture needs a point-cloud scan");
-    return false;
-  }
-  CaptureWorkflowInputs in;
-  in.cloud = cloudLayer->get<PointCloud>();
-  if (const Layer* h = doc_->firstOfKind(LayerKind::Head)) in.head = h->get<HeadModel>();
-  in.cloudPath = cloudLayer->sourcePath;
-  in.databases = capturePanel_->selectedDatabases();
-  in.args = args;
-  if (in.databases.empty()) {
-    setMessage("tick at least one example database in the Capture panel");
-    return false;
-  }
-  auto result = std::make_shared<CaptureWorkflowResult>();
-  return jobs_->start(
-      "capturing", [in, result](Progress& p) { *result = runCaptureWorkflow(in, p); },
-      [this, result, cloudId = cloudLayer->id, cloud = in.cloud, fromFile = !in.cloudPath.empty()] {
-        if (!fromFile) pipelineCloud_ = cloud;
-        auto macro = std::make_unique<MacroCommand>("Run capture");
-        if (const Layer* h = doc_->firstOfKind(LayerKind::Head); h && result->headTransform)
-          macro->add(std::make_unique<SetHeadTransformCommand>(h->id, *result->headTransform, "Fit head"));
-        if (const Layer* c = doc_->find(cloudId); c && c->display.visible) {
-          LayerDisplay d = c->display;
-          d.visible = false;   // the result replaces the scan in view; tick it to compare
-          macro->add(std::make_unique<SetLayerDisplayCommand>(cloudId, d));
-        }
-        for (Layer& l : result->layers) macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
-        std::vector<PipelineStep> steps = doc_->pipeline();
-        steps.push_back(result->step);
-        macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
-        undo_->push(std::move(macro));
-        capturePanel_->setInspection(result->votes, result->panelSummary);
-        if (result->headFit && result->headTransform) headPanel_->showFitQuality(*result->headFit, *result->headTransform);
-        setMessage("capture done: " + result->summary);
-      });
-}
-
-void MainWindow::addRecentFile(const QString& path) {
-  QSettings s;
-  QStringList files = s.value(kRecentKey).toStringList();
-  const QString abs = QFileInfo(path).absoluteFilePath();
-  files.removeAll(abs);
-  files.prepend(abs);
-  while (files.size() > kMaxRecentFiles) files.removeLast();
-  s.setValue(kRecentKey, files);
-  rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu() {
-  if (!recentMenu_) return;
-  recentMenu_->clear();
-  const QStringList files = QSettings().value(kRecentKey).toStringList();
-  for (const QString& f : files) {
-    QAction* a = recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { importFiles({f}); });
-    a->setToolTip(f);
-    a->setStatusTip(f);
-  }
-  if (files.isEmpty()) recentMenu_->addAction("(no recent files)")->setEnabled(false);
-  else {
-    recentMenu_->addSeparator();
-    recentMenu_->addAction("Clear list", this, [this] {
-      QSettings().remove(kRecentKey);
-      rebuildRecentMenu();
-    });
-  }
-}
+bool MainWindow::newFromExample(const ExampleSceneOptions& options) { return capture_->newFromExample(options); }
+bool MainWindow::fitHead() { return capture_->fitHead(); }
+bool MainWindow::runCapture(const CaptureRunArgs& args) { return capture_->runCapture(args); }
 
 void MainWindow::offerRecovery() {
   const QStringList stale = Autosaver::staleRecoveryFiles(options_.recoveryDir);

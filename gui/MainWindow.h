@@ -41,6 +41,7 @@ namespace hairdig {
 
 class BraidWorkspace;
 class CapturePanel;
+class CaptureWorkspace;
 class Command;
 class DocumentScene;
 class HeadPanel;
@@ -48,6 +49,10 @@ class HighlightOverlay;
 class JobRunner;
 class LayersPanel;
 class PhotoWorkspace;
+class PropertiesPanel;
+class RecentFiles;
+class RightDockColumn;
+class StatusReadouts;
 class UndoAdapter;
 class UndoStack;
 class Viewport3D;
@@ -79,7 +84,7 @@ class MainWindow : public QMainWindow, public WorkspaceHost {
   LayersPanel* layersPanel() const { return layersPanel_; }
   HeadPanel* headPanel() const { return headPanel_; }
   CapturePanel* capturePanel() const { return capturePanel_; }
-  QTreeWidget* propertiesTree() const { return properties_; }
+  QTreeWidget* propertiesTree() const;
   Autosaver* autosaver() const { return autosaver_; }
   QAction* captureAction() const { return captureAction_; }
   DocumentScene* documentScene() const override { return scene_.get(); }
@@ -143,9 +148,6 @@ class MainWindow : public QMainWindow, public WorkspaceHost {
   void createDocks();
   void createActions();
   void createStatusBar();
-  void fitUpperRightDock();
-  void fitUpperRightDockTo(QDockWidget* lower);
-  void applyUpperRightWorkspace(QDockWidget* lower);
   void loadDemoScene();
   void addDemoHead(std::shared_ptr<const HeadModel> head);
   void addDemoHairstyle(std::shared_ptr<const Hairstyle> style);
@@ -156,8 +158,6 @@ class MainWindow : public QMainWindow, public WorkspaceHost {
   void setMessage(const QString& text);
   void showPick(const PickHit& hit);
   void clearPick();
-  void addRecentFile(const QString& path);
-  void rebuildRecentMenu();
   bool maybeDiscard();
   void offerRecovery();
   void replaceDocument(Document& loaded, const QString& path);
@@ -185,28 +185,20 @@ class MainWindow : public QMainWindow, public WorkspaceHost {
   LayersPanel* layersPanel_ = nullptr;
   HeadPanel* headPanel_ = nullptr;
   CapturePanel* capturePanel_ = nullptr;
-  // The cloud of a recorded capture that came from no file (Save pipeline writes it).
-  std::shared_ptr<const PointCloud> pipelineCloud_;
-  QTreeWidget* properties_ = nullptr;
+  CaptureWorkspace* capture_ = nullptr;
+  RightDockColumn* rightColumn_ = nullptr;
+  PropertiesPanel* properties_ = nullptr;
   QUndoView* undoView_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
+  RecentFiles* recent_ = nullptr;
   QMenu* panelsMenu_ = nullptr;
   QAction* captureAction_ = nullptr;
   QAction* fitAction_ = nullptr;
   QAction* saveAction_ = nullptr;
-  QLabel* messageLabel_ = nullptr;
-  QLabel* countsLabel_ = nullptr;
-  QLabel* frameLabel_ = nullptr;
-  QProgressBar* progressBar_ = nullptr;
-  QToolButton* cancelButton_ = nullptr;
+  StatusReadouts* status_ = nullptr;
   QString projectPath_;
   QSplitter* centralSplitter_ = nullptr;
   PhotoWorkspace* photoWorkspace_ = nullptr;
   BraidWorkspace* braidWorkspace_ = nullptr;
-  QDockWidget* frontLowerDock_ = nullptr;   // the panel in front below the Head / Strokes dock
-  QList<QPointer<QDockWidget>> hiddenForFields_;   // upper docks hidden beside the Fields panel
-  bool placementOpenBesideCapture_ = true;    // Head panel's spin boxes beside Capture / Photo
-  bool placementOpenBesideBraid_ = false;     // ... beside Braid
   bool shownOnce_ = false;
 };
 

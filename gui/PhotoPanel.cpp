@@ -1,4 +1,5 @@
 #include "gui/PhotoPanel.h"
+#include "gui/Icons.h"
 
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -19,7 +20,7 @@ PhotoPanel::PhotoPanel(double brushRadius, std::size_t defaultStyles, QWidget* p
   layout->addWidget(createPhotoBox());
   layout->addWidget(createAlignBox());
   layout->addWidget(createCutBox(brushRadius));
-  finishButton_ = new QPushButton(QIcon(":/icons/finish.svg"), "Finish strands (Ctrl+Return)");
+  finishButton_ = new QPushButton(appIcon("finish"), "Finish strands (Ctrl+Return)");
   finishButton_->setObjectName("finishStrands");
   finishButton_->setToolTip("Run the whole single-view pipeline on this photo, its strokes, camera and mask: combination at "
                             "10 000 strands, cut, deformation to the photo's orientation map (Eq. 5.6) and strand shapes (5.4)");
@@ -35,7 +36,7 @@ QWidget* PhotoPanel::createPhotoBox() {
   photoInfo_ = new QLabel;
   photoInfo_->setWordWrap(true);
   photoInfo_->setObjectName("photoInfo");
-  auto* newPhoto = new QPushButton(QIcon(":/icons/new-example.svg"), "New synthetic photo…");
+  auto* newPhoto = new QPushButton(appIcon("new-example"), "New synthetic photo…");
   newPhoto->setToolTip("Render a synthetic portrait of a preset hairstyle on the default head");
   connect(newPhoto, &QPushButton::clicked, this, &PhotoPanel::newPhotoRequested);
   pl->addWidget(photoInfo_);
@@ -49,7 +50,7 @@ QWidget* PhotoPanel::createAlignBox() {
   alignInfo_ = new QLabel;
   alignInfo_->setWordWrap(true);
   alignInfo_->setObjectName("alignInfo");
-  alignButton_ = new QPushButton(QIcon(":/icons/head-align.svg"), "Align automatically");
+  alignButton_ = new QPushButton(appIcon("head-align"), "Align automatically");
   alignButton_->setObjectName("alignAutomatically");
   alignButton_->setToolTip("Detect a frontal face and its eyes (OpenCV) and place the standard head; other views: Align tool (A)");
   connect(alignButton_, &QPushButton::clicked, this, &PhotoPanel::alignRequested);
@@ -88,13 +89,13 @@ QWidget* PhotoPanel::createCutBox(double brushRadius) {
   brushRow->addWidget(addMode_);
   brushRow->addWidget(subtractMode_);
   brushRow->addStretch(1);
-  estimateButton_ = new QPushButton(QIcon(":/icons/mask-brush.svg"), "Estimate mask");
+  estimateButton_ = new QPushButton(appIcon("mask-brush"), "Estimate mask");
   estimateButton_->setObjectName("estimateMask");
   estimateButton_->setToolTip("GrabCut on the photo, started from the projection of the combined hairstyle");
   connect(estimateButton_, &QPushButton::clicked, this, &PhotoPanel::estimateMaskRequested);
   auto* clear = new QPushButton("Clear mask");
   connect(clear, &QPushButton::clicked, this, &PhotoPanel::clearMaskRequested);
-  cutButton_ = new QPushButton(QIcon(":/icons/cut.svg"), "Apply cut");
+  cutButton_ = new QPushButton(appIcon("cut"), "Apply cut");
   cutButton_->setObjectName("applyCut");
   cutButton_->setToolTip("Trim the combined hairstyle where it leaves the mask in this view (thesis 5.3.3)");
   connect(cutButton_, &QPushButton::clicked, this, &PhotoPanel::cutRequested);

@@ -1,4 +1,5 @@
 #include "gui/PhotoView.h"
+#include "gui/Icons.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -30,7 +31,7 @@ PhotoView::PhotoView(QWidget* parent) : QWidget(parent) {
   createTools();
   toolBar_->addSeparator();
   createOverlayMenu();
-  QAction* fit = toolBar_->addAction(QIcon(":/icons/fit-view.svg"), "Fit");
+  QAction* fit = toolBar_->addAction(appIcon("fit-view"), "Fit");
   fit->setToolTip("Fit the photo to the view (F)");
   connect(fit, &QAction::triggered, canvas_, &PhotoCanvas::fitToView);
 }
@@ -56,7 +57,7 @@ void PhotoView::createTools() {
       {PhotoCanvas::Tool::CutLasso, "Mask lasso", "L", "mask-lasso", "Draw a closed outline added to (or, in Subtract mode, removed from) the hair mask"},
   };
   for (const ToolDef& d : defs) {
-    QAction* a = toolBar_->addAction(QIcon(QString(":/icons/%1.svg").arg(d.icon)), d.text);
+    QAction* a = toolBar_->addAction(appIcon(d.icon), d.text);
     a->setCheckable(true);
     a->setShortcut(QKeySequence(d.key));
     a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
@@ -90,7 +91,7 @@ void PhotoView::createOverlayMenu() {
   };
   auto* show = new QToolButton(toolBar_);
   show->setText("Show ▾");
-  show->setIcon(QIcon(":/icons/overlays.svg"));
+  show->setIcon(appIcon("overlays"));
   show->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   show->setPopupMode(QToolButton::InstantPopup);
   show->setToolTip("Overlays of the photo view");
@@ -110,6 +111,12 @@ void PhotoView::createOverlayMenu() {
   }
   show->setMenu(menu);
   toolBar_->addWidget(show);
+  // The result check also has a button of its own: it is what a TD looks at after Finish strands.
+  QAction* check = overlayActions_[PhotoCanvas::OverlayResult];
+  check->setIcon(appIcon("result-check"));
+  check->setIconText("Result check");
+  check->setEnabled(false);
+  toolBar_->addAction(check);
 }
 
 void PhotoView::setToolChecked(PhotoCanvas::Tool tool) {

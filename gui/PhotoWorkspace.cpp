@@ -7,17 +7,22 @@
 #include "algorithms/singleview/StandardHead.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
+#include "gui/DatabaseLoader.h"
 #include "gui/JobRunner.h"
 #include "gui/WorkspaceHost.h"
 #include "gui/PanelScrollArea.h"
 #include "gui/PhotoImages.h"
 #include "gui/PhotoLayers.h"
 #include "gui/PhotoPanel.h"
+#include "gui/PhotoPresenter.h"
 #include "gui/PhotoProjection.h"
+#include "gui/PhotoResultEdits.h"
 #include "gui/PhotoView.h"
 #include "gui/SingleViewRecording.h"
 #include "gui/SyntheticPhotoDialog.h"
+#include "gui/StrokeListEdits.h"
 #include "gui/StrokePanel.h"
+#include "gui/StrokeViews.h"
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
 #include "algorithms/singleview/ResultOverlay.h"
@@ -62,7 +67,6 @@ namespace hairdig {
 
 namespace {
 
-constexpr std::size_t kCanvasStrandLimit = 1500;   // strands projected onto the photo view
 constexpr std::size_t kResultCacheSize = 64;
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
@@ -80,6 +84,13 @@ std::uint64_t floatBits(double d) {
 
 PhotoWorkspace::PhotoWorkspace(WorkspaceHost& window) : QObject(window.hostWidget()), window_(window) {
   standardHead_ = std::make_shared<const HeadModel>(defaultHead());
+  databaseLoader_ = std::make_unique<DatabaseLoader>(
+      window_, standardHead_, [this](const LoadedDatabase& l) { onDatabaseLoaded(l); },
+      [this](const QString& why, bool builtIn) {
+        if (builtIn) modelWanted_ = false;
+        afterJobMessage_ = why;
+      });
+  presenter_ = std::make_unique<PhotoPresenter>(*this);
   createView();
   createPanels();
   createMenu();
@@ -117,53 +128,28 @@ void PhotoWorkspace::createView() {
   view_->hide();
 
   connect(canvas_, &PhotoCanvas::strokeDrawn, this, [this](const QPolygonF& pts, bool example) {
-    Stroke2D s;
-    s.kind = example ? StrokeKind::Example : StrokeKind::Guide;
-    s.photoIndex = currentPhotoIndex();
-    for (const QPointF& q : pts) s.points.emplace_back(float(q.x()), float(q.y()));
-    std::vector<Stroke2D> all = window_.document().strokes();
-    all.push_back(std::move(s));
-    pushStrokes(std::move(all), example ? "Draw ponytail curve" : "Draw stroke");
+    pushStrokes(withDrawnStroke(window_.document().strokes(), currentPhotoIndex(), pts, example),
+                example ? "Draw ponytail curve" : "Draw stroke");
   });
   // Canvas indices are indices into the strokes shown (those of the current photo).
-  auto docIndex = [this](int shown) {
-    const auto& all = window_.document().strokes();
-    const int photo = currentPhotoIndex();
-    int k = 0;
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (all[i].photoIndex == photo && all[i].kind != StrokeKind::Cut && k++ == shown) return int(i);
-    return -1;
-  };
+  auto docIndex = [this](int shown) { return documentStrokeIndex(window_.document().strokes(), currentPhotoIndex(), shown); };
   connect(canvas_, &PhotoCanvas::strokeChanged, this, [this, docIndex](int shown, const QPolygonF& pts) {
-    const int i = docIndex(shown);
-    if (i < 0) return;
-    std::vector<Stroke2D> all = window_.document().strokes();
-    all[std::size_t(i)].points.clear();
-    for (const QPointF& q : pts) all[std::size_t(i)].points.emplace_back(float(q.x()), float(q.y()));
-    pushStrokes(std::move(all), "Move stroke points");
+    if (const int i = docIndex(shown); i >= 0) pushStrokes(withMovedStroke(window_.document().strokes(), i, pts), "Move stroke points");
   });
   connect(canvas_, &PhotoCanvas::strokesErased, this, [this, docIndex](const QVector<int>& shown) {
     std::vector<int> gone;
     for (int s : shown) gone.push_back(docIndex(s));
-    std::vector<Stroke2D> all, old = window_.document().strokes();
-    for (std::size_t i = 0; i < old.size(); ++i)
-      if (std::find(gone.begin(), gone.end(), int(i)) == gone.end()) all.push_back(old[i]);
-    pushStrokes(std::move(all), gone.size() == 1 ? "Erase stroke" : "Erase " + std::to_string(gone.size()) + " strokes");
+    pushStrokes(withoutStrokes(window_.document().strokes(), gone),
+                gone.size() == 1 ? "Erase stroke" : "Erase " + std::to_string(gone.size()) + " strokes");
   });
   auto remove = [this, docIndex](int shown) {
     const int i = docIndex(shown);
     if (i < 0) return;
-    std::vector<Stroke2D> all = window_.document().strokes();
-    all.erase(all.begin() + i);
     canvas_->setSelectedStroke(-1);
-    pushStrokes(std::move(all), "Delete stroke");
+    pushStrokes(withoutStrokes(window_.document().strokes(), {i}), "Delete stroke");
   };
   auto reverse = [this, docIndex](int shown) {
-    const int i = docIndex(shown);
-    if (i < 0) return;
-    std::vector<Stroke2D> all = window_.document().strokes();
-    all[std::size_t(i)].reverse();
-    pushStrokes(std::move(all), "Reverse stroke");
+    if (const int i = docIndex(shown); i >= 0) pushStrokes(withReversedStroke(window_.document().strokes(), i), "Reverse stroke");
   };
   connect(canvas_, &PhotoCanvas::deleteRequested, this, remove);
   connect(canvas_, &PhotoCanvas::reverseRequested, this, reverse);
@@ -230,11 +216,7 @@ void PhotoWorkspace::createPanels() {
   connect(strokePanel_, &StrokePanel::deleteRequested, this, strokePanelHooks_.first);
   connect(strokePanel_, &StrokePanel::reverseRequested, this, strokePanelHooks_.second);
   connect(strokePanel_, &StrokePanel::clearRequested, this, [this] {
-    std::vector<Stroke2D> keep;
-    const int photo = currentPhotoIndex();
-    for (const Stroke2D& s : window_.document().strokes())
-      if (s.photoIndex != photo || s.kind == StrokeKind::Cut) keep.push_back(s);
-    pushStrokes(std::move(keep), "Clear strokes");
+    pushStrokes(withoutPhotoStrokes(window_.document().strokes(), currentPhotoIndex()), "Clear strokes");
   });
   connect(strokePanel_, &StrokePanel::updateRequested, this, [this] { updateResult(); });
 }
@@ -424,70 +406,29 @@ void PhotoWorkspace::setPipelineOptions(const SingleViewOptions& o) {
   results_.clear();
 }
 
-void PhotoWorkspace::startDatabaseJob(bool quick) {
-  auto db = std::make_shared<HairstyleDatabase>();
-  auto built = std::make_shared<bool>(false);
-  auto head = standardHead_;
-  databaseRunning_ = true;
-  const bool ok = window_.jobs()->start(
-      quick ? "building the quick hairstyle database" : "loading the default hairstyle database",
-      [db, built, head, quick](Progress& p) {
-        if (quick) *db = buildQuickDatabase(*head, QuickDatabaseOptions{}, p);
-        else *db = loadOrBuildDefaultDatabase(defaultDatabaseCacheDir(), p, built.get());
-      },
-      [this, db, built, quick] {
-        databaseRunning_ = false;
-        const QString name = quick ? QString("quick, %1 examples").arg(db->size())
-                                   : QString("default, %1 examples%2").arg(db->size()).arg(*built ? ", built and cached" : "");
-        setDatabase(db, name, !quick);
-        window_.showMessage("hairstyle database ready: " + name);
-      },
-      [this](const QString& m) {
-        databaseRunning_ = false;
-        modelWanted_ = false;
-        afterJobMessage_ = "hairstyle database not available: " + m;
-      });
-  if (!ok) databaseRunning_ = false;
+void PhotoWorkspace::onDatabaseLoaded(const LoadedDatabase& l) {
+  setDatabase(l.database, l.name, l.builtIn);
+  databaseFile_ = l.file;
+  window_.showMessage("hairstyle database ready: " + l.name);
 }
 
 bool PhotoWorkspace::useQuickDatabase() {
   preferQuickDatabase_ = true;
   if (window_.jobs()->isBusy()) return false;
-  startDatabaseJob(true);
+  databaseLoader_->loadBuiltIn(true);
   return true;
 }
 
 bool PhotoWorkspace::useDefaultDatabase() {
   preferQuickDatabase_ = false;
   if (window_.jobs()->isBusy()) return false;
-  startDatabaseJob(false);
+  databaseLoader_->loadBuiltIn(false);
   return true;
 }
 
 bool PhotoWorkspace::openDatabase(const QString& path) {
   if (window_.jobs()->isBusy()) return false;
-  auto db = std::make_shared<HairstyleDatabase>();
-  auto head = standardHead_;
-  const std::string file = path.toStdString();
-  databaseRunning_ = true;
-  const bool ok = window_.jobs()->start(
-      "opening the hairstyle database " + QFileInfo(path).fileName(),
-      [db, head, file](Progress&) {
-        *db = readHairstyleDatabase(file);
-        checkDatabase(*db, *head, file);
-      },
-      [this, db, path, file] {
-        databaseRunning_ = false;
-        setDatabase(db, QString("%1, %2 examples").arg(QFileInfo(path).fileName()).arg(db->size()));
-        databaseFile_ = std::filesystem::absolute(file).string();
-        window_.showMessage("hairstyle database ready: " + databaseName_);
-      },
-      [this](const QString& m) {
-        databaseRunning_ = false;
-        afterJobMessage_ = "cannot use the hairstyle database: " + m;
-      });
-  if (!ok) databaseRunning_ = false;
-  return ok;
+  return databaseLoader_->open(path);
 }
 
 void PhotoWorkspace::requestModel(std::uint64_t token) {
@@ -525,7 +466,7 @@ void PhotoWorkspace::startModelIfIdle() {
     if (s.photoIndex == index && s.kind != StrokeKind::Cut) in.strokes.push_back(s);
   const bool guides = std::any_of(in.strokes.begin(), in.strokes.end(), [](const Stroke2D& s) { return s.kind == StrokeKind::Guide; });
   if (guides && !database_) {
-    if (!databaseRunning_) startDatabaseJob(preferQuickDatabase_);
+    if (!databaseLoader_->isRunning()) databaseLoader_->loadBuiltIn(preferQuickDatabase_);
     return;
   }
   modelWanted_ = false;
@@ -568,47 +509,10 @@ void PhotoWorkspace::startModelIfIdle() {
         while (results_.size() > kResultCacheSize) results_.erase(results_.begin());
         // Apply only when the document still shows these strokes with this camera.
         if (key != resultKey(window_.document().strokes(), currentCamera())) return;
-        std::vector<LayerUpdate> ups;
-        if (!window_.document().firstOfKind(LayerKind::Head)) {
-          LayerUpdate u;
-          u.layer.name = standardHead_->name;
-          u.layer.data = standardHead_;
-          u.add = true;
-          ups.push_back(std::move(u));
-        }
-        auto layerUpdate = [&](LayerId id, const char* name, std::shared_ptr<const Hairstyle> data, bool example) {
-          if (!data) {
-            if (!id) return;
-            data = std::make_shared<const Hairstyle>();
-          }
-          LayerUpdate u;
-          if (id) {
-            const Layer* l = window_.document().find(id);
-            if (l && l->data == LayerData(data)) return;
-            u.layer.id = id;
-          } else {
-            u.add = true;
-            u.layer.name = name;
-            u.layer.role = LayerRole::Result;
-            u.layer.display.colorMode = example ? "solid" : "file";
-            if (example) u.layer.display.solidColor = Eigen::Vector3f(1.f, 0.45f, 0.85f);
-          }
-          u.layer.data = std::move(data);
-          ups.push_back(std::move(u));
-        };
-        layerUpdate(resultLayer(), kCombinedLayerName, result->combined, false);
-        layerUpdate(examplesLayer(), kSketchedExamplesLayerName, result->examples, true);
+        std::vector<LayerUpdate> ups = previewLayerUpdates(window_.document(), standardHead_, *result);
         if (!ups.empty()) window_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), "Update combined hairstyle", token));
         lastLatency_ = strokeClock_.isValid() ? strokeClock_.elapsed() / 1000.0 : result->totalSeconds;
-        QString msg;
-        if (result->combined)
-          msg = QString("combined hairstyle: %1 strands from %2 retrieved examples (%3 s after the edit: retrieval %4 ms, combination %5 s, growth %6 s)")
-                    .arg(result->combined->strandCount()).arg(result->matches.size()).arg(lastLatency_, 0, 'f', 2)
-                    .arg(int(std::lround(result->retrievalSeconds * 1000))).arg(result->combinationSeconds, 0, 'f', 2)
-                    .arg(result->growthSeconds, 0, 'f', 2);
-        else msg = result->examples ? QString("%1 ponytail curves re-projected into 3-D").arg(result->examples->strandCount())
-                                    : QString("no strokes: the result is empty");
-        window_.showMessage(msg);
+        window_.showMessage(previewMessage(*result, lastLatency_));
         if (!window_.viewport()->userMovedCamera()) window_.viewport()->resetCamera();
         emit resultApplied();
         scheduleRefresh();
@@ -777,6 +681,7 @@ bool PhotoWorkspace::finishStrands() {
   auto pipeline = pipeline_;
   SingleViewInputs in = singleViewInputs(photo->photo(), guides, *photo->camera, mask ? &mask->photo() : nullptr, nullptr, nullptr);
   auto result = std::make_shared<SingleViewResult>();
+  auto overlay = std::make_shared<Photo>();
   const bool builtIn = databaseBuiltIn_;
   const std::string dbFile = databaseFile_;
   const PipelineStep step = singleViewStep(photoFileOnDisk(*photo) ? std::filesystem::absolute(photo->photo().path).string()
@@ -785,52 +690,29 @@ bool PhotoWorkspace::finishStrands() {
                                            pipelineOptions_);
   return window_.jobs()->start(
       QString("finishing strands from %1 stroke%2").arg(guides.size()).arg(guides.size() == 1 ? "" : "s"),
-      [in, pipeline, db, head, result](Progress& p) mutable {
+      [in, pipeline, db, head, result, overlay](Progress& p) mutable {
         in.database = db.get();
         in.head = head.get();
         // The preview's stages are reused while their inputs are the same.
         pipeline->setInputs(in);
         *result = pipeline->runThrough(SingleViewStageId::ResultCheck, p);
+        // The result check, drawn as `hairdig single-view` draws overlay.png.
+        p.report(0.99, "drawing the result check");
+        const HeadDepthMap headDepth = renderHeadDepth(*head, result->camera);
+        *overlay = renderResultOverlay(in.photo, result->strands, result->camera, &headDepth, result->hairMask, result->guideStrokes,
+                                       result->finalStrokeChecks);
       },
-      [this, result, step, db, builtIn, dbFile, key = resultKey(window_.document().strokes(), *photo->camera)] {
+      [this, result, overlay, step, db, builtIn, dbFile, key = resultKey(window_.document().strokes(), *photo->camera)] {
         pipelineDatabase_ = builtIn || !dbFile.empty() ? nullptr : db;
-        auto macro = std::make_unique<MacroCommand>("Finish strands");
         auto strands = std::make_shared<const Hairstyle>(std::move(result->strands));
-        if (const LayerId id = finalLayer()) {
-          macro->add(std::make_unique<SetLayerDataCommand>(id, strands, "Finish strands"));
-        } else {
-          Layer l;
-          l.name = kSingleViewLayerName;
-          l.role = LayerRole::Result;
-          l.data = strands;
-          macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
-        }
-        // The preview shows what Finish combined: when it is stale (the camera moved without Update),
-        // it takes the pipeline's H_c, so the two never disagree about the chosen examples.
-        const StrokeModelResult* shown = currentResult();
-        const bool stale = !shown || shown->matches.size() != result->matches.size() ||
-                           !std::equal(shown->matches.begin(), shown->matches.end(), result->matches.begin(),
-                                       [](const RetrievalMatch& a, const RetrievalMatch& b) {
-                                         return a.example == b.example && a.strand == b.strand;
-                                       });
-        if (const LayerId id = resultLayer(); id && stale && !resultIsCut())
-          macro->add(std::make_unique<SetLayerDataCommand>(
-              id, std::make_shared<const Hairstyle>(colourByLabel(result->combined, result->combination.labels)),
-              "Update combined hairstyle"));
-        if (const Layer* c = window_.document().find(resultLayer()); c && c->display.visible) {
-          LayerDisplay d = c->display;
-          d.visible = false;   // the finished strands replace the combination in view; tick it to compare
-          macro->add(std::make_unique<SetLayerDisplayCommand>(c->id, d));
-        }
-        std::vector<PipelineStep> steps = window_.document().pipeline();
-        steps.push_back(step);
-        macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
-        window_.pushCommand(std::move(macro));
+        window_.pushCommand(finishStrandsCommand(window_.document(), strands, *result, currentResult(), resultIsCut(), step));
         double total = 0;
         for (const SingleViewStage& st : result->stages) total += st.seconds;
         finishKey_ = key;
         finishChecks_ = result->finalStrokeChecks;
         finishMaskIoU_ = result->maskIoU;
+        resultOverlay_ = photoToImage(*overlay);
+        showResultCheck();
         const auto followed = std::count_if(finishChecks_.begin(), finishChecks_.end(), [](const StrokeCheck& c) { return c.followed; });
         window_.showMessage(QString("finished: %1 strands (%2 deformed to the photo, mask from %3) in %4 s; silhouette IoU %5 "
                                     "against the hair mask; %6 of %7 strokes followed")
@@ -841,39 +723,20 @@ bool PhotoWorkspace::finishStrands() {
       });
 }
 
+QImage PhotoWorkspace::resultOverlay() const {
+  return finishKey_ != 0 && finishKey_ == resultKey(window_.document().strokes(), currentCamera()) ? resultOverlay_ : QImage();
+}
+
+void PhotoWorkspace::showResultCheck() {
+  if (QAction* a = view_->overlayAction(PhotoCanvas::OverlayResult)) a->setChecked(true);
+  refresh();
+}
+
 std::vector<std::string> PhotoWorkspace::writePipelineInputs(const std::string& dir) const {
   auto photo = photoData();
   if (!photo) throw std::runtime_error("the pipeline's single-view step needs the photo, which is no longer in the document");
   auto mask = maskData();
   return writeSingleViewInputs(dir, *photo, guideStrokesOfCurrentPhoto(), currentCamera(), mask.get(), pipelineDatabase_.get());
-}
-
-void PhotoWorkspace::refreshOrientation() {
-  if (!(canvas_->overlays() & PhotoCanvas::OverlayOrientation) || orientationRunning_) return;
-  auto p = photoData();
-  if (!p) return;
-  auto m = maskData();
-  const std::pair<const void*, const void*> key{p.get(), m.get()};
-  if (key == orientationKey_) return;
-  if (window_.jobs()->isBusy()) return;   // retried when the running job ends
-  auto image = std::make_shared<QImage>();
-  orientationRunning_ = true;
-  const bool started = window_.jobs()->start(
-      "computing the 2-D orientation map",
-      [p, m, image](Progress& prog) {
-        const OrientationMap map = computeOrientationMap(p->photo(), m ? &m->photo() : nullptr, OrientationMap2DOptions{}, prog);
-        *image = orientationToImage(map);
-      },
-      [this, image, key] {
-        orientationRunning_ = false;
-        orientationKey_ = key;
-        orientationImage_ = *image;
-        canvas_->setOrientationImage(orientationImage_);
-        window_.showMessage(key.second ? "orientation map inside the hair mask: hue = direction, opacity = confidence"
-                                       : "orientation map of the whole photo (paint or estimate a hair mask to restrict it)");
-      },
-      [this](const QString&) { orientationRunning_ = false; });
-  if (!started) orientationRunning_ = false;
 }
 
 void PhotoWorkspace::onNewSyntheticPhoto() {
@@ -895,190 +758,14 @@ void PhotoWorkspace::scheduleRefresh() {
   });
 }
 
-void PhotoWorkspace::refresh() {
-  auto p = photoData();
-  if (p.get() != shownPhoto_) {
-    const bool newImage = !shownPhoto_ || !p || shownPhoto_->image != p->image;
-    shownPhoto_ = p.get();
-    if (newImage) {
-      photoImage_ = p ? photoToImage(p->photo()) : QImage();
-      canvas_->setPhoto(photoImage_);
-      orientationKey_ = {nullptr, nullptr};
-      canvas_->setOrientationImage({});
-    }
-    if (p && !showViewAction_->isChecked()) showViewAction_->setChecked(true);
-    if (!p && showViewAction_->isChecked()) showViewAction_->setChecked(false);
-  }
-  auto m = maskData();
-  if (m.get() != shownMask_) {
-    shownMask_ = m.get();
-    canvas_->setMaskImage(m ? photoToImage(m->photo()) : QImage());
-  }
-  refreshHead();
-  refreshStrands();
-  refreshStrokes();
-  refreshOrientation();
-  updateActions();
-}
+// ---------------------------------------------------------------------------------------------
+// Display (gui/PhotoPresenter)
 
-void PhotoWorkspace::refreshHead() {
-  auto p = photoData();
-  if (!p) {
-    canvas_->setHeadLines({}, {});
-    canvas_->setHandles({}, false);
-    return;
-  }
-  if (wireframeHead_ != standardHead_.get()) {
-    wireframe_ = headWireframe(*standardHead_);
-    wireframeHead_ = standardHead_.get();
-  }
-  const Camera cam = currentCamera();
-  const ProjectedHead head = projectHeadWireframe(wireframe_, cam);
-  canvas_->setHeadLines(head.contours, head.hairline);
-  canvas_->setHandles(alignmentHandles(cam, headPivot(*standardHead_)), true);
-}
-
-void PhotoWorkspace::refreshStrands() {
-  const Layer* r = window_.document().find(resultLayer());
-  auto hair = r && r->display.visible ? r->get<Hairstyle>() : nullptr;
-  if (!hair || !photoData()) {
-    canvas_->setStrandPaths({}, {});
-    return;
-  }
-  const Camera cam = currentCamera();
-  // Points hidden behind the head are not drawn (the depth map is cached per camera; while a
-  // handle is dragged the last one is reused).
-  if (!previewCamera_) {
-    const std::uint64_t key = resultKey({}, cam);
-    if (key != depthKey_ || !headDepth_) {
-      headDepth_ = std::make_shared<const HeadDepthMap>(renderHeadDepth(*standardHead_, cam));
-      depthKey_ = key;
-    }
-  }
-  const ProjectedStrands shown = projectStrands(*hair, cam, previewCamera_ ? nullptr : headDepth_.get(), kCanvasStrandLimit);
-  canvas_->setStrandPaths(shown.paths, shown.colors);
-}
-
-void PhotoWorkspace::refreshStrokes() {
-  const auto& all = window_.document().strokes();
-  const int photo = currentPhotoIndex();
-  const StrokeModelResult* result = currentResult();
-  const Camera cam = currentCamera();
-  QVector<PhotoCanvas::CanvasStroke> shown;
-  QVector<StrokePanelEntry> entries;
-  int guide = 0, example = 0;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const Stroke2D& s = all[i];
-    if (s.photoIndex != photo || s.kind == StrokeKind::Cut) continue;
-    PhotoCanvas::CanvasStroke c;
-    for (const auto& q : s.points) c.points << QPointF(q.x(), q.y());
-    c.example = s.kind == StrokeKind::Example;
-    StrokePanelEntry e;
-    if (c.example) {
-      c.color = QColor(255, 115, 215);
-      c.label = QString("P%1").arg(++example);
-      e.title = QString("%1  ponytail curve").arg(c.label);
-      e.detail = result && result->examples ? "re-projected into 3-D (sketched examples layer)" : "waiting for the re-projection";
-      e.thumbnail = retrievalThumbnail(Hairstyle{}, -1, cam, s, c.color, 96, photoImage_);
-    } else {
-      const int label = guide++;
-      c.color = toQColor(labelColor(label));
-      c.label = QString::number(label + 1);
-      e.title = QString("%1  guide stroke").arg(c.label);
-      const RetrievalMatch* m = nullptr;
-      if (result)
-        for (std::size_t g = 0; g < result->guideStrokes.size(); ++g)
-          if (result->guideStrokes[g] == int(i) && g < result->matches.size()) m = &result->matches[g];
-      if (m && database_ && m->example >= 0 && std::size_t(m->example) < database_->size()) {
-        const DatabaseExample& ex = database_->examples[std::size_t(m->example)];
-        e.title = QString("%1  %2%3").arg(c.label, QString::fromStdString(ex.name), ex.mirrored ? " (mirrored)" : "");
-        e.detail = QString("strand %1 · %2 px mean distance").arg(m->strand).arg(m->samples ? m->cost / m->samples : m->cost, 0, 'f', 1);
-        e.thumbnail = retrievalThumbnail(ex.strands, m->strand, cam, s, c.color, 96, photoImage_);
-        // The finished strands' check when Finish ran on these strokes, else the preview's.
-        std::size_t g = 0;
-        while (g < result->guideStrokes.size() && result->guideStrokes[g] != int(i)) ++g;
-        const std::vector<StrokeCheck>& checks =
-            finishKey_ == resultKey(all, cam) && !finishChecks_.empty() ? finishChecks_ : result->strokeChecks;
-        if (g < checks.size() && !checks[g].followed) {
-          e.notFollowed = true;
-          e.checkText = QString::fromStdString(describeStrokeCheck(g, checks[g]));
-        }
-      } else {
-        e.detail = isModelPending() ? "retrieving…" : "not retrieved for this camera (Update)";
-        e.thumbnail = retrievalThumbnail(Hairstyle{}, -1, cam, s, c.color, 96, photoImage_);
-      }
-    }
-    e.color = c.color;
-    shown.push_back(c);
-    entries.push_back(e);
-  }
-  canvas_->setStrokes(shown);
-  strokePanel_->setEntries(entries);
-  QString status;
-  bool stale = false;
-  if (!photoData()) status = "No photo: Photo > New synthetic photo, or File > Import a portrait.";
-  else if (entries.isEmpty()) status = "Draw strokes on the photo with the Pen (P), root to tip.";
-  else if (isModelPending()) status = "Updating the combined hairstyle in the background…";
-  else if (result) {
-    status = result->combined ? QString("Combined hairstyle: %1 strands from %2 strokes (%3 s).")
-                                    .arg(result->combined->strandCount()).arg(result->matches.size())
-                                    .arg(result->totalSeconds, 0, 'f', 2)
-                              : QString("Ponytail curves re-projected.");
-    if (finishKey_ == resultKey(all, cam) && !finishChecks_.empty())
-      status += QString(" Finished strands: silhouette IoU %1 against the hair mask.").arg(finishMaskIoU_, 0, 'f', 2);
-    for (const StrokePanelEntry& e : entries)
-      if (e.notFollowed) {
-        status += " Red: the result does not follow that stroke.";
-        break;
-      }
-  }
-  else {
-    status = "The combined hairstyle is out of date (camera or strokes changed).";
-    stale = true;
-  }
-  strokePanel_->setStatus(status, stale);
-}
-
-void PhotoWorkspace::updateActions() {
-  auto p = photoData();
-  const bool busy = window_.jobs()->isBusy();
-  if (p) {
-    // The file's name (its folder in the tooltip): a long path would wrap the row.
-    const QString path = QString::fromStdString(p->photo().path);
-    panel_->setPhotoInfo(QString("%1 × %2 px%3").arg(p->photo().width).arg(p->photo().height)
-                             .arg(path.isEmpty() ? QString() : " · " + QFileInfo(path).fileName()),
-                         path);
-  } else {
-    panel_->setPhotoInfo("No photo. Render a synthetic one, or File > Import a .png / .jpg portrait.", QString());
-  }
-  if (!p) panel_->setAlignInfo("—");
-  else if (p->camera) {
-    panel_->setAlignInfo(QString("Aligned: focal %1 px, head %2 mm from the camera.")
-                            .arg(p->camera->fx, 0, 'f', 0).arg(p->camera->toCamera(headPivot(*standardHead_)).z(), 0, 'f', 0));
-  } else {
-    panel_->setAlignInfo("Not aligned yet: the head is a centred guess.");
-  }
-  const Layer* r = window_.document().find(resultLayer());
-  const bool hasHair = r && r->get<Hairstyle>() && !r->get<Hairstyle>()->empty();
-  panel_->setAvailable(p && !busy, !busy && hasHair, !busy && hasHair && maskData(), !busy && hasHair && isAligned());
-  // The hint follows the state; a job's own report (cut applied, cut kept) stays until the next hint.
-  static const QString kNoHairHint = "Draw strokes first; then paint or estimate the mask and apply the cut.";
-  static const QString kMaskHint = "Estimate the mask or paint it (Add / Subtract), then Apply cut.";
-  static const QString kCutHint = "Paint with Subtract where the hair should end, then Apply cut.";
-  const QString hint = !hasHair ? kNoHairHint : maskData() ? kCutHint : kMaskHint;
-  const QString now = panel_->cutInfo();
-  if (now.isEmpty() || !hasHair || now == kNoHairHint || now == kMaskHint || now == kCutHint) panel_->setCutInfo(hint);
-  panel_->setDatabaseInfo(database_ ? QString("Using: %1").arg(databaseName_)
-                                   : QString("None loaded yet: the %1 one is loaded on the first stroke.")
-                                         .arg(preferQuickDatabase_ ? "quick" : "default"));
-  if (p && !canvas_->photo().isNull() && canvas_->tool() != PhotoCanvas::Tool::Align && !isAligned())
-    canvas_->setHint("Align the head first: Align automatically, or the Align tool (A)");
-  else if (p && window_.document().strokes().empty() && canvas_->tool() != PhotoCanvas::Tool::GuidePen)
-    canvas_->setHint(isAligned() ? "Head aligned. Draw strokes root to tip with the Pen (P)" : "Drag the ring, knob and squares to fit the head to the photo");
-  else if (canvas_->tool() == PhotoCanvas::Tool::GuidePen)
-    canvas_->setHint("Pen: draw from the root toward the tip");
-  else
-    canvas_->setHint(QString());
-}
+void PhotoWorkspace::refresh() { presenter_->refresh(); }
+void PhotoWorkspace::refreshHead() { presenter_->refreshHead(); }
+void PhotoWorkspace::refreshStrands() { presenter_->refreshStrands(); }
+void PhotoWorkspace::refreshStrokes() { presenter_->refreshStrokes(); }
+void PhotoWorkspace::refreshOrientation() { presenter_->refreshOrientation(); }
+void PhotoWorkspace::updateActions() { presenter_->updateActions(); }
 
 }  // namespace hairdig

@@ -43,14 +43,19 @@ class QToolBar;
 namespace hairdig {
 
 class WorkspaceHost;
+class DatabaseLoader;
 struct HeadAlignment;
+struct LoadedDatabase;
 class PhotoPanel;
+class PhotoPresenter;
 class PhotoView;
 class StrokePanel;
 struct HeadDepthMap;
 
 class PhotoWorkspace : public QObject {
   Q_OBJECT
+
+  friend class PhotoPresenter;   // the view side reads the controller's state
 
  public:
   explicit PhotoWorkspace(WorkspaceHost& window);
@@ -92,6 +97,11 @@ class PhotoWorkspace : public QObject {
   // database other than the built-in one) into dir, from the current document. Returns the
   // names of the files written.
   std::vector<std::string> writePipelineInputs(const std::string& dir) const;
+  // The result check of the last Finish strands while the document still shows its strokes,
+  // camera and mask (else null): the image `hairdig single-view` writes as overlay.png
+  // (ResultOverlay: visible strands over the dimmed photo, the mask's outline, the strokes green
+  // when followed and red when not), shown by the photo view's "Result check" toggle.
+  QImage resultOverlay() const;
   bool updateResult();
   void clearMask();
   void setTool(PhotoCanvas::Tool tool);
@@ -131,27 +141,28 @@ class PhotoWorkspace : public QObject {
   void pushMask(const Photo& mask, const std::string& text);
   void requestModel(std::uint64_t token);
   void startModelIfIdle();
-  void startDatabaseJob(bool quick);
+  void onDatabaseLoaded(const LoadedDatabase& loaded);
   std::uint64_t resultKey(const std::vector<Stroke2D>& strokes, const Camera& camera) const;
   bool resultIsCut() const;
   void rememberCut(std::shared_ptr<const Hairstyle> cut);
   std::vector<Stroke2D> guideStrokesOfCurrentPhoto() const;
   void onNewSyntheticPhoto();
+  void showResultCheck();
 
   WorkspaceHost& window_;
+  std::unique_ptr<PhotoPresenter> presenter_;
   PhotoView* view_ = nullptr;
   PhotoCanvas* canvas_ = nullptr;
   PhotoPanel* panel_ = nullptr;
   QDockWidget* photoDock_ = nullptr;
   QDockWidget* strokesDock_ = nullptr;
-  std::uint64_t depthKey_ = 0;
-  std::shared_ptr<const HeadDepthMap> headDepth_;
   StrokePanel* strokePanel_ = nullptr;
   QAction* showViewAction_ = nullptr;
   int observer_ = 0;
   bool refreshQueued_ = false;
   QString afterJobMessage_;   // replaces the window's generic failure text when a job of ours ends
 
+  std::unique_ptr<DatabaseLoader> databaseLoader_;
   std::shared_ptr<const HairstyleDatabase> database_;
   QString databaseName_;
   bool databaseBuiltIn_ = false;
@@ -169,14 +180,11 @@ class PhotoWorkspace : public QObject {
   // Estimate mask where the face is while the camera is still the detected one.
   std::shared_ptr<const HeadAlignment> detectedFace_;
   std::shared_ptr<const Photo> detectedFaceImage_;
-  const HeadModel* wireframeHead_ = nullptr;
-  HeadWireframe wireframe_;
 
   std::uint64_t nextToken_ = 1;
   std::uint64_t pendingToken_ = 0;
   bool modelWanted_ = false;
   bool modelRunning_ = false;
-  bool databaseRunning_ = false;
   QElapsedTimer strokeClock_;
   double lastLatency_ = 0;
   std::map<std::uint64_t, std::shared_ptr<const StrokeModelResult>> results_;
@@ -185,19 +193,13 @@ class PhotoWorkspace : public QObject {
   std::uint64_t finishKey_ = 0;
   std::vector<StrokeCheck> finishChecks_;
   double finishMaskIoU_ = 0;
+  QImage resultOverlay_;
   // Hairstyles this workspace cut to the mask: while the result layer shows one of them (the cut
   // was applied and not undone), later stroke edits cut their new combination too.
   std::vector<std::weak_ptr<const Hairstyle>> cutResults_;
 
-  // Cached canvas images.
-  const CameraPhoto* shownPhoto_ = nullptr;
-  const CameraPhoto* shownMask_ = nullptr;
-  QImage photoImage_;
   std::optional<Camera> previewCamera_;   // while an alignment handle is dragged
   Camera dragStart_;
-  std::pair<const void*, const void*> orientationKey_{nullptr, nullptr};
-  QImage orientationImage_;
-  bool orientationRunning_ = false;
   std::pair<std::function<void(int)>, std::function<void(int)>> strokePanelHooks_;   // delete, reverse
 };
 

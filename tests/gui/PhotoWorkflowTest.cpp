@@ -42,6 +42,8 @@
 #include <QLabel>
 #include <QtTest>
 
+#include <cstring>
+
 using namespace hairdig;
 using namespace guitest;
 
@@ -416,6 +418,71 @@ class PhotoWorkflowTest : public QObject {
       QCOMPARE(matches[k].toObject()["example"].toInt(), previewMatches[std::size_t(k)].example);
       QCOMPARE(matches[k].toObject()["strand"].toInt(), int(previewMatches[std::size_t(k)].strand));
     }
+  }
+
+  // The result check the photo view shows after Finish strands is the image `hairdig single-view`
+  // writes as overlay.png for the same inputs, pixel for pixel; it goes away when the strokes change.
+  void resultCheckEqualsTheCommandLineOverlay() {
+    QTemporaryDir recovery;
+    MainWindow w(quietWindowOptions(recovery.path()));
+    PhotoWorkspace* ws = preparePhotoWindow(w, 400);
+    QVERIFY(ws);
+    SyntheticPhotoOptions so;
+    so.preset = "straight-long";
+    so.strands = 800;
+    so.size = 256;
+    so.seed = 5;
+    QVERIFY(ws->newSyntheticPhoto(so));
+    QVERIFY(waitForJob(w));
+    QCoreApplication::processEvents();
+    const Camera truthCamera = viewCamera(so.view, so.size, so.size);
+    {
+      auto aligned = std::make_shared<CameraPhoto>(*w.document().find(ws->photoLayer())->get<CameraPhoto>());
+      aligned->camera = truthCamera;
+      w.pushCommand(std::make_unique<SetLayerDataCommand>(ws->photoLayer(), std::shared_ptr<const CameraPhoto>(aligned), "Align"));
+    }
+    QVERIFY(ws->resultOverlay().isNull());
+    ws->setTool(PhotoCanvas::Tool::GuidePen);
+    const std::vector<Stroke2D> traced =
+        traceStrokesFromTruth(*w.document().layers()[1].get<Hairstyle>(), truthCamera, 2, 4, &defaultHead());
+    QCOMPARE(traced.size(), std::size_t(2));
+    for (const Stroke2D& s : traced) {
+      dragOnCanvas(ws->canvas(), toPoints(s));
+      QVERIFY(waitForModel(w, ws));
+    }
+    QVERIFY(ws->finishStrands());
+    QVERIFY(waitForJob(w, 300000));
+    QCoreApplication::processEvents();
+    const QImage shown = ws->resultOverlay();
+    QCOMPARE(shown.size(), QSize(so.size, so.size));
+    QVERIFY(ws->canvas()->overlays() & PhotoCanvas::OverlayResult);   // Finish turns the result check on
+    QCOMPARE(ws->canvas()->resultImage(), shown);
+    QVERIFY2(w.statusMessage().contains("silhouette IoU"), qPrintable(w.statusMessage()));
+
+    QTemporaryDir dir;
+    const QString script = dir.filePath("pipeline.json");
+    QVERIFY(w.savePipelineTo(script));
+    QProcess p;
+    p.start(HAIRDIG_BINARY, {"run", script});
+    QVERIFY(p.waitForFinished(300000));
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    const QImage cli = QImage(dir.filePath("single-view/overlay.png")).convertToFormat(QImage::Format_RGB888);
+    QCOMPARE(cli.size(), shown.size());
+    const QImage gui = shown.convertToFormat(QImage::Format_RGB888);
+    int differing = 0;
+    for (int y = 0; y < gui.height(); ++y)
+      differing += std::memcmp(gui.constScanLine(y), cli.constScanLine(y), std::size_t(3 * gui.width())) != 0;
+    QVERIFY2(differing == 0, qPrintable(QString("%1 rows of the GUI's result check differ from overlay.png").arg(differing)));
+    // The overlay is not a plain copy of the photo: the strands and strokes are drawn on it.
+    QVERIFY(gui != ws->canvas()->photo().convertToFormat(QImage::Format_RGB888));
+
+    // A new stroke makes the result check stale: the canvas shows the photo and its overlays again.
+    ws->setTool(PhotoCanvas::Tool::GuidePen);
+    dragOnCanvas(ws->canvas(), {QPointF(100, 40), QPointF(96, 80), QPointF(92, 120)});
+    QVERIFY(waitForModel(w, ws));
+    QCoreApplication::processEvents();
+    QVERIFY(ws->resultOverlay().isNull());
+    QVERIFY(ws->canvas()->resultImage().isNull());
   }
 
   void syntheticPhotoStrokesCutAndUndo() {
