@@ -68,29 +68,29 @@ QString mm(float v) { return QString("%1 mm").arg(v, 0, 'f', 1); }
 
 }  // namespace
 
-BraidWorkspace::BraidWorkspace(WorkspaceHost& window) : QObject(window.hostWidget()), window_(window) {
+BraidWorkspace::BraidWorkspace(WorkspaceHost& window) : QObject(window.hostWidget()), host_(window) {
   setObjectName("braidWorkspace");
-  overlay_ = std::make_unique<ScaleLineOverlay>(window_.viewport()->renderer());
-  window_.documentScene()->setDrawnElsewhere(isScaleLinesLayer);
+  overlay_ = std::make_unique<ScaleLineOverlay>(host_.viewport()->renderer());
+  host_.documentScene()->setDrawnElsewhere(isScaleLinesLayer);
   createPanel();
   createMenu();
-  docObserver_ = window_.document().addObserver([this](const DocumentChange& c) {
+  docObserver_ = host_.document().addObserver([this](const DocumentChange& c) {
     onDocumentChanged();
     // A new field layer brings the Fields panel to the front (it shares a tab with Capture and Braid).
     if (c.kind != ChangeKind::LayerAdded) return;
-    const Layer* l = window_.document().find(c.layer);
+    const Layer* l = host_.document().find(c.layer);
     const bool field = l && (l->kind() == LayerKind::VectorField || l->kind() == LayerKind::ScalarField ||
                              l->kind() == LayerKind::LabelField);
-    if (auto* fields = window_.panel("fieldsDock"); field && fields) fields->raise();
+    if (auto* fields = host_.panel("fieldsDock"); field && fields) fields->raise();
   });
-  connect(window_.jobs(), &JobRunner::started, this, [this] { updateFitAvailability(); });
-  connect(window_.jobs(), &JobRunner::finished, this, [this] { updateFitAvailability(); });
+  connect(host_.jobs(), &JobRunner::started, this, [this] { updateFitAvailability(); });
+  connect(host_.jobs(), &JobRunner::finished, this, [this] { updateFitAvailability(); });
   onDocumentChanged();
 }
 
 // The document, the viewport and its renderer are gone by the time the window's children are
 // deleted: nothing here may touch them.
-BraidWorkspace::~BraidWorkspace() { window_.document().removeObserver(docObserver_); }
+BraidWorkspace::~BraidWorkspace() { host_.document().removeObserver(docObserver_); }
 
 // ---------------------------------------------------------------------------------------------
 // Panel and menu
@@ -115,15 +115,15 @@ void BraidWorkspace::createPanel() {
 
   panelScroll_ = new PanelScrollArea(panel_);
   panelScroll_->setObjectName("braidPanelScroll");
-  dock_ = window_.addPanel("Braid", "braidDock", panelScroll_, Qt::RightDockWidgetArea);
-  fieldPanel_ = new FieldPanel(window_);
-  QDockWidget* fields = window_.addPanel("Fields", "fieldsDock", fieldPanel_, Qt::RightDockWidgetArea);
-  if (auto* capture = window_.panel("captureDock")) {
-    window_.tabifyPanels(capture, dock_);
-    window_.tabifyPanels(dock_, fields);
+  dock_ = host_.addPanel("Braid", "braidDock", panelScroll_, Qt::RightDockWidgetArea);
+  fieldPanel_ = new FieldPanel(host_);
+  QDockWidget* fields = host_.addPanel("Fields", "fieldsDock", fieldPanel_, Qt::RightDockWidgetArea);
+  if (auto* capture = host_.panel("captureDock")) {
+    host_.tabifyPanels(capture, dock_);
+    host_.tabifyPanels(dock_, fields);
     capture->raise();
   }
-  if (auto* head = window_.panel("headDock"))
+  if (auto* head = host_.panel("headDock"))
     connect(dock_, &QDockWidget::visibilityChanged, head, [head](bool shown) {
       if (shown) head->raise();
     });
@@ -132,7 +132,7 @@ void BraidWorkspace::createPanel() {
 QTreeWidget* BraidWorkspace::candidateTree() const { return panel_->candidateTree(); }
 
 void BraidWorkspace::createMenu() {
-  QMenu* menu = window_.addMenu("&Braid");
+  QMenu* menu = host_.addMenu("&Braid");
   QMenu* examples = menu->addMenu("New braid &example");
   for (int k = 0; k < kBraidPanelTypes; ++k)
     examples->addAction(braidPanelTypeLabel(k), this, [this, k] {
@@ -144,11 +144,11 @@ void BraidWorkspace::createMenu() {
   QAction* back = menu->addAction("View the braid from the &back", this, [this] { viewBraid(ViewPreset::Back); });
   back->setShortcut(QKeySequence(Qt::Key_B));
   back->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-  window_.viewport()->addAction(back);
+  host_.viewport()->addAction(back);
   QAction* side = menu->addAction("View the braid from the &side", this, [this] { viewBraid(ViewPreset::Right); });
   side->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_B));
   side->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-  window_.viewport()->addAction(side);
+  host_.viewport()->addAction(side);
   menu->addSeparator();
   for (int k = 0; k < 3; ++k) {
     QAction* a = menu->addAction(QString("Draw scale line &%1 (%2)").arg(scaleAxisName(k), scaleAxisMeaning(k)));
@@ -158,33 +158,33 @@ void BraidWorkspace::createMenu() {
   }
   menu->addAction("Use the example's &suggested scale lines", this, [this] {
     if (!suggested_) {
-      window_.showMessage("no suggestion: only a braid example (Braid > New braid example) comes with scale lines");
+      host_.showMessage("no suggestion: only a braid example (Braid > New braid example) comes with scale lines");
       return;
     }
     setScaleLines(scaleLinesFromBraid(*suggested_), "Use suggested scale lines");
   });
   menu->addAction("&Load scale lines…", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(window_.hostWidget(), "Load scale lines", QString(), "Scale lines (*.json)");
+    const QString path = QFileDialog::getOpenFileName(host_.hostWidget(), "Load scale lines", QString(), "Scale lines (*.json)");
     if (path.isEmpty()) return;
     try {
       setScaleLines(scaleLinesFromBraid(readScaleLinesJson(path.toStdString())), "Load scale lines");
     } catch (const std::exception& e) {
-      window_.showMessage(QString::fromUtf8(e.what()));
+      host_.showMessage(QString::fromUtf8(e.what()));
     }
   });
   menu->addAction("Sa&ve scale lines…", this, [this] {
     const ScaleLineSet s = scaleLines();
     if (!s.complete()) {
-      window_.showMessage("draw all three scale lines before saving them");
+      host_.showMessage("draw all three scale lines before saving them");
       return;
     }
-    QString path = QFileDialog::getSaveFileName(window_.hostWidget(), "Save scale lines", "lines.json", "Scale lines (*.json)");
+    QString path = QFileDialog::getSaveFileName(host_.hostWidget(), "Save scale lines", "lines.json", "Scale lines (*.json)");
     if (path.isEmpty()) return;
     try {
       writeScaleLinesJson(path.toStdString(), s.toBraid());
-      window_.showMessage("scale lines written to " + path + " (hairdig braid --scale-lines)");
+      host_.showMessage("scale lines written to " + path + " (hairdig braid --scale-lines)");
     } catch (const std::exception& e) {
-      window_.showMessage(QString::fromUtf8(e.what()));
+      host_.showMessage(QString::fromUtf8(e.what()));
     }
   });
   menu->addSeparator();
@@ -192,28 +192,28 @@ void BraidWorkspace::createMenu() {
   menu->addSeparator();
   QMenu* fields = menu->addMenu("F&ields");
   fields->addAction("&Import volume (.vdb)…", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(window_.hostWidget(), "Import volume", QString(), "OpenVDB volumes (*.vdb)");
+    const QString path = QFileDialog::getOpenFileName(host_.hostWidget(), "Import volume", QString(), "OpenVDB volumes (*.vdb)");
     if (!path.isEmpty()) fieldPanel_->importVolume(path);
   });
   fields->addAction("&Orientation field of the scan", this, [this] {
     if (const Layer* s = scanLayer()) fieldPanel_->addOrientationFieldOf(s->id);
-    else window_.showMessage("needs a point cloud with orientations");
+    else host_.showMessage("needs a point cloud with orientations");
   });
   fields->addAction("Occupancy + &flow of a hairstyle", this, [this] {
-    for (const Layer& l : window_.document().layers())
+    for (const Layer& l : host_.document().layers())
       if (l.kind() == LayerKind::Hairstyle && !isScaleLinesLayer(l) && l.display.visible) {
         fieldPanel_->addVolumeOf(l.id);
         return;
       }
-    window_.showMessage("needs a visible hairstyle layer");
+    host_.showMessage("needs a visible hairstyle layer");
   });
   fields->addAction("&Label grid of the patch labels", this, [this] {
-    for (const Layer& l : window_.document().layers())
+    for (const Layer& l : host_.document().layers())
       if (l.kind() == LayerKind::PointCloud && l.get<PointCloud>()->hasLabels()) {
         fieldPanel_->addLabelGridOf(l.id);
         return;
       }
-    window_.showMessage("needs a labelled point cloud (fit a braid first)");
+    host_.showMessage("needs a labelled point cloud (fit a braid first)");
   });
 }
 
@@ -221,7 +221,7 @@ void BraidWorkspace::createMenu() {
 // Document state
 
 const Layer* BraidWorkspace::scaleLinesLayer() const {
-  for (const Layer& l : window_.document().layers())
+  for (const Layer& l : host_.document().layers())
     if (isScaleLinesLayer(l)) return &l;
   return nullptr;
 }
@@ -233,7 +233,7 @@ ScaleLineSet BraidWorkspace::scaleLines() const {
 }
 
 const Layer* BraidWorkspace::scanLayer() const {
-  const Document& doc = window_.document();
+  const Document& doc = host_.document();
   const QComboBox* combo = panel_ ? panel_->scanCombo() : nullptr;
   const LayerId chosen = combo && combo->currentIndex() >= 0 ? combo->currentData().toULongLong() : 0;
   if (const Layer* l = doc.find(chosen); l && l->kind() == LayerKind::PointCloud) return l;
@@ -258,7 +258,7 @@ void BraidWorkspace::refreshScanChoices() {
   QSignalBlocker block(combo);
   combo->clear();
   int index = -1, preferred = -1;
-  for (const Layer& l : window_.document().layers()) {
+  for (const Layer& l : host_.document().layers()) {
     if (l.kind() != LayerKind::PointCloud || isFitResultLayer(l)) continue;
     combo->addItem(QString::fromStdString(l.name), QVariant::fromValue<qulonglong>(l.id));
     if (l.id == keep) index = combo->count() - 1;
@@ -277,14 +277,14 @@ void BraidWorkspace::refreshLines() {
     const auto& l = s.lines[std::size_t(k)];
     panel_->setLineLength(k, l ? l->length() : -1.f);
   }
-  window_.viewport()->requestRender();
+  host_.viewport()->requestRender();
 }
 
 void BraidWorkspace::refreshCandidates() {
-  const bool alive = labelsLayer_ != 0 && window_.document().find(labelsLayer_) != nullptr;
+  const bool alive = labelsLayer_ != 0 && host_.document().find(labelsLayer_) != nullptr;
   const int want = alive ? int(candidates_.size()) : 0;
   if (panel_->candidateRows() == want) return;
-  window_.highlightOverlay()->clear("braidCandidate");
+  host_.highlightOverlay()->clear("braidCandidate");
   if (!alive) {
     panel_->setCandidates({});
     panel_->setResultText(labelsLayer_ ? "Fitting undone." : "No fitting yet.");
@@ -304,7 +304,7 @@ void BraidWorkspace::updateFitAvailability() {
       if (!s.lines[std::size_t(k)]) missing << QString("%1 (%2)").arg(scaleAxisName(k), scaleAxisMeaning(k));
     why = "Draw the scale lines first: " + missing.join(", ") + ".";
   } else if (patchTypes().empty()) why = "Tick at least one patch type.";
-  else if (window_.isBusy()) why = "A job is running.";
+  else if (host_.isBusy()) why = "A job is running.";
   panel_->setFitAvailable(why);
   if (fitAction_) fitAction_->setToolTip(panel_->fitToolTip());
 }
@@ -315,7 +315,7 @@ void BraidWorkspace::updateFitAvailability() {
 void BraidWorkspace::viewBraid(ViewPreset preset) {
   // The braid: the fitted centerlines, else the example's truth, else the whole scan.
   std::vector<Eigen::Vector3f> focus;
-  const Layer* centerlines = window_.document().findByName(kBraidCenterlinesLayerName);
+  const Layer* centerlines = host_.document().findByName(kBraidCenterlinesLayerName);
   if (centerlines && centerlines->kind() == LayerKind::Hairstyle) {
     focus = centerlines->get<Hairstyle>()->points();
   } else if (!truth_.braids.empty()) {
@@ -336,7 +336,7 @@ void BraidWorkspace::viewBraid(ViewPreset preset) {
     const std::size_t step = std::max<std::size_t>(1, pts.size() / 20000);
     for (std::size_t i = 0; i < pts.size(); i += step) focus.push_back(pts[i]);
   }
-  Viewport3D* vp = window_.viewport();
+  Viewport3D* vp = host_.viewport();
   vp->setFocusPoints(std::move(focus));
   vp->setViewPreset(preset);
 }
@@ -344,13 +344,13 @@ void BraidWorkspace::viewBraid(ViewPreset preset) {
 bool BraidWorkspace::newBraidExample(const BraidExampleOptions& options) {
   auto ex = std::make_shared<BraidExample>();
   QPointer<BraidWorkspace> self(this);
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       QString("generating braid example (%1)").arg(QString::fromStdString(braidTypeName(options.type))),
       [ex, options](Progress& p) { *ex = makeBraidExample(options, p); },
       [this, ex] {
         setActiveScaleLine(-1);
-        window_.clearDocument();
-        Document& doc = window_.document();
+        host_.clearDocument();
+        Document& doc = host_.document();
         for (Layer& l : ex->layers) doc.insertLayer(std::move(l));
         doc.setPipeline(ex->steps);
         doc.title = "braid example";
@@ -358,10 +358,10 @@ bool BraidWorkspace::newBraidExample(const BraidExampleOptions& options) {
         truth_ = ex->truth;
         candidates_.clear();
         labelsLayer_ = 0;
-        window_.markDocumentClean();
+        host_.markDocumentClean();
         dock_->raise();
         viewBraid(ViewPreset::Back);
-        window_.showMessage(ex->summary + ". Next: draw the three scale lines (Braid panel: x, y, z).");
+        host_.showMessage(ex->summary + ". Next: draw the three scale lines (Braid panel: x, y, z).");
         onDocumentChanged();
       });
 }
@@ -372,7 +372,7 @@ bool BraidWorkspace::newBraidExample(const BraidExampleOptions& options) {
 void BraidWorkspace::setActiveScaleLine(int axis) {
   axis = axis >= 0 && axis < 3 ? axis : -1;
   if (axis >= 0 && !scanLayer()) {
-    window_.showMessage("scale lines are drawn on a scan: Braid > New braid example, or import a point cloud");
+    host_.showMessage("scale lines are drawn on a scan: Braid > New braid example, or import a point cloud");
     axis = -1;
   }
   active_ = axis;
@@ -388,7 +388,7 @@ void BraidWorkspace::setActiveScaleLine(int axis) {
     const char* how[3] = {"from one side of the braid to the other (its full width)",
                           "along the braid over one pattern period",
                           "from the braid's outer surface to its inner side (thickness; the side view, key 3, helps)"};
-    window_.showMessage(QString("draw line %1: drag on the scan %2").arg(scaleAxisName(axis), how[axis]));
+    host_.showMessage(QString("draw line %1: drag on the scan %2").arg(scaleAxisName(axis), how[axis]));
   }
   refreshLines();
 }
@@ -398,7 +398,7 @@ void BraidWorkspace::updateTool() {
   // plain navigation mode too (presses elsewhere orbit as usual).
   const Layer* layer = scaleLinesLayer();
   const bool handles = layer && layer->display.visible && scaleLines().drawnCount() > 0;
-  Viewport3D* vp = window_.viewport();
+  Viewport3D* vp = host_.viewport();
   vp->setTool(active_ >= 0 || handles ? static_cast<ViewportTool*>(this) : nullptr);
   vp->setCursor(active_ >= 0 ? Qt::CrossCursor : Qt::ArrowCursor);
 }
@@ -406,7 +406,7 @@ void BraidWorkspace::updateTool() {
 void BraidWorkspace::setScaleLines(const ScaleLineSet& lines, const std::string& text) {
   auto style = std::make_shared<const Hairstyle>(scaleLinesToHairstyle(lines));
   if (const Layer* l = scaleLinesLayer()) {
-    window_.pushCommand(std::make_unique<SetLayerDataCommand>(l->id, LayerData(style), text));
+    host_.pushCommand(std::make_unique<SetLayerDataCommand>(l->id, LayerData(style), text));
     return;
   }
   Layer layer;
@@ -416,7 +416,7 @@ void BraidWorkspace::setScaleLines(const ScaleLineSet& lines, const std::string&
   layer.display.colorMode = "solid";
   auto macro = std::make_unique<MacroCommand>(text);
   macro->add(std::make_unique<AddLayerCommand>(std::move(layer)));
-  window_.pushCommand(std::move(macro));
+  host_.pushCommand(std::move(macro));
 }
 
 std::optional<Eigen::Vector3f> BraidWorkspace::surfaceAt(QPointF position) const {
@@ -424,8 +424,8 @@ std::optional<Eigen::Vector3f> BraidWorkspace::surfaceAt(QPointF position) const
   if (!scan) return std::nullopt;
   SurfacePickOptions o;
   o.layers = {scan->id};
-  Viewport3D* vp = window_.viewport();
-  const auto hit = pickSurface(window_.document(), vp->worldToClip(), vp->width(), vp->height(), position.x(),
+  Viewport3D* vp = host_.viewport();
+  const auto hit = pickSurface(host_.document(), vp->worldToClip(), vp->width(), vp->height(), position.x(),
                                position.y(), o);
   if (!hit) return std::nullopt;
   return hit->position;
@@ -435,7 +435,7 @@ ScaleSegment BraidWorkspace::inViewPlane(const ScaleSegment& s) const {
   // Both ends move along the view direction to their mean depth: the line is what the user sees
   // on screen (at a silhouette the two surface picks may lie at different depths, e.g. the
   // braid's flank and its centre), and each end stays within half the depth gap of the surface.
-  const Eigen::Vector3f dir = window_.viewport()->viewDirection();
+  const Eigen::Vector3f dir = host_.viewport()->viewDirection();
   const float ta = s.a.dot(dir), tb = s.b.dot(dir), mid = 0.5f * (ta + tb);
   return ScaleSegment{s.a + (mid - ta) * dir, s.b + (mid - tb) * dir};
 }
@@ -453,7 +453,7 @@ bool BraidWorkspace::toolPress(QPointF position, Qt::KeyboardModifiers) {
       if (!l || (active_ >= 0 && k != active_)) continue;
       for (int end = 0; end < 2; ++end) {
         QPointF p;
-        if (!window_.viewport()->projectToWidget(end ? l->b : l->a, p)) continue;
+        if (!host_.viewport()->projectToWidget(end ? l->b : l->a, p)) continue;
         const float d = float(std::hypot(p.x() - position.x(), p.y() - position.y()));
         if (d < best) {
           best = d;
@@ -470,13 +470,13 @@ bool BraidWorkspace::toolPress(QPointF position, Qt::KeyboardModifiers) {
   if (active_ < 0) return false;
   const auto hit = surfaceAt(position);
   if (!hit) {
-    window_.showMessage(QString("line %1: press on the scan surface to start it (dragging here moves the camera)")
+    host_.showMessage(QString("line %1: press on the scan surface to start it (dragging here moves the camera)")
                             .arg(scaleAxisName(active_)));
     return false;
   }
   drag_ = Drag{active_, *hit, *hit, false, true, position};
   overlay_->setRubberBand(active_, ScaleSegment{*hit, *hit});
-  window_.viewport()->requestRender();
+  host_.viewport()->requestRender();
   return true;
 }
 
@@ -491,9 +491,9 @@ void BraidWorkspace::toolMove(QPointF position) {
   overlay_->setRubberBand(drag_.axis, ScaleSegment{drag_.fixed, drag_.moving});
   const ScaleSegment seg{drag_.fixed, drag_.moving};
   const float len = (drag_.moveEnd ? seg : inViewPlane(seg)).length();
-  window_.showMessage(drag_.overSurface ? QString("line %1: %2").arg(scaleAxisName(drag_.axis), mm(len))
+  host_.showMessage(drag_.overSurface ? QString("line %1: %2").arg(scaleAxisName(drag_.axis), mm(len))
                                         : QString("line %1: the cursor is off the scan surface").arg(scaleAxisName(drag_.axis)));
-  window_.viewport()->requestRender();
+  host_.viewport()->requestRender();
 }
 
 void BraidWorkspace::toolRelease(QPointF position) {
@@ -509,14 +509,14 @@ void BraidWorkspace::toolRelease(QPointF position) {
   const char* axis = scaleAxisName(d.axis);
   if (!hit) {
     lastError_ = QString("line %1 not drawn: its end is off the scan surface; release the mouse over the braid").arg(axis);
-    window_.showMessage(lastError_);
+    host_.showMessage(lastError_);
     refreshLines();
     return;
   }
   const ScaleSegment seg = d.moveEnd ? ScaleSegment{d.fixed, *hit} : inViewPlane(ScaleSegment{d.fixed, *hit});
   if (seg.length() < kMinLineMm) {
     lastError_ = QString("line %1 not drawn: zero length; press on one side of the braid and drag to the other").arg(axis);
-    window_.showMessage(lastError_);
+    host_.showMessage(lastError_);
     refreshLines();
     return;
   }
@@ -531,7 +531,7 @@ void BraidWorkspace::toolRelease(QPointF position) {
     for (int k = 1; k <= 3 && next < 0; ++k)
       if (!s.lines[std::size_t((d.axis + k) % 3)]) next = (d.axis + k) % 3;
     setActiveScaleLine(next);
-    window_.showMessage(next >= 0 ? QString("line %1: %2. Now line %3 (%4).")
+    host_.showMessage(next >= 0 ? QString("line %1: %2. Now line %3 (%4).")
                                         .arg(axis, mm(seg.length()), scaleAxisName(next), scaleAxisMeaning(next))
                                   : QString("line %1: %2. All three scale lines drawn: tick the patch types and Fit braid.")
                                         .arg(axis, mm(seg.length())));
@@ -575,7 +575,7 @@ BraidOptions BraidWorkspace::fitOptions() const { return braidOptionsFrom(fitArg
 std::vector<std::string> BraidWorkspace::writePipelineInputs(const std::string& dir) const {
   const std::filesystem::path d(dir);
   std::vector<std::string> written;
-  for (const PipelineStep& step : window_.document().pipeline()) {
+  for (const PipelineStep& step : host_.document().pipeline()) {
     if (step.command != "braid") continue;
     for (std::size_t i = 0; i + 1 < step.args.size(); ++i) {
       const std::string& file = step.args[i + 1];
@@ -603,7 +603,7 @@ bool BraidWorkspace::runFitting() {
   const ScaleLineSet lines = scaleLines();
   if (!panel_->fitAvailable()) {
     lastError_ = panel_->fitToolTip();
-    window_.showMessage(lastError_);
+    host_.showMessage(lastError_);
     return false;
   }
   setActiveScaleLine(-1);
@@ -612,11 +612,11 @@ bool BraidWorkspace::runFitting() {
   req.scanName = scan->name;
   req.scanPath = scan->sourcePath;
   req.lines = lines.toBraid();
-  if (const Layer* h = window_.document().firstOfKind(LayerKind::Head)) req.head = h->get<HeadModel>();
+  if (const Layer* h = host_.document().firstOfKind(LayerKind::Head)) req.head = h->get<HeadModel>();
   req.args = fitArgs();
   {
     // Each recorded fit reads its own scale lines and writes its own folder.
-    const auto& steps = window_.document().pipeline();
+    const auto& steps = host_.document().pipeline();
     const long n = std::count_if(steps.begin(), steps.end(), [](const PipelineStep& s) { return s.command == "braid"; });
     const std::string suffix = n == 0 ? "" : "-" + std::to_string(n + 1);
     req.scaleLinesPath = "scale-lines" + suffix + ".json";
@@ -625,20 +625,20 @@ bool BraidWorkspace::runFitting() {
   auto out = std::make_shared<BraidFitOutput>();
   const LayerId scanId = scan->id;
   panel_->setResultText("Fitting…");
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "fitting braid patches", [req, out](Progress& p) { *out = runBraidFitting(req, p); },
       [this, out, scanId, req] {
         lastError_.clear();
         auto macro = std::make_unique<MacroCommand>("Fit braid (" + out->bestType + ")");
-        for (const Layer& l : window_.document().layers())
+        for (const Layer& l : host_.document().layers())
           if (isFitResultLayer(l)) macro->add(std::make_unique<RemoveLayerCommand>(l.id));
-        if (const Layer* s = window_.document().find(scanId); s && s->display.visible) {
+        if (const Layer* s = host_.document().find(scanId); s && s->display.visible) {
           LayerDisplay d = s->display;
           d.visible = false;   // the labels layer shows the same points in their label colours
           macro->add(std::make_unique<SetLayerDisplayCommand>(scanId, d));
         }
         for (Layer& l : out->layers) macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
-        std::vector<PipelineStep> steps = window_.document().pipeline();
+        std::vector<PipelineStep> steps = host_.document().pipeline();
         steps.push_back(out->step);
         macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
         pipelineLines_[req.scaleLinesPath] = req.lines;
@@ -646,14 +646,14 @@ bool BraidWorkspace::runFitting() {
         candidates_ = out->candidates;
         resultText_ = braidResultHtml(*out);
         labelsLayer_ = 0;
-        window_.pushCommand(std::move(macro));
-        for (const Layer& l : window_.document().layers())
+        host_.pushCommand(std::move(macro));
+        for (const Layer& l : host_.document().layers())
           if (l.name == kBraidLabelsLayerName) labelsLayer_ = l.id;
         panel_->setCandidates({});
         refreshCandidates();
         // The result and the candidates in view once the panel has laid out the new text.
         QTimer::singleShot(0, panelScroll_, [this] { panelScroll_->ensureWidgetVisible(panel_->candidateTree(), 0, 0); });
-        window_.showMessage("braid fitted: " + out->summary + ". Tick layers to compare; click a candidate to highlight it.");
+        host_.showMessage("braid fitted: " + out->summary + ". Tick layers to compare; click a candidate to highlight it.");
       },
       [this](const QString& message) {
         QString text = message;
@@ -665,20 +665,20 @@ bool BraidWorkspace::runFitting() {
           text = "Bad scale lines: " + message + "\nRedraw the line named above on the braid's surface.";
         lastError_ = text;
         panel_->setResultText(text, true);
-        window_.showMessage(text.section('\n', 0, 0));
+        host_.showMessage(text.section('\n', 0, 0));
       });
 }
 
 void BraidWorkspace::inspectCandidate(int label) {
-  HighlightOverlay* o = window_.highlightOverlay();
+  HighlightOverlay* o = host_.highlightOverlay();
   o->clear("braidCandidate");
   auto it = std::find_if(candidates_.begin(), candidates_.end(), [label](const BraidCandidateInfo& c) { return c.label == label; });
   if (it == candidates_.end()) return;
   o->setStrands("braidCandidate", it->centerlines, it->color, 4.f);
-  window_.showMessage(QString("candidate %1 (%2): error %3 mm², %4 points%5")
+  host_.showMessage(QString("candidate %1 (%2): error %3 mm², %4 points%5")
                           .arg(it->label).arg(QString::fromStdString(it->name)).arg(it->error, 0, 'f', 1).arg(it->points)
                           .arg(it->selected ? ", selected" : ", not selected"));
-  window_.viewport()->requestRender();
+  host_.viewport()->requestRender();
 }
 
 }  // namespace hairdig

@@ -57,7 +57,7 @@ class BraidWorkspace : public QObject, private ViewportTool {
   explicit BraidWorkspace(WorkspaceHost& window);
   ~BraidWorkspace() override;
 
-  WorkspaceHost& window() const { return window_; }
+  WorkspaceHost& window() const { return host_; }   // the host (the main window)
 
   // 1. Example: replaces the document (like File > New from example); false while a job runs.
   bool newBraidExample(const BraidExampleOptions& options);
@@ -123,7 +123,7 @@ class BraidWorkspace : public QObject, private ViewportTool {
   ScaleSegment inViewPlane(const ScaleSegment& s) const;
   void commitLine(int axis, const ScaleSegment& segment, const std::string& text);
 
-  WorkspaceHost& window_;
+  WorkspaceHost& host_;
   std::unique_ptr<ScaleLineOverlay> overlay_;
   int docObserver_ = 0;
   int active_ = -1;

@@ -68,7 +68,7 @@ void maskNearSamples(VectorGrid& dir, const ScalarGrid& density, int cells) {
 
 }  // namespace
 
-FieldPanel::FieldPanel(WorkspaceHost& window, QWidget* parent) : QWidget(parent), window_(window) {
+FieldPanel::FieldPanel(WorkspaceHost& window, QWidget* parent) : QWidget(parent), host_(window) {
   setObjectName("fieldPanel");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
@@ -161,7 +161,7 @@ void FieldPanel::refresh() {
   {
     QSignalBlocker b(fieldCombo_);
     fieldCombo_->clear();
-    for (const Layer& l : window_.document().layers())
+    for (const Layer& l : host_.document().layers())
       if (isField(l.kind()))
         fieldCombo_->addItem(QString("%1 (%2)").arg(QString::fromStdString(l.name), fieldKindText(l.kind())),
                              QVariant::fromValue<qulonglong>(l.id));
@@ -174,7 +174,7 @@ void FieldPanel::refresh() {
 }
 
 void FieldPanel::loadSettings() {
-  const Layer* l = window_.document().find(currentField());
+  const Layer* l = host_.document().find(currentField());
   for (QWidget* w : std::initializer_list<QWidget*>{axisCombo_, position_, styleCombo_, stride_, iso_, scalarSlice_})
     w->setEnabled(l != nullptr);
   const bool vec = l && l->kind() == LayerKind::VectorField, scalar = l && l->kind() == LayerKind::ScalarField;
@@ -189,7 +189,7 @@ void FieldPanel::loadSettings() {
     positionLabel_->setText("-");
     return;
   }
-  const FieldViewSettings s = window_.documentScene()->fieldView(l->id);
+  const FieldViewSettings s = host_.documentScene()->fieldView(l->id);
   loading_ = true;
   axisCombo_->setCurrentIndex(s.axis);
   position_->setValue(int(std::lround(s.position * 1000.f)));
@@ -208,7 +208,7 @@ void FieldPanel::loadSettings() {
 }
 
 FieldViewSettings FieldPanel::currentSettings() const {
-  FieldViewSettings s = window_.documentScene()->fieldView(currentField());
+  FieldViewSettings s = host_.documentScene()->fieldView(currentField());
   s.axis = axisCombo_->currentIndex();
   s.position = float(position_->value()) / 1000.f;
   s.style = styleCombo_->currentIndex() == 1 ? FieldStyle::Streamlines : FieldStyle::Glyphs;
@@ -221,8 +221,8 @@ FieldViewSettings FieldPanel::currentSettings() const {
 void FieldPanel::apply() {
   if (loading_) return;
   const LayerId id = currentField();
-  if (!window_.document().find(id)) return;
-  window_.documentScene()->setFieldView(id, currentSettings());
+  if (!host_.document().find(id)) return;
+  host_.documentScene()->setFieldView(id, currentSettings());
   loadSettings();
 }
 
@@ -257,26 +257,26 @@ bool FieldPanel::importVolume(const QString& path) {
   auto layers = std::make_shared<std::vector<Layer>>();
   const std::string p = path.toStdString();
   const std::string base = QFileInfo(path).fileName().toStdString();
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "importing " + QFileInfo(path).fileName(), [layers, p](Progress&) { *layers = readVolumeLayers(p); },
       [this, layers, base] {
         const Eigen::Vector3i dims = dimsOf(layers->front());
-        window_.pushLayers(std::move(*layers), "Import volume " + base);
-        window_.showMessage(QString("volume imported: %1 x %2 x %3 cells; occupancy as an iso-surface, flow on a slice")
+        host_.pushLayers(std::move(*layers), "Import volume " + base);
+        host_.showMessage(QString("volume imported: %1 x %2 x %3 cells; occupancy as an iso-surface, flow on a slice")
                                 .arg(dims.x()).arg(dims.y()).arg(dims.z()));
       });
 }
 
 bool FieldPanel::addOrientationFieldOf(LayerId cloudId, float voxelMm) {
-  const Layer* l = window_.document().find(cloudId);
+  const Layer* l = host_.document().find(cloudId);
   auto cloud = l ? l->get<PointCloud>() : nullptr;
   if (!cloud || !cloud->hasOrientations()) {
-    window_.showMessage("the orientation field needs a point cloud with orientations");
+    host_.showMessage("the orientation field needs a point cloud with orientations");
     return false;
   }
   auto grid = std::make_shared<VectorGrid>();
   const std::string name = "orientation field of " + l->name;
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "building the orientation field",
       [cloud, grid, voxelMm](Progress& p) {
         OrientationFieldOptions o;
@@ -290,38 +290,38 @@ bool FieldPanel::addOrientationFieldOf(LayerId cloudId, float voxelMm) {
       [this, grid, name] {
         const QString text = QString("%1: %2 x %3 x %4 cells, shown as glyphs on a slice (Fields panel)")
                                  .arg(QString::fromStdString(name)).arg(grid->nx()).arg(grid->ny()).arg(grid->nz());
-        window_.pushLayers({fieldLayer(name, std::move(*grid))}, "Add " + name);
-        window_.showMessage(text);
+        host_.pushLayers({fieldLayer(name, std::move(*grid))}, "Add " + name);
+        host_.showMessage(text);
       });
 }
 
 bool FieldPanel::addVolumeOf(LayerId styleId) {
-  const Layer* l = window_.document().find(styleId);
+  const Layer* l = host_.document().find(styleId);
   auto style = l ? l->get<Hairstyle>() : nullptr;
   if (!style) return false;
   auto vol = std::make_shared<HairVolume>();
   const std::string base = l->name;
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "building the hair volume", [style, vol](Progress& p) { *vol = buildHairVolume(*style, HairVolumeOptions{}, p); },
       [this, vol, base] {
         std::vector<Layer> layers;
         layers.push_back(fieldLayer("occupancy of " + base, vol->occupancy));
         layers.push_back(fieldLayer("flow of " + base, vol->flow));
-        window_.pushLayers(std::move(layers), "Add volume of " + base);
-        window_.showMessage("hair volume added: occupancy as an iso-surface, flow on a slice (Fields panel)");
+        host_.pushLayers(std::move(layers), "Add volume of " + base);
+        host_.showMessage("hair volume added: occupancy as an iso-surface, flow on a slice (Fields panel)");
       });
 }
 
 bool FieldPanel::addLabelGridOf(LayerId cloudId, float voxelMm) {
-  const Layer* l = window_.document().find(cloudId);
+  const Layer* l = host_.document().find(cloudId);
   auto cloud = l ? l->get<PointCloud>() : nullptr;
   if (!cloud || !cloud->hasLabels() || cloud->empty()) {
-    window_.showMessage("the label grid needs a labelled point cloud");
+    host_.showMessage("the label grid needs a labelled point cloud");
     return false;
   }
   auto grid = std::make_shared<LabelGrid>();
   const std::string name = "label grid of " + l->name;
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "building the label grid",
       [cloud, grid, voxelMm](Progress&) {
         Eigen::AlignedBox3f box;
@@ -342,8 +342,8 @@ bool FieldPanel::addLabelGridOf(LayerId cloudId, float voxelMm) {
         }
       },
       [this, grid, name] {
-        window_.pushLayers({fieldLayer(name, std::move(*grid))}, "Add " + name);
-        window_.showMessage("label grid added: a coloured slice (Fields panel: axis and position)");
+        host_.pushLayers({fieldLayer(name, std::move(*grid))}, "Add " + name);
+        host_.showMessage("label grid added: a coloured slice (Fields panel: axis and position)");
       });
 }
 

@@ -59,7 +59,7 @@ class FieldPanel : public QWidget {
   void loadSettings();
   void apply();
 
-  WorkspaceHost& window_;
+  WorkspaceHost& host_;
   bool loading_ = false;
   QFormLayout* form_ = nullptr;
   QLayout* positionRow_ = nullptr;

@@ -7,6 +7,8 @@
 //            pipeline, quit), Edit (undo / redo), View (presets, framing, colour, panels),
 //            Capture (new from example, load scan, fit head, run capture)
 //   status   job stage text, progress bar and Cancel; strand / point counts; frame time
+// The workflows are workspaces beside the window (CaptureWorkspace, PhotoWorkspace,
+// BraidWorkspace) that see it only as a WorkspaceHost.
 // Long work (generation, file I/O, fitting, capture) runs on a worker thread through JobRunner;
 // results are applied on the GUI thread when the job succeeds, so Cancel leaves the document as
 // it was. An Autosaver writes a recovery project; a stale one found at start-up is offered back.

@@ -32,10 +32,10 @@ void PhotoPresenter::refreshOrientation() {
   auto m = ws_.maskData();
   const std::pair<const void*, const void*> key{p.get(), m.get()};
   if (key == orientationKey_) return;
-  if (ws_.window_.jobs()->isBusy()) return;   // retried when the running job ends
+  if (ws_.host_.jobs()->isBusy()) return;   // retried when the running job ends
   auto image = std::make_shared<QImage>();
   orientationRunning_ = true;
-  const bool started = ws_.window_.jobs()->start(
+  const bool started = ws_.host_.jobs()->start(
       "computing the 2-D orientation map",
       [p, m, image](Progress& prog) {
         const OrientationMap map = computeOrientationMap(p->photo(), m ? &m->photo() : nullptr, OrientationMap2DOptions{}, prog);
@@ -46,7 +46,7 @@ void PhotoPresenter::refreshOrientation() {
         orientationKey_ = key;
         orientationImage_ = *image;
         ws_.canvas_->setOrientationImage(orientationImage_);
-        ws_.window_.showMessage(key.second ? "orientation map inside the hair mask: hue = direction, opacity = confidence"
+        ws_.host_.showMessage(key.second ? "orientation map inside the hair mask: hue = direction, opacity = confidence"
                                        : "orientation map of the whole photo (paint or estimate a hair mask to restrict it)");
       },
       [this](const QString&) { orientationRunning_ = false; });
@@ -100,7 +100,7 @@ void PhotoPresenter::refreshHead() {
 }
 
 void PhotoPresenter::refreshStrands() {
-  const Layer* r = ws_.window_.document().find(ws_.resultLayer());
+  const Layer* r = ws_.host_.document().find(ws_.resultLayer());
   auto hair = r && r->display.visible ? r->get<Hairstyle>() : nullptr;
   if (!hair || !ws_.photoData()) {
     ws_.canvas_->setStrandPaths({}, {});
@@ -121,7 +121,7 @@ void PhotoPresenter::refreshStrands() {
 }
 
 void PhotoPresenter::refreshStrokes() {
-  const auto& all = ws_.window_.document().strokes();
+  const auto& all = ws_.host_.document().strokes();
   const int photo = ws_.currentPhotoIndex();
   const StrokeModelResult* result = ws_.currentResult();
   const Camera cam = ws_.currentCamera();
@@ -166,7 +166,7 @@ void PhotoPresenter::refreshStrokes() {
 
 void PhotoPresenter::updateActions() {
   auto p = ws_.photoData();
-  const bool busy = ws_.window_.jobs()->isBusy();
+  const bool busy = ws_.host_.jobs()->isBusy();
   if (p) {
     // The file's name (its folder in the tooltip): a long path would wrap the row.
     const QString path = QString::fromStdString(p->photo().path);
@@ -183,7 +183,7 @@ void PhotoPresenter::updateActions() {
   } else {
     ws_.panel_->setAlignInfo("Not aligned yet: the head is a centred guess.");
   }
-  const Layer* r = ws_.window_.document().find(ws_.resultLayer());
+  const Layer* r = ws_.host_.document().find(ws_.resultLayer());
   const bool hasHair = r && r->get<Hairstyle>() && !r->get<Hairstyle>()->empty();
   ws_.panel_->setAvailable(p && !busy, !busy && hasHair, !busy && hasHair && ws_.maskData(), !busy && hasHair && ws_.isAligned());
   // The hint follows the state; a job's own report (cut applied, cut kept) stays until the next hint.
@@ -198,7 +198,7 @@ void PhotoPresenter::updateActions() {
                                          .arg(ws_.preferQuickDatabase_ ? "quick" : "default"));
   if (p && !ws_.canvas_->photo().isNull() && ws_.canvas_->tool() != PhotoCanvas::Tool::Align && !ws_.isAligned())
     ws_.canvas_->setHint("Align the head first: Align automatically, or the Align tool (A)");
-  else if (p && ws_.window_.document().strokes().empty() && ws_.canvas_->tool() != PhotoCanvas::Tool::GuidePen)
+  else if (p && ws_.host_.document().strokes().empty() && ws_.canvas_->tool() != PhotoCanvas::Tool::GuidePen)
     ws_.canvas_->setHint(ws_.isAligned() ? "Head aligned. Draw strokes root to tip with the Pen (P)" : "Drag the ring, knob and squares to fit the head to the photo");
   else if (ws_.canvas_->tool() == PhotoCanvas::Tool::GuidePen)
     ws_.canvas_->setHint("Pen: draw from the root toward the tip");

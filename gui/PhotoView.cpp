@@ -18,11 +18,12 @@ PhotoView::PhotoView(QWidget* parent) : QWidget(parent) {
   layout->setSpacing(0);
   toolBar_ = new QToolBar("Photo tools", this);
   toolBar_->setObjectName("photoToolBar");
-  toolBar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  toolBar_->setIconSize(QSize(16, 16));
+  // Icons only (name and key in each tooltip): the whole tool bar fits the photo view's width.
+  toolBar_->setToolButtonStyle(Qt::ToolButtonIconOnly);
+  toolBar_->setIconSize(QSize(18, 18));
   toolBar_->setStyleSheet(
       "QToolBar { background: #2f3135; border-bottom: 1px solid #44474d; spacing: 2px; padding: 2px; }"
-      "QToolButton { padding: 3px 6px; border-radius: 3px; color: #dee1e5; }"
+      "QToolButton { padding: 3px; border-radius: 3px; color: #dee1e5; }"
       "QToolButton:hover { background: #44474d; }"
       "QToolButton:checked { background: #e88c30; color: #141414; }");
   canvas_ = new PhotoCanvas(this);
@@ -32,7 +33,7 @@ PhotoView::PhotoView(QWidget* parent) : QWidget(parent) {
   toolBar_->addSeparator();
   createOverlayMenu();
   QAction* fit = toolBar_->addAction(appIcon("fit-view"), "Fit");
-  fit->setToolTip("Fit the photo to the view (F)");
+  fit->setToolTip("<b>Fit</b> (F)<br>Show the whole photo");
   connect(fit, &QAction::triggered, canvas_, &PhotoCanvas::fitToView);
 }
 
@@ -61,7 +62,7 @@ void PhotoView::createTools() {
     a->setCheckable(true);
     a->setShortcut(QKeySequence(d.key));
     a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    a->setToolTip(QString("%1 (%2)").arg(d.tip, d.key));
+    a->setToolTip(QString("<b>%1</b> (%2)<br>%3").arg(QString(d.text), QString(d.key), QString(d.tip)));
     a->setObjectName(QString("photoTool%1").arg(int(d.tool)));
     addAction(a);
     tools_->addAction(a);
@@ -90,11 +91,10 @@ void PhotoView::createOverlayMenu() {
        "the hair mask's outline, the strokes (green followed, red not)"},
   };
   auto* show = new QToolButton(toolBar_);
-  show->setText("Show ▾");
+  show->setText("Show");
   show->setIcon(appIcon("overlays"));
-  show->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   show->setPopupMode(QToolButton::InstantPopup);
-  show->setToolTip("Overlays of the photo view");
+  show->setToolTip("<b>Show</b><br>Overlays of the photo view: photo, orientation map, mask, head, strands, strokes, result check");
   auto* menu = new QMenu(show);
   for (const OverlayDef& o : overlays) {
     if (o.overlay == PhotoCanvas::OverlayResult) menu->addSeparator();
@@ -115,6 +115,7 @@ void PhotoView::createOverlayMenu() {
   QAction* check = overlayActions_[PhotoCanvas::OverlayResult];
   check->setIcon(appIcon("result-check"));
   check->setIconText("Result check");
+  check->setToolTip(QString("<b>Result check</b> (after Finish strands)<br>%1").arg(check->toolTip()));
   check->setEnabled(false);
   toolBar_->addAction(check);
 }

@@ -82,10 +82,10 @@ std::uint64_t floatBits(double d) {
 
 }  // namespace
 
-PhotoWorkspace::PhotoWorkspace(WorkspaceHost& window) : QObject(window.hostWidget()), window_(window) {
+PhotoWorkspace::PhotoWorkspace(WorkspaceHost& window) : QObject(window.hostWidget()), host_(window) {
   standardHead_ = std::make_shared<const HeadModel>(defaultHead());
   databaseLoader_ = std::make_unique<DatabaseLoader>(
-      window_, standardHead_, [this](const LoadedDatabase& l) { onDatabaseLoaded(l); },
+      host_, standardHead_, [this](const LoadedDatabase& l) { onDatabaseLoaded(l); },
       [this](const QString& why, bool builtIn) {
         if (builtIn) modelWanted_ = false;
         afterJobMessage_ = why;
@@ -94,22 +94,22 @@ PhotoWorkspace::PhotoWorkspace(WorkspaceHost& window) : QObject(window.hostWidge
   createView();
   createPanels();
   createMenu();
-  observer_ = window_.document().addObserver([this](const DocumentChange&) { scheduleRefresh(); });
-  connect(window_.jobs(), &JobRunner::finished, this, [this](bool, const QString&) {
+  observer_ = host_.document().addObserver([this](const DocumentChange&) { scheduleRefresh(); });
+  connect(host_.jobs(), &JobRunner::finished, this, [this](bool, const QString&) {
     QTimer::singleShot(0, this, [this] {
       // After the window's own "... failed" text, which is set by a later slot of this signal.
-      if (!afterJobMessage_.isEmpty()) window_.showMessage(afterJobMessage_);
+      if (!afterJobMessage_.isEmpty()) host_.showMessage(afterJobMessage_);
       afterJobMessage_.clear();
       startModelIfIdle();
       refreshOrientation();
       updateActions();
     });
   });
-  connect(window_.jobs(), &JobRunner::started, this, [this](const QString&) { updateActions(); });
+  connect(host_.jobs(), &JobRunner::started, this, [this](const QString&) { updateActions(); });
   refresh();
 }
 
-PhotoWorkspace::~PhotoWorkspace() { window_.document().removeObserver(observer_); }
+PhotoWorkspace::~PhotoWorkspace() { host_.document().removeObserver(observer_); }
 
 QWidget* PhotoWorkspace::view() const { return view_; }
 QToolBar* PhotoWorkspace::toolBar() const { return view_->toolBar(); }
@@ -124,32 +124,32 @@ void PhotoWorkspace::createView() {
   connect(view_, &PhotoView::overlayToggled, this, [this](PhotoCanvas::Overlay ov, bool on) {
     if (ov == PhotoCanvas::OverlayOrientation && on) refreshOrientation();
   });
-  window_.addCentralView(view_);
+  host_.addCentralView(view_);
   view_->hide();
 
   connect(canvas_, &PhotoCanvas::strokeDrawn, this, [this](const QPolygonF& pts, bool example) {
-    pushStrokes(withDrawnStroke(window_.document().strokes(), currentPhotoIndex(), pts, example),
+    pushStrokes(withDrawnStroke(host_.document().strokes(), currentPhotoIndex(), pts, example),
                 example ? "Draw ponytail curve" : "Draw stroke");
   });
   // Canvas indices are indices into the strokes shown (those of the current photo).
-  auto docIndex = [this](int shown) { return documentStrokeIndex(window_.document().strokes(), currentPhotoIndex(), shown); };
+  auto docIndex = [this](int shown) { return documentStrokeIndex(host_.document().strokes(), currentPhotoIndex(), shown); };
   connect(canvas_, &PhotoCanvas::strokeChanged, this, [this, docIndex](int shown, const QPolygonF& pts) {
-    if (const int i = docIndex(shown); i >= 0) pushStrokes(withMovedStroke(window_.document().strokes(), i, pts), "Move stroke points");
+    if (const int i = docIndex(shown); i >= 0) pushStrokes(withMovedStroke(host_.document().strokes(), i, pts), "Move stroke points");
   });
   connect(canvas_, &PhotoCanvas::strokesErased, this, [this, docIndex](const QVector<int>& shown) {
     std::vector<int> gone;
     for (int s : shown) gone.push_back(docIndex(s));
-    pushStrokes(withoutStrokes(window_.document().strokes(), gone),
+    pushStrokes(withoutStrokes(host_.document().strokes(), gone),
                 gone.size() == 1 ? "Erase stroke" : "Erase " + std::to_string(gone.size()) + " strokes");
   });
   auto remove = [this, docIndex](int shown) {
     const int i = docIndex(shown);
     if (i < 0) return;
     canvas_->setSelectedStroke(-1);
-    pushStrokes(withoutStrokes(window_.document().strokes(), {i}), "Delete stroke");
+    pushStrokes(withoutStrokes(host_.document().strokes(), {i}), "Delete stroke");
   };
   auto reverse = [this, docIndex](int shown) {
-    if (const int i = docIndex(shown); i >= 0) pushStrokes(withReversedStroke(window_.document().strokes(), i), "Reverse stroke");
+    if (const int i = docIndex(shown); i >= 0) pushStrokes(withReversedStroke(host_.document().strokes(), i), "Reverse stroke");
   };
   connect(canvas_, &PhotoCanvas::deleteRequested, this, remove);
   connect(canvas_, &PhotoCanvas::reverseRequested, this, reverse);
@@ -193,21 +193,21 @@ void PhotoWorkspace::createPanels() {
   connect(panel_, &PhotoPanel::quickDatabaseRequested, this, [this] { useQuickDatabase(); });
   connect(panel_, &PhotoPanel::defaultDatabaseRequested, this, [this] { useDefaultDatabase(); });
   QWidget* panel = panel_;
-  photoDock_ = window_.addPanel("Photo", "photoDock", panel, Qt::RightDockWidgetArea);
+  photoDock_ = host_.addPanel("Photo", "photoDock", panel, Qt::RightDockWidgetArea);
   strokePanel_ = new StrokePanel;
   // Scrolls when short, so the upper right column can give way to the Braid and Fields panels.
-  strokesDock_ = window_.addPanel("Strokes", "strokesDock", new PanelScrollArea(strokePanel_, 4 * strokePanel_->fontMetrics().height()),
+  strokesDock_ = host_.addPanel("Strokes", "strokesDock", new PanelScrollArea(strokePanel_, 4 * strokePanel_->fontMetrics().height()),
                                   Qt::RightDockWidgetArea);
   // Share the right column with the chapter-3 panels: Photo with Capture, Strokes with Head; both
   // are raised when a photo arrives.
-  if (auto* capture = window_.panel("captureDock")) window_.tabifyPanels(capture, photoDock_);
-  if (auto* head = window_.panel("headDock")) {
-    window_.tabifyPanels(head, strokesDock_);
+  if (auto* capture = host_.panel("captureDock")) host_.tabifyPanels(capture, photoDock_);
+  if (auto* head = host_.panel("headDock")) {
+    host_.tabifyPanels(head, strokesDock_);
     // The upper tab follows the lower one: Strokes with Photo, Head with the scan workflows.
     connect(photoDock_, &QDockWidget::visibilityChanged, strokesDock_, [this](bool shown) {
       if (shown) strokesDock_->raise();
     });
-    if (auto* capture = window_.panel("captureDock"))
+    if (auto* capture = host_.panel("captureDock"))
       connect(capture, &QDockWidget::visibilityChanged, head, [head](bool shown) {
         if (shown) head->raise();
       });
@@ -216,13 +216,13 @@ void PhotoWorkspace::createPanels() {
   connect(strokePanel_, &StrokePanel::deleteRequested, this, strokePanelHooks_.first);
   connect(strokePanel_, &StrokePanel::reverseRequested, this, strokePanelHooks_.second);
   connect(strokePanel_, &StrokePanel::clearRequested, this, [this] {
-    pushStrokes(withoutPhotoStrokes(window_.document().strokes(), currentPhotoIndex()), "Clear strokes");
+    pushStrokes(withoutPhotoStrokes(host_.document().strokes(), currentPhotoIndex()), "Clear strokes");
   });
   connect(strokePanel_, &StrokePanel::updateRequested, this, [this] { updateResult(); });
 }
 
 void PhotoWorkspace::createMenu() {
-  QMenu* menu = window_.addMenu("&Photo");
+  QMenu* menu = host_.addMenu("&Photo");
   menu->setObjectName("photoMenu");
   menu->addAction("New &synthetic photo…", this, &PhotoWorkspace::onNewSyntheticPhoto)
       ->setToolTip("Render a synthetic portrait (chapter 5 input); File > Import opens a real photo");
@@ -242,7 +242,7 @@ void PhotoWorkspace::createMenu() {
   db->addAction("&Quick (10 examples)", this, [this] { useQuickDatabase(); });
   db->addAction("&Default (built in)", this, [this] { useDefaultDatabase(); });
   db->addAction("&Open file…", this, [this] {
-       const QString path = QFileDialog::getOpenFileName(window_.hostWidget(), "Open hairstyle database", QString(),
+       const QString path = QFileDialog::getOpenFileName(host_.hostWidget(), "Open hairstyle database", QString(),
                                                          "Hairstyle databases (*.hdb)");
        if (!path.isEmpty()) openDatabase(path);
      })->setToolTip("A database built from your own strand files with `hairdig database --from DIR --out db.hdb`");
@@ -252,7 +252,7 @@ void PhotoWorkspace::createMenu() {
   connect(showViewAction_, &QAction::toggled, this, [this](bool on) {
     view_->setVisible(on);
     if (!on) return;
-    window_.setCentralViewShare(view_, 0.55);
+    host_.setCentralViewShare(view_, 0.55);
     photoDock_->raise();
     strokesDock_->raise();
   });
@@ -268,22 +268,22 @@ void PhotoWorkspace::setTool(PhotoCanvas::Tool tool) {
 // ---------------------------------------------------------------------------------------------
 // Document state
 
-LayerId PhotoWorkspace::photoLayer() const { return photoLayerOf(window_.document()); }
-LayerId PhotoWorkspace::maskLayer() const { return hairMaskLayerOf(window_.document()); }
-LayerId PhotoWorkspace::resultLayer() const { return hairstyleLayerNamed(window_.document(), kCombinedLayerName); }
-LayerId PhotoWorkspace::finalLayer() const { return hairstyleLayerNamed(window_.document(), kSingleViewLayerName); }
-LayerId PhotoWorkspace::examplesLayer() const { return hairstyleLayerNamed(window_.document(), kSketchedExamplesLayerName); }
+LayerId PhotoWorkspace::photoLayer() const { return photoLayerOf(host_.document()); }
+LayerId PhotoWorkspace::maskLayer() const { return hairMaskLayerOf(host_.document()); }
+LayerId PhotoWorkspace::resultLayer() const { return hairstyleLayerNamed(host_.document(), kCombinedLayerName); }
+LayerId PhotoWorkspace::finalLayer() const { return hairstyleLayerNamed(host_.document(), kSingleViewLayerName); }
+LayerId PhotoWorkspace::examplesLayer() const { return hairstyleLayerNamed(host_.document(), kSketchedExamplesLayerName); }
 
-std::shared_ptr<const CameraPhoto> PhotoWorkspace::photoData() const { return cameraPhotoOf(window_.document(), photoLayer()); }
+std::shared_ptr<const CameraPhoto> PhotoWorkspace::photoData() const { return cameraPhotoOf(host_.document(), photoLayer()); }
 
 std::shared_ptr<const CameraPhoto> PhotoWorkspace::maskData() const {
-  auto m = cameraPhotoOf(window_.document(), maskLayer());
+  auto m = cameraPhotoOf(host_.document(), maskLayer());
   auto p = photoData();
   if (!m || !p || m->photo().width != p->photo().width || m->photo().height != p->photo().height) return nullptr;
   return m;
 }
 
-int PhotoWorkspace::currentPhotoIndex() const { return photoIndexOf(window_.document(), photoLayer()); }
+int PhotoWorkspace::currentPhotoIndex() const { return photoIndexOf(host_.document(), photoLayer()); }
 
 Camera PhotoWorkspace::currentCamera() const {
   if (previewCamera_) return *previewCamera_;
@@ -317,7 +317,7 @@ std::uint64_t PhotoWorkspace::resultKey(const std::vector<Stroke2D>& strokes, co
 }
 
 std::vector<Stroke2D> PhotoWorkspace::guideStrokesOfCurrentPhoto() const {
-  return guideStrokesOf(window_.document(), currentPhotoIndex());
+  return guideStrokesOf(host_.document(), currentPhotoIndex());
 }
 
 void PhotoWorkspace::rememberCut(std::shared_ptr<const Hairstyle> cut) {
@@ -326,7 +326,7 @@ void PhotoWorkspace::rememberCut(std::shared_ptr<const Hairstyle> cut) {
 }
 
 bool PhotoWorkspace::resultIsCut() const {
-  const Layer* r = window_.document().find(resultLayer());
+  const Layer* r = host_.document().find(resultLayer());
   auto hair = r ? r->get<Hairstyle>() : nullptr;
   if (!hair) return false;
   return std::any_of(cutResults_.begin(), cutResults_.end(),
@@ -334,7 +334,7 @@ bool PhotoWorkspace::resultIsCut() const {
 }
 
 const StrokeModelResult* PhotoWorkspace::currentResult() const {
-  auto it = results_.find(resultKey(window_.document().strokes(), currentCamera()));
+  auto it = results_.find(resultKey(host_.document().strokes(), currentCamera()));
   return it == results_.end() ? nullptr : it->second.get();
 }
 
@@ -344,7 +344,7 @@ const StrokeModelResult* PhotoWorkspace::currentResult() const {
 void PhotoWorkspace::pushStrokes(std::vector<Stroke2D> strokes, const std::string& text) {
   const std::uint64_t token = nextToken_++;
   strokeClock_.start();
-  window_.pushCommand(std::make_unique<StrokeEditCommand>(std::move(strokes), text, token));
+  host_.pushCommand(std::make_unique<StrokeEditCommand>(std::move(strokes), text, token));
   requestModel(token);
 }
 
@@ -353,8 +353,8 @@ void PhotoWorkspace::pushCamera(const Camera& camera, const std::string& text) {
   if (!p) return;
   auto withCamera = std::make_shared<CameraPhoto>(*p);
   withCamera->camera = camera;
-  window_.pushCommand(std::make_unique<SetLayerDataCommand>(photoLayer(), std::shared_ptr<const CameraPhoto>(withCamera), text));
-  window_.showMessage(QString::fromStdString(text) + (currentResult() || window_.document().strokes().empty()
+  host_.pushCommand(std::make_unique<SetLayerDataCommand>(photoLayer(), std::shared_ptr<const CameraPhoto>(withCamera), text));
+  host_.showMessage(QString::fromStdString(text) + (currentResult() || host_.document().strokes().empty()
                                                           ? QString()
                                                           : ": press Update in the Strokes panel to re-run the strokes"));
 }
@@ -375,7 +375,7 @@ void PhotoWorkspace::pushMask(const Photo& mask, const std::string& text) {
   // With guide strokes the preview is recomputed with the new mask and joins this undo step.
   const bool remodel = !guideStrokesOfCurrentPhoto().empty();
   const std::uint64_t token = remodel ? nextToken_++ : 0;
-  window_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), text, token));
+  host_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), text, token));
   if (remodel) {
     strokeClock_.start();
     requestModel(token);
@@ -409,25 +409,25 @@ void PhotoWorkspace::setPipelineOptions(const SingleViewOptions& o) {
 void PhotoWorkspace::onDatabaseLoaded(const LoadedDatabase& l) {
   setDatabase(l.database, l.name, l.builtIn);
   databaseFile_ = l.file;
-  window_.showMessage("hairstyle database ready: " + l.name);
+  host_.showMessage("hairstyle database ready: " + l.name);
 }
 
 bool PhotoWorkspace::useQuickDatabase() {
   preferQuickDatabase_ = true;
-  if (window_.jobs()->isBusy()) return false;
+  if (host_.jobs()->isBusy()) return false;
   databaseLoader_->loadBuiltIn(true);
   return true;
 }
 
 bool PhotoWorkspace::useDefaultDatabase() {
   preferQuickDatabase_ = false;
-  if (window_.jobs()->isBusy()) return false;
+  if (host_.jobs()->isBusy()) return false;
   databaseLoader_->loadBuiltIn(false);
   return true;
 }
 
 bool PhotoWorkspace::openDatabase(const QString& path) {
-  if (window_.jobs()->isBusy()) return false;
+  if (host_.jobs()->isBusy()) return false;
   return databaseLoader_->open(path);
 }
 
@@ -447,7 +447,7 @@ bool PhotoWorkspace::updateResult() {
 
 void PhotoWorkspace::startModelIfIdle() {
   if (!modelWanted_) return;
-  JobRunner* jobs = window_.jobs();
+  JobRunner* jobs = host_.jobs();
   if (jobs->isBusy()) {
     if (modelRunning_) {
       jobs->cancel();   // a newer edit: restart with it when the job ends
@@ -462,7 +462,7 @@ void PhotoWorkspace::startModelIfIdle() {
   }
   const int index = currentPhotoIndex();
   StrokeModelInputs in;
-  for (const Stroke2D& s : window_.document().strokes())
+  for (const Stroke2D& s : host_.document().strokes())
     if (s.photoIndex == index && s.kind != StrokeKind::Cut) in.strokes.push_back(s);
   const bool guides = std::any_of(in.strokes.begin(), in.strokes.end(), [](const Stroke2D& s) { return s.kind == StrokeKind::Guide; });
   if (guides && !database_) {
@@ -477,9 +477,9 @@ void PhotoWorkspace::startModelIfIdle() {
   in.photo = photo->image;
   in.camera = currentCamera();
   if (auto mask = maskData()) in.mask = mask->image;
-  for (const Layer& l : window_.document().layers())
+  for (const Layer& l : host_.document().layers())
     if (auto c = l.get<PointCloud>(); c && !in.cloud) in.cloud = c;
-  const std::uint64_t key = resultKey(window_.document().strokes(), in.camera);
+  const std::uint64_t key = resultKey(host_.document().strokes(), in.camera);
   const std::uint64_t token = pendingToken_;
   auto result = std::make_shared<StrokeModelResult>();
   modelRunning_ = true;
@@ -508,12 +508,12 @@ void PhotoWorkspace::startModelIfIdle() {
         results_[key] = result;
         while (results_.size() > kResultCacheSize) results_.erase(results_.begin());
         // Apply only when the document still shows these strokes with this camera.
-        if (key != resultKey(window_.document().strokes(), currentCamera())) return;
-        std::vector<LayerUpdate> ups = previewLayerUpdates(window_.document(), standardHead_, *result);
-        if (!ups.empty()) window_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), "Update combined hairstyle", token));
+        if (key != resultKey(host_.document().strokes(), currentCamera())) return;
+        std::vector<LayerUpdate> ups = previewLayerUpdates(host_.document(), standardHead_, *result);
+        if (!ups.empty()) host_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), "Update combined hairstyle", token));
         lastLatency_ = strokeClock_.isValid() ? strokeClock_.elapsed() / 1000.0 : result->totalSeconds;
-        window_.showMessage(previewMessage(*result, lastLatency_));
-        if (!window_.viewport()->userMovedCamera()) window_.viewport()->resetCamera();
+        host_.showMessage(previewMessage(*result, lastLatency_));
+        if (!host_.viewport()->userMovedCamera()) host_.viewport()->resetCamera();
         emit resultApplied();
         scheduleRefresh();
       },
@@ -526,12 +526,12 @@ void PhotoWorkspace::startModelIfIdle() {
 
 bool PhotoWorkspace::newSyntheticPhoto(const SyntheticPhotoOptions& options) {
   auto out = std::make_shared<SyntheticPhoto>();
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       QString("rendering a synthetic photo (%1, %2 strands)").arg(QString::fromStdString(options.preset)).arg(options.strands),
       [out, options](Progress& p) { *out = makeSyntheticPhoto(options, p); },
       [this, out, options] {
-        window_.clearDocument();
-        Document& doc = window_.document();
+        host_.clearDocument();
+        Document& doc = host_.document();
         Layer head;
         head.name = out->head->name;
         head.data = out->head;
@@ -549,10 +549,10 @@ bool PhotoWorkspace::newSyntheticPhoto(const SyntheticPhotoOptions& options) {
         doc.insertLayer(std::move(photo));
         doc.title = "synthetic photo " + options.preset;
         results_.clear();
-        window_.markDocumentClean();
-        window_.viewport()->resetCamera();
+        host_.markDocumentClean();
+        host_.viewport()->resetCamera();
         showViewAction_->setChecked(true);
-        window_.showMessage("synthetic photo ready: align the head (Align automatically, or the Align tool), then draw strokes root to tip with the Pen (P)");
+        host_.showMessage("synthetic photo ready: align the head (Align automatically, or the Align tool), then draw strokes root to tip with the Pen (P)");
         refresh();
         canvas_->fitToView();
         emit photoReady();
@@ -562,11 +562,11 @@ bool PhotoWorkspace::newSyntheticPhoto(const SyntheticPhotoOptions& options) {
 bool PhotoWorkspace::alignAutomatically() {
   auto p = photoData();
   if (!p) {
-    window_.showMessage("Align needs a photo: Photo > New synthetic photo, or File > Import a .png / .jpg");
+    host_.showMessage("Align needs a photo: Photo > New synthetic photo, or File > Import a .png / .jpg");
     return false;
   }
   auto found = std::make_shared<HeadAlignment>();
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "detecting the face", [p, found](Progress&) { *found = alignHeadAutomatic(p->photo(), HeadAlignmentOptions{}); },
       [this, p, found] {
         detectedFace_ = found;
@@ -578,7 +578,7 @@ bool PhotoWorkspace::alignAutomatically() {
           refreshHead();
           canvas_->frameHead();
         }
-        window_.showMessage(QString("head aligned to the detected face (%1, roll %2°); refine with the Align tool (A) if needed")
+        host_.showMessage(QString("head aligned to the detected face (%1, roll %2°); refine with the Align tool (A) if needed")
                                 .arg(found->eyesDetected ? "eyes found" : "eyes estimated from the face box")
                                 .arg(found->rollDeg, 0, 'f', 1));
       },
@@ -595,10 +595,10 @@ bool PhotoWorkspace::alignAutomatically() {
 
 bool PhotoWorkspace::estimateMask() {
   auto p = photoData();
-  const Layer* r = window_.document().find(resultLayer());
+  const Layer* r = host_.document().find(resultLayer());
   auto hair = r ? r->get<Hairstyle>() : nullptr;
   if (!p || !hair || hair->empty()) {
-    window_.showMessage("Estimate mask needs a combined hairstyle: draw strokes first (or paint the mask with the brush)");
+    host_.showMessage("Estimate mask needs a combined hairstyle: draw strokes first (or paint the mask with the brush)");
     return false;
   }
   const Camera cam = currentCamera();
@@ -611,7 +611,7 @@ bool PhotoWorkspace::estimateMask() {
   if (!faceStillApplies) face.reset();
   auto head = standardHead_;
   std::vector<Stroke2D> strokes = guideStrokesOfCurrentPhoto();
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "estimating the hair mask (GrabCut)",
       [p, hair, cam, mask, face, head, strokes](Progress& prog) {
         prog.report(0.1, "hair trimap from the head, the strokes and the combined hairstyle");
@@ -629,7 +629,7 @@ bool PhotoWorkspace::estimateMask() {
       },
       [this, mask] {
         pushMask(*mask, "Estimate hair mask");
-        window_.showMessage(QString("hair mask estimated (%1 % of the photo); paint with Subtract where the hair should be cut, then Apply cut")
+        host_.showMessage(QString("hair mask estimated (%1 % of the photo); paint with Subtract where the hair should be cut, then Apply cut")
                                 .arg(100 * maskCoverage(*mask), 0, 'f', 1));
       });
 }
@@ -637,10 +637,10 @@ bool PhotoWorkspace::estimateMask() {
 bool PhotoWorkspace::applyCut() {
   auto mask = maskData();
   const LayerId id = resultLayer();
-  const Layer* r = window_.document().find(id);
+  const Layer* r = host_.document().find(id);
   auto hair = r ? r->get<Hairstyle>() : nullptr;
   if (!mask || !hair || hair->empty()) {
-    window_.showMessage(!mask ? "Apply cut needs a hair mask: paint it with the Mask brush (B) or Estimate mask"
+    host_.showMessage(!mask ? "Apply cut needs a hair mask: paint it with the Mask brush (B) or Estimate mask"
                               : "Apply cut needs a combined hairstyle: draw strokes first");
     return false;
   }
@@ -648,19 +648,19 @@ bool PhotoWorkspace::applyCut() {
   auto head = standardHead_;
   auto cut = std::make_shared<Hairstyle>();
   auto stats = std::make_shared<CutStats>();
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "cutting the hairstyle to the mask",
       [hair, mask, cam, head, cut, stats, options = pipelineOptions_.cutting](Progress&) {
         *cut = runCut(*hair, mask->photo(), cam, *head, options, stats.get());
       },
       [this, id, cut, stats] {
-        if (!window_.document().find(id)) return;
+        if (!host_.document().find(id)) return;
         rememberCut(cut);
-        window_.pushCommand(std::make_unique<SetLayerDataCommand>(id, std::shared_ptr<const Hairstyle>(cut), "Cut hairstyle to mask"));
+        host_.pushCommand(std::make_unique<SetLayerDataCommand>(id, std::shared_ptr<const Hairstyle>(cut), "Cut hairstyle to mask"));
         const QString msg = QString("cut: %1 of %2 strands shortened, %3 removed, %4 kept")
                                 .arg(stats->strandsCut).arg(stats->strandsIn).arg(stats->strandsRemoved).arg(stats->strandsOut);
         panel_->setCutInfo(msg);
-        window_.showMessage(msg);
+        host_.showMessage(msg);
       });
 }
 
@@ -668,7 +668,7 @@ bool PhotoWorkspace::finishStrands() {
   auto photo = photoData();
   const std::vector<Stroke2D> guides = guideStrokesOfCurrentPhoto();
   if (!photo || !photo->camera || guides.empty() || !database_) {
-    window_.showMessage(!photo ? "Finish strands needs a photo: Photo > New synthetic photo, or File > Import"
+    host_.showMessage(!photo ? "Finish strands needs a photo: Photo > New synthetic photo, or File > Import"
                         : !photo->camera ? "Finish strands needs the head aligned: Align automatically, or the Align tool (A)"
                         : guides.empty() ? "Finish strands needs guide strokes: draw them root to tip with the Pen (P)"
                                          : "Finish strands needs the hairstyle database, which is still loading");
@@ -688,7 +688,7 @@ bool PhotoWorkspace::finishStrands() {
                                                                    : std::string("photo.png"),
                                            bool(mask), !dbFile.empty() ? dbFile : builtIn ? std::string() : "database.hdb",
                                            pipelineOptions_);
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       QString("finishing strands from %1 stroke%2").arg(guides.size()).arg(guides.size() == 1 ? "" : "s"),
       [in, pipeline, db, head, result, overlay](Progress& p) mutable {
         in.database = db.get();
@@ -702,10 +702,10 @@ bool PhotoWorkspace::finishStrands() {
         *overlay = renderResultOverlay(in.photo, result->strands, result->camera, &headDepth, result->hairMask, result->guideStrokes,
                                        result->finalStrokeChecks);
       },
-      [this, result, overlay, step, db, builtIn, dbFile, key = resultKey(window_.document().strokes(), *photo->camera)] {
+      [this, result, overlay, step, db, builtIn, dbFile, key = resultKey(host_.document().strokes(), *photo->camera)] {
         pipelineDatabase_ = builtIn || !dbFile.empty() ? nullptr : db;
         auto strands = std::make_shared<const Hairstyle>(std::move(result->strands));
-        window_.pushCommand(finishStrandsCommand(window_.document(), strands, *result, currentResult(), resultIsCut(), step));
+        host_.pushCommand(finishStrandsCommand(host_.document(), strands, *result, currentResult(), resultIsCut(), step));
         double total = 0;
         for (const SingleViewStage& st : result->stages) total += st.seconds;
         finishKey_ = key;
@@ -714,7 +714,7 @@ bool PhotoWorkspace::finishStrands() {
         resultOverlay_ = photoToImage(*overlay);
         showResultCheck();
         const auto followed = std::count_if(finishChecks_.begin(), finishChecks_.end(), [](const StrokeCheck& c) { return c.followed; });
-        window_.showMessage(QString("finished: %1 strands (%2 deformed to the photo, mask from %3) in %4 s; silhouette IoU %5 "
+        host_.showMessage(QString("finished: %1 strands (%2 deformed to the photo, mask from %3) in %4 s; silhouette IoU %5 "
                                     "against the hair mask; %6 of %7 strokes followed")
                                 .arg(strands->strandCount()).arg(result->deformedStrands)
                                 .arg(QString::fromStdString(result->maskSource)).arg(total, 0, 'f', 1)
@@ -724,7 +724,7 @@ bool PhotoWorkspace::finishStrands() {
 }
 
 QImage PhotoWorkspace::resultOverlay() const {
-  return finishKey_ != 0 && finishKey_ == resultKey(window_.document().strokes(), currentCamera()) ? resultOverlay_ : QImage();
+  return finishKey_ != 0 && finishKey_ == resultKey(host_.document().strokes(), currentCamera()) ? resultOverlay_ : QImage();
 }
 
 void PhotoWorkspace::showResultCheck() {
@@ -740,10 +740,10 @@ std::vector<std::string> PhotoWorkspace::writePipelineInputs(const std::string& 
 }
 
 void PhotoWorkspace::onNewSyntheticPhoto() {
-  SyntheticPhotoDialog dialog(synthDefaults_, window_.hostWidget());
+  SyntheticPhotoDialog dialog(synthDefaults_, host_.hostWidget());
   if (dialog.exec() != QDialog::Accepted) return;
   synthDefaults_ = dialog.options();
-  if (!newSyntheticPhoto(synthDefaults_)) window_.showMessage("busy: wait for the running job, then try again");
+  if (!newSyntheticPhoto(synthDefaults_)) host_.showMessage("busy: wait for the running job, then try again");
 }
 
 // ---------------------------------------------------------------------------------------------

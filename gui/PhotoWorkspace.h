@@ -61,7 +61,7 @@ class PhotoWorkspace : public QObject {
   explicit PhotoWorkspace(WorkspaceHost& window);
   ~PhotoWorkspace() override;
 
-  WorkspaceHost& window() const { return window_; }
+  WorkspaceHost& window() const { return host_; }   // the host (the main window)
   PhotoCanvas* canvas() const { return canvas_; }
   QWidget* view() const;
   StrokePanel* strokePanel() const { return strokePanel_; }
@@ -149,7 +149,7 @@ class PhotoWorkspace : public QObject {
   void onNewSyntheticPhoto();
   void showResultCheck();
 
-  WorkspaceHost& window_;
+  WorkspaceHost& host_;
   std::unique_ptr<PhotoPresenter> presenter_;
   PhotoView* view_ = nullptr;
   PhotoCanvas* canvas_ = nullptr;
