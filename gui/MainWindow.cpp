@@ -320,6 +320,9 @@ void MainWindow::createActions() {
   bar->setObjectName("viewToolBar");
   bar->setMovable(false);
   bar->setToolButtonStyle(Qt::ToolButtonIconOnly);
+  // Icons as tall as a line of text: the tool bars keep the height of text-only bars.
+  const QSize iconSize(fontMetrics().height(), fontMetrics().height());
+  bar->setIconSize(iconSize);
   bar->addAction(undo);
   bar->addAction(redo);
   bar->addSeparator();
@@ -357,6 +360,7 @@ void MainWindow::createActions() {
   cbar->setObjectName("captureToolBar");
   cbar->setMovable(false);
   cbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  cbar->setIconSize(iconSize);
   QAction* example = capture->addAction(appIcon("new-example"), "New from &example…", this, &MainWindow::onNewFromExample);
   QAction* scan = capture->addAction(appIcon("load-scan"), "&Load scan…", this, &MainWindow::onLoadScan);
   scan->setToolTip("Import a point-cloud scan (.ply) to capture");
