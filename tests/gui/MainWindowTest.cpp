@@ -25,6 +25,9 @@
 #include <QLabel>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QToolBar>
+#include <QWidgetAction>
 #include <QWheelEvent>
 #include <QtTest>
 
@@ -106,7 +109,33 @@ class MainWindowTest : public QObject {
   void firstWindowShowsHeadAndHair();
   void mouseNavigationMovesTheCamera();
   void closingWhileGeneratingIsSafe();
+  void toolBarIconsAreDrawn();
 };
+
+// Every tool-bar button of the window and of the photo view shows an icon from resources/icons
+// (compiled in, drawn by Qt's SVG icon engine): a pixmap with visible line pixels, the same
+// size as the bar's icons.
+void MainWindowTest::toolBarIconsAreDrawn() {
+  QTemporaryDir recovery;
+  MainWindowOptions o = guitest::quietWindowOptions(recovery.path());
+  o.loadDemoScene = false;
+  MainWindow w(o);
+  int checked = 0;
+  for (QToolBar* bar : w.findChildren<QToolBar*>()) {
+    for (QAction* a : bar->actions()) {
+      if (a->isSeparator() || a->text().isEmpty() || qobject_cast<QWidgetAction*>(a)) continue;
+      QVERIFY2(!a->icon().isNull(), qPrintable(bar->objectName() + ": no icon for " + a->text()));
+      const QImage img = a->icon().pixmap(bar->iconSize()).toImage().convertToFormat(QImage::Format_ARGB32);
+      QVERIFY2(!img.isNull(), qPrintable(bar->objectName() + ": the icon of " + a->text() + " draws nothing"));
+      int opaque = 0;
+      for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) opaque += qAlpha(img.pixel(x, y)) > 128;
+      QVERIFY2(opaque >= 4, qPrintable(QString("%1: the icon of %2 has %3 visible pixels").arg(bar->objectName(), a->text()).arg(opaque)));
+      ++checked;
+    }
+  }
+  QVERIFY2(checked >= 20, qPrintable(QString("%1 tool-bar icons").arg(checked)));
+}
 
 void MainWindowTest::closingWhileGeneratingIsSafe() {
   QElapsedTimer timer;

@@ -457,6 +457,7 @@ class PhotoWorkflowTest : public QObject {
     QCOMPARE(shown.size(), QSize(so.size, so.size));
     QVERIFY(ws->canvas()->overlays() & PhotoCanvas::OverlayResult);   // Finish turns the result check on
     QCOMPARE(ws->canvas()->resultImage(), shown);
+    ws->canvas()->grab().save(outputPath("photo_result_check.png"));
     QVERIFY2(w.statusMessage().contains("silhouette IoU"), qPrintable(w.statusMessage()));
 
     QTemporaryDir dir;
