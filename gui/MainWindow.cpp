@@ -320,8 +320,8 @@ void MainWindow::createActions() {
   bar->setObjectName("viewToolBar");
   bar->setMovable(false);
   bar->setToolButtonStyle(Qt::ToolButtonIconOnly);
-  // Icons as tall as a line of text: the tool bars keep the height of text-only bars.
-  const QSize iconSize(fontMetrics().height(), fontMetrics().height());
+  // 20 px line icons: legible at a glance, the bars barely taller than text-only ones.
+  const QSize iconSize(20, 20);
   bar->setIconSize(iconSize);
   bar->addAction(undo);
   bar->addAction(redo);

@@ -20,9 +20,7 @@ PhotoView::PhotoView(QWidget* parent) : QWidget(parent) {
   toolBar_->setObjectName("photoToolBar");
   // Icons only (name and key in each tooltip): the whole tool bar fits the photo view's width.
   toolBar_->setToolButtonStyle(Qt::ToolButtonIconOnly);
-  // Icons as tall as a line of text: the bar keeps the height of a text-only bar.
-  const int h = toolBar_->fontMetrics().height();
-  toolBar_->setIconSize(QSize(h, h));
+  toolBar_->setIconSize(QSize(18, 18));
   toolBar_->setStyleSheet(
       "QToolBar { background: #2f3135; border-bottom: 1px solid #44474d; spacing: 2px; padding: 2px; }"
       "QToolButton { padding: 3px; border-radius: 3px; color: #dee1e5; }"
