@@ -1,10 +1,11 @@
 #include "gui/BraidWorkspace.h"
 
+#include "gui/BraidPanel.h"
 #include "gui/DocumentScene.h"
 #include "gui/FieldPanel.h"
 #include "gui/HighlightOverlay.h"
 #include "gui/JobRunner.h"
-#include "gui/MainWindow.h"
+#include "gui/WorkspaceHost.h"
 #include "gui/PanelScrollArea.h"
 #include "gui/Picking.h"
 #include "gui/SceneBuilder.h"
@@ -51,10 +52,6 @@ namespace {
 
 constexpr float kHandlePixels = 9.f;      // an endpoint handle takes presses this close (pixels)
 constexpr float kMinLineMm = 1.f;         // shorter lines are "zero length" (BraidScaleLines' check)
-const BraidType kTypes[4] = {BraidType::ThreeStrand, BraidType::FourStrand, BraidType::DutchFiveStrand,
-                             BraidType::Fishtail};
-const char* kTypeLabels[4] = {"3-strand", "4-strand", "Dutch 5-strand", "fishtail"};
-
 bool isScaleLinesLayer(const Layer& l) { return l.kind() == LayerKind::Hairstyle && l.name == kScaleLinesLayerName; }
 
 bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
@@ -67,265 +64,91 @@ bool isFitResultLayer(const Layer& l) {
   return false;
 }
 
-QString swatch(const Eigen::Vector3f& c) {
-  return QString("rgb(%1,%2,%3)").arg(int(c.x() * 255)).arg(int(c.y() * 255)).arg(int(c.z() * 255));
-}
-
 QString mm(float v) { return QString("%1 mm").arg(v, 0, 'f', 1); }
-
-QString counted(std::size_t k, const char* one, const char* many) {
-  return QString("%1 %2").arg(QLocale().toString(qulonglong(k)), QString::fromUtf8(k == 1 ? one : many));
-}
-
-// The fitting result as a two-column form (what / how much), one short row per count.
-QString resultHtml(const BraidFitOutput& out) {
-  const QLocale loc;
-  QStringList rows;
-  auto row = [&rows](const QString& what, const QString& value) {
-    rows << QString("<tr><td style='padding-right:10px; color:#a0a4ab'>%1</td><td>%2</td></tr>").arg(what, value);
-  };
-  row("Best type", QString("<b>%1</b>").arg(QString::fromStdString(out.bestType).toHtmlEscaped()));
-  row("Patches", QString("%1 selected of %2").arg(out.selectedCount).arg(counted(out.candidateCount, "candidate", "candidates")));
-  row("Braids", QString("%1, %2").arg(counted(out.braidCount, "braid", "braids"),
-                                      counted(out.centerlineCount, "centerline", "centerlines")));
-  const double share = out.scanPoints ? 100.0 * double(out.braidedPoints) / double(out.scanPoints) : 0.0;
-  row("Points", QString("%1 of %2 braided (%3 %)")
-                    .arg(loc.toString(qulonglong(out.braidedPoints)), loc.toString(qulonglong(out.scanPoints)))
-                    .arg(share, 0, 'f', 0));
-  if (out.strandsGrown)
-    row("Strands", QString("%1 (%2 through the braid)").arg(loc.toString(qulonglong(out.strandCount)),
-                                                              loc.toString(qulonglong(out.strandsInBraid))));
-  row("Scale used", QString("x %1 · y %2 · z %3 mm")
-                      .arg(out.measuredScale.x(), 0, 'f', 1).arg(out.measuredScale.y(), 0, 'f', 1).arg(out.measuredScale.z(), 0, 'f', 1));
-  QStringList errors;
-  for (const auto& t : out.typeErrors)
-    errors << QString("%1 %2").arg(QString::fromStdString(t.type).toHtmlEscaped()).arg(t.error, 0, 'f', 1);
-  if (!errors.isEmpty()) row(out.typeErrors.size() == 1 ? "Type error" : "Type errors", errors.join(", ") + " mm²");
-  return "<table cellspacing='0' cellpadding='1'>" + rows.join("") + "</table>";
-}
 
 }  // namespace
 
-BraidWorkspace::BraidWorkspace(MainWindow& window) : QObject(&window), window_(window) {
+BraidWorkspace::BraidWorkspace(WorkspaceHost& window) : QObject(window.hostWidget()), host_(window) {
   setObjectName("braidWorkspace");
-  overlay_ = std::make_unique<ScaleLineOverlay>(window_.viewport()->renderer());
-  window_.documentScene()->setDrawnElsewhere(isScaleLinesLayer);
+  overlay_ = std::make_unique<ScaleLineOverlay>(host_.viewport()->renderer());
+  host_.documentScene()->setDrawnElsewhere(isScaleLinesLayer);
   createPanel();
   createMenu();
-  docObserver_ = window_.document().addObserver([this](const DocumentChange& c) {
+  docObserver_ = host_.document().addObserver([this](const DocumentChange& c) {
     onDocumentChanged();
     // A new field layer brings the Fields panel to the front (it shares a tab with Capture and Braid).
     if (c.kind != ChangeKind::LayerAdded) return;
-    const Layer* l = window_.document().find(c.layer);
+    const Layer* l = host_.document().find(c.layer);
     const bool field = l && (l->kind() == LayerKind::VectorField || l->kind() == LayerKind::ScalarField ||
                              l->kind() == LayerKind::LabelField);
-    if (auto* fields = window_.findChild<QDockWidget*>("fieldsDock"); field && fields) fields->raise();
+    if (auto* fields = host_.panel("fieldsDock"); field && fields) fields->raise();
   });
-  connect(window_.jobs(), &JobRunner::started, this, [this] { updateFitAvailability(); });
-  connect(window_.jobs(), &JobRunner::finished, this, [this] { updateFitAvailability(); });
+  connect(host_.jobs(), &JobRunner::started, this, [this] { updateFitAvailability(); });
+  connect(host_.jobs(), &JobRunner::finished, this, [this] { updateFitAvailability(); });
   onDocumentChanged();
 }
 
 // The document, the viewport and its renderer are gone by the time the window's children are
 // deleted: nothing here may touch them.
-BraidWorkspace::~BraidWorkspace() { window_.document().removeObserver(docObserver_); }
+BraidWorkspace::~BraidWorkspace() { host_.document().removeObserver(docObserver_); }
 
 // ---------------------------------------------------------------------------------------------
 // Panel and menu
 
 void BraidWorkspace::createPanel() {
-  auto* panel = new QWidget;
-  panel->setObjectName("braidPanel");
-  auto* layout = new QVBoxLayout(panel);
-  layout->setContentsMargins(6, 6, 6, 6);
-  layout->setSpacing(6);
-
-  auto* exampleRow = new QHBoxLayout;
-  exampleType_ = new QComboBox;
-  exampleType_->setObjectName("braidExampleType");
-  exampleType_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  exampleType_->setMinimumContentsLength(8);
-  for (const char* t : kTypeLabels) exampleType_->addItem(t);
-  auto* exampleButton = new QPushButton("New example");
-  exampleButton->setObjectName("braidNewExample");
-  exampleButton->setToolTip("Replace the document with a synthetic braid on the default head, scanned like a depth camera");
-  connect(exampleButton, &QPushButton::clicked, this, [this] {
+  panel_ = new BraidPanel;
+  connect(panel_, &BraidPanel::newExampleRequested, this, [this](int type) {
     BraidExampleOptions o;
-    o.type = kTypes[std::clamp(exampleType_->currentIndex(), 0, 3)];
+    o.type = braidPanelType(type);
     newBraidExample(o);
   });
-  exampleRow->addWidget(new QLabel("Example"));
-  exampleRow->addWidget(exampleType_, 1);
-  exampleRow->addWidget(exampleButton);
-  layout->addLayout(exampleRow);
-
-  auto* scanRow = new QHBoxLayout;
-  scanCombo_ = new QComboBox;
-  scanCombo_->setObjectName("braidScan");
-  scanCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);   // long layer names never widen the panel
-  scanCombo_->setMinimumContentsLength(12);
-  scanCombo_->setToolTip("The point cloud the scale lines are drawn on and the fitting reads (needs orientations)");
-  scanRow->addWidget(new QLabel("Scan"));
-  scanRow->addWidget(scanCombo_, 1);
-  layout->addLayout(scanRow);
-
-  auto* lines = new QGroupBox("Scale lines (drag on the scan)");
-  auto* grid = new QGridLayout(lines);
-  grid->setContentsMargins(6, 6, 6, 6);
-  grid->setHorizontalSpacing(6);
-  const char* tips[3] = {"x: across the braid, from one side to the other (its full width)",
-                         "y: along the braid over one full pattern period (a strand returns to the same side)",
-                         "z: through the braid, front to back (its thickness); easiest in the side view (key 3)"};
-  for (int k = 0; k < 3; ++k) {
-    auto* b = new QToolButton;
-    b->setObjectName(QString("braidDraw%1").arg(scaleAxisName(k)));
-    b->setCheckable(true);
-    b->setText(QString("%1  %2").arg(scaleAxisName(k), scaleAxisMeaning(k)));
-    b->setToolTip(QString("Draw line %1").arg(tips[k]));
-    b->setMinimumWidth(110);
-    b->setStyleSheet(QString("QToolButton { border-left: 4px solid %1; padding: 3px 6px; text-align: left; }"
-                             "QToolButton:checked { background: #3d4f66; }").arg(swatch(scaleAxisColor(k))));
-    connect(b, &QToolButton::clicked, this, [this, k](bool on) { setActiveScaleLine(on ? k : -1); });
-    auto* len = new QLabel("not drawn");
-    len->setObjectName(QString("braidLength%1").arg(scaleAxisName(k)));
-    len->setMinimumWidth(80);
-    auto* clear = new QToolButton;
-    clear->setText("Clear");
-    clear->setToolTip(QString("Remove line %1 (undoable)").arg(scaleAxisName(k)));
-    connect(clear, &QToolButton::clicked, this, [this, k] {
-      ScaleLineSet s = scaleLines();
-      if (!s.lines[std::size_t(k)]) return;
-      s.lines[std::size_t(k)].reset();
-      setScaleLines(s, std::string("Clear scale line ") + scaleAxisName(k));
-    });
-    grid->addWidget(b, k, 0);
-    grid->addWidget(len, k, 1);
-    grid->addWidget(clear, k, 2);
-    drawButtons_[std::size_t(k)] = b;
-    lengthLabels_[std::size_t(k)] = len;
-    clearButtons_[std::size_t(k)] = clear;
-  }
-  auto* hint = new QLabel("Drag on the braid to draw, or an endpoint to move it; Alt, middle and right drags (and "
-                          "drags off the scan) move the camera.");
-  hint->setObjectName("braidLinesHint");
-  hint->setWordWrap(true);
-  hint->setStyleSheet("color: #9aa3ad;");
-  grid->addWidget(hint, 3, 0, 1, 3);
-  layout->addWidget(lines);
-
-  auto* types = new QGroupBox("Patch types to fit");
-  auto* tl = new QGridLayout(types);
-  tl->setContentsMargins(6, 6, 6, 6);
-  for (int k = 0; k < 4; ++k) {
-    auto* c = new QCheckBox(kTypeLabels[k]);
-    c->setObjectName(QString("braidType%1").arg(k));
-    c->setChecked(true);
-    connect(c, &QCheckBox::toggled, this, [this] { updateFitAvailability(); });
-    tl->addWidget(c, k / 2, k % 2);
-    typeBoxes_[std::size_t(k)] = c;
-  }
-  tails_ = new QCheckBox("tail patches (tapered ends)");
-  tails_->setChecked(true);
-  tl->addWidget(tails_, 2, 0, 1, 2);
-  layout->addWidget(types);
-
-  auto* fit = new QGroupBox("Fitting");
-  auto* fl = new QGridLayout(fit);
-  fl->setContentsMargins(6, 6, 6, 6);
-  starts_ = new QSpinBox;
-  starts_->setRange(4, 1000);
-  starts_->setValue(100);
-  starts_->setToolTip("Random starts per patch (thesis: 100); fewer is faster but may miss parts of the braid");
-  strands_ = new QSpinBox;
-  strands_->setRange(0, 100000);
-  strands_->setSingleStep(500);
-  strands_->setValue(3000);
-  strands_->setToolTip("Output strands grown through the tubes (section 4.6); 0 = stop after the structure analysis");
-  strands_->setSpecialValueText("none");
-  auto* startsLabel = new QLabel("Starts");
-  startsLabel->setToolTip(starts_->toolTip());
-  auto* strandsLabel = new QLabel("Strands");
-  strandsLabel->setToolTip(strands_->toolTip());
-  fl->addWidget(startsLabel, 0, 0);
-  fl->addWidget(starts_, 0, 1);
-  fl->addWidget(strandsLabel, 0, 2);
-  fl->addWidget(strands_, 0, 3);
-  fl->setColumnStretch(1, 1);
-  fl->setColumnStretch(3, 1);
-  fitButton_ = new QPushButton("Fit braid");
-  fitButton_->setObjectName("braidFit");
-  connect(fitButton_, &QPushButton::clicked, this, [this] { runFitting(); });
-  fl->addWidget(fitButton_, 1, 0, 1, 4);
-  layout->addWidget(fit);
-
-  resultLabel_ = new QLabel("No fitting yet.");
-  resultLabel_->setObjectName("braidResult");
-  resultLabel_->setWordWrap(true);
-  resultLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  layout->addWidget(resultLabel_);
-
-  candidateTree_ = new QTreeWidget;
-  candidateTree_->setObjectName("braidCandidates");
-  candidateTree_->setColumnCount(5);
-  candidateTree_->setHeaderLabels({"Label", "Patch", "Error mm²", "Points", "Used"});
-  candidateTree_->headerItem()->setToolTip(2, "Fitting error: mean squared distance of the patch's points to its strands (mm²)");
-  candidateTree_->headerItem()->setToolTip(4, "Selected for the braid (which connected braid it belongs to)");
-  candidateTree_->setRootIsDecorated(false);
-  candidateTree_->setAlternatingRowColors(true);
-  // As wide as the panel: the patch name gives way (elided, full name in its tooltip) rather than
-  // a horizontal scroll bar hiding the last columns.
-  candidateTree_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  candidateTree_->setTextElideMode(Qt::ElideRight);
-  candidateTree_->header()->setStretchLastSection(false);
-  candidateTree_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  candidateTree_->header()->setSectionResizeMode(1, QHeaderView::Stretch);
-  candidateTree_->setMinimumHeight(candidateTree_->fontMetrics().height() * 8);
-  candidateTree_->setToolTip("Every candidate patch of the fitting; the colour is its label colour in the labels layer. "
-                             "Click one to highlight its centerlines.");
-  connect(candidateTree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
-    if (item) inspectCandidate(item->data(0, Qt::UserRole).toInt());
+  connect(panel_, &BraidPanel::drawToggled, this, [this](int k, bool on) { setActiveScaleLine(on ? k : -1); });
+  connect(panel_, &BraidPanel::clearLineRequested, this, [this](int k) {
+    ScaleLineSet s = scaleLines();
+    if (!s.lines[std::size_t(k)]) return;
+    s.lines[std::size_t(k)].reset();
+    setScaleLines(s, std::string("Clear scale line ") + scaleAxisName(k));
   });
-  layout->addWidget(candidateTree_, 1);
-  // Every row keeps its natural height (the panel scrolls when the dock is shorter); only the
-  // candidate table grows and shrinks.
-  for (QWidget* w : {static_cast<QWidget*>(lines), static_cast<QWidget*>(types), static_cast<QWidget*>(fit),
-                     static_cast<QWidget*>(resultLabel_)})
-    w->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  connect(panel_, &BraidPanel::patchTypesChanged, this, [this] { updateFitAvailability(); });
+  connect(panel_, &BraidPanel::fitRequested, this, [this] { runFitting(); });
+  connect(panel_, &BraidPanel::candidateChosen, this, [this](int label) { inspectCandidate(label); });
 
-  panelScroll_ = new PanelScrollArea(panel);
+  panelScroll_ = new PanelScrollArea(panel_);
   panelScroll_->setObjectName("braidPanelScroll");
-  dock_ = window_.addPanel("Braid", "braidDock", panelScroll_, Qt::RightDockWidgetArea);
-  fieldPanel_ = new FieldPanel(window_);
-  QDockWidget* fields = window_.addPanel("Fields", "fieldsDock", fieldPanel_, Qt::RightDockWidgetArea);
-  if (auto* capture = window_.findChild<QDockWidget*>("captureDock")) {
-    window_.tabifyDockWidget(capture, dock_);
-    window_.tabifyDockWidget(dock_, fields);
+  dock_ = host_.addPanel("Braid", "braidDock", panelScroll_, Qt::RightDockWidgetArea);
+  fieldPanel_ = new FieldPanel(host_);
+  QDockWidget* fields = host_.addPanel("Fields", "fieldsDock", fieldPanel_, Qt::RightDockWidgetArea);
+  if (auto* capture = host_.panel("captureDock")) {
+    host_.tabifyPanels(capture, dock_);
+    host_.tabifyPanels(dock_, fields);
     capture->raise();
   }
-  if (auto* head = window_.findChild<QDockWidget*>("headDock"))
+  if (auto* head = host_.panel("headDock"))
     connect(dock_, &QDockWidget::visibilityChanged, head, [head](bool shown) {
       if (shown) head->raise();
     });
 }
 
+QTreeWidget* BraidWorkspace::candidateTree() const { return panel_->candidateTree(); }
+
 void BraidWorkspace::createMenu() {
-  QMenu* menu = window_.menuBar()->addMenu("&Braid");
+  QMenu* menu = host_.addMenu("&Braid");
   QMenu* examples = menu->addMenu("New braid &example");
-  for (int k = 0; k < 4; ++k)
-    examples->addAction(kTypeLabels[k], this, [this, k] {
+  for (int k = 0; k < kBraidPanelTypes; ++k)
+    examples->addAction(braidPanelTypeLabel(k), this, [this, k] {
       BraidExampleOptions o;
-      o.type = kTypes[k];
-      exampleType_->setCurrentIndex(k);
+      o.type = braidPanelType(k);
+      panel_->setExampleTypeIndex(k);
       newBraidExample(o);
     });
   QAction* back = menu->addAction("View the braid from the &back", this, [this] { viewBraid(ViewPreset::Back); });
   back->setShortcut(QKeySequence(Qt::Key_B));
   back->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-  window_.viewport()->addAction(back);
+  host_.viewport()->addAction(back);
   QAction* side = menu->addAction("View the braid from the &side", this, [this] { viewBraid(ViewPreset::Right); });
   side->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_B));
   side->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-  window_.viewport()->addAction(side);
+  host_.viewport()->addAction(side);
   menu->addSeparator();
   for (int k = 0; k < 3; ++k) {
     QAction* a = menu->addAction(QString("Draw scale line &%1 (%2)").arg(scaleAxisName(k), scaleAxisMeaning(k)));
@@ -335,33 +158,33 @@ void BraidWorkspace::createMenu() {
   }
   menu->addAction("Use the example's &suggested scale lines", this, [this] {
     if (!suggested_) {
-      window_.showMessage("no suggestion: only a braid example (Braid > New braid example) comes with scale lines");
+      host_.showMessage("no suggestion: only a braid example (Braid > New braid example) comes with scale lines");
       return;
     }
     setScaleLines(scaleLinesFromBraid(*suggested_), "Use suggested scale lines");
   });
   menu->addAction("&Load scale lines…", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(&window_, "Load scale lines", QString(), "Scale lines (*.json)");
+    const QString path = QFileDialog::getOpenFileName(host_.hostWidget(), "Load scale lines", QString(), "Scale lines (*.json)");
     if (path.isEmpty()) return;
     try {
       setScaleLines(scaleLinesFromBraid(readScaleLinesJson(path.toStdString())), "Load scale lines");
     } catch (const std::exception& e) {
-      window_.showMessage(QString::fromUtf8(e.what()));
+      host_.showMessage(QString::fromUtf8(e.what()));
     }
   });
   menu->addAction("Sa&ve scale lines…", this, [this] {
     const ScaleLineSet s = scaleLines();
     if (!s.complete()) {
-      window_.showMessage("draw all three scale lines before saving them");
+      host_.showMessage("draw all three scale lines before saving them");
       return;
     }
-    QString path = QFileDialog::getSaveFileName(&window_, "Save scale lines", "lines.json", "Scale lines (*.json)");
+    QString path = QFileDialog::getSaveFileName(host_.hostWidget(), "Save scale lines", "lines.json", "Scale lines (*.json)");
     if (path.isEmpty()) return;
     try {
       writeScaleLinesJson(path.toStdString(), s.toBraid());
-      window_.showMessage("scale lines written to " + path + " (hairdig braid --scale-lines)");
+      host_.showMessage("scale lines written to " + path + " (hairdig braid --scale-lines)");
     } catch (const std::exception& e) {
-      window_.showMessage(QString::fromUtf8(e.what()));
+      host_.showMessage(QString::fromUtf8(e.what()));
     }
   });
   menu->addSeparator();
@@ -369,28 +192,28 @@ void BraidWorkspace::createMenu() {
   menu->addSeparator();
   QMenu* fields = menu->addMenu("F&ields");
   fields->addAction("&Import volume (.vdb)…", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(&window_, "Import volume", QString(), "OpenVDB volumes (*.vdb)");
+    const QString path = QFileDialog::getOpenFileName(host_.hostWidget(), "Import volume", QString(), "OpenVDB volumes (*.vdb)");
     if (!path.isEmpty()) fieldPanel_->importVolume(path);
   });
   fields->addAction("&Orientation field of the scan", this, [this] {
     if (const Layer* s = scanLayer()) fieldPanel_->addOrientationFieldOf(s->id);
-    else window_.showMessage("needs a point cloud with orientations");
+    else host_.showMessage("needs a point cloud with orientations");
   });
   fields->addAction("Occupancy + &flow of a hairstyle", this, [this] {
-    for (const Layer& l : window_.document().layers())
+    for (const Layer& l : host_.document().layers())
       if (l.kind() == LayerKind::Hairstyle && !isScaleLinesLayer(l) && l.display.visible) {
         fieldPanel_->addVolumeOf(l.id);
         return;
       }
-    window_.showMessage("needs a visible hairstyle layer");
+    host_.showMessage("needs a visible hairstyle layer");
   });
   fields->addAction("&Label grid of the patch labels", this, [this] {
-    for (const Layer& l : window_.document().layers())
+    for (const Layer& l : host_.document().layers())
       if (l.kind() == LayerKind::PointCloud && l.get<PointCloud>()->hasLabels()) {
         fieldPanel_->addLabelGridOf(l.id);
         return;
       }
-    window_.showMessage("needs a labelled point cloud (fit a braid first)");
+    host_.showMessage("needs a labelled point cloud (fit a braid first)");
   });
 }
 
@@ -398,7 +221,7 @@ void BraidWorkspace::createMenu() {
 // Document state
 
 const Layer* BraidWorkspace::scaleLinesLayer() const {
-  for (const Layer& l : window_.document().layers())
+  for (const Layer& l : host_.document().layers())
     if (isScaleLinesLayer(l)) return &l;
   return nullptr;
 }
@@ -410,8 +233,9 @@ ScaleLineSet BraidWorkspace::scaleLines() const {
 }
 
 const Layer* BraidWorkspace::scanLayer() const {
-  const Document& doc = window_.document();
-  const LayerId chosen = scanCombo_ && scanCombo_->currentIndex() >= 0 ? scanCombo_->currentData().toULongLong() : 0;
+  const Document& doc = host_.document();
+  const QComboBox* combo = panel_ ? panel_->scanCombo() : nullptr;
+  const LayerId chosen = combo && combo->currentIndex() >= 0 ? combo->currentData().toULongLong() : 0;
   if (const Layer* l = doc.find(chosen); l && l->kind() == LayerKind::PointCloud) return l;
   for (const Layer& l : doc.layers())
     if (l.name == kBraidScanLayerName && l.kind() == LayerKind::PointCloud) return &l;
@@ -429,18 +253,19 @@ void BraidWorkspace::onDocumentChanged() {
 }
 
 void BraidWorkspace::refreshScanChoices() {
-  const LayerId keep = scanCombo_->currentIndex() >= 0 ? scanCombo_->currentData().toULongLong() : 0;
-  QSignalBlocker block(scanCombo_);
-  scanCombo_->clear();
+  QComboBox* combo = panel_->scanCombo();
+  const LayerId keep = combo->currentIndex() >= 0 ? combo->currentData().toULongLong() : 0;
+  QSignalBlocker block(combo);
+  combo->clear();
   int index = -1, preferred = -1;
-  for (const Layer& l : window_.document().layers()) {
+  for (const Layer& l : host_.document().layers()) {
     if (l.kind() != LayerKind::PointCloud || isFitResultLayer(l)) continue;
-    scanCombo_->addItem(QString::fromStdString(l.name), QVariant::fromValue<qulonglong>(l.id));
-    if (l.id == keep) index = scanCombo_->count() - 1;
-    if (l.name == kBraidScanLayerName && preferred < 0) preferred = scanCombo_->count() - 1;
+    combo->addItem(QString::fromStdString(l.name), QVariant::fromValue<qulonglong>(l.id));
+    if (l.id == keep) index = combo->count() - 1;
+    if (l.name == kBraidScanLayerName && preferred < 0) preferred = combo->count() - 1;
   }
-  if (scanCombo_->count() == 0) scanCombo_->addItem("(no point cloud: New example or File > Import)", QVariant::fromValue<qulonglong>(0));
-  scanCombo_->setCurrentIndex(index >= 0 ? index : std::max(preferred, 0));
+  if (combo->count() == 0) combo->addItem("(no point cloud: New example or File > Import)", QVariant::fromValue<qulonglong>(0));
+  combo->setCurrentIndex(index >= 0 ? index : std::max(preferred, 0));
 }
 
 void BraidWorkspace::refreshLines() {
@@ -450,40 +275,23 @@ void BraidWorkspace::refreshLines() {
   overlay_->setLines(s, !layer || layer->display.visible, drag_.axis >= 0 ? drag_.axis : active_);
   for (int k = 0; k < 3; ++k) {
     const auto& l = s.lines[std::size_t(k)];
-    lengthLabels_[std::size_t(k)]->setText(l ? mm(l->length()) : QString("not drawn"));
-    clearButtons_[std::size_t(k)]->setEnabled(bool(l));
+    panel_->setLineLength(k, l ? l->length() : -1.f);
   }
-  window_.viewport()->requestRender();
+  host_.viewport()->requestRender();
 }
 
 void BraidWorkspace::refreshCandidates() {
-  const bool alive = labelsLayer_ != 0 && window_.document().find(labelsLayer_) != nullptr;
+  const bool alive = labelsLayer_ != 0 && host_.document().find(labelsLayer_) != nullptr;
   const int want = alive ? int(candidates_.size()) : 0;
-  if (candidateTree_->topLevelItemCount() == want) return;
-  QSignalBlocker block(candidateTree_);
-  candidateTree_->clear();
-  window_.highlightOverlay()->clear("braidCandidate");
+  if (panel_->candidateRows() == want) return;
+  host_.highlightOverlay()->clear("braidCandidate");
   if (!alive) {
-    resultLabel_->setText(labelsLayer_ ? "Fitting undone." : "No fitting yet.");
+    panel_->setCandidates({});
+    panel_->setResultText(labelsLayer_ ? "Fitting undone." : "No fitting yet.");
     return;
   }
-  resultLabel_->setText(resultText_);
-  for (const BraidCandidateInfo& c : candidates_) {
-    auto* item = new QTreeWidgetItem(candidateTree_);
-    item->setData(0, Qt::UserRole, c.label);
-    item->setText(0, QString::number(c.label));
-    const Eigen::Vector3f col = c.color;
-    item->setIcon(0, [&] {
-      QPixmap p(12, 12);
-      p.fill(QColor::fromRgbF(col.x(), col.y(), col.z()));
-      return QIcon(p);
-    }());
-    item->setText(1, QString::fromStdString(c.name));
-    item->setToolTip(1, QString::fromStdString(c.name));
-    item->setText(2, QString::number(c.error, 'f', 1));
-    item->setText(3, QString::number(c.points));
-    item->setText(4, c.selected ? (c.braid >= 0 ? QString("braid %1").arg(c.braid + 1) : QString("yes")) : QString());
-  }
+  panel_->setResultText(resultText_);
+  panel_->setCandidates(candidates_);
 }
 
 void BraidWorkspace::updateFitAvailability() {
@@ -496,12 +304,9 @@ void BraidWorkspace::updateFitAvailability() {
       if (!s.lines[std::size_t(k)]) missing << QString("%1 (%2)").arg(scaleAxisName(k), scaleAxisMeaning(k));
     why = "Draw the scale lines first: " + missing.join(", ") + ".";
   } else if (patchTypes().empty()) why = "Tick at least one patch type.";
-  else if (window_.isBusy()) why = "A job is running.";
-  fitButton_->setEnabled(why.isEmpty());
-  fitButton_->setToolTip(why.isEmpty() ? "Fit the ticked patch types to the scan (background job; Cancel in the status bar)" : why);
-  if (fitAction_) {
-    fitAction_->setToolTip(fitButton_->toolTip());
-  }
+  else if (host_.isBusy()) why = "A job is running.";
+  panel_->setFitAvailable(why);
+  if (fitAction_) fitAction_->setToolTip(panel_->fitToolTip());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -510,7 +315,7 @@ void BraidWorkspace::updateFitAvailability() {
 void BraidWorkspace::viewBraid(ViewPreset preset) {
   // The braid: the fitted centerlines, else the example's truth, else the whole scan.
   std::vector<Eigen::Vector3f> focus;
-  const Layer* centerlines = window_.document().findByName(kBraidCenterlinesLayerName);
+  const Layer* centerlines = host_.document().findByName(kBraidCenterlinesLayerName);
   if (centerlines && centerlines->kind() == LayerKind::Hairstyle) {
     focus = centerlines->get<Hairstyle>()->points();
   } else if (!truth_.braids.empty()) {
@@ -531,7 +336,7 @@ void BraidWorkspace::viewBraid(ViewPreset preset) {
     const std::size_t step = std::max<std::size_t>(1, pts.size() / 20000);
     for (std::size_t i = 0; i < pts.size(); i += step) focus.push_back(pts[i]);
   }
-  Viewport3D* vp = window_.viewport();
+  Viewport3D* vp = host_.viewport();
   vp->setFocusPoints(std::move(focus));
   vp->setViewPreset(preset);
 }
@@ -539,13 +344,13 @@ void BraidWorkspace::viewBraid(ViewPreset preset) {
 bool BraidWorkspace::newBraidExample(const BraidExampleOptions& options) {
   auto ex = std::make_shared<BraidExample>();
   QPointer<BraidWorkspace> self(this);
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       QString("generating braid example (%1)").arg(QString::fromStdString(braidTypeName(options.type))),
       [ex, options](Progress& p) { *ex = makeBraidExample(options, p); },
       [this, ex] {
         setActiveScaleLine(-1);
-        window_.clearDocument();
-        Document& doc = window_.document();
+        host_.clearDocument();
+        Document& doc = host_.document();
         for (Layer& l : ex->layers) doc.insertLayer(std::move(l));
         doc.setPipeline(ex->steps);
         doc.title = "braid example";
@@ -553,10 +358,10 @@ bool BraidWorkspace::newBraidExample(const BraidExampleOptions& options) {
         truth_ = ex->truth;
         candidates_.clear();
         labelsLayer_ = 0;
-        window_.undoAdapter()->setClean();
+        host_.markDocumentClean();
         dock_->raise();
         viewBraid(ViewPreset::Back);
-        window_.showMessage(ex->summary + ". Next: draw the three scale lines (Braid panel: x, y, z).");
+        host_.showMessage(ex->summary + ". Next: draw the three scale lines (Braid panel: x, y, z).");
         onDocumentChanged();
       });
 }
@@ -567,15 +372,14 @@ bool BraidWorkspace::newBraidExample(const BraidExampleOptions& options) {
 void BraidWorkspace::setActiveScaleLine(int axis) {
   axis = axis >= 0 && axis < 3 ? axis : -1;
   if (axis >= 0 && !scanLayer()) {
-    window_.showMessage("scale lines are drawn on a scan: Braid > New braid example, or import a point cloud");
+    host_.showMessage("scale lines are drawn on a scan: Braid > New braid example, or import a point cloud");
     axis = -1;
   }
   active_ = axis;
   drag_ = Drag{};
   overlay_->setRubberBand(0, std::nullopt);
+  panel_->setDrawChecked(axis);
   for (int k = 0; k < 3; ++k) {
-    QSignalBlocker b(drawButtons_[std::size_t(k)]);
-    drawButtons_[std::size_t(k)]->setChecked(k == axis);
     QSignalBlocker a(drawActions_[std::size_t(k)]);
     drawActions_[std::size_t(k)]->setChecked(k == axis);
   }
@@ -584,7 +388,7 @@ void BraidWorkspace::setActiveScaleLine(int axis) {
     const char* how[3] = {"from one side of the braid to the other (its full width)",
                           "along the braid over one pattern period",
                           "from the braid's outer surface to its inner side (thickness; the side view, key 3, helps)"};
-    window_.showMessage(QString("draw line %1: drag on the scan %2").arg(scaleAxisName(axis), how[axis]));
+    host_.showMessage(QString("draw line %1: drag on the scan %2").arg(scaleAxisName(axis), how[axis]));
   }
   refreshLines();
 }
@@ -594,7 +398,7 @@ void BraidWorkspace::updateTool() {
   // plain navigation mode too (presses elsewhere orbit as usual).
   const Layer* layer = scaleLinesLayer();
   const bool handles = layer && layer->display.visible && scaleLines().drawnCount() > 0;
-  Viewport3D* vp = window_.viewport();
+  Viewport3D* vp = host_.viewport();
   vp->setTool(active_ >= 0 || handles ? static_cast<ViewportTool*>(this) : nullptr);
   vp->setCursor(active_ >= 0 ? Qt::CrossCursor : Qt::ArrowCursor);
 }
@@ -602,7 +406,7 @@ void BraidWorkspace::updateTool() {
 void BraidWorkspace::setScaleLines(const ScaleLineSet& lines, const std::string& text) {
   auto style = std::make_shared<const Hairstyle>(scaleLinesToHairstyle(lines));
   if (const Layer* l = scaleLinesLayer()) {
-    window_.pushCommand(std::make_unique<SetLayerDataCommand>(l->id, LayerData(style), text));
+    host_.pushCommand(std::make_unique<SetLayerDataCommand>(l->id, LayerData(style), text));
     return;
   }
   Layer layer;
@@ -612,7 +416,7 @@ void BraidWorkspace::setScaleLines(const ScaleLineSet& lines, const std::string&
   layer.display.colorMode = "solid";
   auto macro = std::make_unique<MacroCommand>(text);
   macro->add(std::make_unique<AddLayerCommand>(std::move(layer)));
-  window_.pushCommand(std::move(macro));
+  host_.pushCommand(std::move(macro));
 }
 
 std::optional<Eigen::Vector3f> BraidWorkspace::surfaceAt(QPointF position) const {
@@ -620,8 +424,8 @@ std::optional<Eigen::Vector3f> BraidWorkspace::surfaceAt(QPointF position) const
   if (!scan) return std::nullopt;
   SurfacePickOptions o;
   o.layers = {scan->id};
-  Viewport3D* vp = window_.viewport();
-  const auto hit = pickSurface(window_.document(), vp->worldToClip(), vp->width(), vp->height(), position.x(),
+  Viewport3D* vp = host_.viewport();
+  const auto hit = pickSurface(host_.document(), vp->worldToClip(), vp->width(), vp->height(), position.x(),
                                position.y(), o);
   if (!hit) return std::nullopt;
   return hit->position;
@@ -631,7 +435,7 @@ ScaleSegment BraidWorkspace::inViewPlane(const ScaleSegment& s) const {
   // Both ends move along the view direction to their mean depth: the line is what the user sees
   // on screen (at a silhouette the two surface picks may lie at different depths, e.g. the
   // braid's flank and its centre), and each end stays within half the depth gap of the surface.
-  const Eigen::Vector3f dir = window_.viewport()->viewDirection();
+  const Eigen::Vector3f dir = host_.viewport()->viewDirection();
   const float ta = s.a.dot(dir), tb = s.b.dot(dir), mid = 0.5f * (ta + tb);
   return ScaleSegment{s.a + (mid - ta) * dir, s.b + (mid - tb) * dir};
 }
@@ -649,7 +453,7 @@ bool BraidWorkspace::toolPress(QPointF position, Qt::KeyboardModifiers) {
       if (!l || (active_ >= 0 && k != active_)) continue;
       for (int end = 0; end < 2; ++end) {
         QPointF p;
-        if (!window_.viewport()->projectToWidget(end ? l->b : l->a, p)) continue;
+        if (!host_.viewport()->projectToWidget(end ? l->b : l->a, p)) continue;
         const float d = float(std::hypot(p.x() - position.x(), p.y() - position.y()));
         if (d < best) {
           best = d;
@@ -666,13 +470,13 @@ bool BraidWorkspace::toolPress(QPointF position, Qt::KeyboardModifiers) {
   if (active_ < 0) return false;
   const auto hit = surfaceAt(position);
   if (!hit) {
-    window_.showMessage(QString("line %1: press on the scan surface to start it (dragging here moves the camera)")
+    host_.showMessage(QString("line %1: press on the scan surface to start it (dragging here moves the camera)")
                             .arg(scaleAxisName(active_)));
     return false;
   }
   drag_ = Drag{active_, *hit, *hit, false, true, position};
   overlay_->setRubberBand(active_, ScaleSegment{*hit, *hit});
-  window_.viewport()->requestRender();
+  host_.viewport()->requestRender();
   return true;
 }
 
@@ -687,9 +491,9 @@ void BraidWorkspace::toolMove(QPointF position) {
   overlay_->setRubberBand(drag_.axis, ScaleSegment{drag_.fixed, drag_.moving});
   const ScaleSegment seg{drag_.fixed, drag_.moving};
   const float len = (drag_.moveEnd ? seg : inViewPlane(seg)).length();
-  window_.showMessage(drag_.overSurface ? QString("line %1: %2").arg(scaleAxisName(drag_.axis), mm(len))
+  host_.showMessage(drag_.overSurface ? QString("line %1: %2").arg(scaleAxisName(drag_.axis), mm(len))
                                         : QString("line %1: the cursor is off the scan surface").arg(scaleAxisName(drag_.axis)));
-  window_.viewport()->requestRender();
+  host_.viewport()->requestRender();
 }
 
 void BraidWorkspace::toolRelease(QPointF position) {
@@ -705,14 +509,14 @@ void BraidWorkspace::toolRelease(QPointF position) {
   const char* axis = scaleAxisName(d.axis);
   if (!hit) {
     lastError_ = QString("line %1 not drawn: its end is off the scan surface; release the mouse over the braid").arg(axis);
-    window_.showMessage(lastError_);
+    host_.showMessage(lastError_);
     refreshLines();
     return;
   }
   const ScaleSegment seg = d.moveEnd ? ScaleSegment{d.fixed, *hit} : inViewPlane(ScaleSegment{d.fixed, *hit});
   if (seg.length() < kMinLineMm) {
     lastError_ = QString("line %1 not drawn: zero length; press on one side of the braid and drag to the other").arg(axis);
-    window_.showMessage(lastError_);
+    host_.showMessage(lastError_);
     refreshLines();
     return;
   }
@@ -727,7 +531,7 @@ void BraidWorkspace::toolRelease(QPointF position) {
     for (int k = 1; k <= 3 && next < 0; ++k)
       if (!s.lines[std::size_t((d.axis + k) % 3)]) next = (d.axis + k) % 3;
     setActiveScaleLine(next);
-    window_.showMessage(next >= 0 ? QString("line %1: %2. Now line %3 (%4).")
+    host_.showMessage(next >= 0 ? QString("line %1: %2. Now line %3 (%4).")
                                         .arg(axis, mm(seg.length()), scaleAxisName(next), scaleAxisMeaning(next))
                                   : QString("line %1: %2. All three scale lines drawn: tick the patch types and Fit braid.")
                                         .arg(axis, mm(seg.length())));
@@ -749,30 +553,19 @@ void BraidWorkspace::commitLine(int axis, const ScaleSegment& segment, const std
 // ---------------------------------------------------------------------------------------------
 // Fitting
 
-void BraidWorkspace::setPatchTypes(const std::vector<BraidType>& types) {
-  for (int k = 0; k < 4; ++k)
-    typeBoxes_[std::size_t(k)]->setChecked(std::find(types.begin(), types.end(), kTypes[k]) != types.end());
-}
+void BraidWorkspace::setPatchTypes(const std::vector<BraidType>& types) { panel_->setPatchTypes(types); }
 
-std::vector<BraidType> BraidWorkspace::patchTypes() const {
-  std::vector<BraidType> out;
-  for (int k = 0; k < 4; ++k)
-    if (typeBoxes_[std::size_t(k)]->isChecked()) out.push_back(kTypes[k]);
-  return out;
-}
+std::vector<BraidType> BraidWorkspace::patchTypes() const { return panel_->patchTypes(); }
 
-void BraidWorkspace::setFitSize(int starts, int strands) {
-  starts_->setValue(starts);
-  strands_->setValue(strands);
-}
+void BraidWorkspace::setFitSize(int starts, int strands) { panel_->setFitSize(starts, strands); }
 
 BraidRunArgs BraidWorkspace::fitArgs() const {
   BraidRunArgs a;
   a.types = braidTypesArgument(patchTypes());
-  a.noTails = !tails_->isChecked();
-  a.starts = starts_->value();
-  a.noStrands = strands_->value() == 0;
-  a.strands = std::size_t(std::max(1, strands_->value()));
+  a.noTails = !panel_->tailPatches();
+  a.starts = panel_->starts();
+  a.noStrands = panel_->strands() == 0;
+  a.strands = std::size_t(std::max(1, panel_->strands()));
   a.seed = 1;
   return a;
 }
@@ -782,7 +575,7 @@ BraidOptions BraidWorkspace::fitOptions() const { return braidOptionsFrom(fitArg
 std::vector<std::string> BraidWorkspace::writePipelineInputs(const std::string& dir) const {
   const std::filesystem::path d(dir);
   std::vector<std::string> written;
-  for (const PipelineStep& step : window_.document().pipeline()) {
+  for (const PipelineStep& step : host_.document().pipeline()) {
     if (step.command != "braid") continue;
     for (std::size_t i = 0; i + 1 < step.args.size(); ++i) {
       const std::string& file = step.args[i + 1];
@@ -808,9 +601,9 @@ bool BraidWorkspace::runFitting() {
   updateFitAvailability();
   const Layer* scan = scanLayer();
   const ScaleLineSet lines = scaleLines();
-  if (!fitButton_->isEnabled()) {
-    lastError_ = fitButton_->toolTip();
-    window_.showMessage(lastError_);
+  if (!panel_->fitAvailable()) {
+    lastError_ = panel_->fitToolTip();
+    host_.showMessage(lastError_);
     return false;
   }
   setActiveScaleLine(-1);
@@ -819,11 +612,11 @@ bool BraidWorkspace::runFitting() {
   req.scanName = scan->name;
   req.scanPath = scan->sourcePath;
   req.lines = lines.toBraid();
-  if (const Layer* h = window_.document().firstOfKind(LayerKind::Head)) req.head = h->get<HeadModel>();
+  if (const Layer* h = host_.document().firstOfKind(LayerKind::Head)) req.head = h->get<HeadModel>();
   req.args = fitArgs();
   {
     // Each recorded fit reads its own scale lines and writes its own folder.
-    const auto& steps = window_.document().pipeline();
+    const auto& steps = host_.document().pipeline();
     const long n = std::count_if(steps.begin(), steps.end(), [](const PipelineStep& s) { return s.command == "braid"; });
     const std::string suffix = n == 0 ? "" : "-" + std::to_string(n + 1);
     req.scaleLinesPath = "scale-lines" + suffix + ".json";
@@ -831,37 +624,36 @@ bool BraidWorkspace::runFitting() {
   }
   auto out = std::make_shared<BraidFitOutput>();
   const LayerId scanId = scan->id;
-  resultLabel_->setText("Fitting…");
-  resultLabel_->setStyleSheet("");
-  return window_.jobs()->start(
+  panel_->setResultText("Fitting…");
+  return host_.jobs()->start(
       "fitting braid patches", [req, out](Progress& p) { *out = runBraidFitting(req, p); },
       [this, out, scanId, req] {
         lastError_.clear();
         auto macro = std::make_unique<MacroCommand>("Fit braid (" + out->bestType + ")");
-        for (const Layer& l : window_.document().layers())
+        for (const Layer& l : host_.document().layers())
           if (isFitResultLayer(l)) macro->add(std::make_unique<RemoveLayerCommand>(l.id));
-        if (const Layer* s = window_.document().find(scanId); s && s->display.visible) {
+        if (const Layer* s = host_.document().find(scanId); s && s->display.visible) {
           LayerDisplay d = s->display;
           d.visible = false;   // the labels layer shows the same points in their label colours
           macro->add(std::make_unique<SetLayerDisplayCommand>(scanId, d));
         }
         for (Layer& l : out->layers) macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
-        std::vector<PipelineStep> steps = window_.document().pipeline();
+        std::vector<PipelineStep> steps = host_.document().pipeline();
         steps.push_back(out->step);
         macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
         pipelineLines_[req.scaleLinesPath] = req.lines;
         if (req.scanPath.empty()) pipelineScans_[kBraidScanFile] = req.scan;
         candidates_ = out->candidates;
-        resultText_ = resultHtml(*out);
+        resultText_ = braidResultHtml(*out);
         labelsLayer_ = 0;
-        window_.pushCommand(std::move(macro));
-        for (const Layer& l : window_.document().layers())
+        host_.pushCommand(std::move(macro));
+        for (const Layer& l : host_.document().layers())
           if (l.name == kBraidLabelsLayerName) labelsLayer_ = l.id;
-        candidateTree_->clear();
+        panel_->setCandidates({});
         refreshCandidates();
         // The result and the candidates in view once the panel has laid out the new text.
-        QTimer::singleShot(0, panelScroll_, [this] { panelScroll_->ensureWidgetVisible(candidateTree_, 0, 0); });
-        window_.showMessage("braid fitted: " + out->summary + ". Tick layers to compare; click a candidate to highlight it.");
+        QTimer::singleShot(0, panelScroll_, [this] { panelScroll_->ensureWidgetVisible(panel_->candidateTree(), 0, 0); });
+        host_.showMessage("braid fitted: " + out->summary + ". Tick layers to compare; click a candidate to highlight it.");
       },
       [this](const QString& message) {
         QString text = message;
@@ -872,22 +664,21 @@ bool BraidWorkspace::runFitting() {
         else if (message.contains("scale lines"))
           text = "Bad scale lines: " + message + "\nRedraw the line named above on the braid's surface.";
         lastError_ = text;
-        resultLabel_->setText(text);
-        resultLabel_->setStyleSheet("color: #ff8a80;");
-        window_.showMessage(text.section('\n', 0, 0));
+        panel_->setResultText(text, true);
+        host_.showMessage(text.section('\n', 0, 0));
       });
 }
 
 void BraidWorkspace::inspectCandidate(int label) {
-  HighlightOverlay* o = window_.highlightOverlay();
+  HighlightOverlay* o = host_.highlightOverlay();
   o->clear("braidCandidate");
   auto it = std::find_if(candidates_.begin(), candidates_.end(), [label](const BraidCandidateInfo& c) { return c.label == label; });
   if (it == candidates_.end()) return;
   o->setStrands("braidCandidate", it->centerlines, it->color, 4.f);
-  window_.showMessage(QString("candidate %1 (%2): error %3 mm², %4 points%5")
+  host_.showMessage(QString("candidate %1 (%2): error %3 mm², %4 points%5")
                           .arg(it->label).arg(QString::fromStdString(it->name)).arg(it->error, 0, 'f', 1).arg(it->points)
                           .arg(it->selected ? ", selected" : ", not selected"));
-  window_.viewport()->requestRender();
+  host_.viewport()->requestRender();
 }
 
 }  // namespace hairdig

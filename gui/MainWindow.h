@@ -7,6 +7,8 @@
 //            pipeline, quit), Edit (undo / redo), View (presets, framing, colour, panels),
 //            Capture (new from example, load scan, fit head, run capture)
 //   status   job stage text, progress bar and Cancel; strand / point counts; frame time
+// The workflows are workspaces beside the window (CaptureWorkspace, PhotoWorkspace,
+// BraidWorkspace) that see it only as a WorkspaceHost.
 // Long work (generation, file I/O, fitting, capture) runs on a worker thread through JobRunner;
 // results are applied on the GUI thread when the job succeeds, so Cancel leaves the document as
 // it was. An Autosaver writes a recovery project; a stale one found at start-up is offered back.
@@ -16,6 +18,7 @@
 #include "gui/Autosaver.h"
 #include "gui/DemoScene.h"
 #include "gui/ExampleScene.h"
+#include "gui/WorkspaceHost.h"
 #include "model/Document.h"
 
 #include <QList>
@@ -40,6 +43,7 @@ namespace hairdig {
 
 class BraidWorkspace;
 class CapturePanel;
+class CaptureWorkspace;
 class Command;
 class DocumentScene;
 class HeadPanel;
@@ -47,6 +51,10 @@ class HighlightOverlay;
 class JobRunner;
 class LayersPanel;
 class PhotoWorkspace;
+class PropertiesPanel;
+class RecentFiles;
+class RightDockColumn;
+class StatusReadouts;
 class UndoAdapter;
 class UndoStack;
 class Viewport3D;
@@ -64,41 +72,46 @@ struct MainWindowOptions {
   bool confirmDiscard = true;         // ask before discarding unsaved edits (false in tests)
 };
 
-class MainWindow : public QMainWindow {
+class MainWindow : public QMainWindow, public WorkspaceHost {
   Q_OBJECT
 
  public:
   explicit MainWindow(MainWindowOptions options = {}, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  Document& document() { return *doc_; }
-  Viewport3D* viewport() const { return viewport_; }
+  Document& document() override { return *doc_; }
+  Viewport3D* viewport() const override { return viewport_; }
   UndoAdapter* undoAdapter() const { return undo_.get(); }
-  JobRunner* jobs() const { return jobs_; }
+  JobRunner* jobs() const override { return jobs_; }
   LayersPanel* layersPanel() const { return layersPanel_; }
   HeadPanel* headPanel() const { return headPanel_; }
   CapturePanel* capturePanel() const { return capturePanel_; }
-  QTreeWidget* propertiesTree() const { return properties_; }
+  QTreeWidget* propertiesTree() const;
   Autosaver* autosaver() const { return autosaver_; }
   QAction* captureAction() const { return captureAction_; }
-  DocumentScene* documentScene() const { return scene_.get(); }
-  HighlightOverlay* highlightOverlay() const { return overlay_.get(); }
+  DocumentScene* documentScene() const override { return scene_.get(); }
+  HighlightOverlay* highlightOverlay() const override { return overlay_.get(); }
   // The central area: a horizontal splitter holding the 3-D viewport; workspaces may add views
   // (the photo canvas) beside it.
   QSplitter* centralSplitter() const { return centralSplitter_; }
   PhotoWorkspace* photoWorkspace() const { return photoWorkspace_; }
   BraidWorkspace* braidWorkspace() const { return braidWorkspace_; }
 
-  // For workspaces (gui/PhotoWorkspace, gui/BraidWorkspace): an edit through the undo stack; a
-  // set of new layers (and pipeline steps) as one undoable edit; the status-bar message; a dock
-  // panel listed in View > Panels.
-  void pushCommand(std::unique_ptr<Command> command);
-  void pushLayers(std::vector<Layer> layers, const std::string& text, const std::vector<PipelineStep>& newSteps = {});
-  void showMessage(const QString& text) { setMessage(text); }
-  QDockWidget* addPanel(const QString& title, const char* objectName, QWidget* widget, Qt::DockWidgetArea area);
+  // WorkspaceHost: what the workspaces (gui/PhotoWorkspace, gui/BraidWorkspace) may use.
+  void pushCommand(std::unique_ptr<Command> command) override;
+  void pushLayers(std::vector<Layer> layers, const std::string& text, const std::vector<PipelineStep>& newSteps = {}) override;
+  void showMessage(const QString& text) override { setMessage(text); }
+  void markDocumentClean() override;
+  QDockWidget* addPanel(const QString& title, const char* objectName, QWidget* widget, Qt::DockWidgetArea area) override;
+  QDockWidget* panel(const char* objectName) const override;
+  void tabifyPanels(QDockWidget* first, QDockWidget* second) override { tabifyDockWidget(first, second); }
+  QMenu* addMenu(const QString& title) override;
+  void addCentralView(QWidget* view) override;
+  void setCentralViewShare(QWidget* view, double share) override;
+  QWidget* hostWidget() override { return this; }
   QAction* fitHeadAction() const { return fitAction_; }
   // True while a background job runs.
-  bool isBusy() const;
+  bool isBusy() const override;
   // The status-bar texts (message of the running job; layer counts).
   QString statusMessage() const;
   QString countsText() const;
@@ -119,7 +132,7 @@ class MainWindow : public QMainWindow {
   bool savePipelineTo(const QString& path);
   // Selects what pickNearest finds at a viewport position (logical pixels); false when nothing.
   bool pickAt(QPointF position);
-  void clearDocument();
+  void clearDocument() override;
 
  signals:
   // The start-up hairstyle was added to the document (or failed; then the message says why).
@@ -137,9 +150,6 @@ class MainWindow : public QMainWindow {
   void createDocks();
   void createActions();
   void createStatusBar();
-  void fitUpperRightDock();
-  void fitUpperRightDockTo(QDockWidget* lower);
-  void applyUpperRightWorkspace(QDockWidget* lower);
   void loadDemoScene();
   void addDemoHead(std::shared_ptr<const HeadModel> head);
   void addDemoHairstyle(std::shared_ptr<const Hairstyle> style);
@@ -150,8 +160,6 @@ class MainWindow : public QMainWindow {
   void setMessage(const QString& text);
   void showPick(const PickHit& hit);
   void clearPick();
-  void addRecentFile(const QString& path);
-  void rebuildRecentMenu();
   bool maybeDiscard();
   void offerRecovery();
   void replaceDocument(Document& loaded, const QString& path);
@@ -179,28 +187,20 @@ class MainWindow : public QMainWindow {
   LayersPanel* layersPanel_ = nullptr;
   HeadPanel* headPanel_ = nullptr;
   CapturePanel* capturePanel_ = nullptr;
-  // The cloud of a recorded capture that came from no file (Save pipeline writes it).
-  std::shared_ptr<const PointCloud> pipelineCloud_;
-  QTreeWidget* properties_ = nullptr;
+  CaptureWorkspace* capture_ = nullptr;
+  RightDockColumn* rightColumn_ = nullptr;
+  PropertiesPanel* properties_ = nullptr;
   QUndoView* undoView_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
+  RecentFiles* recent_ = nullptr;
   QMenu* panelsMenu_ = nullptr;
   QAction* captureAction_ = nullptr;
   QAction* fitAction_ = nullptr;
   QAction* saveAction_ = nullptr;
-  QLabel* messageLabel_ = nullptr;
-  QLabel* countsLabel_ = nullptr;
-  QLabel* frameLabel_ = nullptr;
-  QProgressBar* progressBar_ = nullptr;
-  QToolButton* cancelButton_ = nullptr;
+  StatusReadouts* status_ = nullptr;
   QString projectPath_;
   QSplitter* centralSplitter_ = nullptr;
   PhotoWorkspace* photoWorkspace_ = nullptr;
   BraidWorkspace* braidWorkspace_ = nullptr;
-  QDockWidget* frontLowerDock_ = nullptr;   // the panel in front below the Head / Strokes dock
-  QList<QPointer<QDockWidget>> hiddenForFields_;   // upper docks hidden beside the Fields panel
-  bool placementOpenBesideCapture_ = true;    // Head panel's spin boxes beside Capture / Photo
-  bool placementOpenBesideBraid_ = false;     // ... beside Braid
   bool shownOnce_ = false;
 };
 

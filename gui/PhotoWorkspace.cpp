@@ -1,7 +1,4 @@
 #include "gui/PhotoWorkspace.h"
-#include "algorithms/common/OptionRegistry.h"
-#include "algorithms/pipeline/PipelineStepBuilder.h"
-#include "algorithms/singleview/SingleViewOptionRegistry.h"
 
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HeadAlignment.h"
@@ -10,15 +7,25 @@
 #include "algorithms/singleview/StandardHead.h"
 #include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
+#include "gui/DatabaseLoader.h"
 #include "gui/JobRunner.h"
-#include "gui/MainWindow.h"
+#include "gui/WorkspaceHost.h"
 #include "gui/PanelScrollArea.h"
+#include "gui/PhotoImages.h"
+#include "gui/PhotoLayers.h"
+#include "gui/PhotoPanel.h"
+#include "gui/PhotoPresenter.h"
+#include "gui/PhotoProjection.h"
+#include "gui/PhotoResultEdits.h"
+#include "gui/PhotoView.h"
+#include "gui/SingleViewRecording.h"
+#include "gui/SyntheticPhotoDialog.h"
+#include "gui/StrokeListEdits.h"
 #include "gui/StrokePanel.h"
+#include "gui/StrokeViews.h"
 #include "gui/UndoAdapter.h"
 #include "gui/Viewport3D.h"
-#include "io/ImageIO.h"
-#include "io/json/CameraJson.h"
-#include "io/json/StrokesJson.h"
+#include "algorithms/singleview/ResultOverlay.h"
 #include "model/commands/AddLayerCommand.h"
 #include "model/commands/LayerUpdateCommand.h"
 #include "model/commands/MacroCommand.h"
@@ -60,69 +67,7 @@ namespace hairdig {
 
 namespace {
 
-const char* kMaskName = "hair mask";
-const char* kResultName = "combined hairstyle";
-const char* kExamplesName = "sketched examples";
-const char* kFinalName = "single-view strands";
-constexpr std::size_t kCanvasStrandLimit = 1500;   // strands projected onto the photo view
 constexpr std::size_t kResultCacheSize = 64;
-
-// The hair mask layer; a grey-scale portrait is a photo like any other.
-bool isMask(const Layer& l) {
-  auto p = l.get<CameraPhoto>();
-  return p && p->photo().channels == 1 && l.name == kMaskName;
-}
-
-QImage photoToImage(const Photo& p) {
-  if (p.empty()) return {};
-  QImage::Format f = p.channels == 1 ? QImage::Format_Grayscale8
-                     : p.channels == 4 ? QImage::Format_RGBA8888
-                                       : QImage::Format_RGB888;
-  QImage view(p.pixels.data(), p.width, p.height, p.width * p.channels, f);
-  return view.copy();
-}
-
-Photo maskFromImage(const QImage& image) {
-  const QImage g = image.convertToFormat(QImage::Format_Grayscale8);
-  Photo m = Photo::blank(g.width(), g.height(), 1);
-  for (int y = 0; y < g.height(); ++y) {
-    const uchar* src = g.constScanLine(y);
-    std::uint8_t* dst = m.row(y);
-    for (int x = 0; x < g.width(); ++x) dst[x] = src[x] > 127 ? 255 : 0;
-  }
-  return m;
-}
-
-// Hue = 2 x angle (sign-free orientation), alpha = confidence relative to its 95th percentile.
-QImage orientationToImage(const OrientationMap& m) {
-  QImage img(m.width, m.height, QImage::Format_ARGB32_Premultiplied);
-  img.fill(0);
-  std::vector<float> conf;
-  for (float c : m.confidence)
-    if (c > 0) conf.push_back(c);
-  if (conf.empty()) return img;
-  const std::size_t k = std::min(conf.size() - 1, std::size_t(0.95 * double(conf.size())));
-  std::nth_element(conf.begin(), conf.begin() + std::ptrdiff_t(k), conf.end());
-  const float ref = std::max(conf[k], 1e-6f);
-  for (int y = 0; y < m.height; ++y) {
-    auto* row = reinterpret_cast<QRgb*>(img.scanLine(y));
-    for (int x = 0; x < m.width; ++x) {
-      const std::size_t i = m.index(x, y);
-      const float c = std::min(1.f, m.confidence[i] / ref);
-      if (c <= 0) continue;
-      const float hue = std::fmod(m.angle[i] * float(360.0 / M_PI), 360.f);
-      QColor col = QColor::fromHsvF(hue / 360.f, 0.85f, 1.f);
-      const int a = int(std::lround(40 + 215 * c));
-      row[x] = qPremultiply(qRgba(col.red(), col.green(), col.blue(), a));
-    }
-  }
-  return img;
-}
-
-QColor toQColor(const Eigen::Vector3f& c, int alpha = 255) {
-  return QColor::fromRgbF(std::clamp(c.x(), 0.f, 1.f), std::clamp(c.y(), 0.f, 1.f), std::clamp(c.z(), 0.f, 1.f),
-                          alpha / 255.f);
-}
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
   h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
@@ -137,170 +82,74 @@ std::uint64_t floatBits(double d) {
 
 }  // namespace
 
-PhotoWorkspace::PhotoWorkspace(MainWindow& window) : QObject(&window), window_(window) {
+PhotoWorkspace::PhotoWorkspace(WorkspaceHost& window) : QObject(window.hostWidget()), host_(window) {
   standardHead_ = std::make_shared<const HeadModel>(defaultHead());
+  databaseLoader_ = std::make_unique<DatabaseLoader>(
+      host_, standardHead_, [this](const LoadedDatabase& l) { onDatabaseLoaded(l); },
+      [this](const QString& why, bool builtIn) {
+        if (builtIn) modelWanted_ = false;
+        afterJobMessage_ = why;
+      });
+  presenter_ = std::make_unique<PhotoPresenter>(*this);
   createView();
   createPanels();
   createMenu();
-  observer_ = window_.document().addObserver([this](const DocumentChange&) { scheduleRefresh(); });
-  connect(window_.jobs(), &JobRunner::finished, this, [this](bool, const QString&) {
+  observer_ = host_.document().addObserver([this](const DocumentChange&) { scheduleRefresh(); });
+  connect(host_.jobs(), &JobRunner::finished, this, [this](bool, const QString&) {
     QTimer::singleShot(0, this, [this] {
       // After the window's own "... failed" text, which is set by a later slot of this signal.
-      if (!afterJobMessage_.isEmpty()) window_.showMessage(afterJobMessage_);
+      if (!afterJobMessage_.isEmpty()) host_.showMessage(afterJobMessage_);
       afterJobMessage_.clear();
       startModelIfIdle();
       refreshOrientation();
       updateActions();
     });
   });
-  connect(window_.jobs(), &JobRunner::started, this, [this](const QString&) { updateActions(); });
+  connect(host_.jobs(), &JobRunner::started, this, [this](const QString&) { updateActions(); });
   refresh();
 }
 
-PhotoWorkspace::~PhotoWorkspace() { window_.document().removeObserver(observer_); }
+PhotoWorkspace::~PhotoWorkspace() { host_.document().removeObserver(observer_); }
+
+QWidget* PhotoWorkspace::view() const { return view_; }
+QToolBar* PhotoWorkspace::toolBar() const { return view_->toolBar(); }
 
 // ---------------------------------------------------------------------------------------------
 // Layout
 
 void PhotoWorkspace::createView() {
-  view_ = new QWidget;
-  view_->setObjectName("photoView");
-  auto* layout = new QVBoxLayout(view_);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(0);
-  toolBar_ = new QToolBar("Photo tools", view_);
-  toolBar_->setObjectName("photoToolBar");
-  toolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
-  toolBar_->setStyleSheet(
-      "QToolBar { background: #2f3135; border-bottom: 1px solid #44474d; spacing: 2px; padding: 2px; }"
-      "QToolButton { padding: 3px 7px; border-radius: 3px; color: #dee1e5; }"
-      "QToolButton:hover { background: #44474d; }"
-      "QToolButton:checked { background: #e88c30; color: #141414; }");
-  canvas_ = new PhotoCanvas(view_);
-  layout->addWidget(toolBar_);
-  layout->addWidget(canvas_, 1);
-
-  tools_ = new QActionGroup(this);
-  tools_->setExclusive(true);
-  struct ToolDef {
-    PhotoCanvas::Tool tool;
-    const char* text;
-    const char* key;
-    const char* tip;
-  };
-  const ToolDef defs[] = {
-      {PhotoCanvas::Tool::Navigate, "Pan", "V", "Pan and zoom the photo (wheel zooms; middle drag or Space + drag pans in every tool)"},
-      {PhotoCanvas::Tool::Align, "Align", "A", "Place the standard head: drag inside the ring to move, the orange knob to rotate, a white square to scale"},
-      {PhotoCanvas::Tool::GuidePen, "Pen", "P", "Draw a guide stroke from root to tip; the best matching database example is retrieved"},
-      {PhotoCanvas::Tool::ExamplePen, "Ponytail pen", "Shift+P", "Draw a user-sketched example strand (ponytail curve, thesis 3.6), root to tip"},
-      {PhotoCanvas::Tool::Edit, "Edit", "E", "Select a stroke; drag its points; Del deletes, R reverses (right click for both)"},
-      {PhotoCanvas::Tool::Erase, "Erase", "X", "Drag over strokes to delete them"},
-      {PhotoCanvas::Tool::CutBrush, "Mask brush", "B", "Paint the hair mask (Subtract in the Photo panel paints it away); Apply cut trims the hair to it"},
-      {PhotoCanvas::Tool::CutLasso, "Mask lasso", "L", "Draw a closed outline added to (or, in Subtract mode, removed from) the hair mask"},
-  };
-  for (const ToolDef& d : defs) {
-    QAction* a = toolBar_->addAction(d.text);
-    a->setCheckable(true);
-    a->setShortcut(QKeySequence(d.key));
-    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    a->setToolTip(QString("%1 (%2)").arg(d.tip, d.key));
-    a->setObjectName(QString("photoTool%1").arg(int(d.tool)));
-    view_->addAction(a);
-    tools_->addAction(a);
-    toolActions_[d.tool] = a;
-    connect(a, &QAction::triggered, this, [this, t = d.tool] { setTool(t); });
-    if (d.tool == PhotoCanvas::Tool::Align || d.tool == PhotoCanvas::Tool::Erase) toolBar_->addSeparator();
-  }
-  toolActions_[PhotoCanvas::Tool::Navigate]->setChecked(true);
-  toolBar_->addSeparator();
-  struct OverlayDef {
-    PhotoCanvas::Overlay overlay;
-    const char* text;
-    const char* tip;
-  };
-  const OverlayDef overlays[] = {
-      {PhotoCanvas::OverlayPhoto, "Photo", "Show the photo"},
-      {PhotoCanvas::OverlayOrientation, "Orientation", "2-D orientation map inside the hair mask: hue = direction, opacity = confidence"},
-      {PhotoCanvas::OverlayMask, "Mask", "The hair mask (cyan)"},
-      {PhotoCanvas::OverlayHead, "Head", "The standard head projected with the current alignment (sections blue, hairline amber)"},
-      {PhotoCanvas::OverlayStrands, "Strands", "The combined hairstyle projected into the photo, in label colours"},
-      {PhotoCanvas::OverlayStrokes, "Strokes", "The strokes (guides solid, ponytail curves dashed; dot = root, arrow = tip)"},
-  };
-  auto* show = new QToolButton(toolBar_);
-  show->setText("Show ▾");
-  show->setPopupMode(QToolButton::InstantPopup);
-  show->setToolTip("Overlays of the photo view");
-  auto* menu = new QMenu(show);
-  for (const OverlayDef& o : overlays) {
-    QAction* a = menu->addAction(o.text);
-    a->setCheckable(true);
-    a->setChecked(canvas_->overlays() & o.overlay);
-    a->setToolTip(o.tip);
-    overlayActions_[o.overlay] = a;
-    connect(a, &QAction::toggled, this, [this, ov = o.overlay](bool on) {
-      canvas_->setOverlay(ov, on);
-      if (ov == PhotoCanvas::OverlayOrientation && on) refreshOrientation();
-    });
-  }
-  show->setMenu(menu);
-  toolBar_->addWidget(show);
-  QAction* fit = toolBar_->addAction("Fit");
-  fit->setToolTip("Fit the photo to the view (F)");
-  connect(fit, &QAction::triggered, canvas_, &PhotoCanvas::fitToView);
-
-  window_.centralSplitter()->insertWidget(0, view_);
-  window_.centralSplitter()->setStretchFactor(0, 1);
-  window_.centralSplitter()->setStretchFactor(1, 1);
+  view_ = new PhotoView;
+  canvas_ = view_->canvas();
+  connect(view_, &PhotoView::toolChosen, this, [this](PhotoCanvas::Tool t) { setTool(t); });
+  connect(view_, &PhotoView::overlayToggled, this, [this](PhotoCanvas::Overlay ov, bool on) {
+    if (ov == PhotoCanvas::OverlayOrientation && on) refreshOrientation();
+  });
+  host_.addCentralView(view_);
   view_->hide();
 
   connect(canvas_, &PhotoCanvas::strokeDrawn, this, [this](const QPolygonF& pts, bool example) {
-    Stroke2D s;
-    s.kind = example ? StrokeKind::Example : StrokeKind::Guide;
-    s.photoIndex = currentPhotoIndex();
-    for (const QPointF& q : pts) s.points.emplace_back(float(q.x()), float(q.y()));
-    std::vector<Stroke2D> all = window_.document().strokes();
-    all.push_back(std::move(s));
-    pushStrokes(std::move(all), example ? "Draw ponytail curve" : "Draw stroke");
+    pushStrokes(withDrawnStroke(host_.document().strokes(), currentPhotoIndex(), pts, example),
+                example ? "Draw ponytail curve" : "Draw stroke");
   });
   // Canvas indices are indices into the strokes shown (those of the current photo).
-  auto docIndex = [this](int shown) {
-    const auto& all = window_.document().strokes();
-    const int photo = currentPhotoIndex();
-    int k = 0;
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (all[i].photoIndex == photo && all[i].kind != StrokeKind::Cut && k++ == shown) return int(i);
-    return -1;
-  };
+  auto docIndex = [this](int shown) { return documentStrokeIndex(host_.document().strokes(), currentPhotoIndex(), shown); };
   connect(canvas_, &PhotoCanvas::strokeChanged, this, [this, docIndex](int shown, const QPolygonF& pts) {
-    const int i = docIndex(shown);
-    if (i < 0) return;
-    std::vector<Stroke2D> all = window_.document().strokes();
-    all[std::size_t(i)].points.clear();
-    for (const QPointF& q : pts) all[std::size_t(i)].points.emplace_back(float(q.x()), float(q.y()));
-    pushStrokes(std::move(all), "Move stroke points");
+    if (const int i = docIndex(shown); i >= 0) pushStrokes(withMovedStroke(host_.document().strokes(), i, pts), "Move stroke points");
   });
   connect(canvas_, &PhotoCanvas::strokesErased, this, [this, docIndex](const QVector<int>& shown) {
     std::vector<int> gone;
     for (int s : shown) gone.push_back(docIndex(s));
-    std::vector<Stroke2D> all, old = window_.document().strokes();
-    for (std::size_t i = 0; i < old.size(); ++i)
-      if (std::find(gone.begin(), gone.end(), int(i)) == gone.end()) all.push_back(old[i]);
-    pushStrokes(std::move(all), gone.size() == 1 ? "Erase stroke" : "Erase " + std::to_string(gone.size()) + " strokes");
+    pushStrokes(withoutStrokes(host_.document().strokes(), gone),
+                gone.size() == 1 ? "Erase stroke" : "Erase " + std::to_string(gone.size()) + " strokes");
   });
   auto remove = [this, docIndex](int shown) {
     const int i = docIndex(shown);
     if (i < 0) return;
-    std::vector<Stroke2D> all = window_.document().strokes();
-    all.erase(all.begin() + i);
     canvas_->setSelectedStroke(-1);
-    pushStrokes(std::move(all), "Delete stroke");
+    pushStrokes(withoutStrokes(host_.document().strokes(), {i}), "Delete stroke");
   };
   auto reverse = [this, docIndex](int shown) {
-    const int i = docIndex(shown);
-    if (i < 0) return;
-    std::vector<Stroke2D> all = window_.document().strokes();
-    all[std::size_t(i)].reverse();
-    pushStrokes(std::move(all), "Reverse stroke");
+    if (const int i = docIndex(shown); i >= 0) pushStrokes(withReversedStroke(host_.document().strokes(), i), "Reverse stroke");
   };
   connect(canvas_, &PhotoCanvas::deleteRequested, this, remove);
   connect(canvas_, &PhotoCanvas::reverseRequested, this, reverse);
@@ -331,126 +180,34 @@ void PhotoWorkspace::createView() {
 }
 
 void PhotoWorkspace::createPanels() {
-  auto* panel = new QWidget;
-  panel->setObjectName("photoPanel");
-  auto* layout = new QVBoxLayout(panel);
-  layout->setContentsMargins(6, 6, 6, 6);
-  layout->setSpacing(8);
-
-  auto* photoBox = new QGroupBox("Photo");
-  auto* pl = new QVBoxLayout(photoBox);
-  photoInfo_ = new QLabel;
-  photoInfo_->setWordWrap(true);
-  photoInfo_->setObjectName("photoInfo");
-  auto* newPhoto = new QPushButton("New synthetic photo…");
-  newPhoto->setToolTip("Render a synthetic portrait of a preset hairstyle on the default head");
-  connect(newPhoto, &QPushButton::clicked, this, &PhotoWorkspace::onNewSyntheticPhoto);
-  pl->addWidget(photoInfo_);
-  pl->addWidget(newPhoto);
-  layout->addWidget(photoBox);
-
-  auto* alignBox = new QGroupBox("Head alignment");
-  auto* al = new QVBoxLayout(alignBox);
-  alignInfo_ = new QLabel;
-  alignInfo_->setWordWrap(true);
-  alignInfo_->setObjectName("alignInfo");
-  alignButton_ = new QPushButton("Align automatically");
-  alignButton_->setObjectName("alignAutomatically");
-  alignButton_->setToolTip("Detect a frontal face and its eyes (OpenCV) and place the standard head; other views: Align tool (A)");
-  connect(alignButton_, &QPushButton::clicked, this, [this] { alignAutomatically(); });
-  auto* handles = new QPushButton("Align by hand (A)");
-  handles->setToolTip("Handles on the photo: drag inside the ring to move, the orange knob to rotate, a square to scale");
-  connect(handles, &QPushButton::clicked, this, [this] { setTool(PhotoCanvas::Tool::Align); });
-  al->addWidget(alignInfo_);
-  auto* ar = new QHBoxLayout;
-  ar->addWidget(alignButton_);
-  ar->addWidget(handles);
-  al->addLayout(ar);
-  layout->addWidget(alignBox);
-
-  auto* cutBox = new QGroupBox("Hair mask and cut");
-  auto* cl = new QVBoxLayout(cutBox);
-  cutInfo_ = new QLabel;
-  cutInfo_->setWordWrap(true);
-  cutInfo_->setObjectName("cutInfo");
-  auto* brushRow = new QHBoxLayout;
-  brushRow->addWidget(new QLabel("Brush"));
-  brushSize_ = new QSpinBox;
-  brushSize_->setRange(2, 200);
-  brushSize_->setValue(int(canvas_->brushRadius()));
-  brushSize_->setSuffix(" px");
-  brushSize_->setToolTip("Brush and eraser radius in photo pixels");
-  connect(brushSize_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int v) { canvas_->setBrushRadius(v); });
-  addMode_ = new QRadioButton("Add");
-  subtractMode_ = new QRadioButton("Subtract");
-  addMode_->setChecked(true);
-  addMode_->setToolTip("Brush and lasso add to the mask");
-  subtractMode_->setToolTip("Brush and lasso remove from the mask (where the hair will be cut)");
-  connect(subtractMode_, &QRadioButton::toggled, this, [this](bool on) { canvas_->setSubtract(on); });
-  brushRow->addWidget(brushSize_);
-  brushRow->addWidget(addMode_);
-  brushRow->addWidget(subtractMode_);
-  brushRow->addStretch(1);
-  estimateButton_ = new QPushButton("Estimate mask");
-  estimateButton_->setObjectName("estimateMask");
-  estimateButton_->setToolTip("GrabCut on the photo, started from the projection of the combined hairstyle");
-  connect(estimateButton_, &QPushButton::clicked, this, [this] { estimateMask(); });
-  auto* clear = new QPushButton("Clear mask");
-  connect(clear, &QPushButton::clicked, this, [this] { clearMask(); });
-  cutButton_ = new QPushButton("Apply cut");
-  cutButton_->setObjectName("applyCut");
-  cutButton_->setToolTip("Trim the combined hairstyle where it leaves the mask in this view (thesis 5.3.3)");
-  connect(cutButton_, &QPushButton::clicked, this, [this] { applyCut(); });
-  auto* cr = new QHBoxLayout;
-  cr->addWidget(estimateButton_);
-  cr->addWidget(clear);
-  cr->addWidget(cutButton_);
-  cl->addLayout(brushRow);
-  cl->addLayout(cr);
-  cl->addWidget(cutInfo_);
-  layout->addWidget(cutBox);
-  finishButton_ = new QPushButton("Finish strands (Ctrl+Return)");
-  finishButton_->setObjectName("finishStrands");
-  finishButton_->setToolTip("Run the whole single-view pipeline on this photo, its strokes, camera and mask: combination at "
-                            "10 000 strands, cut, deformation to the photo's orientation map (Eq. 5.6) and strand shapes (5.4)");
-  connect(finishButton_, &QPushButton::clicked, this, [this] { finishStrands(); });
-  layout->addWidget(finishButton_);
-
-  auto* dbBox = new QGroupBox("Hairstyle database");
-  auto* dl = new QVBoxLayout(dbBox);
-  databaseInfo_ = new QLabel;
-  databaseInfo_->setWordWrap(true);
-  databaseInfo_->setObjectName("databaseInfo");
-  auto* quick = new QPushButton("Quick (10 examples)");
-  quick->setToolTip("A small database built in seconds from five presets and their mirrors: for trying the workflow");
-  connect(quick, &QPushButton::clicked, this, [this] { useQuickDatabase(); });
-  const std::size_t defaultStyles = defaultDatabaseStyles().size();
-  auto* full = new QPushButton(QString("Default (%1 examples)").arg(2 * defaultStyles));
-  full->setToolTip(QString("The built-in database (%1 styles + mirrors): loaded from ~/.cache/hairdig/hairstyles, built on "
-                           "first use (minutes)").arg(defaultStyles));
-  connect(full, &QPushButton::clicked, this, [this] { useDefaultDatabase(); });
-  auto* dr = new QHBoxLayout;
-  dr->addWidget(quick);
-  dr->addWidget(full);
-  dl->addWidget(databaseInfo_);
-  dl->addLayout(dr);
-  layout->addWidget(dbBox);
-  layout->addStretch(1);
-  photoDock_ = window_.addPanel("Photo", "photoDock", panel, Qt::RightDockWidgetArea);
+  panel_ = new PhotoPanel(canvas_->brushRadius(), defaultDatabaseStyles().size());
+  connect(panel_, &PhotoPanel::newPhotoRequested, this, &PhotoWorkspace::onNewSyntheticPhoto);
+  connect(panel_, &PhotoPanel::alignRequested, this, [this] { alignAutomatically(); });
+  connect(panel_, &PhotoPanel::alignByHandRequested, this, [this] { setTool(PhotoCanvas::Tool::Align); });
+  connect(panel_, &PhotoPanel::brushRadiusChanged, this, [this](int v) { canvas_->setBrushRadius(v); });
+  connect(panel_, &PhotoPanel::subtractToggled, this, [this](bool on) { canvas_->setSubtract(on); });
+  connect(panel_, &PhotoPanel::estimateMaskRequested, this, [this] { estimateMask(); });
+  connect(panel_, &PhotoPanel::clearMaskRequested, this, [this] { clearMask(); });
+  connect(panel_, &PhotoPanel::cutRequested, this, [this] { applyCut(); });
+  connect(panel_, &PhotoPanel::finishRequested, this, [this] { finishStrands(); });
+  connect(panel_, &PhotoPanel::quickDatabaseRequested, this, [this] { useQuickDatabase(); });
+  connect(panel_, &PhotoPanel::defaultDatabaseRequested, this, [this] { useDefaultDatabase(); });
+  QWidget* panel = panel_;
+  photoDock_ = host_.addPanel("Photo", "photoDock", panel, Qt::RightDockWidgetArea);
   strokePanel_ = new StrokePanel;
   // Scrolls when short, so the upper right column can give way to the Braid and Fields panels.
-  strokesDock_ = window_.addPanel("Strokes", "strokesDock", new PanelScrollArea(strokePanel_, 4 * strokePanel_->fontMetrics().height()),
+  strokesDock_ = host_.addPanel("Strokes", "strokesDock", new PanelScrollArea(strokePanel_, 4 * strokePanel_->fontMetrics().height()),
                                   Qt::RightDockWidgetArea);
   // Share the right column with the chapter-3 panels: Photo with Capture, Strokes with Head; both
   // are raised when a photo arrives.
-  if (auto* capture = window_.findChild<QDockWidget*>("captureDock")) window_.tabifyDockWidget(capture, photoDock_);
-  if (auto* head = window_.findChild<QDockWidget*>("headDock")) {
-    window_.tabifyDockWidget(head, strokesDock_);
+  if (auto* capture = host_.panel("captureDock")) host_.tabifyPanels(capture, photoDock_);
+  if (auto* head = host_.panel("headDock")) {
+    host_.tabifyPanels(head, strokesDock_);
     // The upper tab follows the lower one: Strokes with Photo, Head with the scan workflows.
     connect(photoDock_, &QDockWidget::visibilityChanged, strokesDock_, [this](bool shown) {
       if (shown) strokesDock_->raise();
     });
-    if (auto* capture = window_.findChild<QDockWidget*>("captureDock"))
+    if (auto* capture = host_.panel("captureDock"))
       connect(capture, &QDockWidget::visibilityChanged, head, [head](bool shown) {
         if (shown) head->raise();
       });
@@ -459,24 +216,20 @@ void PhotoWorkspace::createPanels() {
   connect(strokePanel_, &StrokePanel::deleteRequested, this, strokePanelHooks_.first);
   connect(strokePanel_, &StrokePanel::reverseRequested, this, strokePanelHooks_.second);
   connect(strokePanel_, &StrokePanel::clearRequested, this, [this] {
-    std::vector<Stroke2D> keep;
-    const int photo = currentPhotoIndex();
-    for (const Stroke2D& s : window_.document().strokes())
-      if (s.photoIndex != photo || s.kind == StrokeKind::Cut) keep.push_back(s);
-    pushStrokes(std::move(keep), "Clear strokes");
+    pushStrokes(withoutPhotoStrokes(host_.document().strokes(), currentPhotoIndex()), "Clear strokes");
   });
   connect(strokePanel_, &StrokePanel::updateRequested, this, [this] { updateResult(); });
 }
 
 void PhotoWorkspace::createMenu() {
-  QMenu* menu = window_.menuBar()->addMenu("&Photo");
+  QMenu* menu = host_.addMenu("&Photo");
   menu->setObjectName("photoMenu");
   menu->addAction("New &synthetic photo…", this, &PhotoWorkspace::onNewSyntheticPhoto)
       ->setToolTip("Render a synthetic portrait (chapter 5 input); File > Import opens a real photo");
   menu->addSeparator();
   menu->addAction("&Align head automatically", this, [this] { alignAutomatically(); });
   QMenu* tools = menu->addMenu("&Tool");
-  for (auto& [tool, action] : toolActions_) tools->addAction(action);
+  for (const auto& [tool, action] : view_->toolActions()) tools->addAction(action);
   menu->addSeparator();
   menu->addAction("&Update combined hairstyle", this, [this] { updateResult(); });
   menu->addAction("&Estimate hair mask", this, [this] { estimateMask(); });
@@ -489,7 +242,7 @@ void PhotoWorkspace::createMenu() {
   db->addAction("&Quick (10 examples)", this, [this] { useQuickDatabase(); });
   db->addAction("&Default (built in)", this, [this] { useDefaultDatabase(); });
   db->addAction("&Open file…", this, [this] {
-       const QString path = QFileDialog::getOpenFileName(&window_, "Open hairstyle database", QString(),
+       const QString path = QFileDialog::getOpenFileName(host_.hostWidget(), "Open hairstyle database", QString(),
                                                          "Hairstyle databases (*.hdb)");
        if (!path.isEmpty()) openDatabase(path);
      })->setToolTip("A database built from your own strand files with `hairdig database --from DIR --out db.hdb`");
@@ -499,13 +252,7 @@ void PhotoWorkspace::createMenu() {
   connect(showViewAction_, &QAction::toggled, this, [this](bool on) {
     view_->setVisible(on);
     if (!on) return;
-    QSplitter* split = window_.centralSplitter();
-    QList<int> sizes = split->sizes();
-    int total = 0;
-    for (int v : sizes) total += v;
-    if (total <= 0) total = split->width();
-    for (int i = 0; i < sizes.size(); ++i) sizes[i] = i == 0 ? total * 11 / 20 : (total * 9 / 20) / std::max(1, int(sizes.size()) - 1);
-    split->setSizes(sizes);
+    host_.setCentralViewShare(view_, 0.55);
     photoDock_->raise();
     strokesDock_->raise();
   });
@@ -513,7 +260,7 @@ void PhotoWorkspace::createMenu() {
 
 void PhotoWorkspace::setTool(PhotoCanvas::Tool tool) {
   canvas_->setTool(tool);
-  if (auto it = toolActions_.find(tool); it != toolActions_.end()) it->second->setChecked(true);
+  view_->setToolChecked(tool);
   if (photoLayer() && !showViewAction_->isChecked()) showViewAction_->setChecked(true);
   scheduleRefresh();
 }
@@ -521,56 +268,22 @@ void PhotoWorkspace::setTool(PhotoCanvas::Tool tool) {
 // ---------------------------------------------------------------------------------------------
 // Document state
 
-LayerId PhotoWorkspace::photoLayer() const {
-  for (const Layer& l : window_.document().layers())
-    if (l.kind() == LayerKind::Photo && !isMask(l)) return l.id;
-  return 0;
-}
+LayerId PhotoWorkspace::photoLayer() const { return photoLayerOf(host_.document()); }
+LayerId PhotoWorkspace::maskLayer() const { return hairMaskLayerOf(host_.document()); }
+LayerId PhotoWorkspace::resultLayer() const { return hairstyleLayerNamed(host_.document(), kCombinedLayerName); }
+LayerId PhotoWorkspace::finalLayer() const { return hairstyleLayerNamed(host_.document(), kSingleViewLayerName); }
+LayerId PhotoWorkspace::examplesLayer() const { return hairstyleLayerNamed(host_.document(), kSketchedExamplesLayerName); }
 
-LayerId PhotoWorkspace::maskLayer() const {
-  for (const Layer& l : window_.document().layers())
-    if (isMask(l)) return l.id;
-  return 0;
-}
-
-LayerId PhotoWorkspace::resultLayer() const {
-  const Layer* l = window_.document().findByName(kResultName);
-  return l && l->kind() == LayerKind::Hairstyle ? l->id : 0;
-}
-
-LayerId PhotoWorkspace::finalLayer() const {
-  const Layer* l = window_.document().findByName(kFinalName);
-  return l && l->kind() == LayerKind::Hairstyle ? l->id : 0;
-}
-
-LayerId PhotoWorkspace::examplesLayer() const {
-  const Layer* l = window_.document().findByName(kExamplesName);
-  return l && l->kind() == LayerKind::Hairstyle ? l->id : 0;
-}
-
-std::shared_ptr<const CameraPhoto> PhotoWorkspace::photoData() const {
-  const Layer* l = window_.document().find(photoLayer());
-  return l ? l->get<CameraPhoto>() : nullptr;
-}
+std::shared_ptr<const CameraPhoto> PhotoWorkspace::photoData() const { return cameraPhotoOf(host_.document(), photoLayer()); }
 
 std::shared_ptr<const CameraPhoto> PhotoWorkspace::maskData() const {
-  const Layer* l = window_.document().find(maskLayer());
-  auto m = l ? l->get<CameraPhoto>() : nullptr;
+  auto m = cameraPhotoOf(host_.document(), maskLayer());
   auto p = photoData();
   if (!m || !p || m->photo().width != p->photo().width || m->photo().height != p->photo().height) return nullptr;
   return m;
 }
 
-int PhotoWorkspace::currentPhotoIndex() const {
-  int k = 0;
-  const LayerId id = photoLayer();
-  for (const Layer& l : window_.document().layers()) {
-    if (l.kind() != LayerKind::Photo || isMask(l)) continue;
-    if (l.id == id) return k;
-    ++k;
-  }
-  return 0;
-}
+int PhotoWorkspace::currentPhotoIndex() const { return photoIndexOf(host_.document(), photoLayer()); }
 
 Camera PhotoWorkspace::currentCamera() const {
   if (previewCamera_) return *previewCamera_;
@@ -604,11 +317,7 @@ std::uint64_t PhotoWorkspace::resultKey(const std::vector<Stroke2D>& strokes, co
 }
 
 std::vector<Stroke2D> PhotoWorkspace::guideStrokesOfCurrentPhoto() const {
-  const int index = currentPhotoIndex();
-  std::vector<Stroke2D> guides;
-  for (const Stroke2D& s : window_.document().strokes())
-    if (s.photoIndex == index && s.kind == StrokeKind::Guide) guides.push_back(s);
-  return guides;
+  return guideStrokesOf(host_.document(), currentPhotoIndex());
 }
 
 void PhotoWorkspace::rememberCut(std::shared_ptr<const Hairstyle> cut) {
@@ -617,7 +326,7 @@ void PhotoWorkspace::rememberCut(std::shared_ptr<const Hairstyle> cut) {
 }
 
 bool PhotoWorkspace::resultIsCut() const {
-  const Layer* r = window_.document().find(resultLayer());
+  const Layer* r = host_.document().find(resultLayer());
   auto hair = r ? r->get<Hairstyle>() : nullptr;
   if (!hair) return false;
   return std::any_of(cutResults_.begin(), cutResults_.end(),
@@ -625,7 +334,7 @@ bool PhotoWorkspace::resultIsCut() const {
 }
 
 const StrokeModelResult* PhotoWorkspace::currentResult() const {
-  auto it = results_.find(resultKey(window_.document().strokes(), currentCamera()));
+  auto it = results_.find(resultKey(host_.document().strokes(), currentCamera()));
   return it == results_.end() ? nullptr : it->second.get();
 }
 
@@ -635,7 +344,7 @@ const StrokeModelResult* PhotoWorkspace::currentResult() const {
 void PhotoWorkspace::pushStrokes(std::vector<Stroke2D> strokes, const std::string& text) {
   const std::uint64_t token = nextToken_++;
   strokeClock_.start();
-  window_.pushCommand(std::make_unique<StrokeEditCommand>(std::move(strokes), text, token));
+  host_.pushCommand(std::make_unique<StrokeEditCommand>(std::move(strokes), text, token));
   requestModel(token);
 }
 
@@ -644,8 +353,8 @@ void PhotoWorkspace::pushCamera(const Camera& camera, const std::string& text) {
   if (!p) return;
   auto withCamera = std::make_shared<CameraPhoto>(*p);
   withCamera->camera = camera;
-  window_.pushCommand(std::make_unique<SetLayerDataCommand>(photoLayer(), std::shared_ptr<const CameraPhoto>(withCamera), text));
-  window_.showMessage(QString::fromStdString(text) + (currentResult() || window_.document().strokes().empty()
+  host_.pushCommand(std::make_unique<SetLayerDataCommand>(photoLayer(), std::shared_ptr<const CameraPhoto>(withCamera), text));
+  host_.showMessage(QString::fromStdString(text) + (currentResult() || host_.document().strokes().empty()
                                                           ? QString()
                                                           : ": press Update in the Strokes panel to re-run the strokes"));
 }
@@ -656,7 +365,7 @@ void PhotoWorkspace::pushMask(const Photo& mask, const std::string& text) {
   if (const LayerId id = maskLayer()) {
     u.layer.id = id;
   } else {
-    u.layer.name = kMaskName;
+    u.layer.name = kHairMaskLayerName;
     u.layer.role = LayerRole::Intermediate;
     u.add = true;
   }
@@ -666,7 +375,7 @@ void PhotoWorkspace::pushMask(const Photo& mask, const std::string& text) {
   // With guide strokes the preview is recomputed with the new mask and joins this undo step.
   const bool remodel = !guideStrokesOfCurrentPhoto().empty();
   const std::uint64_t token = remodel ? nextToken_++ : 0;
-  window_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), text, token));
+  host_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), text, token));
   if (remodel) {
     strokeClock_.start();
     requestModel(token);
@@ -697,70 +406,29 @@ void PhotoWorkspace::setPipelineOptions(const SingleViewOptions& o) {
   results_.clear();
 }
 
-void PhotoWorkspace::startDatabaseJob(bool quick) {
-  auto db = std::make_shared<HairstyleDatabase>();
-  auto built = std::make_shared<bool>(false);
-  auto head = standardHead_;
-  databaseRunning_ = true;
-  const bool ok = window_.jobs()->start(
-      quick ? "building the quick hairstyle database" : "loading the default hairstyle database",
-      [db, built, head, quick](Progress& p) {
-        if (quick) *db = buildQuickDatabase(*head, QuickDatabaseOptions{}, p);
-        else *db = loadOrBuildDefaultDatabase(defaultDatabaseCacheDir(), p, built.get());
-      },
-      [this, db, built, quick] {
-        databaseRunning_ = false;
-        const QString name = quick ? QString("quick, %1 examples").arg(db->size())
-                                   : QString("default, %1 examples%2").arg(db->size()).arg(*built ? ", built and cached" : "");
-        setDatabase(db, name, !quick);
-        window_.showMessage("hairstyle database ready: " + name);
-      },
-      [this](const QString& m) {
-        databaseRunning_ = false;
-        modelWanted_ = false;
-        afterJobMessage_ = "hairstyle database not available: " + m;
-      });
-  if (!ok) databaseRunning_ = false;
+void PhotoWorkspace::onDatabaseLoaded(const LoadedDatabase& l) {
+  setDatabase(l.database, l.name, l.builtIn);
+  databaseFile_ = l.file;
+  host_.showMessage("hairstyle database ready: " + l.name);
 }
 
 bool PhotoWorkspace::useQuickDatabase() {
   preferQuickDatabase_ = true;
-  if (window_.jobs()->isBusy()) return false;
-  startDatabaseJob(true);
+  if (host_.jobs()->isBusy()) return false;
+  databaseLoader_->loadBuiltIn(true);
   return true;
 }
 
 bool PhotoWorkspace::useDefaultDatabase() {
   preferQuickDatabase_ = false;
-  if (window_.jobs()->isBusy()) return false;
-  startDatabaseJob(false);
+  if (host_.jobs()->isBusy()) return false;
+  databaseLoader_->loadBuiltIn(false);
   return true;
 }
 
 bool PhotoWorkspace::openDatabase(const QString& path) {
-  if (window_.jobs()->isBusy()) return false;
-  auto db = std::make_shared<HairstyleDatabase>();
-  auto head = standardHead_;
-  const std::string file = path.toStdString();
-  databaseRunning_ = true;
-  const bool ok = window_.jobs()->start(
-      "opening the hairstyle database " + QFileInfo(path).fileName(),
-      [db, head, file](Progress&) {
-        *db = readHairstyleDatabase(file);
-        checkDatabase(*db, *head, file);
-      },
-      [this, db, path, file] {
-        databaseRunning_ = false;
-        setDatabase(db, QString("%1, %2 examples").arg(QFileInfo(path).fileName()).arg(db->size()));
-        databaseFile_ = std::filesystem::absolute(file).string();
-        window_.showMessage("hairstyle database ready: " + databaseName_);
-      },
-      [this](const QString& m) {
-        databaseRunning_ = false;
-        afterJobMessage_ = "cannot use the hairstyle database: " + m;
-      });
-  if (!ok) databaseRunning_ = false;
-  return ok;
+  if (host_.jobs()->isBusy()) return false;
+  return databaseLoader_->open(path);
 }
 
 void PhotoWorkspace::requestModel(std::uint64_t token) {
@@ -779,7 +447,7 @@ bool PhotoWorkspace::updateResult() {
 
 void PhotoWorkspace::startModelIfIdle() {
   if (!modelWanted_) return;
-  JobRunner* jobs = window_.jobs();
+  JobRunner* jobs = host_.jobs();
   if (jobs->isBusy()) {
     if (modelRunning_) {
       jobs->cancel();   // a newer edit: restart with it when the job ends
@@ -794,11 +462,11 @@ void PhotoWorkspace::startModelIfIdle() {
   }
   const int index = currentPhotoIndex();
   StrokeModelInputs in;
-  for (const Stroke2D& s : window_.document().strokes())
+  for (const Stroke2D& s : host_.document().strokes())
     if (s.photoIndex == index && s.kind != StrokeKind::Cut) in.strokes.push_back(s);
   const bool guides = std::any_of(in.strokes.begin(), in.strokes.end(), [](const Stroke2D& s) { return s.kind == StrokeKind::Guide; });
   if (guides && !database_) {
-    if (!databaseRunning_) startDatabaseJob(preferQuickDatabase_);
+    if (!databaseLoader_->isRunning()) databaseLoader_->loadBuiltIn(preferQuickDatabase_);
     return;
   }
   modelWanted_ = false;
@@ -809,9 +477,9 @@ void PhotoWorkspace::startModelIfIdle() {
   in.photo = photo->image;
   in.camera = currentCamera();
   if (auto mask = maskData()) in.mask = mask->image;
-  for (const Layer& l : window_.document().layers())
+  for (const Layer& l : host_.document().layers())
     if (auto c = l.get<PointCloud>(); c && !in.cloud) in.cloud = c;
-  const std::uint64_t key = resultKey(window_.document().strokes(), in.camera);
+  const std::uint64_t key = resultKey(host_.document().strokes(), in.camera);
   const std::uint64_t token = pendingToken_;
   auto result = std::make_shared<StrokeModelResult>();
   modelRunning_ = true;
@@ -834,55 +502,18 @@ void PhotoWorkspace::startModelIfIdle() {
         modelRunning_ = false;
         if (cut && result->combined) {
           rememberCut(result->combined);
-          cutInfo_->setText(QString("cut kept after the edit: %1 of %2 strands shortened, %3 removed (undo the cut to lift it)")
+          panel_->setCutInfo(QString("cut kept after the edit: %1 of %2 strands shortened, %3 removed (undo the cut to lift it)")
                                 .arg(cutStats->strandsCut).arg(cutStats->strandsIn).arg(cutStats->strandsRemoved));
         }
         results_[key] = result;
         while (results_.size() > kResultCacheSize) results_.erase(results_.begin());
         // Apply only when the document still shows these strokes with this camera.
-        if (key != resultKey(window_.document().strokes(), currentCamera())) return;
-        std::vector<LayerUpdate> ups;
-        if (!window_.document().firstOfKind(LayerKind::Head)) {
-          LayerUpdate u;
-          u.layer.name = standardHead_->name;
-          u.layer.data = standardHead_;
-          u.add = true;
-          ups.push_back(std::move(u));
-        }
-        auto layerUpdate = [&](LayerId id, const char* name, std::shared_ptr<const Hairstyle> data, bool example) {
-          if (!data) {
-            if (!id) return;
-            data = std::make_shared<const Hairstyle>();
-          }
-          LayerUpdate u;
-          if (id) {
-            const Layer* l = window_.document().find(id);
-            if (l && l->data == LayerData(data)) return;
-            u.layer.id = id;
-          } else {
-            u.add = true;
-            u.layer.name = name;
-            u.layer.role = LayerRole::Result;
-            u.layer.display.colorMode = example ? "solid" : "file";
-            if (example) u.layer.display.solidColor = Eigen::Vector3f(1.f, 0.45f, 0.85f);
-          }
-          u.layer.data = std::move(data);
-          ups.push_back(std::move(u));
-        };
-        layerUpdate(resultLayer(), kResultName, result->combined, false);
-        layerUpdate(examplesLayer(), kExamplesName, result->examples, true);
-        if (!ups.empty()) window_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), "Update combined hairstyle", token));
+        if (key != resultKey(host_.document().strokes(), currentCamera())) return;
+        std::vector<LayerUpdate> ups = previewLayerUpdates(host_.document(), standardHead_, *result);
+        if (!ups.empty()) host_.pushCommand(std::make_unique<LayerUpdateCommand>(std::move(ups), "Update combined hairstyle", token));
         lastLatency_ = strokeClock_.isValid() ? strokeClock_.elapsed() / 1000.0 : result->totalSeconds;
-        QString msg;
-        if (result->combined)
-          msg = QString("combined hairstyle: %1 strands from %2 retrieved examples (%3 s after the edit: retrieval %4 ms, combination %5 s, growth %6 s)")
-                    .arg(result->combined->strandCount()).arg(result->matches.size()).arg(lastLatency_, 0, 'f', 2)
-                    .arg(int(std::lround(result->retrievalSeconds * 1000))).arg(result->combinationSeconds, 0, 'f', 2)
-                    .arg(result->growthSeconds, 0, 'f', 2);
-        else msg = result->examples ? QString("%1 ponytail curves re-projected into 3-D").arg(result->examples->strandCount())
-                                    : QString("no strokes: the result is empty");
-        window_.showMessage(msg);
-        if (!window_.viewport()->userMovedCamera()) window_.viewport()->resetCamera();
+        host_.showMessage(previewMessage(*result, lastLatency_));
+        if (!host_.viewport()->userMovedCamera()) host_.viewport()->resetCamera();
         emit resultApplied();
         scheduleRefresh();
       },
@@ -895,12 +526,12 @@ void PhotoWorkspace::startModelIfIdle() {
 
 bool PhotoWorkspace::newSyntheticPhoto(const SyntheticPhotoOptions& options) {
   auto out = std::make_shared<SyntheticPhoto>();
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       QString("rendering a synthetic photo (%1, %2 strands)").arg(QString::fromStdString(options.preset)).arg(options.strands),
       [out, options](Progress& p) { *out = makeSyntheticPhoto(options, p); },
       [this, out, options] {
-        window_.clearDocument();
-        Document& doc = window_.document();
+        host_.clearDocument();
+        Document& doc = host_.document();
         Layer head;
         head.name = out->head->name;
         head.data = out->head;
@@ -918,10 +549,10 @@ bool PhotoWorkspace::newSyntheticPhoto(const SyntheticPhotoOptions& options) {
         doc.insertLayer(std::move(photo));
         doc.title = "synthetic photo " + options.preset;
         results_.clear();
-        window_.undoAdapter()->setClean();
-        window_.viewport()->resetCamera();
+        host_.markDocumentClean();
+        host_.viewport()->resetCamera();
         showViewAction_->setChecked(true);
-        window_.showMessage("synthetic photo ready: align the head (Align automatically, or the Align tool), then draw strokes root to tip with the Pen (P)");
+        host_.showMessage("synthetic photo ready: align the head (Align automatically, or the Align tool), then draw strokes root to tip with the Pen (P)");
         refresh();
         canvas_->fitToView();
         emit photoReady();
@@ -931,11 +562,11 @@ bool PhotoWorkspace::newSyntheticPhoto(const SyntheticPhotoOptions& options) {
 bool PhotoWorkspace::alignAutomatically() {
   auto p = photoData();
   if (!p) {
-    window_.showMessage("Align needs a photo: Photo > New synthetic photo, or File > Import a .png / .jpg");
+    host_.showMessage("Align needs a photo: Photo > New synthetic photo, or File > Import a .png / .jpg");
     return false;
   }
   auto found = std::make_shared<HeadAlignment>();
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "detecting the face", [p, found](Progress&) { *found = alignHeadAutomatic(p->photo(), HeadAlignmentOptions{}); },
       [this, p, found] {
         detectedFace_ = found;
@@ -947,7 +578,7 @@ bool PhotoWorkspace::alignAutomatically() {
           refreshHead();
           canvas_->frameHead();
         }
-        window_.showMessage(QString("head aligned to the detected face (%1, roll %2°); refine with the Align tool (A) if needed")
+        host_.showMessage(QString("head aligned to the detected face (%1, roll %2°); refine with the Align tool (A) if needed")
                                 .arg(found->eyesDetected ? "eyes found" : "eyes estimated from the face box")
                                 .arg(found->rollDeg, 0, 'f', 1));
       },
@@ -964,10 +595,10 @@ bool PhotoWorkspace::alignAutomatically() {
 
 bool PhotoWorkspace::estimateMask() {
   auto p = photoData();
-  const Layer* r = window_.document().find(resultLayer());
+  const Layer* r = host_.document().find(resultLayer());
   auto hair = r ? r->get<Hairstyle>() : nullptr;
   if (!p || !hair || hair->empty()) {
-    window_.showMessage("Estimate mask needs a combined hairstyle: draw strokes first (or paint the mask with the brush)");
+    host_.showMessage("Estimate mask needs a combined hairstyle: draw strokes first (or paint the mask with the brush)");
     return false;
   }
   const Camera cam = currentCamera();
@@ -980,7 +611,7 @@ bool PhotoWorkspace::estimateMask() {
   if (!faceStillApplies) face.reset();
   auto head = standardHead_;
   std::vector<Stroke2D> strokes = guideStrokesOfCurrentPhoto();
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "estimating the hair mask (GrabCut)",
       [p, hair, cam, mask, face, head, strokes](Progress& prog) {
         prog.report(0.1, "hair trimap from the head, the strokes and the combined hairstyle");
@@ -998,7 +629,7 @@ bool PhotoWorkspace::estimateMask() {
       },
       [this, mask] {
         pushMask(*mask, "Estimate hair mask");
-        window_.showMessage(QString("hair mask estimated (%1 % of the photo); paint with Subtract where the hair should be cut, then Apply cut")
+        host_.showMessage(QString("hair mask estimated (%1 % of the photo); paint with Subtract where the hair should be cut, then Apply cut")
                                 .arg(100 * maskCoverage(*mask), 0, 'f', 1));
       });
 }
@@ -1006,10 +637,10 @@ bool PhotoWorkspace::estimateMask() {
 bool PhotoWorkspace::applyCut() {
   auto mask = maskData();
   const LayerId id = resultLayer();
-  const Layer* r = window_.document().find(id);
+  const Layer* r = host_.document().find(id);
   auto hair = r ? r->get<Hairstyle>() : nullptr;
   if (!mask || !hair || hair->empty()) {
-    window_.showMessage(!mask ? "Apply cut needs a hair mask: paint it with the Mask brush (B) or Estimate mask"
+    host_.showMessage(!mask ? "Apply cut needs a hair mask: paint it with the Mask brush (B) or Estimate mask"
                               : "Apply cut needs a combined hairstyle: draw strokes first");
     return false;
   }
@@ -1017,54 +648,27 @@ bool PhotoWorkspace::applyCut() {
   auto head = standardHead_;
   auto cut = std::make_shared<Hairstyle>();
   auto stats = std::make_shared<CutStats>();
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       "cutting the hairstyle to the mask",
       [hair, mask, cam, head, cut, stats, options = pipelineOptions_.cutting](Progress&) {
         *cut = runCut(*hair, mask->photo(), cam, *head, options, stats.get());
       },
       [this, id, cut, stats] {
-        if (!window_.document().find(id)) return;
+        if (!host_.document().find(id)) return;
         rememberCut(cut);
-        window_.pushCommand(std::make_unique<SetLayerDataCommand>(id, std::shared_ptr<const Hairstyle>(cut), "Cut hairstyle to mask"));
+        host_.pushCommand(std::make_unique<SetLayerDataCommand>(id, std::shared_ptr<const Hairstyle>(cut), "Cut hairstyle to mask"));
         const QString msg = QString("cut: %1 of %2 strands shortened, %3 removed, %4 kept")
                                 .arg(stats->strandsCut).arg(stats->strandsIn).arg(stats->strandsRemoved).arg(stats->strandsOut);
-        cutInfo_->setText(msg);
-        window_.showMessage(msg);
+        panel_->setCutInfo(msg);
+        host_.showMessage(msg);
       });
 }
-
-namespace {
-
-// A photo imported from a file the pipeline can read (a synthetic photo only has a name).
-bool photoFileOnDisk(const CameraPhoto& p) {
-  std::error_code ec;
-  return !p.photo().path.empty() && std::filesystem::is_regular_file(p.photo().path, ec);
-}
-
-// The `hairdig single-view` step that redoes Finish strands from the files writePipelineInputs
-// writes (database: "" = the built-in one), built from the command's own option definitions.
-PipelineStep singleViewStep(const std::string& photo, bool mask, const std::string& database, const SingleViewOptions& o) {
-  PipelineStepBuilder b("single-view");
-  b.set("photo", photo).set("strokes", "strokes.json").set("camera", "camera.json");
-  if (mask) b.set("mask", "mask.png");
-  if (!database.empty()) b.set("db", database);
-  b.set("strands", o.strands).set("seed", o.seed).set("out", "single-view");
-  // Every other option that differs from the command's default, through the option registry.
-  SingleViewOptions bound;
-  OptionRegistry registry;
-  registerSingleViewOptions(registry, bound);
-  bound = o;
-  for (const std::string& item : registry.changedItems()) b.set("tune", item);
-  return b.step();
-}
-
-}  // namespace
 
 bool PhotoWorkspace::finishStrands() {
   auto photo = photoData();
   const std::vector<Stroke2D> guides = guideStrokesOfCurrentPhoto();
   if (!photo || !photo->camera || guides.empty() || !database_) {
-    window_.showMessage(!photo ? "Finish strands needs a photo: Photo > New synthetic photo, or File > Import"
+    host_.showMessage(!photo ? "Finish strands needs a photo: Photo > New synthetic photo, or File > Import"
                         : !photo->camera ? "Finish strands needs the head aligned: Align automatically, or the Align tool (A)"
                         : guides.empty() ? "Finish strands needs guide strokes: draw them root to tip with the Pen (P)"
                                          : "Finish strands needs the hairstyle database, which is still loading");
@@ -1077,62 +681,40 @@ bool PhotoWorkspace::finishStrands() {
   auto pipeline = pipeline_;
   SingleViewInputs in = singleViewInputs(photo->photo(), guides, *photo->camera, mask ? &mask->photo() : nullptr, nullptr, nullptr);
   auto result = std::make_shared<SingleViewResult>();
+  auto overlay = std::make_shared<Photo>();
   const bool builtIn = databaseBuiltIn_;
   const std::string dbFile = databaseFile_;
   const PipelineStep step = singleViewStep(photoFileOnDisk(*photo) ? std::filesystem::absolute(photo->photo().path).string()
                                                                    : std::string("photo.png"),
                                            bool(mask), !dbFile.empty() ? dbFile : builtIn ? std::string() : "database.hdb",
                                            pipelineOptions_);
-  return window_.jobs()->start(
+  return host_.jobs()->start(
       QString("finishing strands from %1 stroke%2").arg(guides.size()).arg(guides.size() == 1 ? "" : "s"),
-      [in, pipeline, db, head, result](Progress& p) mutable {
+      [in, pipeline, db, head, result, overlay](Progress& p) mutable {
         in.database = db.get();
         in.head = head.get();
         // The preview's stages are reused while their inputs are the same.
         pipeline->setInputs(in);
         *result = pipeline->runThrough(SingleViewStageId::ResultCheck, p);
+        // The result check, drawn as `hairdig single-view` draws overlay.png.
+        p.report(0.99, "drawing the result check");
+        const HeadDepthMap headDepth = renderHeadDepth(*head, result->camera);
+        *overlay = renderResultOverlay(in.photo, result->strands, result->camera, &headDepth, result->hairMask, result->guideStrokes,
+                                       result->finalStrokeChecks);
       },
-      [this, result, step, db, builtIn, dbFile, key = resultKey(window_.document().strokes(), *photo->camera)] {
+      [this, result, overlay, step, db, builtIn, dbFile, key = resultKey(host_.document().strokes(), *photo->camera)] {
         pipelineDatabase_ = builtIn || !dbFile.empty() ? nullptr : db;
-        auto macro = std::make_unique<MacroCommand>("Finish strands");
         auto strands = std::make_shared<const Hairstyle>(std::move(result->strands));
-        if (const LayerId id = finalLayer()) {
-          macro->add(std::make_unique<SetLayerDataCommand>(id, strands, "Finish strands"));
-        } else {
-          Layer l;
-          l.name = kFinalName;
-          l.role = LayerRole::Result;
-          l.data = strands;
-          macro->add(std::make_unique<AddLayerCommand>(std::move(l)));
-        }
-        // The preview shows what Finish combined: when it is stale (the camera moved without Update),
-        // it takes the pipeline's H_c, so the two never disagree about the chosen examples.
-        const StrokeModelResult* shown = currentResult();
-        const bool stale = !shown || shown->matches.size() != result->matches.size() ||
-                           !std::equal(shown->matches.begin(), shown->matches.end(), result->matches.begin(),
-                                       [](const RetrievalMatch& a, const RetrievalMatch& b) {
-                                         return a.example == b.example && a.strand == b.strand;
-                                       });
-        if (const LayerId id = resultLayer(); id && stale && !resultIsCut())
-          macro->add(std::make_unique<SetLayerDataCommand>(
-              id, std::make_shared<const Hairstyle>(colourByLabel(result->combined, result->combination.labels)),
-              "Update combined hairstyle"));
-        if (const Layer* c = window_.document().find(resultLayer()); c && c->display.visible) {
-          LayerDisplay d = c->display;
-          d.visible = false;   // the finished strands replace the combination in view; tick it to compare
-          macro->add(std::make_unique<SetLayerDisplayCommand>(c->id, d));
-        }
-        std::vector<PipelineStep> steps = window_.document().pipeline();
-        steps.push_back(step);
-        macro->add(std::make_unique<SetPipelineCommand>(std::move(steps)));
-        window_.pushCommand(std::move(macro));
+        host_.pushCommand(finishStrandsCommand(host_.document(), strands, *result, currentResult(), resultIsCut(), step));
         double total = 0;
         for (const SingleViewStage& st : result->stages) total += st.seconds;
         finishKey_ = key;
         finishChecks_ = result->finalStrokeChecks;
         finishMaskIoU_ = result->maskIoU;
+        resultOverlay_ = photoToImage(*overlay);
+        showResultCheck();
         const auto followed = std::count_if(finishChecks_.begin(), finishChecks_.end(), [](const StrokeCheck& c) { return c.followed; });
-        window_.showMessage(QString("finished: %1 strands (%2 deformed to the photo, mask from %3) in %4 s; silhouette IoU %5 "
+        host_.showMessage(QString("finished: %1 strands (%2 deformed to the photo, mask from %3) in %4 s; silhouette IoU %5 "
                                     "against the hair mask; %6 of %7 strokes followed")
                                 .arg(strands->strandCount()).arg(result->deformedStrands)
                                 .arg(QString::fromStdString(result->maskSource)).arg(total, 0, 'f', 1)
@@ -1141,99 +723,27 @@ bool PhotoWorkspace::finishStrands() {
       });
 }
 
+QImage PhotoWorkspace::resultOverlay() const {
+  return finishKey_ != 0 && finishKey_ == resultKey(host_.document().strokes(), currentCamera()) ? resultOverlay_ : QImage();
+}
+
+void PhotoWorkspace::showResultCheck() {
+  if (QAction* a = view_->overlayAction(PhotoCanvas::OverlayResult)) a->setChecked(true);
+  refresh();
+}
+
 std::vector<std::string> PhotoWorkspace::writePipelineInputs(const std::string& dir) const {
   auto photo = photoData();
   if (!photo) throw std::runtime_error("the pipeline's single-view step needs the photo, which is no longer in the document");
-  const std::filesystem::path d(dir);
-  std::vector<Stroke2D> guides = guideStrokesOfCurrentPhoto();
-  for (Stroke2D& s : guides) s.photoIndex = 0;   // the script's single photo
-  if (guides.empty()) throw std::runtime_error("the pipeline's single-view step needs guide strokes; the photo has none now");
-  std::vector<std::string> written{"strokes.json", "camera.json"};
-  writeStrokesJson((d / "strokes.json").string(), guides, photo->photo().width, photo->photo().height);
-  writeCameraJson((d / "camera.json").string(), currentCamera());
-  if (auto mask = maskData()) {
-    writePhoto((d / "mask.png").string(), mask->photo());
-    written.push_back("mask.png");
-  }
-  if (!photoFileOnDisk(*photo)) {
-    writePhoto((d / "photo.png").string(), photo->photo());
-    written.push_back("photo.png");
-  }
-  if (pipelineDatabase_) {
-    writeHairstyleDatabase((d / "database.hdb").string(), *pipelineDatabase_);
-    written.push_back("database.hdb");
-  }
-  return written;
-}
-
-void PhotoWorkspace::refreshOrientation() {
-  if (!(canvas_->overlays() & PhotoCanvas::OverlayOrientation) || orientationRunning_) return;
-  auto p = photoData();
-  if (!p) return;
-  auto m = maskData();
-  const std::pair<const void*, const void*> key{p.get(), m.get()};
-  if (key == orientationKey_) return;
-  if (window_.jobs()->isBusy()) return;   // retried when the running job ends
-  auto image = std::make_shared<QImage>();
-  orientationRunning_ = true;
-  const bool started = window_.jobs()->start(
-      "computing the 2-D orientation map",
-      [p, m, image](Progress& prog) {
-        const OrientationMap map = computeOrientationMap(p->photo(), m ? &m->photo() : nullptr, OrientationMap2DOptions{}, prog);
-        *image = orientationToImage(map);
-      },
-      [this, image, key] {
-        orientationRunning_ = false;
-        orientationKey_ = key;
-        orientationImage_ = *image;
-        canvas_->setOrientationImage(orientationImage_);
-        window_.showMessage(key.second ? "orientation map inside the hair mask: hue = direction, opacity = confidence"
-                                       : "orientation map of the whole photo (paint or estimate a hair mask to restrict it)");
-      },
-      [this](const QString&) { orientationRunning_ = false; });
-  if (!started) orientationRunning_ = false;
+  auto mask = maskData();
+  return writeSingleViewInputs(dir, *photo, guideStrokesOfCurrentPhoto(), currentCamera(), mask.get(), pipelineDatabase_.get());
 }
 
 void PhotoWorkspace::onNewSyntheticPhoto() {
-  QDialog dialog(&window_);
-  dialog.setWindowTitle("New synthetic photo");
-  auto* form = new QFormLayout(&dialog);
-  auto* preset = new QComboBox;
-  for (const std::string& n : hairstylePresetNames()) preset->addItem(QString::fromStdString(n));
-  preset->setCurrentText(QString::fromStdString(synthDefaults_.preset));
-  auto* strands = new QSpinBox;
-  strands->setRange(200, 50000);
-  strands->setSingleStep(500);
-  strands->setValue(synthDefaults_.strands);
-  auto* size = new QSpinBox;
-  size->setRange(128, 2048);
-  size->setSingleStep(128);
-  size->setValue(synthDefaults_.size);
-  size->setSuffix(" px");
-  auto* seed = new QSpinBox;
-  seed->setRange(1, 1000000);
-  seed->setValue(int(synthDefaults_.seed));
-  auto* view = new QComboBox;
-  for (const char* v : {"front", "three-quarter", "right", "left", "back"}) view->addItem(v);
-  form->addRow("Hairstyle", preset);
-  form->addRow("Strands", strands);
-  form->addRow("Photo size", size);
-  form->addRow("Seed", seed);
-  form->addRow("View", view);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-  buttons->button(QDialogButtonBox::Ok)->setText("Render");
-  form->addRow(buttons);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  SyntheticPhotoDialog dialog(synthDefaults_, host_.hostWidget());
   if (dialog.exec() != QDialog::Accepted) return;
-  SyntheticPhotoOptions o;
-  o.preset = preset->currentText().toStdString();
-  o.strands = strands->value();
-  o.size = size->value();
-  o.seed = std::uint64_t(seed->value());
-  o.view = view->currentText().toStdString();
-  synthDefaults_ = o;
-  if (!newSyntheticPhoto(o)) window_.showMessage("busy: wait for the running job, then try again");
+  synthDefaults_ = dialog.options();
+  if (!newSyntheticPhoto(synthDefaults_)) host_.showMessage("busy: wait for the running job, then try again");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1248,226 +758,14 @@ void PhotoWorkspace::scheduleRefresh() {
   });
 }
 
-void PhotoWorkspace::refresh() {
-  auto p = photoData();
-  if (p.get() != shownPhoto_) {
-    const bool newImage = !shownPhoto_ || !p || shownPhoto_->image != p->image;
-    shownPhoto_ = p.get();
-    if (newImage) {
-      photoImage_ = p ? photoToImage(p->photo()) : QImage();
-      canvas_->setPhoto(photoImage_);
-      orientationKey_ = {nullptr, nullptr};
-      canvas_->setOrientationImage({});
-    }
-    if (p && !showViewAction_->isChecked()) showViewAction_->setChecked(true);
-    if (!p && showViewAction_->isChecked()) showViewAction_->setChecked(false);
-  }
-  auto m = maskData();
-  if (m.get() != shownMask_) {
-    shownMask_ = m.get();
-    canvas_->setMaskImage(m ? photoToImage(m->photo()) : QImage());
-  }
-  refreshHead();
-  refreshStrands();
-  refreshStrokes();
-  refreshOrientation();
-  updateActions();
-}
+// ---------------------------------------------------------------------------------------------
+// Display (gui/PhotoPresenter)
 
-void PhotoWorkspace::refreshHead() {
-  auto p = photoData();
-  if (!p) {
-    canvas_->setHeadLines({}, {});
-    canvas_->setHandles({}, false);
-    return;
-  }
-  if (wireframeHead_ != standardHead_.get()) {
-    wireframe_ = headWireframe(*standardHead_);
-    wireframeHead_ = standardHead_.get();
-  }
-  const Camera cam = currentCamera();
-  const Eigen::Vector3d centre = cam.center();
-  QVector<QLineF> contours, hairline;
-  for (std::size_t i = 0; i < wireframe_.from.size(); ++i) {
-    const Eigen::Vector3d a = wireframe_.from[i].cast<double>(), b = wireframe_.to[i].cast<double>();
-    if (wireframe_.normal[i].cast<double>().dot(0.5 * (a + b) - centre) >= 0) continue;   // back-facing
-    Eigen::Vector2d pa, pb;
-    if (!cam.project(a, pa) || !cam.project(b, pb)) continue;
-    (wireframe_.hairline[i] ? hairline : contours).push_back(QLineF(pa.x(), pa.y(), pb.x(), pb.y()));
-  }
-  canvas_->setHeadLines(contours, hairline);
-  canvas_->setHandles(alignmentHandles(cam, headPivot(*standardHead_)), true);
-}
-
-void PhotoWorkspace::refreshStrands() {
-  const Layer* r = window_.document().find(resultLayer());
-  auto hair = r && r->display.visible ? r->get<Hairstyle>() : nullptr;
-  QVector<QPolygonF> paths;
-  QVector<QColor> colors;
-  if (hair && photoData()) {
-    const Camera cam = currentCamera();
-    // Points hidden behind the head are not drawn (the depth map is cached per camera; while a
-    // handle is dragged the last one is reused).
-    if (!previewCamera_) {
-      const std::uint64_t key = resultKey({}, cam);
-      if (key != depthKey_ || !headDepth_) {
-        headDepth_ = std::make_shared<const HeadDepthMap>(renderHeadDepth(*standardHead_, cam));
-        depthKey_ = key;
-      }
-    }
-    const HeadDepthMap* depth = previewCamera_ ? nullptr : headDepth_.get();
-    const std::size_t n = hair->strandCount();
-    const std::size_t step = std::max<std::size_t>(1, n / kCanvasStrandLimit);
-    for (std::size_t s = 0; s < n; s += step) {
-      const auto pts = hair->strand(s);
-      const QColor color = hair->hasColors() ? toQColor(hair->colors()[hair->strandBegin(s) + pts.size() / 2])
-                                             : QColor(225, 200, 170);
-      QPolygonF poly;
-      auto flush = [&] {
-        if (poly.size() >= 2) {
-          paths.push_back(poly);
-          colors.push_back(color);
-        }
-        poly.clear();
-      };
-      for (std::size_t i = 0; i < pts.size(); i += 2) {
-        Eigen::Vector2d px;
-        if (!cam.project(pts[i].cast<double>(), px) || (depth && depth->occluded(cam, pts[i], 2.f))) {
-          flush();
-          continue;
-        }
-        poly << QPointF(px.x(), px.y());
-      }
-      flush();
-    }
-  }
-  canvas_->setStrandPaths(paths, colors);
-}
-
-void PhotoWorkspace::refreshStrokes() {
-  const auto& all = window_.document().strokes();
-  const int photo = currentPhotoIndex();
-  const StrokeModelResult* result = currentResult();
-  const Camera cam = currentCamera();
-  QVector<PhotoCanvas::CanvasStroke> shown;
-  QVector<StrokePanelEntry> entries;
-  int guide = 0, example = 0;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const Stroke2D& s = all[i];
-    if (s.photoIndex != photo || s.kind == StrokeKind::Cut) continue;
-    PhotoCanvas::CanvasStroke c;
-    for (const auto& q : s.points) c.points << QPointF(q.x(), q.y());
-    c.example = s.kind == StrokeKind::Example;
-    StrokePanelEntry e;
-    if (c.example) {
-      c.color = QColor(255, 115, 215);
-      c.label = QString("P%1").arg(++example);
-      e.title = QString("%1  ponytail curve").arg(c.label);
-      e.detail = result && result->examples ? "re-projected into 3-D (sketched examples layer)" : "waiting for the re-projection";
-      e.thumbnail = retrievalThumbnail(Hairstyle{}, -1, cam, s, c.color, 96, photoImage_);
-    } else {
-      const int label = guide++;
-      c.color = toQColor(labelColor(label));
-      c.label = QString::number(label + 1);
-      e.title = QString("%1  guide stroke").arg(c.label);
-      const RetrievalMatch* m = nullptr;
-      if (result)
-        for (std::size_t g = 0; g < result->guideStrokes.size(); ++g)
-          if (result->guideStrokes[g] == int(i) && g < result->matches.size()) m = &result->matches[g];
-      if (m && database_ && m->example >= 0 && std::size_t(m->example) < database_->size()) {
-        const DatabaseExample& ex = database_->examples[std::size_t(m->example)];
-        e.title = QString("%1  %2%3").arg(c.label, QString::fromStdString(ex.name), ex.mirrored ? " (mirrored)" : "");
-        e.detail = QString("strand %1 · %2 px mean distance").arg(m->strand).arg(m->samples ? m->cost / m->samples : m->cost, 0, 'f', 1);
-        e.thumbnail = retrievalThumbnail(ex.strands, m->strand, cam, s, c.color, 96, photoImage_);
-        // The finished strands' check when Finish ran on these strokes, else the preview's.
-        std::size_t g = 0;
-        while (g < result->guideStrokes.size() && result->guideStrokes[g] != int(i)) ++g;
-        const std::vector<StrokeCheck>& checks =
-            finishKey_ == resultKey(all, cam) && !finishChecks_.empty() ? finishChecks_ : result->strokeChecks;
-        if (g < checks.size() && !checks[g].followed) {
-          e.notFollowed = true;
-          e.checkText = QString::fromStdString(describeStrokeCheck(g, checks[g]));
-        }
-      } else {
-        e.detail = isModelPending() ? "retrieving…" : "not retrieved for this camera (Update)";
-        e.thumbnail = retrievalThumbnail(Hairstyle{}, -1, cam, s, c.color, 96, photoImage_);
-      }
-    }
-    e.color = c.color;
-    shown.push_back(c);
-    entries.push_back(e);
-  }
-  canvas_->setStrokes(shown);
-  strokePanel_->setEntries(entries);
-  QString status;
-  bool stale = false;
-  if (!photoData()) status = "No photo: Photo > New synthetic photo, or File > Import a portrait.";
-  else if (entries.isEmpty()) status = "Draw strokes on the photo with the Pen (P), root to tip.";
-  else if (isModelPending()) status = "Updating the combined hairstyle in the background…";
-  else if (result) {
-    status = result->combined ? QString("Combined hairstyle: %1 strands from %2 strokes (%3 s).")
-                                    .arg(result->combined->strandCount()).arg(result->matches.size())
-                                    .arg(result->totalSeconds, 0, 'f', 2)
-                              : QString("Ponytail curves re-projected.");
-    if (finishKey_ == resultKey(all, cam) && !finishChecks_.empty())
-      status += QString(" Finished strands: silhouette IoU %1 against the hair mask.").arg(finishMaskIoU_, 0, 'f', 2);
-    for (const StrokePanelEntry& e : entries)
-      if (e.notFollowed) {
-        status += " Red: the result does not follow that stroke.";
-        break;
-      }
-  }
-  else {
-    status = "The combined hairstyle is out of date (camera or strokes changed).";
-    stale = true;
-  }
-  strokePanel_->setStatus(status, stale);
-}
-
-void PhotoWorkspace::updateActions() {
-  auto p = photoData();
-  const bool busy = window_.jobs()->isBusy();
-  if (p) {
-    // The file's name (its folder in the tooltip): a long path would wrap the row.
-    const QString path = QString::fromStdString(p->photo().path);
-    photoInfo_->setText(QString("%1 × %2 px%3").arg(p->photo().width).arg(p->photo().height)
-                            .arg(path.isEmpty() ? QString() : " · " + QFileInfo(path).fileName()));
-    photoInfo_->setToolTip(path);
-  } else {
-    photoInfo_->setText("No photo. Render a synthetic one, or File > Import a .png / .jpg portrait.");
-    photoInfo_->setToolTip(QString());
-  }
-  if (!p) alignInfo_->setText("—");
-  else if (p->camera) {
-    alignInfo_->setText(QString("Aligned: focal %1 px, head %2 mm from the camera.")
-                            .arg(p->camera->fx, 0, 'f', 0).arg(p->camera->toCamera(headPivot(*standardHead_)).z(), 0, 'f', 0));
-  } else {
-    alignInfo_->setText("Not aligned yet: the head is a centred guess.");
-  }
-  alignButton_->setEnabled(p && !busy);
-  const Layer* r = window_.document().find(resultLayer());
-  const bool hasHair = r && r->get<Hairstyle>() && !r->get<Hairstyle>()->empty();
-  cutButton_->setEnabled(!busy && hasHair && maskData());
-  finishButton_->setEnabled(!busy && hasHair && isAligned());
-  estimateButton_->setEnabled(!busy && hasHair);
-  // The hint follows the state; a job's own report (cut applied, cut kept) stays until the next hint.
-  static const QString kNoHairHint = "Draw strokes first; then paint or estimate the mask and apply the cut.";
-  static const QString kMaskHint = "Estimate the mask or paint it (Add / Subtract), then Apply cut.";
-  static const QString kCutHint = "Paint with Subtract where the hair should end, then Apply cut.";
-  const QString hint = !hasHair ? kNoHairHint : maskData() ? kCutHint : kMaskHint;
-  const QString now = cutInfo_->text();
-  if (now.isEmpty() || !hasHair || now == kNoHairHint || now == kMaskHint || now == kCutHint) cutInfo_->setText(hint);
-  databaseInfo_->setText(database_ ? QString("Using: %1").arg(databaseName_)
-                                   : QString("None loaded yet: the %1 one is loaded on the first stroke.")
-                                         .arg(preferQuickDatabase_ ? "quick" : "default"));
-  if (p && !canvas_->photo().isNull() && canvas_->tool() != PhotoCanvas::Tool::Align && !isAligned())
-    canvas_->setHint("Align the head first: Align automatically, or the Align tool (A)");
-  else if (p && window_.document().strokes().empty() && canvas_->tool() != PhotoCanvas::Tool::GuidePen)
-    canvas_->setHint(isAligned() ? "Head aligned. Draw strokes root to tip with the Pen (P)" : "Drag the ring, knob and squares to fit the head to the photo");
-  else if (canvas_->tool() == PhotoCanvas::Tool::GuidePen)
-    canvas_->setHint("Pen: draw from the root toward the tip");
-  else
-    canvas_->setHint(QString());
-}
+void PhotoWorkspace::refresh() { presenter_->refresh(); }
+void PhotoWorkspace::refreshHead() { presenter_->refreshHead(); }
+void PhotoWorkspace::refreshStrands() { presenter_->refreshStrands(); }
+void PhotoWorkspace::refreshStrokes() { presenter_->refreshStrokes(); }
+void PhotoWorkspace::refreshOrientation() { presenter_->refreshOrientation(); }
+void PhotoWorkspace::updateActions() { presenter_->updateActions(); }
 
 }  // namespace hairdig

@@ -1,6 +1,8 @@
 // PhotoWorkspace: the photo workflow of chapters 5 and 3.6 (issue 6): photo canvas with overlays, head alignment, strokes, ponytail (example) curves, cutting; its panels, menu and tools.
-// It lives beside the MainWindow (created by it, parented to it) and talks to the document only
-// through MainWindow::pushCommand, so every edit is undoable:
+// It lives beside the window (created by it, parented to it) and sees it only as a WorkspaceHost:
+// it talks to the document through WorkspaceHost::pushCommand, so every edit is undoable. Its
+// widgets are a PhotoView (tool bar + canvas), a PhotoPanel and a StrokePanel; this class is the
+// workflow's controller:
 //   - the photo view (PhotoCanvas + its tool bar) sits left of the 3-D viewport in the central
 //     splitter and is shown while the document has a photo;
 //   - the photo is the first Photo layer with 3 or 4 channels; its CameraPhoto::camera is the head
@@ -35,34 +37,35 @@
 #include <optional>
 
 class QAction;
-class QActionGroup;
-class QCheckBox;
 class QDockWidget;
-class QLabel;
-class QPushButton;
-class QRadioButton;
-class QSpinBox;
 class QToolBar;
 
 namespace hairdig {
 
-class MainWindow;
+class WorkspaceHost;
+class DatabaseLoader;
 struct HeadAlignment;
+struct LoadedDatabase;
+class PhotoPanel;
+class PhotoPresenter;
+class PhotoView;
 class StrokePanel;
 struct HeadDepthMap;
 
 class PhotoWorkspace : public QObject {
   Q_OBJECT
 
+  friend class PhotoPresenter;   // the view side reads the controller's state
+
  public:
-  explicit PhotoWorkspace(MainWindow& window);
+  explicit PhotoWorkspace(WorkspaceHost& window);
   ~PhotoWorkspace() override;
 
-  MainWindow& window() const { return window_; }
+  WorkspaceHost& window() const { return host_; }   // the host (the main window)
   PhotoCanvas* canvas() const { return canvas_; }
-  QWidget* view() const { return view_; }
+  QWidget* view() const;
   StrokePanel* strokePanel() const { return strokePanel_; }
-  QToolBar* toolBar() const { return toolBar_; }
+  QToolBar* toolBar() const;
 
   // The database the strokes retrieve from (null: the default one is loaded on the first stroke).
   // builtIn: it is the built-in default database, which `hairdig single-view` loads by itself;
@@ -94,6 +97,11 @@ class PhotoWorkspace : public QObject {
   // database other than the built-in one) into dir, from the current document. Returns the
   // names of the files written.
   std::vector<std::string> writePipelineInputs(const std::string& dir) const;
+  // The result check of the last Finish strands while the document still shows its strokes,
+  // camera and mask (else null): the image `hairdig single-view` writes as overlay.png
+  // (ResultOverlay: visible strands over the dimmed photo, the mask's outline, the strokes green
+  // when followed and red when not), shown by the photo view's "Result check" toggle.
+  QImage resultOverlay() const;
   bool updateResult();
   void clearMask();
   void setTool(PhotoCanvas::Tool tool);
@@ -133,41 +141,28 @@ class PhotoWorkspace : public QObject {
   void pushMask(const Photo& mask, const std::string& text);
   void requestModel(std::uint64_t token);
   void startModelIfIdle();
-  void startDatabaseJob(bool quick);
+  void onDatabaseLoaded(const LoadedDatabase& loaded);
   std::uint64_t resultKey(const std::vector<Stroke2D>& strokes, const Camera& camera) const;
   bool resultIsCut() const;
   void rememberCut(std::shared_ptr<const Hairstyle> cut);
   std::vector<Stroke2D> guideStrokesOfCurrentPhoto() const;
   void onNewSyntheticPhoto();
+  void showResultCheck();
 
-  MainWindow& window_;
-  QWidget* view_ = nullptr;
+  WorkspaceHost& host_;
+  std::unique_ptr<PhotoPresenter> presenter_;
+  PhotoView* view_ = nullptr;
   PhotoCanvas* canvas_ = nullptr;
-  QToolBar* toolBar_ = nullptr;
+  PhotoPanel* panel_ = nullptr;
   QDockWidget* photoDock_ = nullptr;
   QDockWidget* strokesDock_ = nullptr;
-  std::uint64_t depthKey_ = 0;
-  std::shared_ptr<const HeadDepthMap> headDepth_;
   StrokePanel* strokePanel_ = nullptr;
-  QLabel* photoInfo_ = nullptr;
-  QLabel* alignInfo_ = nullptr;
-  QLabel* databaseInfo_ = nullptr;
-  QLabel* cutInfo_ = nullptr;
-  QSpinBox* brushSize_ = nullptr;
-  QRadioButton* addMode_ = nullptr;
-  QRadioButton* subtractMode_ = nullptr;
-  QPushButton* alignButton_ = nullptr;
-  QPushButton* cutButton_ = nullptr;
-  QPushButton* finishButton_ = nullptr;
-  QPushButton* estimateButton_ = nullptr;
-  QActionGroup* tools_ = nullptr;
-  std::map<PhotoCanvas::Tool, QAction*> toolActions_;
-  std::map<int, QAction*> overlayActions_;
   QAction* showViewAction_ = nullptr;
   int observer_ = 0;
   bool refreshQueued_ = false;
   QString afterJobMessage_;   // replaces the window's generic failure text when a job of ours ends
 
+  std::unique_ptr<DatabaseLoader> databaseLoader_;
   std::shared_ptr<const HairstyleDatabase> database_;
   QString databaseName_;
   bool databaseBuiltIn_ = false;
@@ -185,14 +180,11 @@ class PhotoWorkspace : public QObject {
   // Estimate mask where the face is while the camera is still the detected one.
   std::shared_ptr<const HeadAlignment> detectedFace_;
   std::shared_ptr<const Photo> detectedFaceImage_;
-  const HeadModel* wireframeHead_ = nullptr;
-  HeadWireframe wireframe_;
 
   std::uint64_t nextToken_ = 1;
   std::uint64_t pendingToken_ = 0;
   bool modelWanted_ = false;
   bool modelRunning_ = false;
-  bool databaseRunning_ = false;
   QElapsedTimer strokeClock_;
   double lastLatency_ = 0;
   std::map<std::uint64_t, std::shared_ptr<const StrokeModelResult>> results_;
@@ -201,19 +193,13 @@ class PhotoWorkspace : public QObject {
   std::uint64_t finishKey_ = 0;
   std::vector<StrokeCheck> finishChecks_;
   double finishMaskIoU_ = 0;
+  QImage resultOverlay_;
   // Hairstyles this workspace cut to the mask: while the result layer shows one of them (the cut
   // was applied and not undone), later stroke edits cut their new combination too.
   std::vector<std::weak_ptr<const Hairstyle>> cutResults_;
 
-  // Cached canvas images.
-  const CameraPhoto* shownPhoto_ = nullptr;
-  const CameraPhoto* shownMask_ = nullptr;
-  QImage photoImage_;
   std::optional<Camera> previewCamera_;   // while an alignment handle is dragged
   Camera dragStart_;
-  std::pair<const void*, const void*> orientationKey_{nullptr, nullptr};
-  QImage orientationImage_;
-  bool orientationRunning_ = false;
   std::pair<std::function<void(int)>, std::function<void(int)>> strokePanelHooks_;   // delete, reverse
 };
 
