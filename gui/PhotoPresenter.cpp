@@ -1,6 +1,6 @@
 #include "gui/PhotoPresenter.h"
 
-#include "algorithms/singleview/OrientationMap2D.h"
+#include "algorithms/common/OrientationMap2D.h"
 #include "algorithms/singleview/StandardHead.h"
 #include "gui/JobRunner.h"
 #include "gui/PhotoImages.h"
