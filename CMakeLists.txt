@@ -68,10 +68,25 @@ hairdig_add_library(hairdig_common DIR algorithms/common LIBS hairdig_model flan
 target_link_libraries(hairdig_common PRIVATE CGAL::CGAL PkgConfig::MAXFLOW)
 # algorithms/synth: the default head, synthetic hairstyles, virtual scans and photos.
 hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_common hairdig_io TBB::tbb OpenMeshTools ${OpenCV_LIBS})
+# resources/*.json compiled in (cmake/EmbedResource.cmake generates a .cpp defining
+# hairdig::embedded::SYMBOL()), so an installed binary needs no path to its resources.
+function(hairdig_embed_resource target symbol file)
+  set(_in ${CMAKE_SOURCE_DIR}/${file})
+  string(MAKE_C_IDENTIFIER ${file} _id)
+  set(_out ${CMAKE_BINARY_DIR}/generated/${_id}.cpp)
+  add_custom_command(OUTPUT ${_out}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${_in} -DOUTPUT=${_out} -DSYMBOL=${symbol} -DLABEL=${file}
+            -P ${CMAKE_SOURCE_DIR}/cmake/EmbedResource.cmake
+    DEPENDS ${_in} ${CMAKE_SOURCE_DIR}/cmake/EmbedResource.cmake
+    COMMENT "Embedding ${file}" VERBATIM)
+  target_sources(${target} PRIVATE ${_out})
+endfunction()
+hairdig_embed_resource(hairdig_synth synthPresetsJson resources/synth/presets.json)
 # algorithms/capture (chapter 3) and algorithms/braid (chapter 4).
 find_package(Ceres REQUIRED)
 # algorithms/singleview (chapter 5); capture uses its 2-D orientation maps.
 hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres)
+hairdig_embed_resource(hairdig_singleview defaultDatabaseRecipeJson resources/database/default.json)
 hairdig_add_library(hairdig_capture DIR algorithms/capture LIBS hairdig_singleview hairdig_common hairdig_io TBB::tbb Ceres::ceres)
 # braid synthesis (synth braid) builds on the default head and the virtual scanner.
 hairdig_add_library(hairdig_braid DIR algorithms/braid LIBS hairdig_synth hairdig_common hairdig_io TBB::tbb)

@@ -5,7 +5,9 @@
 #include "algorithms/common/ScalpSampler.h"
 #include "algorithms/common/StrandGrower.h"
 #include "algorithms/common/StrandOccupancy.h"
+#include "algorithms/singleview/DatabaseRecipe.h"
 #include "algorithms/singleview/StandardHead.h"
+#include "algorithms/synth/SynthStyleKeys.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "io/AtomicFile.h"
 #include "io/ByteCursor.h"
@@ -183,63 +185,30 @@ HairstyleDatabase buildDatabaseFromFolder(const std::string& folder, const Impor
   return db;
 }
 
-std::vector<HairstyleSynthOptions> defaultDatabaseStyles() {
-  std::vector<HairstyleSynthOptions> styles;
-  auto add = [&](const std::string& preset, std::uint64_t seed, std::optional<float> length,
-                 std::optional<float> wave, std::optional<float> curl, std::optional<float> volume,
-                 std::optional<float> gravity, std::optional<float> fringeSweep = {}) {
-    HairstyleSynthOptions s;
-    s.preset = preset;
-    s.strands = kDefaultSourceStrands;
-    s.samplesPerStrand = 48;
-    s.seed = 1000 + seed;
-    s.length = length;
-    s.waveAmplitude = wave;
-    s.curlRadius = curl;
-    s.volume = volume;
-    s.gravity = gravity;
-    s.fringeSweep = fringeSweep;
-    styles.push_back(s);
-  };
-  std::uint64_t k = 0;
-  for (float len : {50.f, 70.f, 90.f, 120.f, 150.f, 180.f})
-    for (float vol : {3.f, 6.f}) add("straight-short", k++, len, {}, {}, vol, {});
-  for (float len : {220.f, 300.f, 380.f, 460.f})
-    for (float g : {0.7f, 1.0f}) add("straight-long", k++, len, {}, {}, {}, g);
-  for (float len : {200.f, 300.f, 400.f})
-    for (float amp : {5.f, 10.f, 15.f}) add("wavy", k++, len, amp, {}, {}, {});
-  for (float len : {120.f, 200.f, 280.f})
-    for (float r : {4.f, 7.f, 10.f}) add("curly", k++, len, {}, r, {}, {});
-  for (float len : {250.f, 320.f, 400.f, 460.f})
-    for (float vol : {2.f, 4.f}) add("bob-bangs", k++, len, {}, {}, vol, {});
-  for (float len : {150.f, 220.f, 280.f, 360.f})
-    for (float vol : {1.f, 2.5f}) add("ponytail", k++, len, {}, {}, vol, {});
-  for (float len : {90.f, 160.f, 240.f, 330.f})
-    for (float amp : {4.f, 8.f}) add("wavy", k++, len, amp, {}, 7.f, 0.6f);
-  // Side-swept fringes (a portrait's side-swept fringe needs an example; the mirrored copies
-  // sweep the other way).
-  for (float len : {100.f, 140.f, 180.f})
-    for (float vol : {3.f, 6.f}) add("straight-short", k++, len, {}, {}, vol, {}, 1.2f);
-  for (float len : {250.f, 400.f}) add("bob-bangs", k++, len, {}, {}, 3.f, {}, 1.2f);
-  return styles;
-}
+std::vector<HairstyleSynthOptions> defaultDatabaseStyles() { return defaultDatabaseRecipe().styles; }
 
-HairstyleDatabaseOptions defaultDatabaseOptions() {
-  HairstyleDatabaseOptions o;
-  o.regrowStrands = 2000;   // only storedStrands are kept; see the report on build time
-  o.storedStrands = 2000;
-  return o;
-}
+HairstyleDatabaseOptions defaultDatabaseOptions() { return defaultDatabaseRecipe().build; }
 
 std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options) {
+  return defaultDatabaseHash(options, defaultDatabaseStyles());
+}
+
+std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options, const std::vector<HairstyleSynthOptions>& styles) {
   std::uint64_t h = mix(optionsHash(options), 0xDEFA017ull);
-  for (const auto& s : defaultDatabaseStyles()) {
+  const auto& keys = synthStyleKeys();
+  for (const auto& s : styles) {
     h = mixString(h, s.preset);
     h = mix(h, s.strands);
     h = mix(h, s.samplesPerStrand);
     h = mix(h, s.seed);
-    for (const auto& f : {s.length, s.waveAmplitude, s.curlRadius, s.volume, s.gravity, s.fringeSweep})
-      h = f ? mixFloat(h, *f) : mix(h, 0x7FFFFFFFull);
+    // The first six style keys always (unset: a marker), every later key only when set, so a
+    // recipe that does not use a key hashes as before the key existed.
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      float v = 0;
+      const bool set = synthStyleValueSet(s, keys[k], &v);
+      if (k < 6) h = set ? mixFloat(h, v) : mix(h, 0x7FFFFFFFull);
+      else if (set) h = mixFloat(mixString(h, keys[k].key), v);
+    }
   }
   return h;
 }
@@ -257,7 +226,7 @@ HairstyleDatabase buildDefaultDatabase(const HeadModel& head, const HairstyleDat
     const Hairstyle source = synthesizeHairstyle(head, styles[i], synthProgress);
     SubProgress exampleProgress(progress, a + 0.4 * (b - a), b, stage);
     std::ostringstream name;
-    name << styles[i].preset << "-" << (styles[i].seed - 1000);
+    name << styles[i].preset << "-" << (styles[i].seed - defaultDatabaseRecipe().firstSeed);
     db.examples[i] = buildDatabaseExample(source, name.str(), head, options, mix(options.seed, i), exampleProgress);
   }
   if (options.mirror) {

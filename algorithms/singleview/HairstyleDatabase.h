@@ -13,7 +13,8 @@
 // is doubled by mirroring every example in the head's symmetry plane (x -> -x).
 //
 // The built-in default database (defaultDatabaseStyles) is generated from the synthetic presets
-// of synth/HairstyleSynthesizer with varied parameters (70 styles, 140 examples with mirrors).
+// of synth/HairstyleSynthesizer with varied parameters, as resources/database/default.json says
+// (DatabaseRecipe; compiled in).
 //
 // Cache file (little-endian, written atomically): magic "HDHSDB\r\n", u32 version, u64 build hash,
 // u32 flags (bit 0: mirrored copies are implied), u32 example count, u32 head fingerprint; then per
@@ -79,12 +80,13 @@ DatabaseExample mirrorExample(const DatabaseExample& e);
 HairstyleDatabase buildDatabaseFromFolder(const std::string& folder, const ImportOptions& import, const HeadModel& head,
                                           const HairstyleDatabaseOptions& options, Progress& progress);
 
-// The synthetic styles of the default database (>= 60, varied presets, lengths, curls, seeds).
+// The synthetic styles of the default database and its build options (the recipe's "families"
+// and "build", DatabaseRecipe).
 std::vector<HairstyleSynthOptions> defaultDatabaseStyles();
-// Strands synthesised per default style (the source of the field; retrieval uses the regrown ones).
-inline constexpr std::size_t kDefaultSourceStrands = 2500;
 HairstyleDatabaseOptions defaultDatabaseOptions();
 std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options);
+// The same hash for any list of styles (what the cache file records).
+std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options, const std::vector<HairstyleSynthOptions>& styles);
 HairstyleDatabase buildDefaultDatabase(const HeadModel& head, const HairstyleDatabaseOptions& options, Progress& progress);
 
 // ~/.cache/hairdig/hairstyles (XDG_CACHE_HOME respected).

@@ -2,6 +2,7 @@
 
 #include "algorithms/common/MeshDistance.h"
 #include "algorithms/synth/DefaultHead.h"
+#include "algorithms/synth/SynthPresets.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
 #include "model/Error.h"
@@ -219,8 +220,8 @@ CollisionGrid buildCollisionGrid(const TriangleMesh& mesh, float h, float band) 
   return g;
 }
 
-// The collision field of the most recently used head (keyed by a hash of the mesh), so repeated
-// syntheses on one head do not rebuild it.
+// The collision fields of the most recently used heads and bands (keyed by a hash of the mesh and
+// the grid parameters), so repeated syntheses on one head do not rebuild them.
 std::shared_ptr<const CollisionGrid> cachedCollisionGrid(const TriangleMesh& mesh, float h, float band) {
   std::uint64_t key = splitmix64(mesh.vertices.size() * 31u + mesh.faces.size());
   auto mix = [&](std::uint32_t bits) { key = splitmix64(key ^ bits); };
@@ -237,52 +238,42 @@ std::shared_ptr<const CollisionGrid> cachedCollisionGrid(const TriangleMesh& mes
   std::memcpy(&bb, &band, 4);
   mix(hb);
   mix(bb);
+  // The last few grids (a database build alternates between styles of a few volumes, each with
+  // its own band), most recent first.
+  constexpr std::size_t kKeep = 4;
   static std::mutex mutex;
-  static std::uint64_t cachedKey = 0;
-  static std::shared_ptr<const CollisionGrid> cached;
+  static std::deque<std::pair<std::uint64_t, std::shared_ptr<const CollisionGrid>>> cached;
   {
     std::lock_guard<std::mutex> lock(mutex);
-    if (cached && cachedKey == key) return cached;
+    for (auto it = cached.begin(); it != cached.end(); ++it)
+      if (it->first == key) {
+        auto hit = *it;
+        cached.erase(it);
+        cached.push_front(hit);
+        return hit.second;
+      }
   }
   auto grid = std::make_shared<const CollisionGrid>(buildCollisionGrid(mesh, h, band));
   std::lock_guard<std::mutex> lock(mutex);
-  cachedKey = key;
-  cached = grid;
+  cached.emplace_front(key, grid);
+  if (cached.size() > kKeep) cached.pop_back();
   return grid;
 }
 
 // ---- presets ------------------------------------------------------------------------------------
-enum class Kind { StraightShort, StraightLong, Wavy, Curly, BobBangs, Ponytail };
-
-struct Preset {
-  Kind kind;
-  float length, lengthVariation, waveAmplitude, wavePeriod, curlRadius, curlPeriod;
-  float clumpStrength, volume, bendLength, gravity;
-  float combLength;  // mm over which the combed direction fades into gravity
-  float lift;        // weight of the scalp normal in the first direction
-};
-
-const std::array<std::pair<const char*, Preset>, 6>& presetTable() {
-  static const std::array<std::pair<const char*, Preset>, 6> table = {{
-      {"straight-short", {Kind::StraightShort, 70.f, 0.12f, 0.f, 75.f, 0.f, 26.f, 0.45f, 4.f, 10.f, 0.25f, 400.f, 1.3f}},
-      {"straight-long", {Kind::StraightLong, 420.f, 0.08f, 0.f, 75.f, 0.f, 26.f, 0.55f, 4.f, 10.f, 1.f, 70.f, 0.8f}},
-      {"wavy", {Kind::Wavy, 380.f, 0.08f, 9.f, 75.f, 0.f, 26.f, 0.6f, 5.f, 10.f, 1.f, 70.f, 0.9f}},
-      {"curly", {Kind::Curly, 280.f, 0.10f, 0.f, 75.f, 7.f, 26.f, 0.8f, 6.f, 10.f, 0.6f, 90.f, 1.2f}},
-      {"bob-bangs", {Kind::BobBangs, 400.f, 0.05f, 0.f, 75.f, 0.f, 26.f, 0.45f, 3.f, 10.f, 1.f, 90.f, 0.8f}},
-      {"ponytail", {Kind::Ponytail, 280.f, 0.10f, 0.f, 75.f, 0.f, 26.f, 0.35f, 1.5f, 6.f, 1.f, 1e9f, 0.5f}},
-  }};
-  return table;
-}
+// The presets are data (resources/synth/presets.json, see SynthPresets.h).
+using Kind = HairShape;
+using Preset = HairstylePreset;
 
 Preset resolvePreset(const HairstyleSynthOptions& o) {
-  const auto& table = presetTable();
-  auto it = std::find_if(table.begin(), table.end(), [&](const auto& e) { return o.preset == e.first; });
+  const auto& table = builtInHairstylePresets();
+  auto it = std::find_if(table.begin(), table.end(), [&](const Preset& e) { return o.preset == e.name; });
   if (it == table.end()) {
     std::string names;
-    for (const auto& e : table) names += (names.empty() ? "" : ", ") + std::string(e.first);
+    for (const auto& e : table) names += (names.empty() ? "" : ", ") + e.name;
     throwInputError("--preset", "unknown hairstyle preset '" + o.preset + "' (valid: " + names + ")");
   }
-  Preset p = it->second;
+  Preset p = *it;
   p.length = o.length.value_or(p.length);
   p.lengthVariation = o.lengthVariation.value_or(p.lengthVariation);
   p.waveAmplitude = o.waveAmplitude.value_or(p.waveAmplitude);
@@ -327,13 +318,26 @@ V3 tangential(const V3& v, const V3& n) { return v - v.dot(n) * n; }
 // Combed direction for a wisp rooted at r (local frame).
 V3 combDirection(const Context& ctx, const Wisp& w) {
   const V3& r = w.root;
-  const float lateral = r.x() / (std::abs(r.x()) + 6.f);
+  const HairstyleSynthOptions& o = ctx.options;
+  const float side = r.x() / (std::abs(r.x()) + 6.f);
+  // Bangs (bob-bangs) and fringes (fringeSweep / fringeSplay, any preset): forward and down, sideways
+  // by the sweep plus the splay away from the face's centre line.
+  if (w.bangs) {
+    float sweep = o.fringeSweep ? *o.fringeSweep : (o.fringeSplay ? 0.f : 0.25f * side);
+    if (o.fringeSplay) sweep += *o.fringeSplay * side;
+    return V3(sweep, -0.5f, 1.f).normalized();
+  }
+  // Combed away from the parting line x = partingX, partingStrength strongly.
+  float lateral = side;
+  if (o.partingX || o.partingStrength) {
+    const float dx = r.x() - o.partingX.value_or(0.f);
+    lateral = o.partingStrength.value_or(1.f) * dx / (std::abs(dx) + 6.f);
+  }
   const float front = smoothstep(-40.f, 40.f, r.z());
-  // Bangs (bob-bangs) and side-swept fringes (fringeSweep, any preset).
-  if (w.bangs) return V3(ctx.options.fringeSweep.value_or(0.25f * lateral), -0.5f, 1.f).normalized();
-  switch (ctx.preset.kind) {
+  switch (ctx.preset.shape) {
     case Kind::StraightShort:
       return V3(0.35f * lateral, -0.3f, -0.9f).normalized();
+    case Kind::Bob:
     case Kind::BobBangs:
       return V3(0.6f * lateral, -0.8f, -0.35f * front).normalized();
     default:
@@ -355,9 +359,9 @@ std::vector<V3> growStrand(const Context& ctx, const Wisp& w, const V3& root, co
   pts.push_back(root);
   V3 p = root;
   V3 n0 = normal;
-  V3 d = safeNormalized(pr.lift * n0 + tangential(comb, n0), n0);
+  V3 d = safeNormalized(pr.rootLift * n0 + tangential(comb, n0), n0);
   float s = 0.f;
-  const bool pony = pr.kind == Kind::Ponytail;
+  const bool pony = pr.shape == Kind::Ponytail;
   const float bandR = ctx.options.bandRadius * ctx.unit;
   const float cutJitter = gaussian(rng, 2.f) * ctx.unit;
   const float maxSteps = (pony ? length + 800.f : length) / step + 16.f;
@@ -370,7 +374,7 @@ std::vector<V3> growStrand(const Context& ctx, const Wisp& w, const V3& root, co
     } else {
       // A side-swept fringe gives way to gravity past the forehead (kFringeCombMm), so it falls at
       // the side instead of standing out sideways.
-      const bool fringe = w.bangs && pr.kind != Kind::BobBangs;
+      const bool fringe = w.bangs && pr.shape != Kind::BobBangs;
       const float fade = std::exp(-s / (fringe ? std::min(pr.combLength, kFringeCombMm) : pr.combLength));
       const V3 c = sd < 25.f ? safeNormalized(tangential(comb, gn), comb) : comb;
       desired = safeNormalized(c * fade + ctx.gravity * (fringe ? std::max(pr.gravity, 0.45f) : pr.gravity), ctx.gravity);
@@ -396,7 +400,8 @@ std::vector<V3> growStrand(const Context& ctx, const Wisp& w, const V3& root, co
     // Bangs and fringes are cut above the eyes where they fall in front of the forehead; the bob
     // at the jaw line.
     if (w.bangs && p.y() < ctx.options.bangsCutHeight * ctx.unit + cutJitter && p.z() > 40.f) break;
-    if (pr.kind == Kind::BobBangs && !w.bangs &&
+    // The bob's cut: bob-bangs spares its bangs, a bob cuts a fringe too where it reaches the side.
+    if (((pr.shape == Kind::BobBangs && !w.bangs) || pr.shape == Kind::Bob) &&
         p.y() < ctx.options.bobCutHeight * ctx.unit - 0.2f * std::max(0.f, p.z()) + cutJitter)
       break;
   }
@@ -558,7 +563,7 @@ std::vector<V3> shapeStrand(const Context& ctx, const Wisp& w, const Guide* guid
 
 std::vector<std::string> hairstylePresetNames() {
   std::vector<std::string> names;
-  for (const auto& e : presetTable()) names.emplace_back(e.first);
+  for (const auto& e : builtInHairstylePresets()) names.push_back(e.name);
   return names;
 }
 
@@ -607,7 +612,7 @@ Hairstyle synthesizeHairstyle(const HeadModel& head, const HairstyleSynthOptions
     nrm = (head.transform.rotation.conjugate() * smp.normal).normalized();
   };
 
-  if (preset.kind == Kind::Ponytail) {
+  if (preset.shape == Kind::Ponytail) {
     ctx.band = options.ponytailBand.value_or(defaultPonytailBand(head));
     ctx.tailAxis = V3(0.f, -0.5f, -1.f).normalized();
     // The tail centre line: leaves the band backwards, then falls under gravity, kept clear of
@@ -646,7 +651,10 @@ Hairstyle synthesizeHairstyle(const HeadModel& head, const HairstyleSynthOptions
     wp.lengthFactor = std::clamp(1.f + gaussian(rng, preset.lengthVariation), 0.5f, 1.6f);
     wp.phase = uniform(rng, 0.f, 2 * kPi);
     wp.amplitude = std::clamp(1.f + gaussian(rng, 0.2f), 0.5f, 1.5f);
-    wp.bangs = (preset.kind == Kind::BobBangs || (options.fringeSweep && preset.kind != Kind::Ponytail)) && wp.root.z() > 30.f && wp.root.y() > 45.f && std::abs(wp.root.x()) < 50.f;
+    const bool fringe = (options.fringeSweep || options.fringeSplay) && preset.shape != Kind::Ponytail;
+    wp.bangs = (preset.shape == Kind::BobBangs || fringe) && wp.root.z() > 30.f && wp.root.y() > 45.f &&
+               std::abs(wp.root.x()) < 50.f;
+    if (options.layering) wp.lengthFactor *= 1.f - std::clamp(*options.layering, 0.f, 0.9f) * smoothstep(-20.f, 100.f, wp.root.y());
   }
   const V3 centre(0.f, 0.f, -10.f);
   std::vector<Guide> guides(clumps);

@@ -27,13 +27,14 @@
 namespace hairdig {
 
 struct HairstyleSynthOptions {
-  // One of hairstylePresetNames(): straight-short, straight-long, wavy, curly, bob-bangs, ponytail.
+  // One of hairstylePresetNames() (resources/synth/presets.json): straight-short, straight-long,
+  // wavy, curly, bob-bangs, bob, ponytail.
   std::string preset = "straight-long";
   std::size_t strands = 10000;         // number of strands
   std::size_t samplesPerStrand = 100;  // points per strand (root -> tip), >= 2
   std::uint64_t seed = 1;
 
-  // Per-preset knobs; an unset value takes the preset's default (given per preset).
+  // Per-preset knobs; an unset value takes the preset's default (resources/synth/presets.json).
   // Strand length (mm, arc length of the wisp centre line): straight-short 70, straight-long 420,
   // wavy 380, curly 280, bob-bangs 400 (upper bound; bob and bangs are cut by height),
   // ponytail 280 (the tail below the band).
@@ -45,7 +46,9 @@ struct HairstyleSynthOptions {
   std::optional<float> curlPeriod;       // mm of strand per turn (curly 26)
   std::optional<std::size_t> clumps;     // wisps (guide strands): strands / 25 by default, >= 1
   std::optional<float> clumpStrength;    // [0,1] pull of a strand toward its wisp at the tip (0.55; curly 0.8)
-  std::optional<float> volume;           // mm, random lift of the hair layer above the scalp (4; wavy 5; curly 6; bob 3; ponytail 1.5)
+  // mm, the hair layer's thickness: each strand keeps a random offset in [0, volume] from the scalp
+  // (4; wavy 5; curly 6; bob 3; ponytail 1.5; real hair stands 10-40 mm off the scalp).
+  std::optional<float> volume;
   std::optional<float> bendLength;       // mm, how fast a strand turns toward its combed direction (10)
   std::optional<float> gravity;          // weight of gravity against the comb (long 1, short 0.25, curly 0.6)
   float margin = 1.5f;                   // mm, minimum distance kept from the head and body surface
@@ -60,6 +63,18 @@ struct HairstyleSynthOptions {
   // forehead; at the side they run on to their length. Unset: no fringe, except bob-bangs, whose
   // bangs fall straight (0.25 x the root's side).
   std::optional<float> fringeSweep;
+  // Fringe wisps also sweep away from the face's centre line by this much per unit forward
+  // (sideways = fringeSweep + fringeSplay x the root's side in [-1, 1]): a curtain fringe with
+  // fringeSweep 0 and fringeSplay ~1. Unset: 0 (bob-bangs without fringeSweep: 0.25).
+  std::optional<float> fringeSplay;
+  // Parting (not ponytail): local x (mm) of the line the hair is combed away from (unset: 0, the
+  // centre), and how strongly it is combed sideways away from it (unset: 1; 0: combed straight
+  // back, no parting).
+  std::optional<float> partingX;
+  std::optional<float> partingStrength;
+  // Layers: wisps rooted higher on the head are shorter by up to this fraction (0..0.9; unset: 0),
+  // length factor 1 - layering x smoothstep(-20 mm, 100 mm, root height).
+  std::optional<float> layering;
   // ponytail: the band position in the head's local frame; unset = 12 mm behind the back of the
   // head at local y = 30 (found by a ray along +z). bandRadius: mm radius of the gathered bundle.
   std::optional<Eigen::Vector3f> ponytailBand;
