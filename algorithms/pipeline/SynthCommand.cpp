@@ -11,6 +11,7 @@
 #include "algorithms/synth/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/synth/PhotoRenderer.h"
+#include "algorithms/synth/SynthStyleKeys.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "io/DataFile.h"
 #include "io/ImageIO.h"
@@ -23,6 +24,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -31,9 +34,30 @@ namespace {
 
 struct HairstyleArgs {
   HairstyleSynthOptions options;
+  std::vector<std::string> styles;   // --style KEY=VALUE (SynthStyleKeys)
   std::string out;
   HeadArgs head;
 };
+
+// --style KEY=VALUE: a style parameter by its recipe key; a wrong key or value is an InputError.
+void applyStyleArgs(const std::vector<std::string>& args, HairstyleSynthOptions& o) {
+  for (const std::string& arg : args) {
+    const auto eq = arg.find('=');
+    const SynthStyleKey* k = eq == std::string::npos ? nullptr : findSynthStyleKey(arg.substr(0, eq));
+    if (!k) {
+      std::string valid;
+      for (const auto& key : synthStyleKeys()) valid += (valid.empty() ? "" : ", ") + std::string(key.key);
+      throw InputError("--style " + arg + ": expected KEY=VALUE with KEY one of " + valid);
+    }
+    const std::string value = arg.substr(eq + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(v) || v < k->lo || v > k->hi)
+      throw InputError("--style " + arg + ": expected a number in [" + std::to_string(k->lo) + ", " +
+                       std::to_string(k->hi) + "]");
+    setSynthStyleValue(o, *k, float(v));
+  }
+}
 
 struct ScanArgs {
   std::string hairstyle, out, visibleOut, camerasOut;
@@ -71,7 +95,9 @@ void runHairstyle(const HairstyleArgs& a, CommandContext& ctx) {
   Hairstyle h;
   {
     RunReport::Stage s(ctx.report, "synthesize hairstyle");
-    h = synthesizeHairstyle(*head, a.options, ctx.progress);
+    HairstyleSynthOptions options = a.options;
+    applyStyleArgs(a.styles, options);
+    h = synthesizeHairstyle(*head, options, ctx.progress);
     s.set("preset", a.options.preset).set("strands", h.strandCount()).set("points", h.pointCount());
   }
   RunReport::Stage s(ctx.report, "write");
@@ -179,6 +205,13 @@ void addSynthCommand(std::vector<CommandDef>& table) {
                      hs->add_option_function<float>("--fringe-sweep", [h](float v) { h->options.fringeSweep = v; },
                                                     "a side-swept fringe: sideways per forward (+x or -x; default none, bob-bangs straight)")
                          ->check(CLI::Range(-4.0, 4.0));
+                     std::string styleKeys;
+                     for (const auto& k : synthStyleKeys()) styleKeys += (styleKeys.empty() ? "" : ", ") + std::string(k.key);
+                     hs->add_option_function<std::vector<std::string>>(
+                           "--style", [h](const std::vector<std::string>& v) { h->styles = v; },
+                           "KEY=VALUE, repeatable: any style parameter of a database recipe (mm where the key says so): " +
+                               styleKeys)
+                         ->take_all();
                      hs->add_option("--out", h->out, "output strands (.hair .data .obj .usda)")->required();
                      addHeadOptions(*hs, h->head);
                      hs->callback([chosen, h] { *chosen = [h](CommandContext& c) { runHairstyle(*h, c); }; });
