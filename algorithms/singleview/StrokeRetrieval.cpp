@@ -26,6 +26,9 @@ inline float pointSegmentDistance(const Eigen::Vector2f& p, const Eigen::Vector2
   return (p - (a + t * ab)).norm();
 }
 
+// Strands per group box of a ProjectedDatabase example (see projectDatabase).
+constexpr std::size_t kGroupStrands = 32;
+
 inline float boxDistance(const Eigen::Vector2f& p, const Eigen::Vector4f& b) {
   const float dx = std::max({b[0] - p.x(), 0.f, p.x() - b[2]});
   const float dy = std::max({b[1] - p.y(), 0.f, p.y() - b[3]});
@@ -139,6 +142,16 @@ ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& cam
         }
         boxes[s] = b;
       }
+      // After the strand boxes: one box per group of kGroupStrands consecutive strands (their
+      // union), so a query skips a whole group far from the stroke (bestStrandOfExample).
+      for (std::size_t g = 0; g < h.strandCount(); g += kGroupStrands) {
+        Eigen::Vector4f u(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
+        for (std::size_t s = g; s < std::min(h.strandCount(), g + kGroupStrands); ++s) {
+          u.head<2>() = u.head<2>().cwiseMin(boxes[s].head<2>());
+          u.tail<2>() = u.tail<2>().cwiseMax(boxes[s].tail<2>());
+        }
+        boxes.push_back(u);
+      }
     }
   });
   return pd;
@@ -194,8 +207,21 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
   RetrievalMatch best;
   const std::vector<Eigen::Vector2f> tangents = strokeTangents(u);
   const Eigen::Vector2f imageSize(float(pd.camera.width), float(pd.camera.height));
-  for (std::size_t s = 0; s < h.strandCount(); s += step) {
+  const std::size_t n = h.strandCount();
+  for (std::size_t s = 0; s < n; s += step) {
     const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
+    if (s % kGroupStrands == 0 || step > 1) {
+      // The group's box bounds every strand box in it from below, and the limit only falls, so
+      // skipping the group skips only strands the per-strand test below would skip: same result.
+      const std::size_t g = s / kGroupStrands;
+      float glb = 0;
+      for (const auto& q : u) glb += boxDistance(q, boxes[n + g]);
+      if (glb > limit) {
+        const std::size_t next = (g + 1) * kGroupStrands;   // first strand of the next group
+        s = next <= s + step ? s : s + (next - s - 1) / step * step;
+        continue;
+      }
+    }
     float lb = 0;
     for (const auto& q : u) lb += boxDistance(q, boxes[s]);
     if (lb > limit) continue;
