@@ -3,12 +3,15 @@
 #include "SingleViewFixture.h"
 
 #include "algorithms/common/StrandMetrics.h"
+#include "algorithms/singleview/DatabaseRecipe.h"
 #include "io/AtomicFile.h"
 #include "model/Error.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <set>
 
 using namespace hairdig;
 namespace fs = std::filesystem;
@@ -91,7 +94,44 @@ TEST(HairstyleDatabase, DefaultStylesAreVariedAndAtLeastSixty) {
   EXPECT_GE(styles.size(), 60u);
   std::set<std::string> presets;
   for (const auto& s : styles) presets.insert(s.preset);
+  EXPECT_GE(presets.size(), 6u);
+}
+
+// Issue 26: the larger recipe resources/database/portraits.json (not the default, see
+// docs/experiments.md) holds >= 300 styles spanning what portraits show: lengths from pixie to
+// chest, bobs at ear, chin and shoulder, full / side-swept / curtain fringes and none, left /
+// centre / right partings and none (right = the mirrored copies of left), layers, waves, curls and
+// 10-40 mm of volume.
+TEST(HairstyleDatabase, PortraitsRecipeSpansWhatPortraitsShow) {
+  const std::string path = std::string(HAIRDIG_TEST_DATA_DIR) + "/../../resources/database/portraits.json";
+  const auto styles = parseDatabaseRecipe(readWholeFile(path), path).styles;
+  EXPECT_GE(styles.size(), 300u);
+  std::set<std::string> presets;
+  std::set<float> bobCuts;
+  int pixie = 0, chest = 0, full = 0, side = 0, curtain = 0, parted = 0, noParting = 0, layered = 0, wavy = 0,
+      curly = 0, voluminous = 0, veryVoluminous = 0;
+  for (const auto& s : styles) {
+    presets.insert(s.preset);
+    if (s.preset.rfind("bob", 0) == 0) bobCuts.insert(s.bobCutHeight);
+    const float len = s.length.value_or(0.f);
+    pixie += s.preset == "straight-short" && len > 0 && len <= 60;
+    chest += len >= 420;
+    full += (s.fringeSweep && *s.fringeSweep == 0 && !s.fringeSplay) || (s.preset == "bob-bangs" && !s.fringeSweep);
+    side += s.fringeSweep && std::abs(*s.fringeSweep) >= 1;
+    curtain += s.fringeSplay && *s.fringeSplay >= 0.5f;
+    parted += s.partingX && std::abs(*s.partingX) >= 15;
+    noParting += s.partingStrength && *s.partingStrength < 0.5f;
+    layered += s.layering && *s.layering >= 0.3f;
+    wavy += s.waveAmplitude && *s.waveAmplitude > 0;
+    curly += s.curlRadius && *s.curlRadius > 0;
+    voluminous += s.volume && *s.volume >= 10;
+    veryVoluminous += s.volume && *s.volume >= 30;
+  }
   EXPECT_EQ(presets.size(), hairstylePresetNames().size());
+  EXPECT_TRUE(bobCuts.count(-35.f) && bobCuts.count(-110.f) && bobCuts.count(-200.f));   // ear, chin, shoulder
+  for (int n : {pixie, chest, full, side, curtain, parted, noParting, layered, wavy, curly}) EXPECT_GE(n, 6);
+  EXPECT_GE(voluminous, 100);
+  EXPECT_GE(veryVoluminous, 15);
 }
 
 TEST(HairstyleDatabase, FolderWithoutStrandsIsAClearError) {
