@@ -3,7 +3,9 @@
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/ImportArgs.h"
 
+#include "algorithms/singleview/DatabaseRecipe.h"
 #include "algorithms/singleview/HairstyleDatabase.h"
+#include "io/AtomicFile.h"
 #include "algorithms/synth/DefaultHead.h"
 #include "io/StrandIO.h"
 #include "model/Error.h"
@@ -18,21 +20,25 @@ namespace hairdig {
 namespace {
 
 struct DatabaseArgs {
-  std::string from, out, cache = defaultDatabaseCacheDir(), exportDir;
+  std::string from, recipe, out, cache = defaultDatabaseCacheDir(), exportDir;
   bool useDefault = false, noMirror = false;
   ImportArgs import;
   HairstyleDatabaseOptions options;
 };
 
 void runDatabase(const DatabaseArgs& a, CommandContext& ctx) {
-  if (a.useDefault == !a.from.empty()) throw InputError("database: give exactly one of --from DIR and --default");
+  if (int(a.useDefault) + int(!a.from.empty()) + int(!a.recipe.empty()) != 1)
+    throw InputError("database: give exactly one of --from DIR, --recipe FILE and --default");
   if (!a.from.empty() && a.out.empty()) throw InputError("database: --from needs --out db.hdb");
+  if (!a.recipe.empty() && a.out.empty()) throw InputError("database: --recipe needs --out db.hdb");
   HairstyleDatabase db;
   bool built = true;
   {
     RunReport::Stage s(ctx.report, a.useDefault ? "default database" : "build database");
     if (a.useDefault) {
       db = loadOrBuildDefaultDatabase(a.cache, ctx.progress, &built);
+    } else if (!a.recipe.empty()) {
+      db = buildDatabaseFromRecipe(parseDatabaseRecipe(readWholeFile(a.recipe), a.recipe), defaultHead(), ctx.progress);
     } else {
       db = buildDatabaseFromFolder(a.from, resolveImport(a.import), defaultHead(), a.options, ctx.progress);
     }
@@ -59,7 +65,7 @@ void runDatabase(const DatabaseArgs& a, CommandContext& ctx) {
   }
   std::printf("%zu examples (%s)%s%s\n", db.size(),
               a.useDefault ? (built ? "default database, built and cached" : "default database, from the cache")
-                           : "built from the folder",
+                           : (a.recipe.empty() ? "built from the folder" : "built from the recipe"),
               a.out.empty() ? "" : ", written to ", a.out.c_str());
 }
 
@@ -71,6 +77,10 @@ void addDatabaseCommand(std::vector<CommandDef>& table) {
                      auto a = std::make_shared<DatabaseArgs>();
                      sub.add_option("--from", a->from, "folder of strand files aligned to the standard head")
                          ->check(CLI::ExistingDirectory);
+                     sub.add_option("--recipe", a->recipe,
+                                    "a database recipe (.json, as resources/database/default.json; e.g. "
+                                    "resources/database/portraits.json)")
+                         ->check(CLI::ExistingFile);
                      sub.add_flag("--default", a->useDefault,
                                   "the built-in database of synthetic styles (built on first use and cached)");
                      sub.add_option("--out", a->out, "output database (.hdb)");

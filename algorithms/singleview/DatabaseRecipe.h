@@ -31,6 +31,10 @@ struct DatabaseRecipe {
 
 DatabaseRecipe parseDatabaseRecipe(std::string_view text, const std::string& sourceName);
 
+// Synthesises every style of the recipe on `head`, builds its example (buildDatabaseExample), adds
+// the mirrored copies when recipe.build.mirror; the hash is defaultDatabaseHash(build, styles).
+HairstyleDatabase buildDatabaseFromRecipe(const DatabaseRecipe& recipe, const HeadModel& head, Progress& progress);
+
 // The recipe compiled in from resources/database/default.json (parsed once).
 const DatabaseRecipe& defaultDatabaseRecipe();
 

@@ -213,28 +213,43 @@ std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options, const
   return h;
 }
 
-HairstyleDatabase buildDefaultDatabase(const HeadModel& head, const HairstyleDatabaseOptions& options, Progress& progress) {
-  const auto styles = defaultDatabaseStyles();
+namespace {
+// `label` starts every progress text ("default hairstyle database").
+HairstyleDatabase buildFromRecipe(const DatabaseRecipe& recipe, const HeadModel& head, Progress& progress,
+                                  const std::string& label) {
+  const auto& styles = recipe.styles;
+  const HairstyleDatabaseOptions& options = recipe.build;
   HairstyleDatabase db;
   db.headFingerprint = headFingerprint(head);
   db.examples.resize(styles.size());
   for (std::size_t i = 0; i < styles.size(); ++i) {
     progress.checkCancelled();
     const double a = double(i) / styles.size(), b = double(i + 1) / styles.size();
-    const std::string stage = "default hairstyle database: style " + std::to_string(i + 1) + "/" + std::to_string(styles.size());
+    const std::string stage = label + ": style " + std::to_string(i + 1) + "/" + std::to_string(styles.size());
     SubProgress synthProgress(progress, a, a + 0.4 * (b - a), stage + " (synthesis)");
     const Hairstyle source = synthesizeHairstyle(head, styles[i], synthProgress);
     SubProgress exampleProgress(progress, a + 0.4 * (b - a), b, stage);
     std::ostringstream name;
-    name << styles[i].preset << "-" << (styles[i].seed - defaultDatabaseRecipe().firstSeed);
+    name << styles[i].preset << "-" << (styles[i].seed - recipe.firstSeed);
     db.examples[i] = buildDatabaseExample(source, name.str(), head, options, mix(options.seed, i), exampleProgress);
   }
   if (options.mirror) {
     const std::size_t n = db.examples.size();
     for (std::size_t i = 0; i < n; ++i) db.examples.push_back(mirrorExample(db.examples[i]));
   }
-  db.hash = defaultDatabaseHash(options);
+  db.hash = defaultDatabaseHash(options, styles);
   return db;
+}
+}  // namespace
+
+HairstyleDatabase buildDatabaseFromRecipe(const DatabaseRecipe& recipe, const HeadModel& head, Progress& progress) {
+  return buildFromRecipe(recipe, head, progress, "hairstyle database");
+}
+
+HairstyleDatabase buildDefaultDatabase(const HeadModel& head, const HairstyleDatabaseOptions& options, Progress& progress) {
+  DatabaseRecipe recipe = defaultDatabaseRecipe();
+  recipe.build = options;
+  return buildFromRecipe(recipe, head, progress, "default hairstyle database");
 }
 
 std::string defaultDatabaseCacheDir() {
