@@ -67,6 +67,19 @@ target_compile_definitions(hairdig_io PRIVATE _USE_MATH_DEFINES)
 hairdig_add_library(hairdig_common DIR algorithms/common LIBS hairdig_model flann::flann_cpp TBB::tbb nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # CGAL and maxflow stay behind .cpp boundaries (pimpl) so their headers never reach widely included headers.
 target_link_libraries(hairdig_common PRIVATE CGAL::CGAL PkgConfig::MAXFLOW)
+# resources/*.json compiled in (cmake/EmbedResource.cmake generates a .cpp defining
+# hairdig::embedded::SYMBOL()), so an installed binary needs no path to its resources.
+function(hairdig_embed_resource target symbol file)
+  set(_in ${CMAKE_SOURCE_DIR}/${file})
+  string(MAKE_C_IDENTIFIER ${file} _id)
+  set(_out ${CMAKE_BINARY_DIR}/generated/${_id}.cpp)
+  add_custom_command(OUTPUT ${_out}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${_in} -DOUTPUT=${_out} -DSYMBOL=${symbol} -DLABEL=${file}
+            -P ${CMAKE_SOURCE_DIR}/cmake/EmbedResource.cmake
+    DEPENDS ${_in} ${CMAKE_SOURCE_DIR}/cmake/EmbedResource.cmake
+    COMMENT "Embedding ${file}" VERBATIM)
+  target_sources(${target} PRIVATE ${_out})
+endfunction()
 # algorithms/scene: what production and the generators both need: the default head, camera
 # placements, the CPU rasterizer, hair shading and the photo renderer used for scoring.
 hairdig_add_library(hairdig_scene DIR algorithms/scene LIBS hairdig_common hairdig_io TBB::tbb OpenMeshTools ${OpenCV_LIBS})
@@ -81,10 +94,12 @@ hairdig_add_library(hairdig_polystrip DIR algorithms/polystrip LIBS hairdig_scen
 # algorithms/synth: the ground-truth generators (synthetic hairstyles, virtual scans, photo scenes,
 # braids); the braid generator builds on the braid model.
 hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_scene hairdig_braid hairdig_common hairdig_io TBB::tbb)
+hairdig_embed_resource(hairdig_synth synthPresetsJson resources/synth/presets.json)
 # algorithms/singleview (chapter 5). It still links synth for one thing: the default hairstyle
-# database is synthesised from synth's presets (HairstyleDatabase.h, the one exception that
-# tests/check_layers.sh allows).
+# database is synthesised from synth's presets by its recipe (HairstyleDatabase, DatabaseRecipe:
+# the one exception that tests/check_layers.sh allows).
 hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_scene hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres)
+hairdig_embed_resource(hairdig_singleview defaultDatabaseRecipeJson resources/database/default.json)
 # algorithms/pipeline: the headless command table (CLI11).
 hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_capture hairdig_synth hairdig_scene hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(_chapter hairdig_braid hairdig_singleview hairdig_volume hairdig_polystrip)

@@ -9,9 +9,13 @@
 #        check_layers.sh --self-test     checks that a violating tree is caught
 set -euo pipefail
 
-# Known exception (one file, one target): the default hairstyle database of chapter 5 is
-# synthesised from synth's presets; it leaves singleview/ when the default database recipe does.
-exceptions=("algorithms/singleview/HairstyleDatabase.h synth")
+# Known exceptions (listed file by file, one target): the default hairstyle database of chapter 5
+# is synthesised from synth's presets by its recipe (resources/database/default.json); they leave
+# singleview/ when the recipe code moves to a database-building library of its own.
+exceptions=("algorithms/singleview/HairstyleDatabase.h synth"
+            "algorithms/singleview/HairstyleDatabase.cpp synth"
+            "algorithms/singleview/DatabaseRecipe.h synth"
+            "algorithms/singleview/DatabaseRecipe.cpp synth")
 
 check_tree() {
   local root="$1"
