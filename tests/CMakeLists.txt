@@ -57,15 +57,13 @@ add_test(NAME layering_chapters_share_only_common COMMAND bash ${CMAKE_CURRENT_S
 add_test(NAME layering_check_catches_violations COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh --self-test)
 
 # Functions a reader can hold (issue 25): no function in algorithms/, io/ or model/ over 150 lines
-# (tests/lint/function_lengths.py, brace matching; run it with --top 20 for the longest). Allowed
-# while it is split: CpuRasterizer::render (157 lines).
+# (tests/lint/function_lengths.py, brace matching; run it with --top 20 for the longest).
 find_program(HAIRDIG_LINT_PYTHON3 python3)
 if(HAIRDIG_LINT_PYTHON3)
   add_test(NAME function_lengths_selftest
            COMMAND ${HAIRDIG_LINT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_lengths_test.py)
   add_test(NAME function_lengths
            COMMAND ${HAIRDIG_LINT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_lengths.py --max 150
-                   --allow CpuRasterizer::render
                    ${CMAKE_SOURCE_DIR}/algorithms ${CMAKE_SOURCE_DIR}/io ${CMAKE_SOURCE_DIR}/model)
 endif()
 

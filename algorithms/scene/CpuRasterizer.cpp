@@ -172,6 +172,154 @@ void binByBand(const std::vector<Prim>& prims, int bandRows, int bands, std::vec
   });
 }
 
+// The camera's world -> screen mapping, and the screen-rectangle rejection test.
+struct ScreenProjection {
+  Eigen::Matrix3f R;
+  Eigen::Vector3f T;
+  float fx, fy, cx, cy, W, H, nearZ;
+  ScreenProjection(const Camera& cam, float nearMm)
+      : R(cam.R.cast<float>()), T(cam.t.cast<float>()), fx(static_cast<float>(cam.fx)), fy(static_cast<float>(cam.fy)),
+        cx(static_cast<float>(cam.cx)), cy(static_cast<float>(cam.cy)), W(static_cast<float>(cam.width)),
+        H(static_cast<float>(cam.height)), nearZ(nearMm) {}
+  Eigen::Vector2f toScreen(const Eigen::Vector3f& c) const {
+    return Eigen::Vector2f(fx * c.x() / c.z() + cx, fy * c.y() / c.z() + cy);
+  }
+  bool outside(float xMin, float xMax, float yMin, float yMax) const {
+    return yMax < -0.5f || yMin > H - 0.5f || xMax < -0.5f || xMin > W - 0.5f;
+  }
+};
+
+void checkRasterInputs(std::span<const TriangleBatch> triangles, std::span<const SegmentBatch> segments) {
+  for (const auto& batch : triangles)
+    for (const auto& face : batch.faces)
+      for (int k = 0; k < 3; ++k)
+        if (face[k] < 0 || static_cast<std::size_t>(face[k]) >= batch.vertices.size())
+          throw std::invalid_argument("rasterize: face index out of range");
+  for (const auto& batch : segments) {
+    if (batch.offsets.empty() || batch.offsets.back() != batch.points.size() || batch.offsets.front() != 0)
+      throw std::invalid_argument("rasterize: segment offsets inconsistent with points");
+    for (std::size_t i = 1; i < batch.offsets.size(); ++i)
+      if (batch.offsets[i] < batch.offsets[i - 1]) throw std::invalid_argument("rasterize: segment offsets decrease");
+  }
+}
+
+// Triangles projected to the screen; rejected ones (behind the near plane, off screen) get an
+// empty y range and are never binned.
+void prepareTriangles(std::span<const TriangleBatch> triangles, const ScreenProjection& proj,
+                      std::vector<Eigen::Vector3f>& camPts, std::vector<PreparedTriangle>& tris) {
+  const Eigen::Matrix3f& R = proj.R;
+  const Eigen::Vector3f& T = proj.T;
+  const float nearZ = proj.nearZ;
+  auto toScreen = [&](const Eigen::Vector3f& c) { return proj.toScreen(c); };
+  auto outside = [&](float xMin, float xMax, float yMin, float yMax) { return proj.outside(xMin, xMax, yMin, yMax); };
+  std::size_t triCount = 0;
+  for (const auto& batch : triangles) triCount += batch.faces.size();
+  tris.resize(triCount);
+  std::size_t base = 0;
+  for (const auto& batch : triangles) {
+    const std::size_t nv = batch.vertices.size();
+    camPts.resize(nv);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 4096), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i) camPts[i] = R * batch.vertices[i] + T;
+    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.faces.size(), 2048), [&](const auto& r) {
+      for (std::size_t f = r.begin(); f < r.end(); ++f) {
+        const Eigen::Vector3i& face = batch.faces[f];
+        PreparedTriangle& t = tris[base + f];
+        t.yMin = 1.f;
+        t.yMax = -1.f;
+        bool ok = true;
+        for (int k = 0; k < 3 && ok; ++k) {
+          const Eigen::Vector3f& c = camPts[face[k]];
+          if (!(c.z() >= nearZ)) ok = false;
+          else {
+            t.p[k] = toScreen(c);
+            t.invZ[k] = 1.f / c.z();
+          }
+        }
+        if (!ok) continue;
+        const float yMin = std::min({t.p[0].y(), t.p[1].y(), t.p[2].y()});
+        const float yMax = std::max({t.p[0].y(), t.p[1].y(), t.p[2].y()});
+        const float xMin = std::min({t.p[0].x(), t.p[1].x(), t.p[2].x()});
+        const float xMax = std::max({t.p[0].x(), t.p[1].x(), t.p[2].x()});
+        if (outside(xMin, xMax, yMin, yMax)) continue;
+        t.yMin = yMin;
+        t.yMax = yMax;
+        t.id = batch.idBase + static_cast<std::uint32_t>(f);
+      }
+    });
+    base += batch.faces.size();
+  }
+}
+
+// Polyline segments clipped at the near plane and projected, with their screen half-widths;
+// rejected ones get an empty y range.
+void prepareSegments(std::span<const SegmentBatch> segments, const ScreenProjection& proj,
+                     std::vector<Eigen::Vector3f>& camPts, std::vector<char>& isStart, std::vector<PreparedSegment>& segs) {
+  const Eigen::Matrix3f& R = proj.R;
+  const Eigen::Vector3f& T = proj.T;
+  const float fy = proj.fy, nearZ = proj.nearZ;
+  auto toScreen = [&](const Eigen::Vector3f& c) { return proj.toScreen(c); };
+  auto outside = [&](float xMin, float xMax, float yMin, float yMax) { return proj.outside(xMin, xMax, yMin, yMax); };
+  std::size_t base = 0;
+  std::size_t segCount = 0;
+  for (const auto& batch : segments) segCount += batch.points.size() > 0 ? batch.points.size() - 1 : 0;
+  segs.resize(segCount);
+  for (const auto& batch : segments) {
+    const std::size_t np = batch.points.size();
+    if (np < 2) continue;
+    // isStart[k]: points k and k+1 belong to the same polyline.
+    isStart.assign(np, 1);
+    isStart[np - 1] = 0;
+    for (std::size_t i = 1; i < batch.offsets.size(); ++i)
+      if (batch.offsets[i] > 0) isStart[batch.offsets[i] - 1] = 0;
+    camPts.resize(np);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, np, 4096), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i < r.end(); ++i) camPts[i] = R * batch.points[i] + T;
+    });
+    const float widthMm = std::max(0.f, batch.widthMm), minW = std::max(0.f, batch.minWidthPx);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, np - 1, 4096), [&](const auto& r) {
+      for (std::size_t k = r.begin(); k < r.end(); ++k) {
+        PreparedSegment& s = segs[base + k];
+        s.yMin = 1.f;
+        s.yMax = -1.f;
+        if (!isStart[k]) continue;
+        Eigen::Vector3f a = camPts[k], b = camPts[k + 1];
+        float ta = 0.f, tb = 1.f;
+        if (!(a.z() >= nearZ) && !(b.z() >= nearZ)) continue;
+        if (a.z() < nearZ || b.z() < nearZ) {
+          const float tc = (nearZ - a.z()) / (b.z() - a.z());
+          const Eigen::Vector3f c = a + tc * (b - a);
+          if (a.z() < nearZ) {
+            a = c;
+            ta = tc;
+          } else {
+            b = c;
+            tb = tc;
+          }
+        }
+        if (!std::isfinite(a.squaredNorm()) || !std::isfinite(b.squaredNorm())) continue;
+        s.p0 = toScreen(a);
+        s.p1 = toScreen(b);
+        s.z0 = std::max(a.z(), nearZ);
+        s.z1 = std::max(b.z(), nearZ);
+        s.h0 = 0.5f * std::max(widthMm * fy / s.z0, minW);
+        s.h1 = 0.5f * std::max(widthMm * fy / s.z1, minW);
+        s.ta = ta;
+        s.tb = tb;
+        const float h = std::max(s.h0, s.h1);
+        const float yMin = std::min(s.p0.y(), s.p1.y()) - h, yMax = std::max(s.p0.y(), s.p1.y()) + h;
+        const float xMin = std::min(s.p0.x(), s.p1.x()) - h, xMax = std::max(s.p0.x(), s.p1.x()) + h;
+        if (outside(xMin, xMax, yMin, yMax)) continue;
+        s.yMin = yMin;
+        s.yMax = yMax;
+        s.id = batch.idBase + static_cast<std::uint32_t>(k);
+      }
+    });
+    base += np - 1;
+  }
+}
+
 }  // namespace
 
 Camera supersampledCamera(const Camera& camera, int s) {
@@ -210,130 +358,11 @@ RasterBuffer CpuRasterizer::render(const Camera& cameraIn, std::span<const Trian
   if (!(options.nearMm > 0)) throw std::invalid_argument("rasterize: nearMm must be > 0");
   const Camera cam = supersampledCamera(cameraIn, options.supersample);
   if (cam.width < 1 || cam.height < 1) throw std::invalid_argument("rasterize: empty camera image");
-  for (const auto& batch : triangles)
-    for (const auto& face : batch.faces)
-      for (int k = 0; k < 3; ++k)
-        if (face[k] < 0 || static_cast<std::size_t>(face[k]) >= batch.vertices.size())
-          throw std::invalid_argument("rasterize: face index out of range");
-  for (const auto& batch : segments) {
-    if (batch.offsets.empty() || batch.offsets.back() != batch.points.size() || batch.offsets.front() != 0)
-      throw std::invalid_argument("rasterize: segment offsets inconsistent with points");
-    for (std::size_t i = 1; i < batch.offsets.size(); ++i)
-      if (batch.offsets[i] < batch.offsets[i - 1]) throw std::invalid_argument("rasterize: segment offsets decrease");
-  }
+  checkRasterInputs(triangles, segments);
   Scratch& sc = *scratch_;
-
-  const Eigen::Matrix3f R = cam.R.cast<float>();
-  const Eigen::Vector3f T = cam.t.cast<float>();
-  const float fx = static_cast<float>(cam.fx), fy = static_cast<float>(cam.fy);
-  const float cx = static_cast<float>(cam.cx), cy = static_cast<float>(cam.cy);
-  const float W = static_cast<float>(cam.width), H = static_cast<float>(cam.height);
-  const float nearZ = options.nearMm;
-  auto toScreen = [&](const Eigen::Vector3f& c) {
-    return Eigen::Vector2f(fx * c.x() / c.z() + cx, fy * c.y() / c.z() + cy);
-  };
-  auto outside = [&](float xMin, float xMax, float yMin, float yMax) {
-    return yMax < -0.5f || yMin > H - 0.5f || xMax < -0.5f || xMin > W - 0.5f;
-  };
-
-  // ---- prepare triangles (rejected ones get an empty y range and are never binned)
-  std::size_t triCount = 0;
-  for (const auto& batch : triangles) triCount += batch.faces.size();
-  sc.tris.resize(triCount);
-  std::size_t base = 0;
-  for (const auto& batch : triangles) {
-    const std::size_t nv = batch.vertices.size();
-    sc.camPts.resize(nv);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 4096), [&](const auto& r) {
-      for (std::size_t i = r.begin(); i < r.end(); ++i) sc.camPts[i] = R * batch.vertices[i] + T;
-    });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.faces.size(), 2048), [&](const auto& r) {
-      for (std::size_t f = r.begin(); f < r.end(); ++f) {
-        const Eigen::Vector3i& face = batch.faces[f];
-        PreparedTriangle& t = sc.tris[base + f];
-        t.yMin = 1.f;
-        t.yMax = -1.f;
-        bool ok = true;
-        for (int k = 0; k < 3 && ok; ++k) {
-          const Eigen::Vector3f& c = sc.camPts[face[k]];
-          if (!(c.z() >= nearZ)) ok = false;
-          else {
-            t.p[k] = toScreen(c);
-            t.invZ[k] = 1.f / c.z();
-          }
-        }
-        if (!ok) continue;
-        const float yMin = std::min({t.p[0].y(), t.p[1].y(), t.p[2].y()});
-        const float yMax = std::max({t.p[0].y(), t.p[1].y(), t.p[2].y()});
-        const float xMin = std::min({t.p[0].x(), t.p[1].x(), t.p[2].x()});
-        const float xMax = std::max({t.p[0].x(), t.p[1].x(), t.p[2].x()});
-        if (outside(xMin, xMax, yMin, yMax)) continue;
-        t.yMin = yMin;
-        t.yMax = yMax;
-        t.id = batch.idBase + static_cast<std::uint32_t>(f);
-      }
-    });
-    base += batch.faces.size();
-  }
-
-  // ---- prepare segments
-  std::size_t segCount = 0;
-  for (const auto& batch : segments) segCount += batch.points.size() > 0 ? batch.points.size() - 1 : 0;
-  sc.segs.resize(segCount);
-  base = 0;
-  for (const auto& batch : segments) {
-    const std::size_t np = batch.points.size();
-    if (np < 2) continue;
-    // isStart[k]: points k and k+1 belong to the same polyline.
-    sc.isStart.assign(np, 1);
-    sc.isStart[np - 1] = 0;
-    for (std::size_t i = 1; i < batch.offsets.size(); ++i)
-      if (batch.offsets[i] > 0) sc.isStart[batch.offsets[i] - 1] = 0;
-    sc.camPts.resize(np);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, np, 4096), [&](const auto& r) {
-      for (std::size_t i = r.begin(); i < r.end(); ++i) sc.camPts[i] = R * batch.points[i] + T;
-    });
-    const float widthMm = std::max(0.f, batch.widthMm), minW = std::max(0.f, batch.minWidthPx);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, np - 1, 4096), [&](const auto& r) {
-      for (std::size_t k = r.begin(); k < r.end(); ++k) {
-        PreparedSegment& s = sc.segs[base + k];
-        s.yMin = 1.f;
-        s.yMax = -1.f;
-        if (!sc.isStart[k]) continue;
-        Eigen::Vector3f a = sc.camPts[k], b = sc.camPts[k + 1];
-        float ta = 0.f, tb = 1.f;
-        if (!(a.z() >= nearZ) && !(b.z() >= nearZ)) continue;
-        if (a.z() < nearZ || b.z() < nearZ) {
-          const float tc = (nearZ - a.z()) / (b.z() - a.z());
-          const Eigen::Vector3f c = a + tc * (b - a);
-          if (a.z() < nearZ) {
-            a = c;
-            ta = tc;
-          } else {
-            b = c;
-            tb = tc;
-          }
-        }
-        if (!std::isfinite(a.squaredNorm()) || !std::isfinite(b.squaredNorm())) continue;
-        s.p0 = toScreen(a);
-        s.p1 = toScreen(b);
-        s.z0 = std::max(a.z(), nearZ);
-        s.z1 = std::max(b.z(), nearZ);
-        s.h0 = 0.5f * std::max(widthMm * fy / s.z0, minW);
-        s.h1 = 0.5f * std::max(widthMm * fy / s.z1, minW);
-        s.ta = ta;
-        s.tb = tb;
-        const float h = std::max(s.h0, s.h1);
-        const float yMin = std::min(s.p0.y(), s.p1.y()) - h, yMax = std::max(s.p0.y(), s.p1.y()) + h;
-        const float xMin = std::min(s.p0.x(), s.p1.x()) - h, xMax = std::max(s.p0.x(), s.p1.x()) + h;
-        if (outside(xMin, xMax, yMin, yMax)) continue;
-        s.yMin = yMin;
-        s.yMax = yMax;
-        s.id = batch.idBase + static_cast<std::uint32_t>(k);
-      }
-    });
-    base += np - 1;
-  }
+  const ScreenProjection proj(cam, options.nearMm);
+  prepareTriangles(triangles, proj, sc.camPts, sc.tris);
+  prepareSegments(segments, proj, sc.camPts, sc.isStart, sc.segs);
 
   // ---- bin and draw band by band
   RasterBuffer out;
