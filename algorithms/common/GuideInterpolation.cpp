@@ -123,7 +123,7 @@ GuideInterpolationResult interpolateGuides(const Hairstyle& guidesIn, const Head
   result.guides = guides.strandCount();
   const KdTree3 guideRoots(rootsOf(guides));
   result.medianGuideSpacingMm = medianNearestSpacing(guideRoots);
-  const float reach = options.rootReachMm > 0 ? options.rootReachMm : 2.f * result.medianGuideSpacingMm;
+  const float reach = options.rootReachMm > 0 ? options.rootReachMm : std::max(2.f * result.medianGuideSpacingMm, 1.f);
   const std::size_t children = options.strands > result.guides ? options.strands - result.guides : 0;
 
   std::vector<Vec3f> roots;
@@ -140,8 +140,9 @@ GuideInterpolationResult interpolateGuides(const Hairstyle& guidesIn, const Head
     roots.insert(roots.end(), between.begin(), between.end());
   }
   std::vector<Vec3f> childPoints;
-  blendChildren(guides, guideRoots, roots, std::max(1, options.neighbours), 0.25f * result.medianGuideSpacingMm, points,
-                childPoints);
+  // eps keeps the weights finite at a guide root (and for guides sharing one root).
+  const float epsMm = std::max(0.25f * result.medianGuideSpacingMm, 0.01f);
+  blendChildren(guides, guideRoots, roots, std::max(1, options.neighbours), epsMm, points, childPoints);
 
   result.strands = std::move(guides);
   result.strands.reserve(result.guides + roots.size(), (result.guides + roots.size()) * points);

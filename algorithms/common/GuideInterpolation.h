@@ -3,7 +3,8 @@
 // into render-density hair. Each child gets a root, its k nearest guides by root distance, and
 // the inverse-square-distance blend of their root-relative shapes:
 //   c(s) = r + sum_i w_i (g_i(s) - g_i(0)),  w_i ~ 1 / (|r - g_i(0)|^2 + eps^2),  sum_i w_i = 1,
-// with every guide resampled to the same point count, so s runs over equal arc-length fractions.
+// eps a quarter of the median guide root spacing, every guide resampled to the same point count
+// (s runs over equal arc-length fractions).
 // Roots: on the head's scalp (uniform by area, ScalpSampler) within rootReachMm of a guide root
 // when a head with a scalp is given, else random points of the triangles a guide root forms with
 // its two nearest neighbours (for guides without a head). The guides themselves are kept first.
@@ -22,7 +23,7 @@ struct GuideInterpolationOptions {
   std::size_t strands = 10000;  // output strands, guides included (>= the guide count)
   std::size_t points = 0;       // points per output strand (0 = the most a guide has)
   int neighbours = 3;           // guides blended per child
-  float rootReachMm = 0;        // children root within this of a guide root (0 = 2 x the median guide spacing)
+  float rootReachMm = 0;        // children root within this of a guide root (0 = 2 x the median guide spacing, >= 1 mm)
   std::uint64_t seed = 1;
 };
 

@@ -6,6 +6,7 @@
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/HeadArgs.h"
 #include "algorithms/pipeline/ImportArgs.h"
+#include "algorithms/pipeline/StrandExport.h"
 
 #include "algorithms/common/GuideInterpolation.h"
 #include "io/StrandIO.h"
@@ -13,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <memory>
 
 namespace hairdig {
@@ -24,6 +26,7 @@ void addDensifyCommand(std::vector<CommandDef>& table) {
                        std::string in, out;
                        GuideInterpolationOptions options;
                        ImportArgs import;
+                       ExportArgs exportArgs;
                        HeadArgs head;
                      };
                      auto a = std::make_shared<Args>();
@@ -32,13 +35,20 @@ void addDensifyCommand(std::vector<CommandDef>& table) {
                      sub.add_option("--strands", a->options.strands, "output strands, guides included")
                          ->check(CLI::Range(std::size_t(2), std::size_t(2000000)))->capture_default_str();
                      sub.add_option("--points", a->options.points, "points per output strand (0 = the most a guide has)")
-                         ->check(CLI::Range(std::size_t(0), std::size_t(65535)))->capture_default_str();
+                         ->check(CLI::Validator(
+                             [](const std::string& v) {
+                               const long n = std::strtol(v.c_str(), nullptr, 10);
+                               return n == 0 || (n >= 2 && n <= 65535) ? std::string() : "expected 0 or 2-65535";
+                             },
+                             "0 or 2-65535"))
+                         ->capture_default_str();
                      sub.add_option("--neighbours", a->options.neighbours, "guides blended per child")->check(CLI::Range(1, 16))->capture_default_str();
                      sub.add_option("--root-reach", a->options.rootReachMm,
                                     "children root within this of a guide root (mm; 0 = 2 x the median guide spacing)")
                          ->check(CLI::NonNegativeNumber)->capture_default_str();
                      sub.add_option("--seed", a->options.seed, "random seed")->capture_default_str();
                      addImportOptions(sub, a->import);
+                     addExportOptions(sub, a->exportArgs);
                      addHeadOptions(sub, a->head);
                      return [a](CommandContext& ctx) {
                        if (!isStrandFormat(a->out)) throw InputError(a->out + ": unknown output strand format");
@@ -53,7 +63,7 @@ void addDensifyCommand(std::vector<CommandDef>& table) {
                            .set("strands", r.strands.strandCount())
                            .set("median_guide_spacing_mm", r.medianGuideSpacingMm)
                            .set("roots", r.rootsOnScalp ? "scalp" : "between guides");
-                       saveHairstyle(a->out, r.strands);
+                       writeStrandsOut(a->out, r.strands, a->exportArgs, head.get());
                        ctx.progress.report(1, "wrote " + a->out);
                      };
                    }});

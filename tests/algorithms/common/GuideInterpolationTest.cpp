@@ -117,3 +117,16 @@ TEST(GuideInterpolation, RefusesGuidesInAnotherFrameAndTooFewGuides) {
   one.addStrand(std::vector<Vec3f>{Vec3f(0, 0, 0), Vec3f(0, 0, 10)});
   EXPECT_THROW(interpolateGuides(one, nullptr, o), InputError);
 }
+
+TEST(GuideInterpolation, GuidesSharingOneRootGiveFiniteChildren) {
+  Hairstyle g;
+  g.addStrand(std::vector<Vec3f>{Vec3f(0, 0, 0), Vec3f(0, 0, 10), Vec3f(5, 0, 20)});
+  g.addStrand(std::vector<Vec3f>{Vec3f(0, 0, 0), Vec3f(0, 0, 10), Vec3f(-5, 0, 20)});
+  GuideInterpolationOptions o;
+  o.strands = 20;
+  const GuideInterpolationResult r = interpolateGuides(g, nullptr, o);
+  ASSERT_EQ(r.strands.strandCount(), 20u);
+  for (const Vec3f& p : r.strands.points()) EXPECT_TRUE(p.allFinite());
+  // Both guides at distance 0 weigh the same: the children run straight up between them.
+  EXPECT_NEAR(r.strands.tip(10).x() - r.strands.root(10).x(), 0.f, 1e-4f);
+}
