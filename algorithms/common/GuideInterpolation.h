@@ -20,7 +20,7 @@
 namespace hairdig {
 
 struct GuideInterpolationOptions {
-  std::size_t strands = 10000;  // output strands, guides included (>= the guide count)
+  std::size_t strands = 10000;  // output strands, guides included (fewer than the guides: the guides only)
   std::size_t points = 0;       // points per output strand (0 = the most a guide has)
   int neighbours = 3;           // guides blended per child
   float rootReachMm = 0;        // children root within this of a guide root (0 = 2 x the median guide spacing, >= 1 mm)

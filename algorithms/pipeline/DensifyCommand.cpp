@@ -32,7 +32,7 @@ void addDensifyCommand(std::vector<CommandDef>& table) {
                      auto a = std::make_shared<Args>();
                      sub.add_option("--in", a->in, "guide strands (.hair .data .obj .abc .ply)")->required()->check(CLI::ExistingFile);
                      sub.add_option("--out", a->out, "output strands, guides first (.hair .data .obj .usda .abc)")->required();
-                     sub.add_option("--strands", a->options.strands, "output strands, guides included")
+                     sub.add_option("--strands", a->options.strands, "output strands, guides included (never fewer than the guides)")
                          ->check(CLI::Range(std::size_t(2), std::size_t(2000000)))->capture_default_str();
                      sub.add_option("--points", a->options.points, "points per output strand (0 = the most a guide has)")
                          ->check(CLI::Validator(
