@@ -13,19 +13,12 @@
 #include "model/commands/SetHeadTransformCommand.h"
 #include "model/commands/SetLayerDisplayCommand.h"
 #include "model/commands/SetPipelineCommand.h"
+#include "gui/VectorText.h"
 
 #include <QAction>
 #include <QPushButton>
 
 namespace hairdig {
-
-namespace {
-
-QString vecText(const Eigen::Vector3f& v, int decimals) {
-  return QString("%1, %2, %3").arg(v.x(), 0, 'f', decimals).arg(v.y(), 0, 'f', decimals).arg(v.z(), 0, 'f', decimals);
-}
-
-}  // namespace
 
 CaptureWorkspace::CaptureWorkspace(WorkspaceHost& host, HeadPanel* headPanel, CapturePanel* capturePanel)
     : QObject(host.hostWidget()), host_(host), headPanel_(headPanel), capturePanel_(capturePanel) {

@@ -1,19 +1,12 @@
 #include "gui/PropertiesPanel.h"
 
 #include "gui/Picking.h"
+#include "gui/VectorText.h"
 
 #include <QHeaderView>
 #include <QLocale>
 
 namespace hairdig {
-
-namespace {
-
-QString vecText(const Eigen::Vector3f& v, int decimals = 2) {
-  return QString("%1, %2, %3").arg(v.x(), 0, 'f', decimals).arg(v.y(), 0, 'f', decimals).arg(v.z(), 0, 'f', decimals);
-}
-
-}  // namespace
 
 PropertiesPanel::PropertiesPanel(QWidget* parent) : QTreeWidget(parent) {
   setObjectName("propertiesTree");

@@ -1,4 +1,5 @@
 #include "algorithms/capture/HelicalDetail.h"
+#include "algorithms/common/Smoothstep.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -89,11 +90,6 @@ float median(std::vector<float> v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
-}
-
-float smoothstep01(float x) {
-  x = std::clamp(x, 0.f, 1.f);
-  return x * x * (3.f - 2.f * x);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "algorithms/singleview/DepthSilhouetteFit.h"
 
 #include "algorithms/singleview/HairMask.h"
+#include "algorithms/common/Smoothstep.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -18,11 +19,6 @@ namespace hairdig {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-float smoothstep01(float t) {
-  t = std::clamp(t, 0.f, 1.f);
-  return t * t * (3 - 2 * t);
-}
 
 struct Candidate {
   bool valid = false;

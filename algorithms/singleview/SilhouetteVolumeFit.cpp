@@ -2,6 +2,7 @@
 
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/StandardHead.h"
+#include "algorithms/common/Smoothstep.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -132,11 +133,6 @@ std::vector<float> smoothCircular(const std::vector<float>& v, float sigmaSector
     out[std::size_t(k)] = float(s / w);
   }
   return out;
-}
-
-float smoothstep01(float t) {
-  t = std::clamp(t, 0.f, 1.f);
-  return t * t * (3 - 2 * t);
 }
 
 // Per point of the original style: its sector coordinate (from the original projection, -1 =
