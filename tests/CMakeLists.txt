@@ -1,6 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The checkout- and build-dependent paths live in one object (TestPaths.h says why).
+add_library(hairdig_test_paths STATIC TestPaths.cpp TestPaths.h)
+target_include_directories(hairdig_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hairdig_test_paths PRIVATE
+  HAIRDIG_TEST_PATHS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  HAIRDIG_TEST_PATHS_BINARY="$<TARGET_FILE:hairdig>"
+  HAIRDIG_TEST_PATHS_GUI_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/gui"
+  HAIRDIG_TEST_PATHS_GUI_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gui/baselines")
+
 # hairdig_add_test(name DIR dir LIBS ...): one GoogleTest executable from every .cpp under dir
 # (non-recursive), registered with CTest test by test.
 function(hairdig_add_test name)
@@ -10,10 +19,8 @@ function(hairdig_add_test name)
     return()
   endif()
   add_executable(${name} ${_srcs})
-  target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main hairdig_warnings)
+  target_link_libraries(${name} PRIVATE ${A_LIBS} hairdig_test_paths GTest::gtest GTest::gtest_main hairdig_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE HAIRDIG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                             HAIRDIG_BINARY="$<TARGET_FILE:hairdig>")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "HAIRDIG_BINARY=$<TARGET_FILE:hairdig>")
 endfunction()

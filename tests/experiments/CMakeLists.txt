@@ -12,10 +12,8 @@ function(hairdig_add_experiment name)
     return()
   endif()
   add_executable(${name} ${_srcs})
-  target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main hairdig_warnings)
+  target_link_libraries(${name} PRIVATE ${A_LIBS} hairdig_test_paths GTest::gtest GTest::gtest_main hairdig_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(${name} PRIVATE HAIRDIG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
-                                             HAIRDIG_BINARY="$<TARGET_FILE:hairdig>")
   add_dependencies(${name} hairdig)
 endfunction()
 

@@ -1,6 +1,7 @@
 // The braid workflow of the main window (gui/BraidWorkspace) and the field views (gui/FieldView,
 // gui/FieldPanel), driven headlessly with synthetic mouse events; screenshots compared with
 // baselines (HAIRDIG_UPDATE_BASELINES=1 writes them).
+#include "TestPaths.h"
 #include "GuiTestSupport.h"
 
 #include "algorithms/braid/BraidCurves.h"

@@ -5,12 +5,8 @@
 find_package(Qt6 REQUIRED COMPONENTS Test)
 
 add_executable(test_gui main.cpp MainWindowTest.cpp WorkflowTest.cpp PhotoWorkflowTest.cpp BraidWorkflowTest.cpp FrameTimeBench.cpp GuiTestSupport.cpp GuiTestSupport.h)
-target_link_libraries(test_gui PRIVATE hairdig_gui Qt6::Test hairdig_warnings)
+target_link_libraries(test_gui PRIVATE hairdig_gui hairdig_test_paths Qt6::Test hairdig_warnings)
 target_include_directories(test_gui PRIVATE ${CMAKE_SOURCE_DIR})
-target_compile_definitions(test_gui PRIVATE HAIRDIG_GUI_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-                           HAIRDIG_GUI_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
-                           HAIRDIG_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
-                           HAIRDIG_BINARY="$<TARGET_FILE:hairdig>")
 set_target_properties(test_gui PROPERTIES AUTOMOC ON)
 add_dependencies(test_gui hairdig)
 

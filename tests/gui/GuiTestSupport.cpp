@@ -1,3 +1,4 @@
+#include "TestPaths.h"
 #include "GuiTestSupport.h"
 
 #include "gui/JobRunner.h"

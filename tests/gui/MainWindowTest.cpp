@@ -1,6 +1,7 @@
 // The first window: MainWindow shows the demo scene (default head + synthetic hairstyle) in the
 // VTK viewport under Xvfb; the grabbed frame must show head and hair, framed, on the gradient.
 // Also: SceneBuilder conversions, DocumentScene's per-layer updates, camera navigation.
+#include "TestPaths.h"
 #include "GuiTestSupport.h"
 
 #include "gui/DocumentScene.h"

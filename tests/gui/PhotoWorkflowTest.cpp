@@ -5,6 +5,7 @@
 // brush hair mask and the cut; then every step is undone back to the start and the document is
 // compared with it. Screenshots of the photo view and the viewport are compared with baselines.
 // A small in-memory database (three presets + mirrors) keeps it fast; the default one is never built.
+#include "TestPaths.h"
 #include "GuiTestSupport.h"
 
 #include "algorithms/singleview/HairMask.h"
@@ -231,8 +232,8 @@ class PhotoWorkflowTest : public QObject {
   // imported as a file, aligned automatically from the detected face, six guide strokes drawn
   // on her hair with the pen; the result lies on her hair, and undo goes back to the import.
   void realPhotoAlignAndStrokes() {
-    const QString photo = QStringLiteral(HAIRDIG_TEST_DATA_DIR "/photos/astronaut.jpg");
-    const std::string strokesFile = HAIRDIG_TEST_DATA_DIR "/photos/astronaut_strokes.json";
+    const QString photo = QString(HAIRDIG_TEST_DATA_DIR) + "/photos/astronaut.jpg";
+    const std::string strokesFile = std::string(HAIRDIG_TEST_DATA_DIR) + "/photos/astronaut_strokes.json";
     QVERIFY2(QFileInfo::exists(photo), qPrintable(photo));
     QTemporaryDir recovery;
     MainWindow w(quietWindowOptions(recovery.path()));

@@ -3,6 +3,7 @@
 // import / export / drag and drop, save and reload, the pipeline script reproducing the example
 // headless, crash recovery, the vote plot, and (when the capture pipeline is in the build) a run
 // of the capture with undo and redo. Viewport screenshots are compared with baselines.
+#include "TestPaths.h"
 #include "GuiTestSupport.h"
 
 #include "algorithms/scene/DefaultHead.h"

@@ -1,3 +1,4 @@
+#include "TestPaths.h"
 #include "io/AlembicCurves.h"
 
 #include "IoTestUtil.h"

@@ -1,6 +1,7 @@
 // resources/samples/ (made by resources/samples/generate.sh): the strokes read as strokes of the
 // demo's 1024 px photo, guide strokes inside it; the braid scale lines as a scale-lines document
 // of three 3-D segments.
+#include "TestPaths.h"
 #include "io/AtomicFile.h"
 #include "io/json/JsonSchema.h"
 #include "io/json/StrokesJson.h"

@@ -2,6 +2,7 @@
 // a whole file, and running one command line in a folder with stdout/stderr captured.
 #pragma once
 
+#include "TestPaths.h"
 #include <gtest/gtest.h>
 
 #include <cstdlib>

@@ -1,5 +1,6 @@
 // The shared head loading (HeadArgs + HeadIO): heads in any frame (--head-units, --head-up,
 // --forward, --forward auto) and the scalp derived when no mask is given.
+#include "TestPaths.h"
 #include "algorithms/capture/DerivedScalp.h"
 #include "algorithms/common/MeshDistance.h"
 #include "algorithms/pipeline/HeadArgs.h"

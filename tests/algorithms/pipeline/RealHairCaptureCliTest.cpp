@@ -5,6 +5,7 @@
 // against the densified truth beside the scalp-growth baseline. Full-size numbers (with the
 // simulated databases, the TressFX ponytail, without --head): docs/experiments.md and
 // tests/experiments/capture/real_hair_capture.sh.
+#include "TestPaths.h"
 #include "io/StrandIO.h"
 #include "io/json/CameraJson.h"
 #include "io/json/StrokesJson.h"

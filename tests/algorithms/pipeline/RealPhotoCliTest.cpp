@@ -2,6 +2,7 @@
 // NASA astronaut portrait with hand-drawn strokes and no mask runs through and writes a hair mask
 // that matches the hand-drawn outline of her hair; a cat photo exits 2 at once, naming the file
 // and pointing to --camera (the alignment runs before the database is loaded or built).
+#include "TestPaths.h"
 #include "algorithms/singleview/HairMask.h"
 #include "io/ImageIO.h"
 

@@ -1,5 +1,6 @@
 // Hairstyle database: regrown examples are rooted on the scalp and follow the source; mirrored
 // copies are exact mirrors; the cache file round-trips and rejects damaged or foreign files.
+#include "TestPaths.h"
 #include "SingleViewFixture.h"
 
 #include "algorithms/common/StrandMetrics.h"

@@ -8,6 +8,7 @@
 // rendered result covers her hair and follows the photo's orientation map; no face = a clear
 // message naming the file. HAIRDIG_PHOTO_DEBUG_DIR=<dir> writes overlays (alignment, masks,
 // orientation map, result) to look at.
+#include "TestPaths.h"
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HeadAlignment.h"
 #include "algorithms/common/OrientationMap2D.h"

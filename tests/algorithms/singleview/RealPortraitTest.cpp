@@ -9,6 +9,7 @@
 // overlays of the mask and the result; HAIRDIG_PHOTO_DEFAULT_DB=<cache dir> measures with the default
 // database and 10 000 strands instead (as RealPhotoTest.cpp; the thresholds are the tiny database's,
 // docs/experiments.md "real portraits" has both).
+#include "TestPaths.h"
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/scene/DefaultHead.h"
