@@ -182,7 +182,7 @@ void gatherExamples(const CaptureInputs& in, const CaptureOptions& o, const Scal
 // The synthesis stage (Sec. 3.4-3.5): strands from the clusters, with the hair points' own or
 // estimated orientations.
 void synthesizeStrands(const CaptureInputs& in, const CaptureOptions& o, const ScalpSurface& scalp,
-                       const HeadProximity& headProx, Progress& progress, CaptureResult& res) {
+                       const HeadDistance& headProx, Progress& progress, CaptureResult& res) {
   StageTimer st(res, "synthesis");
   SubProgress sp(progress, 0.8, 1.0, "strand synthesis");
   std::vector<Vec3f> hairPos, hairDir;
@@ -257,7 +257,7 @@ CaptureResult runCapture(const CaptureInputs& in, const CaptureOptions& o, Progr
   progress.checkCancelled();
   placeHead(in, o, progress, res);
   const ScalpSurface scalp(res.head);
-  const HeadProximity headProx(res.head);
+  const HeadDistance headProx(res.head);
   // Hair points and cover strands.
   if (in.coverStrands) {
     res.coverStrands = *in.coverStrands;

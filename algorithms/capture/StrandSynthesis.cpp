@@ -4,6 +4,7 @@
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
 #include "algorithms/common/StrandGrower.h"
+#include "algorithms/scene/HeadNarrowBandGrid.h"
 #include "model/Log.h"
 
 #include <Eigen/Geometry>
@@ -17,52 +18,12 @@
 
 namespace hairdig {
 
-HeadProximity::HeadProximity(const HeadModel& head) : head_(head) {
-  const TriangleMesh m = head.worldMesh();
-  std::vector<Vec3f> n(m.vertices.size(), Vec3f::Zero());
-  for (const auto& f : m.faces) {
-    const Vec3f a = m.vertices[static_cast<std::size_t>(f[0])], b = m.vertices[static_cast<std::size_t>(f[1])],
-                c = m.vertices[static_cast<std::size_t>(f[2])];
-    const Vec3f fn = (b - a).cross(c - a);  // area weighted
-    for (int k = 0; k < 3; ++k) n[static_cast<std::size_t>(f[k])] += fn;
-  }
-  for (auto& x : n) x = x.norm() > 0 ? Vec3f(x.normalized()) : Vec3f::UnitY();
-  normals_ = std::move(n);
-  tree_ = std::make_unique<KdTree3>(m.vertices, 16);
-}
-
-float HeadProximity::signedDistance(const Vec3f& p, Vec3f* normal) const {
-  if (tree_->empty()) {
-    if (normal) *normal = Vec3f::UnitY();
-    return std::numeric_limits<float>::infinity();
-  }
-  const int v = tree_->nearest(p);
-  const Vec3f& nv = normals_[static_cast<std::size_t>(v)];
-  if (normal) *normal = nv;
-  return (p - tree_->point(v)).dot(nv);
-}
-
 namespace {
 
 float sampleOrOutside(const ScalarGrid& sdf, const Vec3f& p) {
   int x, y, z;
   if (!sdf.cellOf(p, x, y, z)) return 1e9f;
   return sdf.sample(p);
-}
-
-// Signed distance to the head on a grid (HeadProximity: nearest vertex, along its normal): a
-// nearest-neighbour query per cell instead of an exact mesh projection, the same approximation
-// the output points are pushed out of the head with.
-ScalarGrid headDistanceGrid(const HeadProximity& head, const Eigen::AlignedBox3f& box, float voxelMm) {
-  const Vec3f ext = box.sizes();
-  const int nx = int(std::ceil(ext.x() / voxelMm)) + 1, ny = int(std::ceil(ext.y() / voxelMm)) + 1,
-            nz = int(std::ceil(ext.z() / voxelMm)) + 1;
-  ScalarGrid g(nx, ny, nz, box.min(), voxelMm, 0.f);
-  tbb::parallel_for(0, nz, [&](int z) {
-    for (int y = 0; y < ny; ++y)
-      for (int x = 0; x < nx; ++x) g.at(x, y, z) = head.signedDistance(g.cellCenter(x, y, z));
-  });
-  return g;
 }
 
 struct Member {
@@ -619,15 +580,12 @@ OrientationField withWispAxisField(const OrientationField& curlField, const Fiel
   return combinedField;
 }
 
-// Head signed distance over the head's bounds padded by three voxels (outside that grid = outside
-// the head).
-ScalarGrid headSdfGrid(const HeadProximity& head, const StrandSynthesisOptions& o) {
-  const TriangleMesh mesh = head.head().worldMesh();
-  Eigen::AlignedBox3f headBox;
-  for (const auto& v : mesh.vertices) headBox.extend(v);
-  headBox.min().array() -= 3.f * o.headVoxelMm;
-  headBox.max().array() += 3.f * o.headVoxelMm;
-  return headDistanceGrid(head, headBox, o.headVoxelMm);
+// Head signed distance on a grid: a narrow band (scene/HeadNarrowBandGrid) wide enough for every
+// test made with it (the clearance push, the growth's head test, the fill into the head: all
+// within a few voxels of the surface); +-band beyond it.
+ScalarGrid headSdfGrid(const HeadDistance& head, const StrandSynthesisOptions& o) {
+  const float band = std::max(3.f * o.headVoxelMm, o.headClearanceMm + 2.f * o.headVoxelMm);
+  return headNarrowBandGrid(head.head().worldMesh(), o.headVoxelMm, band).distance;
 }
 
 // The cells holding a sample, each filled towards the head centre (towards the vertical axis below
@@ -714,7 +672,7 @@ struct KeptStrands {
 
 // Growth from scalp roots, in up to 4 rounds until strandCount strands survive (or roots stop
 // helping); with `observation`, only strands the capture saw enough of are accepted (curly hair).
-void growFromScalp(const HeadProximity& head, const OrientationField& field, const GrowInputs& gi,
+void growFromScalp(const HeadDistance& head, const OrientationField& field, const GrowInputs& gi,
                    const StrandGrowerOptions& go, const CoverObservation* observation,
                    const StrandSynthesisOptions& o, SynthesisResult& res, KeptStrands& kept, Progress& progress) {
   NullProgress quiet;
@@ -766,7 +724,7 @@ void growFromScalp(const HeadProximity& head, const OrientationField& field, con
 // towards the covers, the rest re-curled), pushed out of the head, resampled.
 std::vector<Vec3f> finishedStrand(std::vector<Vec3f>& pts, std::vector<std::uint8_t>& keptObserved, std::size_t s,
                                   const CoverObservation* observation, const ScalarGrid& headSdf,
-                                  const HeadProximity& head, const SynthesisResult& res,
+                                  const HeadDistance& head, const SynthesisResult& res,
                                   const StrandSynthesisOptions& o) {
   if (observation) {
     std::vector<std::uint8_t> observed =
@@ -823,7 +781,7 @@ OrientationField flowField(const FieldSamples& f, const ScalpSurface& scalp, con
 
 // Step 6 (FromScalp): see the header.
 Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const ScalpSurface& scalp,
-                           const HeadProximity& head, const StrandSynthesisOptions& o, std::span<const Vec3f> hairPos,
+                           const HeadDistance& head, const StrandSynthesisOptions& o, std::span<const Vec3f> hairPos,
                            std::span<const Vec3f> hairDir, Progress& progress) {
   res.helix = estimateHelixShape(cover, o.helical);
   logDebug("synthesis: helix fits ", res.helix.fitted, " of ", res.helix.tried, " covers, radius ", res.helix.radiusMm,
@@ -904,7 +862,7 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
 }  // namespace
 
 SynthesisResult synthesizeFromClusters(const Hairstyle& cover, const VotingResult& voting, const ScalpSurface& scalp,
-                                       const HeadProximity& head, const StrandSynthesisOptions& o,
+                                       const HeadDistance& head, const StrandSynthesisOptions& o,
                                        Progress& progress, std::span<const Vec3f> hairPoints,
                                        std::span<const Vec3f> hairOrientations) {
   SynthesisResult res;

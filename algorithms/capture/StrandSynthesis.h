@@ -67,6 +67,7 @@
 #include "algorithms/capture/ScalpSurface.h"
 #include "algorithms/capture/StrandVoting.h"
 #include "algorithms/capture/WispConnection.h"
+#include "algorithms/scene/HeadDistanceField.h"
 #include "model/Hairstyle.h"
 #include "model/HeadModel.h"
 #include "model/Progress.h"
@@ -161,25 +162,11 @@ struct SynthesisResult {
   HelixShape helix;                         // FromScalp: the covers' curl (curly: unobserved parts re-curled)
 };
 
-// Approximate signed distance to a closed head mesh (world): nearest vertex v with normal n_v,
-// d = (p - v) . n_v (exact enough within a few mm of the surface, where it is used).
-class HeadProximity {
- public:
-  explicit HeadProximity(const HeadModel& head);
-  float signedDistance(const Vec3f& p, Vec3f* normal = nullptr) const;
-  const HeadModel& head() const { return head_; }  // the head it was built from (world placement)
-
- private:
-  HeadModel head_;
-  std::unique_ptr<KdTree3> tree_;
-  std::vector<Vec3f> normals_;
-};
-
 // hairPoints / hairOrientations (optional, same size): the captured hair points with their
 // sign-ambiguous orientations; FromScalp adds them to the flow field and the hair volume, signed
 // like the nearest oriented cluster sample (weight pointFieldWeight).
 SynthesisResult synthesizeFromClusters(const Hairstyle& cover, const VotingResult& voting, const ScalpSurface& scalp,
-                                       const HeadProximity& head, const StrandSynthesisOptions& options,
+                                       const HeadDistance& head, const StrandSynthesisOptions& options,
                                        Progress& progress, std::span<const Vec3f> hairPoints = {},
                                        std::span<const Vec3f> hairOrientations = {});
 

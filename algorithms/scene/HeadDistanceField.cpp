@@ -8,9 +8,26 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace hairdig {
+
+HeadDistance::HeadDistance(const HeadModel& head)
+    : head_(head), mesh_(std::make_shared<const MeshDistance>(head.worldMesh())) {}
+
+float HeadDistance::signedDistance(const Eigen::Vector3f& p, Eigen::Vector3f* outward) const {
+  if (mesh_->empty()) {
+    if (outward) *outward = Eigen::Vector3f::UnitY();
+    return std::numeric_limits<float>::infinity();
+  }
+  Eigen::Vector3f faceNormal;
+  const Eigen::Vector3f q = mesh_->closestPoint(p, &faceNormal);
+  const float d = (p - q).norm();
+  const bool in = mesh_->inside(p);
+  if (outward) *outward = d > 1e-6f ? Eigen::Vector3f((in ? q - p : p - q) / d) : faceNormal;
+  return in ? -d : d;
+}
 
 ScalarGrid headDistanceGrid(const HeadModel& head, const Eigen::AlignedBox3f& box, float voxelMm,
                             HeadDistanceSource source, Progress& progress) {

@@ -2,6 +2,7 @@
 
 #include "algorithms/common/MeshDistance.h"
 #include "algorithms/scene/DefaultHead.h"
+#include "algorithms/scene/HeadNarrowBandGrid.h"
 #include "algorithms/synth/SynthPresets.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
@@ -35,229 +36,6 @@ float smoothstep(float a, float b, float x) {
 V3 safeNormalized(const V3& v, const V3& fallback) {
   const float n = v.norm();
   return n > 1e-8f ? V3(v / n) : fallback;
-}
-
-// ---- collision field ----------------------------------------------------------------------------
-// A narrow-band signed distance grid of the head mesh (local frame): exact point-triangle distances
-// within `band` of the surface, the sign from the interpolated vertex normal at the closest point,
-// and +-band elsewhere with the sign from a flood fill of the outside.
-struct CollisionGrid {
-  V3 lo = V3::Zero();
-  float h = 1.f;
-  float band = 1.f;
-  int nx = 0, ny = 0, nz = 0;
-  std::vector<float> d;
-
-  std::size_t idx(int i, int j, int k) const { return (std::size_t(k) * ny + j) * nx + i; }
-
-  // Trilinear value and gradient (normalised) at p.
-  float sample(const V3& p, V3* grad = nullptr) const {
-    const V3 q = (p - lo) / h;
-    const float fx = std::clamp(q.x(), 0.f, float(nx - 1) - 1e-3f);
-    const float fy = std::clamp(q.y(), 0.f, float(ny - 1) - 1e-3f);
-    const float fz = std::clamp(q.z(), 0.f, float(nz - 1) - 1e-3f);
-    const int i = int(fx), j = int(fy), k = int(fz);
-    const float tx = fx - i, ty = fy - j, tz = fz - k;
-    float c[8];
-    for (int m = 0; m < 8; ++m) c[m] = d[idx(i + (m & 1), j + ((m >> 1) & 1), k + ((m >> 2) & 1))];
-    auto lerp = [](float a, float b, float t) { return a + (b - a) * t; };
-    const float x00 = lerp(c[0], c[1], tx), x10 = lerp(c[2], c[3], tx);
-    const float x01 = lerp(c[4], c[5], tx), x11 = lerp(c[6], c[7], tx);
-    const float y0 = lerp(x00, x10, ty), y1 = lerp(x01, x11, ty);
-    float v = lerp(y0, y1, tz);
-    // Outside the grid box: add the distance to the box.
-    const V3 outside = (q - V3(fx, fy, fz)) * h;
-    if (grad) {
-      const float gx = lerp(lerp(c[1] - c[0], c[3] - c[2], ty), lerp(c[5] - c[4], c[7] - c[6], ty), tz);
-      const float gy = lerp(lerp(c[2] - c[0], c[3] - c[1], tx), lerp(c[6] - c[4], c[7] - c[5], tx), tz);
-      const float gz = lerp(lerp(c[4] - c[0], c[5] - c[1], tx), lerp(c[6] - c[2], c[7] - c[3], tx), ty);
-      *grad = safeNormalized(V3(gx, gy, gz), outside.norm() > 0 ? V3(outside.normalized()) : V3::UnitY());
-    }
-    return v + outside.norm();
-  }
-};
-
-// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5); returns
-// barycentric weights of a, b, c.
-V3 closestOnTriangle(const V3& p, const V3& a, const V3& b, const V3& c, V3& bary) {
-  const V3 ab = b - a, ac = c - a, ap = p - a;
-  const float d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) { bary = V3(1, 0, 0); return a; }
-  const V3 bp = p - b;
-  const float d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) { bary = V3(0, 1, 0); return b; }
-  const float vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const float v = d1 / (d1 - d3);
-    bary = V3(1 - v, v, 0);
-    return a + v * ab;
-  }
-  const V3 cp = p - c;
-  const float d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) { bary = V3(0, 0, 1); return c; }
-  const float vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const float w = d2 / (d2 - d6);
-    bary = V3(1 - w, 0, w);
-    return a + w * ac;
-  }
-  const float va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    bary = V3(0, 1 - w, w);
-    return b + w * (c - b);
-  }
-  const float denom = 1.f / (va + vb + vc);
-  const float v = vb * denom, w = vc * denom;
-  bary = V3(1 - v - w, v, w);
-  return a + ab * v + ac * w;
-}
-
-CollisionGrid buildCollisionGrid(const TriangleMesh& mesh, float h, float band) {
-  CollisionGrid g;
-  g.h = h;
-  g.band = band;
-  V3 lo = V3::Constant(1e30f), hi = -lo;
-  for (const auto& v : mesh.vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  const float pad = band + 2.f * h;
-  g.lo = lo - V3::Constant(pad);
-  const V3 ext = hi - lo + V3::Constant(2.f * pad);
-  g.nx = int(std::ceil(ext.x() / h)) + 1;
-  g.ny = int(std::ceil(ext.y() / h)) + 1;
-  g.nz = int(std::ceil(ext.z() / h)) + 1;
-  const std::size_t total = std::size_t(g.nx) * g.ny * g.nz;
-
-  TriangleMesh withNormals = mesh;
-  if (withNormals.normals.size() != withNormals.vertices.size()) withNormals.computeVertexNormals();
-
-  // Per-thread best (distance, face, signed value); merged in a fixed, order-independent way.
-  struct Best {
-    std::vector<float> dist;
-    std::vector<int> face;
-    std::vector<float> value;
-  };
-  tbb::enumerable_thread_specific<Best> locals([&] {
-    Best b;
-    b.dist.assign(total, std::numeric_limits<float>::infinity());
-    b.face.assign(total, std::numeric_limits<int>::max());
-    b.value.assign(total, 0.f);
-    return b;
-  });
-  const int nf = int(mesh.faces.size());
-  tbb::parallel_for(tbb::blocked_range<int>(0, nf, 256), [&](const tbb::blocked_range<int>& r) {
-    Best& b = locals.local();
-    for (int f = r.begin(); f != r.end(); ++f) {
-      const auto& F = mesh.faces[f];
-      const V3& a = mesh.vertices[F[0]];
-      const V3& bb = mesh.vertices[F[1]];
-      const V3& c = mesh.vertices[F[2]];
-      const V3 tlo = a.cwiseMin(bb).cwiseMin(c) - V3::Constant(band);
-      const V3 thi = a.cwiseMax(bb).cwiseMax(c) + V3::Constant(band);
-      const int i0 = std::max(0, int(std::ceil((tlo.x() - g.lo.x()) / h)));
-      const int j0 = std::max(0, int(std::ceil((tlo.y() - g.lo.y()) / h)));
-      const int k0 = std::max(0, int(std::ceil((tlo.z() - g.lo.z()) / h)));
-      const int i1 = std::min(g.nx - 1, int(std::floor((thi.x() - g.lo.x()) / h)));
-      const int j1 = std::min(g.ny - 1, int(std::floor((thi.y() - g.lo.y()) / h)));
-      const int k1 = std::min(g.nz - 1, int(std::floor((thi.z() - g.lo.z()) / h)));
-      for (int k = k0; k <= k1; ++k)
-        for (int j = j0; j <= j1; ++j)
-          for (int i = i0; i <= i1; ++i) {
-            const V3 p = g.lo + h * V3(float(i), float(j), float(k));
-            V3 bary;
-            const V3 q = closestOnTriangle(p, a, bb, c, bary);
-            const float dist = (p - q).norm();
-            if (dist > band) continue;
-            const std::size_t id = g.idx(i, j, k);
-            if (dist < b.dist[id] || (dist == b.dist[id] && f < b.face[id])) {
-              const V3 n = bary.x() * withNormals.normals[F[0]] + bary.y() * withNormals.normals[F[1]] +
-                           bary.z() * withNormals.normals[F[2]];
-              b.dist[id] = dist;
-              b.face[id] = f;
-              b.value[id] = (p - q).dot(n) < 0.f ? -dist : dist;
-            }
-          }
-    }
-  });
-  std::vector<float> bestDist(total, std::numeric_limits<float>::infinity());
-  std::vector<int> bestFace(total, std::numeric_limits<int>::max());
-  g.d.assign(total, 0.f);
-  for (const Best& b : locals)
-    for (std::size_t id = 0; id < total; ++id)
-      if (b.dist[id] < bestDist[id] || (b.dist[id] == bestDist[id] && b.face[id] < bestFace[id])) {
-        bestDist[id] = b.dist[id];
-        bestFace[id] = b.face[id];
-        g.d[id] = b.value[id];
-      }
-  // Flood fill the outside through the nodes that are not in the band.
-  std::vector<std::uint8_t> outside(total, 0);
-  std::deque<std::size_t> queue;
-  auto push = [&](int i, int j, int k) {
-    const std::size_t id = g.idx(i, j, k);
-    if (outside[id] || std::isfinite(bestDist[id])) return;
-    outside[id] = 1;
-    queue.push_back(id);
-  };
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i)
-        if (i == 0 || j == 0 || k == 0 || i == g.nx - 1 || j == g.ny - 1 || k == g.nz - 1) push(i, j, k);
-  while (!queue.empty()) {
-    const std::size_t id = queue.front();
-    queue.pop_front();
-    const int i = int(id % g.nx), j = int((id / g.nx) % g.ny), k = int(id / (std::size_t(g.nx) * g.ny));
-    if (i > 0) push(i - 1, j, k);
-    if (i + 1 < g.nx) push(i + 1, j, k);
-    if (j > 0) push(i, j - 1, k);
-    if (j + 1 < g.ny) push(i, j + 1, k);
-    if (k > 0) push(i, j, k - 1);
-    if (k + 1 < g.nz) push(i, j, k + 1);
-  }
-  for (std::size_t id = 0; id < total; ++id)
-    if (!std::isfinite(bestDist[id])) g.d[id] = outside[id] ? band : -band;
-  return g;
-}
-
-// The collision fields of the most recently used heads and bands (keyed by a hash of the mesh and
-// the grid parameters), so repeated syntheses on one head do not rebuild them.
-std::shared_ptr<const CollisionGrid> cachedCollisionGrid(const TriangleMesh& mesh, float h, float band) {
-  std::uint64_t key = splitmix64(mesh.vertices.size() * 31u + mesh.faces.size());
-  auto mix = [&](std::uint32_t bits) { key = splitmix64(key ^ bits); };
-  for (const auto& v : mesh.vertices)
-    for (int c = 0; c < 3; ++c) {
-      std::uint32_t b;
-      std::memcpy(&b, &v[c], 4);
-      mix(b);
-    }
-  for (const auto& f : mesh.faces)
-    for (int c = 0; c < 3; ++c) mix(std::uint32_t(f[c]));
-  std::uint32_t hb, bb;
-  std::memcpy(&hb, &h, 4);
-  std::memcpy(&bb, &band, 4);
-  mix(hb);
-  mix(bb);
-  // The last few grids (a database build alternates between styles of a few volumes, each with
-  // its own band), most recent first.
-  constexpr std::size_t kKeep = 4;
-  static std::mutex mutex;
-  static std::deque<std::pair<std::uint64_t, std::shared_ptr<const CollisionGrid>>> cached;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (auto it = cached.begin(); it != cached.end(); ++it)
-      if (it->first == key) {
-        auto hit = *it;
-        cached.erase(it);
-        cached.push_front(hit);
-        return hit.second;
-      }
-  }
-  auto grid = std::make_shared<const CollisionGrid>(buildCollisionGrid(mesh, h, band));
-  std::lock_guard<std::mutex> lock(mutex);
-  cached.emplace_front(key, grid);
-  if (cached.size() > kKeep) cached.pop_back();
-  return grid;
 }
 
 // ---- presets ------------------------------------------------------------------------------------
@@ -302,7 +80,7 @@ struct Wisp {
 };
 
 struct Context {
-  const CollisionGrid* grid;
+  const HeadNarrowBandGrid* grid;
   Preset preset;
   HairstyleSynthOptions options;
   float unit;  // local mm per world mm (1 / scale)
@@ -351,7 +129,7 @@ constexpr float kFringeCombMm = 150.f;
 std::vector<V3> growStrand(const Context& ctx, const Wisp& w, const V3& root, const V3& normal, float length,
                            float offset, Rng& rng) {
   const Preset& pr = ctx.preset;
-  const CollisionGrid& g = *ctx.grid;
+  const HeadNarrowBandGrid& g = *ctx.grid;
   const float step = std::clamp(length / 300.f, 0.4f, 1.5f);
   const V3 comb = combDirection(ctx, w);
   std::vector<V3> pts;
@@ -601,9 +379,9 @@ Hairstyle synthesizeHairstyle(const HeadModel& head, const HairstyleSynthOptions
   progress.report(0.02, "building the collision field");
   // The band must cover the largest offset a strand keeps from the surface.
   const float maxOffset = (options.margin + preset.volume) * ctx.unit;
-  const std::shared_ptr<const CollisionGrid> gridPtr =
-      cachedCollisionGrid(head.mesh, 3.5f, std::max(10.f, maxOffset + 2.5f));
-  const CollisionGrid& grid = *gridPtr;
+  const std::shared_ptr<const HeadNarrowBandGrid> gridPtr =
+      cachedHeadNarrowBandGrid(head.mesh, 3.5f, std::max(10.f, maxOffset + 2.5f));
+  const HeadNarrowBandGrid& grid = *gridPtr;
   ctx.grid = &grid;
   progress.checkCancelled();
 

@@ -73,7 +73,7 @@ void BM_VoteAndSynthesize(benchmark::State& state) {
   const ExampleSet set = drapedExamples();
   const ExampleIndex index(set);
   const ScalpSurface scalp(head);
-  const HeadProximity prox(head);
+  const HeadDistance prox(head);
   StrandVotingOptions vo;
   vo.maxVotingCovers = static_cast<std::size_t>(state.range(0));
   StrandSynthesisOptions so;
@@ -164,7 +164,7 @@ void BM_CaptureQuality(benchmark::State& state) {
     setCounters(state, "base", evaluateStrands(growBaselineFromScalp(scan.cloud, r.isHair, r.head, bo, np), truth, eo, np));
     if (const char* variants = std::getenv("HAIRDIG_SYNTH_VARIANTS")) {
       const ScalpSurface scalp(r.head);
-      const HeadProximity prox(r.head);
+      const HeadDistance prox(r.head);
       std::stringstream vs(variants);
       std::string spec;
       while (std::getline(vs, spec, ';')) {

@@ -146,7 +146,7 @@ TEST(CapturePipeline, TruthCoverStrandsGiveRootedPreciseStrandsAndGuiFiles) {
   for (auto d : r.synthesis.coverDirection) oriented += d != 0;
   EXPECT_GT(oriented, 50u);
   const ScalpSurface scalp(r.head);
-  const HeadProximity prox(r.head);
+  const HeadDistance prox(r.head);
   StrandSynthesisOptions across = o.synthesis;
   across.finalStrands = FinalStrands::AcrossWisps;
   const SynthesisResult old = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, across, np);
@@ -232,7 +232,7 @@ TEST(CapturePipeline, StraightCoverTipsExtendOnlyWhenTheCoversFillTheBudget) {
     return n;
   };
   const ScalpSurface scalp(r.head);
-  const HeadProximity prox(r.head);
+  const HeadDistance prox(r.head);
   const HairPoints hairPoints = capturedHairPoints(run);
   const auto& hp = hairPoints.positions;
   const auto& hd = hairPoints.orientations;
@@ -277,7 +277,7 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
   eo.visible = &scan.visibleTruth;
   const EvalResult e = evaluateStrands(r.strands(), truth, eo, np);
   const ScalpSurface scalp(r.head);
-  const HeadProximity prox(r.head);
+  const HeadDistance prox(r.head);
   StrandSynthesisOptions fromScalpOnly = o.synthesis;
   fromScalpOnly.coverStrandShare = 0.f;
   const HairPoints hairPoints = capturedHairPoints(run);

@@ -23,7 +23,7 @@ std::vector<Vec3f> arcStrand(float r, int n, float len) {
 TEST(StrandSynthesis, TwoRibbonPiecesBecomeOneRootedWispAndStrandsOutsideTheHead) {
   const HeadModel head = test::sphereHead(90.f);
   const ScalpSurface scalp(head, {6000, 2});
-  const HeadProximity prox(head);
+  const HeadDistance prox(head);
   // Cluster: the example runs 4 mm above the sphere; cover strands are two separate pieces of the
   // same curve at 95 mm radius (one reversed), plus a parallel neighbour of the first piece.
   VotingResult v;
