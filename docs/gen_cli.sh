@@ -46,10 +46,13 @@ generate() {
   echo "Exit codes: 0 success, 2 bad input (the message names the file and what is wrong), 1 internal"
   echo "failure, 130 cancelled (Ctrl+C). Global options go before or after the command."
   echo
+  # Every help text is asked for once (each run loads the whole binary): kept by command.
   local cmds=() c s
+  declare -A helps
   for c in $(printf '%s\n' "$top" | subcommands); do
     cmds+=("$c")
-    for s in $(run "$c" --help | subcommands); do cmds+=("$c $s"); done
+    helps[$c]=$(run "$c" --help)
+    for s in $(printf '%s\n' "${helps[$c]}" | subcommands); do cmds+=("$c $s"); done
   done
   echo "Commands:"
   echo
@@ -64,7 +67,7 @@ generate() {
   for c in "${cmds[@]}"; do
     local help
     # shellcheck disable=SC2086  # "synth hairstyle" is two words on purpose
-    help=$(run $c --help)
+    if [ -n "${helps[$c]+set}" ]; then help=${helps[$c]}; else help=$(run $c --help); fi
     echo
     echo "## hairdig $c"
     echo
