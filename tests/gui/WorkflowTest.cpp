@@ -62,6 +62,14 @@ ExampleSceneOptions smallExample() {
   return e;
 }
 
+// The capture tests' scene: the small example scanned at 2.5 mm spacing (about a third of the
+// points), so a capture stays a few seconds.
+ExampleSceneOptions smallCaptureExample() {
+  ExampleSceneOptions e = smallExample();
+  e.spacingMm = 2.5f;
+  return e;
+}
+
 bool propertiesContain(QTreeWidget* t, const QString& key, const QString& valuePart) {
   for (int i = 0; i < t->topLevelItemCount(); ++i)
     if (t->topLevelItem(i)->text(0) == key && t->topLevelItem(i)->text(1).contains(valuePart)) return true;
@@ -559,11 +567,13 @@ void WorkflowTest::captureRunUndoRedo() {
   w.resize(1440, 900);
   w.show();
   QVERIFY(QTest::qWaitForWindowExposed(&w));
-  QVERIFY(w.newFromExample(smallExample()));
+  QVERIFY(w.newFromExample(smallCaptureExample()));
   QVERIFY(waitForJob(w));
   const std::size_t before = w.document().layers().size();
   QVERIFY(w.captureAction()->isEnabled());
-  QVERIFY(w.runCapture());
+  CaptureRunArgs small;
+  small.strands = 3000;
+  QVERIFY(w.runCapture(small));
   QVERIFY(waitForJob(w, 120000));
   QVERIFY(w.document().layers().size() > before);
   QCOMPARE(int(w.document().pipeline().size()), 3);
@@ -633,7 +643,7 @@ void WorkflowTest::captureEqualsTheCommandLine() {
   MainWindow w(quietWindowOptions(tmp_.path() + "/recovery-g"));
   w.show();
   QVERIFY(QTest::qWaitForWindowExposed(&w));
-  QVERIFY(w.newFromExample(smallExample()));
+  QVERIFY(w.newFromExample(smallCaptureExample()));
   QVERIFY(waitForJob(w));
   // One database ticked (index 7, c0.03_k1.5); the head nudged 2 mm up: the fit starts from there.
   QListWidget* list = w.capturePanel()->databaseList();
