@@ -95,14 +95,15 @@ hairdig_add_library(hairdig_polystrip DIR algorithms/polystrip LIBS hairdig_scen
 # braids); the braid generator builds on the braid model.
 hairdig_add_library(hairdig_synth DIR algorithms/synth LIBS hairdig_scene hairdig_braid hairdig_common hairdig_io TBB::tbb)
 hairdig_embed_resource(hairdig_synth synthPresetsJson resources/synth/presets.json)
-# algorithms/singleview (chapter 5). It still links synth for one thing: the default hairstyle
-# database is synthesised from synth's presets by its recipe (HairstyleDatabase, DatabaseRecipe:
-# the one exception that tests/check_layers.sh allows).
-hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_scene hairdig_synth hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres)
-hairdig_embed_resource(hairdig_singleview defaultDatabaseRecipeJson resources/database/default.json)
+# algorithms/singleview (chapter 5).
+hairdig_add_library(hairdig_singleview DIR algorithms/singleview LIBS hairdig_scene hairdig_common hairdig_io TBB::tbb ${OpenCV_LIBS} Ceres::ceres)
+# algorithms/database: the built-in single-view database, synthesised from synth's presets by its
+# recipe (resources/database/default.json): between the chapter and the generators.
+hairdig_add_library(hairdig_database DIR algorithms/database LIBS hairdig_singleview hairdig_synth hairdig_common hairdig_io)
+hairdig_embed_resource(hairdig_database defaultDatabaseRecipeJson resources/database/default.json)
 # algorithms/pipeline: the headless command table (CLI11).
 hairdig_add_library(hairdig_pipeline DIR algorithms/pipeline LIBS hairdig_capture hairdig_synth hairdig_scene hairdig_common hairdig_io CLI11::CLI11 nlohmann_json::nlohmann_json)
-foreach(_chapter hairdig_braid hairdig_singleview hairdig_volume hairdig_polystrip)
+foreach(_chapter hairdig_braid hairdig_singleview hairdig_database hairdig_volume hairdig_polystrip)
   if(TARGET ${_chapter})
     target_link_libraries(hairdig_pipeline PUBLIC ${_chapter})
   endif()

@@ -1,5 +1,6 @@
 #include "gui/DatabaseLoader.h"
 
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "gui/JobRunner.h"
 #include "gui/PhotoModeling.h"

@@ -1,5 +1,6 @@
 #include "gui/PhotoWorkspace.h"
 
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HeadAlignment.h"
 #include "algorithms/common/OrientationMap2D.h"

@@ -2,20 +2,16 @@
 # The layering rule of the design card, checked on the sources: no chapter library
 # (algorithms/braid, capture, singleview, volume, polystrip) includes a header of another chapter
 # or of the ground-truth generators (algorithms/synth); the shared libraries include no chapter
-# (algorithms/common: only itself; algorithms/scene: itself and common). Chapters share code only
-# through common/ and scene/; only algorithms/pipeline/ (the orchestration layer), gui/ and tests/
-# may include several chapters.
+# (algorithms/common: only itself; algorithms/scene: itself and common; algorithms/database, the
+# built-in single-view database synthesised by the generators: itself, singleview, synth, scene
+# and common). Chapters share code only through common/ and scene/; only algorithms/pipeline/
+# (the orchestration layer), gui/ and tests/ may include several chapters.
 # Usage: check_layers.sh SOURCE_DIR      exit 0 when the rule holds, 1 listing every violation
 #        check_layers.sh --self-test     checks that a violating tree is caught
 set -euo pipefail
 
-# Known exceptions (listed file by file, one target): the default hairstyle database of chapter 5
-# is synthesised from synth's presets by its recipe (resources/database/default.json); they leave
-# singleview/ when the recipe code moves to a database-building library of its own.
-exceptions=("algorithms/singleview/HairstyleDatabase.h synth"
-            "algorithms/singleview/HairstyleDatabase.cpp synth"
-            "algorithms/singleview/DatabaseRecipe.h synth"
-            "algorithms/singleview/DatabaseRecipe.cpp synth")
+# Known exceptions (listed file by file, one target): none today.
+exceptions=()
 
 check_tree() {
   local root="$1"
@@ -28,6 +24,7 @@ check_tree() {
         for (i = 1; i <= n; ++i) allowed[ch[i]] = ch[i] " common scene"
         allowed["common"] = "common"
         allowed["scene"] = "scene common"
+        allowed["database"] = "database singleview synth scene common"
         m = split(exceptions, ex, "\n")
         for (i = 1; i <= m; ++i) if (ex[i] != "") excused[ex[i]] = 1
         bad = 0

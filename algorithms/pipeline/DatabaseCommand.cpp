@@ -3,8 +3,8 @@
 #include "algorithms/pipeline/CommandTable.h"
 #include "algorithms/pipeline/ImportArgs.h"
 
-#include "algorithms/singleview/DatabaseRecipe.h"
-#include "algorithms/singleview/HairstyleDatabase.h"
+#include "algorithms/database/DatabaseRecipe.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/scene/DefaultHead.h"
 #include "io/AtomicFile.h"
 #include "io/StrandIO.h"

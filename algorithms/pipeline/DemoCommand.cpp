@@ -11,6 +11,7 @@
 // --cases picks a subset.
 #include "algorithms/pipeline/CommandTable.h"
 
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/braid/BraidEvaluation.h"
 #include "algorithms/braid/BraidPipeline.h"
 #include "algorithms/synth/BraidSynthesizer.h"

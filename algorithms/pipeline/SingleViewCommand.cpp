@@ -11,6 +11,7 @@
 // --truth, also scores the result and the single-best-example baseline (silhouette IoU,
 // orientation error, F1 at 4 mm / 40 deg) and prints them as JSON.
 #include "algorithms/pipeline/CommandTable.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/pipeline/ImportArgs.h"
 #include "algorithms/pipeline/TuneArgs.h"
 

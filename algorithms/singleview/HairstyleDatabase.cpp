@@ -1,14 +1,13 @@
 #include "algorithms/singleview/HairstyleDatabase.h"
 
 #include "algorithms/common/OrientationField.h"
+#include "algorithms/common/BuildHash.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
 #include "algorithms/common/StrandGrower.h"
 #include "algorithms/common/StrandOccupancy.h"
-#include "algorithms/singleview/DatabaseRecipe.h"
 #include "algorithms/singleview/StandardHead.h"
 #include "algorithms/scene/DefaultHead.h"
-#include "algorithms/synth/SynthStyleKeys.h"
 #include "io/AtomicFile.h"
 #include "io/ByteCursor.h"
 #include "model/Error.h"
@@ -30,29 +29,6 @@ constexpr std::uint32_t kVersion = 1;
 // Bumped whenever the build code changes its results (part of the default database hash).
 constexpr std::uint64_t kBuildRevision = 3;
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return splitmix64(h ^ splitmix64(v)); }
-std::uint64_t mixFloat(std::uint64_t h, float f) {
-  std::uint32_t b;
-  std::memcpy(&b, &f, 4);
-  return mix(h, b);
-}
-std::uint64_t mixString(std::uint64_t h, const std::string& s) {
-  for (unsigned char c : s) h = mix(h, c);
-  return mix(h, s.size());
-}
-
-std::uint64_t optionsHash(const HairstyleDatabaseOptions& o) {
-  std::uint64_t h = mix(0x48444253ull, kBuildRevision);
-  h = mix(h, o.resamplePoints);
-  h = mixFloat(h, o.fieldVoxelMm);
-  h = mix(h, std::uint64_t(o.occupancyDilation));
-  h = mix(h, o.regrowStrands);
-  h = mix(h, o.storedStrands);
-  h = mix(h, o.storedPoints);
-  h = mixFloat(h, o.growStepMm);
-  h = mix(h, o.mirror);
-  return mix(h, o.seed);
-}
 
 // Cells the strands pass through, dilated: 1 inside the hair volume, 0 outside.
 ScalarGrid hairVolume(const Hairstyle& hair, const Eigen::AlignedBox3f& box, float voxel, int dilation) {
@@ -70,14 +46,27 @@ void put(std::string& out, const T& v) {
 
 }  // namespace
 
+std::uint64_t databaseOptionsHash(const HairstyleDatabaseOptions& o) {
+  std::uint64_t h = hashMix(0x48444253ull, kBuildRevision);
+  h = hashMix(h, o.resamplePoints);
+  h = hashMixFloat(h, o.fieldVoxelMm);
+  h = hashMix(h, std::uint64_t(o.occupancyDilation));
+  h = hashMix(h, o.regrowStrands);
+  h = hashMix(h, o.storedStrands);
+  h = hashMix(h, o.storedPoints);
+  h = hashMixFloat(h, o.growStepMm);
+  h = hashMix(h, o.mirror);
+  return hashMix(h, o.seed);
+}
+
 std::uint32_t headFingerprint(const HeadModel& head) {
-  std::uint64_t h = mix(head.mesh.vertices.size(), head.mesh.faces.size());
+  std::uint64_t h = hashMix(head.mesh.vertices.size(), head.mesh.faces.size());
   Eigen::AlignedBox3f b;
   for (const auto& v : head.mesh.vertices) b.extend(head.transform.apply(v));
   if (!b.isEmpty())
     for (int i = 0; i < 3; ++i) {
-      h = mix(h, std::uint64_t(std::llround(b.min()[i] * 10)));
-      h = mix(h, std::uint64_t(std::llround(b.max()[i] * 10)));
+      h = hashMix(h, std::uint64_t(std::llround(b.min()[i] * 10)));
+      h = hashMix(h, std::uint64_t(std::llround(b.max()[i] * 10)));
     }
   return std::uint32_t(h ^ (h >> 32));
 }
@@ -164,123 +153,24 @@ HairstyleDatabase buildDatabaseFromFolder(const std::string& folder, const Impor
 
   HairstyleDatabase db;
   db.headFingerprint = headFingerprint(head);
-  std::uint64_t h = optionsHash(options);
-  h = mix(h, import.up ? std::uint64_t(*import.up) : std::uint64_t(0));
-  h = mix(h, import.units ? std::uint64_t(*import.units) + 1 : 0);
+  std::uint64_t h = databaseOptionsHash(options);
+  h = hashMix(h, import.up ? std::uint64_t(*import.up) : std::uint64_t(0));
+  h = hashMix(h, import.units ? std::uint64_t(*import.units) + 1 : 0);
   for (std::size_t i = 0; i < files.size(); ++i) {
     progress.checkCancelled();
     SubProgress sp(progress, double(i) / files.size(), double(i + 1) / files.size(),
                    "example " + std::to_string(i + 1) + "/" + std::to_string(files.size()));
     const Hairstyle source = loadHairstyle(files[i], import);
     const std::string name = fs::path(files[i]).stem().string();
-    h = mixString(h, name);
-    h = mix(h, source.pointCount());
-    db.examples.push_back(buildDatabaseExample(source, name, head, options, mix(options.seed, i), sp));
+    h = hashMixString(h, name);
+    h = hashMix(h, source.pointCount());
+    db.examples.push_back(buildDatabaseExample(source, name, head, options, hashMix(options.seed, i), sp));
   }
   if (options.mirror) {
     const std::size_t n = db.examples.size();
     for (std::size_t i = 0; i < n; ++i) db.examples.push_back(mirrorExample(db.examples[i]));
   }
   db.hash = h;
-  return db;
-}
-
-std::vector<HairstyleSynthOptions> defaultDatabaseStyles() { return defaultDatabaseRecipe().styles; }
-
-HairstyleDatabaseOptions defaultDatabaseOptions() { return defaultDatabaseRecipe().build; }
-
-std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options) {
-  return defaultDatabaseHash(options, defaultDatabaseStyles());
-}
-
-std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options, const std::vector<HairstyleSynthOptions>& styles) {
-  std::uint64_t h = mix(optionsHash(options), 0xDEFA017ull);
-  const auto& keys = synthStyleKeys();
-  for (const auto& s : styles) {
-    h = mixString(h, s.preset);
-    h = mix(h, s.strands);
-    h = mix(h, s.samplesPerStrand);
-    h = mix(h, s.seed);
-    // The first six style keys always (unset: a marker), every later key only when set, so a
-    // recipe that does not use a key hashes as before the key existed.
-    for (std::size_t k = 0; k < keys.size(); ++k) {
-      float v = 0;
-      const bool set = synthStyleValueSet(s, keys[k], &v);
-      if (k < 6) h = set ? mixFloat(h, v) : mix(h, 0x7FFFFFFFull);
-      else if (set) h = mixFloat(mixString(h, keys[k].key), v);
-    }
-  }
-  return h;
-}
-
-namespace {
-// `label` starts every progress text ("default hairstyle database").
-HairstyleDatabase buildFromRecipe(const DatabaseRecipe& recipe, const HeadModel& head, Progress& progress,
-                                  const std::string& label) {
-  const auto& styles = recipe.styles;
-  const HairstyleDatabaseOptions& options = recipe.build;
-  HairstyleDatabase db;
-  db.headFingerprint = headFingerprint(head);
-  db.examples.resize(styles.size());
-  for (std::size_t i = 0; i < styles.size(); ++i) {
-    progress.checkCancelled();
-    const double a = double(i) / styles.size(), b = double(i + 1) / styles.size();
-    const std::string stage = label + ": style " + std::to_string(i + 1) + "/" + std::to_string(styles.size());
-    SubProgress synthProgress(progress, a, a + 0.4 * (b - a), stage + " (synthesis)");
-    const Hairstyle source = synthesizeHairstyle(head, styles[i], synthProgress);
-    SubProgress exampleProgress(progress, a + 0.4 * (b - a), b, stage);
-    std::ostringstream name;
-    name << styles[i].preset << "-" << (styles[i].seed - recipe.firstSeed);
-    db.examples[i] = buildDatabaseExample(source, name.str(), head, options, mix(options.seed, i), exampleProgress);
-  }
-  if (options.mirror) {
-    const std::size_t n = db.examples.size();
-    for (std::size_t i = 0; i < n; ++i) db.examples.push_back(mirrorExample(db.examples[i]));
-  }
-  db.hash = defaultDatabaseHash(options, styles);
-  return db;
-}
-}  // namespace
-
-HairstyleDatabase buildDatabaseFromRecipe(const DatabaseRecipe& recipe, const HeadModel& head, Progress& progress) {
-  return buildFromRecipe(recipe, head, progress, "hairstyle database");
-}
-
-HairstyleDatabase buildDefaultDatabase(const HeadModel& head, const HairstyleDatabaseOptions& options, Progress& progress) {
-  DatabaseRecipe recipe = defaultDatabaseRecipe();
-  recipe.build = options;
-  return buildFromRecipe(recipe, head, progress, "default hairstyle database");
-}
-
-std::string defaultDatabaseCacheDir() {
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/hairdig/hairstyles";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/hairdig/hairstyles";
-  return ".hairdig-cache/hairstyles";
-}
-
-HairstyleDatabase loadOrBuildDefaultDatabase(const std::string& cacheDir, Progress& progress, bool* built) {
-  namespace fs = std::filesystem;
-  const HairstyleDatabaseOptions options = defaultDatabaseOptions();
-  const std::uint64_t hash = defaultDatabaseHash(options);
-  const HeadModel& head = defaultHead();
-  const std::string path = (fs::path(cacheDir) / "default.hdb").string();
-  std::error_code ec;
-  if (fs::exists(path, ec)) {
-    try {
-      HairstyleDatabase db = readHairstyleDatabase(path, hash);
-      if (db.headFingerprint == headFingerprint(head)) {
-        if (built) *built = false;
-        return db;
-      }
-    } catch (const InputError& e) {
-      logWarning(std::string("rebuilding the default hairstyle database: ") + e.what());
-    }
-  }
-  HairstyleDatabase db = buildDefaultDatabase(head, options, progress);
-  fs::create_directories(cacheDir, ec);
-  if (ec) throw InputError(cacheDir + ": cannot create the cache folder (" + ec.message() + ")");
-  writeHairstyleDatabase(path, db);
-  if (built) *built = true;
   return db;
 }
 

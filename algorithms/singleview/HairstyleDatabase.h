@@ -12,9 +12,8 @@
 // and the samples the combination rebuilds the example's field from (Eq. 5.3-5.5). The database
 // is doubled by mirroring every example in the head's symmetry plane (x -> -x).
 //
-// The built-in default database (defaultDatabaseStyles) is generated from the synthetic presets
-// of synth/HairstyleSynthesizer with varied parameters, as resources/database/default.json says
-// (DatabaseRecipe; compiled in).
+// The built-in default database is synthesised from synth's presets by its recipe: that code is
+// algorithms/database/ (DefaultDatabase, DatabaseRecipe), so this chapter needs no generator.
 //
 // Cache file (little-endian, written atomically): magic "HDHSDB\r\n", u32 version, u64 build hash,
 // u32 flags (bit 0: mirrored copies are implied), u32 example count, u32 head fingerprint; then per
@@ -22,7 +21,6 @@
 // float32 x y z per point. Mirrored copies are recreated when reading.
 #pragma once
 
-#include "algorithms/synth/HairstyleSynthesizer.h"
 #include "io/StrandIO.h"
 #include "model/Hairstyle.h"
 #include "model/HeadModel.h"
@@ -80,19 +78,9 @@ DatabaseExample mirrorExample(const DatabaseExample& e);
 HairstyleDatabase buildDatabaseFromFolder(const std::string& folder, const ImportOptions& import, const HeadModel& head,
                                           const HairstyleDatabaseOptions& options, Progress& progress);
 
-// The synthetic styles of the default database and its build options (the recipe's "families"
-// and "build", DatabaseRecipe).
-std::vector<HairstyleSynthOptions> defaultDatabaseStyles();
-HairstyleDatabaseOptions defaultDatabaseOptions();
-std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options);
-// The same hash for any list of styles (what the cache file records).
-std::uint64_t defaultDatabaseHash(const HairstyleDatabaseOptions& options, const std::vector<HairstyleSynthOptions>& styles);
-HairstyleDatabase buildDefaultDatabase(const HeadModel& head, const HairstyleDatabaseOptions& options, Progress& progress);
-
-// ~/.cache/hairdig/hairstyles (XDG_CACHE_HOME respected).
-std::string defaultDatabaseCacheDir();
-// Loads "<cacheDir>/default.hdb" when it holds this build, else builds and caches it; *built tells which.
-HairstyleDatabase loadOrBuildDefaultDatabase(const std::string& cacheDir, Progress& progress, bool* built = nullptr);
+// The hash of the build options and of the build code's revision (bumped whenever the build
+// changes its results): every database hash starts from it.
+std::uint64_t databaseOptionsHash(const HairstyleDatabaseOptions& options);
 
 void writeHairstyleDatabase(const std::string& path, const HairstyleDatabase& db);
 // Throws InputError naming the file (bad magic, version, truncation, NaN, hash mismatch when

@@ -4,7 +4,7 @@
 // and combining five retrieved examples (target <= 5 s); the 2-D orientation map of a 1024 px
 // portrait (target <= 1.5 s, error no worse than a dense 180-orientation bank).
 #include "algorithms/singleview/HairstyleCombination.h"
-#include "algorithms/singleview/HairstyleDatabase.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/common/OrientationMap2D.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/singleview/StrokeRetrieval.h"

@@ -18,7 +18,7 @@ function(hairdig_add_experiment name)
 endfunction()
 
 if(TARGET hairdig_singleview)
-  hairdig_add_experiment(hairdig_experiments_singleview DIR singleview LIBS hairdig_singleview hairdig_synth)
+  hairdig_add_experiment(hairdig_experiments_singleview DIR singleview LIBS hairdig_database hairdig_synth)
 endif()
 if(TARGET hairdig_capture)
   hairdig_add_experiment(hairdig_experiments_capture DIR capture LIBS hairdig_capture hairdig_synth)

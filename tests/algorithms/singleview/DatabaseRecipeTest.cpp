@@ -1,8 +1,8 @@
 // The default database recipe comes from resources/database/default.json (compiled in): its first
 // 70 styles are exactly those the code generated before the recipe became JSON (so the cached
 // database of that time keeps its hash), and a bad recipe is refused with its name and key path.
-#include "algorithms/singleview/DatabaseRecipe.h"
-#include "algorithms/singleview/HairstyleDatabase.h"
+#include "algorithms/database/DatabaseRecipe.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "model/Error.h"
 
 #include <gtest/gtest.h>

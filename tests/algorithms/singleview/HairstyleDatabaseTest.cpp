@@ -4,7 +4,8 @@
 #include "SingleViewFixture.h"
 
 #include "algorithms/common/StrandMetrics.h"
-#include "algorithms/singleview/DatabaseRecipe.h"
+#include "algorithms/database/DatabaseRecipe.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "io/AtomicFile.h"
 #include "model/Error.h"
 

@@ -9,6 +9,7 @@
 // message naming the file. HAIRDIG_PHOTO_DEBUG_DIR=<dir> writes overlays (alignment, masks,
 // orientation map, result) to look at.
 #include "TestPaths.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/HeadAlignment.h"
 #include "algorithms/common/OrientationMap2D.h"

@@ -10,6 +10,7 @@
 // database and 10 000 strands instead (as RealPhotoTest.cpp; the thresholds are the tiny database's,
 // docs/experiments.md "real portraits" has both).
 #include "TestPaths.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/singleview/HairMask.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/scene/DefaultHead.h"

@@ -22,6 +22,7 @@
 // or mode filter brings the map below 16.1 / 17.1. With the front alignment: result 16.9 / 17.6,
 // 10.2 / 11.6 off the default map.
 #include "tests/algorithms/singleview/HeldOutScenes.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewPipeline.h"
 #include "algorithms/singleview/StrandDeformation2D.h"

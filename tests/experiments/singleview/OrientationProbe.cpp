@@ -20,6 +20,7 @@
 // towards the per-pixel truth 17.8 / 18.5; with both renders smoothed 5 x 5 the Gabor-deformed
 // result is 9.2 / 9.3 off.
 #include "tests/algorithms/singleview/HeldOutScenes.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/common/OptionRegistry.h"
 #include "algorithms/common/OrientationMapOptionRegistry.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"

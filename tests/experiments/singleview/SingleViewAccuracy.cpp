@@ -9,6 +9,7 @@
 // runs only those cases (1..9, style-major); HAIRDIG_SV_STROKES overrides the stroke count;
 // HAIRDIG_SV_SEED adds to the styles' seeds (a second set of held-out styles).
 #include "algorithms/common/OptionRegistry.h"
+#include "algorithms/database/DefaultDatabase.h"
 #include "algorithms/singleview/MaskCoverage.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
 #include "algorithms/singleview/SingleViewOptionRegistry.h"

@@ -1,4 +1,4 @@
-#include "algorithms/singleview/DatabaseRecipe.h"
+#include "algorithms/database/DatabaseRecipe.h"
 
 #include "algorithms/synth/SynthStyleKeys.h"
 #include "io/json/JsonSchema.h"
