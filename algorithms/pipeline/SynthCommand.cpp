@@ -12,6 +12,7 @@
 #include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
 #include "algorithms/scene/PhotoRenderer.h"
+#include "algorithms/synth/PhotoStyle.h"
 #include "algorithms/synth/SynthStyleKeys.h"
 #include "algorithms/synth/VirtualScanner.h"
 #include "io/DataFile.h"
@@ -24,11 +25,13 @@
 #include "model/Error.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace hairdig {
 namespace {
@@ -73,6 +76,9 @@ struct PhotoArgs {
   std::string hairstyle, out, maskOut, orientationOut, orientationPreview, cameraOut, cameraIn;
   std::string view = "front";
   int size = 1024;
+  bool sizeGiven = false;
+  std::optional<std::uint64_t> randomize;   // --randomize SEED: a drawn PhotoStyle
+  std::string hairColor, background;        // override the drawn (or default) style
   PhotoRenderOptions options;
   HeadArgs head;
   ImportArgs import;
@@ -124,10 +130,9 @@ void runScan(const ScanArgs& a, CommandContext& ctx) {
   if (!a.camerasOut.empty()) writeCamerasJson(a.camerasOut, scan.cameras);
 }
 
-void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
-  const Hairstyle truth = loadTruth(ctx, a.hairstyle, a.import);
-  auto head = resolveHead(a.head, {&truth, nullptr, scalpPathBeside(a.out)});
-  PhotoRenderOptions opt = a.options;
+// The photo's options: the default studio, or with --randomize a drawn PhotoStyle (its size
+// unless --size or --camera is given); --hair-color and --background override either.
+void photoOptions(const PhotoArgs& a, PhotoRenderOptions& opt, PhotoDegradeOptions& degrade, nlohmann::json& styleJson) {
   if (!a.cameraIn.empty()) {
     auto cams = readCamerasJson(a.cameraIn);
     if (cams.size() != 1) throw InputError(a.cameraIn + ": expected exactly one camera, found " + std::to_string(cams.size()));
@@ -135,11 +140,40 @@ void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
   } else {
     opt.camera = viewCamera(a.view, a.size, a.size);
   }
+  if (a.randomize) {
+    PhotoStyle style = randomPhotoStyle(*a.randomize);
+    if (!a.hairColor.empty()) style.hair = parseHairColorPreset(a.hairColor, "--hair-color");
+    if (!a.background.empty()) style.background = parseBackdropKind(a.background, "--background");
+    if (a.sizeGiven || !a.cameraIn.empty()) style.size = opt.camera.width;
+    applyPhotoStyle(style, opt, degrade, a.sizeGiven || !a.cameraIn.empty() ? "" : a.view);
+    styleJson = photoStyleJson(style);
+    return;
+  }
+  if (!a.hairColor.empty()) {
+    const HairColorPreset p = parseHairColorPreset(a.hairColor, "--hair-color");
+    opt.hairColor = hairColorAlbedo(p);
+    opt.whiteStrandFraction = hairWhiteFraction(p);
+  }
+  if (!a.background.empty()) opt.backdrop.kind = parseBackdropKind(a.background, "--background");
+}
+
+void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
+  const Hairstyle truth = loadTruth(ctx, a.hairstyle, a.import);
+  auto head = resolveHead(a.head, {&truth, nullptr, scalpPathBeside(a.out)});
+  PhotoRenderOptions opt = a.options;
+  PhotoDegradeOptions degrade;
+  nlohmann::json styleJson;
+  photoOptions(a, opt, degrade, styleJson);
   RenderedPhoto photo;
   {
     RunReport::Stage s(ctx.report, "render photo");
     photo = renderPhoto(truth, *head, opt, ctx.progress);
     s.set("width", photo.image.width).set("height", photo.image.height);
+    if (!styleJson.is_null()) s.set("style", styleJson);
+  }
+  if (degrade.any()) {
+    RunReport::Stage s(ctx.report, "degrade photo");
+    photo.image = degradePhoto(photo.image, degrade);
   }
   RunReport::Stage s(ctx.report, "write");
   writePhoto(a.out, photo.image);
@@ -249,8 +283,9 @@ void addSynthCommand(std::vector<CommandDef>& table) {
                      ph->add_option("--hairstyle", p->hairstyle, "strands to render")->required()->check(CLI::ExistingFile);
                      ph->add_option("--out", p->out, "output image (.png)")->required();
                      ph->add_option("--view", p->view, "front, side, back, left, right or three-quarter")->capture_default_str();
-                     ph->add_option("--size", p->size, "image width and height (pixels)")->check(CLI::Range(64, 8192))
-                         ->capture_default_str();
+                     ph->add_option_function<int>("--size", [p](int v) { p->size = v, p->sizeGiven = true; },
+                                                  "image width and height (pixels; default 1024, with --randomize drawn in 400..1200)")
+                         ->check(CLI::Range(64, 8192));
                      ph->add_option("--camera", p->cameraIn, "camera (.json) instead of --view/--size")->check(CLI::ExistingFile);
                      ph->add_option("--camera-out", p->cameraOut, "write the camera (.json)");
                      ph->add_option("--mask-out", p->maskOut, "write the hair mask (.png, 255 = hair)");
@@ -259,6 +294,11 @@ void addSynthCommand(std::vector<CommandDef>& table) {
                      ph->add_option("--orientation-preview", p->orientationPreview,
                                     "write the orientation map for viewing (.png, hue = 2*angle)");
                      ph->add_option("--seed", p->options.seed, "random seed")->capture_default_str();
+                     ph->add_option_function<std::uint64_t>("--randomize", [p](std::uint64_t v) { p->randomize = v; },
+                                                            "domain randomisation: draw hair colour, skin, lights, background, "
+                                                            "size, blur, noise and JPEG quality from this seed (--report lists them)");
+                     ph->add_option("--hair-color", p->hairColor, "black, brown, blonde, red or grey (default brown, or drawn)");
+                     ph->add_option("--background", p->background, "studio, gradient or clutter (default studio, or drawn)");
                      addHeadOptions(*ph, p->head);
                      addImportOptions(*ph, p->import);
                      ph->callback([chosen, p] { *chosen = [p](CommandContext& c) { runPhoto(*p, c); }; });

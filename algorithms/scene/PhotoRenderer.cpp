@@ -40,12 +40,13 @@ void validate(const PhotoRenderOptions& o) {
   if (o.supersample < 1 || o.supersample > 4) throwInputError(w, "supersample must be in 1..4");
   if (o.camera.width < 1 || o.camera.height < 1 || o.camera.width > 8192 || o.camera.height > 8192)
     throwInputError(w, "camera image size must be in 1..8192 pixels");
-  for (const auto* c : {&o.hairColor, &o.skinColor, &o.backgroundColor})
+  for (const auto* c : {&o.hairColor, &o.skinColor, &o.backgroundColor, &o.whiteStrandColor})
     if (!c->allFinite() || c->minCoeff() < 0 || c->maxCoeff() > 1) throwInputError(w, "colours must be in [0, 1]");
   for (const auto* l : {&o.keyLight, &o.fillLight, &o.rimLight})
     if (!l->allFinite() || l->norm() < 1e-6f) throwInputError(w, "light directions must be non-zero");
   if (!(o.strandWidthPx > 0) || !(o.strandWidthMm >= 0)) throwInputError(w, "strand width must be > 0");
   if (!(o.shadowDepthMm > 0) || !(o.shadowVoxelMm > 0.1f)) throwInputError(w, "shadow depth and voxel must be > 0");
+  if (!(o.whiteStrandFraction >= 0 && o.whiteStrandFraction <= 1)) throwInputError(w, "whiteStrandFraction must be in [0, 1]");
   if (o.maskClosingPx < 0 || o.maskClosingPx > 32) throwInputError(w, "maskClosingPx must be in 0..32");
 }
 
@@ -68,7 +69,7 @@ TriangleMesh checkedSceneMesh(const Hairstyle& hair, const HeadModel& head, cons
 // x right, y up, z toward the viewer) and the colours in linear RGB.
 struct Studio {
   Eigen::Vector3f eye, key, fill, rim;
-  Eigen::Vector3f hair, skin, background;
+  Eigen::Vector3f hair, skin;
 };
 
 Studio studioOf(const Camera& cam, const PhotoRenderOptions& o) {
@@ -83,7 +84,6 @@ Studio studioOf(const Camera& cam, const PhotoRenderOptions& o) {
   s.rim = viewToWorld(o.rimLight);
   s.hair = toLinear(o.hairColor);
   s.skin = toLinear(o.skinColor);
-  s.background = toLinear(o.backgroundColor);
   return s;
 }
 
@@ -100,6 +100,7 @@ struct StrandAttributes {
 
 StrandAttributes strandAttributes(const Hairstyle& hair, const TriangleMesh& mesh, const Eigen::Vector3f& hairLin,
                                   const PhotoRenderOptions& o) {
+  const Eigen::Vector3f whiteLin = toLinear(o.whiteStrandColor);
   const auto& pts = hair.points();
   const std::size_t np = pts.size(), ns = hair.strandCount();
   StrandAttributes a;
@@ -125,6 +126,9 @@ StrandAttributes strandAttributes(const Hairstyle& hair, const TriangleMesh& mes
     const float warm = gaussian(rng, 0.5f * o.colorVariation);
     a.color[i] = (hairLin * bright).cwiseProduct(Eigen::Vector3f(1 + warm, 1, 1 - warm)).cwiseMax(0.f);
     a.shift[i] = Eigen::Vector2f(gaussian(rng, 0.03f), gaussian(rng, 0.04f));
+    // Drawn last, and only when asked, so the other draws (and default renders) stay as they were.
+    if (o.whiteStrandFraction > 0 && uniform01(rng) < o.whiteStrandFraction)
+      a.color[i] = (whiteLin * std::exp(gaussian(rng, 0.5f * o.colorVariation))).cwiseMin(1.f);
   });
   if (ns > 0) {
     Eigen::Vector3f lo = hair.root(0), hi = lo;
@@ -334,12 +338,6 @@ struct ShadingInputs {
   const SceneShadows& shadows;
 };
 
-// The backdrop: the background colour with a soft vertical gradient and vignette.
-Eigen::Vector3f shadeBackground(const Eigen::Vector3f& bgLin, int x, int y, int W, int H) {
-  const float fy = (y + 0.5f) / H, dx = (x + 0.5f) / W - 0.5f, dy = fy - 0.45f;
-  return bgLin * ((1.06f - 0.14f * fy) * (1.f - 0.35f * (dx * dx + dy * dy)));
-}
-
 // Skin: wrap-lit Lambert key, fill and rim, sky ambient, a faint key highlight.
 Eigen::Vector3f shadeSkin(const ShadingInputs& in, const RasterBuffer& gb, std::size_t i) {
   const PhotoRenderOptions& o = in.o;
@@ -411,12 +409,13 @@ Eigen::Vector3f shadeHair(const ShadingInputs& in, const RasterBuffer& gb, std::
 // Every G-buffer sample shaded (linear RGB).
 std::vector<Eigen::Vector3f> shadeSamples(const ShadingInputs& in, const RasterBuffer& gb) {
   const int W = gb.width, H = gb.height;
+  const Backdrop backdrop(in.o.backdrop, in.o.backgroundColor, W, H, in.o.supersample);
   std::vector<Eigen::Vector3f> rgb(static_cast<std::size_t>(W) * H);
   tbb::parallel_for(0, H, [&](int y) {
     for (int x = 0; x < W; ++x) {
       const std::size_t i = gb.index(x, y);
       const std::uint32_t id = gb.id[i];
-      if (id == RasterBuffer::kEmpty) rgb[i] = shadeBackground(in.studio.background, x, y, W, H);
+      if (id == RasterBuffer::kEmpty) rgb[i] = backdrop.at(x, y);
       else if (id < kHairBase) rgb[i] = shadeSkin(in, gb, i);
       else rgb[i] = shadeHair(in, gb, i);
     }

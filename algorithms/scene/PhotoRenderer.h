@@ -7,10 +7,11 @@
 // by the hair colour, shifted toward the tip), per-strand colour variation, self-shadowing by
 // light transmittance through a voxelised hair density (an opacity-shadow-map approximation),
 // density ambient occlusion and a head shadow map. The head is Lambert-shaded skin with wrap
-// lighting and a soft ambient term, shadowed by the hair. Strands are drawn as thin lines into a
+// lighting and a soft ambient term, shadowed by the hair. The background is a PhotoBackdrop. Strands are drawn as thin lines into a
 // supersampled G-buffer (CpuRasterizer) and box-filtered down (anti-aliasing). Deterministic.
 #pragma once
 
+#include "algorithms/scene/PhotoBackdrop.h"
 #include "model/Camera.h"
 #include "model/Hairstyle.h"
 #include "model/HeadModel.h"
@@ -30,6 +31,7 @@ struct PhotoRenderOptions {
   Eigen::Vector3f hairColor{0.32f, 0.19f, 0.11f};    // sRGB in [0,1] (medium brown)
   Eigen::Vector3f skinColor{0.82f, 0.64f, 0.55f};    // sRGB in [0,1]
   Eigen::Vector3f backgroundColor{0.80f, 0.81f, 0.83f};   // sRGB in [0,1]; a soft vignette is added
+  BackdropOptions backdrop;        // the background's kind (studio, gradient, clutter; PhotoBackdrop.h)
   int supersample = 2;                               // samples per pixel per axis (1..4)
   float strandWidthPx = 1.0f;                        // minimum strand width in output pixels
   float strandWidthMm = 0.12f;                       // strand width in mm (wins when wider on screen)
@@ -40,6 +42,10 @@ struct PhotoRenderOptions {
   Eigen::Vector3f rimLight{0.25f, 0.75f, -0.6f};     // rim light, behind and above
   float keyIntensity = 1.2f, fillIntensity = 0.35f, rimIntensity = 0.6f, ambient = 0.2f;
   float colorVariation = 0.16f;    // standard deviation of per-strand log-brightness
+  // Grey hair is a mix of pigmented and white strands: this fraction of the strands (seeded per
+  // strand) takes whiteStrandColor instead of hairColor (0 = none).
+  float whiteStrandFraction = 0.f;
+  Eigen::Vector3f whiteStrandColor{0.86f, 0.85f, 0.82f};   // sRGB in [0,1]
   float primaryShift = -0.08f;     // tangent shift of the primary highlight (toward the root)
   float secondaryShift = 0.12f;    // tangent shift of the secondary highlight (toward the tip)
   float primaryExponent = 90.f, secondaryExponent = 22.f;

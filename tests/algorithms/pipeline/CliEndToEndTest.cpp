@@ -198,6 +198,25 @@ TEST_F(Cli, SynthScanAndPhotoWriteConsistentCaptures) {
   EXPECT_EQ(readCamerasJson(path("c.json").string()).size(), 1u);
 }
 
+TEST_F(Cli, SynthPhotoRandomizeKeepsTheMaskAndReportsTheStyle) {
+  synthTruth("t.hair", "bob-bangs", 600);
+  ASSERT_EQ(run("synth photo --hairstyle t.hair --size 160 --out p0.png --mask-out m0.png").code, 0);
+  Result r = run("synth photo --hairstyle t.hair --size 160 --randomize 5 --out p1.png --mask-out m1.png --report r1.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // (Same seed = same bytes and the draws' ranges: tests/algorithms/synth/PhotoStyleTest.cpp.)
+  EXPECT_FALSE(test::slurp(path("p1.png")) == test::slurp(path("p0.png")));
+  // Colours, lights, backdrop and degradation change the photo, never the ground-truth mask.
+  EXPECT_TRUE(test::slurp(path("m1.png")) == test::slurp(path("m0.png")));
+  const auto j = nlohmann::json::parse(test::slurp(path("r1.json")));
+  const auto& style = j["stages"][1]["style"];
+  ASSERT_TRUE(style.is_object()) << j.dump();
+  EXPECT_EQ(style["size"].get<int>(), 160);
+  EXPECT_TRUE(style.contains("hair_color") && style.contains("background") && style.contains("jpeg_quality"));
+  Result bad = run("synth photo --hairstyle t.hair --size 64 --background wallpaper --out b.png");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--background"), std::string::npos) << bad.err;
+}
+
 TEST_F(Cli, AUserHeadWithScalpMaskReplacesTheDefault) {
   // The default head moved 100 mm up and written out as a user's mesh plus scalp vertex list.
   HeadModel head = defaultHead();

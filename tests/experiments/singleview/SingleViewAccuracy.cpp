@@ -159,7 +159,9 @@ void applyOptionOverrides(SingleViewOptions& o) {
 using RenderedScene = test::HeldOutRender;
 
 RenderedScene renderScene(const Scene& sc, const std::string& view, int size, Progress& np) {
-  return test::renderHeldOutScene({sc.preset, sc.seed, sc.strokes, view}, size, np);
+  test::HeldOutScene hs;
+  hs.preset = sc.preset, hs.seed = sc.seed, hs.strokes = sc.strokes, hs.view = view;
+  return test::renderHeldOutScene(hs, size, np);
 }
 
 }  // namespace
@@ -176,32 +178,39 @@ TEST(SingleViewAccuracy, SyntheticPhotos) {
   const char* env = std::getenv("HAIRDIG_SV_CACHE");
   NullProgress np;
   const HairstyleDatabase db = loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
-  const std::set<int> only = selectedScenes();
   const char* strokeEnv = std::getenv("HAIRDIG_SV_STROKES");
   const char* dump = std::getenv("HAIRDIG_SV_DUMP");
-  const std::vector<Scene> scenes = heldOutScenes();
-  const std::vector<std::string> views = {"front", "right", "back"};
+  const bool autoMask = std::getenv("HAIRDIG_SV_AUTOMASK") && std::string(std::getenv("HAIRDIG_SV_AUTOMASK")) == "1";
   const int size = std::getenv("HAIRDIG_SV_SIZE") ? std::atoi(std::getenv("HAIRDIG_SV_SIZE")) : 768;
-  int run = 0;
-  std::printf("%-14s %-5s %4s %2s | %-17s | %-17s | %-17s | %-17s | %-17s | %5s |\n", "style", "view", "seed", "k",
-              "combined IoU/ori/F1", "cut", "deformed", "final", "baseline", "run s");
-  for (const auto& sc : scenes)
-    for (const auto& view : views) {
-      ++run;
-      if (!only.empty() && !only.count(run)) continue;
-      const RenderedScene scene = renderScene(sc, view, size, np);
+  std::string lastStyle;
+  for (const test::HeldOutScene& hs : test::heldOutViewScenes()) {
+      const Scene sc{hs.preset, hs.seed, hs.strokes};
+      const std::string& view = hs.view;
+      if (hs.label() != lastStyle) {
+        // One table per style, a row per view.
+        lastStyle = hs.label();
+        std::printf("\n== %s (preset %s, seed %llu%s%s)\n", lastStyle.c_str(), hs.preset.c_str(), (unsigned long long)hs.seed,
+                    hs.volume ? (", volume " + std::to_string(int(*hs.volume)) + " mm").c_str() : "",
+                    hs.randomPhoto ? ", randomised photo" : ", studio photo");
+        std::printf("%3s %-5s %2s | %-17s | %-17s | %-17s | %-17s | %-17s | %5s |\n", "run", "view", "k",
+                    "combined IoU/ori/F1", "cut", "deformed", "final", "baseline", "run s");
+      }
+      const RenderedScene scene = test::renderHeldOutScene(hs, size, np);
       const Hairstyle& truth = scene.truth;
       const RenderedPhoto& photo = scene.photo;
       const RenderedPhoto& truthRender = scene.truthRender;
       SingleViewInputs in;
       in.photo = photo.image;
       in.camera = photo.camera;
-      in.mask = photo.hairMask;
+      if (!autoMask) in.mask = photo.hairMask;
       in.database = &db;
       const int strokes = strokeEnv ? std::atoi(strokeEnv) : sc.strokes;
-      in.strokes = traceStrokesFromTruth(truth, photo.camera, strokes,
-                                         std::getenv("HAIRDIG_SV_TRACE_SEED") ? std::strtoull(std::getenv("HAIRDIG_SV_TRACE_SEED"), nullptr, 10) : sc.seed,
-                                         &defaultHead());
+      const std::uint64_t traceSeed =
+          std::getenv("HAIRDIG_SV_TRACE_SEED") ? std::strtoull(std::getenv("HAIRDIG_SV_TRACE_SEED"), nullptr, 10) : sc.seed;
+      if (hs.fringe && view == "front")
+        in.strokes = test::fringeAndSideStrokes(truth, photo.camera, strokes - 2, 2, traceSeed);
+      else
+        in.strokes = traceStrokesFromTruth(truth, photo.camera, strokes, traceSeed, &defaultHead());
       SingleViewOptions opt;
       applyOptionOverrides(opt);
       const auto t0 = std::chrono::steady_clock::now();
@@ -212,8 +221,7 @@ TEST(SingleViewAccuracy, SyntheticPhotos) {
       };
       const Hairstyle base = baselineHairstyle(r, db, defaultHead(), opt.strands, np);
       const SingleViewScores s[5] = {score(r.combined), score(r.cut), score(r.deformed), score(r.strands), score(base)};
-      std::printf("%-14s %-5s %4llu %2zu |", sc.preset.c_str(), view.c_str(), (unsigned long long)sc.seed,
-                  in.strokes.size());
+      std::printf("%3d %-5s %2zu |", hs.run, view.c_str(), in.strokes.size());
       for (const auto& x : s) std::printf(" %.3f %4.1f %.3f |", x.silhouetteIoU, x.orientationErrorDeg, x.f1);
       std::printf(" %5.1f | F1 final %.4f base %.4f | ori-filtered cut %.1f deformed %.1f final %.1f base %.1f | P/R comb %.3f/%.3f cut %.3f/%.3f deformed %.3f/%.3f final %.3f/%.3f base %.3f/%.3f |", secs, s[3].f1, s[4].f1,
                   s[1].orientationErrorFilteredDeg, s[2].orientationErrorFilteredDeg, s[3].orientationErrorFilteredDeg,
@@ -222,8 +230,26 @@ TEST(SingleViewAccuracy, SyntheticPhotos) {
                   s[3].precision, s[3].recall, s[4].precision, s[4].recall);
       for (const auto& st : r.stages) std::printf(" %s %.2f", st.name.c_str(), st.seconds);
       std::printf("\n");
+      if (scene.style)
+        std::printf("    photo %dpx: %s hair, %s background, key %.0f/%.0f deg x%.2f, blur %.2f px, noise %.1f, jpeg %d\n",
+                    photo.image.width, hairColorPresetName(scene.style->hair).c_str(),
+                    backdropKindName(scene.style->background).c_str(), scene.style->keyAzimuthDeg,
+                    scene.style->keyElevationDeg, scene.style->keyIntensity, scene.style->degrade.blurSigmaPx,
+                    scene.style->degrade.noiseSigma, scene.style->degrade.jpegQuality);
+      std::printf("    hair mask (%s) IoU vs truth %.3f; final visible silhouette vs that mask %.3f\n", r.maskSource.c_str(),
+                  maskIoU(r.hairMask, truthRender.hairMask), r.maskIoU);
+      if (hs.fringe && view == "front") {
+        // Fringe present: the share of the truth fringe's mask area (hair in front of the forehead)
+        // that the result's (and the baseline's) hair covers.
+        const Photo fringe = test::fringeRegion(truthRender.hairMask, photo.camera);
+        std::size_t area = 0;
+        for (auto v : fringe.pixels) area += v != 0;
+        std::printf("    fringe (%zu px): final covers %.3f, baseline %.3f\n", area,
+                    test::regionCoverage(fringe, renderForScoring(r.strands, photo.camera).hairMask),
+                    test::regionCoverage(fringe, renderForScoring(base, photo.camera).hairMask));
+      }
       if (dump) {
-        const std::string stem = std::string(dump) + "/" + sc.preset + "-" + view + "-";
+        const std::string stem = std::string(dump) + "/" + hs.label() + "-" + view + "-";
         dumpOverlay(stem + "combined.png", truthRender.hairMask, r.combined, photo.camera);
         dumpOverlay(stem + "cut.png", truthRender.hairMask, r.cut, photo.camera);
         dumpOverlay(stem + "final.png", truthRender.hairMask, r.strands, photo.camera, in.strokes);
