@@ -189,4 +189,8 @@ float linearToSrgb(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.f / 2.4f) - 0.055f;
 }
 
+Eigen::Vector3f srgbToLinear(const Eigen::Vector3f& c) {
+  return {srgbToLinear(c.x()), srgbToLinear(c.y()), srgbToLinear(c.z())};
+}
+
 }  // namespace hairdig

@@ -47,5 +47,7 @@ StrandLighting hairKajiyaKay(const Eigen::Vector3f& T, const Eigen::Vector3f& N,
 // sRGB <-> linear for one channel in [0,1].
 float srgbToLinear(float c);
 float linearToSrgb(float c);
+// Per channel.
+Eigen::Vector3f srgbToLinear(const Eigen::Vector3f& c);
 
 }  // namespace hairdig

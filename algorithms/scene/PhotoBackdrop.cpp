@@ -13,10 +13,6 @@ namespace hairdig {
 
 namespace {
 
-Eigen::Vector3f toLinear(const Eigen::Vector3f& c) {
-  return {srgbToLinear(c.x()), srgbToLinear(c.y()), srgbToLinear(c.z())};
-}
-
 // The studio's soft vertical gradient and vignette at sample (x, y) of W x H.
 float studioShade(int x, int y, int W, int H) {
   const float fy = (y + 0.5f) / H, dx = (x + 0.5f) / W - 0.5f, dy = fy - 0.45f;
@@ -28,7 +24,7 @@ cv::Scalar scatteredColor(Rng& rng, const Eigen::Vector3f& c) {
   const float b = uniform(rng, 0.55f, 1.25f);
   Eigen::Vector3f s;
   for (int ch = 0; ch < 3; ++ch) s[ch] = std::clamp(c[ch] * b + uniform(rng, -0.08f, 0.08f), 0.f, 1.f);
-  const Eigen::Vector3f l = toLinear(s);
+  const Eigen::Vector3f l = srgbToLinear(s);
   return cv::Scalar(l.x(), l.y(), l.z());
 }
 
@@ -36,7 +32,7 @@ cv::Scalar scatteredColor(Rng& rng, const Eigen::Vector3f& c) {
 // of random size and colour, a fine hashed texture, then the defocus blur.
 cv::Mat renderClutter(const BackdropOptions& o, const Eigen::Vector3f& c1, int W, int H, int S) {
   cv::Mat img(H, W, CV_32FC3);
-  const Eigen::Vector3f l1 = toLinear(c1), l2 = toLinear(o.color2);
+  const Eigen::Vector3f l1 = srgbToLinear(c1), l2 = srgbToLinear(o.color2);
   for (int y = 0; y < H; ++y) {
     const float t = (y + 0.5f) / H;
     const Eigen::Vector3f c = (1 - t) * l1 + t * l2;
@@ -95,7 +91,7 @@ BackdropKind parseBackdropKind(const std::string& name, const std::string& what)
 }
 
 Backdrop::Backdrop(const BackdropOptions& options, const Eigen::Vector3f& color, int W, int H, int supersample)
-    : o_(options), W_(W), H_(H), lin1_(toLinear(color)), lin2_(toLinear(options.color2)) {
+    : o_(options), W_(W), H_(H), lin1_(srgbToLinear(color)), lin2_(srgbToLinear(options.color2)) {
   const std::string w = "photo options";
   if (!o_.color2.allFinite() || o_.color2.minCoeff() < 0 || o_.color2.maxCoeff() > 1)
     throwInputError(w, "the second background colour must be in [0, 1]");

@@ -20,10 +20,6 @@ namespace {
 constexpr std::uint32_t kHairBase = 0x80000000u;
 constexpr float kPi = 3.14159265358979f;
 
-Eigen::Vector3f toLinear(const Eigen::Vector3f& c) {
-  return {srgbToLinear(c.x()), srgbToLinear(c.y()), srgbToLinear(c.z())};
-}
-
 Eigen::Vector3f anyNormalTo(const Eigen::Vector3f& t) {
   const Eigen::Vector3f a = std::abs(t.x()) < 0.9f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
   return t.cross(a).normalized();
@@ -82,8 +78,8 @@ Studio studioOf(const Camera& cam, const PhotoRenderOptions& o) {
   s.key = viewToWorld(o.keyLight);
   s.fill = viewToWorld(o.fillLight);
   s.rim = viewToWorld(o.rimLight);
-  s.hair = toLinear(o.hairColor);
-  s.skin = toLinear(o.skinColor);
+  s.hair = srgbToLinear(o.hairColor);
+  s.skin = srgbToLinear(o.skinColor);
   return s;
 }
 
@@ -100,7 +96,7 @@ struct StrandAttributes {
 
 StrandAttributes strandAttributes(const Hairstyle& hair, const TriangleMesh& mesh, const Eigen::Vector3f& hairLin,
                                   const PhotoRenderOptions& o) {
-  const Eigen::Vector3f whiteLin = toLinear(o.whiteStrandColor);
+  const Eigen::Vector3f whiteLin = srgbToLinear(o.whiteStrandColor);
   const auto& pts = hair.points();
   const std::size_t np = pts.size(), ns = hair.strandCount();
   StrandAttributes a;

@@ -7,7 +7,12 @@
 // experiments program: build/tests/experiments/hairdig_experiments_singleview --gtest_filter='SingleViewAccuracy.*'.
 // Environment: HAIRDIG_SV_CACHE overrides the database cache folder; HAIRDIG_SV_SCENES="1 5 9"
 // runs only those cases (1..9, style-major); HAIRDIG_SV_STROKES overrides the stroke count;
-// HAIRDIG_SV_SEED adds to the styles' seeds (a second set of held-out styles).
+// HAIRDIG_SV_SEED adds to the styles' seeds (a second set of held-out styles); HAIRDIG_SV_SET=real|all
+// adds the voluminous fringed styles on randomised photos (runs 10-18, HeldOutScenes.h);
+// HAIRDIG_SV_PHOTO=studio|random overrides the photo kind; HAIRDIG_SV_AUTOMASK=1 gives the pipeline
+// no mask (the automatic hair mask, as a user would run it). SyntheticPhotos prints one table per
+// style (a row per view) and, for fringed styles seen from the front, the share of the fringe's
+// mask area the result covers.
 #include "algorithms/common/OptionRegistry.h"
 #include "algorithms/singleview/MaskCoverage.h"
 #include "algorithms/singleview/SingleViewEvaluation.h"
