@@ -158,6 +158,9 @@ void photoOptions(const PhotoArgs& a, PhotoRenderOptions& opt, PhotoDegradeOptio
 }
 
 void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
+  // Names first: a typo fails before the strands are read.
+  if (!a.hairColor.empty()) parseHairColorPreset(a.hairColor, "--hair-color");
+  if (!a.background.empty()) parseBackdropKind(a.background, "--background");
   const Hairstyle truth = loadTruth(ctx, a.hairstyle, a.import);
   auto head = resolveHead(a.head, {&truth, nullptr, scalpPathBeside(a.out)});
   PhotoRenderOptions opt = a.options;
