@@ -28,11 +28,28 @@ inline float pointSegmentDistance(const Eigen::Vector2f& p, const Eigen::Vector2
 
 // Strands per group box of a ProjectedDatabase example (see projectDatabase).
 constexpr std::size_t kGroupStrands = 32;
+// Segments per chunk box of a projected strand (see projectChunkBoxes).
+constexpr std::size_t kChunkSegments = 6;
+
+// A box distance made a safe lower bound of the float point-to-segment distances inside the box
+// (their rounding stays far below this margin for coordinates of a few thousand pixels).
+inline float safeLowerBound(float boxDistance) { return std::max(0.f, boxDistance * (1.f - 1e-5f) - 1e-2f); }
 
 inline float boxDistance(const Eigen::Vector2f& p, const Eigen::Vector4f& b) {
   const float dx = std::max({b[0] - p.x(), 0.f, p.x() - b[2]});
   const float dy = std::max({b[1] - p.y(), 0.f, p.y() - b[3]});
   return std::sqrt(dx * dx + dy * dy);
+}
+
+// Morton (Z-order) code of a pixel position, 2 px cells, clamped to 2^20 cells per axis.
+inline std::uint64_t mortonKey(float x, float y) {
+  auto spread = [](float v) {
+    std::uint64_t a = std::uint64_t(std::clamp(v * 0.5f + 262144.f, 0.f, 1048575.f));
+    std::uint64_t r = 0;
+    for (int bit = 0; bit < 20; ++bit) r |= ((a >> bit) & 1u) << (2 * bit);
+    return r;
+  };
+  return spread(x) | (spread(y) << 1);
 }
 
 // A projected point that is not there (behind the camera or, with visibleStrandsOnly, hidden
@@ -115,6 +132,30 @@ std::vector<Eigen::Vector2f> projectPoints(const Hairstyle& h, const Camera& cam
   return pts;
 }
 
+// Per strand, the boxes of its chunks of kChunkSegments consecutive segments (chunk c spans the
+// points c * kChunkSegments .. min((c + 1) * kChunkSegments, size - 1), present points only);
+// strand s's chunks are chunkBoxes[begin[s] .. begin[s + 1]).
+void projectChunkBoxes(const Hairstyle& h, const std::vector<Eigen::Vector2f>& pts, std::vector<Eigen::Vector4f>& chunkBoxes,
+                       std::vector<std::uint32_t>& begin) {
+  begin.assign(h.strandCount() + 1, 0);
+  chunkBoxes.clear();
+  for (std::size_t s = 0; s < h.strandCount(); ++s) {
+    begin[s] = std::uint32_t(chunkBoxes.size());
+    const std::size_t b = h.strandBegin(s), m = h.strandSize(s);
+    for (std::size_t c = 0; m >= 2 && c * kChunkSegments < m - 1; ++c) {
+      Eigen::Vector4f box(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
+      for (std::size_t k = c * kChunkSegments; k <= std::min((c + 1) * kChunkSegments, m - 1); ++k) {
+        const Eigen::Vector2f& p = pts[b + k];
+        if (absent(p)) continue;
+        box.head<2>() = box.head<2>().cwiseMin(p);
+        box.tail<2>() = box.tail<2>().cwiseMax(p);
+      }
+      chunkBoxes.push_back(box);
+    }
+  }
+  begin[h.strandCount()] = std::uint32_t(chunkBoxes.size());
+}
+
 }  // namespace
 
 ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& camera, const HeadDepthMap* headDepth,
@@ -124,6 +165,9 @@ ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& cam
   pd.camera = camera;
   pd.points.resize(db.size());
   pd.boxes.resize(db.size());
+  pd.order.resize(db.size());
+  pd.chunkBoxes.resize(db.size());
+  pd.chunkBegin.resize(db.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, db.size()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
       const Hairstyle& h = db.examples[e].strands;
@@ -142,13 +186,26 @@ ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& cam
         }
         boxes[s] = b;
       }
-      // After the strand boxes: one box per group of kGroupStrands consecutive strands (their
-      // union), so a query skips a whole group far from the stroke (bestStrandOfExample).
+      projectChunkBoxes(h, pts, pd.chunkBoxes[e], pd.chunkBegin[e]);
+      // The strands in image order (Morton code of their box centres, ties by index), then one box
+      // per group of kGroupStrands consecutive strands of that order (their union): spatially
+      // coherent groups have tight boxes, so a query skips whole groups far from the stroke
+      // (bestStrandOfExample). Strands that project nowhere go last.
+      auto& order = pd.order[e];
+      order.resize(h.strandCount());
+      std::vector<std::uint64_t> key(h.strandCount());
+      for (std::size_t s = 0; s < h.strandCount(); ++s) {
+        order[s] = std::uint32_t(s);
+        const Eigen::Vector4f& b = boxes[s];
+        key[s] = b[0] > b[2] ? ~std::uint64_t(0) : mortonKey(0.5f * (b[0] + b[2]), 0.5f * (b[1] + b[3]));
+      }
+      std::sort(order.begin(), order.end(),
+                [&](std::uint32_t a, std::uint32_t b) { return key[a] != key[b] ? key[a] < key[b] : a < b; });
       for (std::size_t g = 0; g < h.strandCount(); g += kGroupStrands) {
         Eigen::Vector4f u(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
-        for (std::size_t s = g; s < std::min(h.strandCount(), g + kGroupStrands); ++s) {
-          u.head<2>() = u.head<2>().cwiseMin(boxes[s].head<2>());
-          u.tail<2>() = u.tail<2>().cwiseMax(boxes[s].tail<2>());
+        for (std::size_t q = g; q < std::min(h.strandCount(), g + kGroupStrands); ++q) {
+          u.head<2>() = u.head<2>().cwiseMin(boxes[order[q]].head<2>());
+          u.tail<2>() = u.tail<2>().cwiseMax(boxes[order[q]].tail<2>());
         }
         boxes.push_back(u);
       }
@@ -197,8 +254,56 @@ double strokeMatchCost(std::span<const Eigen::Vector2f> u, std::span<const Eigen
 
 namespace {
 
-// Best strand of example e with strands s = first, first + step, ... whose cost is <= the shared
-// bound (strict pruning: a strand is skipped only when its partial sum exceeds the bound).
+// The forward sum of D'(U, S) (Eq. 5.1 with the orientation penalty) for strand s of example e
+// into `sum`, summed over the stroke samples in order exactly as strokeMatchCost does; false as
+// soon as it must exceed `limit`. With segments and no orientation penalty (the defaults) the
+// strand's chunk boxes give each sample's distance a lower bound: the strand is dropped when the
+// partial sum plus the bounds of the samples still to come exceeds the limit (only strands whose
+// sum exceeds it), and a sample's minimum skips the chunks whose bound is not below the nearest
+// segment found so far (the minimum, hence the sum, is unchanged bit for bit).
+bool forwardSum(const ProjectedDatabase& pd, std::size_t e, std::size_t s, std::span<const Eigen::Vector2f> u,
+                const std::vector<Eigen::Vector2f>& tangents, std::span<const Eigen::Vector2f> sp,
+                const StrokeRetrievalOptions& o, float limit, std::vector<float>& lb, float& sum) {
+  const std::size_t c0 = pd.chunkBegin[e][s], nc = pd.chunkBegin[e][s + 1] - c0;
+  if (!o.pointToSegment || o.orientationWeightPx > 0 || sp.size() < 2 || nc == 0) {
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      sum += orientedDistance(u[i], tangents[i], sp, o.pointToSegment, o.orientationWeightPx);
+      if (sum > limit) return false;
+    }
+    return true;
+  }
+  const Eigen::Vector4f* cb = pd.chunkBoxes[e].data() + c0;
+  // lb: per sample its chunks' bounds (nc each), then per sample the bound of the rest of the sum.
+  const std::size_t K = u.size();
+  lb.resize(K * nc + K + 1);
+  float* rest = lb.data() + K * nc;
+  rest[K] = 0.f;
+  std::vector<float> sampleLb(K);
+  for (std::size_t i = 0; i < K; ++i) {
+    float m = std::numeric_limits<float>::infinity();
+    for (std::size_t c = 0; c < nc; ++c) m = std::min(m, lb[i * nc + c] = safeLowerBound(boxDistance(u[i], cb[c])));
+    sampleLb[i] = m;
+  }
+  for (std::size_t i = K; i-- > 0;) rest[i] = rest[i + 1] + sampleLb[i];
+  if (rest[0] > limit) return false;
+  for (std::size_t i = 0; i < K; ++i) {
+    float best = std::numeric_limits<float>::infinity();
+    const float* bi = lb.data() + i * nc;
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (bi[c] >= best) continue;
+      const std::size_t j1 = std::min((c + 1) * kChunkSegments, sp.size() - 1);
+      for (std::size_t j = c * kChunkSegments; j < j1; ++j)
+        if (!absent(sp[j]) && !absent(sp[j + 1])) best = std::min(best, pointSegmentDistance(u[i], sp[j], sp[j + 1]));
+    }
+    sum += best;
+    if (sum > limit || sum + rest[i + 1] > limit) return false;
+  }
+  return true;
+}
+
+// Best strand of example e among every step-th strand of its image order whose cost is <= the
+// shared bound (strict pruning: a strand is skipped only when its partial sum exceeds the bound;
+// ties go to the smaller strand index, so the visiting order does not change the answer).
 RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, std::span<const Eigen::Vector2f> u,
                                    const StrokeRetrievalOptions& o, std::atomic<float>& bound, std::size_t step) {
   const Hairstyle& h = pd.database->examples[e].strands;
@@ -208,34 +313,30 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
   const std::vector<Eigen::Vector2f> tangents = strokeTangents(u);
   const Eigen::Vector2f imageSize(float(pd.camera.width), float(pd.camera.height));
   const std::size_t n = h.strandCount();
-  for (std::size_t s = 0; s < n; s += step) {
+  const auto& order = pd.order[e];
+  std::vector<float> chunkLb;   // scratch of forwardSum
+  for (std::size_t q = 0; q < n; q += step) {
     const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
-    if (s % kGroupStrands == 0 || step > 1) {
+    if (q % kGroupStrands == 0 || step > 1) {
       // The group's box bounds every strand box in it from below, and the limit only falls, so
       // skipping the group skips only strands the per-strand test below would skip: same result.
-      const std::size_t g = s / kGroupStrands;
+      const std::size_t g = q / kGroupStrands;
       float glb = 0;
-      for (const auto& q : u) glb += boxDistance(q, boxes[n + g]);
+      for (const auto& p : u) glb += boxDistance(p, boxes[n + g]);
       if (glb > limit) {
         const std::size_t next = (g + 1) * kGroupStrands;   // first strand of the next group
-        s = next <= s + step ? s : s + (next - s - 1) / step * step;
+        q = next <= q + step ? q : q + (next - q - 1) / step * step;
         continue;
       }
     }
+    const std::size_t s = order[q];
     float lb = 0;
     for (const auto& q : u) lb += boxDistance(q, boxes[s]);
     if (lb > limit) continue;
     const std::span<const Eigen::Vector2f> sp(pts.data() + h.strandBegin(s), h.strandSize(s));
     float sum = 0;
+    if (!forwardSum(pd, e, s, u, tangents, sp, o, limit, chunkLb, sum)) continue;
     bool pruned = false;
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      sum += orientedDistance(u[i], tangents[i], sp, o.pointToSegment, o.orientationWeightPx);
-      if (sum > limit) {
-        pruned = true;
-        break;
-      }
-    }
-    if (pruned) continue;
     if (o.reverseWeight > 0 && !sp.empty()) {
       std::size_t n = 0;
       for (const auto& p : sp) n += countsInReverse(p, o, imageSize);
@@ -251,7 +352,8 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
       }
       if (pruned) continue;
     }
-    if (sum < best.cost) {
+    // Ties go to the smaller strand index (the strands are visited in image order).
+    if (sum < best.cost || (sum == best.cost && int(s) < best.strand)) {
       best.cost = sum;
       best.example = int(e);
       best.strand = int(s);

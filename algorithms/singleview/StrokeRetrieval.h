@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -72,9 +73,18 @@ struct ProjectedDatabase {
   const HairstyleDatabase* database = nullptr;
   Camera camera;
   // Per example: projected points (pixels; points behind the camera get a far-away sentinel),
-  // in the layout of example.strands, and per strand its pixel bounding box (x0, y0, x1, y1).
+  // in the layout of example.strands, and per strand its pixel bounding box (x0, y0, x1, y1),
+  // followed by one box per group of 32 strands of `order`.
   std::vector<std::vector<Eigen::Vector2f>> points;
   std::vector<std::vector<Eigen::Vector4f>> boxes;
+  // Per example, its strand indices in image order (Z-order of the box centres): the groups of
+  // consecutive strands of this order are compact in the photo, so their boxes prune well.
+  std::vector<std::vector<std::uint32_t>> order;
+  // Per example, the boxes of every strand's chunks of 6 consecutive segments (strand s's are
+  // chunkBoxes[e][chunkBegin[e][s] .. chunkBegin[e][s + 1])): lower bounds of Eq. 5.1's per-sample
+  // distances, so most strands are dropped or evaluated on a few segments.
+  std::vector<std::vector<Eigen::Vector4f>> chunkBoxes;
+  std::vector<std::vector<std::uint32_t>> chunkBegin;
 };
 
 // headDepth (renderHeadDepth(head, camera), nullptr = none): points hidden behind the head get the

@@ -74,6 +74,47 @@ TEST(Retrieval, PruningMatchesBruteForce) {
   EXPECT_NEAR(m.cost, best, 1e-3 * best + 1e-4);
 }
 
+// The chunk-box bounds and the image-order visit of the strands (projectDatabase) only skip work:
+// the same strokes retrieved through the plain per-segment path (taken whenever the orientation
+// penalty is on; a penalty of 1e-30 px adds nothing to a float sum) give the same examples, strands
+// and costs, bit for bit, for single strokes, the joint choice and the consensus costs, in three
+// views and with strokes on and off the hair.
+TEST(Retrieval, ChunkBoundsChangeNoResult) {
+  const HairstyleDatabase& db = test::tinyDatabase();
+  StrokeRetrievalOptions fast;
+  StrokeRetrievalOptions plain = fast;
+  plain.orientationWeightPx = 1e-30f;
+  for (const std::string view : {"front", "right", "three-quarter"}) {
+    const Camera cam = viewCamera(view, 800, 800);
+    const ProjectedDatabase pd = projectDatabase(db, cam);
+    std::vector<Stroke2D> strokes;
+    for (int e : {0, 3}) {
+      const Hairstyle& h = db.examples[std::size_t(e)].strands;
+      for (std::size_t s : {h.strandCount() / 5, (h.strandCount() * 7) / 11})
+        strokes.push_back(strokeFromStrand(h.strand(s), cam));
+    }
+    Stroke2D off;   // across the face, no strand follows it
+    for (int i = 0; i < 8; ++i) off.points.emplace_back(300.f + 25.f * i, 520.f + 3.f * i);
+    strokes.push_back(off);
+    for (const auto& st : strokes) {
+      const RetrievalMatch a = retrieveExample(pd, st, fast), b = retrieveExample(pd, st, plain);
+      EXPECT_EQ(a.example, b.example) << view;
+      EXPECT_EQ(a.strand, b.strand) << view;
+      EXPECT_EQ(a.cost, b.cost) << view;
+    }
+    const auto ja = retrieveExamples(pd, strokes, fast), jb = retrieveExamples(pd, strokes, plain);
+    ASSERT_EQ(ja.size(), jb.size());
+    for (std::size_t k = 0; k < ja.size(); ++k) {
+      EXPECT_EQ(ja[k].example, jb[k].example) << view << " stroke " << k;
+      EXPECT_EQ(ja[k].strand, jb[k].strand) << view << " stroke " << k;
+      EXPECT_EQ(ja[k].cost, jb[k].cost) << view << " stroke " << k;
+    }
+    std::vector<int> all(db.size());
+    for (std::size_t e = 0; e < db.size(); ++e) all[e] = int(e);
+    EXPECT_EQ(exampleConsensusCosts(pd, strokes, all, fast), exampleConsensusCosts(pd, strokes, all, plain)) << view;
+  }
+}
+
 // The reverse sum leaves out strand vertices outside the photo: a strand that follows the stroke
 // and continues past the image border costs what the part inside costs; a strand that leaves the
 // stroke inside the photo is still penalised.
