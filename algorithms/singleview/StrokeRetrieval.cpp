@@ -275,10 +275,10 @@ bool forwardSum(const ProjectedDatabase& pd, std::size_t e, std::size_t s, std::
   const Eigen::Vector4f* cb = pd.chunkBoxes[e].data() + c0;
   // lb: per sample its chunks' bounds (nc each), then per sample the bound of the rest of the sum.
   const std::size_t K = u.size();
-  lb.resize(K * nc + K + 1);
+  lb.resize(K * nc + 2 * K + 1);
   float* rest = lb.data() + K * nc;
+  float* sampleLb = rest + K + 1;
   rest[K] = 0.f;
-  std::vector<float> sampleLb(K);
   for (std::size_t i = 0; i < K; ++i) {
     float m = std::numeric_limits<float>::infinity();
     for (std::size_t c = 0; c < nc; ++c) m = std::min(m, lb[i * nc + c] = safeLowerBound(boxDistance(u[i], cb[c])));
@@ -301,63 +301,72 @@ bool forwardSum(const ProjectedDatabase& pd, std::size_t e, std::size_t s, std::
   return true;
 }
 
+// D'(U, S) of strand s of example e into `sum` (float, summed in the order of strokeMatchCost);
+// false as soon as it must exceed `limit` (its box bound, then the forward and the reverse sums).
+bool strandCost(const ProjectedDatabase& pd, std::size_t e, std::size_t s, std::span<const Eigen::Vector2f> u,
+                const std::vector<Eigen::Vector2f>& tangents, const StrokeRetrievalOptions& o, float limit,
+                std::vector<float>& chunkLb, float& sum) {
+  const Hairstyle& h = pd.database->examples[e].strands;
+  const auto& pts = pd.points[e];
+  const auto& boxes = pd.boxes[e];
+  const Eigen::Vector2f imageSize(float(pd.camera.width), float(pd.camera.height));
+  float lb = 0;
+  for (const auto& q : u) lb += boxDistance(q, boxes[s]);
+  if (lb > limit) return false;
+  const std::span<const Eigen::Vector2f> sp(pts.data() + h.strandBegin(s), h.strandSize(s));
+  if (!forwardSum(pd, e, s, u, tangents, sp, o, limit, chunkLb, sum)) return false;
+  if (o.reverseWeight > 0 && !sp.empty()) {
+    std::size_t n = 0;
+    for (const auto& p : sp) n += countsInReverse(p, o, imageSize);
+    const float scale = n ? o.reverseWeight * float(u.size()) / float(n) : 0.f;
+    for (const auto& p : sp) {
+      if (!n) break;
+      if (!countsInReverse(p, o, imageSize)) continue;
+      sum += scale * minDistance(p, u, o.pointToSegment);
+      if (sum > limit) return false;
+    }
+  }
+  return true;
+}
+
 // Best strand of example e among every step-th strand of its image order whose cost is <= the
 // shared bound (strict pruning: a strand is skipped only when its partial sum exceeds the bound;
 // ties go to the smaller strand index, so the visiting order does not change the answer).
 RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, std::span<const Eigen::Vector2f> u,
                                    const StrokeRetrievalOptions& o, std::atomic<float>& bound, std::size_t step) {
   const Hairstyle& h = pd.database->examples[e].strands;
-  const auto& pts = pd.points[e];
   const auto& boxes = pd.boxes[e];
   RetrievalMatch best;
   const std::vector<Eigen::Vector2f> tangents = strokeTangents(u);
-  const Eigen::Vector2f imageSize(float(pd.camera.width), float(pd.camera.height));
   const std::size_t n = h.strandCount();
   const auto& order = pd.order[e];
   std::vector<float> chunkLb;   // scratch of forwardSum
-  for (std::size_t q = 0; q < n; q += step) {
-    const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
-    if (q % kGroupStrands == 0 || step > 1) {
-      // The group's box bounds every strand box in it from below, and the limit only falls, so
-      // skipping the group skips only strands the per-strand test below would skip: same result.
-      const std::size_t g = q / kGroupStrands;
-      float glb = 0;
-      for (const auto& p : u) glb += boxDistance(p, boxes[n + g]);
-      if (glb > limit) {
-        const std::size_t next = (g + 1) * kGroupStrands;   // first strand of the next group
-        q = next <= q + step ? q : q + (next - q - 1) / step * step;
-        continue;
+  // Groups best first (by the lower bound of their box, ties by index): the best strands are met
+  // early, the limit falls fast, and the first group whose bound exceeds it ends the search, since
+  // every later group's bound is larger. A group's box bounds every strand box in it from below,
+  // so skipping groups skips only strands the per-strand test would skip: same result.
+  std::vector<std::pair<float, std::uint32_t>> groups((n + kGroupStrands - 1) / kGroupStrands);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    float glb = 0;
+    for (const auto& p : u) glb += boxDistance(p, boxes[n + g]);
+    groups[g] = {glb, std::uint32_t(g)};
+  }
+  std::sort(groups.begin(), groups.end());
+  for (const auto& [glb, g] : groups) {
+    if (glb > std::min(bound.load(std::memory_order_relaxed), float(best.cost))) break;
+    for (std::size_t q = g * kGroupStrands; q < std::min(n, (g + 1) * kGroupStrands); ++q) {
+      if (q % step) continue;
+      const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
+      const std::size_t s = order[q];
+      float sum = 0;
+      if (!strandCost(pd, e, s, u, tangents, o, limit, chunkLb, sum)) continue;
+      // Ties go to the smaller strand index (the strands are visited in image order).
+      if (sum < best.cost || (sum == best.cost && int(s) < best.strand)) {
+        best.cost = sum;
+        best.example = int(e);
+        best.strand = int(s);
+        lowerBound(bound, sum);
       }
-    }
-    const std::size_t s = order[q];
-    float lb = 0;
-    for (const auto& q : u) lb += boxDistance(q, boxes[s]);
-    if (lb > limit) continue;
-    const std::span<const Eigen::Vector2f> sp(pts.data() + h.strandBegin(s), h.strandSize(s));
-    float sum = 0;
-    if (!forwardSum(pd, e, s, u, tangents, sp, o, limit, chunkLb, sum)) continue;
-    bool pruned = false;
-    if (o.reverseWeight > 0 && !sp.empty()) {
-      std::size_t n = 0;
-      for (const auto& p : sp) n += countsInReverse(p, o, imageSize);
-      const float scale = n ? o.reverseWeight * float(u.size()) / float(n) : 0.f;
-      for (const auto& p : sp) {
-        if (!n) break;
-        if (!countsInReverse(p, o, imageSize)) continue;
-        sum += scale * minDistance(p, u, o.pointToSegment);
-        if (sum > limit) {
-          pruned = true;
-          break;
-        }
-      }
-      if (pruned) continue;
-    }
-    // Ties go to the smaller strand index (the strands are visited in image order).
-    if (sum < best.cost || (sum == best.cost && int(s) < best.strand)) {
-      best.cost = sum;
-      best.example = int(e);
-      best.strand = int(s);
-      lowerBound(bound, sum);
     }
   }
   return best;

@@ -1,5 +1,6 @@
 // Benchmarks of the chapter-5 hot paths against the default hairstyle database (loaded from its
-// cache, built on first use; HAIRDIG_SV_CACHE overrides the folder): projecting the database for a
+// cache, built on first use; HAIRDIG_SV_CACHE overrides the folder, HAIRDIG_SV_DB names a database
+// file to use instead, e.g. one built from resources/database/portraits.json): projecting the database for a
 // camera, retrieving the best example for one stroke (target <= 100 ms per stroke on two cores),
 // and combining five retrieved examples (target <= 5 s); the 2-D orientation map of a 1024 px
 // portrait (target <= 1.5 s, error no worse than a dense 180-orientation bank).
@@ -25,8 +26,9 @@ namespace {
 
 const HairstyleDatabase& database() {
   static const HairstyleDatabase db = [] {
-    const char* env = std::getenv("HAIRDIG_SV_CACHE");
     NullProgress np;
+    if (const char* file = std::getenv("HAIRDIG_SV_DB")) return readHairstyleDatabase(file);
+    const char* env = std::getenv("HAIRDIG_SV_CACHE");
     return loadOrBuildDefaultDatabase(env ? env : defaultDatabaseCacheDir(), np);
   }();
   return db;
