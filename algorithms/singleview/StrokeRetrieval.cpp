@@ -254,6 +254,54 @@ double strokeMatchCost(std::span<const Eigen::Vector2f> u, std::span<const Eigen
 
 namespace {
 
+// One stroke's samples prepared for many strands: positions also as coordinate arrays (the box
+// bounds of a strand, its group and its chunks, for all samples at once), tangents, the boxes of
+// the stroke's chunks of kChunkSegments segments (bounds of the reverse sum's distances), scratch.
+struct StrokeQuery {
+  std::span<const Eigen::Vector2f> u;
+  std::vector<Eigen::Vector2f> tangents;
+  Eigen::ArrayXf x, y;
+  std::vector<Eigen::Vector4f> chunks;
+  std::vector<float> scratch;
+  explicit StrokeQuery(std::span<const Eigen::Vector2f> samples) : u(samples), tangents(strokeTangents(samples)) {
+    x.resize(Eigen::Index(u.size()));
+    y.resize(Eigen::Index(u.size()));
+    for (std::size_t i = 0; i < u.size(); ++i) x[Eigen::Index(i)] = u[i].x(), y[Eigen::Index(i)] = u[i].y();
+    for (std::size_t c = 0; u.size() >= 2 && c * kChunkSegments < u.size() - 1; ++c) {
+      Eigen::Vector4f box(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
+      for (std::size_t k = c * kChunkSegments; k <= std::min((c + 1) * kChunkSegments, u.size() - 1); ++k) {
+        box.head<2>() = box.head<2>().cwiseMin(u[k]);
+        box.tail<2>() = box.tail<2>().cwiseMax(u[k]);
+      }
+      chunks.push_back(box);
+    }
+  }
+  // A safe lower bound of sum_i boxDistance(u_i, b) (vectorised; margins as safeLowerBound).
+  float boxBound(const Eigen::Vector4f& b) const {
+    const float d = ((b[0] - x).max(x - b[2]).max(0.f).square() + (b[1] - y).max(y - b[3]).max(0.f).square()).sqrt().sum();
+    return std::max(0.f, d * (1.f - 1e-5f) - 1e-2f * float(u.size()));
+  }
+};
+
+// min over the segments of polyline `line` (chunk c spanning the points c * kChunkSegments ..
+// min((c + 1) * kChunkSegments, size - 1), bounds lb[c]) of the distance from q: the nearest chunk
+// first, then the others whose bound is below the best so far. The value equals minDistance's.
+inline float chunkedMinDistance(const Eigen::Vector2f& q, std::span<const Eigen::Vector2f> line, const float* lb,
+                                std::size_t nc) {
+  std::size_t first = 0;
+  for (std::size_t c = 1; c < nc; ++c)
+    if (lb[c] < lb[first]) first = c;
+  float best = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k < nc; ++k) {
+    const std::size_t c = k == 0 ? first : (k <= first ? k - 1 : k);
+    if (lb[c] >= best) continue;
+    const std::size_t j1 = std::min((c + 1) * kChunkSegments, line.size() - 1);
+    for (std::size_t j = c * kChunkSegments; j < j1; ++j)
+      if (!absent(line[j]) && !absent(line[j + 1])) best = std::min(best, pointSegmentDistance(q, line[j], line[j + 1]));
+  }
+  return best;
+}
+
 // The forward sum of D'(U, S) (Eq. 5.1 with the orientation penalty) for strand s of example e
 // into `sum`, summed over the stroke samples in order exactly as strokeMatchCost does; false as
 // soon as it must exceed `limit`. With segments and no orientation penalty (the defaults) the
@@ -261,71 +309,83 @@ namespace {
 // partial sum plus the bounds of the samples still to come exceeds the limit (only strands whose
 // sum exceeds it), and a sample's minimum skips the chunks whose bound is not below the nearest
 // segment found so far (the minimum, hence the sum, is unchanged bit for bit).
-bool forwardSum(const ProjectedDatabase& pd, std::size_t e, std::size_t s, std::span<const Eigen::Vector2f> u,
-                const std::vector<Eigen::Vector2f>& tangents, std::span<const Eigen::Vector2f> sp,
-                const StrokeRetrievalOptions& o, float limit, std::vector<float>& lb, float& sum) {
+bool forwardSum(const ProjectedDatabase& pd, std::size_t e, std::size_t s, StrokeQuery& sq,
+                std::span<const Eigen::Vector2f> sp, const StrokeRetrievalOptions& o, float limit, float& sum) {
+  const std::span<const Eigen::Vector2f> u = sq.u;
   const std::size_t c0 = pd.chunkBegin[e][s], nc = pd.chunkBegin[e][s + 1] - c0;
   if (!o.pointToSegment || o.orientationWeightPx > 0 || sp.size() < 2 || nc == 0) {
     for (std::size_t i = 0; i < u.size(); ++i) {
-      sum += orientedDistance(u[i], tangents[i], sp, o.pointToSegment, o.orientationWeightPx);
+      sum += orientedDistance(u[i], sq.tangents[i], sp, o.pointToSegment, o.orientationWeightPx);
       if (sum > limit) return false;
     }
     return true;
   }
   const Eigen::Vector4f* cb = pd.chunkBoxes[e].data() + c0;
-  // lb: per sample its chunks' bounds (nc each), then per sample the bound of the rest of the sum.
+  // scratch: per chunk its bound for every sample (K each), per sample the bound of the rest of
+  // the sum, per sample its chunks' bounds gathered for chunkedMinDistance.
   const std::size_t K = u.size();
-  lb.resize(K * nc + 2 * K + 1);
+  std::vector<float>& lb = sq.scratch;
+  lb.resize(K * nc + K + 1 + nc);
   float* rest = lb.data() + K * nc;
-  float* sampleLb = rest + K + 1;
-  rest[K] = 0.f;
-  for (std::size_t i = 0; i < K; ++i) {
-    float m = std::numeric_limits<float>::infinity();
-    for (std::size_t c = 0; c < nc; ++c) m = std::min(m, lb[i * nc + c] = safeLowerBound(boxDistance(u[i], cb[c])));
-    sampleLb[i] = m;
+  float* own = rest + K + 1;
+  Eigen::Map<Eigen::ArrayXf> minLb(rest, Eigen::Index(K));
+  for (std::size_t c = 0; c < nc; ++c) {
+    const Eigen::Vector4f& b = cb[c];
+    Eigen::Map<Eigen::ArrayXf> d(lb.data() + c * K, Eigen::Index(K));
+    d = (((b[0] - sq.x).max(sq.x - b[2]).max(0.f).square() + (b[1] - sq.y).max(sq.y - b[3]).max(0.f).square()).sqrt() *
+             (1.f - 1e-5f) - 1e-2f).max(0.f);
+    if (c == 0) minLb = d;
+    else minLb = minLb.min(d);
   }
-  for (std::size_t i = K; i-- > 0;) rest[i] = rest[i + 1] + sampleLb[i];
+  // Suffix sums in place: rest[i] = the bounds of samples i .. K - 1.
+  rest[K] = 0.f;
+  for (std::size_t i = K; i-- > 0;) rest[i] += rest[i + 1];
   if (rest[0] > limit) return false;
   for (std::size_t i = 0; i < K; ++i) {
-    float best = std::numeric_limits<float>::infinity();
-    const float* bi = lb.data() + i * nc;
-    for (std::size_t c = 0; c < nc; ++c) {
-      if (bi[c] >= best) continue;
-      const std::size_t j1 = std::min((c + 1) * kChunkSegments, sp.size() - 1);
-      for (std::size_t j = c * kChunkSegments; j < j1; ++j)
-        if (!absent(sp[j]) && !absent(sp[j + 1])) best = std::min(best, pointSegmentDistance(u[i], sp[j], sp[j + 1]));
-    }
-    sum += best;
+    for (std::size_t c = 0; c < nc; ++c) own[c] = lb[c * K + i];
+    sum += chunkedMinDistance(u[i], sp, own, nc);
     if (sum > limit || sum + rest[i + 1] > limit) return false;
+  }
+  return true;
+}
+
+// The reverse sum of D'(U, S) into `sum` (added in strand order, as strokeMatchCost does); false
+// as soon as it exceeds `limit`. With segments each vertex's distance to the stroke skips the
+// stroke chunks whose box is not nearer than the best segment so far (same value).
+bool reverseSum(StrokeQuery& sq, std::span<const Eigen::Vector2f> sp, const StrokeRetrievalOptions& o,
+                const Eigen::Vector2f& imageSize, float limit, float& sum) {
+  std::size_t n = 0;
+  for (const auto& p : sp) n += countsInReverse(p, o, imageSize);
+  if (!n) return true;
+  const float scale = o.reverseWeight * float(sq.u.size()) / float(n);
+  const std::size_t nc = sq.chunks.size();
+  const bool chunked = o.pointToSegment && sq.u.size() >= 2 && nc > 0;
+  float lb[64];
+  for (const auto& p : sp) {
+    if (!countsInReverse(p, o, imageSize)) continue;
+    float d;
+    if (chunked && nc <= 64) {
+      for (std::size_t c = 0; c < nc; ++c) lb[c] = safeLowerBound(boxDistance(p, sq.chunks[c]));
+      d = chunkedMinDistance(p, sq.u, lb, nc);
+    } else {
+      d = minDistance(p, sq.u, o.pointToSegment);
+    }
+    sum += scale * d;
+    if (sum > limit) return false;
   }
   return true;
 }
 
 // D'(U, S) of strand s of example e into `sum` (float, summed in the order of strokeMatchCost);
 // false as soon as it must exceed `limit` (its box bound, then the forward and the reverse sums).
-bool strandCost(const ProjectedDatabase& pd, std::size_t e, std::size_t s, std::span<const Eigen::Vector2f> u,
-                const std::vector<Eigen::Vector2f>& tangents, const StrokeRetrievalOptions& o, float limit,
-                std::vector<float>& chunkLb, float& sum) {
+bool strandCost(const ProjectedDatabase& pd, std::size_t e, std::size_t s, StrokeQuery& sq,
+                const StrokeRetrievalOptions& o, float limit, float& sum) {
   const Hairstyle& h = pd.database->examples[e].strands;
-  const auto& pts = pd.points[e];
-  const auto& boxes = pd.boxes[e];
-  const Eigen::Vector2f imageSize(float(pd.camera.width), float(pd.camera.height));
-  float lb = 0;
-  for (const auto& q : u) lb += boxDistance(q, boxes[s]);
-  if (lb > limit) return false;
-  const std::span<const Eigen::Vector2f> sp(pts.data() + h.strandBegin(s), h.strandSize(s));
-  if (!forwardSum(pd, e, s, u, tangents, sp, o, limit, chunkLb, sum)) return false;
-  if (o.reverseWeight > 0 && !sp.empty()) {
-    std::size_t n = 0;
-    for (const auto& p : sp) n += countsInReverse(p, o, imageSize);
-    const float scale = n ? o.reverseWeight * float(u.size()) / float(n) : 0.f;
-    for (const auto& p : sp) {
-      if (!n) break;
-      if (!countsInReverse(p, o, imageSize)) continue;
-      sum += scale * minDistance(p, u, o.pointToSegment);
-      if (sum > limit) return false;
-    }
-  }
+  if (sq.boxBound(pd.boxes[e][s]) > limit) return false;
+  const std::span<const Eigen::Vector2f> sp(pd.points[e].data() + h.strandBegin(s), h.strandSize(s));
+  if (!forwardSum(pd, e, s, sq, sp, o, limit, sum)) return false;
+  if (o.reverseWeight > 0 && !sp.empty())
+    return reverseSum(sq, sp, o, Eigen::Vector2f(float(pd.camera.width), float(pd.camera.height)), limit, sum);
   return true;
 }
 
@@ -337,19 +397,16 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
   const Hairstyle& h = pd.database->examples[e].strands;
   const auto& boxes = pd.boxes[e];
   RetrievalMatch best;
-  const std::vector<Eigen::Vector2f> tangents = strokeTangents(u);
+  StrokeQuery sq(u);
   const std::size_t n = h.strandCount();
   const auto& order = pd.order[e];
-  std::vector<float> chunkLb;   // scratch of forwardSum
   // Groups best first (by the lower bound of their box, ties by index): the best strands are met
   // early, the limit falls fast, and the first group whose bound exceeds it ends the search, since
-  // every later group's bound is larger. A group's box bounds every strand box in it from below,
-  // so skipping groups skips only strands the per-strand test would skip: same result.
+  // every later group's bound is larger. A group's box bounds every strand of it from below, so
+  // skipping groups skips only strands whose cost exceeds the limit: same result.
   std::vector<std::pair<float, std::uint32_t>> groups((n + kGroupStrands - 1) / kGroupStrands);
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    float glb = 0;
-    for (const auto& p : u) glb += boxDistance(p, boxes[n + g]);
-    groups[g] = {glb, std::uint32_t(g)};
+    groups[g] = {sq.boxBound(boxes[n + g]), std::uint32_t(g)};
   }
   std::sort(groups.begin(), groups.end());
   for (const auto& [glb, g] : groups) {
@@ -359,7 +416,7 @@ RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, s
       const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
       const std::size_t s = order[q];
       float sum = 0;
-      if (!strandCost(pd, e, s, u, tangents, o, limit, chunkLb, sum)) continue;
+      if (!strandCost(pd, e, s, sq, o, limit, sum)) continue;
       // Ties go to the smaller strand index (the strands are visited in image order).
       if (sum < best.cost || (sum == best.cost && int(s) < best.strand)) {
         best.cost = sum;

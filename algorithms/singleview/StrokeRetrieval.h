@@ -12,10 +12,15 @@
 // vertex's distance to the stroke polyline, scaled to the stroke's sample count:
 //   D'(U, S) = D(U, S) + reverseWeight * |U| / |S| * sum_{s_j in S} min_{u} |p(s_j) - u|.
 // The best example and its best strand are returned. Speed: the database is projected once per
-// camera (ProjectedDatabase, parallel); a query prunes a strand as soon as the bounding-box lower
-// bound or the running sum exceeds the best cost found so far (an atomic shared by the parallel
-// example loop). Pruning is strict, ties go to the smaller (example, strand), so the answer does
-// not depend on the thread count.
+// camera (ProjectedDatabase, parallel), with per strand its box and the boxes of its chunks of 6
+// segments, and per example its strands in image order (Z-order) in groups of 32 with their union
+// boxes. A query visits an example's groups best first (the first group whose box bound exceeds
+// the best cost so far ends it), drops a strand as soon as a lower bound (its box, its chunk boxes
+// per stroke sample plus the running sum) or the running sum exceeds the best cost found so far
+// (an atomic shared by the parallel example loop), and finds each sample's nearest segment through
+// the nearest chunks only. The bounds carry a margin over float rounding, pruning is strict and
+// ties go to the smaller (example, strand), so the answer is the exhaustive search's, bit for bit,
+// whatever the thread count (test Retrieval.ChunkBoundsChangeNoResult).
 #pragma once
 
 #include "algorithms/singleview/HairstyleDatabase.h"
