@@ -28,11 +28,28 @@ inline float pointSegmentDistance(const Eigen::Vector2f& p, const Eigen::Vector2
 
 // Strands per group box of a ProjectedDatabase example (see projectDatabase).
 constexpr std::size_t kGroupStrands = 32;
+// Segments per chunk box of a projected strand (see projectChunkBoxes).
+constexpr std::size_t kChunkSegments = 6;
+
+// A box distance made a safe lower bound of the float point-to-segment distances inside the box
+// (their rounding stays far below this margin for coordinates of a few thousand pixels).
+inline float safeLowerBound(float boxDistance) { return std::max(0.f, boxDistance * (1.f - 1e-5f) - 1e-2f); }
 
 inline float boxDistance(const Eigen::Vector2f& p, const Eigen::Vector4f& b) {
   const float dx = std::max({b[0] - p.x(), 0.f, p.x() - b[2]});
   const float dy = std::max({b[1] - p.y(), 0.f, p.y() - b[3]});
   return std::sqrt(dx * dx + dy * dy);
+}
+
+// Morton (Z-order) code of a pixel position, 2 px cells, clamped to 2^20 cells per axis.
+inline std::uint64_t mortonKey(float x, float y) {
+  auto spread = [](float v) {
+    std::uint64_t a = std::uint64_t(std::clamp(v * 0.5f + 262144.f, 0.f, 1048575.f));
+    std::uint64_t r = 0;
+    for (int bit = 0; bit < 20; ++bit) r |= ((a >> bit) & 1u) << (2 * bit);
+    return r;
+  };
+  return spread(x) | (spread(y) << 1);
 }
 
 // A projected point that is not there (behind the camera or, with visibleStrandsOnly, hidden
@@ -115,6 +132,30 @@ std::vector<Eigen::Vector2f> projectPoints(const Hairstyle& h, const Camera& cam
   return pts;
 }
 
+// Per strand, the boxes of its chunks of kChunkSegments consecutive segments (chunk c spans the
+// points c * kChunkSegments .. min((c + 1) * kChunkSegments, size - 1), present points only);
+// strand s's chunks are chunkBoxes[begin[s] .. begin[s + 1]).
+void projectChunkBoxes(const Hairstyle& h, const std::vector<Eigen::Vector2f>& pts, std::vector<Eigen::Vector4f>& chunkBoxes,
+                       std::vector<std::uint32_t>& begin) {
+  begin.assign(h.strandCount() + 1, 0);
+  chunkBoxes.clear();
+  for (std::size_t s = 0; s < h.strandCount(); ++s) {
+    begin[s] = std::uint32_t(chunkBoxes.size());
+    const std::size_t b = h.strandBegin(s), m = h.strandSize(s);
+    for (std::size_t c = 0; m >= 2 && c * kChunkSegments < m - 1; ++c) {
+      Eigen::Vector4f box(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
+      for (std::size_t k = c * kChunkSegments; k <= std::min((c + 1) * kChunkSegments, m - 1); ++k) {
+        const Eigen::Vector2f& p = pts[b + k];
+        if (absent(p)) continue;
+        box.head<2>() = box.head<2>().cwiseMin(p);
+        box.tail<2>() = box.tail<2>().cwiseMax(p);
+      }
+      chunkBoxes.push_back(box);
+    }
+  }
+  begin[h.strandCount()] = std::uint32_t(chunkBoxes.size());
+}
+
 }  // namespace
 
 ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& camera, const HeadDepthMap* headDepth,
@@ -124,6 +165,9 @@ ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& cam
   pd.camera = camera;
   pd.points.resize(db.size());
   pd.boxes.resize(db.size());
+  pd.order.resize(db.size());
+  pd.chunkBoxes.resize(db.size());
+  pd.chunkBegin.resize(db.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, db.size()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t e = r.begin(); e < r.end(); ++e) {
       const Hairstyle& h = db.examples[e].strands;
@@ -142,13 +186,26 @@ ProjectedDatabase projectDatabase(const HairstyleDatabase& db, const Camera& cam
         }
         boxes[s] = b;
       }
-      // After the strand boxes: one box per group of kGroupStrands consecutive strands (their
-      // union), so a query skips a whole group far from the stroke (bestStrandOfExample).
+      projectChunkBoxes(h, pts, pd.chunkBoxes[e], pd.chunkBegin[e]);
+      // The strands in image order (Morton code of their box centres, ties by index), then one box
+      // per group of kGroupStrands consecutive strands of that order (their union): spatially
+      // coherent groups have tight boxes, so a query skips whole groups far from the stroke
+      // (bestStrandOfExample). Strands that project nowhere go last.
+      auto& order = pd.order[e];
+      order.resize(h.strandCount());
+      std::vector<std::uint64_t> key(h.strandCount());
+      for (std::size_t s = 0; s < h.strandCount(); ++s) {
+        order[s] = std::uint32_t(s);
+        const Eigen::Vector4f& b = boxes[s];
+        key[s] = b[0] > b[2] ? ~std::uint64_t(0) : mortonKey(0.5f * (b[0] + b[2]), 0.5f * (b[1] + b[3]));
+      }
+      std::sort(order.begin(), order.end(),
+                [&](std::uint32_t a, std::uint32_t b) { return key[a] != key[b] ? key[a] < key[b] : a < b; });
       for (std::size_t g = 0; g < h.strandCount(); g += kGroupStrands) {
         Eigen::Vector4f u(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
-        for (std::size_t s = g; s < std::min(h.strandCount(), g + kGroupStrands); ++s) {
-          u.head<2>() = u.head<2>().cwiseMin(boxes[s].head<2>());
-          u.tail<2>() = u.tail<2>().cwiseMax(boxes[s].tail<2>());
+        for (std::size_t q = g; q < std::min(h.strandCount(), g + kGroupStrands); ++q) {
+          u.head<2>() = u.head<2>().cwiseMin(boxes[order[q]].head<2>());
+          u.tail<2>() = u.tail<2>().cwiseMax(boxes[order[q]].tail<2>());
         }
         boxes.push_back(u);
       }
@@ -197,65 +254,176 @@ double strokeMatchCost(std::span<const Eigen::Vector2f> u, std::span<const Eigen
 
 namespace {
 
-// Best strand of example e with strands s = first, first + step, ... whose cost is <= the shared
-// bound (strict pruning: a strand is skipped only when its partial sum exceeds the bound).
+// One stroke's samples prepared for many strands: positions also as coordinate arrays (the box
+// bounds of a strand, its group and its chunks, for all samples at once), tangents, the boxes of
+// the stroke's chunks of kChunkSegments segments (bounds of the reverse sum's distances), scratch.
+struct StrokeQuery {
+  std::span<const Eigen::Vector2f> u;
+  std::vector<Eigen::Vector2f> tangents;
+  Eigen::ArrayXf x, y;
+  std::vector<Eigen::Vector4f> chunks;
+  std::vector<float> scratch;
+  explicit StrokeQuery(std::span<const Eigen::Vector2f> samples) : u(samples), tangents(strokeTangents(samples)) {
+    x.resize(Eigen::Index(u.size()));
+    y.resize(Eigen::Index(u.size()));
+    for (std::size_t i = 0; i < u.size(); ++i) x[Eigen::Index(i)] = u[i].x(), y[Eigen::Index(i)] = u[i].y();
+    for (std::size_t c = 0; u.size() >= 2 && c * kChunkSegments < u.size() - 1; ++c) {
+      Eigen::Vector4f box(kFar * 10, kFar * 10, -kFar * 10, -kFar * 10);
+      for (std::size_t k = c * kChunkSegments; k <= std::min((c + 1) * kChunkSegments, u.size() - 1); ++k) {
+        box.head<2>() = box.head<2>().cwiseMin(u[k]);
+        box.tail<2>() = box.tail<2>().cwiseMax(u[k]);
+      }
+      chunks.push_back(box);
+    }
+  }
+  // A safe lower bound of sum_i boxDistance(u_i, b) (vectorised; margins as safeLowerBound).
+  float boxBound(const Eigen::Vector4f& b) const {
+    const float d = ((b[0] - x).max(x - b[2]).max(0.f).square() + (b[1] - y).max(y - b[3]).max(0.f).square()).sqrt().sum();
+    return std::max(0.f, d * (1.f - 1e-5f) - 1e-2f * float(u.size()));
+  }
+};
+
+// min over the segments of polyline `line` (chunk c spanning the points c * kChunkSegments ..
+// min((c + 1) * kChunkSegments, size - 1), bounds lb[c]) of the distance from q: the nearest chunk
+// first, then the others whose bound is below the best so far. The value equals minDistance's.
+inline float chunkedMinDistance(const Eigen::Vector2f& q, std::span<const Eigen::Vector2f> line, const float* lb,
+                                std::size_t nc) {
+  std::size_t first = 0;
+  for (std::size_t c = 1; c < nc; ++c)
+    if (lb[c] < lb[first]) first = c;
+  float best = std::numeric_limits<float>::infinity();
+  for (std::size_t k = 0; k < nc; ++k) {
+    const std::size_t c = k == 0 ? first : (k <= first ? k - 1 : k);
+    if (lb[c] >= best) continue;
+    const std::size_t j1 = std::min((c + 1) * kChunkSegments, line.size() - 1);
+    for (std::size_t j = c * kChunkSegments; j < j1; ++j)
+      if (!absent(line[j]) && !absent(line[j + 1])) best = std::min(best, pointSegmentDistance(q, line[j], line[j + 1]));
+  }
+  return best;
+}
+
+// The forward sum of D'(U, S) (Eq. 5.1 with the orientation penalty) for strand s of example e
+// into `sum`, summed over the stroke samples in order exactly as strokeMatchCost does; false as
+// soon as it must exceed `limit`. With segments and no orientation penalty (the defaults) the
+// strand's chunk boxes give each sample's distance a lower bound: the strand is dropped when the
+// partial sum plus the bounds of the samples still to come exceeds the limit (only strands whose
+// sum exceeds it), and a sample's minimum skips the chunks whose bound is not below the nearest
+// segment found so far (the minimum, hence the sum, is unchanged bit for bit).
+bool forwardSum(const ProjectedDatabase& pd, std::size_t e, std::size_t s, StrokeQuery& sq,
+                std::span<const Eigen::Vector2f> sp, const StrokeRetrievalOptions& o, float limit, float& sum) {
+  const std::span<const Eigen::Vector2f> u = sq.u;
+  const std::size_t c0 = pd.chunkBegin[e][s], nc = pd.chunkBegin[e][s + 1] - c0;
+  if (!o.pointToSegment || o.orientationWeightPx > 0 || sp.size() < 2 || nc == 0) {
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      sum += orientedDistance(u[i], sq.tangents[i], sp, o.pointToSegment, o.orientationWeightPx);
+      if (sum > limit) return false;
+    }
+    return true;
+  }
+  const Eigen::Vector4f* cb = pd.chunkBoxes[e].data() + c0;
+  // scratch: per chunk its bound for every sample (K each), per sample the bound of the rest of
+  // the sum, per sample its chunks' bounds gathered for chunkedMinDistance.
+  const std::size_t K = u.size();
+  std::vector<float>& lb = sq.scratch;
+  lb.resize(K * nc + K + 1 + nc);
+  float* rest = lb.data() + K * nc;
+  float* own = rest + K + 1;
+  Eigen::Map<Eigen::ArrayXf> minLb(rest, Eigen::Index(K));
+  for (std::size_t c = 0; c < nc; ++c) {
+    const Eigen::Vector4f& b = cb[c];
+    Eigen::Map<Eigen::ArrayXf> d(lb.data() + c * K, Eigen::Index(K));
+    d = (((b[0] - sq.x).max(sq.x - b[2]).max(0.f).square() + (b[1] - sq.y).max(sq.y - b[3]).max(0.f).square()).sqrt() *
+             (1.f - 1e-5f) - 1e-2f).max(0.f);
+    if (c == 0) minLb = d;
+    else minLb = minLb.min(d);
+  }
+  // Suffix sums in place: rest[i] = the bounds of samples i .. K - 1.
+  rest[K] = 0.f;
+  for (std::size_t i = K; i-- > 0;) rest[i] += rest[i + 1];
+  if (rest[0] > limit) return false;
+  for (std::size_t i = 0; i < K; ++i) {
+    for (std::size_t c = 0; c < nc; ++c) own[c] = lb[c * K + i];
+    sum += chunkedMinDistance(u[i], sp, own, nc);
+    if (sum > limit || sum + rest[i + 1] > limit) return false;
+  }
+  return true;
+}
+
+// The reverse sum of D'(U, S) into `sum` (added in strand order, as strokeMatchCost does); false
+// as soon as it exceeds `limit`. With segments each vertex's distance to the stroke skips the
+// stroke chunks whose box is not nearer than the best segment so far (same value).
+bool reverseSum(StrokeQuery& sq, std::span<const Eigen::Vector2f> sp, const StrokeRetrievalOptions& o,
+                const Eigen::Vector2f& imageSize, float limit, float& sum) {
+  std::size_t n = 0;
+  for (const auto& p : sp) n += countsInReverse(p, o, imageSize);
+  if (!n) return true;
+  const float scale = o.reverseWeight * float(sq.u.size()) / float(n);
+  const std::size_t nc = sq.chunks.size();
+  const bool chunked = o.pointToSegment && sq.u.size() >= 2 && nc > 0;
+  float lb[64];
+  for (const auto& p : sp) {
+    if (!countsInReverse(p, o, imageSize)) continue;
+    float d;
+    if (chunked && nc <= 64) {
+      for (std::size_t c = 0; c < nc; ++c) lb[c] = safeLowerBound(boxDistance(p, sq.chunks[c]));
+      d = chunkedMinDistance(p, sq.u, lb, nc);
+    } else {
+      d = minDistance(p, sq.u, o.pointToSegment);
+    }
+    sum += scale * d;
+    if (sum > limit) return false;
+  }
+  return true;
+}
+
+// D'(U, S) of strand s of example e into `sum` (float, summed in the order of strokeMatchCost);
+// false as soon as it must exceed `limit` (its box bound, then the forward and the reverse sums).
+bool strandCost(const ProjectedDatabase& pd, std::size_t e, std::size_t s, StrokeQuery& sq,
+                const StrokeRetrievalOptions& o, float limit, float& sum) {
+  const Hairstyle& h = pd.database->examples[e].strands;
+  if (sq.boxBound(pd.boxes[e][s]) > limit) return false;
+  const std::span<const Eigen::Vector2f> sp(pd.points[e].data() + h.strandBegin(s), h.strandSize(s));
+  if (!forwardSum(pd, e, s, sq, sp, o, limit, sum)) return false;
+  if (o.reverseWeight > 0 && !sp.empty())
+    return reverseSum(sq, sp, o, Eigen::Vector2f(float(pd.camera.width), float(pd.camera.height)), limit, sum);
+  return true;
+}
+
+// Best strand of example e among every step-th strand of its image order whose cost is <= the
+// shared bound (strict pruning: a strand is skipped only when its partial sum exceeds the bound;
+// ties go to the smaller strand index, so the visiting order does not change the answer).
 RetrievalMatch bestStrandOfExample(const ProjectedDatabase& pd, std::size_t e, std::span<const Eigen::Vector2f> u,
                                    const StrokeRetrievalOptions& o, std::atomic<float>& bound, std::size_t step) {
   const Hairstyle& h = pd.database->examples[e].strands;
-  const auto& pts = pd.points[e];
   const auto& boxes = pd.boxes[e];
   RetrievalMatch best;
-  const std::vector<Eigen::Vector2f> tangents = strokeTangents(u);
-  const Eigen::Vector2f imageSize(float(pd.camera.width), float(pd.camera.height));
+  StrokeQuery sq(u);
   const std::size_t n = h.strandCount();
-  for (std::size_t s = 0; s < n; s += step) {
-    const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
-    if (s % kGroupStrands == 0 || step > 1) {
-      // The group's box bounds every strand box in it from below, and the limit only falls, so
-      // skipping the group skips only strands the per-strand test below would skip: same result.
-      const std::size_t g = s / kGroupStrands;
-      float glb = 0;
-      for (const auto& q : u) glb += boxDistance(q, boxes[n + g]);
-      if (glb > limit) {
-        const std::size_t next = (g + 1) * kGroupStrands;   // first strand of the next group
-        s = next <= s + step ? s : s + (next - s - 1) / step * step;
-        continue;
+  const auto& order = pd.order[e];
+  // Groups best first (by the lower bound of their box, ties by index): the best strands are met
+  // early, the limit falls fast, and the first group whose bound exceeds it ends the search, since
+  // every later group's bound is larger. A group's box bounds every strand of it from below, so
+  // skipping groups skips only strands whose cost exceeds the limit: same result.
+  std::vector<std::pair<float, std::uint32_t>> groups((n + kGroupStrands - 1) / kGroupStrands);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    groups[g] = {sq.boxBound(boxes[n + g]), std::uint32_t(g)};
+  }
+  std::sort(groups.begin(), groups.end());
+  for (const auto& [glb, g] : groups) {
+    if (glb > std::min(bound.load(std::memory_order_relaxed), float(best.cost))) break;
+    for (std::size_t q = g * kGroupStrands; q < std::min(n, (g + 1) * kGroupStrands); ++q) {
+      if (q % step) continue;
+      const float limit = std::min(bound.load(std::memory_order_relaxed), float(best.cost));
+      const std::size_t s = order[q];
+      float sum = 0;
+      if (!strandCost(pd, e, s, sq, o, limit, sum)) continue;
+      // Ties go to the smaller strand index (the strands are visited in image order).
+      if (sum < best.cost || (sum == best.cost && int(s) < best.strand)) {
+        best.cost = sum;
+        best.example = int(e);
+        best.strand = int(s);
+        lowerBound(bound, sum);
       }
-    }
-    float lb = 0;
-    for (const auto& q : u) lb += boxDistance(q, boxes[s]);
-    if (lb > limit) continue;
-    const std::span<const Eigen::Vector2f> sp(pts.data() + h.strandBegin(s), h.strandSize(s));
-    float sum = 0;
-    bool pruned = false;
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      sum += orientedDistance(u[i], tangents[i], sp, o.pointToSegment, o.orientationWeightPx);
-      if (sum > limit) {
-        pruned = true;
-        break;
-      }
-    }
-    if (pruned) continue;
-    if (o.reverseWeight > 0 && !sp.empty()) {
-      std::size_t n = 0;
-      for (const auto& p : sp) n += countsInReverse(p, o, imageSize);
-      const float scale = n ? o.reverseWeight * float(u.size()) / float(n) : 0.f;
-      for (const auto& p : sp) {
-        if (!n) break;
-        if (!countsInReverse(p, o, imageSize)) continue;
-        sum += scale * minDistance(p, u, o.pointToSegment);
-        if (sum > limit) {
-          pruned = true;
-          break;
-        }
-      }
-      if (pruned) continue;
-    }
-    if (sum < best.cost) {
-      best.cost = sum;
-      best.example = int(e);
-      best.strand = int(s);
-      lowerBound(bound, sum);
     }
   }
   return best;

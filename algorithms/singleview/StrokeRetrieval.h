@@ -12,10 +12,15 @@
 // vertex's distance to the stroke polyline, scaled to the stroke's sample count:
 //   D'(U, S) = D(U, S) + reverseWeight * |U| / |S| * sum_{s_j in S} min_{u} |p(s_j) - u|.
 // The best example and its best strand are returned. Speed: the database is projected once per
-// camera (ProjectedDatabase, parallel); a query prunes a strand as soon as the bounding-box lower
-// bound or the running sum exceeds the best cost found so far (an atomic shared by the parallel
-// example loop). Pruning is strict, ties go to the smaller (example, strand), so the answer does
-// not depend on the thread count.
+// camera (ProjectedDatabase, parallel), with per strand its box and the boxes of its chunks of 6
+// segments, and per example its strands in image order (Z-order) in groups of 32 with their union
+// boxes. A query visits an example's groups best first (the first group whose box bound exceeds
+// the best cost so far ends it), drops a strand as soon as a lower bound (its box, its chunk boxes
+// per stroke sample plus the running sum) or the running sum exceeds the best cost found so far
+// (an atomic shared by the parallel example loop), and finds each sample's nearest segment through
+// the nearest chunks only. The bounds carry a margin over float rounding, pruning is strict and
+// ties go to the smaller (example, strand), so the answer is the exhaustive search's, bit for bit,
+// whatever the thread count (test Retrieval.ChunkBoundsChangeNoResult).
 #pragma once
 
 #include "algorithms/singleview/HairstyleDatabase.h"
@@ -24,6 +29,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -72,9 +78,18 @@ struct ProjectedDatabase {
   const HairstyleDatabase* database = nullptr;
   Camera camera;
   // Per example: projected points (pixels; points behind the camera get a far-away sentinel),
-  // in the layout of example.strands, and per strand its pixel bounding box (x0, y0, x1, y1).
+  // in the layout of example.strands, and per strand its pixel bounding box (x0, y0, x1, y1),
+  // followed by one box per group of 32 strands of `order`.
   std::vector<std::vector<Eigen::Vector2f>> points;
   std::vector<std::vector<Eigen::Vector4f>> boxes;
+  // Per example, its strand indices in image order (Z-order of the box centres): the groups of
+  // consecutive strands of this order are compact in the photo, so their boxes prune well.
+  std::vector<std::vector<std::uint32_t>> order;
+  // Per example, the boxes of every strand's chunks of 6 consecutive segments (strand s's are
+  // chunkBoxes[e][chunkBegin[e][s] .. chunkBegin[e][s + 1])): lower bounds of Eq. 5.1's per-sample
+  // distances, so most strands are dropped or evaluated on a few segments.
+  std::vector<std::vector<Eigen::Vector4f>> chunkBoxes;
+  std::vector<std::vector<std::uint32_t>> chunkBegin;
 };
 
 // headDepth (renderHeadDepth(head, camera), nullptr = none): points hidden behind the head get the
