@@ -31,6 +31,8 @@ void registerFit(OptionRegistry& r, PatchFitOptions& o) {
   r.add("samplePoints", o.samplePoints, R::between(1, 1000000), "patch surface samples used by ICP");
   r.add("matchNeighbors", o.matchNeighbors, R::between(1, 1000),
         "of this many closest scan points, the one of least Eq. 4.2 distance (1 = the closest)");
+  r.add("normalMinCos", o.normalMinCos, R::between(-2, 1),
+        "with scan normals, a correspondence needs cos(scan normal, patch normal) >= this (< -1 = off)");
   r.add("deformationNodes", o.deformationNodes, R::between(2, 1000), "non-rigid: affine nodes along the patch's y axis");
   r.add("smoothWeight", o.smoothWeight, R::nonNegative(), "non-rigid: ED smoothness weight (relative)");
   r.add("rigidityWeight", o.rigidityWeight, R::nonNegative(), "non-rigid: weight keeping node affines near the identity");

@@ -22,7 +22,7 @@ namespace hairdig {
 namespace {
 
 struct Samples {
-  std::vector<Eigen::Vector3f> p, o;   // natural frame
+  std::vector<Eigen::Vector3f> p, o, n;   // natural frame (n: outward unit normals, zero when unknown)
   float y0 = 0, y1 = 1;
 };
 
@@ -35,6 +35,7 @@ Samples patchSamples(const BraidPatch& patch, int count) {
   for (std::size_t v = 0; v < V; v += st) {
     s.p.push_back(patch.surface.vertices[v]);
     s.o.push_back(patch.orientations[v]);
+    s.n.push_back(patch.surface.normals.size() == V ? patch.surface.normals[v] : Eigen::Vector3f::Zero());
   }
   s.y0 = std::numeric_limits<float>::infinity();
   s.y1 = -s.y0;
@@ -163,13 +164,30 @@ struct PatchMatcher {
   std::vector<int> knnIdx;
   std::vector<float> knnDist;
 
-  int match(const Eigen::Vector3f& q, const Eigen::Vector3f& dir, float maxDist, float& dist) {
-    if (o.matchNeighbors <= 1) return tree.nearest(q, &dist);
+  // nrm: the sample's outward unit normal (zero = unknown): with scan normals, a scan point whose
+  // normal is more than acos(normalMinCos) away is not a match (the far side of a tube).
+  bool normalOk(int k, const Eigen::Vector3f& nrm) const {
+    if (o.normalMinCos < -1.f || scan.normals.size() != scan.positions.size() || nrm.squaredNorm() < 0.25f) return true;
+    const Eigen::Vector3f& sn = scan.normals[std::size_t(k)];
+    return sn.dot(nrm) >= o.normalMinCos * sn.norm();
+  }
+
+  int match(const Eigen::Vector3f& q, const Eigen::Vector3f& dir, const Eigen::Vector3f& nrm, float maxDist,
+            float& dist) {
+    if (o.matchNeighbors <= 1) {
+      const int k = tree.nearest(q, &dist);
+      if (k >= 0 && !normalOk(k, nrm)) {
+        dist = std::numeric_limits<float>::infinity();
+        return -1;
+      }
+      return k;
+    }
     tree.knn(q, o.matchNeighbors, knnIdx, knnDist);
     int best = -1;
     float bestCost = std::numeric_limits<float>::infinity();
     for (std::size_t j = 0; j < knnIdx.size(); ++j) {
       if (knnDist[j] > maxDist) break;
+      if (!normalOk(knnIdx[j], nrm)) continue;
       const float cost = knnDist[j] * knnDist[j] + o.alpha * orientTerm(scan.orientations[std::size_t(knnIdx[j])], dir);
       if (cost < bestCost) {
         bestCost = cost;
@@ -185,7 +203,7 @@ struct PatchMatcher {
 // Rigid ICP of the scaled samples sp (directions so): weighted Kabsch (weights 0.05 + cos^2 of the
 // orientations), the trim doubled for the first third of the iterations.
 void rigidIcp(FittedPatch& f, const std::vector<Eigen::Vector3f>& sp, const std::vector<Eigen::Vector3f>& so,
-              PatchMatcher& m) {
+              const std::vector<Eigen::Vector3f>& sn, PatchMatcher& m) {
   const PatchFitOptions& o = m.o;
   const std::size_t n = sp.size();
   std::vector<Eigen::Vector3f> x(n), c(n);
@@ -196,7 +214,7 @@ void rigidIcp(FittedPatch& f, const std::vector<Eigen::Vector3f>& sp, const std:
     for (std::size_t i = 0; i < n; ++i) {
       x[i] = f.rotation * sp[i] + f.translation;
       float d = 0;
-      const int k = m.match(x[i], f.rotation * so[i], tr, d);
+      const int k = m.match(x[i], f.rotation * so[i], f.rotation * sn[i], tr, d);
       w[i] = 0.f;
       if (k < 0 || d > tr) continue;
       c[i] = m.scan.positions[std::size_t(k)];
@@ -225,8 +243,11 @@ double addDataRows(const FittedPatch& f, const Samples& s, const std::vector<Eig
   for (std::size_t i = 0; i < s.p.size(); ++i) {
     const Eigen::Vector3f xd = f.apply(s.p[i]);
     const Eigen::Vector3f od = f.applyDirection(s.p[i], s.o[i]);
+    const Eigen::Vector3f nd = s.n[i].squaredNorm() > 0.25f
+                                   ? f.applyDirection(s.p[i], s.n[i].cwiseQuotient(f.scale).cwiseQuotient(f.scale))
+                                   : Eigen::Vector3f::Zero();
     float d = 0;
-    const int k = m.match(xd, od, trim, d);
+    const int k = m.match(xd, od, nd, trim, d);
     if (k < 0 || d > trim) continue;
     const Eigen::Vector3f ci = m.scan.positions[std::size_t(k)];
     const float cs = m.scan.orientations[std::size_t(k)].dot(od);
@@ -340,13 +361,15 @@ FittedPatch BraidPatchFitter::fitFrom(const BraidPatch& patch, int patchIndex, c
   f.scale = scale;
   f.rotation = rotation;
   f.translation = translation;
-  std::vector<Eigen::Vector3f> sp(n), so(n);   // scaled natural samples / directions
+  std::vector<Eigen::Vector3f> sp(n), so(n), sn(n);   // scaled natural samples / directions / normals
   for (std::size_t i = 0; i < n; ++i) {
     sp[i] = scale.cwiseProduct(s.p[i]);
     so[i] = scale.cwiseProduct(s.o[i]).normalized();
+    sn[i] = s.n[i].squaredNorm() > 0.25f ? Eigen::Vector3f(s.n[i].cwiseQuotient(scale).normalized())
+                                         : Eigen::Vector3f::Zero();
   }
   PatchMatcher matcher{*tree_, scan_, o, {}, {}};
-  rigidIcp(f, sp, so, matcher);
+  rigidIcp(f, sp, so, sn, matcher);
   nonRigidIcp(f, s, sp, matcher);
 
   // Error (Eq. 4.2) and centre.

@@ -55,6 +55,9 @@ struct PatchFitOptions {
   int samplePoints = 600;         // patch surface samples used by ICP
   int matchNeighbors = 8;         // ICP correspondence: of this many closest scan points, the one of least Eq. 4.2
                                   // distance (1 = the closest point)
+  // Normal compatibility (our addition, for one-sided scans): with scan normals, a correspondence
+  // needs cos(scan normal, the patch sample's outward normal) >= this; < -1 = off.
+  float normalMinCos = -2.f;
   int deformationNodes = 6;       // non-rigid: affine nodes along the patch's y axis (>= 2)
   float smoothWeight = 1.f;       // non-rigid: ED smoothness weight (relative)
   float rigidityWeight = 1.f;     // non-rigid: weight keeping node affines near the identity (relative)

@@ -8,6 +8,7 @@
 #include "algorithms/braid/BraidCurves.h"
 #include "algorithms/braid/BraidScaleLines.h"
 #include "algorithms/synth/BraidSynthesizer.h"
+#include "algorithms/synth/Figure8BraidSynthesizer.h"
 #include "algorithms/scene/CaptureRig.h"
 #include "algorithms/scene/DefaultHead.h"
 #include "algorithms/synth/HairstyleSynthesizer.h"
@@ -80,9 +81,25 @@ struct PhotoArgs {
 
 struct BraidArgs {
   BraidSynthOptions options;
-  std::string type = "three-strand", out;
+  Figure8BraidOptions figure8;
+  std::string model = "procedural", type = "three-strand", out;
   bool ascii = false;
+  // figure8: the shared options the user gave (their shown defaults are the procedural model's).
+  bool lengthGiven = false, bendGiven = false, noiseGiven = false, orientationNoiseGiven = false,
+       outliersGiven = false, seedGiven = false;
 };
+
+// The figure-eight generator's options: its own defaults, overridden by the shared options given.
+Figure8BraidOptions figure8Options(const BraidArgs& a) {
+  Figure8BraidOptions o = a.figure8;
+  if (a.lengthGiven) o.lengthMm = a.options.lengthMm;
+  if (a.bendGiven) o.bend = a.options.bend;
+  if (a.noiseGiven) o.noiseMm = a.options.scan.positionNoiseMm;
+  if (a.orientationNoiseGiven) o.orientationNoiseDeg = a.options.scan.orientationNoiseDeg;
+  if (a.outliersGiven) o.outlierFraction = a.options.scan.outlierFraction;
+  if (a.seedGiven) o.seed = a.options.seed;
+  return o;
+}
 
 // Reads the ground-truth strands a capture is simulated from, as a report stage.
 Hairstyle loadTruth(CommandContext& ctx, const std::string& path, const ImportArgs& import) {
@@ -152,13 +169,18 @@ void runPhoto(const PhotoArgs& a, CommandContext& ctx) {
 void runBraid(const BraidArgs& a, CommandContext& ctx) {
   const HeadModel& head = defaultHead();
   BraidSynthOptions opt = a.options;
+  if (a.model != "procedural" && a.model != "figure8")
+    throw InputError("synth braid: unknown --model '" + a.model + "' (procedural or figure8)");
+  if (a.model == "figure8" && a.type != "three-strand")
+    throw InputError("synth braid: --model figure8 makes three-strand braids only (got --type " + a.type + ")");
   if (!parseBraidType(a.type, opt.type) || opt.type == BraidType::Custom)
     throw InputError("synth braid: unknown --type '" + a.type +
                      "' (three-strand, four-strand, dutch-five-strand or fishtail)");
   BraidSynthResult r;
   {
     RunReport::Stage s(ctx.report, "synthesize braid");
-    r = synthesizeBraid(head, opt, ctx.progress);
+    r = a.model == "figure8" ? synthesizeFigure8Braid(head, figure8Options(a), ctx.progress)
+                             : synthesizeBraid(head, opt, ctx.progress);
     s.set("type", a.type).set("braids", r.truth.braids.size()).set("centerlines", r.truth.centerlineCount())
         .set("strands", r.hair.strandCount()).set("scan_points", r.scan.cloud.size())
         .set("hair_points", r.hairCloud.size());
@@ -291,12 +313,43 @@ void addSynthCommand(std::vector<CommandDef>& table) {
                      br->add_option("--outliers", b->options.scan.outlierFraction, "fraction of outliers in the scan")
                          ->check(CLI::Range(0.0, 0.9))->capture_default_str();
                      br->add_option("--seed", b->options.seed, "random seed")->capture_default_str();
+                     br->add_option("--model", b->model,
+                                    "procedural (the patch models of chapter 4) or figure8: a second generator, "
+                                    "three strands on the classic figure-eight about an axis bending backwards, "
+                                    "fibres in tubes, a one-sided depth scan from behind with outliers "
+                                    "(scan.ply keeps them); it takes --length, --bend, --noise, "
+                                    "--orientation-noise, --outliers and --seed when given (its defaults: 180 mm, "
+                                    "0.6 rad, 0.4 mm, 8 deg, 0.03) and the options below")
+                         ->check(CLI::IsMember({"procedural", "figure8"}))->capture_default_str();
+                     br->add_option("--period", b->figure8.periodMm, "figure8: pattern period at the braid's top (mm)")
+                         ->check(CLI::Range(10.0, 300.0))->capture_default_str();
+                     br->add_option("--period-end", b->figure8.periodEndMm,
+                                    "figure8: pattern period at the braid's end (mm), linear in between")
+                         ->check(CLI::Range(10.0, 300.0))->capture_default_str();
+                     br->add_option("--tube-radius", b->figure8.tubeRadiusMm, "figure8: radius of the fibre tubes (mm)")
+                         ->check(CLI::Range(0.3, 50.0))->capture_default_str();
+                     br->add_option("--fibre-aspect", b->figure8.fibreAspect,
+                                    "figure8: depth / width of a strand's cross-section (1 = round)")
+                         ->check(CLI::Range(0.1, 1.0))->capture_default_str();
+                     br->add_option("--loose-fibres", b->figure8.looseFibres, "figure8: loose fibres lying over the braid")
+                         ->check(CLI::Range(0, 20000))->capture_default_str();
+                     br->add_option("--occlusion", b->figure8.occlusionMm,
+                                    "figure8: length of braid hidden from the scanner past 55 % of it (mm)")
+                         ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
                      br->add_option("--out", b->out,
                                     "output folder: scan.ply (hair points), scan-full.ply (with labels), lines.json, "
                                     "truth-centerlines.json, truth-tubes.obj/.ply, truth-strands.data")
                          ->required();
                      br->add_flag("--ascii", b->ascii, "write ASCII PLY");
-                     br->callback([chosen, b] { *chosen = [b](CommandContext& c) { runBraid(*b, c); }; });
+                     br->callback([chosen, b, br] {
+                       b->lengthGiven = br->count("--length") > 0;
+                       b->bendGiven = br->count("--bend") > 0;
+                       b->noiseGiven = br->count("--noise") > 0;
+                       b->orientationNoiseGiven = br->count("--orientation-noise") > 0;
+                       b->outliersGiven = br->count("--outliers") > 0;
+                       b->seedGiven = br->count("--seed") > 0;
+                       *chosen = [b](CommandContext& c) { runBraid(*b, c); };
+                     });
 
                      return [chosen](CommandContext& ctx) {
                        if (*chosen) (*chosen)(ctx);
