@@ -240,7 +240,7 @@ BraidScaleLines figure8ScaleLines(const Axis& ax, const Figure8BraidOptions& o, 
   BraidScaleLines l;
   l.x = {P - halfW * ax.b, P + halfW * ax.b};
   const Eigen::Vector3f rim = P + 0.9f * halfW * ax.b - 1.5f * view;
-  l.z = {rim + halfT * N, rim - halfT * N};
+  l.z = {rim + halfT * N, o.visibleThicknessLine ? rim : Eigen::Vector3f(rim - halfT * N)};
   const float u1 = std::max(0.f, u0 - 0.5f * period), u2 = std::min(ax.L, u0 + 0.5f * period);
   Eigen::Vector3f P1, P2, N1, N2;
   ax.at(u1, P1, N1, ph);

@@ -27,7 +27,8 @@
 // Outliers (outlierFraction of the final cloud) are uniform in the points' inflated bounding box.
 // Scale lines (as a user would draw them on the visible surface, at L/3): width across the
 // braid's silhouette (2 (a + r) w), one period along the front, thickness 2 (b + r) w along N at
-// the silhouette, both ends 1.5 mm toward the camera (the visible rim).
+// the silhouette, both ends 1.5 mm toward the camera (the visible rim); with visibleThicknessLine
+// only from the front to the silhouette's depth, (b + r) w.
 // Output: a BraidSynthResult; hairCloud = the whole scan (fibre points and outliers, labels 0 and
 // 2): this generator's scans are uncleaned. strandTube = -1 for loose fibres.
 #pragma once
@@ -57,6 +58,9 @@ struct Figure8BraidOptions {
   float noiseMm = 0.4f;          // Gaussian position noise per axis (mm)
   float orientationNoiseDeg = 8.f;
   float outlierFraction = 0.03f; // of the final cloud, in [0, 0.5]
+  // The thickness line as a user draws it on a one-sided scan: from the front to the depth of the
+  // silhouette only ((b + r) w, half the true thickness); false = the true thickness.
+  bool visibleThicknessLine = false;
   std::uint64_t seed = 1;
 };
 

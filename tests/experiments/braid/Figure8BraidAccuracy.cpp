@@ -52,12 +52,37 @@ std::vector<Case> cases() {
   c.push_back({"fig8 skew 0.3", [] { return fig8([](auto& o) { o.skew = 0.3f; }, 9); }});
   c.push_back({"fig8 loose fibres 300", [] { return fig8([](auto& o) { o.looseFibres = 300; }, 10); }});
   c.push_back({"fig8 occluded 30 mm", [] { return fig8([](auto& o) { o.occlusionMm = 30.f; }, 11); }});
+  c.push_back({"fig8 visible-depth z line", [] { return fig8([](auto& o) { o.visibleThicknessLine = true; }, 12); }});
+  c.push_back({"fig8 P45->60 bend 1 loose 300", [] {
+                 return fig8([](auto& o) { o.periodMm = 45.f; o.periodEndMm = 60.f; o.bend = 1.f; o.looseFibres = 300; }, 13);
+               }});
   c.push_back({"synth braid three-strand", [] {
                  BraidSynthOptions o;
                  NullProgress np;
                  return synthesizeBraid(defaultHead(), o, np);
                }});
   return c;
+}
+
+// The mean offset (predicted - truth) of the nearest predicted centerline vertex over the truth
+// vertices, in world coordinates (mm): a bias toward the scanner shows in z.
+Eigen::Vector3f meanOffset(const BraidCurveSet& truth, const BraidCurveSet& pred) {
+  std::vector<Eigen::Vector3f> pv;
+  for (const auto& b : pred.braids)
+    for (const auto& c : b.centerlines) pv.insert(pv.end(), c.begin(), c.end());
+  if (pv.empty()) return Eigen::Vector3f::Zero();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (const auto& b : truth.braids)
+    for (const auto& c : b.centerlines)
+      for (const auto& p : c) {
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < pv.size(); ++k)
+          if ((pv[k] - p).squaredNorm() < (pv[best] - p).squaredNorm()) best = k;
+        sum += (pv[best] - p).cast<double>();
+        ++n;
+      }
+  return (sum / double(n)).cast<float>();
 }
 
 bool wanted(std::size_t i) {
@@ -98,10 +123,11 @@ TEST(Figure8BraidAccuracy, Table) {
       const BraidResult r = runBraidCapture(in, opt, np);
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const CenterlineError ce = centerlineError(s.truth, r.structure.curves);
-      std::printf("%2zu %-31s %-16s %8zu %8.2f %8.2f %8.2f %7.3f  %.1f s  braids %zu  scale x%.2f\n", i,
-                  all[i].name.c_str(), r.bestType.c_str(), in.scan.size(), double(ce.truthToPred),
+      const Eigen::Vector3f off = meanOffset(s.truth, r.structure.curves);
+      std::printf("%2zu %-31s %-16s %8zu %8.2f %8.2f %8.2f %7.3f  %.1f s  braids %zu  scale x%.2f  offset (%.2f %.2f %.2f)\n",
+                  i, all[i].name.c_str(), r.bestType.c_str(), in.scan.size(), double(ce.truthToPred),
                   double(ce.predToTruth), double(ce.mean), double(ce.coverage), sec, r.structure.curves.braids.size(),
-                  double(r.scaleCorrection));
+                  double(r.scaleCorrection), double(off.x()), double(off.y()), double(off.z()));
       sum += ce.mean;
       worst = std::max(worst, double(ce.mean));
       ++n;
