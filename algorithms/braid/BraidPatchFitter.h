@@ -12,7 +12,10 @@
 // the one of least Eq. 4.2 distance, so a crossing lock of another direction is not matched; weighted
 // Kabsch; the correspondence weight is the squared cosine between the patch and scan orientations,
 // correspondences farther than the trim distance are rejected; the first third of the iterations
-// use twice the trim distance) and nonRigidIterations of non-rigid ICP: an embedded deformation
+// use twice the trim distance; with scan normals, a scan point whose normal faces away from the
+// sample's outward normal is no match (normalMinCos, our addition: on a one-sided scan the far side
+// of every tube otherwise matches the seen side and pulls the patch toward the scanner) and
+// nonRigidIterations of non-rigid ICP: an embedded deformation
 // (Sumner et al. 2007, the regularised non-rigid ICP of [59]) with `deformationNodes` affine nodes
 // along the patch's y axis; a patch point moves by the hat-function blend of its two neighbouring
 // nodes, x' = sum_k w_k(y) (A_k (x - g_k) + g_k + b_k); each iteration solves the linear least
@@ -56,8 +59,8 @@ struct PatchFitOptions {
   int matchNeighbors = 8;         // ICP correspondence: of this many closest scan points, the one of least Eq. 4.2
                                   // distance (1 = the closest point)
   // Normal compatibility (our addition, for one-sided scans): with scan normals, a correspondence
-  // needs cos(scan normal, the patch sample's outward normal) >= this; < -1 = off.
-  float normalMinCos = -2.f;
+  // needs cos(scan normal, the patch sample's outward normal) >= this; < -1 = off (the thesis).
+  float normalMinCos = 0.f;
   int deformationNodes = 6;       // non-rigid: affine nodes along the patch's y axis (>= 2)
   float smoothWeight = 1.f;       // non-rigid: ED smoothness weight (relative)
   float rigidityWeight = 1.f;     // non-rigid: weight keeping node affines near the identity (relative)

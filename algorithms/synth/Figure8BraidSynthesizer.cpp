@@ -123,7 +123,7 @@ Fibre strandFibre(const Axis& ax, const Figure8BraidOptions& o, int i, float rho
   return f;
 }
 
-// A loose fibre: a chord over the braid's outside, 0.5-2 mm above its front envelope.
+// A loose fibre: a chord draped over the braid's outside, 0.5-2 mm above an elliptical dome over it.
 Fibre looseFibre(const Axis& ax, const Figure8BraidOptions& o, Rng& rng, float step) {
   Fibre f;
   const float len = uniform(rng, 20.f, 60.f);
@@ -137,10 +137,12 @@ Fibre looseFibre(const Axis& ax, const Figure8BraidOptions& o, Rng& rng, float s
     double ph;
     ax.at(u, P, N, ph);
     const float w = ax.w(u);
-    const float x = std::clamp(x0 + s * std::sin(ang), -(o.halfWidthMm + o.tubeRadiusMm) * w,
-                               (o.halfWidthMm + o.tubeRadiusMm) * w);
+    const float halfW = (o.halfWidthMm + o.tubeRadiusMm) * w + lift;
+    const float x = std::clamp(x0 + s * std::sin(ang), -halfW, halfW);
+    // Draped over the braid: an elliptical dome over its cross-section, lift above it.
+    const float h = (o.depthMm + o.tubeRadiusMm) * w * std::sqrt(std::max(0.f, 1.f - (x / halfW) * (x / halfW))) + lift;
     f.u.push_back(u);
-    f.p.push_back(P + x * ax.b + ((o.depthMm + o.tubeRadiusMm) * w + lift) * N);
+    f.p.push_back(P + x * ax.b + h * N);
   }
   return f;
 }

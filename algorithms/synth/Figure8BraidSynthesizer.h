@@ -16,8 +16,9 @@
 // perpendicular to the strand's tangent, e2 = tangent x e1, rho = sqrt(U) (uniform in the
 // ellipse; aspect < 1 flattens the strands in depth). Tubes of neighbouring strands may overlap
 // at the crossings of a tight braid (the fibres mix there, as in real braids).
-// Loose fibres: looseFibres chords lying over the braid's outside (N side), 0.5-2 mm above its
-// front envelope, 20-60 mm long, at +-35 deg to the axis; they are clutter, not truth.
+// Loose fibres: looseFibres chords draped over the braid's outside (N side), 0.5-2 mm above an
+// elliptical dome over its cross-section (semi-axes (a + r) w, (b + r) w), 20-60 mm long, at
+// +-35 deg to the axis; they are clutter, not truth.
 // Scan: one orthographic depth camera behind the braid looking along +z (a one-sided scan):
 // fibre samples every 0.25 mm are splatted into a pixelMm grid over (x, y); each pixel keeps its
 // nearest sample (the visible layer). Pixels inside the occluder (a band across the braid of
