@@ -239,6 +239,162 @@ void runBraid(const BraidArgs& a, CommandContext& ctx) {
   saveHairstyle((d / "truth-strands.data").string(), r.hair);
 }
 
+// One subcommand each: its options, and the runner it chooses when given.
+void addHairstyleSubcommand(CLI::App& sub, const std::shared_ptr<CommandRunner>& chosen) {
+  auto h = std::make_shared<HairstyleArgs>();
+  CLI::App* hs = sub.add_subcommand("hairstyle", "a synthetic hairstyle rooted on the head's scalp");
+  std::string presets;
+  for (const auto& p : hairstylePresetNames()) presets += (presets.empty() ? "" : ", ") + p;
+  hs->add_option("--preset", h->options.preset, "one of: " + presets)->capture_default_str();
+  hs->add_option("--strands", h->options.strands, "number of strands")
+      ->check(CLI::Range(1, 2000000))->capture_default_str();
+  hs->add_option("--samples", h->options.samplesPerStrand, "points per strand")
+      ->check(CLI::Range(2, 65535))->capture_default_str();
+  hs->add_option("--seed", h->options.seed, "random seed")->capture_default_str();
+  hs->add_option_function<float>("--length", [h](float v) { h->options.length = v; },
+                                 "strand length (mm; default per preset)")
+      ->check(CLI::Range(1.0, 3000.0));
+  hs->add_option_function<float>("--volume", [h](float v) { h->options.volume = v; },
+                                 "lift of the hair layer above the scalp (mm; default per preset)")
+      ->check(CLI::Range(0.0, 60.0));
+  hs->add_option_function<float>("--fringe-sweep", [h](float v) { h->options.fringeSweep = v; },
+                                 "a side-swept fringe: sideways per forward (+x or -x; default none, bob-bangs straight)")
+      ->check(CLI::Range(-4.0, 4.0));
+  std::string styleKeys;
+  for (const auto& k : synthStyleKeys()) styleKeys += (styleKeys.empty() ? "" : ", ") + std::string(k.key);
+  hs->add_option_function<std::vector<std::string>>(
+        "--style", [h](const std::vector<std::string>& v) { h->styles = v; },
+        "KEY=VALUE, repeatable: any style parameter of a database recipe (mm where the key says so): " +
+            styleKeys)
+      ->take_all();
+  hs->add_option("--out", h->out, "output strands (.hair .data .obj .usda .abc)")->required();
+  addExportOptions(*hs, h->exportArgs);
+  addHeadOptions(*hs, h->head);
+  hs->callback([chosen, h] { *chosen = [h](CommandContext& c) { runHairstyle(*h, c); }; });
+}
+
+void addScanSubcommand(CLI::App& sub, const std::shared_ptr<CommandRunner>& chosen) {
+  auto s = std::make_shared<ScanArgs>();
+  CLI::App* sc = sub.add_subcommand("scan", "a multi-view-stereo-like point cloud of a hairstyle");
+  sc->add_option("--hairstyle", s->hairstyle, "ground-truth strands")->required()->check(CLI::ExistingFile);
+  sc->add_option("--out", s->out, "output point cloud (.ply)")->required();
+  sc->add_option("--visible-out", s->visibleOut, "the truth points the cameras saw (.ply: x y z ox oy oz)");
+  sc->add_option("--cameras-out", s->camerasOut, "the virtual cameras (.json)");
+  sc->add_option("--cameras", s->options.cameras, "number of virtual cameras")
+      ->check(CLI::Range(2, 200))->capture_default_str();
+  sc->add_option("--noise", s->options.positionNoiseMm, "position noise sigma (mm)")
+      ->check(CLI::Range(0.0, 50.0))->capture_default_str();
+  sc->add_option("--orientation-noise", s->options.orientationNoiseDeg, "orientation noise sigma (degrees)")
+      ->check(CLI::Range(0.0, 90.0))->capture_default_str();
+  sc->add_option("--outliers", s->options.outlierFraction, "fraction of the cloud that is outliers")
+      ->check(CLI::Range(0.0, 0.95))->capture_default_str();
+  sc->add_option("--holes", s->options.holeFraction, "fraction of the surface dropped in blobs")
+      ->check(CLI::Range(0.0, 0.9))->capture_default_str();
+  sc->add_option("--spacing", s->options.pointSpacingMm, "approximate point spacing (mm)")
+      ->check(CLI::Range(0.2, 20.0))->capture_default_str();
+  sc->add_flag("--no-body", s->noBody, "no points on face, neck and shoulders");
+  sc->add_flag("--ascii", s->ascii, "write ASCII PLY");
+  sc->add_option("--seed", s->options.seed, "random seed")->capture_default_str();
+  addHeadOptions(*sc, s->head);
+  addImportOptions(*sc, s->import);
+  sc->callback([chosen, s] { *chosen = [s](CommandContext& c) { runScan(*s, c); }; });
+}
+
+void addPhotoSubcommand(CLI::App& sub, const std::shared_ptr<CommandRunner>& chosen) {
+  auto p = std::make_shared<PhotoArgs>();
+  CLI::App* ph = sub.add_subcommand("photo", "a rendered reference photo with camera, hair mask and true orientation map");
+  ph->add_option("--hairstyle", p->hairstyle, "strands to render")->required()->check(CLI::ExistingFile);
+  ph->add_option("--out", p->out, "output image (.png)")->required();
+  ph->add_option("--view", p->view, "front, side, back, left, right or three-quarter")->capture_default_str();
+  ph->add_option_function<int>("--size", [p](int v) { p->size = v, p->sizeGiven = true; },
+                               "image width and height (pixels; default 1024, with --randomize drawn in 400..1200)")
+      ->check(CLI::Range(64, 8192));
+  ph->add_option("--camera", p->cameraIn, "camera (.json) instead of --view/--size")->check(CLI::ExistingFile);
+  ph->add_option("--camera-out", p->cameraOut, "write the camera (.json)");
+  ph->add_option("--mask-out", p->maskOut, "write the hair mask (.png, 255 = hair)");
+  ph->add_option("--orientation-out", p->orientationOut,
+                 "write the true 2-D orientation map (16-bit .png: red = angle/pi, green = confidence)");
+  ph->add_option("--orientation-preview", p->orientationPreview,
+                 "write the orientation map for viewing (.png, hue = 2*angle)");
+  ph->add_option("--seed", p->options.seed, "random seed")->capture_default_str();
+  ph->add_option_function<std::uint64_t>("--randomize", [p](std::uint64_t v) { p->randomize = v; },
+                                         "domain randomisation: draw hair colour, skin, lights, background, "
+                                         "size, blur, noise and JPEG quality from this seed (--report lists them)");
+  ph->add_option("--hair-color", p->hairColor, "black, brown, blonde, red or grey (default brown, or drawn)");
+  ph->add_option("--background", p->background, "studio, gradient or clutter (default studio, or drawn)");
+  addHeadOptions(*ph, p->head);
+  addImportOptions(*ph, p->import);
+  ph->callback([chosen, p] { *chosen = [p](CommandContext& c) { runPhoto(*p, c); }; });
+}
+
+void addBraidSubcommand(CLI::App& sub, const std::shared_ptr<CommandRunner>& chosen) {
+  auto b = std::make_shared<BraidArgs>();
+  CLI::App* br = sub.add_subcommand(
+      "braid", "a braided hairstyle on the default head, its depth scan and ground truth (chapter 4)");
+  br->add_option("--type", b->type, "three-strand, four-strand, dutch-five-strand or fishtail")
+      ->capture_default_str();
+  br->add_option("--length", b->options.lengthMm, "braid length (mm)")->check(CLI::Range(10.0, 2000.0))
+      ->capture_default_str();
+  br->add_option("--bend", b->options.bend, "total sideways bend over the braid (rad)")
+      ->check(CLI::Range(-3.0, 3.0))->capture_default_str();
+  br->add_option("--twist", b->options.twist, "total twist about the braid axis (rad)")
+      ->check(CLI::Range(-12.0, 12.0))->capture_default_str();
+  br->add_option("--width-taper", b->options.widthTaper,
+                 "width and thickness shrink to (1 - X) at the braid's end")
+      ->check(CLI::Range(0.0, 0.9))->capture_default_str();
+  br->add_option("--braids", b->options.braids, "1 (centre back) or 2 (left and right)")
+      ->check(CLI::Range(1, 2))->capture_default_str();
+  br->add_option("--size", b->options.sizeScale, "scale of the braid model")
+      ->check(CLI::Range(0.2, 5.0))->capture_default_str();
+  br->add_option("--strands", b->options.hairStrands, "hair strands")
+      ->check(CLI::Range(10, 200000))->capture_default_str();
+  br->add_option("--noise", b->options.scan.positionNoiseMm, "scan position noise sigma (mm)")
+      ->check(CLI::Range(0.0, 20.0))->capture_default_str();
+  br->add_option("--orientation-noise", b->options.scan.orientationNoiseDeg,
+                 "scan orientation noise sigma (degrees)")
+      ->check(CLI::Range(0.0, 90.0))->capture_default_str();
+  br->add_option("--outliers", b->options.scan.outlierFraction, "fraction of outliers in the scan")
+      ->check(CLI::Range(0.0, 0.9))->capture_default_str();
+  br->add_option("--seed", b->options.seed, "random seed")->capture_default_str();
+  br->add_option("--model", b->model,
+                 "procedural (the patch models of chapter 4) or figure8: a second generator, "
+                 "three strands on the classic figure-eight about an axis bending backwards, "
+                 "fibres in tubes, a one-sided depth scan from behind with outliers "
+                 "(scan.ply keeps them); it takes --length, --bend, --noise, "
+                 "--orientation-noise, --outliers and --seed when given (its defaults: 180 mm, "
+                 "0.6 rad, 0.4 mm, 8 deg, 0.03) and the options below")
+      ->check(CLI::IsMember({"procedural", "figure8"}))->capture_default_str();
+  br->add_option("--period", b->figure8.periodMm, "figure8: pattern period at the braid's top (mm)")
+      ->check(CLI::Range(10.0, 300.0))->capture_default_str();
+  br->add_option("--period-end", b->figure8.periodEndMm,
+                 "figure8: pattern period at the braid's end (mm), linear in between")
+      ->check(CLI::Range(10.0, 300.0))->capture_default_str();
+  br->add_option("--tube-radius", b->figure8.tubeRadiusMm, "figure8: radius of the fibre tubes (mm)")
+      ->check(CLI::Range(0.3, 50.0))->capture_default_str();
+  br->add_option("--fibre-aspect", b->figure8.fibreAspect,
+                 "figure8: depth / width of a strand's cross-section (1 = round)")
+      ->check(CLI::Range(0.1, 1.0))->capture_default_str();
+  br->add_option("--loose-fibres", b->figure8.looseFibres, "figure8: loose fibres lying over the braid")
+      ->check(CLI::Range(0, 20000))->capture_default_str();
+  br->add_option("--occlusion", b->figure8.occlusionMm,
+                 "figure8: length of braid hidden from the scanner past 55 % of it (mm)")
+      ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
+  br->add_option("--out", b->out,
+                 "output folder: scan.ply (hair points), scan-full.ply (with labels), lines.json, "
+                 "truth-centerlines.json, truth-tubes.obj/.ply, truth-strands.data")
+      ->required();
+  br->add_flag("--ascii", b->ascii, "write ASCII PLY");
+  br->callback([chosen, b, br] {
+    b->lengthGiven = br->count("--length") > 0;
+    b->bendGiven = br->count("--bend") > 0;
+    b->noiseGiven = br->count("--noise") > 0;
+    b->orientationNoiseGiven = br->count("--orientation-noise") > 0;
+    b->outliersGiven = br->count("--outliers") > 0;
+    b->seedGiven = br->count("--seed") > 0;
+    *chosen = [b](CommandContext& c) { runBraid(*b, c); };
+  });
+}
+
 }  // namespace
 
 void addSynthCommand(std::vector<CommandDef>& table) {
@@ -246,154 +402,10 @@ void addSynthCommand(std::vector<CommandDef>& table) {
                    [](CLI::App& sub) -> CommandRunner {
                      sub.require_subcommand(1);
                      auto chosen = std::make_shared<CommandRunner>();
-
-                     auto h = std::make_shared<HairstyleArgs>();
-                     CLI::App* hs = sub.add_subcommand("hairstyle", "a synthetic hairstyle rooted on the head's scalp");
-                     std::string presets;
-                     for (const auto& p : hairstylePresetNames()) presets += (presets.empty() ? "" : ", ") + p;
-                     hs->add_option("--preset", h->options.preset, "one of: " + presets)->capture_default_str();
-                     hs->add_option("--strands", h->options.strands, "number of strands")
-                         ->check(CLI::Range(1, 2000000))->capture_default_str();
-                     hs->add_option("--samples", h->options.samplesPerStrand, "points per strand")
-                         ->check(CLI::Range(2, 65535))->capture_default_str();
-                     hs->add_option("--seed", h->options.seed, "random seed")->capture_default_str();
-                     hs->add_option_function<float>("--length", [h](float v) { h->options.length = v; },
-                                                    "strand length (mm; default per preset)")
-                         ->check(CLI::Range(1.0, 3000.0));
-                     hs->add_option_function<float>("--volume", [h](float v) { h->options.volume = v; },
-                                                    "lift of the hair layer above the scalp (mm; default per preset)")
-                         ->check(CLI::Range(0.0, 60.0));
-                     hs->add_option_function<float>("--fringe-sweep", [h](float v) { h->options.fringeSweep = v; },
-                                                    "a side-swept fringe: sideways per forward (+x or -x; default none, bob-bangs straight)")
-                         ->check(CLI::Range(-4.0, 4.0));
-                     std::string styleKeys;
-                     for (const auto& k : synthStyleKeys()) styleKeys += (styleKeys.empty() ? "" : ", ") + std::string(k.key);
-                     hs->add_option_function<std::vector<std::string>>(
-                           "--style", [h](const std::vector<std::string>& v) { h->styles = v; },
-                           "KEY=VALUE, repeatable: any style parameter of a database recipe (mm where the key says so): " +
-                               styleKeys)
-                         ->take_all();
-                     hs->add_option("--out", h->out, "output strands (.hair .data .obj .usda .abc)")->required();
-                     addExportOptions(*hs, h->exportArgs);
-                     addHeadOptions(*hs, h->head);
-                     hs->callback([chosen, h] { *chosen = [h](CommandContext& c) { runHairstyle(*h, c); }; });
-
-                     auto s = std::make_shared<ScanArgs>();
-                     CLI::App* sc = sub.add_subcommand("scan", "a multi-view-stereo-like point cloud of a hairstyle");
-                     sc->add_option("--hairstyle", s->hairstyle, "ground-truth strands")->required()->check(CLI::ExistingFile);
-                     sc->add_option("--out", s->out, "output point cloud (.ply)")->required();
-                     sc->add_option("--visible-out", s->visibleOut, "the truth points the cameras saw (.ply: x y z ox oy oz)");
-                     sc->add_option("--cameras-out", s->camerasOut, "the virtual cameras (.json)");
-                     sc->add_option("--cameras", s->options.cameras, "number of virtual cameras")
-                         ->check(CLI::Range(2, 200))->capture_default_str();
-                     sc->add_option("--noise", s->options.positionNoiseMm, "position noise sigma (mm)")
-                         ->check(CLI::Range(0.0, 50.0))->capture_default_str();
-                     sc->add_option("--orientation-noise", s->options.orientationNoiseDeg, "orientation noise sigma (degrees)")
-                         ->check(CLI::Range(0.0, 90.0))->capture_default_str();
-                     sc->add_option("--outliers", s->options.outlierFraction, "fraction of the cloud that is outliers")
-                         ->check(CLI::Range(0.0, 0.95))->capture_default_str();
-                     sc->add_option("--holes", s->options.holeFraction, "fraction of the surface dropped in blobs")
-                         ->check(CLI::Range(0.0, 0.9))->capture_default_str();
-                     sc->add_option("--spacing", s->options.pointSpacingMm, "approximate point spacing (mm)")
-                         ->check(CLI::Range(0.2, 20.0))->capture_default_str();
-                     sc->add_flag("--no-body", s->noBody, "no points on face, neck and shoulders");
-                     sc->add_flag("--ascii", s->ascii, "write ASCII PLY");
-                     sc->add_option("--seed", s->options.seed, "random seed")->capture_default_str();
-                     addHeadOptions(*sc, s->head);
-                     addImportOptions(*sc, s->import);
-                     sc->callback([chosen, s] { *chosen = [s](CommandContext& c) { runScan(*s, c); }; });
-
-                     auto p = std::make_shared<PhotoArgs>();
-                     CLI::App* ph = sub.add_subcommand("photo", "a rendered reference photo with camera, hair mask and true orientation map");
-                     ph->add_option("--hairstyle", p->hairstyle, "strands to render")->required()->check(CLI::ExistingFile);
-                     ph->add_option("--out", p->out, "output image (.png)")->required();
-                     ph->add_option("--view", p->view, "front, side, back, left, right or three-quarter")->capture_default_str();
-                     ph->add_option_function<int>("--size", [p](int v) { p->size = v, p->sizeGiven = true; },
-                                                  "image width and height (pixels; default 1024, with --randomize drawn in 400..1200)")
-                         ->check(CLI::Range(64, 8192));
-                     ph->add_option("--camera", p->cameraIn, "camera (.json) instead of --view/--size")->check(CLI::ExistingFile);
-                     ph->add_option("--camera-out", p->cameraOut, "write the camera (.json)");
-                     ph->add_option("--mask-out", p->maskOut, "write the hair mask (.png, 255 = hair)");
-                     ph->add_option("--orientation-out", p->orientationOut,
-                                    "write the true 2-D orientation map (16-bit .png: red = angle/pi, green = confidence)");
-                     ph->add_option("--orientation-preview", p->orientationPreview,
-                                    "write the orientation map for viewing (.png, hue = 2*angle)");
-                     ph->add_option("--seed", p->options.seed, "random seed")->capture_default_str();
-                     ph->add_option_function<std::uint64_t>("--randomize", [p](std::uint64_t v) { p->randomize = v; },
-                                                            "domain randomisation: draw hair colour, skin, lights, background, "
-                                                            "size, blur, noise and JPEG quality from this seed (--report lists them)");
-                     ph->add_option("--hair-color", p->hairColor, "black, brown, blonde, red or grey (default brown, or drawn)");
-                     ph->add_option("--background", p->background, "studio, gradient or clutter (default studio, or drawn)");
-                     addHeadOptions(*ph, p->head);
-                     addImportOptions(*ph, p->import);
-                     ph->callback([chosen, p] { *chosen = [p](CommandContext& c) { runPhoto(*p, c); }; });
-
-                     auto b = std::make_shared<BraidArgs>();
-                     CLI::App* br = sub.add_subcommand(
-                         "braid", "a braided hairstyle on the default head, its depth scan and ground truth (chapter 4)");
-                     br->add_option("--type", b->type, "three-strand, four-strand, dutch-five-strand or fishtail")
-                         ->capture_default_str();
-                     br->add_option("--length", b->options.lengthMm, "braid length (mm)")->check(CLI::Range(10.0, 2000.0))
-                         ->capture_default_str();
-                     br->add_option("--bend", b->options.bend, "total sideways bend over the braid (rad)")
-                         ->check(CLI::Range(-3.0, 3.0))->capture_default_str();
-                     br->add_option("--twist", b->options.twist, "total twist about the braid axis (rad)")
-                         ->check(CLI::Range(-12.0, 12.0))->capture_default_str();
-                     br->add_option("--width-taper", b->options.widthTaper,
-                                    "width and thickness shrink to (1 - X) at the braid's end")
-                         ->check(CLI::Range(0.0, 0.9))->capture_default_str();
-                     br->add_option("--braids", b->options.braids, "1 (centre back) or 2 (left and right)")
-                         ->check(CLI::Range(1, 2))->capture_default_str();
-                     br->add_option("--size", b->options.sizeScale, "scale of the braid model")
-                         ->check(CLI::Range(0.2, 5.0))->capture_default_str();
-                     br->add_option("--strands", b->options.hairStrands, "hair strands")
-                         ->check(CLI::Range(10, 200000))->capture_default_str();
-                     br->add_option("--noise", b->options.scan.positionNoiseMm, "scan position noise sigma (mm)")
-                         ->check(CLI::Range(0.0, 20.0))->capture_default_str();
-                     br->add_option("--orientation-noise", b->options.scan.orientationNoiseDeg,
-                                    "scan orientation noise sigma (degrees)")
-                         ->check(CLI::Range(0.0, 90.0))->capture_default_str();
-                     br->add_option("--outliers", b->options.scan.outlierFraction, "fraction of outliers in the scan")
-                         ->check(CLI::Range(0.0, 0.9))->capture_default_str();
-                     br->add_option("--seed", b->options.seed, "random seed")->capture_default_str();
-                     br->add_option("--model", b->model,
-                                    "procedural (the patch models of chapter 4) or figure8: a second generator, "
-                                    "three strands on the classic figure-eight about an axis bending backwards, "
-                                    "fibres in tubes, a one-sided depth scan from behind with outliers "
-                                    "(scan.ply keeps them); it takes --length, --bend, --noise, "
-                                    "--orientation-noise, --outliers and --seed when given (its defaults: 180 mm, "
-                                    "0.6 rad, 0.4 mm, 8 deg, 0.03) and the options below")
-                         ->check(CLI::IsMember({"procedural", "figure8"}))->capture_default_str();
-                     br->add_option("--period", b->figure8.periodMm, "figure8: pattern period at the braid's top (mm)")
-                         ->check(CLI::Range(10.0, 300.0))->capture_default_str();
-                     br->add_option("--period-end", b->figure8.periodEndMm,
-                                    "figure8: pattern period at the braid's end (mm), linear in between")
-                         ->check(CLI::Range(10.0, 300.0))->capture_default_str();
-                     br->add_option("--tube-radius", b->figure8.tubeRadiusMm, "figure8: radius of the fibre tubes (mm)")
-                         ->check(CLI::Range(0.3, 50.0))->capture_default_str();
-                     br->add_option("--fibre-aspect", b->figure8.fibreAspect,
-                                    "figure8: depth / width of a strand's cross-section (1 = round)")
-                         ->check(CLI::Range(0.1, 1.0))->capture_default_str();
-                     br->add_option("--loose-fibres", b->figure8.looseFibres, "figure8: loose fibres lying over the braid")
-                         ->check(CLI::Range(0, 20000))->capture_default_str();
-                     br->add_option("--occlusion", b->figure8.occlusionMm,
-                                    "figure8: length of braid hidden from the scanner past 55 % of it (mm)")
-                         ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
-                     br->add_option("--out", b->out,
-                                    "output folder: scan.ply (hair points), scan-full.ply (with labels), lines.json, "
-                                    "truth-centerlines.json, truth-tubes.obj/.ply, truth-strands.data")
-                         ->required();
-                     br->add_flag("--ascii", b->ascii, "write ASCII PLY");
-                     br->callback([chosen, b, br] {
-                       b->lengthGiven = br->count("--length") > 0;
-                       b->bendGiven = br->count("--bend") > 0;
-                       b->noiseGiven = br->count("--noise") > 0;
-                       b->orientationNoiseGiven = br->count("--orientation-noise") > 0;
-                       b->outliersGiven = br->count("--outliers") > 0;
-                       b->seedGiven = br->count("--seed") > 0;
-                       *chosen = [b](CommandContext& c) { runBraid(*b, c); };
-                     });
-
+                     addHairstyleSubcommand(sub, chosen);
+                     addScanSubcommand(sub, chosen);
+                     addPhotoSubcommand(sub, chosen);
+                     addBraidSubcommand(sub, chosen);
                      return [chosen](CommandContext& ctx) {
                        if (*chosen) (*chosen)(ctx);
                      };
