@@ -2,6 +2,7 @@
 
 #include "algorithms/common/MeshDistance.h"
 #include "algorithms/scene/DefaultHead.h"
+#include "algorithms/synth/CurlModel.h"
 #include "algorithms/synth/SynthPresets.h"
 #include "algorithms/common/Random.h"
 #include "algorithms/common/ScalpSampler.h"
@@ -289,6 +290,8 @@ Preset resolvePreset(const HairstyleSynthOptions& o) {
   if (!(p.bendLength > 0.f)) throwInputError("--bend-length", "bend length must be > 0 mm");
   if (p.volume < 0.f || p.lengthVariation < 0.f || p.waveAmplitude < 0.f || p.curlRadius < 0.f)
     throwInputError("--preset", "volume, length variation, wave amplitude and curl radius must be >= 0");
+  if (!(o.curlWander >= 0.f) || !(o.curlWanderPeriod > 0.f) || !(o.curlVariation >= 0.f && o.curlVariation <= 0.9f))
+    throwInputError("--style", "curl_wander_mm must be >= 0, curl_wander_period_mm > 0 and curl_variation in [0, 0.9]");
   return p;
 }
 
@@ -299,6 +302,7 @@ struct Wisp {
   float phase = 0;         // wave / curl phase (rad)
   float amplitude = 1;     // wave / curl amplitude factor
   bool bangs = false;      // bob-bangs: this wisp belongs to the bangs
+  WanderingCurlWisp curl;  // the wandering-axis curl's draws (curlWander > 0 only)
 };
 
 struct Context {
@@ -509,6 +513,12 @@ std::vector<V3> shapeStrand(const Context& ctx, const Wisp& w, const Guide* guid
       pull[k] = c;
     }
     const float slope = 0.03f;
+    std::vector<Eigen::Vector2f> wander;
+    if (pr.curlRadius > 0.f && ctx.options.curlWander > 0.f) {
+      const HairstyleSynthOptions& o = ctx.options;
+      wander = wanderingCurlOffsets(s, {pr.curlRadius, pr.curlPeriod, o.curlWander, o.curlWanderPeriod, o.curlVariation},
+                                    w.curl, phase, w.amplitude * ampJ, ctx.unit);
+    }
     for (std::size_t k = 1; k < n; ++k) pull[k] = std::min(pull[k], pull[k - 1] + slope);
     for (std::size_t k = n - 1; k-- > 1;) pull[k] = std::min(pull[k], pull[k + 1] + slope);
     for (std::size_t k = 1; k < n; ++k) {
@@ -522,7 +532,9 @@ std::vector<V3> shapeStrand(const Context& ctx, const Wisp& w, const Guide* guid
         const float a = pr.waveAmplitude * ctx.unit * w.amplitude * ampJ * smoothstep(0.f, 40.f * ctx.unit, s[k]);
         pts[k] += a * std::sin(2 * kPi * s[k] / (pr.wavePeriod * ctx.unit) + phase) * N;
       }
-      if (pr.curlRadius > 0.f) {
+      if (pr.curlRadius > 0.f && !wander.empty()) {
+        pts[k] += wander[k].x() * N + wander[k].y() * B;
+      } else if (pr.curlRadius > 0.f) {
         const float a = pr.curlRadius * ctx.unit * w.amplitude * ampJ * smoothstep(0.f, 30.f * ctx.unit, s[k]);
         const float th = 2 * kPi * s[k] / (pr.curlPeriod * ctx.unit) + phase;
         pts[k] += a * (std::cos(th) * N + std::sin(th) * B);
@@ -654,6 +666,7 @@ Hairstyle synthesizeHairstyle(const HeadModel& head, const HairstyleSynthOptions
     const bool fringe = (options.fringeSweep || options.fringeSplay) && preset.shape != Kind::Ponytail;
     wp.bangs = (preset.shape == Kind::BobBangs || fringe) && wp.root.z() > 30.f && wp.root.y() > 45.f &&
                std::abs(wp.root.x()) < 50.f;
+    if (options.curlWander > 0.f) wp.curl = drawWanderingCurlWisp(itemRng(splitmix64(options.seed ^ 0xC0A1ull), w)());
     if (options.layering) wp.lengthFactor *= 1.f - std::clamp(*options.layering, 0.f, 0.9f) * smoothstep(-20.f, 100.f, wp.root.y());
   }
   const V3 centre(0.f, 0.f, -10.f);

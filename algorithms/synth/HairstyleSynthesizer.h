@@ -44,6 +44,12 @@ struct HairstyleSynthOptions {
   std::optional<float> wavePeriod;       // mm of strand per wave (wavy 75)
   std::optional<float> curlRadius;       // mm, helix radius (curly 7, others 0)
   std::optional<float> curlPeriod;       // mm of strand per turn (curly 26)
+  // The second curl model (CurlModel.h): with curlWander > 0 the curl is a helix around an axis
+  // that wanders curlWander mm off the wisp's guide (one cycle per curlWanderPeriod mm of strand),
+  // its radius and period varying by curlVariation along the strand. 0: the fixed helix above.
+  float curlWander = 0.f;                // mm (style key curl_wander_mm)
+  float curlWanderPeriod = 70.f;         // mm (curl_wander_period_mm)
+  float curlVariation = 0.f;             // relative, [0, 0.9] (curl_variation)
   std::optional<std::size_t> clumps;     // wisps (guide strands): strands / 25 by default, >= 1
   std::optional<float> clumpStrength;    // [0,1] pull of a strand toward its wisp at the tip (0.55; curly 0.8)
   // mm, the hair layer's thickness: each strand keeps a random offset in [0, volume] from the scalp

@@ -25,6 +25,9 @@ const std::vector<SynthStyleKey>& synthStyleKeys() {
       {"parting_x_mm", &O::partingX, nullptr, -100, 100},
       {"parting_strength", &O::partingStrength, nullptr, 0, 10},
       {"layering", &O::layering, nullptr, 0, 0.9},
+      {"curl_wander_mm", nullptr, &O::curlWander, 0, 100},
+      {"curl_wander_period_mm", nullptr, &O::curlWanderPeriod, 1, 1e4},
+      {"curl_variation", nullptr, &O::curlVariation, 0, 0.9},
   };
   return keys;
 }
