@@ -135,6 +135,11 @@ void registerSynthesis(OptionRegistry& r, StrandSynthesisOptions& o) {
   r.add("coverJoinDeg", o.coverJoinDeg, R::between(0, 180), "... in about its direction (degrees)");
   r.add("headClearanceMm", o.headClearanceMm, R::nonNegative(), "output points are pushed at least this far out of the head (mm)");
   registerHelical(r, o.helical);
+  r.add("rootEmergenceMm", o.rootEmergenceMm, R::nonNegative(),
+        "from-scalp: the flow field this close to the scalp turns towards its normal (mm; 0 = off) ...");
+  r.add("rootEmergenceWeight", o.rootEmergenceWeight, R::nonNegative(), "... by this weight at the scalp");
+  r.add("observeUncurled", o.observeUncurled,
+        "straight / wavy hair: curly hair's observation rule (tips trimmed, little-seen scalp strands replaced)");
   r.add("seed", o.seed, R::any(), "synthesis seed (--seed)");
 }
 

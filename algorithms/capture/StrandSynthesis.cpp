@@ -821,6 +821,24 @@ OrientationField flowField(const FieldSamples& f, const ScalpSurface& scalp, con
   return combined;
 }
 
+// Root emergence (rootEmergenceMm): field cells near the scalp turned towards its normal.
+void liftNearScalp(OrientationField& field, const ScalpSurface& scalp, const StrandSynthesisOptions& o) {
+  if (!(o.rootEmergenceMm > 0.f) || !(o.rootEmergenceWeight > 0.f) || scalp.size() == 0) return;
+  VectorGrid& g = field.direction;
+  tbb::parallel_for(0, g.nz(), [&](int z) {
+    for (int y = 0; y < g.ny(); ++y)
+      for (int x = 0; x < g.nx(); ++x) {
+        Vec3f& d = g.at(x, y, z);
+        if (d.squaredNorm() == 0.f) continue;
+        float dist = 0;
+        const int k = scalp.nearest(g.cellCenter(x, y, z), &dist);
+        if (k < 0 || dist >= o.rootEmergenceMm) continue;
+        const Vec3f v = d + o.rootEmergenceWeight * (1.f - dist / o.rootEmergenceMm) * scalp.normals()[std::size_t(k)];
+        if (v.squaredNorm() > 1e-12f) d = v.normalized();
+      }
+  });
+}
+
 // Step 6 (FromScalp): see the header.
 Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const ScalpSurface& scalp,
                            const HeadProximity& head, const StrandSynthesisOptions& o, std::span<const Vec3f> hairPos,
@@ -834,7 +852,8 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   if (o.wispFieldWeight > 0 && !res.wisps.empty()) addWispGapSamples(res.wisps, o, samples);
   if (samples.pos.empty()) return {};
   progress.report(0.1, "flow field");
-  const OrientationField field = flowField(samples, scalp, res, o, progress);
+  OrientationField field = flowField(samples, scalp, res, o, progress);
+  liftNearScalp(field, scalp, o);
   progress.report(0.4, "head distance");
   const ScalarGrid headSdf = headSdfGrid(head, o);
   progress.checkCancelled();
@@ -873,7 +892,7 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   const std::size_t rootedCovers = res.coverAnchored;
   // Curly hair: which strand samples the capture saw (HelicalDetail CoverObservation).
   std::unique_ptr<CoverObservation> observation;
-  if (res.helix.curly) observation = std::make_unique<CoverObservation>(cover);
+  if (res.helix.curly || o.observeUncurled) observation = std::make_unique<CoverObservation>(cover);
   const bool selectObserved = observation && !observation->empty() && o.helical.minObservedShare > 0.f;
   growFromScalp(head, field, gi, go, selectObserved ? observation.get() : nullptr, o, res, kept, progress);
   if (cap > res.coverAnchored && !anchored.unrooted.empty() && o.coverJoinMm > 0.f) {

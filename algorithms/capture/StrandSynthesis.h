@@ -56,6 +56,13 @@
 //         through the hidden interior, precision ~0.5 there); scalp-grown strands with less than
 //         helical.minObservedShare (0.4) of their samples observed are replaced by strands from further
 //         roots (the rounds below), so fewer strands fill the interior where no capture constrains them;
+//       - every hair, beyond the thesis (observeUncurled): the same observation rule bounds straight
+//         and wavy strands by the evidence: they end at their last observed sample and scalp-grown
+//         ones the capture saw too little of are replaced (without it the strands of artist-made
+//         grooms ran on twice the truth's length through the hidden volume);
+//       - every hair, beyond the thesis (rootEmergenceMm): within a few mm of the scalp the field is
+//         turned towards the scalp normal, so strands leave the scalp steeply as real hair does
+//         (the scan never sees it there; the diffused field of the outer layer runs along the scalp);
 //     then pushed out of the head and resampled (FinalStrands::FromScalp, the default).
 //     FinalStrands::AcrossWisps (the earlier variant) spreads strandCount strands over the wisps by
 //     width x matched length instead, each offset across its wisp (u in the ribbon plane, v along
@@ -126,6 +133,16 @@ struct StrandSynthesisOptions {
   float coverJoinDeg = 45.f;      // ... in about its direction (degrees)
   float headClearanceMm = 1.f;    // output points are pushed at least this far out of the head
   HelicalDetailOptions helical;   // FromScalp: curls of the covers continued into the unobserved parts
+  // FromScalp, beyond the thesis: real hair leaves the scalp steeply and the scan never sees it
+  // there, so the flow field within rootEmergenceMm of the scalp is turned towards the scalp normal
+  // (direction + rootEmergenceWeight x (1 - d / rootEmergenceMm) x normal, renormalised; 0 = off).
+  float rootEmergenceMm = 6.f;
+  float rootEmergenceWeight = 1.f;
+  bool observeUncurled = true;    // FromScalp: straight / wavy hair too take curly hair's observation rule
+                                  // (helical.observedMm / observedMaxDeg / trimUnobservedTips /
+                                  // minObservedShare / coverPull; no re-curl): tips end at their last
+                                  // observed sample, scalp-grown strands the capture saw too little of are
+                                  // replaced; lengths bounded by the evidence
   std::uint64_t seed = 1;
 };
 
