@@ -68,11 +68,11 @@ struct SmallScanCapture {
   CaptureResult result;
 };
 
-SmallScanCapture captureSmallScan(const std::string& preset, std::size_t truthStrands) {
+SmallScanCapture captureSmallScan(const std::string& preset, std::size_t truthStrands,
+                                  HairstyleSynthOptions hs = HairstyleSynthOptions{}) {
   const HeadModel& head = defaultHead();
   NullProgress np;
   SmallScanCapture run;
-  HairstyleSynthOptions hs;
   hs.preset = preset;
   hs.strands = truthStrands;
   run.truth = synthesizeHairstyle(head, hs, np);
@@ -238,6 +238,7 @@ TEST(CapturePipeline, StraightCoverTipsExtendOnlyWhenTheCoversFillTheBudget) {
   const auto& hd = hairPoints.orientations;
   StrandSynthesisOptions roomy = run.options.synthesis;
   roomy.strandCount = r.coverStrands.strandCount() + 1000;  // room for scalp-grown strands
+  roomy.observeUncurled = false;  // the extension rule alone (the observation rule trims extended tips)
   const SynthesisResult withRoom = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, roomy, np, hp, hd);
   ASSERT_GT(withRoom.coverAnchored, 100u);
   ASSERT_GE(withRoom.strands.strandCount(), withRoom.coverAnchored + 1000);
@@ -286,8 +287,11 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
   const SynthesisResult old = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, fromScalpOnly, np, hp, hd);
   const EvalResult eOld = evaluateStrands(old.strands, truth, eo, np);
   // The curls continued into the unobserved parts (HelicalDetail) against the field-grown shape.
+  // (Without the observation rule of straight hair, observeUncurled: the field-grown shape as it
+  // was. With it, measured: F1 .379 P .621 Rvis .364 against the curls' .373 / .647 / .350.)
   StrandSynthesisOptions flat = o.synthesis;
   flat.helical.enabled = false;
+  flat.observeUncurled = false;
   const SynthesisResult flatRes = synthesizeFromClusters(r.coverStrands, r.voting, scalp, prox, flat, np, hp, hd);
   const EvalResult eFlat = evaluateStrands(flatRes.strands, truth, eo, np);
   // The hidden parts grown along the diffused curl field instead of the hair points' wisp axes.
@@ -373,6 +377,40 @@ TEST(CapturePipeline, CurlyScanKeepsTheCurlsAndCoverAnchoredStrandsRaiseRecall) 
               seenNear);
   EXPECT_GT(double(seenTips), 0.9 * double(r.strands().strandCount()));
   EXPECT_GT(seenTips, seenNear + r.strands().strandCount() / 10);
+}
+
+// Curls the example databases were not made from (issue 27 item 3): the generator's second curl
+// model, a helix of 6 mm radius and 22 mm period around an axis wandering 4 mm off the wisp, radius
+// and period varying by 20 % along the strand. The capture still finds the curl, roots every strand
+// and keeps out of the head; P and visible recall at 3 mm / 30 deg are floors of what it reaches
+// on this small scan (full-size numbers: docs/experiments.md, 2026-12-25).
+TEST(CapturePipeline, WanderingCurlsAreCapturedAsCurls) {
+  const HeadModel& head = defaultHead();
+  NullProgress np;
+  HairstyleSynthOptions hs;
+  hs.curlRadius = 6.f;
+  hs.curlPeriod = 22.f;
+  hs.curlWander = 4.f;
+  hs.curlWanderPeriod = 60.f;
+  hs.curlVariation = 0.2f;
+  const SmallScanCapture run = captureSmallScan("curly", 1000, hs);
+  const CaptureResult& r = run.result;
+  EvalOptions eo;
+  eo.head = &head;
+  eo.visible = &run.scan.visibleTruth;
+  const EvalResult e = evaluateStrands(r.strands(), run.truth, eo, np);
+  std::printf("wandering curls, small scan: helix r %.2f mm P %.2f mm (%zu of %zu covers); P %.3f Rvis %.3f F1 %.3f "
+              "rooted %.3f inside %.4f\n",
+              r.synthesis.helix.radiusMm, r.synthesis.helix.periodMm, r.synthesis.helix.fitted, r.synthesis.helix.tried,
+              e.thresholds[1].precision, *e.thresholds[1].recallVisible, e.thresholds[1].f1, e.rootedFraction,
+              e.insideHeadFraction);
+  EXPECT_TRUE(r.synthesis.helix.curly);
+  EXPECT_GT(e.rootedFraction, 0.95);
+  EXPECT_LT(e.insideHeadFraction, 0.01);
+  // Measured (2026-12-25): P .649, visible recall .267, F1 .317 (the small scan: 1000 strands, 3 mm
+  // spacing, the draped database; the curly preset's small scan: P .647, Rvis .350).
+  EXPECT_GT(e.thresholds[1].precision, 0.6);
+  EXPECT_GT(*e.thresholds[1].recallVisible, 0.22);
 }
 
 TEST(CapturePipeline, UnusableInputGivesInputErrors) {
