@@ -822,16 +822,22 @@ OrientationField flowField(const FieldSamples& f, const ScalpSurface& scalp, con
 }
 
 // Root emergence (rootEmergenceMm): field cells near the scalp turned towards its normal.
-void liftNearScalp(OrientationField& field, const ScalpSurface& scalp, const StrandSynthesisOptions& o) {
+// Cells farther from the head surface than the head grid can err (two of its voxels) are skipped
+// without a scalp query.
+void liftNearScalp(OrientationField& field, const ScalpSurface& scalp, const ScalarGrid& headSdf,
+                   const StrandSynthesisOptions& o) {
   if (!(o.rootEmergenceMm > 0.f) || !(o.rootEmergenceWeight > 0.f) || scalp.size() == 0) return;
   VectorGrid& g = field.direction;
+  const float reach = o.rootEmergenceMm + 2.f * o.headVoxelMm;
   tbb::parallel_for(0, g.nz(), [&](int z) {
     for (int y = 0; y < g.ny(); ++y)
       for (int x = 0; x < g.nx(); ++x) {
         Vec3f& d = g.at(x, y, z);
         if (d.squaredNorm() == 0.f) continue;
+        const Vec3f c = g.cellCenter(x, y, z);
+        if (std::abs(sampleOrOutside(headSdf, c)) > reach) continue;
         float dist = 0;
-        const int k = scalp.nearest(g.cellCenter(x, y, z), &dist);
+        const int k = scalp.nearest(c, &dist);
         if (k < 0 || dist >= o.rootEmergenceMm) continue;
         const Vec3f v = d + o.rootEmergenceWeight * (1.f - dist / o.rootEmergenceMm) * scalp.normals()[std::size_t(k)];
         if (v.squaredNorm() > 1e-12f) d = v.normalized();
@@ -853,9 +859,9 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   if (samples.pos.empty()) return {};
   progress.report(0.1, "flow field");
   OrientationField field = flowField(samples, scalp, res, o, progress);
-  liftNearScalp(field, scalp, o);
   progress.report(0.4, "head distance");
   const ScalarGrid headSdf = headSdfGrid(head, o);
+  liftNearScalp(field, scalp, headSdf, o);
   progress.checkCancelled();
   progress.report(0.6, "hair volume");
   const ScalarGrid occupancy = hairVolume(field.direction, filledSampleCells(field.direction, samples.pos, scalp, headSdf, o), o);
