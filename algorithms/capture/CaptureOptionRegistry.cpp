@@ -139,7 +139,7 @@ void registerSynthesis(OptionRegistry& r, StrandSynthesisOptions& o) {
         "from-scalp: the flow field this close to the scalp turns towards its normal (mm; 0 = off) ...");
   r.add("rootEmergenceWeight", o.rootEmergenceWeight, R::nonNegative(), "... by this weight at the scalp");
   r.add("observeUncurled", o.observeUncurled,
-        "straight / wavy hair: curly hair's observation rule (tips trimmed, little-seen scalp strands replaced)");
+        "straight / wavy hair: curly hair's observation rule (tips end at the last observed sample)");
   r.add("seed", o.seed, R::any(), "synthesis seed (--seed)");
 }
 

@@ -899,7 +899,10 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   // Curly hair: which strand samples the capture saw (HelicalDetail CoverObservation).
   std::unique_ptr<CoverObservation> observation;
   if (res.helix.curly || o.observeUncurled) observation = std::make_unique<CoverObservation>(cover);
-  const bool selectObserved = observation && !observation->empty() && o.helical.minObservedShare > 0.f;
+  // The selection of scalp-grown strands by their observed share is for curly hair only: on straight
+  // hair it drops the hidden inner layers (default straight-long scan: F1 .928 -> .788).
+  const bool selectObserved =
+      res.helix.curly && observation && !observation->empty() && o.helical.minObservedShare > 0.f;
   growFromScalp(head, field, gi, go, selectObserved ? observation.get() : nullptr, o, res, kept, progress);
   if (cap > res.coverAnchored && !anchored.unrooted.empty() && o.coverJoinMm > 0.f) {
     // Join the unrooted ones onto the rooted strands; they replace scalp-grown strands (the last ones).

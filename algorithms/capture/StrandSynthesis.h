@@ -57,9 +57,10 @@
 //         helical.minObservedShare (0.4) of their samples observed are replaced by strands from further
 //         roots (the rounds below), so fewer strands fill the interior where no capture constrains them;
 //       - every hair, beyond the thesis (observeUncurled): the same observation rule bounds straight
-//         and wavy strands by the evidence: they end at their last observed sample and scalp-grown
-//         ones the capture saw too little of are replaced (without it the strands of artist-made
-//         grooms ran on twice the truth's length through the hidden volume);
+//         and wavy strands by the evidence: they end at their last observed sample and observed
+//         samples are pulled towards the covers (without it the strands of artist-made grooms ran
+//         on twice the truth's length); minObservedShare stays curly-only (on straight hair it drops
+//         the hidden inner layers);
 //       - every hair, beyond the thesis (rootEmergenceMm): within a few mm of the scalp the field is
 //         turned towards the scalp normal, so strands leave the scalp steeply as real hair does
 //         (the scan never sees it there; the diffused field of the outer layer runs along the scalp);
@@ -139,10 +140,9 @@ struct StrandSynthesisOptions {
   float rootEmergenceMm = 6.f;
   float rootEmergenceWeight = 1.f;
   bool observeUncurled = true;    // FromScalp: straight / wavy hair too take curly hair's observation rule
-                                  // (helical.observedMm / observedMaxDeg / trimUnobservedTips /
-                                  // minObservedShare / coverPull; no re-curl): tips end at their last
-                                  // observed sample, scalp-grown strands the capture saw too little of are
-                                  // replaced; lengths bounded by the evidence
+                                  // (helical.observedMm / observedMaxDeg / trimUnobservedTips / coverPull;
+                                  // no re-curl, no minObservedShare): tips end at their last observed
+                                  // sample; lengths bounded by the evidence
   std::uint64_t seed = 1;
 };
 
