@@ -86,7 +86,7 @@ TEST_F(RealHairCaptureCli, SintelsGroomIsCapturedAboveTheScalpGrowthBaseline) {
   const auto capture = score("capture.hair", head), baseline = score("baseline.hair", head);
   std::printf("Sintel at 3 mm / 30 deg: capture P %.3f Rvis %.3f F1 %.3f; baseline P %.3f Rvis %.3f F1 %.3f\n", capture[0],
               capture[1], capture[2], baseline[0], baseline[1], baseline[2]);
-  // Measured (2026-12-25): capture P 0.915, visible recall 0.978, F1 0.862 (before the evidence
+  // Measured (2026-12-25): capture P 0.912, visible recall 0.978, F1 0.887 (before the evidence
   // bound and the root emergence of StrandSynthesis: P 0.834, F1 0.852); baseline F1 0.770.
   EXPECT_GE(capture[0], 0.89);
   EXPECT_GE(capture[1], 0.95);
