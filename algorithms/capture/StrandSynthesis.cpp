@@ -779,6 +779,30 @@ OrientationField flowField(const FieldSamples& f, const ScalpSurface& scalp, con
   return combined;
 }
 
+// Root emergence (rootEmergenceMm): field cells near the scalp turned towards its normal.
+// Cells farther from the head surface than the head grid can err (two of its voxels) are skipped
+// without a scalp query.
+void liftNearScalp(OrientationField& field, const ScalpSurface& scalp, const ScalarGrid& headSdf,
+                   const StrandSynthesisOptions& o) {
+  if (!(o.rootEmergenceMm > 0.f) || !(o.rootEmergenceWeight > 0.f) || scalp.size() == 0) return;
+  VectorGrid& g = field.direction;
+  const float reach = o.rootEmergenceMm + 2.f * o.headVoxelMm;
+  tbb::parallel_for(0, g.nz(), [&](int z) {
+    for (int y = 0; y < g.ny(); ++y)
+      for (int x = 0; x < g.nx(); ++x) {
+        Vec3f& d = g.at(x, y, z);
+        if (d.squaredNorm() == 0.f) continue;
+        const Vec3f c = g.cellCenter(x, y, z);
+        if (std::abs(sampleOrOutside(headSdf, c)) > reach) continue;
+        float dist = 0;
+        const int k = scalp.nearest(c, &dist);
+        if (k < 0 || dist >= o.rootEmergenceMm) continue;
+        const Vec3f v = d + o.rootEmergenceWeight * (1.f - dist / o.rootEmergenceMm) * scalp.normals()[std::size_t(k)];
+        if (v.squaredNorm() > 1e-12f) d = v.normalized();
+      }
+  });
+}
+
 // Step 6 (FromScalp): see the header.
 Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const ScalpSurface& scalp,
                            const HeadDistance& head, const StrandSynthesisOptions& o, std::span<const Vec3f> hairPos,
@@ -792,9 +816,10 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   if (o.wispFieldWeight > 0 && !res.wisps.empty()) addWispGapSamples(res.wisps, o, samples);
   if (samples.pos.empty()) return {};
   progress.report(0.1, "flow field");
-  const OrientationField field = flowField(samples, scalp, res, o, progress);
+  OrientationField field = flowField(samples, scalp, res, o, progress);
   progress.report(0.4, "head distance");
   const ScalarGrid headSdf = headSdfGrid(head, o);
+  liftNearScalp(field, scalp, headSdf, o);
   progress.checkCancelled();
   progress.report(0.6, "hair volume");
   const ScalarGrid occupancy = hairVolume(field.direction, filledSampleCells(field.direction, samples.pos, scalp, headSdf, o), o);
@@ -831,8 +856,11 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   const std::size_t rootedCovers = res.coverAnchored;
   // Curly hair: which strand samples the capture saw (HelicalDetail CoverObservation).
   std::unique_ptr<CoverObservation> observation;
-  if (res.helix.curly) observation = std::make_unique<CoverObservation>(cover);
-  const bool selectObserved = observation && !observation->empty() && o.helical.minObservedShare > 0.f;
+  if (res.helix.curly || o.observeUncurled) observation = std::make_unique<CoverObservation>(cover);
+  // The selection of scalp-grown strands by their observed share is for curly hair only: on straight
+  // hair it drops the hidden inner layers (default straight-long scan: F1 .928 -> .788).
+  const bool selectObserved =
+      res.helix.curly && observation && !observation->empty() && o.helical.minObservedShare > 0.f;
   growFromScalp(head, field, gi, go, selectObserved ? observation.get() : nullptr, o, res, kept, progress);
   if (cap > res.coverAnchored && !anchored.unrooted.empty() && o.coverJoinMm > 0.f) {
     // Join the unrooted ones onto the rooted strands; they replace scalp-grown strands (the last ones).
