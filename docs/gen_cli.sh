@@ -74,7 +74,9 @@ generate() {
     echo '```text'
     printf '%s\n' "$help"
     echo '```'
-    if printf '%s\n' "$help" | grep -q -- '--tune-list'; then
+    # A here-string, not a pipe: grep -q exits at the first match, and under pipefail the
+    # writer's SIGPIPE would make a long help text look as if it had no --tune-list.
+    if grep -q -- '--tune-list' <<<"$help"; then
       echo
       echo "\`hairdig $c --tune-list\` (the keys of \`--tune KEY=VALUE\`):"
       echo
