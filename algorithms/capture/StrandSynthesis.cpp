@@ -858,7 +858,7 @@ Hairstyle strandsFromScalp(const Hairstyle& cover, SynthesisResult& res, const S
   std::unique_ptr<CoverObservation> observation;
   if (res.helix.curly || o.observeUncurled) observation = std::make_unique<CoverObservation>(cover);
   // The selection of scalp-grown strands by their observed share is for curly hair only: on straight
-  // hair it drops the hidden inner layers (default straight-long scan: F1 .928 -> .788).
+  // hair it drops the hidden inner layers (docs/experiments.md, capture on hair it has not seen).
   const bool selectObserved =
       res.helix.curly && observation && !observation->empty() && o.helical.minObservedShare > 0.f;
   growFromScalp(head, field, gi, go, selectObserved ? observation.get() : nullptr, o, res, kept, progress);

@@ -42,7 +42,7 @@ struct HairstyleDatabaseOptions {
   std::size_t storedStrands = 2000;   // of those, kept per example for retrieval / combination
   std::size_t storedPoints = 24;      // points per kept strand (uniform by arc length)
   float growStepMm = 2.f;             // integration step of the regrowth (mm)
-  bool mirror = true;                 // add x -> -x copies (thesis: 343 -> 686 examples)
+  bool mirror = true;                 // add x to -x copies (thesis: 343 styles, 686 examples)
   std::uint64_t seed = 1;             // scalp roots and the kept subset
 };
 

@@ -1,5 +1,5 @@
 // CurlModel: the second curl model of the hairstyle generator, a helix around a WANDERING axis
-// (issue 27 item 3: capture measured on curls that the generator of its example databases did not
+// (so that capture can be checked on curls that the generator of its example databases did not
 // make). The first model (HairstyleSynthesizer, curl_radius_mm / curl_period_mm) is a helix of fixed
 // radius and period about the wisp's guide strand: offset r (cos th N + sin th B), th = 2 pi s / P
 // + phase, in the guide's frame (N, B) at arc length s. This one, on when curl_wander_mm > 0:

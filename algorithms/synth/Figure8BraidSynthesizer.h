@@ -1,6 +1,5 @@
 // Figure8BraidSynthesizer: a second, independent generator of braided captures (`synth braid
-// --model figure8`), so that chapter 4's fitting is measured on braids it was not built from
-// (issue 27, item 6). It shares no geometry code with BraidSynthesizer / BraidModel.
+// --model figure8`), so that chapter 4's fitting can be checked on braids it was not built from. It shares no geometry code with BraidSynthesizer / BraidModel.
 //
 // Braid (world mm, default-head frame, y up, face +z): three strands on the classic figure-eight
 // about a curved axis. The axis hangs from an anchor behind the head and bends backwards (away
